@@ -1,0 +1,21 @@
+"""robusthunt — robust hunting stability of high-speed trains.
+
+Reproduces "Suspension Parameters Matching Design for Robust Hunting Stability of
+High-speed Train": a 25-coordinate linear lateral model, the hunting stability index
+ζ, the four robust indices of Table 1, and the design search of Sections 2.3–3.
+
+Public interface (designs in the paper's units, speeds in km/h)::
+
+    load_vehicle(path=None)                         -> Vehicle (SI)
+    hunting_zeta(designs, speed_kmh, conicity)      -> ζ
+    robust_indices(designs)                         -> DataFrame
+    critical_speed(designs, conicity)               -> km/h
+    wheelset_critical_speed(...)                    -> m/s
+"""
+from .indices import robust_indices
+from .stability import critical_speed, hunting_zeta, wheelset_critical_speed
+from .vehicle import Vehicle, VehicleFileError, load_vehicle
+
+__version__ = "0.1.0"
+__all__ = ["load_vehicle", "hunting_zeta", "robust_indices", "critical_speed", "wheelset_critical_speed",
+           "Vehicle", "VehicleFileError", "__version__"]

@@ -1,0 +1,47 @@
+"""Linear Kalker wheel–rail forces for speed v and equivalent conicity λ (Section 2.1).
+
+For a wheelset with lateral displacement y and yaw ψ running at speed v on straight
+track, with f11 (longitudinal) and f22 (lateral) creep coefficients per wheel, contact
+semi-distance l0, rolling radius r0 and equivalent conicity λ (Wickens' linear model
+with spin creep and gravitational stiffness left out, as the paper gives no spin
+coefficients, contact-angle parameter or profile curvatures):
+
+    F_y = -2 f22 (ẏ / v - ψ)
+    M_z = -2 f11 l0 (l0 ψ̇ / v + λ y / r0)
+
+Written as M q̈ + C q̇ + K q = 0 the terms are
+
+    C[y, y] += 2 f22 / v        C[ψ, ψ] += 2 f11 l0² / v
+    K[y, ψ] += -2 f22           K[ψ, y] += 2 f11 l0 λ / r0
+
+K is not symmetric: these are the circulatory terms that make hunting possible.
+Units: f [N], l0, r0 [m], v [m/s]; C in N s/m (N m s/rad), K in N/m (N/rad, N m/m).
+"""
+from __future__ import annotations
+
+from typing import Sequence
+
+import numpy as np
+
+
+def wheelset_creep(f11: float, f22: float, l0: float, r0: float, speed: float, conicity: float
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """(K, C) 2×2 creep matrices of one wheelset in coordinates (y, ψ); speed in m/s."""
+    if not speed > 0:
+        raise ValueError(f"speed must be positive, got {speed} m/s")
+    k = np.array([[0.0, -2.0 * f22], [2.0 * f11 * l0 * conicity / r0, 0.0]])
+    c = np.array([[2.0 * f22 / speed, 0.0], [0.0, 2.0 * f11 * l0 ** 2 / speed]])
+    return k, c
+
+
+def creep_matrices(ndof: int, wheelsets: Sequence[tuple[int, int]], f11: float, f22: float,
+                   l0: float, r0: float, speed: float, conicity: float) -> tuple[np.ndarray, np.ndarray]:
+    """(K, C) creep matrices of all wheelsets, scattered into an ndof system."""
+    kw, cw = wheelset_creep(f11, f22, l0, r0, speed, conicity)
+    K = np.zeros((ndof, ndof))
+    C = np.zeros((ndof, ndof))
+    for iy, ipsi in wheelsets:
+        ii = np.array([iy, ipsi])
+        K[np.ix_(ii, ii)] += kw
+        C[np.ix_(ii, ii)] += cw
+    return K, C

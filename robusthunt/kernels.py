@@ -1,0 +1,205 @@
+"""The numba batched path: assemble A(θ) → eigenvalues → hunting rule, many designs at once.
+
+Each kernel has a plain numpy/scipy reference it is tested against
+(:func:`robusthunt.stability.hunting_zeta_reference`):
+
+* A is built from the affine basis of :func:`robusthunt.statespace.affine_basis`,
+  ``A = Σ_j θ_j B_j`` (no Python per design);
+* eigenvalues only, by LAPACK ``dgeev`` (called through scipy's Cython LAPACK, since
+  numba's own ``eigvals`` refuses real matrices with complex eigenvalues);
+* the hunting rule of :mod:`robusthunt.modes`: candidates in the frequency band are taken
+  by decreasing ζ, and the eigenvector — needed only for the wheelset energy share — is
+  computed for a candidate alone, by two steps of inverse iteration, until one passes;
+* designs run in parallel with ``prange``; every design's arithmetic is the same
+  whatever the thread count, so results are bit-identical for 1 or many threads.
+
+The kernels are cached on disk by numba (``__pycache__``): the first call in a fresh
+checkout compiles them (tens of seconds), later processes load them.
+"""
+from __future__ import annotations
+
+import llvmlite.binding as llvm
+import numba as nb
+import numpy as np
+from numba import prange, types
+from numba.extending import get_cython_function_address
+
+# LAPACK dgeev from scipy, declared by symbol name so that the kernels can be cached
+llvm.add_symbol("robusthunt_dgeev", get_cython_function_address("scipy.linalg.cython_lapack", "dgeev"))
+_dgeev = types.ExternalFunction("robusthunt_dgeev", types.void(*([types.voidptr] * 14)))
+
+
+@nb.njit(cache=True, nogil=True)
+def eigvals(A):
+    """Eigenvalues of a real square matrix (copied; LAPACK dgeev, no vectors) → complex (n,)."""
+    n = A.shape[0]
+    a = np.ascontiguousarray(A).copy()  # row-major A is column-major Aᵀ: same eigenvalues
+    wr = np.empty(n)
+    wi = np.empty(n)
+    dummy = np.empty(1)
+    lwork = 8 * n
+    work = np.empty(lwork)
+    ints = np.array([n, n, 1, 1, lwork, 0], dtype=np.int32)  # n, lda, ldvl, ldvr, lwork, info
+    job = np.array([78], dtype=np.int8)  # 'N': no eigenvectors
+    _dgeev(job.ctypes, job.ctypes, ints[0:].ctypes, a.ctypes, ints[1:].ctypes,
+           wr.ctypes, wi.ctypes, dummy.ctypes, ints[2:].ctypes, dummy.ctypes, ints[3:].ctypes,
+           work.ctypes, ints[4:].ctypes, ints[5:].ctypes)
+    out = np.empty(n, dtype=np.complex128)
+    if ints[5] != 0:
+        out[:] = np.nan
+        return out
+    for i in range(n):
+        out[i] = wr[i] + 1j * wi[i]
+    return out
+
+
+@nb.njit(cache=True, nogil=True)
+def assemble(basis, theta):
+    """A = Σ_j θ_j B_j for one coefficient vector θ (basis shape (p, N, N))."""
+    p, n, _ = basis.shape
+    A = np.zeros((n, n))
+    for j in range(p):
+        t = theta[j]
+        if t != 0.0:
+            for r in range(n):
+                for c in range(n):
+                    A[r, c] += t * basis[j, r, c]
+    return A
+
+
+@nb.njit(cache=True, nogil=True)
+def wheelset_share(A, s, mass, groups):
+    """Kinetic-energy share of the wheelsets (group 0) in the mode of eigenvalue ``s``.
+
+    The eigenvector comes from two steps of inverse iteration with the shift
+    ``s (1 + 1e-10)`` (shifted so the factorised matrix is not exactly singular).
+    """
+    n = A.shape[0]
+    ndof = mass.shape[0]
+    shift = s * (1.0 + 1e-10) + 1e-12
+    B = A.astype(np.complex128)
+    for i in range(n):
+        B[i, i] -= shift
+    x = np.ones(n, dtype=np.complex128)
+    for _ in range(2):
+        x = np.linalg.solve(B, x)
+        x /= np.sqrt(np.sum(np.abs(x) ** 2))
+    ew = 0.0
+    et = 0.0
+    for i in range(ndof):
+        e = mass[i] * (x[i].real ** 2 + x[i].imag ** 2)
+        et += e
+        if groups[i] == 0:
+            ew += e
+    return ew / et if et > 0 else 0.0
+
+
+@nb.njit(cache=True, nogil=True)
+def hunting_from_matrix(A, mass, groups, f_min, f_max, min_share):
+    """(ζ, frequency [Hz]) of the hunting mode of A by the rule; (NaN, NaN) if none."""
+    s = eigvals(A)
+    n = s.shape[0]
+    z = np.empty(n)
+    two_pi = 2.0 * np.pi
+    for i in range(n):
+        f = s[i].imag / two_pi
+        if s[i].imag > 0.0 and f >= f_min and f <= f_max:
+            z[i] = s[i].real / abs(s[i])
+        else:
+            z[i] = -np.inf
+    order = np.argsort(-z)
+    for k in range(n):
+        i = order[k]
+        if z[i] == -np.inf:
+            break
+        if wheelset_share(A, s[i], mass, groups) >= min_share:
+            return z[i], s[i].imag / two_pi
+    return np.nan, np.nan
+
+
+@nb.njit(cache=True, nogil=True)
+def max_zeta_from_matrix(A):
+    """Largest ζ = Re(s)/|s| over all eigenvalues of A (any mode)."""
+    s = eigvals(A)
+    best = -np.inf
+    for i in range(s.shape[0]):
+        a = abs(s[i])
+        z = s[i].real / a if a > 0 else 0.0
+        if z > best:
+            best = z
+    return best
+
+
+@nb.njit(cache=True, parallel=True)
+def hunting_zeta_batch(basis, theta, mass, groups, f_min, f_max, min_share):
+    """Hunting ζ and frequency for each row of θ (n, p) at one speed/conicity basis."""
+    n = theta.shape[0]
+    z = np.empty(n)
+    f = np.empty(n)
+    for i in prange(n):
+        z[i], f[i] = hunting_from_matrix(assemble(basis, theta[i]), mass, groups, f_min, f_max, min_share)
+    return z, f
+
+
+@nb.njit(cache=True, parallel=True)
+def hunting_zeta_multi(bases, theta, mass, groups, f_min, f_max, min_share):
+    """Hunting ζ for each design (rows of θ) at each of several bases → (n, nb)."""
+    n = theta.shape[0]
+    m = bases.shape[0]
+    out = np.empty((n, m))
+    for k in prange(n * m):
+        i = k // m
+        j = k % m
+        out[i, j] = hunting_from_matrix(assemble(bases[j], theta[i]), mass, groups, f_min, f_max, min_share)[0]
+    return out
+
+
+@nb.njit(cache=True, nogil=True)
+def theta_of(d):
+    """θ = (1, kpx, kpy, kncsx, kncsy, kncsx/csx, kncsy/csy) of one SI design (6,)."""
+    t = np.empty(7)
+    t[0] = 1.0
+    t[1] = d[0]
+    t[2] = d[1]
+    t[3] = d[4]
+    t[4] = d[5]
+    t[5] = d[4] / d[2]
+    t[6] = d[5] / d[3]
+    return t
+
+
+@nb.njit(cache=True, parallel=True)
+def std_par_batch(basis, designs_si, factors, mass, groups, f_min, f_max, min_share, ddof, reject_above):
+    """Standard deviation of hunting ζ over the perturbed designs ``design * factors[k]``.
+
+    Returns (std, n_used).  If ``reject_above`` is finite, a design stops as soon as
+    its partial sum of squared deviations ``SS_k`` proves ``std > reject_above``:
+    the full SS_N about the full mean is >= SS_k about the partial mean, so
+    ``sqrt(SS_k / (N - ddof))`` is a lower bound of the final std.  Then the bound is
+    returned with ``n_used < N``.  A NaN ζ makes the std NaN.
+    """
+    n = designs_si.shape[0]
+    N = factors.shape[0]
+    out = np.empty(n)
+    used = np.empty(n, dtype=np.int64)
+    limit = reject_above * reject_above * (N - ddof)
+    for i in prange(n):
+        mean = 0.0
+        ss = 0.0
+        k = 0
+        bad = False
+        while k < N:
+            d = designs_si[i] * factors[k]
+            z = hunting_from_matrix(assemble(basis, theta_of(d)), mass, groups, f_min, f_max, min_share)[0]
+            k += 1
+            if np.isnan(z):
+                bad = True
+                break
+            delta = z - mean          # Welford's update
+            mean += delta / k
+            ss += delta * (z - mean)
+            if ss > limit:
+                break
+        used[i] = k
+        out[i] = np.nan if bad else np.sqrt(ss / (N - ddof))
+    return out, used
