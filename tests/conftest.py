@@ -1,0 +1,35 @@
+"""Shared fixtures: the default vehicle, rule and the published Table 3 (reference data)."""
+import numpy as np
+import pandas as pd
+import pytest
+
+import robusthunt
+from robusthunt import modes, paths, units
+
+
+@pytest.fixture(scope="session")
+def vehicle():
+    return robusthunt.load_vehicle()
+
+
+@pytest.fixture(scope="session")
+def rule():
+    return modes.load_hunting_rule()
+
+
+@pytest.fixture(scope="session")
+def table3():
+    return pd.read_csv(paths.PAPER_TABLE3, comment="#")
+
+
+@pytest.fixture(scope="session")
+def table3_designs(table3):
+    return table3[list(units.DESIGN_COLUMNS)].to_numpy(float)
+
+
+@pytest.fixture(scope="session")
+def random_designs():
+    """Twelve designs drawn uniformly over Table 2 (independent of robusthunt.doe)."""
+    lo = np.array([10, 3, 300, 10, 5, 5], float)
+    hi = np.array([100, 15, 5000, 50, 25, 25], float)
+    return lo + np.random.default_rng(7).random((12, 6)) * (hi - lo)
