@@ -68,6 +68,15 @@ def table3_comparison(vehicle=None):
     return long, mae
 
 
+def table3_wide(long):
+    """The long comparison as one row per set, columns (index, paper/ours/difference)."""
+    from .indices import INDEX_NAMES
+    wide = long.pivot(index="set", columns="index", values=["paper", "ours", "difference"])
+    wide = wide.swaplevel(axis=1)
+    cols = [(i, k) for i in INDEX_NAMES for k in ("paper", "ours", "difference")]
+    return wide[cols]
+
+
 def _clean(obj):
     """Plain JSON data: non-finite floats (an infinite critical speed: stable up to the
     scanned maximum; NaN: undefined) become null."""
@@ -88,7 +97,7 @@ def cmd_evaluate(args) -> int:
         if args.json:
             print(json.dumps(_clean({"rows": long.to_dict(orient="records"), "mae": mae.to_dict()}), allow_nan=False))
         else:
-            wide = long.pivot(index="set", columns="index", values=["paper", "ours", "difference"])
+            wide = table3_wide(long)
             import pandas as pd
             with pd.option_context("display.width", 200, "display.max_columns", 20):
                 print("Table 3: published (paper) vs computed (ours); difference = ours - paper")
