@@ -1,0 +1,56 @@
+"""How much the Table 3 comparison depends on the assumed model values.
+
+Each variant of ``data/sensitivity.toml`` changes one assumed value of the vehicle; for
+each, the robust indices of s1–s6 are recomputed and their mean absolute difference from
+the published Table 3 reported.  The adopted values stay those of ``data/vehicle.toml``:
+this shows the spread the paper's missing data allow, it does not fit them.
+"""
+from __future__ import annotations
+
+import tomllib
+from pathlib import Path
+
+import pandas as pd
+
+from . import paths, units
+from .indices import INDEX_NAMES, IndexSettings, robust_indices
+from .tables import DataFileError, read_csv
+from .vehicle import FIELDS, Vehicle, load_vehicle
+
+
+def load_variants(path: str | Path | None = None) -> list[dict]:
+    """The variants: name, {field: SI value}, reason."""
+    path = Path(path) if path is not None else paths.DATA / "sensitivity.toml"
+    data = tomllib.loads(path.read_text(encoding="utf-8"))
+    out = []
+    for i, v in enumerate(data.get("variant", [])):
+        fields = [f.strip() for f in str(v["field"]).split(",")]
+        values = v["value"] if isinstance(v["value"], list) else [v["value"]]
+        if len(values) != len(fields):
+            raise DataFileError(path, f"variant {i + 1}.value", "needs one value per field")
+        changes = {}
+        for f, val in zip(fields, values):
+            if f not in FIELDS:
+                raise DataFileError(path, f"variant {i + 1}.field", f"unknown vehicle field {f!r}")
+            si = float(val) * units.factor(v["unit"])
+            changes[f] = int(si) if FIELDS[f][2] in ("count", "sign") else si
+        out.append({"name": v["name"], "changes": changes, "reason": v.get("reason", "")})
+    return out
+
+
+def table3_mae(vehicle: Vehicle, settings: IndexSettings | None = None) -> pd.Series:
+    """Mean |ours − published| per index over s1–s6 for one vehicle."""
+    paper = read_csv(paths.PAPER_TABLE3, ["set", *units.DESIGN_COLUMNS, *INDEX_NAMES])
+    ours = robust_indices(paper[list(units.DESIGN_COLUMNS)].to_numpy(float), vehicle=vehicle, settings=settings)
+    return (ours[list(INDEX_NAMES)] - paper[list(INDEX_NAMES)]).abs().mean()
+
+
+def assumption_sensitivity(vehicle: Vehicle | None = None, variants: list[dict] | None = None,
+                           settings: IndexSettings | None = None) -> pd.DataFrame:
+    """One row per variant (the adopted model first): MAE of each index against Table 3."""
+    vehicle = vehicle if vehicle is not None else load_vehicle()
+    variants = variants if variants is not None else load_variants()
+    rows = [{"variant": "adopted (data/vehicle.toml)", "reason": "", **table3_mae(vehicle, settings)}]
+    for v in variants:
+        rows.append({"variant": v["name"], "reason": v["reason"], **table3_mae(vehicle.replace(**v["changes"]), settings)})
+    return pd.DataFrame(rows)

@@ -1,0 +1,23 @@
+"""The assumption-sensitivity table."""
+import pytest
+
+from robusthunt import sensitivity
+from robusthunt.cli import table3_comparison
+from robusthunt.indices import IndexSettings
+
+
+def test_variants_load_and_change_one_assumption(vehicle):
+    variants = sensitivity.load_variants()
+    assert len(variants) >= 5
+    for v in variants:
+        changed = vehicle.replace(**v["changes"])
+        assert changed != vehicle
+
+
+def test_adopted_row_equals_table3_comparison(vehicle):
+    _, mae = table3_comparison()
+    small = [sensitivity.load_variants()[0]]
+    df = sensitivity.assumption_sensitivity(vehicle, small)
+    assert df.iloc[0]["zeta_low"] == pytest.approx(mae["zeta_low"])
+    assert df.iloc[0]["std_par"] == pytest.approx(mae["std_par"])
+    assert df.iloc[1]["zeta_norm"] != pytest.approx(df.iloc[0]["zeta_norm"])
