@@ -32,8 +32,7 @@ class Condition:
 
     def passes(self, values) -> np.ndarray:
         """Boolean mask: ``min <= value <= max`` (NaN fails)."""
-        v = np.asarray(values, float)
-        return (v >= self.min) & (v <= self.max)
+        return in_range(values, self.min, self.max)
 
 
 def check_range(lo: float, hi: float, where: str) -> None:
@@ -80,6 +79,23 @@ class Thresholds(Mapping):
         return pd.DataFrame([dataclasses.asdict(c) for c in self.conditions])
 
 
+def read_range(path, where: str, row) -> tuple[float, float]:
+    """The (min, max) cells of a CSV row; empty = unbounded; min > max is an error."""
+    lo = number(path, f"{where}.min", row["min"], allow_empty=True)
+    hi = number(path, f"{where}.max", row["max"], allow_empty=True)
+    lo = -math.inf if math.isnan(lo) else lo
+    hi = math.inf if math.isnan(hi) else hi
+    if lo > hi:
+        raise DataFileError(path, f"{where}.min/max", f"threshold range upside down (min {lo} > max {hi})")
+    return lo, hi
+
+
+def in_range(values, lo: float, hi: float) -> np.ndarray:
+    """Boolean mask ``lo <= value <= hi`` (NaN fails)."""
+    v = np.asarray(values, float)
+    return (v >= lo) & (v <= hi)
+
+
 def load_thresholds(path: str | Path | None = None) -> Thresholds:
     """Read and validate Table 1 (``data/thresholds.csv``)."""
     path = Path(path) if path is not None else paths.THRESHOLDS
@@ -95,12 +111,7 @@ def load_thresholds(path: str | Path | None = None) -> Thresholds:
             raise DataFileError(path, f"{name}.speed_kmh", f"must be positive, got {speed}")
         if lam <= 0:
             raise DataFileError(path, f"{name}.conicity", f"must be positive, got {lam}")
-        lo = number(path, f"{name}.min", row["min"], allow_empty=True)
-        hi = number(path, f"{name}.max", row["max"], allow_empty=True)
-        lo = -math.inf if math.isnan(lo) else lo
-        hi = math.inf if math.isnan(hi) else hi
-        if lo > hi:
-            raise DataFileError(path, f"{name}.min/max", f"threshold range upside down (min {lo} > max {hi})")
+        lo, hi = read_range(path, name, row)
         conds.append(Condition(name, speed, lam, lo, hi, str(row["description"])))
     missing = [n for n in INDEX_NAMES if n not in {c.index for c in conds}]
     if missing:
@@ -121,8 +132,8 @@ class SingleIndexCondition:
     max: float
 
     def passes(self, values) -> np.ndarray:
-        v = np.asarray(values, float)
-        return (v >= self.min) & (v <= self.max)
+        """Boolean mask: ``min <= value <= max`` (NaN fails)."""
+        return in_range(values, self.min, self.max)
 
 
 def load_conditions(path: str | Path | None = None) -> list[SingleIndexCondition]:
@@ -134,11 +145,6 @@ def load_conditions(path: str | Path | None = None) -> list[SingleIndexCondition
         idx = str(row["index"]).strip()
         if idx not in INDEX_NAMES:
             raise DataFileError(path, f"index (row {i + 1})", f"unknown index {idx!r}")
-        lo = number(path, f"condition {row['condition']}.min", row["min"], allow_empty=True)
-        hi = number(path, f"condition {row['condition']}.max", row["max"], allow_empty=True)
-        lo = -math.inf if math.isnan(lo) else lo
-        hi = math.inf if math.isnan(hi) else hi
-        if lo > hi:
-            raise DataFileError(path, f"condition {row['condition']}.min/max", f"range upside down (min {lo} > max {hi})")
+        lo, hi = read_range(path, f"condition {row['condition']}", row)
         out.append(SingleIndexCondition(int(row["condition"]), str(row["name"]), idx, lo, hi))
     return out
