@@ -108,7 +108,7 @@ def energy_shares(phi: np.ndarray, mass: np.ndarray, groups: np.ndarray) -> np.n
 
 @dataclasses.dataclass(frozen=True)
 class Modes:
-    """The oscillatory modes (Im s > 0) of one state matrix, least damped first."""
+    """The modes of one state matrix (by default the oscillatory ones, Im s > 0), least damped first."""
 
     s: np.ndarray            # eigenvalues [1/s]
     freq_hz: np.ndarray
@@ -118,11 +118,16 @@ class Modes:
     hunting: int             # index of the hunting mode (-1 if none)
 
 
-def modes(A: np.ndarray, model: Model, rule: HuntingRule) -> Modes:
-    """Eigen-analysis of A with scipy (the reference path) and the hunting rule."""
+def modes(A: np.ndarray, model: Model, rule: HuntingRule, oscillatory_only: bool = True) -> Modes:
+    """Eigen-analysis of A with scipy (the reference path) and the hunting rule.
+
+    With ``oscillatory_only=False`` every eigenvalue is kept (for mode tracking, where
+    the number of oscillatory modes changes as pairs of real roots meet).
+    """
     s, X = scipy.linalg.eig(A)
-    keep = np.imag(s) > 0
-    s, X = s[keep], X[:, keep]
+    if oscillatory_only:
+        keep = np.imag(s) > 0
+        s, X = s[keep], X[:, keep]
     order = np.argsort(-zeta(s))
     s, X = s[order], X[:, order]
     shares = energy_shares(X[:model.ndof], model.mass, group_index(model))

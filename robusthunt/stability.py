@@ -181,12 +181,13 @@ def _locus(design, points: list[tuple[float, float]], vehicle, rule) -> pd.DataF
     results = []
     for kmh, lam in points:
         A = statespace.state_matrix_for(parts, units.design_to_si(d[0]), float(units.kmh_to_ms(kmh)), float(lam))
-        results.append(modes.modes(A, parts.model, rule))
-    k = min(len(r.s) for r in results)
-    order = track_modes([r.s[:k] for r in results])
+        results.append(modes.modes(A, parts.model, rule, oscillatory_only=False))
+    order = track_modes([r.s for r in results])
     rows = []
-    for step, ((kmh, lam), r, idx) in enumerate(zip(points, results, order)):
+    for (kmh, lam), r, idx in zip(points, results, order):
         for track, i in enumerate(idx):
+            if not r.s[i].imag > 0:
+                continue
             rows.append({"speed_kmh": kmh, "conicity": lam, "mode": track,
                          "real": r.s[i].real, "imag": r.s[i].imag, "freq_hz": r.freq_hz[i],
                          "zeta": r.zeta[i], **{f"share_{g}": r.shares[i, j] for j, g in enumerate(GROUPS)},
@@ -200,6 +201,8 @@ def root_locus_speed(design, conicity: float, speeds_kmh, vehicle: Vehicle | Non
 
     Returns a long table: speed_kmh, conicity, mode (track id), real, imag [1/s],
     freq_hz, zeta, share_wheelset/frame/carbody, hunting (the rule's pick at that step).
+    All 42 eigenvalues are tracked (so a pair that turns into two real roots keeps its
+    ids); rows are kept for the oscillatory ones (imag > 0) only.
     """
     return _locus(design, [(float(v), float(conicity)) for v in speeds_kmh], vehicle, rule)
 

@@ -113,6 +113,8 @@ def test_root_locus_tracks_modes_continuously(table3_designs):
     # each tracked mode moves by small steps compared with the spread of the roots
     jumps = []
     for _, g in df.groupby("mode"):
+        if len(g) < 2:
+            continue
         s = g.sort_values("speed_kmh")
         jumps.append(np.abs(np.diff(s.real + 1j * s.imag)).max())
     assert np.median(jumps) < 0.2 * np.abs(df.real + 1j * df.imag).max()
