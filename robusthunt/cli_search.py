@@ -4,12 +4,14 @@
         [--resume] [--workers N] [--scheduler ADDR | --dask local]
         [--threshold zeta_norm=-0.25,-0.15] [--order zeta_low,zeta_norm,std_lambda,std_par]
         [--method random|lhs|sobol] [--chunk-size 250] [--no-early-reject] [--no-progress]
+        [--index-settings TOML] [--vehicle TOML]
     python -m robusthunt stats data/results/doe.parquet [--top 10]
 
 Bad arguments raise :class:`robusthunt.cli.UsageError` (one line, exit code 2).
 """
 from __future__ import annotations
 
+import argparse
 import math
 import sys
 
@@ -49,24 +51,22 @@ def parse_threshold(text: str) -> tuple[str, tuple[float, float]]:
 
 
 def _positive(text: str) -> int:
-    UsageError = _usage_error()
     try:
         v = int(text)
     except ValueError:
-        raise UsageError(f"expected a positive integer, got {text!r}") from None
+        v = 0
     if v < 1:
-        raise UsageError(f"expected a positive integer, got {text!r}")
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}")
     return v
 
 
 def _nonneg(text: str) -> int:
-    UsageError = _usage_error()
     try:
         v = int(text)
     except ValueError:
-        raise UsageError(f"expected a non-negative integer, got {text!r}") from None
+        v = -1
     if v < 0:
-        raise UsageError(f"expected a non-negative integer, got {text!r}")
+        raise argparse.ArgumentTypeError(f"expected a non-negative integer, got {text!r}")
     return v
 
 
@@ -92,6 +92,8 @@ def add_commands(subparsers) -> None:
     p.add_argument("--no-early-reject", action="store_true",
                    help="compute the full std_par of every design reaching it (default: exact early rejection)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--index-settings", metavar="TOML", help="index sampling settings (default data/index_settings.toml)")
+    p.add_argument("--vehicle", metavar="TOML", help="vehicle file (default data/vehicle.toml)")
     p.set_defaults(func=cmd_doe)
 
     s = subparsers.add_parser("stats", help="pass counts, single-index conditions and polylines of a search")
@@ -109,10 +111,14 @@ def cmd_doe(args) -> int:
         order = doe.check_order(args.order) if args.order is not None else None
     except doe.DoeError as exc:
         raise UsageError(f"--{exc}") from None
+    from .indices import load_index_settings
+    from .vehicle import load_vehicle
+    settings = load_index_settings(args.index_settings) if args.index_settings else None
+    vehicle = load_vehicle(args.vehicle) if args.vehicle else None
     df = doe.run(n_sets=args.n_sets, seed=args.seed, out=args.out, resume=args.resume, workers=args.workers,
                  thresholds=overrides or None, order=order, method=args.method, scheduler=args.scheduler,
                  dask_local=args.dask == "local", chunk_size=args.chunk_size, progress=not args.no_progress,
-                 early_reject=not args.no_early_reject)
+                 early_reject=not args.no_early_reject, vehicle=vehicle, settings=settings)
     cfg = df.attrs.get("robusthunt", {})
     run = cfg.get("run", {})
     print(f"wrote {args.out}: {len(df)} designs, {int(df['passed'].sum())} passed"

@@ -457,7 +457,8 @@ def run(n_sets: int = 50_000, seed: int = 2023, out: str | Path | None = None, r
         workers: int | None = None, thresholds=None, order: Sequence[str] | None = None,
         method: str = "random", scheduler: str | Any | None = None, dask_local: bool = False,
         chunk_size: int = DEFAULT_CHUNK, progress: bool = True, early_reject: bool = True,
-        keep_chunks: bool = False, vehicle: Vehicle | None = None) -> pd.DataFrame:
+        keep_chunks: bool = False, vehicle: Vehicle | None = None,
+        settings: IndexSettings | None = None) -> pd.DataFrame:
     """Run the design search of Section 2.3 / Fig. 2 → the results table (see module docstring).
 
     Args:
@@ -481,6 +482,7 @@ def run(n_sets: int = 50_000, seed: int = 2023, out: str | Path | None = None, r
         progress: show a tqdm bar.
         early_reject: the exact early rejection of ``std_par`` (module docstring).
         vehicle: default ``data/vehicle.toml``.
+        settings: index sampling settings, default ``data/index_settings.toml``.
 
     Returns:
         The results table, rows in ``design_id`` order; ``df.attrs["robusthunt"]`` holds the
@@ -491,7 +493,8 @@ def run(n_sets: int = 50_000, seed: int = 2023, out: str | Path | None = None, r
         raise DoeError("scheduler and dask_local: give one or the other")
     if workers is not None:
         workers = _positive_int(workers, "workers")
-    setup = make_setup(n_sets, seed, thresholds, order, method, early_reject, chunk_size, vehicle=vehicle)
+    setup = make_setup(n_sets, seed, thresholds, order, method, early_reject, chunk_size, vehicle=vehicle,
+                       settings=settings)
     config = setup.config()
     out = Path(out) if out is not None else None
     run_dir = run_dir_for(out) if out is not None else None
