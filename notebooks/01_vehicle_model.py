@@ -1,0 +1,128 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3 (ipykernel)
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # 1 · The vehicle model (Section 2.1)
+#
+# The paper's car is a 25-coordinate linear lateral model: four wheelsets (lateral, yaw),
+# two bogie frames and the carbody (lateral, yaw, roll), and the series nodes of the
+# Maxwell yaw dampers and secondary lateral dampers.  This notebook lists the coordinates,
+# writes Appendix Table 1 together with every value we had to assume, and shows the modes
+# of one nominal design with their kinetic-energy shares — the basis of the hunting-mode
+# rule used everywhere else.
+#
+# Everything is computed by the package (`robusthunt.model`, `robusthunt.statespace`,
+# `robusthunt.modes`); this notebook only calls it and writes tables, figures and the
+# numbers quoted in `paper/main.tex`.
+
+# %%
+import numpy as np
+import pandas as pd
+
+import robusthunt as rh
+from robusthunt import model, modes, plots, report, statespace, units, vehicle
+from robusthunt.designspace import load_design_space
+
+plots.use_style()
+_before = set(globals())
+
+# %% tags=["parameters"]
+# Parameters (papermill).  Defaults reproduce the paper's set-up.
+quick = False                 # no effect here (nothing expensive); kept for a uniform interface
+output_dir = "paper"          # figures/, tables/, generated/ are written below this folder
+nominal_design = None         # 6 values (kpx, kpy [kN/mm], csx, csy [kN s/m], kncsx, kncsy [kN/mm]); None: centre of Table 2
+nominal_speed_kmh = 350.0     # speed of the modal analysis [km/h]
+nominal_conicity = 0.17       # equivalent conicity of the modal analysis [-]
+
+# %%
+params = report.check_parameters(globals(), "01_vehicle_model", before=_before)
+out = report.OutputFolders(params["output_dir"])
+report.parameter_table(params)
+
+# %% [markdown]
+# ## Coordinates
+# 17 body coordinates plus one massless node per Maxwell damper.  The nodes are kept as
+# first-order states (the dashpot elongations), so the state vector has 2·17 + 8 = 42
+# entries although the paper's Eq. (3) is written for 25 second-order coordinates.
+
+# %%
+veh = rh.load_vehicle()
+mdl = model.build_model(veh)
+parts = statespace.system_parts(veh)
+dofs = pd.DataFrame({"coordinate": list(mdl.dof_names) + list(mdl.node_names),
+                     "kind": ["body"] * mdl.ndof + ["Maxwell damper node"] * len(mdl.node_names),
+                     "group": list(mdl.group) + ["damper"] * len(mdl.node_names)})
+print(f"{len(dofs)} coordinates: {mdl.ndof} body + {len(mdl.node_names)} damper nodes; {parts.nstate} first-order states")
+dofs
+
+# %% [markdown]
+# ## Appendix Table 1 and our assumptions
+# The paper's values as printed (`data/vehicle.toml [paper]`), then the values the paper
+# does not give (`[assumed]`), each with its reason and source, and the notes on how some
+# printed values are used.
+
+# %%
+paper_rows = vehicle.paper_table()
+assumed_rows = vehicle.assumed_table()
+report.write_tex(out.tables, "appendix_vehicle", report.appendix_table_tex(paper_rows, assumed_rows))
+report.write_tex(out.tables, "assumptions_model", report.model_assumptions_tex())
+display(pd.DataFrame(paper_rows))
+pd.DataFrame(assumed_rows)
+
+# %% [markdown]
+# ## Modes of a nominal design
+# Eigen-analysis of the state matrix A (Eq. 3) at the given speed and conicity:
+# damped frequency, ζ = Re(s)/|s| and the share of kinetic energy in the wheelsets,
+# frames and carbody of every oscillatory mode.  The hunting mode is picked by the rule of
+# `data/hunting_rule.toml` (frequency band and wheelset share).
+
+# %%
+space = load_design_space()
+design = np.array(params["nominal_design"] if params["nominal_design"] is not None
+                  else 0.5 * (space.lower + space.upper))
+rule = modes.load_hunting_rule()
+A = statespace.state_matrix_for(parts, units.design_to_si(design), float(units.kmh_to_ms(params["nominal_speed_kmh"])),
+                                params["nominal_conicity"])
+m = modes.modes(A, mdl, rule)
+table = report.modes_frame(m)
+table_shown = table[table["freq_hz"] <= 30].sort_values("freq_hz").reset_index(drop=True)
+report.write_tex(out.tables, "modes_nominal", report.modes_tex(table_shown, design, params["nominal_speed_kmh"],
+                                                              params["nominal_conicity"]))
+fig = plots.mode_shares(table_shown, title=f"nominal design at {params['nominal_speed_kmh']:g} km/h, "
+                        f"conicity {params['nominal_conicity']:g}")
+plots.finish(fig, out.figures, "fig_modes_nominal")
+table_shown
+
+# %%
+hunt = table[table["hunting"]].iloc[0] if table["hunting"].any() else None
+numbers = {
+    "nCoordinates": report.fmt(len(dofs)),
+    "nBodyCoordinates": report.fmt(mdl.ndof),
+    "nDamperNodes": report.fmt(len(mdl.node_names)),
+    "nStates": report.fmt(parts.nstate),
+    "nAssumed": report.fmt(len(assumed_rows)),
+    "nominalSpeed": report.fmt(params["nominal_speed_kmh"], 0),
+    "nominalConicity": report.fmt(params["nominal_conicity"], 2),
+    "nominalDesign": ", ".join(f"{x:g}" for x in design),
+    "nominalHuntingFreq": report.fmt(hunt["freq_hz"], 2) if hunt is not None else "n/a",
+    "nominalHuntingZeta": report.fmt(hunt["zeta"], 3) if hunt is not None else "n/a",
+    "nominalHuntingWheelsetShare": report.fmt(hunt["share_wheelset"], 2) if hunt is not None else "n/a",
+    "nModesShown": report.fmt(len(table_shown)),
+    "ruleFmin": report.fmt(rule.f_min_hz, 1),
+    "ruleFmax": report.fmt(rule.f_max_hz, 1),
+    "ruleShare": report.fmt(rule.min_wheelset_share, 2),
+}
+report.update_numbers(out.generated, "01", numbers)
+out.check(["tables/appendix_vehicle.tex", "tables/assumptions_model.tex", "tables/modes_nominal.tex",
+           "figures/fig_modes_nominal.pdf", "figures/fig_modes_nominal.png", "generated/numbers.tex"])
+numbers
