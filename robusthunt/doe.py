@@ -33,6 +33,7 @@ import hashlib
 import json
 import math
 import os
+import threading
 import time
 import warnings
 from pathlib import Path
@@ -244,6 +245,9 @@ def make_setup(n_sets: int = 50_000, seed: int = 2023, thresholds=None, order=No
 # --------------------------------------------------------------------------- one chunk
 
 _EVALUATORS: dict[str, Any] = {}
+# One chunk at a time per process: the kernels already use every numba thread, and Dask
+# workers with several threads would otherwise oversubscribe the cores.
+_KERNEL_LOCK = threading.Lock()
 
 
 def _evaluator(setup: SearchSetup):
@@ -261,11 +265,12 @@ def evaluate_chunk(setup: SearchSetup, start: int, stop: int, numba_threads: int
     ones.  The arithmetic of each design does not depend on the chunk, the thread count or
     the machine, so any split of the designs gives the same rows bit for bit.
     """
-    if numba_threads is not None:
-        import numba
-        numba.set_num_threads(int(numba_threads))
     designs = setup.designs()[start:stop]
-    return filter_designs(designs, setup, design_ids=np.arange(start, stop))
+    with _KERNEL_LOCK:
+        if numba_threads is not None:
+            import numba
+            numba.set_num_threads(min(int(numba_threads), numba.config.NUMBA_NUM_THREADS))
+        return filter_designs(designs, setup, design_ids=np.arange(start, stop))
 
 
 def filter_designs(designs: np.ndarray, setup: SearchSetup, design_ids: Iterable[int] | None = None) -> pd.DataFrame:
