@@ -491,8 +491,9 @@ def run(n_sets: int = 50_000, seed: int = 2023, out: str | Path | None = None, r
 
     Returns:
         The results table, rows in ``design_id`` order; ``df.attrs["robusthunt"]`` holds the
-        configuration.  The result is the same bit for bit whatever ``workers``,
-        ``chunk_size`` is used with resumes, or whether Dask is used.
+        configuration.  The rows are the same bit for bit whatever ``workers`` and
+        ``chunk_size``, with or without interruptions and resumes, locally or on Dask.
+        An existing results file ``out`` is replaced (atomically) by a fresh run.
     """
     if scheduler is not None and dask_local:
         raise DoeError("scheduler and dask_local: give one or the other")
