@@ -1,8 +1,10 @@
 # Makefile for robusthunt (GNU make).
 #
 #   make venv    build .venv from environment.lock (hash-checked), install robusthunt editable
-#   make test    run the test suite
-#   make paper   build the paper (main job) -- placeholder for now
+#   make test    run the test suite (installs TeX Live first when it can: see `tex`)
+#   make paper   run the notebooks, build paper/main.pdf (main job); QUICK=1: small search
+#   make notebooks  derive notebooks/*.ipynb from the jupytext sources notebooks/*.py
+#   make tex     make sure latexmk + TeX Live are there (apt-get install when root on Debian)
 #   make bench   run the design-of-experiments benchmark
 #   make lock    regenerate environment.lock from requirements.in (needs `uv`)
 #   make clean   remove the venv and build/test byproducts
@@ -17,7 +19,7 @@ LOCK_CMD   = $(UV) pip compile requirements.in --generate-hashes \
              --python-version 3.11 --python-platform x86_64-unknown-linux-gnu \
              -o environment.lock
 
-.PHONY: venv test bench paper lock clean
+.PHONY: venv test bench paper notebooks tex lock clean paper-clean FORCE
 
 venv: $(VENV)/.installed
 
@@ -36,17 +38,95 @@ $(VENV)/.installed: environment.lock pyproject.toml
 	$(VENV)/bin/python -m pip install --no-deps --no-build-isolation -e .
 	touch $@
 
-test: $(VENV)/.installed
+test: TEX_REQUIRED = 0
+test: $(VENV)/.installed tex
 	$(VENV)/bin/python -m pytest
 
 bench: $(VENV)/.installed
 	$(VENV)/bin/python benchmarks/bench_doe.py
 
-# PLACEHOLDER -- to be replaced by the notebook pipeline (issue #4).
-# Fails loudly so that nobody mistakes it for a successful paper build.
-paper:
-	@echo "make paper: notebooks not yet implemented (issue #4)" >&2
-	@exit 1
+# ---------------------------------------------------------------------------- the paper
+# notebooks/NN_*.py (jupytext sources) -> notebooks/NN_*.ipynb (derived, git-ignored)
+# -> executed by papermill into docs/notebooks/NN_*.ipynb (+ .html), which write
+# paper/figures, paper/tables and paper/generated/numbers.tex -> latexmk -> paper/main.pdf.
+# A notebook re-runs only when its source, the package, data/*, the run configuration
+# (QUICK, NB_ARGS) or an upstream notebook changed.  The design search is cached in
+# data/results/ by its configuration (robusthunt.report.cached_search).
+#
+#   make paper                 the paper-size run (50,000 designs; minutes with a cached search)
+#   make paper QUICK=1         a small search (quick_n_sets designs) for a fast check
+#   make paper NB_ARGS='-p seed 7'   extra papermill parameters for every notebook
+QUICK    ?=
+NB_ARGS  ?=
+NB_NAMES := 01_vehicle_model 02_design_process 03_matching_rules 04_stability_analysis
+RENDERED := docs/notebooks
+PAPER_DIR := paper
+NB_SRC   := $(addprefix notebooks/,$(addsuffix .ipynb,$(NB_NAMES)))
+NB_RUN   := $(addprefix $(RENDERED)/,$(addsuffix .ipynb,$(NB_NAMES)))
+NB_HTML  := $(NB_RUN:.ipynb=.html)
+PKG_SRC  := $(wildcard robusthunt/*.py) robusthunt/robusthunt.mplstyle
+DATA_SRC := $(wildcard data/*.csv data/*.toml)
+RUN_CONFIG := build/paper-config.txt
+NB_PARAMS = -p output_dir $(CURDIR)/$(PAPER_DIR) $(if $(QUICK),-p quick True) $(NB_EXTRA) $(NB_ARGS)
+
+# Minimal TeX Live (Debian/Ubuntu package names) that builds paper/main.tex.
+TEX_PACKAGES := latexmk texlive-latex-recommended texlive-fonts-recommended
+TEX_REQUIRED ?= 1
+
+paper: $(VENV)/.installed tex $(PAPER_DIR)/main.pdf $(NB_HTML)
+	@echo "paper: $(PAPER_DIR)/main.pdf; rendered notebooks in $(RENDERED)/"
+
+notebooks: $(NB_SRC)
+
+notebooks/%.ipynb: notebooks/%.py $(VENV)/.installed
+	$(VENV)/bin/jupytext --quiet --to ipynb --output $@ $<
+
+# The run configuration as a file that changes only when the configuration does.
+$(RUN_CONFIG): FORCE
+	@mkdir -p $(dir $@)
+	@printf 'QUICK=%s\nNB_ARGS=%s\n' '$(QUICK)' '$(NB_ARGS)' > $@.new
+	@if cmp -s $@.new $@; then rm -f $@.new; else mv $@.new $@; fi
+
+FORCE:
+
+# Execute one notebook; on failure nothing is left that looks up to date.
+$(RENDERED)/%.ipynb: notebooks/%.ipynb $(PKG_SRC) $(DATA_SRC) $(RUN_CONFIG)
+	@mkdir -p $(RENDERED)
+	$(VENV)/bin/papermill --cwd $(CURDIR) $< $(RENDERED)/.$*.running.ipynb $(NB_PARAMS)
+	@mv $(RENDERED)/.$*.running.ipynb $@
+
+# Upstream results: 03 uses the design search run (and cached) by 02.
+$(RENDERED)/03_matching_rules.ipynb: $(RENDERED)/02_design_process.ipynb
+# No progress bar in the executed notebooks of the search (it would fill them).
+$(RENDERED)/02_design_process.ipynb $(RENDERED)/03_matching_rules.ipynb: NB_EXTRA = -p progress False
+
+$(RENDERED)/%.html: $(RENDERED)/%.ipynb
+	$(VENV)/bin/jupyter nbconvert --to html --log-level WARN --output-dir $(RENDERED) $<
+
+$(PAPER_DIR)/main.pdf: $(PAPER_DIR)/main.tex $(NB_RUN) | tex
+	cd $(PAPER_DIR) && latexmk -pdf -interaction=nonstopmode -halt-on-error -file-line-error main.tex
+
+# latexmk + TeX Live: nothing to do if latexmk is there; apt-get install when root on
+# Debian/Ubuntu; otherwise say what to install and stop (make paper) or warn (make test,
+# whose end-to-end test then skips the PDF step visibly).
+tex:
+	@if command -v latexmk >/dev/null 2>&1; then exit 0; fi; \
+	if [ "$$(id -u)" = 0 ] && [ -f /etc/debian_version ] && command -v apt-get >/dev/null 2>&1; then \
+	  echo "latexmk not found: installing TeX Live with apt-get: $(TEX_PACKAGES)"; \
+	  if apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $(TEX_PACKAGES); then exit 0; fi; \
+	  echo "error: apt-get could not install $(TEX_PACKAGES)." >&2; \
+	else \
+	  echo "error: latexmk not found. The paper needs TeX Live; on Debian/Ubuntu run (as root):" >&2; \
+	  echo "         apt-get install --no-install-recommends $(TEX_PACKAGES)" >&2; \
+	  echo "       elsewhere install latexmk and a TeX Live with the LaTeX 'recommended' packages and fonts." >&2; \
+	fi; \
+	if [ "$(TEX_REQUIRED)" = 1 ]; then exit 1; fi; \
+	echo "warning: continuing without TeX; the PDF step of the end-to-end test will be skipped." >&2
+
+# Remove the paper's generated outputs (not the cached design searches in data/results/).
+paper-clean:
+	rm -rf $(PAPER_DIR)/figures $(PAPER_DIR)/tables $(PAPER_DIR)/generated $(RENDERED) $(RUN_CONFIG) $(NB_SRC)
+	cd $(PAPER_DIR) && rm -f main.pdf *.aux *.log *.out *.toc *.fls *.fdb_latexmk *.synctex.gz
 
 # Regenerate the lock after editing requirements.in (needs uv: `pip install uv`).
 # Commit requirements.in and environment.lock together.

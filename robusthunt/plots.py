@@ -31,7 +31,7 @@ SYMBOLS = {"kpx": r"$k_{px}$", "kpy": r"$k_{py}$", "csx": r"$c_{sx}$", "csy": r"
 UNITS = {"kpx": "kN/mm", "kpy": "kN/mm", "csx": "kN s/m", "csy": "kN s/m", "kncsx": "kN/mm", "kncsy": "kN/mm"}
 #: the four robust-stability indices of Table 1
 INDEX_SYMBOLS = {"zeta_low": r"$\zeta_{low}$", "zeta_norm": r"$\zeta_{norm}$",
-                 "std_par": r"$std(\zeta_{par})$", "std_lambda": r"$std(\zeta_{\lambda})$"}
+                 "std_par": r"$\mathrm{std}(\zeta_{par})$", "std_lambda": r"$\mathrm{std}(\zeta_{\lambda})$"}
 LEVELS = ("Min", "Small", "Medium", "Large", "Max")
 HUNTING_COLOUR = "#D55E00"
 OTHER_COLOUR = "#0072B2"
@@ -115,7 +115,8 @@ def _parallel(ax, values: np.ndarray, *, ylim=(0, 1), highlight: Mapping[str, Se
     ax.grid(axis="y", alpha=0.3)
     ax.grid(axis="x", alpha=0.8, color="0.5")
     if highlight:
-        ax.legend(loc="upper right", ncols=len(highlight), fontsize=6.5)
+        ax.legend(loc="upper right", ncols=len(highlight), fontsize=6.5, frameon=True, framealpha=0.85,
+                  edgecolor="none")
     return ax
 
 
@@ -140,15 +141,21 @@ def design_results(normalised, polylines: pd.DataFrame, title_a: str | None = No
         if len(polylines):
             tuples = polylines[list(PARAMS)].to_numpy(float)[order]
             counts = counts[order]
-            jitter = np.zeros_like(tuples)
-            segs = np.stack([np.column_stack([np.arange(6), row + j]) for row, j in zip(tuples, jitter)])
-            norm = matplotlib.colors.Normalize(vmin=1, vmax=max(counts.max(), 2))
-            lc = LineCollection(segs, cmap="plasma_r", norm=norm, linewidths=0.4 + 2.2 * counts / counts.max(),
-                                alpha=0.75)
-            lc.set_array(counts)
-            b.add_collection(lc)
-            cb = fig.colorbar(lc, ax=b, pad=0.01, aspect=30)
-            cb.set_label("occurrences of the polyline")
+            segs = np.stack([np.column_stack([np.arange(6), row]) for row in tuples])
+            single = counts <= 1
+            if single.any():  # polylines that occur once: thin grey background
+                b.add_collection(LineCollection(segs[single], colors="0.55", linewidths=0.5,
+                                                alpha=float(np.clip(4.0 / np.sqrt(single.sum()), 0.08, 0.6))))
+            many = ~single
+            if many.any():
+                top = max(counts.max(), 2)
+                norm = matplotlib.colors.Normalize(vmin=2, vmax=top)
+                lc = LineCollection(segs[many], cmap="plasma_r", norm=norm, alpha=0.85,
+                                    linewidths=0.8 + 2.4 * (counts[many] - 2) / max(top - 2, 1))
+                lc.set_array(counts[many])
+                b.add_collection(lc)
+                cb = fig.colorbar(lc, ax=b, pad=0.01, aspect=30)
+                cb.set_label("occurrences of the polyline (grey: once)")
         b.set_xlim(-0.2, 5.2)
         b.set_ylim(0.7, 5.3)
         b.set_xticks(np.arange(6))
@@ -193,7 +200,6 @@ def bar3d_counts(counts, x_param: str, y_param: str, outer_param: str, title: st
             ax.tick_params(labelsize=6, pad=-2)
             ax.set_xlabel(f"{SYMBOLS[x_param]} interval", fontsize=7, labelpad=-6)
             ax.set_ylabel(f"{SYMBOLS[y_param]} interval", fontsize=7, labelpad=-6)
-            ax.set_zlabel("count", fontsize=7, labelpad=-5)
             ax.set_title(f"{SYMBOLS[outer_param]} interval {k + 1} ({LEVELS[k]}): {int(c[k].sum())}", fontsize=7.5)
             ax.view_init(elev=28, azim=-55)
             ax.set_box_aspect((1, 1, 0.8), zoom=0.9)
@@ -207,8 +213,8 @@ def bar3d_counts(counts, x_param: str, y_param: str, outer_param: str, title: st
         ax.set_ylabel("passing designs")
         ax.set_title(f"total per {SYMBOLS[outer_param]} interval", fontsize=7.5)
         ax.set_ylim(0, max(totals.max(), 1) * 1.15)
-        if title:
-            fig.suptitle(title, fontsize=8.5)
+        fig.suptitle((title + ": " if title else "") + "bar height = number of passing designs in the cell",
+                     fontsize=8)
     return fig
 
 
@@ -347,7 +353,8 @@ def root_loci(loci: Mapping[str, pd.DataFrame], by: str, *, marker: str = "+", f
 
 # ----------------------------------------------------------------------------- Fig. 13
 def zeta_contours(maps: Mapping[str, np.ndarray], speeds_kmh, conicities, *, ncols: int = 3,
-                  levels: Sequence[float] | None = None) -> Figure:
+                  levels: Sequence[float] | None = None,
+                  marks: Sequence[tuple[float, float]] = ((200.0, 0.05), (350.0, 0.17))) -> Figure:
     """Fig. 13: contours of the hunting ζ over equivalent conicity (x) and speed (y).
 
     Args:
@@ -355,7 +362,10 @@ def zeta_contours(maps: Mapping[str, np.ndarray], speeds_kmh, conicities, *, nco
             :func:`robusthunt.stability.zeta_map`.
         speeds_kmh: speeds [km/h]; conicities: equivalent conicities [-].
         levels: contour levels of ζ (a common colour scale for every panel); the ζ = 0
-            line (stability boundary) is drawn in black.
+            line (stability boundary) is drawn in black; thin lines every 0.1.
+        marks: (speed [km/h], conicity) points marked with a cross (default: the
+            conditions of ζ_low and ζ_norm in Table 1).
+    White areas: no mode fits the hunting rule (ζ undefined).
     """
     v = np.asarray(speeds_kmh, float)
     lam = np.asarray(conicities, float)
@@ -366,7 +376,7 @@ def zeta_contours(maps: Mapping[str, np.ndarray], speeds_kmh, conicities, *, nco
     allz = np.concatenate([np.ravel(maps[n]) for n in names])
     allz = allz[np.isfinite(allz)]
     if levels is None:
-        lo = np.floor(min(allz.min(), -0.05) * 20) / 20 if len(allz) else -0.5
+        lo = max(np.floor(np.percentile(allz, 2) * 20) / 20, -0.8) if len(allz) else -0.5
         hi = np.ceil(max(allz.max(), 0.05) * 20) / 20 if len(allz) else 0.1
         levels = np.round(np.arange(lo, hi + 1e-9, 0.05), 3)
     nrows = int(np.ceil(len(names) / ncols))
@@ -376,10 +386,12 @@ def zeta_contours(maps: Mapping[str, np.ndarray], speeds_kmh, conicities, *, nco
         for ax, name in zip(axes.flat, names):
             z = np.asarray(maps[name], float)
             cs = ax.contourf(lam, v, z, levels=levels, cmap="RdYlBu_r", extend="both")
-            cl = ax.contour(lam, v, z, levels=[l for l in levels if abs(l) > 1e-12][::2], colors="0.25", linewidths=0.3)
-            ax.clabel(cl, fontsize=5, fmt="%.2f", inline=True)
+            ax.contour(lam, v, z, levels=[l for l in levels if abs(l) > 1e-12 and round(l * 20) % 2 == 0],
+                       colors="0.3", linewidths=0.3)
             if np.nanmin(z) < 0 < np.nanmax(z):
                 ax.contour(lam, v, z, levels=[0.0], colors="black", linewidths=1.3)
+            for (pv, pl) in marks:
+                ax.plot(pl, pv, marker="x", color="black", ms=4, mew=1.0)
             ax.set_title(name)
             ax.grid(False)
         for ax in axes.flat[len(names):]:
@@ -390,7 +402,7 @@ def zeta_contours(maps: Mapping[str, np.ndarray], speeds_kmh, conicities, *, nco
             ax.set_ylabel(r"speed $v$ (km/h)")
         if cs is not None:
             cb = fig.colorbar(cs, ax=axes, shrink=0.9, pad=0.01, aspect=35)
-            cb.set_label(r"hunting $\zeta$ (-), black line: $\zeta$ = 0")
+            cb.set_label(r"hunting $\zeta$ (-); black line: $\zeta$ = 0; $\times$: Table 1 conditions")
     return fig
 
 
@@ -421,4 +433,31 @@ def mode_shares(table: pd.DataFrame, title: str = "") -> Figure:
         ax.legend(loc="upper center", bbox_to_anchor=(0.5, 1.18), ncols=3)
         if title:
             ax.set_title(title, pad=16)
+    return fig
+
+
+# ----------------------------------------------------------------------------- Fig. 2 (counts)
+def search_funnel(stages: pd.DataFrame, n_sets: int) -> Figure:
+    """The sequential filter of Fig. 2 as numbers: designs reaching and passing each index.
+
+    Args:
+        stages: one row per stage in evaluation order, columns stage (index name),
+            reached, passed (:func:`robusthunt.doe.stage_counts`).
+        n_sets: designs drawn.
+    """
+    with style():
+        fig, ax = plt.subplots(figsize=(6.5, 1.9))
+        names = ["drawn"] + [INDEX_SYMBOLS[s] for s in stages["stage"]]
+        vals = [n_sets] + [int(p) for p in stages["passed"]]
+        y = np.arange(len(names))[::-1]
+        ax.barh(y, vals, color=[OTHER_COLOUR] + [HUNTING_COLOUR if i == len(vals) - 2 else "#56B4E9"
+                                                 for i in range(len(vals) - 1)], height=0.65)
+        for yi, v in zip(y, vals):
+            ax.annotate(f"{v:,} ({100 * v / max(n_sets, 1):.1f} %)", (v, yi), xytext=(3, 0), textcoords="offset points",
+                        va="center", fontsize=7)
+        ax.set_yticks(y)
+        ax.set_yticklabels(["designs drawn"] + [f"pass {n}" + (" and all before" if i else "") for i, n in enumerate(names[1:])])
+        ax.set_xlabel("number of designs")
+        ax.set_xlim(0, n_sets * 1.25)
+        ax.grid(axis="y", visible=False)
     return fig

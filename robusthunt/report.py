@@ -36,7 +36,7 @@ from .thresholds import SingleIndexCondition, Thresholds, load_conditions, load_
 
 INDEX_NAMES = ("zeta_low", "zeta_norm", "std_par", "std_lambda")
 INDEX_TEX = {"zeta_low": r"$\zeta_{low}$", "zeta_norm": r"$\zeta_{norm}$",
-             "std_par": r"$std(\zeta_{par})$", "std_lambda": r"$std(\zeta_{\lambda})$"}
+             "std_par": r"$\mathrm{std}(\zeta_{par})$", "std_lambda": r"$\mathrm{std}(\zeta_{\lambda})$"}
 PARAM_TEX = {"kpx": r"$k_{px}$", "kpy": r"$k_{py}$", "csx": r"$c_{sx}$", "csy": r"$c_{sy}$",
              "kncsx": r"$k_{ncsx}$", "kncsy": r"$k_{ncsy}$"}
 UNIT_TEX = {"kN/mm": "kN/mm", "kN s/m": r"kN\,s/m"}
@@ -123,8 +123,10 @@ def _convert(name: str, kind: str, x):
     if kind == "bool":
         return _as_bool(name, x)
     if kind == "path":
+        if x is None:
+            return None
         if not isinstance(x, (str, Path)) or not str(x).strip():
-            raise ParameterError(f"parameter '{name}' must be a folder path (a string), got {x!r}")
+            raise ParameterError(f"parameter '{name}' must be a folder path (a string) or None, got {x!r}")
         return Path(x)
     if kind == "method":
         if x not in ("random", "lhs", "sobol"):
@@ -554,19 +556,54 @@ def write_tex(folder: str | Path, name: str, text: str) -> Path:
     return p
 
 
-def _bound(x: float, digits: int = 3) -> str:
-    return fmt(x, digits) if math.isfinite(x) else ""
+def fmt_bound(x: float) -> str:
+    """A threshold as the paper prints it: at least 2 and at most 3 decimals (-0.40, 0.045)."""
+    if not math.isfinite(x):
+        return fmt(x)
+    s = f"{x:.3f}"
+    if s.endswith("0"):
+        s = s[:-1]
+    return s.replace("-", "$-$") if s.startswith("-") else s
 
 
-def threshold_text(lo: float, hi: float, digits: int = 3) -> str:
+def threshold_text(lo: float, hi: float) -> str:
     """A range as the paper writes it: ``[-0.40, 0.05]``, ``$\\leq$ 0.045`` or ``$\\geq$ ...``."""
     if math.isfinite(lo) and math.isfinite(hi):
-        return f"[{fmt(lo, digits)}, {fmt(hi, digits)}]"
+        return f"[{fmt_bound(lo)}, {fmt_bound(hi)}]"
     if math.isfinite(hi):
-        return rf"$\leq$ {fmt(hi, digits)}"
+        return rf"$\leq$ {fmt_bound(hi)}"
     if math.isfinite(lo):
-        return rf"$\geq$ {fmt(lo, digits)}"
+        return rf"$\geq$ {fmt_bound(lo)}"
     return "any"
+
+
+def threshold_macros(thresholds: Thresholds, prefix: str = "thr") -> dict[str, str]:
+    """Macros of the thresholds in use: ``\\thrZetaLowMin`` ... and the ranges ``\\thrZetaLow``."""
+    out = {}
+    for i in INDEX_NAMES:
+        c = thresholds[i]
+        out[macro_key(prefix, i)] = threshold_text(c.min, c.max)
+        for bound, x in (("min", c.min), ("max", c.max)):
+            if math.isfinite(x):
+                out[macro_key(prefix, i, bound)] = fmt_bound(x)
+        out[macro_key(prefix, i, "speed")] = fmt(c.speed_kmh, 0)
+        out[macro_key(prefix, i, "conicity")] = fmt(c.conicity, 2)
+    return out
+
+
+def condition_macros(conditions: Sequence[SingleIndexCondition]) -> dict[str, str]:
+    """Macros of the single-index conditions: ``\\condOne`` = the range text, etc."""
+    return {macro_key("cond", c.number): threshold_text(c.min, c.max) for c in conditions}
+
+
+def stages_tex(stages: pd.DataFrame, thresholds: Thresholds) -> str:
+    """The sequential filter of Fig. 2: designs reaching and passing each stage."""
+    rows = [[INDEX_TEX[r["stage"]], threshold_text(thresholds[r["stage"]].min, thresholds[r["stage"]].max),
+             fmt(int(r["reached"])), fmt(int(r["passed"])), fmt(100 * r["pass_fraction"], 1)]
+            for _, r in stages.iterrows()]
+    return latex_table(["Stage (in order)", "Threshold", "Reached", "Passed", r"Passed (\%)"], rows, "llrrr",
+                       caption="The sequential filter of the design search (Fig. 2): designs that reached and "
+                       "passed each index, in the order they were computed.", label="tab:stages")
 
 
 def table1_tex(thresholds: Thresholds, paper: Thresholds | None = None) -> str:
@@ -579,9 +616,9 @@ def table1_tex(thresholds: Thresholds, paper: Thresholds | None = None) -> str:
                                         for i in INDEX_NAMES)
     for i in INDEX_NAMES:
         c = thresholds[i]
-        row = [INDEX_TEX[i], fmt(c.speed_kmh, 0), fmt(c.conicity, 2), threshold_text(c.min, c.max, 3)]
+        row = [INDEX_TEX[i], fmt(c.speed_kmh, 0), fmt(c.conicity, 2), threshold_text(c.min, c.max)]
         if differs:
-            row.append(threshold_text(paper[i].min, paper[i].max, 3))
+            row.append(threshold_text(paper[i].min, paper[i].max))
         row.append(tex_escape(c.description))
         rows.append(row)
     head = ["Index", r"$v$ (km/h)", r"$\lambda_e$", "Threshold"] + (["Paper"] if differs else []) + ["Description"]
@@ -847,19 +884,19 @@ def rule_checks_search(passed: pd.DataFrame, conditions: Sequence[SingleIndexCon
         a = [med[1]["std_par"] > min(med[2]["std_par"], med[3]["std_par"]),
              med[1]["std_lambda"] > max(med[2]["std_lambda"], med[3]["std_lambda"])]
         out.append(RuleCheck("firstLeastRobust", "3.2, Fig. 6",
-                             r"The First Condition has larger $std(\zeta_{par})$ and (especially) $std(\zeta_\lambda)$ "
+                             r"The First Condition has larger $\mathrm{std}(\zeta_{par})$ and (especially) $\mathrm{std}(\zeta_\lambda)$ "
                              "than the other two.",
                              rf"medians (First, Second, Third): {INDEX_TEX['std_par']} {mtxt('std_par')}; "
                              rf"{INDEX_TEX['std_lambda']} {mtxt('std_lambda')}.", _grade(sum(a), 2)))
         a = med[3]["std_lambda"] < min(med[1]["std_lambda"], med[2]["std_lambda"])
-        out.append(RuleCheck("thirdMostRobust", "3.2, Fig. 6", r"The Third Condition has the smallest $std(\zeta_\lambda)$.",
+        out.append(RuleCheck("thirdMostRobust", "3.2, Fig. 6", r"The Third Condition has the smallest $\mathrm{std}(\zeta_\lambda)$.",
                              rf"medians of {INDEX_TEX['std_lambda']} (First, Second, Third): {mtxt('std_lambda')}.",
                              REPRODUCED if a else NOT))
         sim = [abs(med[2]["zeta_low"] - med[3]["zeta_low"]) <= 0.05,
                abs(med[2]["std_lambda"] - med[3]["std_lambda"]) <= 0.02]
         better = med[2]["zeta_norm"] < med[3]["zeta_norm"]
         out.append(RuleCheck("secondVsThird", "3.2, Fig. 6",
-                             r"Second and Third Conditions have similar $\zeta_{low}$ and $std(\zeta_\lambda)$; the "
+                             r"Second and Third Conditions have similar $\zeta_{low}$ and $\mathrm{std}(\zeta_\lambda)$; the "
                              r"Second has the better $\zeta_{norm}$.",
                              rf"median differences (Second $-$ Third): {INDEX_TEX['zeta_low']} "
                              f"{fmt(med[2]['zeta_low'] - med[3]['zeta_low'], 3, signed=True)}, {INDEX_TEX['std_lambda']} "
@@ -992,7 +1029,7 @@ def rule_checks_sets(ours: pd.DataFrame, published: pd.DataFrame, thresholds: Th
     out.append(RuleCheck("sTwoVsThree", "4, Table 3", r"Compared with $s_3$, $s_2$ has the better low-conicity "
                          r"stability but the worse conicity robustness.",
                          rf"$\zeta_{{low}}$ {fmt(O['s2']['zeta_low'], 3)} vs {fmt(O['s3']['zeta_low'], 3)}; "
-                         rf"$std(\zeta_\lambda)$ {fmt(O['s2']['std_lambda'], 3)} vs {fmt(O['s3']['std_lambda'], 3)} "
+                         rf"$\mathrm{{std}}(\zeta_\lambda)$ {fmt(O['s2']['std_lambda'], 3)} vs {fmt(O['s3']['std_lambda'], 3)} "
                          f"(both hold: {vtext((all(f[0]), all(f[1])))}).", _grade(sum(f[0]), 2)))
     f = both(lambda T: (T["s6"]["zeta_low"] < T["s5"]["zeta_low"], T["s6"]["zeta_norm"] < T["s5"]["zeta_norm"]))
     out.append(RuleCheck("sSixVsFive", "4, Table 3", r"$s_6$ (smaller $k_{px}$) has better low- and normal-conicity "
@@ -1009,7 +1046,7 @@ def rule_checks_sets(ours: pd.DataFrame, published: pd.DataFrame, thresholds: Th
     out.append(RuleCheck("typesTradeOff", "4, Table 3", r"Type 1 ($s_2$, $s_3$) buys a larger stability margin, "
                          r"Type 2 ($s_5$, $s_6$) a better conicity robustness.",
                          rf"mean $\zeta_{{norm}}$ Type 1 {fmt(mean(O, TYPE1, 'zeta_norm'), 3)}, Type 2 "
-                         rf"{fmt(mean(O, TYPE2, 'zeta_norm'), 3)}; mean $std(\zeta_\lambda)$ Type 1 "
+                         rf"{fmt(mean(O, TYPE2, 'zeta_norm'), 3)}; mean $\mathrm{{std}}(\zeta_\lambda)$ Type 1 "
                          rf"{fmt(mean(O, TYPE1, 'std_lambda'), 3)}, Type 2 {fmt(mean(O, TYPE2, 'std_lambda'), 3)} "
                          f"(both hold: {vtext((all(f[0]), all(f[1])))}).", _grade(sum(f[0]), 2)))
     f = both(lambda T: (mean(T, TYPE1, "zeta_low") < mean(T, TYPE2, "zeta_low"),))
@@ -1021,14 +1058,14 @@ def rule_checks_sets(ours: pd.DataFrame, published: pd.DataFrame, thresholds: Th
     k = sum(O[s]["std_par"] <= lim for s in TYPE1 + TYPE2)
     kp = sum(Pb[s]["std_par"] <= lim for s in TYPE1 + TYPE2)
     out.append(RuleCheck("bothTypesRobust", "5", r"Both types achieve a good suspension-parameter robustness.",
-                         rf"{k} of the 4 sets $s_2, s_3, s_5, s_6$ have $std(\zeta_{{par}}) \leq$ {fmt(lim, 3)} "
+                         rf"{k} of the 4 sets $s_2, s_3, s_5, s_6$ have $\mathrm{{std}}(\zeta_{{par}}) \leq$ {fmt(lim, 3)} "
                          rf"(paper's Table 3: {kp} of 4); ours: "
                          + ", ".join(fmt(O[s]["std_par"], 3) for s in TYPE1 + TYPE2) + ".", _grade(k, 4)))
     robust = ("s4", "s5", "s6")
     others = ("s1", "s2", "s3")
     f = both(lambda T: (max(T[s]["std_lambda"] for s in robust) < min(T[s]["std_lambda"] for s in others),))
     out.append(RuleCheck("setsFourToSix", "4, Fig. 12", r"$s_4$, $s_5$ and $s_6$ are the least affected by conicity.",
-                         rf"$std(\zeta_\lambda)$ $s_1$--$s_6$: " + ", ".join(fmt(O[s]["std_lambda"], 3) for s in sets)
+                         rf"$\mathrm{{std}}(\zeta_\lambda)$ $s_1$--$s_6$: " + ", ".join(fmt(O[s]["std_lambda"], 3) for s in sets)
                          + rf" (max of $s_4$--$s_6$ below min of $s_1$--$s_3$: {vtext((f[0][0], f[1][0]))}).",
                          REPRODUCED if f[0][0] else PARTLY if mean(O, robust, "std_lambda") < mean(O, others, "std_lambda") else NOT))
 
@@ -1061,7 +1098,7 @@ def rule_checks_sets(ours: pd.DataFrame, published: pd.DataFrame, thresholds: Th
     t_robust = [abs(turn[s] - 0.17) for s in robust if s in turn]
     t_other = [abs(turn[s] - 0.17) for s in others if s in turn]
     ok = bool(t_robust and t_other and np.mean(t_robust) < np.mean(t_other))
-    out.append(RuleCheck("turningAtNormal", "4, Fig. 12", r"A small $std(\zeta_\lambda)$ goes with the turning point "
+    out.append(RuleCheck("turningAtNormal", "4, Fig. 12", r"A small $\mathrm{std}(\zeta_\lambda)$ goes with the turning point "
                          r"of the hunting locus lying at the normal conicity (0.17).",
                          r"mean distance of the turning point from 0.17: $s_4$--$s_6$ "
                          f"{fmt(float(np.mean(t_robust)) if t_robust else math.nan, 3)}, $s_1$--$s_3$ "
@@ -1150,10 +1187,10 @@ def model_assumptions_tex() -> str:
         ["hunting-mode rule", rf"Among oscillatory modes with {fmt(rule.f_min_hz, 1)}\,Hz $\leq f \leq$ "
          rf"{fmt(rule.f_max_hz, 1)}\,Hz whose wheelset kinetic-energy share is $\geq$ {fmt(rule.min_wheelset_share, 2)}, "
          r"the hunting mode is the least damped one (largest $\zeta$); none: $\zeta$ undefined (data/hunting\_rule.toml)."],
-        [r"$std(\zeta_{par})$", rf"{st.n_par} perturbed designs, each of the six parameters times an independent factor "
+        [r"$\mathrm{std}(\zeta_{par})$", rf"{st.n_par} perturbed designs, each of the six parameters times an independent factor "
          rf"U({fmt(1 - st.relative_range, 2)}, {fmt(1 + st.relative_range, 2)}); the same factors (seed {st.seed}) for every "
          rf"design; ddof = {st.ddof_par}."],
-        [r"$std(\zeta_\lambda)$", rf"{st.n_conicities} evenly spaced conicities {fmt(st.conicity_min, 2)}--"
+        [r"$\mathrm{std}(\zeta_\lambda)$", rf"{st.n_conicities} evenly spaced conicities {fmt(st.conicity_min, 2)}--"
          rf"{fmt(st.conicity_max, 2)} at the speed of Table 1; ddof = {st.ddof_lambda}."],
         ["Fig. 11 conicity", r"The paper does not state the conicity of the speed root loci; we use the normal "
          r"conicity of Table 1 (notebook 04, parameter locus\_conicity)."],
@@ -1164,3 +1201,33 @@ def model_assumptions_tex() -> str:
     return latex_table(["Item", "Assumption"], rows, r"p{0.2\linewidth} p{0.74\linewidth}",
                        caption="Modelling and analysis choices the paper leaves open.", label="tab:assumptions",
                        long=True, size=r"\footnotesize")
+
+
+def polylines_tex(poly: pd.DataFrame, top: int = 10) -> str:
+    """The most frequent discrete polylines of the passing designs (Fig. 3b)."""
+    head = ["Rank"] + [PARAM_TEX[c] for c in units.DESIGN_COLUMNS] + ["Count", r"Share (\%)"]
+    rows = [[str(i + 1)] + [str(int(r[c])) for c in units.DESIGN_COLUMNS] + [fmt(int(r["count"])), fmt(100 * r["share"], 1)]
+            for i, (_, r) in enumerate(poly.head(top).iterrows())]
+    if not rows:
+        rows = [["--"] + ["--"] * 6 + ["0", "--"]]
+    return latex_table(head, rows, "r" + "c" * 6 + "rr",
+                       caption=f"The {min(top, len(poly))} most frequent discrete polylines (interval numbers 1--5 of "
+                       f"Table 2) among the passing designs; {len(poly)} distinct polylines in all.",
+                       label="tab:polylines", size=r"\footnotesize")
+
+
+def critical_speeds_tex(crit: pd.DataFrame) -> str:
+    """Critical speeds [km/h] of the typical sets: columns (conicity, 'hunting'|'any')."""
+    lams = sorted({c[0] for c in crit.columns})
+    head1 = [""] + [rf"\multicolumn{{2}}{{c}}{{$\lambda_e$ = {fmt(l, 2)}}}" for l in lams]
+    head2 = ["Set"] + ["hunting", "any mode"] * len(lams)
+
+    def cell(x):
+        return r"$>$\,800" if math.isinf(x) else fmt(x, 0)
+
+    rows = [[rf"$s_{{{str(s).lstrip('s')}}}$"] + [cell(crit.loc[s, (l, m)]) for l in lams for m in ("hunting", "any")]
+            for s in crit.index]
+    return latex_table([head1, head2], rows, "l" + "rr" * len(lams),
+                       caption=r"Linear critical speeds (km/h) of the typical sets: the lowest speed at which the "
+                       r"hunting mode, or any mode, becomes unstable (scanned 20--800\,km/h).",
+                       label="tab:critical", size=r"\footnotesize")

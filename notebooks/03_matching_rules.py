@@ -1,0 +1,175 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3 (ipykernel)
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # 3 · The matching rules of the suspension parameters (Section 3)
+#
+# From the designs that pass all four thresholds of Table 1: their normalised values and
+# discrete polylines (Fig. 3), counts per pair of parameter intervals (Figs. 4, 5), the
+# three single-index conditions of Section 3.2 (Fig. 6) and the designs of each (Figs.
+# 7–9, 10).  Each matching rule the paper states is then checked on our designs
+# (`robusthunt.report.rule_checks_search`).
+#
+# The search itself is the cached one of notebook 02 (same parameters → same cache file).
+# Narrower thresholds than a stored run are answered from it without recomputation.
+
+# %%
+import numpy as np
+import pandas as pd
+
+from robusthunt import discrete, paths, plots, report, units
+from robusthunt.designspace import load_design_space
+from robusthunt.tables import read_csv
+
+plots.use_style()
+_before = set(globals())
+
+# %% tags=["parameters"]
+# Parameters (papermill).  None = the value of data/ (thresholds.csv, single_index_conditions.csv).
+quick = False            # True: a small search of quick_n_sets designs (unless n_sets is given)
+output_dir = "paper"     # figures/, tables/, generated/ below this folder
+results_dir = None       # cache of design searches; None: data/results
+n_sets = None            # designs drawn; None: 50,000 as in the paper (quick_n_sets when quick)
+quick_n_sets = 600
+seed = 2023
+method = "random"
+workers = None
+progress = True
+zeta_low_min = None      # Table 1 thresholds [-]
+zeta_low_max = None
+zeta_norm_min = None
+zeta_norm_max = None
+std_par_max = None
+std_lambda_max = None
+cond1_zeta_low_min = None    # First Condition (Section 3.3); paper: zeta_low in [-0.40, -0.25]
+cond1_zeta_low_max = None
+cond2_std_par_max = None     # Second Condition (3.4); paper: std_par at most 0.035
+cond3_std_lambda_max = None  # Third Condition (3.5); paper: std_lambda at most 0.055
+
+# %%
+params = report.check_parameters(globals(), "03_matching_rules", before=_before)
+out = report.OutputFolders(params["output_dir"])
+thresholds = report.search_thresholds(params)
+conditions = report.condition_list(params)
+n = report.effective_n_sets(params)
+report.parameter_table(params)
+
+# %%
+search = report.cached_search(n, params["seed"], thresholds, params["results_dir"], method=params["method"],
+                              workers=params["workers"], progress=params["progress"])
+passed = search.passed
+space = load_design_space()
+cols = list(units.DESIGN_COLUMNS)
+published = read_csv(paths.PAPER_TABLE3, ["set", *cols, "zeta_low", "zeta_norm", "std_par", "std_lambda"])
+pub_norm = {s: space.normalise(published.loc[i, cols].to_numpy(float)) for i, s in enumerate(published["set"])}
+print(f"{search.source}: {search.path.name}; {len(passed)} of {len(search.results)} designs pass Table 1")
+
+# %% [markdown]
+# ## 3.1 Design results and discretisation — Figs. 3, 4, 5
+
+# %%
+poly = discrete.polylines(passed, space)
+fig = plots.design_results(space.normalise(passed[cols].to_numpy(float)), poly)
+plots.finish(fig, out.figures, "fig03_design_results")
+report.write_tex(out.tables, "polylines", report.polylines_tex(poly, top=10))
+poly.head(10)
+
+
+# %%
+def counts3(designs, a, b, by):
+    """(5, 5, 5) counts: [by-interval, a-interval, b-interval]."""
+    t = discrete.count_table(designs, a, b, by=by, long=True, space=space)
+    return t["count"].to_numpy().reshape(5, 5, 5)
+
+
+fig = plots.bar3d_counts(counts3(passed, "kpx", "csx", "kncsx"), "kpx", "csx", "kncsx")
+plots.finish(fig, out.figures, "fig04_kpx_csx_kncsx")
+fig = plots.bar3d_counts(counts3(passed, "kpx", "kpy", "csy"), "kpx", "kpy", "csy")
+plots.finish(fig, out.figures, "fig05_kpx_kpy_csy")
+
+# %% [markdown]
+# ## 3.2 Single-index analysis — Fig. 6
+
+# %%
+groups = {c.number: passed[c.passes(passed[c.index].to_numpy(float))] for c in conditions}
+labels = {1: "First", 2: "Second", 3: "Third"}
+fig = plots.index_boxplots({"Table 1": passed, **{labels[k]: g for k, g in groups.items()}},
+                           thresholds={i: (thresholds[i].min, thresholds[i].max) for i in report.INDEX_NAMES})
+plots.finish(fig, out.figures, "fig06_index_boxplots")
+pd.DataFrame({labels[k]: g[list(report.INDEX_NAMES)].median() for k, g in groups.items()})
+
+# %% [markdown]
+# ## 3.3–3.5 Designs of each condition — Figs. 7, 8, 9 and 10
+# The black lines are the paper's typical sets picked from each condition (Table 3:
+# s1, s2 from the First, s3, s4 from the Second, s5, s6 from the Third).
+
+# %%
+picked = {1: ("s1", "s2"), 2: ("s3", "s4"), 3: ("s5", "s6")}
+for k, name in ((1, "fig07_first_condition"), (2, "fig08_second_condition"), (3, "fig09_third_condition")):
+    g = groups[k]
+    c = conditions[k - 1]
+    fig = plots.condition_designs(space.normalise(g[cols].to_numpy(float)).reshape(-1, 6),
+                                  discrete.bins(g, space).to_numpy(), {f"{s} (paper)": pub_norm[s] for s in picked[k]},
+                                  title=f"{c.name}, {plots.INDEX_SYMBOLS[c.index]}")
+    plots.finish(fig, out.figures, name)
+fig = plots.bar3d_counts(counts3(groups[3], "kpx", "csy", "kncsx"), "kpx", "csy", "kncsx")
+plots.finish(fig, out.figures, "fig10_third_kpx_csy_kncsx")
+
+# %% [markdown]
+# ## Reproduction: counts and matching rules
+# The paper found 39, 49 and 137 designs for the three conditions among 50,000.  Our
+# counts are scaled to 50,000 designs for the comparison.
+
+# %%
+paper_counts = discrete.load_paper_counts()
+count_rows = []
+for c in conditions:
+    pub = int(paper_counts.loc[paper_counts["condition"] == c.number, "paper_count"].iloc[0])
+    scaled, ratio, verdict = report.count_verdict(len(groups[c.number]), len(search.results), pub)
+    count_rows.append({"name": c.name, "published": pub, "ours": len(groups[c.number]), "n_sets": len(search.results),
+                       "scaled": scaled, "ratio": ratio, "verdict": verdict})
+report.write_tex(out.tables, "repro_counts", report.counts_report_tex(count_rows))
+rules = report.rule_checks_search(passed, conditions, space)
+report.write_tex(out.tables, "repro_rules_search", report.rules_report_tex(
+    rules, "Matching rules of Section 3 checked on our passing designs.", "tab:repro-rules-search"))
+display(pd.DataFrame(count_rows))
+pd.DataFrame([r.__dict__ for r in rules])[["key", "where", "verdict"]]
+
+# %%
+vc = report.verdict_counts(r.verdict for r in rules)
+numbers = {
+    "nPassedThree": report.fmt(len(passed)),
+    "nPolylines": report.fmt(len(poly)),
+    "topPolylineCount": report.fmt(int(poly["count"].iloc[0])) if len(poly) else "0",
+    "topPolyline": "(" + ", ".join(str(int(x)) for x in poly[cols].iloc[0]) + ")" if len(poly) else "n/a",
+    **report.condition_macros(conditions),
+    **{report.macro_key("count", labels[r_c.number]): report.fmt(len(groups[r_c.number])) for r_c in conditions},
+    **{report.macro_key("paperCount", labels[conditions[i].number]): report.fmt(int(r["published"]))
+       for i, r in enumerate(count_rows)},
+    **{report.macro_key("scaledCount", labels[conditions[i].number]): report.fmt(r["scaled"], 0)
+       for i, r in enumerate(count_rows)},
+    **{report.macro_key("countRatio", labels[conditions[i].number]): report.fmt(r["ratio"], 1)
+       for i, r in enumerate(count_rows)},
+    **{report.macro_key("countVerdict", labels[conditions[i].number]): r["verdict"] for i, r in enumerate(count_rows)},
+    "nRulesSearch": report.fmt(len(rules)),
+    "nRulesSearchReproduced": report.fmt(vc[report.REPRODUCED]),
+    "nRulesSearchPartly": report.fmt(vc[report.PARTLY]),
+    "nRulesSearchNot": report.fmt(vc[report.NOT]),
+}
+report.update_numbers(out.generated, "03", numbers)
+out.check([f"figures/{f}.{e}" for f in ("fig03_design_results", "fig04_kpx_csx_kncsx", "fig05_kpx_kpy_csy",
+                                        "fig06_index_boxplots", "fig07_first_condition", "fig08_second_condition",
+                                        "fig09_third_condition", "fig10_third_kpx_csy_kncsx") for e in ("pdf", "png")]
+          + ["tables/polylines.tex", "tables/repro_counts.tex", "tables/repro_rules_search.tex",
+             "generated/numbers.tex"])
+numbers
