@@ -9,7 +9,8 @@ Each kernel has a plain numpy/scipy reference it is tested against
   numba's own ``eigvals`` refuses real matrices with complex eigenvalues);
 * the hunting rule of :mod:`robusthunt.modes`: candidates in the frequency band are taken
   by decreasing ζ, and the eigenvector — needed only for the wheelset energy share — is
-  computed for a candidate alone, by two steps of inverse iteration, until one passes;
+  computed for a candidate alone, by two steps of inverse iteration on the 17 × 17
+  dynamic matrix T(s) (:func:`dynamic_matrix`), until one passes;
 * designs run in parallel with ``prange``; every design's arithmetic is the same
   whatever the thread count, so results are bit-identical for 1 or many threads.
 
@@ -68,21 +69,43 @@ def assemble(basis, theta):
 
 
 @nb.njit(cache=True, nogil=True)
+def dynamic_matrix(A, s, ndof):
+    """T(s) = s² I − s A22 − A21 − A23 (sI − A33)⁻¹ A31, the Schur complement of A − sI.
+
+    For the state layout of :mod:`robusthunt.statespace` (y = [q, q̇, z], A12 = I,
+    A11 = A13 = A32 = 0) an eigenvector x of A with eigenvalue s has x1 = q-part with
+    T(s) x1 = 0, x2 = s x1 and x3 = (sI − A33)⁻¹ A31 x1.  T is ndof × ndof (17) instead
+    of 42 × 42.
+    """
+    n = ndof
+    m = A.shape[0] - 2 * n
+    T = np.empty((n, n), dtype=np.complex128)
+    for r in range(n):
+        for c in range(n):
+            T[r, c] = -s * A[n + r, n + c] - A[n + r, c]
+        T[r, r] += s * s
+    if m > 0:
+        S = -A[2 * n:, 2 * n:].astype(np.complex128)
+        for i in range(m):
+            S[i, i] += s
+        W = np.linalg.solve(S, A[2 * n:, :n].astype(np.complex128))   # (sI − A33)⁻¹ A31
+        T -= A[n:2 * n, 2 * n:].astype(np.complex128) @ W
+    return T
+
+
+@nb.njit(cache=True, nogil=True)
 def wheelset_share(A, s, mass, groups):
     """Kinetic-energy share of the wheelsets (group 0) in the mode of eigenvalue ``s``.
 
-    The eigenvector comes from two steps of inverse iteration with the shift
-    ``s (1 + 1e-10)`` (shifted so the factorised matrix is not exactly singular).
+    The displacement shape φ (q-part of the eigenvector) is the null vector of the
+    17 × 17 :func:`dynamic_matrix`, found by two steps of inverse iteration with the
+    shift ``s (1 + 1e-10)`` (shifted so the factorised matrix is not exactly singular).
     """
-    n = A.shape[0]
     ndof = mass.shape[0]
-    shift = s * (1.0 + 1e-10) + 1e-12
-    B = A.astype(np.complex128)
-    for i in range(n):
-        B[i, i] -= shift
-    x = np.ones(n, dtype=np.complex128)
+    T = dynamic_matrix(A, s * (1.0 + 1e-10) + 1e-12, ndof)
+    x = np.ones(ndof, dtype=np.complex128)
     for _ in range(2):
-        x = np.linalg.solve(B, x)
+        x = np.linalg.solve(T, x)
         x /= np.sqrt(np.sum(np.abs(x) ** 2))
     ew = 0.0
     et = 0.0
