@@ -94,7 +94,7 @@ plots.finish(fig, out.figures, "fig02_stages")
 elapsed = search.elapsed_s
 numbers = {
     "nSets": report.fmt(len(df)),
-    "seed": report.fmt(int(search.config["seed"]), thousands=False),
+    "searchSeed": report.fmt(int(search.config["seed"]), thousands=False),
     "samplingMethod": report.tex_escape(search.config["method"]),
     "nPassed": report.fmt(int(df["passed"].sum())),
     "passPercent": report.fmt(100 * df["passed"].mean(), 1),
