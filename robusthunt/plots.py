@@ -71,14 +71,22 @@ def save(fig: Figure, folder: str | Path, name: str, formats: Sequence[str] = ("
     return out
 
 
-def finish(fig: Figure, folder: str | Path, name: str) -> list[Path]:
-    """Save ``fig`` (:func:`save`), show it once if running in IPython, and close it."""
+def finish(fig: Figure, folder: str | Path, name: str, display_dpi: int = 110) -> list[Path]:
+    """Save ``fig`` (:func:`save`), show it once if running in IPython, and close it.
+
+    The notebook shows a PNG at ``display_dpi`` (smaller than the saved one, so that the
+    rendered notebooks stay light).
+    """
     out = save(fig, folder, name)
     try:
         from IPython import get_ipython
         from IPython.display import Image, display
         if get_ipython() is not None:
-            display(Image(filename=str(out[-1]), width=700))
+            import io
+            buf = io.BytesIO()
+            with style():
+                fig.savefig(buf, format="png", dpi=display_dpi)
+            display(Image(data=buf.getvalue(), format="png"))
     except ImportError:  # pragma: no cover - IPython is in the locked environment
         pass
     plt.close(fig)
@@ -385,7 +393,8 @@ def zeta_contours(maps: Mapping[str, np.ndarray], speeds_kmh, conicities, *, nco
         cs = None
         for ax, name in zip(axes.flat, names):
             z = np.asarray(maps[name], float)
-            cs = ax.contourf(lam, v, z, levels=levels, cmap="RdYlBu_r", extend="both")
+            norm = matplotlib.colors.TwoSlopeNorm(vmin=min(levels[0], -1e-3), vcenter=0.0, vmax=max(levels[-1], 1e-3))
+            cs = ax.contourf(lam, v, z, levels=levels, cmap="RdBu_r", norm=norm, extend="both")
             ax.contour(lam, v, z, levels=[l for l in levels if abs(l) > 1e-12 and round(l * 20) % 2 == 0],
                        colors="0.3", linewidths=0.3)
             if np.nanmin(z) < 0 < np.nanmax(z):

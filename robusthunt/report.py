@@ -14,9 +14,10 @@
   rebuilt from all fragments, one ``\\newcommand`` per number.
 * **Tables** (:func:`latex_table` and the ``*_tex`` writers): Tables 1-3, Appendix Table
   1 with the assumed values, and the reproduction-report tables.
-* **Verdicts** (:func:`value_verdict`, :func:`count_verdict`, and the rule checks in
-  :mod:`robusthunt.rules`... see :func:`rule_checks_search` / :func:`rule_checks_sets`):
-  published number or statement beside ours, difference, and reproduced / partly / not.
+* **Verdicts** (:func:`value_verdict`, :func:`count_verdict`, :func:`rule_checks_search`,
+  :func:`rule_checks_sets`): each published number or stated rule beside our number or
+  statistic, the difference, and a verdict reproduced / partly / not reproduced, with the
+  criterion written into the evidence text.
 """
 from __future__ import annotations
 
