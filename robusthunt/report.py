@@ -867,6 +867,13 @@ def rule_checks_search(passed: pd.DataFrame, conditions: Sequence[SingleIndexCon
                          _rho_text(S["kpx"], S["kpy"], r, p, int(m2.sum())) + rf" among designs with {S['csy']} in Small.",
                          REPRODUCED if _negative(r, p) else PARTLY if math.isfinite(r) and r < 0 else NOT))
 
+    r, p = _spearman(passed["zeta_low"], passed["std_lambda"]) if len(passed) else (math.nan, math.nan)
+    out.append(RuleCheck("lowVsLambda", "3.2", r"$\zeta_{low}$ and $\mathrm{std}(\zeta_\lambda)$ conflict: designs "
+                         r"more stable at low conicity are more sensitive to conicity.",
+                         _rho_text(INDEX_TEX["zeta_low"], INDEX_TEX["std_lambda"], r, p, len(passed))
+                         + " among the passing designs (expected negative).",
+                         REPRODUCED if _negative(r, p) else PARTLY if math.isfinite(r) and r < 0 else NOT))
+
     # --- Section 3.2, Fig. 6
     groups = {c.number: passed[c.passes(passed[c.index].to_numpy(float))] for c in conditions}
     med = {k: {i: float(np.median(g[i])) if len(g) else math.nan for i in INDEX_NAMES} for k, g in groups.items()}
@@ -1084,6 +1091,28 @@ def rule_checks_sets(ours: pd.DataFrame, published: pd.DataFrame, thresholds: Th
                          r"slope of the hunting $\zeta$ per 100\,km/h where its frequency is below 2\,Hz: "
                          + slope_text(s1_) + r"; where it is within 1--4\,Hz: " + slope_text(s2_)
                          + r" (expected: negative, positive).", _grade(ok, len(s1_) + len(s2_))))
+    grow = {}
+    for s, loc in speed_loci.items():
+        cur = hunting_curve(loc, "speed_kmh")
+        grow[s] = (float(np.interp(200.0, cur.index, cur.to_numpy())), float(cur.iloc[-1]), float(cur.index[-1])) \
+            if len(cur) else (math.nan, math.nan, math.nan)
+    k = sum(b > a for a, b, _ in grow.values())
+    out.append(RuleCheck("speedReducesDamping", "4, Fig. 11", r"As speed increases, the damping of the hunting mode "
+                         r"decreases.",
+                         rf"hunting $\zeta$ at 200\,km/h $\to$ the highest speed: " + ", ".join(
+                             rf"$s_{s[1:]}$ {fmt(a, 2)} $\to$ {fmt(b, 2)}" for s, (a, b, _) in grow.items())
+                         + f" ({k} of {len(grow)} less damped).", _grade(k, len(grow))))
+    fcrit = {}
+    for s, loc in speed_loci.items():
+        h = loc[loc["hunting"]].sort_values("speed_kmh")
+        unstable = h[h["zeta"] >= 0]
+        fcrit[s] = float(unstable["freq_hz"].iloc[0]) if len(unstable) else math.nan
+    k = sum(1.0 <= f <= 5.0 for f in fcrit.values())
+    out.append(RuleCheck("criticalFrequency", "4, Fig. 11", r"Mostly the low-frequency hunting mode (1--5\,Hz) "
+                         r"determines the critical speed.",
+                         r"frequency of the hunting mode at the first unstable speed of the loci: " + ", ".join(
+                             rf"$s_{s[1:]}$ {fmt(f, 1)}\,Hz" for s, f in fcrit.items()) + rf" ({k} of {len(fcrit)} in 1--5\,Hz).",
+                         REPRODUCED if k > len(fcrit) / 2 else PARTLY if k else NOT))
     # Fig. 12: conicity loci
     turn = {}
     for s, loc in conicity_loci.items():

@@ -239,6 +239,12 @@ def test_rules_follow_the_data():
     r_neg = {r.key: r for r in report.rule_checks_search(neg, conds, load_design_space())}["kncsxLongitudinal"]
     r_pos = {r.key: r for r in report.rule_checks_search(pos, conds, load_design_space())}["kncsxLongitudinal"]
     assert r_neg.verdict == report.REPRODUCED and r_pos.verdict == report.NOT
+    # the zeta_low / std_lambda conflict of Section 3.2
+    zl = rng.uniform(-0.4, 0.0, n)
+    conflict = df.assign(zeta_low=zl, std_lambda=0.1 - 0.2 * zl + rng.normal(0, 0.01, n))
+    agree = df.assign(zeta_low=zl, std_lambda=0.1 + 0.2 * zl + rng.normal(0, 0.01, n))
+    get = lambda d: {r.key: r for r in report.rule_checks_search(d, conds, load_design_space())}["lowVsLambda"].verdict
+    assert get(conflict) == report.REPRODUCED and get(agree) == report.NOT
 
 
 def test_rules_with_an_empty_condition_do_not_crash():
@@ -281,6 +287,8 @@ def test_set_rules_on_synthetic_sets():
     assert rules["setsPass"].verdict == report.REPRODUCED
     assert rules["tooSmallConicity"].verdict == report.REPRODUCED
     assert rules["speedEffectLowConicity"].verdict == report.REPRODUCED
+    assert rules["speedReducesDamping"].verdict == report.PARTLY          # 4 of 6 sets lose damping with speed
+    assert rules["criticalFrequency"].verdict == report.NOT               # no synthetic locus becomes unstable
     # flip the speed trend: the rule must fail
     rules2 = {r.key: r for r in report.rule_checks_sets(ours, pub, load_thresholds(),
                                                         {s: (up if s in ("s2", "s3") else down) for s in sets},
