@@ -109,6 +109,7 @@ numbers = {
     **{report.macro_key("reached", s): report.fmt(int(r)) for s, r in zip(stages["stage"], stages["reached"])},
     **{report.macro_key("passedAt", s): report.fmt(int(p)) for s, p in zip(stages["stage"], stages["passed"])},
     **report.threshold_macros(thresholds),
+    **report.index_settings_macros(),
 }
 report.update_numbers(out.generated, "02", numbers)
 out.check(["tables/table1.tex", "tables/table2.tex", "tables/stages.tex", "figures/fig02_stages.pdf",

@@ -88,7 +88,8 @@ mae
 
 # %%
 crit = {}
-for lam in params["critical_conicities"]:
+lam_norm = thresholds["zeta_norm"].conicity          # the critical speeds quoted in the text are at this conicity
+for lam in sorted(set(params["critical_conicities"]) | {lam_norm}):
     crit[(lam, "hunting")] = rh.critical_speed(designs, lam, mode="hunting")
     crit[(lam, "any")] = rh.critical_speed(designs, lam, mode="any")
 crit = pd.DataFrame(crit, index=sets)
@@ -136,8 +137,10 @@ numbers = {
     **{report.macro_key("ours", i, s): report.fmt(ours.loc[s, i], 3) for s in sets for i in report.INDEX_NAMES},
     **{report.macro_key("mae", i): report.fmt(mae[i], 3) for i in report.INDEX_NAMES},
     **{report.macro_key("tol", i): report.fmt(report.TABLE3_TOLERANCE[i], 2) for i in report.INDEX_NAMES},
-    **{report.macro_key("crit", "hunting", s): report.fmt(crit.loc[s, (0.17, "hunting")], 0)
-       for s in sets if (0.17, "hunting") in crit.columns},
+    **{report.macro_key("crit", "hunting", s): report.fmt(crit.loc[s, (lam_norm, "hunting")], 0) for s in sets},
+    "critConicity": report.fmt(lam_norm, 2),
+    "fMaxHz": report.fmt(params["f_max_hz"], 0),
+    "nValues": report.fmt(len(frame)),
     "nValuesReproduced": report.fmt(vc_values[report.REPRODUCED]),
     "nValuesPartly": report.fmt(vc_values[report.PARTLY]),
     "nValuesNot": report.fmt(vc_values[report.NOT]),

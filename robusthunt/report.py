@@ -592,6 +592,14 @@ def threshold_macros(thresholds: Thresholds, prefix: str = "thr") -> dict[str, s
     return out
 
 
+def index_settings_macros() -> dict[str, str]:
+    """Macros of how the robustness indices are sampled (``data/index_settings.toml``)."""
+    from .indices import load_index_settings
+    st = load_index_settings()
+    return {"nParSamples": fmt(st.n_par), "parRangePercent": fmt(100 * st.relative_range, 0),
+            "lambdaRange": f"{fmt(st.conicity_min, 2)}--{fmt(st.conicity_max, 2)}", "nLambda": fmt(st.n_conicities)}
+
+
 def condition_macros(conditions: Sequence[SingleIndexCondition]) -> dict[str, str]:
     """Macros of the single-index conditions: ``\\condOne`` = the range text, etc."""
     return {macro_key("cond", c.number): threshold_text(c.min, c.max) for c in conditions}
