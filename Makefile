@@ -5,6 +5,7 @@
 #   make paper   run the notebooks, build paper/main.pdf (main job); QUICK=1: small search
 #   make notebooks  derive notebooks/*.ipynb from the jupytext sources notebooks/*.py
 #   make tex     make sure latexmk + TeX Live are there (apt-get install when root on Debian)
+#   make run-notebook NB=03_matching_rules OUT=myrun NB_ARGS='-p zeta_low_max -0.30'   one notebook
 #   make bench   run the design-of-experiments benchmark
 #   make lock    regenerate environment.lock from requirements.in (needs `uv`)
 #   make clean   remove the venv and build/test byproducts
@@ -19,7 +20,7 @@ LOCK_CMD   = $(UV) pip compile requirements.in --generate-hashes \
              --python-version 3.11 --python-platform x86_64-unknown-linux-gnu \
              -o environment.lock
 
-.PHONY: venv test bench paper notebooks tex lock clean paper-clean FORCE
+.PHONY: venv test bench paper notebooks run-notebook tex lock clean paper-clean FORCE
 
 venv: $(VENV)/.installed
 
@@ -122,6 +123,15 @@ tex:
 	fi; \
 	if [ "$(TEX_REQUIRED)" = 1 ]; then exit 1; fi; \
 	echo "warning: continuing without TeX; the PDF step of the end-to-end test will be skipped." >&2
+
+# One notebook, into a folder of your choice (nothing under paper/ is touched):
+#   make run-notebook NB=03_matching_rules OUT=myrun NB_ARGS='-p quick True -p zeta_low_max -0.30'
+run-notebook:
+	@if [ -z "$(NB)" ] || [ -z "$(OUT)" ]; then \
+	  echo "usage: make run-notebook NB=<one of: $(NB_NAMES)> OUT=<folder> [NB_ARGS='-p name value ...']" >&2; exit 2; fi
+	@$(MAKE) --no-print-directory notebooks/$(NB).ipynb
+	@mkdir -p $(OUT)
+	$(VENV)/bin/papermill --cwd $(CURDIR) notebooks/$(NB).ipynb $(OUT)/$(NB).ipynb -p output_dir $(abspath $(OUT)) $(NB_ARGS)
 
 # Remove the paper's generated outputs (not the cached design searches in data/results/).
 paper-clean:
