@@ -79,7 +79,8 @@ print(f"{search.source}: {search.path.name}; {len(passed)} of {len(search.result
 
 # %%
 poly = discrete.polylines(passed, space)
-fig = plots.design_results(space.normalise(passed[cols].to_numpy(float)), poly)
+fig = plots.design_results(space.normalise(passed[cols].to_numpy(float)), poly, colour=passed["zeta_norm"].to_numpy(),
+                           colour_label=r"$\zeta_{norm}$ (-)")
 plots.finish(fig, out.figures, "fig03_design_results")
 report.write_tex(out.tables, "polylines", report.polylines_tex(poly, top=10))
 poly.head(10)

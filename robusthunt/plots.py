@@ -102,17 +102,20 @@ def _check_rows(a, ncol: int, what: str) -> np.ndarray:
 
 
 def _parallel(ax, values: np.ndarray, *, ylim=(0, 1), highlight: Mapping[str, Sequence[float]] | None = None,
-              colour_values: np.ndarray | None = None, cmap="viridis", lw=0.6, alpha=None, p_numbers=True):
-    """Polylines of ``values`` (n, 6) over the six parameters on ``ax``."""
+              colour_values: np.ndarray | None = None, cmap="viridis", lw=0.6, alpha=None, p_numbers=True,
+              colour: str | None = None):
+    """Polylines of ``values`` (n, 6) over the six parameters on ``ax``: one colour
+    (``colour``), or coloured by ``colour_values`` (default: by design)."""
     n = len(values)
     x = np.arange(6)
     if n:
         segs = np.stack([np.column_stack([x, row]) for row in values])
-        if colour_values is None:
-            colour_values = np.linspace(0, 1, n)
-        a = alpha if alpha is not None else float(np.clip(6.0 / np.sqrt(n), 0.08, 0.9))
-        lc = LineCollection(segs, cmap=cmap, linewidths=lw, alpha=a)
-        lc.set_array(np.asarray(colour_values, float))
+        a = alpha if alpha is not None else float(np.clip(4.0 / np.sqrt(n), 0.05, 0.9))
+        if colour is not None:
+            lc = LineCollection(segs, colors=colour, linewidths=lw, alpha=a)
+        else:
+            lc = LineCollection(segs, cmap=cmap, linewidths=lw, alpha=a)
+            lc.set_array(np.asarray(colour_values if colour_values is not None else np.linspace(0, 1, n), float))
         ax.add_collection(lc)
     for k, (name, row) in enumerate((highlight or {}).items()):
         ax.plot(x, row, color="black", lw=1.6, ls=["-", "--", ":", "-."][k % 4], marker="o", ms=2.5, label=name, zorder=5)
@@ -129,7 +132,8 @@ def _parallel(ax, values: np.ndarray, *, ylim=(0, 1), highlight: Mapping[str, Se
 
 
 # ----------------------------------------------------------------------------- Fig. 3
-def design_results(normalised, polylines: pd.DataFrame, title_a: str | None = None) -> Figure:
+def design_results(normalised, polylines: pd.DataFrame, title_a: str | None = None, colour=None,
+                   colour_label: str = "") -> Figure:
     """Fig. 3: (a) normalised parameters of the passing designs, (b) their discrete polylines.
 
     Args:
@@ -137,11 +141,24 @@ def design_results(normalised, polylines: pd.DataFrame, title_a: str | None = No
             Table 2 range, 1 = upper end).
         polylines: one row per distinct 6-tuple of intervals, columns ``PARAMS`` (1-5)
             and ``count`` (number of passing designs with that tuple).
+        colour: optional value per design (e.g. its ζ_norm) that colours the polylines of
+            (a), with a colour bar labelled ``colour_label``; the lowest values are drawn on
+            top.  Default: one colour per design.
     """
     values = _check_rows(normalised, 6, "normalised")
     with style():
         fig, (a, b) = plt.subplots(1, 2, figsize=(6.5, 2.7))
-        _parallel(a, values)
+        if colour is not None and len(values):
+            c = np.asarray(colour, float)
+            if c.shape != (len(values),):
+                raise ValueError(f"colour must have one value per design ({len(values)}), got shape {c.shape}")
+            order = np.argsort(-c, kind="stable")
+            _parallel(a, values[order], colour_values=c[order], cmap="viridis")
+            sm = matplotlib.cm.ScalarMappable(norm=matplotlib.colors.Normalize(c.min(), c.max()), cmap="viridis")
+            cb = fig.colorbar(sm, ax=a, pad=0.01, aspect=30)
+            cb.set_label(colour_label)
+        else:
+            _parallel(a, values)
         a.set_ylabel("normalised value (0 = min, 1 = max of range)")
         a.set_title(title_a or f"(a) {len(values)} passing designs")
         counts = polylines["count"].to_numpy(float) if len(polylines) else np.zeros(0)
@@ -285,7 +302,7 @@ def condition_designs(normalised, bins, highlight: Mapping[str, Sequence[float]]
     grid = np.array([[np.sum(b[:, p] == k) for p in range(6)] for k in range(1, 6)])
     with style():
         fig, (a, h) = plt.subplots(1, 2, figsize=(6.5, 2.7), width_ratios=(1.15, 1))
-        _parallel(a, values, highlight=highlight, lw=0.8)
+        _parallel(a, values, highlight=highlight, lw=0.8, colour="#56B4E9")
         a.set_ylabel("normalised value (0 = min, 1 = max of range)")
         a.set_title(f"(a) {len(values)} designs{': ' + title if title else ''}")
         im = h.imshow(grid, origin="lower", cmap="Blues", aspect="auto", vmin=0, vmax=max(grid.max(), 1),

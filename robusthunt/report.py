@@ -375,8 +375,11 @@ def cached_search(n_sets: int, seed: int, thresholds: Thresholds, results_dir: s
                        for k in want if k not in ("thresholds", "order", "chunk_size", "std_par_early_reject"))
             if same and all(_contains(cfg["thresholds"][i], want["thresholds"][i]) for i in INDEX_NAMES):
                 df, info = doe.load_results(cand)
+                identical = all(json.dumps(cfg["thresholds"][i]) == json.dumps(want["thresholds"][i])
+                                for i in INDEX_NAMES)
                 return SearchResult(refilter(df, thresholds), info, cand,
-                                    "cache (refiltered from a run with wider thresholds)", elapsed(info))
+                                    "cache" if identical else "cache (refiltered from a run with wider thresholds)",
+                                    elapsed(info))
     t0 = time.perf_counter()
     df = doe.run(n_sets=n_sets, seed=seed, out=path, thresholds=thresholds, method=method, workers=workers,
                  progress=progress, resume=doe.run_dir_for(path).exists())
