@@ -121,8 +121,12 @@ def cmd_doe(args) -> int:
                  early_reject=not args.no_early_reject, vehicle=vehicle, settings=settings)
     cfg = df.attrs.get("robusthunt", {})
     run = cfg.get("run", {})
-    print(f"wrote {args.out}: {len(df)} designs, {int(df['passed'].sum())} passed"
-          + (f" ({run['elapsed_s_this_session']:.1f} s this session)" if "elapsed_s_this_session" in run else ""))
+    if df.attrs.get("robusthunt_reused"):
+        print(f"{args.out} is already complete with this configuration: {len(df)} designs, "
+              f"{int(df['passed'].sum())} passed (nothing computed)")
+    else:
+        print(f"wrote {args.out}: {len(df)} designs, {int(df['passed'].sum())} passed"
+              + (f" ({run['elapsed_s_this_session']:.1f} s this session)" if "elapsed_s_this_session" in run else ""))
     _print_summary(df, cfg, top=5)
     return 0
 

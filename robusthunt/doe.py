@@ -512,6 +512,7 @@ def run(n_sets: int = 50_000, seed: int = 2023, out: str | Path | None = None, r
             raise ConfigMismatchError(f"{out}: refusing to resume, the results file has a different configuration: "
                                       + "; ".join(diffs) + ". Rerun with the same options, or choose another --out.")
         df.attrs["robusthunt"] = stored
+        df.attrs["robusthunt_reused"] = True  # nothing computed: the file was already complete
         return df
 
     chunks = setup.chunks()
