@@ -31,6 +31,11 @@ from . import paths
 from .model import GROUPS, Model
 
 
+#: a root counts as oscillatory when Im s > OSCILLATORY_TOL·|s| (a real pair that LAPACK
+#: returns with a round-off imaginary part is not a mode with a frequency)
+OSCILLATORY_TOL = 1e-8
+
+
 class HuntingRuleError(ValueError):
     """A hunting-rule file has a missing or bad value."""
 
@@ -126,7 +131,7 @@ def modes(A: np.ndarray, model: Model, rule: HuntingRule, oscillatory_only: bool
     """
     s, X = scipy.linalg.eig(A)
     if oscillatory_only:
-        keep = np.imag(s) > 0
+        keep = np.imag(s) > OSCILLATORY_TOL * np.abs(s)
         s, X = s[keep], X[:, keep]
     order = np.argsort(-zeta(s))
     s, X = s[order], X[:, order]

@@ -186,7 +186,7 @@ def _locus(design, points: list[tuple[float, float]], vehicle, rule) -> pd.DataF
     rows = []
     for (kmh, lam), r, idx in zip(points, results, order):
         for track, i in enumerate(idx):
-            if not r.s[i].imag > 0:
+            if not r.s[i].imag > modes.OSCILLATORY_TOL * abs(r.s[i]):
                 continue
             rows.append({"speed_kmh": kmh, "conicity": lam, "mode": track,
                          "real": r.s[i].real, "imag": r.s[i].imag, "freq_hz": r.freq_hz[i],
