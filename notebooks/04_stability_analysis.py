@@ -82,6 +82,30 @@ display(ours.round(3))
 mae
 
 # %% [markdown]
+# ## How much Table 3 depends on the assumed values
+# Each variant of `data/sensitivity.toml` changes one value the paper does not give; the
+# mean absolute difference from the published Table 3 is recomputed for each.  The adopted
+# values stay those of `data/vehicle.toml` (choosing the variant that fits best would be
+# fitting to the published numbers).  Quick runs use 100 perturbations for std(ζ_par).
+
+# %%
+from robusthunt import sensitivity
+from robusthunt.indices import load_index_settings
+import dataclasses
+sens_settings = load_index_settings()
+if params["quick"]:
+    sens_settings = dataclasses.replace(sens_settings, n_par=100)
+sens = sensitivity.assumption_sensitivity(settings=sens_settings)
+report.write_tex(out.tables, "repro_sensitivity", report.latex_table(
+    ["Variant (one assumed value changed)", *[report.INDEX_TEX[i] for i in report.INDEX_NAMES]],
+    [[report.tex_escape(r["variant"]), *[report.fmt(r[i], 3) for i in report.INDEX_NAMES]] for _, r in sens.iterrows()],
+    "l" + "r" * len(report.INDEX_NAMES),
+    caption="Mean absolute difference from the published Table 3 when one assumed value is changed "
+            "(data/sensitivity.toml); the first row is the adopted model.",
+    label="tab:sensitivity"))
+sens.round(4)
+
+# %% [markdown]
 # ## Critical speeds
 # The lowest speed at which the hunting mode (and, separately, any mode) becomes unstable,
 # scanned from 20 to 800 km/h.

@@ -23,7 +23,7 @@ FIGURES = ["fig_modes_nominal", "fig02_stages", "fig03_design_results", "fig04_k
            "fig06_index_boxplots", "fig07_first_condition", "fig08_second_condition", "fig09_third_condition",
            "fig10_third_kpx_csy_kncsx", "fig11_root_loci_speed", "fig12_root_loci_conicity", "fig13_zeta_contours"]
 TABLES = ["appendix_vehicle", "assumptions_model", "modes_nominal", "table1", "table2", "stages", "polylines",
-          "repro_counts", "repro_rules_search", "table3", "repro_table3", "critical_speeds", "repro_rules_sets"]
+          "repro_counts", "repro_rules_search", "table3", "repro_table3", "repro_sensitivity", "critical_speeds", "repro_rules_sets"]
 
 
 def to_ipynb(name: str, folder: Path) -> Path:
