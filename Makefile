@@ -6,6 +6,7 @@
 #   make notebooks  derive notebooks/*.ipynb from the jupytext sources notebooks/*.py
 #   make tex     make sure latexmk + TeX Live are there (apt-get install when root on Debian)
 #   make run-notebook NB=03_matching_rules OUT=myrun NB_ARGS='-p zeta_low_max -0.30'   one notebook
+#   make search  the paper-size design search alone (progress bar; resumes after Ctrl-C)
 #   make bench   run the design-of-experiments benchmark
 #   make lock    regenerate environment.lock from requirements.in (needs `uv`)
 #   make clean   remove the venv and build/test byproducts
@@ -20,7 +21,7 @@ LOCK_CMD   = $(UV) pip compile requirements.in --generate-hashes \
              --python-version 3.11 --python-platform x86_64-unknown-linux-gnu \
              -o environment.lock
 
-.PHONY: venv test bench paper notebooks run-notebook tex lock clean paper-clean FORCE
+.PHONY: venv test bench paper notebooks run-notebook tex lock clean paper-clean search FORCE
 
 venv: $(VENV)/.installed
 
@@ -95,6 +96,15 @@ $(RENDERED)/%.ipynb: notebooks/%.ipynb $(PKG_SRC) $(DATA_SRC) $(RUN_CONFIG)
 	@mkdir -p $(RENDERED)
 	$(VENV)/bin/papermill --cwd $(CURDIR) $< $(RENDERED)/.$*.running.ipynb $(NB_PARAMS)
 	@mv $(RENDERED)/.$*.running.ipynb $@
+
+# The paper-size design search runs first, from the terminal, so that its progress bar is
+# visible (in the notebook it is switched off) and an interrupted run resumes on the next
+# `make paper`; notebook 02 then finds the finished run in data/results/ (same configuration).
+# Skipped for QUICK=1 and when NB_ARGS changes the notebooks' parameters.
+SEARCH_OUT := data/results/doe.parquet
+search: $(VENV)/.installed
+	$(VENV)/bin/python -m robusthunt doe --n-sets 50000 --seed 2023 --out $(SEARCH_OUT) --resume
+$(RENDERED)/02_design_process.ipynb: | $(if $(QUICK)$(NB_ARGS),,search)
 
 # Upstream results: 03 uses the design search run (and cached) by 02.
 $(RENDERED)/03_matching_rules.ipynb: $(RENDERED)/02_design_process.ipynb
