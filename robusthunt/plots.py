@@ -325,6 +325,16 @@ def condition_designs(normalised, bins, highlight: Mapping[str, Sequence[float]]
 
 
 # ----------------------------------------------------------------------------- Figs. 11, 12
+def _label_panels(axes, n_used: int, xlabel: str, ylabel: str) -> None:
+    """Hide the unused panels of a grid; label the bottom row and the left column."""
+    for ax in axes.flat[n_used:]:
+        ax.set_visible(False)
+    for ax in axes[-1]:
+        ax.set_xlabel(xlabel)
+    for ax in axes[:, 0]:
+        ax.set_ylabel(ylabel)
+
+
 def root_loci(loci: Mapping[str, pd.DataFrame], by: str, *, marker: str = "+", f_max_hz: float = 15.0,
               zeta_range: tuple[float, float] = (-0.7, 0.15), ncols: int = 3) -> Figure:
     """Figs. 11 and 12: root loci of each design, ζ on x, damped frequency on y.
@@ -363,12 +373,7 @@ def root_loci(loci: Mapping[str, pd.DataFrame], by: str, *, marker: str = "+", f
             ax.set_xlim(*zeta_range)
             ax.set_ylim(0, f_max_hz)
             ax.set_title(name)
-        for ax in axes.flat[len(names):]:
-            ax.set_visible(False)
-        for ax in axes[-1]:
-            ax.set_xlabel(r"$\zeta$ = Re($s$)/|$s$| (-)")
-        for ax in axes[:, 0]:
-            ax.set_ylabel("damped frequency (Hz)")
+        _label_panels(axes, len(names), r"$\zeta$ = Re($s$)/|$s$| (-)", "damped frequency (Hz)")
         rng = (f"{lo:g}-{hi:g} km/h" if by == "speed_kmh" else f"{lo:g}-{hi:g}")
         h, l = axes.flat[0].get_legend_handles_labels()
         fig.legend(h, l, loc="outside lower center", ncols=2, title=f"larger symbol = larger {what} ({rng})",
@@ -420,12 +425,7 @@ def zeta_contours(maps: Mapping[str, np.ndarray], speeds_kmh, conicities, *, nco
                 ax.plot(pl, pv, marker="x", color="black", ms=4, mew=1.0)
             ax.set_title(name)
             ax.grid(False)
-        for ax in axes.flat[len(names):]:
-            ax.set_visible(False)
-        for ax in axes[-1]:
-            ax.set_xlabel(r"equivalent conicity $\lambda_e$ (-)")
-        for ax in axes[:, 0]:
-            ax.set_ylabel(r"speed $v$ (km/h)")
+        _label_panels(axes, len(names), r"equivalent conicity $\lambda_e$ (-)", r"speed $v$ (km/h)")
         if cs is not None:
             cb = fig.colorbar(cs, ax=axes, shrink=0.9, pad=0.01, aspect=35)
             cb.set_label(r"hunting $\zeta$ (-); black line: $\zeta$ = 0; $\times$: Table 1 conditions")

@@ -815,6 +815,15 @@ def _counts_text(counts: Sequence[int]) -> str:
     return ", ".join(str(int(c)) for c in counts)
 
 
+def _both_decrease(key: str, where: str, statement: str, df: pd.DataFrame, x: str, ys: Sequence[str],
+                   S: Mapping[str, str], suffix: str) -> "RuleCheck":
+    """A rule "as x increases, both ys decrease": Spearman ρ of x with each y, graded on how
+    many are significantly negative."""
+    rho = [_spearman(df[x], df[y]) if len(df) else (math.nan, math.nan) for y in ys]
+    evidence = "; ".join(_rho_text(S[x], S[y], r, p, len(df)) for y, (r, p) in zip(ys, rho)) + suffix
+    return RuleCheck(key, where, statement, evidence, _grade(sum(_negative(r, p) for r, p in rho), len(ys)))
+
+
 def rule_checks_search(passed: pd.DataFrame, conditions: Sequence[SingleIndexCondition], space) -> list[RuleCheck]:
     """The matching rules of Sections 3.1-3.5 checked on our passing designs.
 
@@ -851,13 +860,9 @@ def rule_checks_search(passed: pd.DataFrame, conditions: Sequence[SingleIndexCon
                          rf"{len(cells)} of the 25 ({S['kpx']}, {S['csx']}) interval pairs hold a passing design "
                          rf"with {S['kncsx']} in Min (reproduced: 25; partly: $\geq$ 20).",
                          REPRODUCED if len(cells) == 25 else PARTLY if len(cells) >= 20 else NOT))
-    r1, p1 = _spearman(passed["kncsx"], passed["kpx"]) if len(passed) else (math.nan, math.nan)
-    r2, p2 = _spearman(passed["kncsx"], passed["csx"]) if len(passed) else (math.nan, math.nan)
-    out.append(RuleCheck("kncsxLongitudinal", "3.1, Fig. 4",
-                         rf"As {S['kncsx']} increases, {S['kpx']} and {S['csx']} must decrease.",
-                         _rho_text(S["kncsx"], S["kpx"], r1, p1, len(passed)) + "; "
-                         + _rho_text(S["kncsx"], S["csx"], r2, p2, len(passed)) + " (both negative: reproduced).",
-                         _grade(_negative(r1, p1) + _negative(r2, p2), 2)))
+    out.append(_both_decrease("kncsxLongitudinal", "3.1, Fig. 4",
+                              rf"As {S['kncsx']} increases, {S['kpx']} and {S['csx']} must decrease.",
+                              passed, "kncsx", ("kpx", "csx"), S, " (both negative: reproduced)."))
     m3 = b[:, P["kncsx"]] == 3 if len(b) else np.zeros(0, bool)
     r, p = _spearman(passed["kpx"][m3], passed["csx"][m3]) if m3.sum() else (math.nan, math.nan)
     out.append(RuleCheck("kncsxMedium", "3.1, Fig. 4",
@@ -985,13 +990,9 @@ def rule_checks_search(passed: pd.DataFrame, conditions: Sequence[SingleIndexCon
                          rf"{len(full)} of the other 5 parameters occupy all five intervals among the {len(sub)} designs "
                          rf"with {S['csx']} in Min (partly: $\geq$ 3).",
                          REPRODUCED if len(full) == 5 else PARTLY if len(full) >= 3 else NOT))
-    r1, p1 = _spearman(g["kncsx"], g["kpx"]) if len(g) else (math.nan, math.nan)
-    r2, p2 = _spearman(g["kncsx"], g["csy"]) if len(g) else (math.nan, math.nan)
-    out.append(RuleCheck("thirdKncsx", "3.5, Fig. 10",
-                         rf"For conicity robustness, as {S['kncsx']} increases {S['kpx']} and {S['csy']} must decrease.",
-                         _rho_text(S["kncsx"], S["kpx"], r1, p1, len(g)) + "; "
-                         + _rho_text(S["kncsx"], S["csy"], r2, p2, len(g)) + ".",
-                         _grade(_negative(r1, p1) + _negative(r2, p2), 2)))
+    out.append(_both_decrease("thirdKncsx", "3.5, Fig. 10",
+                              rf"For conicity robustness, as {S['kncsx']} increases {S['kpx']} and {S['csy']} must decrease.",
+                              g, "kncsx", ("kpx", "csy"), S, "."))
     return out
 
 

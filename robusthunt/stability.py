@@ -14,7 +14,7 @@ import numpy as np
 import pandas as pd
 import scipy.optimize
 
-from . import kernels, modes, statespace, units
+from . import elements, kernels, modes, statespace, units
 from .model import GROUPS
 from .elements import spring
 from .creep import creep_matrices
@@ -239,11 +239,9 @@ def wheelset_critical_speed(mass: float, yaw_inertia: float, lateral_stiffness: 
     the largest ζ of the eigenvalues of A, bracketed on a logarithmic grid up to
     ``v_max`` and refined by Brent's method.  ``inf`` if stable up to ``v_max``.
     """
-    names = ["y_w1", "psi_w1"]
     ey, epsi = np.eye(2)
     elems = [spring("lateral", ey, "ky"), spring("yaw", epsi, "kpsi")]
-    from . import elements as el
-    K_s, C_s = el.assemble(elems, {"ky": lateral_stiffness, "kpsi": yaw_stiffness}, 2)
+    K_s, C_s = elements.assemble(elems, {"ky": lateral_stiffness, "kpsi": yaw_stiffness}, 2)
     M = np.array([mass, yaw_inertia])
 
     def fun(v: float) -> float:
