@@ -141,6 +141,63 @@ def hunting_from_matrix(A, mass, groups, f_min, f_max, min_share):
 
 
 @nb.njit(cache=True, nogil=True)
+def hunting_rules_from_matrix(A, mass, groups, rules):
+    """ζ of the hunting mode of A under each of several rules → (r,); NaN where none.
+
+    ``rules`` is (r, 3): rows (f_min [Hz], f_max [Hz], min_share).  One eigen-solve
+    serves every rule; a candidate's wheelset share is computed once, when first
+    needed.  For one rule the result equals :func:`hunting_from_matrix` bit for bit
+    (same ζ arithmetic, same candidate order).
+    """
+    s = eigvals(A)
+    n = s.shape[0]
+    r = rules.shape[0]
+    f_lo = rules[0, 0]
+    f_hi = rules[0, 1]
+    for j in range(1, r):
+        f_lo = min(f_lo, rules[j, 0])
+        f_hi = max(f_hi, rules[j, 1])
+    z = np.empty(n)
+    f = np.empty(n)
+    two_pi = 2.0 * np.pi
+    for i in range(n):
+        f[i] = s[i].imag / two_pi
+        if s[i].imag > 0.0 and f[i] >= f_lo and f[i] <= f_hi:
+            z[i] = s[i].real / abs(s[i])
+        else:
+            z[i] = -np.inf
+    order = np.argsort(-z)
+    share = np.full(n, -1.0)
+    out = np.full(r, np.nan)
+    for j in range(r):
+        for k in range(n):
+            i = order[k]
+            if z[i] == -np.inf:
+                break
+            if f[i] < rules[j, 0] or f[i] > rules[j, 1]:
+                continue
+            if share[i] < 0.0:
+                share[i] = wheelset_share(A, s[i], mass, groups)
+            if share[i] >= rules[j, 2]:
+                out[j] = z[i]
+                break
+    return out
+
+
+@nb.njit(cache=True, parallel=True)
+def hunting_zeta_rules(bases, theta, mass, groups, rules):
+    """Hunting ζ of each design (rows of θ) at each basis under each rule → (n, nb, r)."""
+    n = theta.shape[0]
+    m = bases.shape[0]
+    out = np.empty((n, m, rules.shape[0]))
+    for k in prange(n * m):
+        i = k // m
+        j = k % m
+        out[i, j, :] = hunting_rules_from_matrix(assemble(bases[j], theta[i]), mass, groups, rules)
+    return out
+
+
+@nb.njit(cache=True, nogil=True)
 def max_zeta_from_matrix(A):
     """Largest ζ = Re(s)/|s| over all eigenvalues of A (any mode)."""
     s = eigvals(A)

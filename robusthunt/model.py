@@ -151,7 +151,7 @@ def build_model(v: Vehicle, order: list[str] | None = None) -> Model:
         j = i // 2
         x = bogie_x[j] + (v.b if i % 2 == 0 else -v.b)
         wheelsets.append(body(f"wheelset{i + 1}", "wheelset", x, v.r_0, v.m_w, v.I_wz, None, f"w{i + 1}"))
-    car = body("carbody", "carbody", 0.0, v.h_c, v.m_c, v.I_cz, v.I_cx, "c")
+    car = body("carbody", "carbody", 0.0, v.h_c, v.m_c, v.I_c_yaw, v.I_c_roll, "c")
 
     def rel(a: Body, b: Body, point, direction):
         """Elongation form of an element from body a to body b at one point."""

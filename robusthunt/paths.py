@@ -17,6 +17,10 @@ INDEX_SETTINGS = DATA / "index_settings.toml"
 HUNTING_RULE = DATA / "hunting_rule.toml"
 PAPER_TABLE3 = DATA / "paper_table3.csv"
 PAPER_COUNTS = DATA / "paper_counts.csv"
+EVIDENCE = DATA / "evidence.toml"
+MODEL_CANDIDATES = DATA / "model_candidates.toml"
+IDENTIFICATION = DATA / "identification.json"
+HANDBOOK = DATA / "handbook"
 RESULTS = DATA / "results"
 DOE_RESULTS = RESULTS / "doe.parquet"
 
@@ -27,3 +31,20 @@ FIGURES = PAPER / "figures"
 TABLES = PAPER / "tables"
 GENERATED = PAPER / "generated"
 STYLE = Path(__file__).resolve().parent / "robusthunt.mplstyle"
+
+
+#: the named models: (vehicle file, hunting-rule file, index-settings file).
+#: "identified" (the default) holds the values identified from the paper's own evidence
+#: (robusthunt.identify, notebooks/00_identification); "handbook" the model before that.
+MODELS = {
+    "identified": (VEHICLE, HUNTING_RULE, INDEX_SETTINGS),
+    "handbook": (HANDBOOK / "vehicle.toml", HANDBOOK / "hunting_rule.toml", HANDBOOK / "index_settings.toml"),
+}
+
+
+def model_files(name: str) -> tuple[Path, Path, Path]:
+    """(vehicle, hunting rule, index settings) files of a named model (see :data:`MODELS`)."""
+    try:
+        return MODELS[name]
+    except KeyError:
+        raise ValueError(f"model: unknown model {name!r}; known: {', '.join(MODELS)}") from None

@@ -487,3 +487,41 @@ def search_funnel(stages: pd.DataFrame, n_sets: int) -> Figure:
         ax.set_xlim(0, n_sets * 1.25)
         ax.grid(axis="y", visible=False)
     return fig
+
+
+def identification_profiles(result: Mapping) -> Figure:
+    """Profiles of the identification (notebook 00): loss against each candidate value.
+
+    Top row: each continuous candidate, its profile loss (the other continuous values
+    optimised again) with the interval of values the fit evidence cannot tell apart
+    shaded and the identified value marked.  Bottom row: the least loss with each
+    discrete alternative fixed (log scale; the identified one filled).
+    """
+    cont = result["profiles"]["continuous"]
+    disc = result["profiles"]["discrete"]
+    ncol = max(len(cont), 1)
+    with style():
+        fig = plt.figure(figsize=(3.2 * max(ncol, 2), 5.6))
+        grid = fig.add_gridspec(2, max(ncol, 2))
+        for j, (field, p) in enumerate(cont.items()):
+            ax = fig.add_subplot(grid[0, j])
+            ax.plot(p["grid"], p["profile"], "-o", ms=3, color=OTHER_COLOUR)
+            ax.axvspan(*p["interval"], color=HUNTING_COLOUR, alpha=0.15, lw=0)
+            ax.axvline(p["value"], color=HUNTING_COLOUR, lw=1)
+            ax.set_xlabel(f"{field} ({p['unit']})" + (" — at bound" if p["at_bound"] else ""))
+            ax.set_ylabel("profile loss" if j == 0 else "")
+            ax.set_yscale("log")
+        ax = fig.add_subplot(grid[1, :])
+        labels, losses, chosen = [], [], []
+        for field, p in disc.items():
+            for value, row in p["alternatives"].items():
+                labels.append(f"{field}={value}")
+                losses.append(row["loss"])
+                chosen.append(str(p["value"]) == value)
+        x = np.arange(len(labels))
+        ax.bar(x, losses, color=[HUNTING_COLOUR if c else "white" for c in chosen], edgecolor=OTHER_COLOUR)
+        ax.set_xticks(x, labels, rotation=60, ha="right", fontsize=7)
+        ax.set_yscale("log")
+        ax.set_ylabel("least loss")
+        fig.tight_layout()
+    return fig

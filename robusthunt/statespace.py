@@ -87,7 +87,7 @@ def second_order(parts: SystemParts, design_si, speed: float, conicity: float):
     n = parts.ndof
     K = elements.combine(parts.K_parts, values, n)
     C = elements.combine(parts.C_parts, values, n)
-    Kc, Cc = creep.creep_matrices(n, parts.model.wheelsets, v.f_11, v.f_22, v.l0, v.r_0, speed, conicity)
+    Kc, Cc = creep.creep_matrices(n, parts.model.wheelsets, v.f11, v.f22, v.l0, v.r_0, speed, conicity)
     kn = np.array([values[k] for k in parts.node_k])
     rate = kn / np.array([values[c] for c in parts.node_c])
     return parts.model.mass.copy(), K + Kc, C + Cc, parts.G, kn, rate
@@ -137,7 +137,7 @@ def affine_basis(parts: SystemParts, speed: float, conicity: float) -> np.ndarra
     fixed = vehicle_values(v)
     K0 = elements.combine({k: p for k, p in parts.K_parts.items() if k in fixed}, fixed, n)
     C0 = elements.combine({k: p for k, p in parts.C_parts.items() if k in fixed}, fixed, n)
-    Kc, Cc = creep.creep_matrices(n, parts.model.wheelsets, v.f_11, v.f_22, v.l0, v.r_0, speed, conicity)
+    Kc, Cc = creep.creep_matrices(n, parts.model.wheelsets, v.f11, v.f22, v.l0, v.r_0, speed, conicity)
     M = parts.model.mass
     zn, zm = np.zeros((n, n)), np.zeros(m)
     basis = [state_matrix(M, K0 + Kc, C0 + Cc, parts.G, zm, zm)]

@@ -64,8 +64,15 @@ FIELDS: dict[str, tuple[str, str, str]] = {
     "x_joint_inboard": ("assumed", "dimensionless", "sign"),
     "n_primary": ("assumed", "dimensionless", "count"),
     "n_secondary": ("assumed", "dimensionless", "count"),
+    "creep_factor": ("assumed", "dimensionless", "fraction"),
+    "carbody_inertias_exchanged": ("assumed", "dimensionless", "flag"),
 }
-SECTIONS = ("paper", "assumed", "notes")
+#: fields that the identification (robusthunt.identify) may set: they may sit in
+#: ``[assumed]`` (a handbook value) or in ``[identified]`` (a value identified from the
+#: paper's own evidence), never in both.
+IDENTIFIABLE = frozenset({"b_yd", "n_ld", "x_joint_inboard", "n_primary", "creep_factor",
+                          "carbody_inertias_exchanged", "h_c", "h_f", "h_s", "h_ld", "n_yd"})
+SECTIONS = ("paper", "assumed", "identified", "notes")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -111,6 +118,8 @@ class Vehicle:
     x_joint_inboard: int
     n_primary: int
     n_secondary: int
+    creep_factor: float
+    carbody_inertias_exchanged: int
     source: str = dataclasses.field(default="", compare=False)
     sha256: str = dataclasses.field(default="", compare=False)
 
@@ -138,6 +147,26 @@ class Vehicle:
     def l2(self) -> float:
         """Lateral semi-spacing of the secondary suspension [m]."""
         return self.l_2_2 / 2
+
+    @property
+    def f11(self) -> float:
+        """Longitudinal creep coefficient used by the model, ``creep_factor · f_11`` [N]."""
+        return self.creep_factor * self.f_11
+
+    @property
+    def f22(self) -> float:
+        """Lateral creep coefficient used by the model, ``creep_factor · f_22`` [N]."""
+        return self.creep_factor * self.f_22
+
+    @property
+    def I_c_roll(self) -> float:
+        """Carbody roll inertia used by the model [kg m²]: printed I_cx, or I_cz if exchanged."""
+        return self.I_cz if self.carbody_inertias_exchanged else self.I_cx
+
+    @property
+    def I_c_yaw(self) -> float:
+        """Carbody yaw inertia used by the model [kg m²]: printed I_cz, or I_cx if exchanged."""
+        return self.I_cx if self.carbody_inertias_exchanged else self.I_cz
 
     def replace(self, **changes) -> "Vehicle":
         """A copy with some fields changed (SI values)."""
@@ -169,6 +198,12 @@ def _check_value(path, name: str, entry, expected_dim: str, rule: str):
         if si != int(si) or si < 1:
             raise VehicleFileError(path, name, f"must be a whole number >= 1, got {value}")
         return int(si)
+    if rule == "fraction" and not 0 < si <= 1:
+        raise VehicleFileError(path, name, f"must be in (0, 1], got {value}")
+    if rule == "flag":
+        if si not in (0.0, 1.0):
+            raise VehicleFileError(path, name, f"must be 0 or 1, got {value}")
+        return int(si)
     if rule == "sign":
         if si not in (1.0, -1.0):
             raise VehicleFileError(path, name, f"must be 1 or -1, got {value}")
@@ -182,7 +217,7 @@ def parse_vehicle(data: dict, path="<dict>") -> Vehicle:
         if section not in SECTIONS:
             raise VehicleFileError(path, section, f"unknown section (expected {', '.join(SECTIONS)})")
     values = {}
-    for section in ("paper", "assumed"):
+    for section in ("paper", "assumed", "identified"):
         table = data.get(section, {})
         if not isinstance(table, dict):
             raise VehicleFileError(path, section, "must be a table")
@@ -190,8 +225,11 @@ def parse_vehicle(data: dict, path="<dict>") -> Vehicle:
             if name not in FIELDS:
                 raise VehicleFileError(path, f"{section}.{name}", "unknown key")
             expected_section, dim, rule = FIELDS[name]
-            if expected_section != section:
+            allowed = (expected_section, "identified") if name in IDENTIFIABLE else (expected_section,)
+            if section not in allowed:
                 raise VehicleFileError(path, f"{section}.{name}", f"belongs in section [{expected_section}]")
+            if name in values:
+                raise VehicleFileError(path, f"{section}.{name}", "given twice ([assumed] and [identified])")
             values[name] = _check_value(path, f"{section}.{name}", entry, dim, rule)
     for name, (section, _, _) in FIELDS.items():
         if name not in values:
@@ -219,6 +257,13 @@ def assumed_table(path: str | Path | None = None) -> list[dict]:
     path = Path(path) if path is not None else paths.VEHICLE
     data = tomllib.loads(path.read_text(encoding="utf-8"))
     return [{"name": k, **v} for k, v in data.get("assumed", {}).items()]
+
+
+def identified_table(path: str | Path | None = None) -> list[dict]:
+    """The ``[identified]`` entries of a vehicle file as rows (name, value, unit, reason, ...)."""
+    path = Path(path) if path is not None else paths.VEHICLE
+    data = tomllib.loads(path.read_text(encoding="utf-8"))
+    return [{"name": k, **v} for k, v in data.get("identified", {}).items()]
 
 
 def paper_table(path: str | Path | None = None) -> list[dict]:

@@ -95,7 +95,7 @@ def test_maxwell_node_tends_to_plain_dashpot(vehicle, table3_designs):
     values = {**vehicle_values(vehicle), **statespace.design_values(d)}
     K, C = elements.assemble(swapped, values, m.ndof)
     from robusthunt.creep import creep_matrices
-    Kc, Cc = creep_matrices(m.ndof, m.wheelsets, vehicle.f_11, vehicle.f_22, vehicle.l0, vehicle.r_0, 300 / 3.6, 0.17)
+    Kc, Cc = creep_matrices(m.ndof, m.wheelsets, vehicle.f11, vehicle.f22, vehicle.l0, vehicle.r_0, 300 / 3.6, 0.17)
     A2 = statespace.state_matrix(m.mass, K + Kc, C + Cc, np.zeros((m.ndof, 0)), np.zeros(0), np.zeros(0))
     s2 = np.linalg.eigvals(A2)
     osc = lambda x: np.sort_complex(x[(x.imag > 0) & (np.abs(x) < 200)])

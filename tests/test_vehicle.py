@@ -77,7 +77,7 @@ def test_results_unchanged_in_other_units(tmp_path, vehicle, table3_designs):
     """The same vehicle written in other units gives the same SI values and the same ζ."""
     data = tomllib.loads(paths.VEHICLE.read_text())
     lines = []
-    for section in ("paper", "assumed"):
+    for section in ("paper", "assumed", "identified"):
         lines.append(f"[{section}]")
         for key, entry in data[section].items():
             unit, f = ALTERNATIVE.get(entry["unit"], (entry["unit"], 1.0))

@@ -1,0 +1,258 @@
+"""The identification of the unstated model values (robusthunt.identify, issue #7)."""
+from __future__ import annotations
+
+import dataclasses
+import json
+import tomllib
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from robusthunt import identify, indices, kernels, modes, paths, stability, statespace, units, vehicle
+from robusthunt.thresholds import load_conditions, load_thresholds
+
+DATA = Path(__file__).parent / "data"
+
+
+def _acceptance() -> dict:
+    return tomllib.loads(paths.EVIDENCE.read_text(encoding="utf-8"))["acceptance"]
+
+
+@pytest.fixture(scope="module")
+def result() -> dict:
+    res = identify.load_result()
+    assert res is not None, "data/identification.json is missing: run `python -m robusthunt.identify`"
+    return res
+
+
+@pytest.fixture(scope="module")
+def published() -> pd.DataFrame:
+    return pd.read_csv(paths.PAPER_TABLE3, comment="#")
+
+
+# ------------------------------------------------------------------ kernel and predictions
+
+def test_multi_rule_kernel_equals_single_rule_kernel():
+    v = vehicle.load_vehicle(paths.HANDBOOK / "vehicle.toml")
+    parts = statespace.system_parts(v)
+    rules = [modes.HuntingRule(0.5, 12.0, 0.05), modes.HuntingRule(1.0, 12.0, 0.02), modes.HuntingRule(0.5, 8.0, 0.2)]
+    rng = np.random.default_rng(3)
+    d = np.column_stack([rng.uniform(10, 100, 20), rng.uniform(3, 15, 20), rng.uniform(300, 5000, 20),
+                         rng.uniform(10, 50, 20), rng.uniform(5, 25, 20), rng.uniform(5, 25, 20)])
+    theta = statespace.design_coefficients(units.design_to_si(d))
+    bases = np.array([statespace.affine_basis(parts, 350 / 3.6, lam) for lam in (0.05, 0.3)])
+    R = np.array([[r.f_min_hz, r.f_max_hz, r.min_wheelset_share] for r in rules])
+    mass, groups = stability.kernel_inputs(parts, rules[0])[:2]
+    multi = kernels.hunting_zeta_rules(bases, theta, mass, groups, R)
+    for j, r in enumerate(rules):
+        for b in range(len(bases)):
+            one = kernels.hunting_zeta_batch(bases[b], theta, mass, groups, r.f_min_hz, r.f_max_hz,
+                                             r.min_wheelset_share)[0]
+            np.testing.assert_array_equal(multi[:, b, j], one)
+
+
+def test_predict_matches_robust_indices(published):
+    m = identify.load_model("handbook")
+    d = published[list(units.DESIGN_COLUMNS)].to_numpy(float)
+    pred = identify.predict(m.vehicle, [m.rule], [m.settings], d, load_thresholds())[0, 0]
+    ref = indices.robust_indices(d, vehicle=m.vehicle, rule=m.rule, settings=m.settings)
+    np.testing.assert_allclose(pred, ref[list(indices.INDEX_NAMES)].to_numpy(), rtol=0, atol=1e-12)
+
+
+# ------------------------------------------------------------------ loss
+
+def test_set_losses_dead_band_and_ranges():
+    th, conds = load_thresholds(), load_conditions()
+    targets = identify.FitTargets(("a",), np.ones((1, 6)), np.array([[-0.25, -0.20, 0.035, 0.10]]),
+                                  np.full((1, 4), 0.005), np.array([True]), np.array([2]), 6)
+    inside = np.array([[[-0.254, -0.196, 0.034, 0.104]]])        # all within ±0.005, condition 2 met
+    assert identify.set_losses(inside, targets, th, conds, 0.005)[0, 0] == 0.0
+    # zeta_norm off by 0.015: 0.010 beyond the dead band = 2 scale steps -> 4
+    off = np.array([[[-0.25, -0.215, 0.034, 0.10]]])
+    assert identify.set_losses(off, targets, th, conds, 0.005)[0, 0] == pytest.approx(4.0)
+    # std_par 0.04 is within 0.005 of Table 3 but misses the Second Condition (<= 0.035) by 0.005 -> 1
+    cond = np.array([[[-0.25, -0.20, 0.04, 0.10]]])
+    assert identify.set_losses(cond, targets, th, conds, 0.005)[0, 0] == pytest.approx(1.0)
+    # no hunting mode: large, finite
+    nan = np.array([[[np.nan, -0.20, 0.034, 0.10]]])
+    assert np.isfinite(identify.set_losses(nan, targets, th, conds, 0.005)[0, 0])
+    assert identify.set_losses(nan, targets, th, conds, 0.005)[0, 0] > 1000
+
+
+# ------------------------------------------------------------------ data files
+
+def _write(tmp_path, text, name="c.toml"):
+    p = tmp_path / name
+    p.write_text(text, encoding="utf-8")
+    return p
+
+
+def test_candidates_file_is_valid_and_complete():
+    c = identify.load_candidates()
+    fields = {x.field for x in c.continuous} | {d.field for d in c.discrete}
+    for required in ("b_yd", "creep_factor", "carbody_inertias_exchanged", "n_ld", "x_joint_inboard", "n_primary",
+                     "min_wheelset_share", "f_min_hz", "std_lambda.n_conicities", "std_par.ddof"):
+        assert required in fields
+    for x in c.continuous:
+        assert x.min < x.prior <= x.max or x.min <= x.prior < x.max
+        assert x.reason and x.source
+    assert any("Fig. 11" in n["name"] for n in c.not_identifiable)
+
+
+@pytest.mark.parametrize("change, message", [
+    (("min = 1.00", "min = 1.50"), "continuous[0].min': range upside down"),
+    (('field = "b_yd"', 'field = "m_w"'), "continuous[0].field': 'm_w' cannot be a vehicle candidate"),
+    (("prior = 1.35", "prior = 2.0"), "continuous[0].prior'"),
+    (("values = [2, 1]\nprior = 2", "values = [2, 1]\nprior = 3"), "prior': 3 is not one of the values"),
+])
+def test_bad_candidates_name_file_and_field(tmp_path, change, message):
+    text = paths.MODEL_CANDIDATES.read_text(encoding="utf-8")
+    assert change[0] in text
+    p = _write(tmp_path, text.replace(change[0], change[1], 1))
+    with pytest.raises(identify.IdentificationError) as err:
+        identify.load_candidates(p)
+    assert str(p) in str(err.value) and message in str(err.value)
+
+
+def test_bad_evidence_role_is_refused(tmp_path):
+    text = paths.EVIDENCE.read_text(encoding="utf-8").replace('role = "holdout"', 'role = "maybe"', 1)
+    p = _write(tmp_path, text, "e.toml")
+    with pytest.raises(identify.IdentificationError, match=r"e.toml: field 'fact\[\d+\].role'"):
+        identify.load_evidence(p)
+
+
+def test_evidence_roles_as_declared():
+    ev = identify.load_evidence()
+    fit, hold = ev[ev.role == "fit"], ev[ev.role == "holdout"]
+    assert (fit.kind == "table3").sum() == 24
+    assert set(fit.kind) == {"table3", "passes_table1", "condition"}
+    assert set(hold.kind) == {"count", "rule_search", "rule_sets"}
+    assert (hold.kind == "count").sum() == 3
+    assert (fit[fit.kind == "table3"].tolerance == 0.005).all()
+
+
+def test_holdout_facts_cannot_influence_the_fit(tmp_path):
+    """The identification reads fit facts only: dropping every hold-out fact changes nothing it uses."""
+    text = paths.EVIDENCE.read_text(encoding="utf-8")
+    blocks = text.split("[[fact]]")
+    kept = [b for b in blocks[1:] if 'role = "holdout"' not in b]
+    p = _write(tmp_path, blocks[0] + "".join("[[fact]]" + b for b in kept), "fit_only.toml")
+    full, fit_only = identify.load_evidence(), identify.load_evidence(p)
+    assert len(fit_only) < len(full)
+    a, b = identify.fit_targets(full), identify.fit_targets(fit_only)
+    for f in dataclasses.fields(a):
+        np.testing.assert_array_equal(np.asarray(getattr(a, f.name)), np.asarray(getattr(b, f.name)))
+    c = identify.load_candidates()
+    assert identify.config_key(c, full) == identify.config_key(c, fit_only)
+
+
+def test_vehicle_identified_section(tmp_path):
+    text = (paths.HANDBOOK / "vehicle.toml").read_text(encoding="utf-8")
+    line = next(l for l in text.splitlines() if l.startswith("b_yd"))
+    moved = text.replace(line + "\n", "") + "\n[identified]\n" + line.replace("b_yd  = { value = 1.35", "b_yd = { value = 1.2") + "\n"
+    v = vehicle.load_vehicle(_write(tmp_path, moved, "v.toml"))
+    assert v.b_yd == pytest.approx(1.2)
+    twice = text + "\n[identified]\n" + line + "\n"
+    with pytest.raises(vehicle.VehicleFileError, match="identified.b_yd': given twice"):
+        vehicle.load_vehicle(_write(tmp_path, twice, "v2.toml"))
+    wrong = text + "\n[identified]\nm_w = { value = 1, unit = \"kg\" }\n"
+    with pytest.raises(vehicle.VehicleFileError, match="identified.m_w': belongs in section"):
+        vehicle.load_vehicle(_write(tmp_path, wrong, "v3.toml"))
+    bad = text.replace('creep_factor = { value = 1.0', 'creep_factor = { value = 1.5')
+    with pytest.raises(vehicle.VehicleFileError, match=r"assumed.creep_factor': must be in \(0, 1\]"):
+        vehicle.load_vehicle(_write(tmp_path, bad, "v4.toml"))
+
+
+# ------------------------------------------------------------------ the handbook model stays available
+
+def test_handbook_model_gives_the_table3_numbers_of_before():
+    """Regression: data/handbook/ reproduces, bit for bit, the Table 3 indices of commit b7bdee2."""
+    ref = pd.read_csv(DATA / "handbook_table3.csv", comment="#")
+    pub = pd.read_csv(paths.PAPER_TABLE3, comment="#")
+    m = identify.load_model("handbook")
+    ours = indices.robust_indices(pub[list(units.DESIGN_COLUMNS)].to_numpy(float),
+                                  vehicle=m.vehicle, rule=m.rule, settings=m.settings)
+    np.testing.assert_array_equal(ours[list(indices.INDEX_NAMES)].to_numpy(), ref[list(indices.INDEX_NAMES)].to_numpy())
+
+
+# ------------------------------------------------------------------ the adopted result
+
+def test_stored_identification_is_current(result):
+    assert result["key"] == identify.config_key(identify.load_candidates(), identify.load_evidence()), \
+        "data/identification.json is stale: rerun `python -m robusthunt.identify --force`"
+
+
+def test_adopted_values_are_the_identified_ones(result):
+    m = identify.load_model("identified")
+    c = identify.load_candidates()
+    chosen = result["chosen"]
+    for x in (*c.continuous, *c.discrete):
+        if x.target == "vehicle":
+            assert getattr(m.vehicle, x.field) == pytest.approx(chosen[x.field], rel=1e-9), x.field
+        elif x.target == "rule":
+            assert getattr(m.rule, x.field) == pytest.approx(chosen[x.field]), x.field
+        else:
+            assert getattr(m.settings, identify.SETTINGS_FIELDS[x.field]) == chosen[x.field], x.field
+    ident = {r["name"] for r in vehicle.identified_table()}
+    assert {x.field for x in c.continuous if x.target == "vehicle"} <= ident
+
+
+def test_identified_values_inside_their_ranges(result):
+    c = identify.load_candidates()
+    for x in c.continuous:
+        p = result["profiles"]["continuous"][x.field]
+        assert x.min <= p["value"] <= x.max
+        assert p["interval"][0] <= p["value"] + 1e-9 or p["at_bound"]
+    for d in c.discrete:
+        assert result["chosen"][d.field] in d.values
+
+
+def test_default_model_meets_table3_acceptance(published):
+    """Issue #7: Table 3 MAE of the default model within the accepted bounds (data/evidence.toml)."""
+    acc = _acceptance()
+    d = published[list(units.DESIGN_COLUMNS)].to_numpy(float)
+    ours = indices.robust_indices(d)
+    mae = (ours[list(indices.INDEX_NAMES)] - published[list(indices.INDEX_NAMES)]).abs().mean()
+    for name in indices.INDEX_NAMES:
+        assert mae[name] <= acc["table3_mae_max"][name], (name, mae[name])
+    th = load_thresholds()
+    passing = sum(all(th[n].passes(np.array([ours.iloc[i][n]]))[0] for n in indices.INDEX_NAMES) for i in range(len(ours)))
+    assert passing >= acc["min_sets_passing_table1"]
+
+
+def test_result_reports_cross_validation_beside_in_sample(result):
+    acc = _acceptance()
+    for name in indices.INDEX_NAMES:
+        assert name in result["mae"] and name in result["cv_mae"]
+        assert result["cv_ratio"][name] == pytest.approx(result["cv_mae"][name] / result["mae"][name])
+    assert result["predictive"] == all(r <= acc["cv_ratio_max"] for r in result["cv_ratio"].values())
+    assert len(result["folds"]) == 6
+    # published values never leave the comparison: the result's predictions are computed, not copied
+    assert not np.allclose(np.array(result["predicted"]), np.array(result["published"]))
+
+
+# ------------------------------------------------------------------ a small end-to-end run
+
+def test_identify_end_to_end_small(tmp_path):
+    text = paths.MODEL_CANDIDATES.read_text(encoding="utf-8")
+    text = text.replace("grid = 10", "grid = 2").replace("grid = 6", "grid = 2").replace("screen_n_par = 100", "screen_n_par = 10")
+    text = text.replace('base_vehicle = "handbook/vehicle.toml"', f'base_vehicle = "{paths.HANDBOOK}/vehicle.toml"')
+    text = text.replace('base_rule = "handbook/hunting_rule.toml"', f'base_rule = "{paths.HANDBOOK}/hunting_rule.toml"')
+    text = text.replace('base_settings = "handbook/index_settings.toml"',
+                        f'base_settings = "{paths.HANDBOOK}/index_settings.toml"')
+    # keep two discrete candidates; drop the others
+    head, _, rest = text.partition("[[discrete]]")
+    blocks = ["[[discrete]]" + b for b in ("[[discrete]]" + rest).split("[[discrete]]")[1:]]
+    keep = [b for b in blocks if 'field = "n_ld"' in b or 'field = "std_par.ddof"' in b]
+    tail = blocks[-1][blocks[-1].index("[[held]]"):]
+    keep = [k.split("[[held]]")[0] for k in keep]
+    p = _write(tmp_path, head + "".join(keep) + tail.split("[[held]]")[0] + "[[held]]" + tail.split("[[held]]", 1)[1])
+    res = identify.identify(p, progress=False, holdout=False)
+    assert set(res["chosen"]) == {"b_yd", "creep_factor", "n_ld", "std_par.ddof"}
+    assert res["n_grid_points"] == 4 and res["n_combinations"] == 4
+    assert 1.0 <= res["chosen"]["b_yd"] <= 1.45 and 0.5 <= res["chosen"]["creep_factor"] <= 1.0
+    assert res["loss"] <= res["grid_loss"]
+    assert len(res["folds"]) == 6
+    json.dumps(res)
