@@ -12,9 +12,9 @@ import numpy as np
 import pandas as pd
 
 from . import paths, units
+from .names import LEVELS
 from .tables import DataFileError, number, read_csv
 
-LEVELS = ("Min", "Small", "Medium", "Large", "Max")
 
 
 @dataclasses.dataclass(frozen=True)

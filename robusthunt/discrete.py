@@ -7,6 +7,9 @@ numbers (Fig. 3b); the more often a polyline occurs among the passing designs, t
 marked the matching rule.  Figs. 4, 5 and 10 are counts over the (a-bin, b-bin) grid of
 two parameters, one panel per bin of a third.
 
+The sequential filter's bookkeeping lives here too: :func:`stage_counts` (Fig. 2) and
+the Section 3.2 conditions counted from a search's results (:func:`condition_results`).
+
 Every function takes designs as an (n, 6) array in the paper's units (kN/mm, kN s/m) or
 a DataFrame with the columns kpx, kpy, csx, csy, kncsx, kncsy (e.g. the results of
 :func:`robusthunt.doe.run`, filtered to ``passed``), and returns a DataFrame.
@@ -15,16 +18,19 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Mapping
+from typing import Mapping, Sequence
 
 import numpy as np
 import pandas as pd
 
-from . import paths, units
-from .designspace import LEVELS, DesignSpace, load_design_space
+from . import paths
+from .designspace import DesignSpace, load_design_space
+from .errors import DoeError
+from .names import INDEX_ORDER, LEVELS, PARAMETER_NAMES
 from .tables import number, read_csv
+from .thresholds import load_conditions
 
-PARAMETERS = units.DESIGN_COLUMNS
+PARAMETERS = PARAMETER_NAMES
 
 
 def _designs(designs) -> np.ndarray:
@@ -136,3 +142,55 @@ def compare_counts(ours, paper: pd.DataFrame | None = None) -> pd.DataFrame:
     df["ratio"] = [o / p if p and not (isinstance(p, float) and math.isnan(p)) else math.nan
                    for o, p in zip(df["our_count"], df["paper_count"])]
     return df
+
+
+# --------------------------------------------------------------------------- stages and conditions
+def check_order(order: Sequence[str] | None) -> tuple[str, ...]:
+    """The evaluation order: a permutation of the four Table 1 indices (default :data:`INDEX_ORDER`)."""
+    if order is None:
+        return INDEX_ORDER
+    if isinstance(order, str):
+        order = [s.strip() for s in order.split(",") if s.strip()]
+    order = tuple(order)
+    unknown = [o for o in order if o not in INDEX_ORDER]
+    if unknown:
+        raise DoeError(f"order: unknown index {unknown[0]!r}; known: {', '.join(INDEX_ORDER)}")
+    if sorted(order) != sorted(INDEX_ORDER):
+        raise DoeError(f"order: must name each of {', '.join(INDEX_ORDER)} exactly once, got {', '.join(order)}")
+    return order
+
+
+def stage_counts(df: pd.DataFrame, order: Sequence[str] | None = None) -> pd.DataFrame:
+    """How many designs reached and passed each stage of the filter (in evaluation order)."""
+    order = check_order(order)
+    fails = df["failed_at"].astype(str)
+    reached = len(df)
+    rows = []
+    for name in order:
+        failed = int((fails == name).sum())
+        rows.append({"stage": name, "reached": reached, "passed": reached - failed,
+                     "pass_fraction": (reached - failed) / reached if reached else math.nan})
+        reached -= failed
+    return pd.DataFrame(rows)
+
+
+def condition_designs(df: pd.DataFrame, condition) -> pd.DataFrame:
+    """The passing designs that also meet one single-index condition of Section 3.2."""
+    passed = df[df["passed"].astype(bool)]
+    return passed[condition.passes(passed[condition.index].to_numpy(float))]
+
+
+def condition_results(df: pd.DataFrame, conditions=None) -> pd.DataFrame:
+    """Counts of the Section 3.2 single-index conditions, from the results (no rerun).
+
+    Each condition (``data/single_index_conditions.csv``: First −0.40 ≤ ζ_low ≤ −0.25,
+    Second std_par ≤ 0.035, Third std_lambda ≤ 0.055) narrows one index among the designs
+    that passed all of Table 1.  The values involved are exact: a passing design never
+    stops early at ``std_par``.  Columns: condition, name, index, min, max, count.
+    """
+    conditions = conditions if conditions is not None else load_conditions()
+    rows = []
+    for c in conditions:
+        rows.append({"condition": c.number, "name": c.name, "index": c.index, "min": c.min, "max": c.max,
+                     "count": len(condition_designs(df, c))})
+    return pd.DataFrame(rows)

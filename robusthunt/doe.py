@@ -41,39 +41,21 @@ from typing import Any, Iterable, Mapping, Sequence
 
 import numpy as np
 import pandas as pd
-import pyarrow as pa
-import pyarrow.parquet as pq
 
-from . import __version__, modes, paths, units
+from . import __version__, modes, paths
 from .designspace import DesignSpace, load_design_space
+from .discrete import check_order, condition_designs, condition_results, stage_counts  # noqa: F401 (aliases)
+from .errors import DoeError
+from .rundir import (COLUMNS, METADATA_KEY, RUN_KEY, ConfigMismatchError, CorruptFileError,  # noqa: F401
+                     RunDirectory, config_differences, load_results, run_dir_for)
 from .indices import IndexSettings, evaluator, load_index_settings
-from .thresholds import Thresholds, load_conditions, load_thresholds
+from .names import INDEX_ORDER, PARAMETER_NAMES
+from .thresholds import Thresholds, load_thresholds
 from .vehicle import Vehicle, load_vehicle
 
-INDEX_ORDER: tuple[str, ...] = ("zeta_low", "zeta_norm", "std_lambda", "std_par")
-"""Default evaluation order: cheap first (eigen-solves per design: 1, 1, 26, 1000)."""
-INDEX_COLUMNS: tuple[str, ...] = ("zeta_low", "zeta_norm", "std_lambda", "std_par")
-COLUMNS: tuple[str, ...] = ("design_id", *units.DESIGN_COLUMNS, *INDEX_COLUMNS, "std_par_n", "failed_at", "passed")
+INDEX_COLUMNS: tuple[str, ...] = INDEX_ORDER
 METHODS = ("random", "lhs", "sobol")
-METADATA_KEY = b"robusthunt"
-RUN_KEY = b"robusthunt_run"
 DEFAULT_CHUNK = 250
-
-
-class DoeError(ValueError):
-    """A bad argument or state of a design search (the message says what and where)."""
-
-
-class ConfigMismatchError(DoeError):
-    """Resuming with a configuration different from the one the files were written with."""
-
-
-class CorruptFileError(DoeError):
-    """A results chunk or results file that cannot be read or does not fit the run."""
-
-    def __init__(self, path, message: str):
-        self.path = str(path)
-        super().__init__(f"{path}: {message}")
 
 
 # --------------------------------------------------------------------------- sampling
@@ -115,21 +97,6 @@ def _seed(value) -> int:
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 0:
         raise DoeError(f"seed: must be a non-negative integer, got {value!r}")
     return int(value)
-
-
-def check_order(order: Sequence[str] | None) -> tuple[str, ...]:
-    """The evaluation order: a permutation of the four Table 1 indices (default :data:`INDEX_ORDER`)."""
-    if order is None:
-        return INDEX_ORDER
-    if isinstance(order, str):
-        order = [s.strip() for s in order.split(",") if s.strip()]
-    order = tuple(order)
-    unknown = [o for o in order if o not in INDEX_ORDER]
-    if unknown:
-        raise DoeError(f"order: unknown index {unknown[0]!r}; known: {', '.join(INDEX_ORDER)}")
-    if sorted(order) != sorted(INDEX_ORDER):
-        raise DoeError(f"order: must name each of {', '.join(INDEX_ORDER)} exactly once, got {', '.join(order)}")
-    return order
 
 
 def resolve_thresholds(thresholds: Thresholds | Mapping[str, tuple[float, float]] | None) -> Thresholds:
@@ -193,35 +160,11 @@ class SearchSetup:
         return [(s, min(s + self.chunk_size, self.n_sets)) for s in range(0, self.n_sets, self.chunk_size)]
 
 
-# Fields whose difference is not a reason to refuse a resume (description only).
-_IGNORED_FIELDS = ("vehicle_source",)
-
-
 def _relative(path: str) -> str:
     try:
         return str(Path(path).resolve().relative_to(paths.ROOT))
     except (ValueError, OSError):
         return str(path)
-
-
-def config_differences(stored: Mapping, current: Mapping) -> list[str]:
-    """Human-readable list of the fields in which two configurations differ."""
-    out = []
-    for k in sorted(set(stored) | set(current)):
-        if k in _IGNORED_FIELDS or k == "run":
-            continue
-        a, b = stored.get(k, "<missing>"), current.get(k, "<missing>")
-        if json.dumps(a, sort_keys=True) != json.dumps(b, sort_keys=True):
-            if k == "thresholds" and isinstance(a, dict) and isinstance(b, dict):
-                for idx in sorted(set(a) | set(b)):
-                    if a.get(idx) != b.get(idx):
-                        out.append(f"thresholds.{idx}: stored {a.get(idx)} vs now {b.get(idx)}")
-            else:
-                sa, sb = json.dumps(a), json.dumps(b)
-                if len(sa) > 60 or len(sb) > 60:
-                    sa, sb = "(differs)", "(differs)"
-                out.append(f"{k}: stored {sa} vs now {sb}")
-    return out
 
 
 def make_setup(n_sets: int = 50_000, seed: int = 2023, thresholds=None, order=None, method: str = "random",
@@ -303,7 +246,7 @@ def filter_designs(designs: np.ndarray, setup: SearchSetup, design_ids: Iterable
             alive = alive[ok]
     ids = np.arange(n) if design_ids is None else np.asarray(list(design_ids), dtype=np.int64)
     df = pd.DataFrame({"design_id": ids.astype(np.int64)})
-    for j, col in enumerate(units.DESIGN_COLUMNS):
+    for j, col in enumerate(PARAMETER_NAMES):
         df[col] = d[:, j]
     for name in INDEX_COLUMNS:
         df[name] = values[name]
@@ -316,112 +259,7 @@ def filter_designs(designs: np.ndarray, setup: SearchSetup, design_ids: Iterable
     return df
 
 
-# --------------------------------------------------------------------------- files
-
-def _write_parquet(df: pd.DataFrame, path: Path, metadata: Mapping[bytes, bytes]) -> None:
-    """Write atomically: a temporary file next to ``path``, then :func:`os.replace`."""
-    table = pa.Table.from_pandas(df, preserve_index=False)
-    table = table.replace_schema_metadata({**(table.schema.metadata or {}), **metadata})
-    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
-    try:
-        pq.write_table(table, tmp)
-        with open(tmp, "rb") as fh:
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
-
-
-def _read_parquet(path: Path, what: str) -> tuple[pd.DataFrame, dict]:
-    try:
-        table = pq.read_table(path)
-    except FileNotFoundError:
-        raise CorruptFileError(path, f"{what} not found") from None
-    except (pa.ArrowException, OSError, ValueError) as exc:
-        raise CorruptFileError(path, f"corrupt or unreadable {what} ({type(exc).__name__}: {exc})") from None
-    meta = table.schema.metadata or {}
-    if METADATA_KEY not in meta:
-        raise CorruptFileError(path, f"not a robusthunt {what}: no '{METADATA_KEY.decode()}' metadata")
-    try:
-        info = json.loads(meta[METADATA_KEY])
-        run_info = json.loads(meta[RUN_KEY]) if RUN_KEY in meta else {}
-    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-        raise CorruptFileError(path, f"metadata '{METADATA_KEY.decode()}' is not valid JSON ({exc})") from None
-    df = table.to_pandas()
-    missing = [c for c in COLUMNS if c not in df.columns]
-    if missing:
-        raise CorruptFileError(path, f"{what} lacks column {missing[0]!r}")
-    if isinstance(info, dict) and run_info:
-        info["run"] = run_info
-    return df[list(COLUMNS)], info
-
-
-def load_results(path: str | Path | None = None) -> tuple[pd.DataFrame, dict]:
-    """Read a results file → (results table, configuration dict).
-
-    The configuration is the JSON stored under the ``robusthunt`` metadata key; its
-    ``run`` entry (if present) has the elapsed time and per-stage counts of the run.
-    A missing or corrupt file raises :class:`CorruptFileError` naming it.
-    """
-    path = Path(path) if path is not None else paths.DOE_RESULTS
-    df, info = _read_parquet(path, "results file")
-    if not isinstance(info, dict) or "n_sets" not in info:
-        raise CorruptFileError(path, "metadata 'robusthunt' has no search configuration")
-    return df, info
-
-
-def run_dir_for(out: str | Path) -> Path:
-    """Where the chunks of a run writing ``out`` live: ``<out>.run/``."""
-    out = Path(out)
-    return out.with_name(out.name + ".run")
-
-
-def _chunk_path(run_dir: Path, i: int) -> Path:
-    return run_dir / f"chunk-{i:05d}.parquet"
-
-
-def _read_chunk(path: Path, setup: SearchSetup, start: int, stop: int) -> pd.DataFrame:
-    df, info = _read_parquet(path, "results chunk")
-    if not isinstance(info, dict) or info.get("key") != setup.key():
-        raise CorruptFileError(path, "chunk was written by a different configuration (key "
-                               f"{info.get('key') if isinstance(info, dict) else None!r}, expected {setup.key()!r})")
-    ids = df["design_id"].to_numpy()
-    if len(ids) != stop - start or not np.array_equal(ids, np.arange(start, stop)):
-        raise CorruptFileError(path, f"chunk should hold design_id {start}..{stop - 1}")
-    return df
-
-
-def _check_config_file(run_dir: Path, setup: SearchSetup) -> None:
-    cfg_path = run_dir / "config.json"
-    try:
-        stored = json.loads(cfg_path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise CorruptFileError(cfg_path, "missing: this run directory has no configuration; delete the directory") from None
-    except (OSError, json.JSONDecodeError, UnicodeDecodeError) as exc:
-        raise CorruptFileError(cfg_path, f"corrupt configuration ({exc}); delete the directory to start over") from None
-    diffs = config_differences(stored, setup.config())
-    if diffs:
-        raise ConfigMismatchError(
-            f"{cfg_path}: refusing to resume, the stored run has a different configuration: "
-            + "; ".join(diffs) + f". Rerun with the same options, or delete {run_dir} to start afresh.")
-
-
 # --------------------------------------------------------------------------- running
-
-def stage_counts(df: pd.DataFrame, order: Sequence[str] | None = None) -> pd.DataFrame:
-    """How many designs reached and passed each stage of the filter (in evaluation order)."""
-    order = check_order(order)
-    fails = df["failed_at"].astype(str)
-    reached = len(df)
-    rows = []
-    for name in order:
-        failed = int((fails == name).sum())
-        rows.append({"stage": name, "reached": reached, "passed": reached - failed,
-                     "pass_fraction": (reached - failed) / reached if reached else math.nan})
-        reached -= failed
-    return pd.DataFrame(rows)
-
 
 class _Progress:
     """tqdm bar: designs done, designs/s, ETA, designs that passed each stage so far."""
@@ -501,55 +339,18 @@ def run(n_sets: int = 50_000, seed: int = 2023, out: str | Path | None = None, r
         workers = _positive_int(workers, "workers")
     setup = make_setup(n_sets, seed, thresholds, order, method, early_reject, chunk_size, vehicle=vehicle,
                        settings=settings)
-    config = setup.config()
-    out = Path(out) if out is not None else None
-    run_dir = run_dir_for(out) if out is not None else None
-
-    if out is not None and resume and out.exists() and not (run_dir.exists() and any(run_dir.glob("chunk-*.parquet"))):
-        df, stored = load_results(out)
-        diffs = config_differences(stored, config)
-        if diffs:
-            raise ConfigMismatchError(f"{out}: refusing to resume, the results file has a different configuration: "
-                                      + "; ".join(diffs) + ". Rerun with the same options, or choose another --out.")
-        df.attrs["robusthunt"] = stored
-        df.attrs["robusthunt_reused"] = True  # nothing computed: the file was already complete
-        return df
-
+    files = RunDirectory(out, setup)
+    complete = files.completed(resume)
+    if complete is not None:
+        return complete
+    done = files.open(resume)
     chunks = setup.chunks()
-    done: dict[int, pd.DataFrame] = {}
-    if run_dir is not None:
-        if run_dir.exists() and not run_dir.is_dir():
-            raise DoeError(f"{run_dir}: exists and is not a directory")
-        existing = sorted(run_dir.glob("chunk-*.parquet")) if run_dir.exists() else []
-        if run_dir.exists() and (existing or (run_dir / "config.json").exists()):
-            if not resume:
-                raise DoeError(f"{run_dir}: holds an earlier, unfinished run ({len(existing)} chunks); "
-                               "pass --resume to continue it, or delete the directory to start afresh")
-            _check_config_file(run_dir, setup)
-            for p in existing:
-                try:
-                    i = int(p.stem.split("-")[1])
-                except (IndexError, ValueError):
-                    raise CorruptFileError(p, "unexpected file name in the run directory") from None
-                if i >= len(chunks):
-                    raise CorruptFileError(p, f"chunk number {i} is beyond the {len(chunks)} chunks of this run")
-                done[i] = _read_chunk(p, setup, *chunks[i])
-        run_dir.mkdir(parents=True, exist_ok=True)
-        for tmp in run_dir.glob(".*.tmp-*"):  # half-written files of a killed run (never finished chunks)
-            tmp.unlink()
-        cfg_path = run_dir / "config.json"
-        if not cfg_path.exists():
-            tmp = run_dir / f".config.json.tmp-{os.getpid()}"
-            tmp.write_text(json.dumps(config, indent=1, sort_keys=True), encoding="utf-8")
-            os.replace(tmp, cfg_path)
-
     todo = [i for i in range(len(chunks)) if i not in done]
     bar = _Progress(setup.n_sets, [done[i] for i in sorted(done)], setup.order, progress)
     t0 = time.perf_counter()
 
     def finish(i: int, df: pd.DataFrame) -> None:
-        if run_dir is not None:
-            _write_parquet(df, _chunk_path(run_dir, i), {METADATA_KEY: json.dumps({"key": setup.key(), "chunk": i}).encode()})
+        files.write_chunk(i, df)
         done[i] = df
         bar.update(df)
 
@@ -571,19 +372,8 @@ def run(n_sets: int = 50_000, seed: int = 2023, out: str | Path | None = None, r
     run_info = {"elapsed_s_this_session": round(elapsed, 3), "chunks_computed_this_session": len(todo),
                 "chunks_resumed": len(chunks) - len(todo),
                 "stages": stage_counts(df, setup.order).to_dict(orient="records")}
-    if out is not None:
-        out.parent.mkdir(parents=True, exist_ok=True)
-        _write_parquet(df, out, {METADATA_KEY: json.dumps(config, sort_keys=True).encode(),
-                                 RUN_KEY: json.dumps(run_info).encode()})
-        if not keep_chunks:
-            for p in sorted(run_dir.glob("chunk-*.parquet")):
-                p.unlink()
-            (run_dir / "config.json").unlink(missing_ok=True)
-            try:
-                run_dir.rmdir()
-            except OSError:
-                pass
-    df.attrs["robusthunt"] = {**config, "run": run_info}
+    files.finalise(df, run_info, keep_chunks)
+    df.attrs["robusthunt"] = {**setup.config(), "run": run_info}
     return df
 
 
@@ -617,27 +407,3 @@ def _run_dask(setup: SearchSetup, chunks, todo, finish, scheduler, dask_local: b
             client.close()
         if cluster is not None:
             cluster.close()
-
-
-# --------------------------------------------------------------------------- Section 3.2
-
-def condition_designs(df: pd.DataFrame, condition) -> pd.DataFrame:
-    """The passing designs that also meet one single-index condition of Section 3.2."""
-    passed = df[df["passed"].astype(bool)]
-    return passed[condition.passes(passed[condition.index].to_numpy(float))]
-
-
-def condition_results(df: pd.DataFrame, conditions=None) -> pd.DataFrame:
-    """Counts of the Section 3.2 single-index conditions, from the results (no rerun).
-
-    Each condition (``data/single_index_conditions.csv``: First −0.40 ≤ ζ_low ≤ −0.25,
-    Second std_par ≤ 0.035, Third std_lambda ≤ 0.055) narrows one index among the designs
-    that passed all of Table 1.  The values involved are exact: a passing design never
-    stops early at ``std_par``.  Columns: condition, name, index, min, max, count.
-    """
-    conditions = conditions if conditions is not None else load_conditions()
-    rows = []
-    for c in conditions:
-        rows.append({"condition": c.number, "name": c.name, "index": c.index, "min": c.min, "max": c.max,
-                     "count": len(condition_designs(df, c))})
-    return pd.DataFrame(rows)

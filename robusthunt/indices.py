@@ -21,14 +21,15 @@ import numpy as np
 import pandas as pd
 
 from . import kernels, modes, paths, statespace, units
+from .errors import RobusthuntError
+from .names import INDEX_NAMES
 from .stability import as_designs, kernel_inputs, resolve
 from .thresholds import Thresholds, load_thresholds
 from .vehicle import Vehicle
 
-INDEX_NAMES = ("zeta_low", "zeta_norm", "std_par", "std_lambda")
 
 
-class IndexSettingsError(ValueError):
+class IndexSettingsError(RobusthuntError):
     """A bad index-settings file."""
 
 

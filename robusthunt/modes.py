@@ -28,6 +28,7 @@ import numpy as np
 import scipy.linalg
 
 from . import paths
+from .errors import RobusthuntError
 from .model import GROUPS, Model
 
 
@@ -36,7 +37,7 @@ from .model import GROUPS, Model
 OSCILLATORY_TOL = 1e-8
 
 
-class HuntingRuleError(ValueError):
+class HuntingRuleError(RobusthuntError):
     """A hunting-rule file has a missing or bad value."""
 
 

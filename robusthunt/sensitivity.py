@@ -12,9 +12,9 @@ from pathlib import Path
 
 import pandas as pd
 
-from . import paths, units
-from .indices import INDEX_NAMES, IndexSettings, robust_indices
-from .tables import DataFileError, read_csv
+from . import paths, table3, units
+from .indices import IndexSettings
+from .tables import DataFileError
 from .vehicle import FIELDS, Vehicle, load_vehicle
 
 
@@ -39,10 +39,8 @@ def load_variants(path: str | Path | None = None) -> list[dict]:
 
 
 def table3_mae(vehicle: Vehicle, settings: IndexSettings | None = None) -> pd.Series:
-    """Mean |ours − published| per index over s1–s6 for one vehicle."""
-    paper = read_csv(paths.PAPER_TABLE3, ["set", *units.DESIGN_COLUMNS, *INDEX_NAMES])
-    ours = robust_indices(paper[list(units.DESIGN_COLUMNS)].to_numpy(float), vehicle=vehicle, settings=settings)
-    return (ours[list(INDEX_NAMES)] - paper[list(INDEX_NAMES)]).abs().mean()
+    """Mean |ours − published| [-] per index over s1–s6 for one vehicle (:mod:`robusthunt.table3`)."""
+    return table3.comparison(vehicle, settings)[1]
 
 
 def assumption_sensitivity(vehicle: Vehicle | None = None, variants: list[dict] | None = None,

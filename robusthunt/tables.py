@@ -6,8 +6,10 @@ from pathlib import Path
 
 import pandas as pd
 
+from .errors import RobusthuntError
 
-class DataFileError(ValueError):
+
+class DataFileError(RobusthuntError):
     """A data file is missing, malformed, or has a bad value."""
 
     def __init__(self, path, field: str | None, message: str):

@@ -14,9 +14,9 @@ import numpy as np
 import pandas as pd
 
 from . import paths
+from .names import INDEX_NAMES
 from .tables import DataFileError, number, read_csv
 
-INDEX_NAMES = ("zeta_low", "zeta_norm", "std_par", "std_lambda")
 
 
 @dataclasses.dataclass(frozen=True)

@@ -11,6 +11,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .names import PARAMETER_NAMES, PARAMETER_UNITS
+
 #: unit string -> (dimension, factor to SI)
 UNITS: dict[str, tuple[str, float]] = {
     "-": ("dimensionless", 1.0),
@@ -39,10 +41,10 @@ UNITS: dict[str, tuple[str, float]] = {
     "Hz": ("frequency", 1.0),
 }
 
-#: the six design parameters (Table 2), in the order of every design array
-DESIGN_COLUMNS: tuple[str, ...] = ("kpx", "kpy", "csx", "csy", "kncsx", "kncsy")
+#: the six design parameters (Table 2), in the order of every design array (see robusthunt.names)
+DESIGN_COLUMNS: tuple[str, ...] = PARAMETER_NAMES
 #: the paper's unit of each design column
-DESIGN_UNITS: tuple[str, ...] = ("kN/mm", "kN/mm", "kN s/m", "kN s/m", "kN/mm", "kN/mm")
+DESIGN_UNITS: tuple[str, ...] = PARAMETER_UNITS
 
 
 def normalise_unit(unit: str) -> str:

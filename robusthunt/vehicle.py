@@ -15,9 +15,10 @@ import tomllib
 from pathlib import Path
 
 from . import paths, units
+from .errors import RobusthuntError
 
 
-class VehicleFileError(ValueError):
+class VehicleFileError(RobusthuntError):
     """A vehicle file is missing a field, has a bad value, an unknown key or unit."""
 
     def __init__(self, path, field: str | None, message: str):

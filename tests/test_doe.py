@@ -302,7 +302,7 @@ def test_bad_doe_arguments_exit_2_with_one_line(argv, word, capsys):
 
 
 def test_threshold_parsing_accepts_open_bounds():
-    from robusthunt.cli_search import parse_threshold
+    from robusthunt.cli.search import parse_threshold
     assert parse_threshold("std_par=,0.035") == ("std_par", (-math.inf, 0.035))
     assert parse_threshold("zeta_low=-0.4,") == ("zeta_low", (-0.4, math.inf))
 

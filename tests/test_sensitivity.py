@@ -2,7 +2,7 @@
 import pytest
 
 from robusthunt import sensitivity
-from robusthunt.cli import table3_comparison
+from robusthunt.table3 import comparison as table3_comparison
 from robusthunt.indices import IndexSettings
 
 

@@ -15,16 +15,15 @@ import argparse
 import math
 import sys
 
-
-def _usage_error():
-    from .cli import UsageError
-    return UsageError
+from .. import discrete, doe, paths
+from ..indices import load_index_settings
+from ..names import INDEX_ORDER
+from ..vehicle import load_vehicle
+from .errors import UsageError
 
 
 def parse_threshold(text: str) -> tuple[str, tuple[float, float]]:
     """``name=lo,hi`` (either bound may be empty = unbounded) → (name, (lo, hi))."""
-    UsageError = _usage_error()
-    from .doe import INDEX_ORDER
     if "=" not in text:
         raise UsageError(f"--threshold {text!r}: expected INDEX=MIN,MAX (e.g. zeta_norm=-0.25,-0.15)")
     name, rng = (s.strip() for s in text.split("=", 1))
@@ -72,8 +71,6 @@ def _nonneg(text: str) -> int:
 
 def add_commands(subparsers) -> None:
     """Add ``doe`` and ``stats`` to the ``python -m robusthunt`` subparsers."""
-    from .doe import DEFAULT_CHUNK, INDEX_ORDER, METHODS
-    from . import paths
 
     p = subparsers.add_parser("doe", help="the design search of Section 2.3 (Fig. 2)")
     p.add_argument("--n-sets", type=_positive, default=50_000, help="number of random designs (default 50000)")
@@ -87,8 +84,9 @@ def add_commands(subparsers) -> None:
     p.add_argument("--threshold", action="append", default=[], metavar="INDEX=MIN,MAX",
                    help="override a Table 1 range, e.g. zeta_norm=-0.25,-0.15 (repeatable; empty bound = none)")
     p.add_argument("--order", help=f"evaluation order, comma-separated (default {','.join(INDEX_ORDER)})")
-    p.add_argument("--method", choices=METHODS, default="random", help="sampling: random (paper), lhs, sobol")
-    p.add_argument("--chunk-size", type=_positive, default=DEFAULT_CHUNK, help=f"designs per chunk (default {DEFAULT_CHUNK})")
+    p.add_argument("--method", choices=doe.METHODS, default="random", help="sampling: random (paper), lhs, sobol")
+    p.add_argument("--chunk-size", type=_positive, default=doe.DEFAULT_CHUNK,
+                   help=f"designs per chunk (default {doe.DEFAULT_CHUNK})")
     p.add_argument("--no-early-reject", action="store_true",
                    help="compute the full std_par of every design reaching it (default: exact early rejection)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -104,15 +102,11 @@ def add_commands(subparsers) -> None:
 
 def cmd_doe(args) -> int:
     """Run the search and print the stage and condition counts."""
-    from . import doe
-    UsageError = _usage_error()
     overrides = dict(parse_threshold(t) for t in args.threshold)
     try:
         order = doe.check_order(args.order) if args.order is not None else None
     except doe.DoeError as exc:
         raise UsageError(f"--{exc}") from None
-    from .indices import load_index_settings
-    from .vehicle import load_vehicle
     settings = load_index_settings(args.index_settings) if args.index_settings else None
     vehicle = load_vehicle(args.vehicle) if args.vehicle else None
     df = doe.run(n_sets=args.n_sets, seed=args.seed, out=args.out, resume=args.resume, workers=args.workers,
@@ -133,13 +127,12 @@ def cmd_doe(args) -> int:
 
 def _print_summary(df, cfg, top: int) -> None:
     import pandas as pd
-    from . import discrete, doe
     order = cfg.get("order") or None
     with pd.option_context("display.width", 160, "display.max_columns", 20):
         print("\nStages (Fig. 2, in evaluation order):")
-        print(doe.stage_counts(df, order).to_string(index=False, float_format=lambda x: f"{x:.4f}"))
+        print(discrete.stage_counts(df, order).to_string(index=False, float_format=lambda x: f"{x:.4f}"))
         print("\nSingle-index conditions (Section 3.2) among the passing designs, vs the paper:")
-        cmp = discrete.compare_counts(doe.condition_results(df))
+        cmp = discrete.compare_counts(discrete.condition_results(df))
         cols = ["condition", "name", "index", "min", "max", "our_count", "paper_count", "ratio"]
         print(cmp[cols].to_string(index=False, float_format=lambda x: f"{x:g}"))
         passed = df[df["passed"].astype(bool)]
@@ -151,7 +144,6 @@ def _print_summary(df, cfg, top: int) -> None:
 
 def cmd_stats(args) -> int:
     """Print the statistics of a results file (no computation)."""
-    from . import doe
     df, cfg = doe.load_results(args.results)
     run = cfg.get("run", {})
     print(f"{args.results}: {len(df)} designs (seed {cfg.get('seed')}, method {cfg.get('method')}, "

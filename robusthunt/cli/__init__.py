@@ -1,0 +1,15 @@
+"""``robusthunt …`` / ``python -m robusthunt …``: the command line.
+
+Commands:
+    evaluate   the four robust indices (Table 1) and critical speeds of one design
+               (``--set s1`` from Table 3, or ``--kpx … --kncsy …``), or the whole
+               Table 3 comparison (``--table3``) (:mod:`.evaluate`)
+    doe, stats the design search and its statistics (:mod:`.search`)
+
+The parser and the error handling are in :mod:`.main`: the package's own errors give a
+one-line message and exit code 2 (``--debug``: the traceback).
+"""
+from .errors import Parser, UsageError
+from .main import build_parser, main
+
+__all__ = ["main", "build_parser", "Parser", "UsageError"]

@@ -1,0 +1,110 @@
+"""``python -m robusthunt evaluate``: the indices and critical speeds of one design, or the
+Table 3 comparison (``--table3``)."""
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+
+from .. import table3
+from ..names import PARAMETER_NAMES, PARAMETER_UNITS
+from .errors import UsageError
+
+CONICITIES = (0.05, 0.17, 0.30)  # Appendix Table 1: the conicities of the model
+
+
+def evaluate_design(design, vehicle=None) -> dict:
+    """Indices [-] and critical speeds [km/h] of one design (paper units) as plain data."""
+    from .. import critical_speed, robust_indices
+    idx = robust_indices(design, vehicle=vehicle).iloc[0].to_dict()
+    crit = {}
+    for lam in CONICITIES:
+        crit[f"{lam:.2f}"] = {
+            "hunting_kmh": float(critical_speed(design, lam, vehicle=vehicle)),
+            "any_mode_kmh": float(critical_speed(design, lam, vehicle=vehicle, mode="any")),
+        }
+    return {"design": dict(zip(PARAMETER_NAMES, map(float, design))),
+            "units": dict(zip(PARAMETER_NAMES, PARAMETER_UNITS)),
+            "indices": {k: float(v) for k, v in idx.items()},
+            "critical_speed": crit}
+
+
+def clean(obj):
+    """Plain JSON data: non-finite floats (an infinite critical speed: stable up to the
+    scanned maximum; NaN: undefined) become null."""
+    if isinstance(obj, dict):
+        return {k: clean(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [clean(v) for v in obj]
+    if isinstance(obj, (float, np.floating)):
+        return float(obj) if math.isfinite(obj) else None
+    return obj
+
+
+def print_table3(vehicle, as_json: bool) -> None:
+    """The Table 3 comparison: published (paper) vs ours, difference, MAE per index."""
+    frame, mae = table3.comparison(vehicle)
+    if as_json:
+        rows = frame.rename(columns={"published": "paper"})[["set", "index", "paper", "ours", "difference"]]
+        print(json.dumps(clean({"rows": rows.to_dict(orient="records"), "mae": mae.to_dict()}), allow_nan=False))
+        return
+    import pandas as pd
+    wide = table3.wide(frame).rename(columns={"published": "paper"}, level=1)
+    with pd.option_context("display.width", 200, "display.max_columns", 20):
+        print("Table 3: published (paper) vs computed (ours); difference = ours - paper")
+        print(wide.round(3).to_string())
+        print("\nMean absolute difference per index:")
+        print(mae.round(4).to_string())
+
+
+def design_from_args(args) -> np.ndarray:
+    """The design of ``--set`` or of the six parameter options (paper units)."""
+    given = [getattr(args, c) for c in PARAMETER_NAMES]
+    if args.set:
+        if any(g is not None for g in given):
+            raise UsageError("give either --set or the six parameters, not both")
+        published = table3.load_published()
+        design = table3.design_of(args.set, published)
+        if design is None:
+            raise UsageError(f"--set: unknown set {args.set!r}; known: {', '.join(published['set'])}")
+        return design
+    missing = [c for c, g in zip(PARAMETER_NAMES, given) if g is None]
+    if missing:
+        raise UsageError(f"missing --{missing[0]} (give --set NAME, or all of --kpx --kpy --csx --csy --kncsx --kncsy)")
+    for c, g in zip(PARAMETER_NAMES, given):
+        if not (math.isfinite(g) and g > 0):
+            raise UsageError(f"--{c}: must be a positive number, got {g}")
+    return np.array(given, float)
+
+
+def cmd_evaluate(args) -> int:
+    """Run ``evaluate``."""
+    from ..vehicle import load_vehicle
+    vehicle = load_vehicle(args.vehicle) if args.vehicle else None
+    if args.table3:
+        print_table3(vehicle, args.json)
+        return 0
+    out = evaluate_design(design_from_args(args), vehicle)
+    if args.json:
+        print(json.dumps(clean(out), allow_nan=False))
+        return 0
+    print("design: " + ", ".join(f"{k}={v:g} {u}" for (k, v), u in zip(out["design"].items(), PARAMETER_UNITS)))
+    for k, v in out["indices"].items():
+        print(f"  {k:<11} {v: .4f}")
+    for lam, c in out["critical_speed"].items():
+        print(f"  critical speed at conicity {lam}: hunting {c['hunting_kmh']:.1f} km/h, "
+              f"any mode {c['any_mode_kmh']:.1f} km/h")
+    return 0
+
+
+def add_commands(subparsers) -> None:
+    """Add ``evaluate`` to the ``python -m robusthunt`` subparsers."""
+    ev = subparsers.add_parser("evaluate", help="indices and critical speeds of one design, or the Table 3 comparison")
+    ev.add_argument("--set", help="a typical set of Table 3 (s1..s6)")
+    for c, u in zip(PARAMETER_NAMES, PARAMETER_UNITS):
+        ev.add_argument(f"--{c}", type=float, help=f"{c} [{u}]")
+    ev.add_argument("--table3", action="store_true", help="compare s1-s6 with the published Table 3")
+    ev.add_argument("--vehicle", help="vehicle file (default data/vehicle.toml)")
+    ev.add_argument("--json", action="store_true", help="print JSON")
+    ev.set_defaults(func=cmd_evaluate)

@@ -1,0 +1,44 @@
+"""The parser of ``python -m robusthunt …`` and how errors are reported.
+
+Bad command lines (:class:`UsageError`) and the package's own errors
+(:class:`robusthunt.errors.RobusthuntError`: bad data files, bad arguments, a refused
+resume) print one line, ``robusthunt: error: …``, and exit with code 2.  Any other
+exception is a bug and shows its traceback; ``--debug`` shows the traceback of every
+error.
+"""
+from __future__ import annotations
+
+import sys
+
+from ..errors import RobusthuntError
+from . import evaluate, search
+from .errors import Parser, UsageError
+
+
+def build_parser() -> Parser:
+    """The parser of every command: evaluate, doe, stats."""
+    parser = Parser(prog="python -m robusthunt", description="Robust hunting stability of high-speed trains.")
+    parser.add_argument("--debug", action="store_true", help="show the traceback of an error")
+    sub = parser.add_subparsers(dest="command", parser_class=Parser)
+    evaluate.add_commands(sub)
+    search.add_commands(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run one command → exit code (0 success, 2 error, 130 interrupted)."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    debug = "--debug" in argv
+    try:
+        args = build_parser().parse_args(argv)
+        if not getattr(args, "func", None):
+            raise UsageError("choose a command: evaluate, doe, stats (see --help)")
+        return args.func(args)
+    except RobusthuntError as exc:
+        if debug:
+            raise
+        print(f"robusthunt: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("robusthunt: interrupted", file=sys.stderr)
+        return 130

@@ -1,0 +1,295 @@
+"""Notebook parameters: what each notebook accepts, their validation and conversion.
+
+Every notebook in ``notebooks/`` has a papermill ``parameters`` cell; its first cells
+call :func:`check_parameters`, which rejects unknown names, wrong types, values outside
+an index's meaningful range and upside-down ranges with a :class:`ParameterError` that
+names the parameter and says what to change.  :class:`OutputFolders` says where a
+notebook writes.
+"""
+from __future__ import annotations
+
+import dataclasses
+import difflib
+import math
+import re
+from pathlib import Path
+from typing import Any, Iterable, Mapping, Sequence
+
+import numpy as np
+import pandas as pd
+
+from .. import paths
+from ..errors import RobusthuntError
+from ..names import INDEX_NAMES, PARAMETER_NAMES, PARAMETER_UNITS
+from ..thresholds import SingleIndexCondition, Thresholds, load_conditions, load_thresholds
+
+PAPER_N_SETS = 50_000
+DEFAULT_SEED = 2023
+QUICK_N_SETS = 600
+
+#: the range in which a bound of each index means something: ζ = Re(s)/|s| lies in
+#: [-1, 1]; a standard deviation is >= 0 (and a std of values in [-1, 1] is <= 1)
+MEANINGFUL_RANGE = {"zeta_low": (-1.0, 1.0), "zeta_norm": (-1.0, 1.0), "std_par": (0.0, 1.0),
+                    "std_lambda": (0.0, 1.0)}
+
+
+class ParameterError(RobusthuntError):
+    """A bad notebook parameter; the message names it and says what is allowed."""
+
+
+#: threshold parameter -> (index, bound) of Table 1
+THRESHOLD_PARAMETERS = {"zeta_low_min": ("zeta_low", "min"), "zeta_low_max": ("zeta_low", "max"),
+                        "zeta_norm_min": ("zeta_norm", "min"), "zeta_norm_max": ("zeta_norm", "max"),
+                        "std_par_max": ("std_par", "max"), "std_lambda_max": ("std_lambda", "max")}
+#: condition parameter -> (condition number, bound) of Section 3.2
+CONDITION_PARAMETERS = {"cond1_zeta_low_min": (1, "min"), "cond1_zeta_low_max": (1, "max"),
+                        "cond2_std_par_max": (2, "max"), "cond3_std_lambda_max": (3, "max")}
+
+_SEARCH = {**{k: "optional_float" for k in THRESHOLD_PARAMETERS},
+           "n_sets": "optional_positive_int", "quick_n_sets": "positive_int", "seed": "nonnegative_int",
+           "method": "method", "results_dir": "path", "workers": "optional_positive_int", "progress": "bool"}
+_COMMON = {"quick": "bool", "output_dir": "path"}
+_LOCI = {"locus_conicity": "positive_float", "locus_speed_min_kmh": "positive_float",
+         "locus_speed_max_kmh": "positive_float", "locus_n_speeds": "count",
+         "locus_speed_kmh": "positive_float", "locus_conicity_min": "positive_float",
+         "locus_conicity_max": "positive_float", "locus_n_conicities": "count",
+         "map_speed_min_kmh": "positive_float", "map_speed_max_kmh": "positive_float", "map_n_speeds": "count",
+         "map_conicity_min": "positive_float", "map_conicity_max": "positive_float", "map_n_conicities": "count",
+         "critical_conicities": "positive_floats", "f_max_hz": "positive_float"}
+
+#: the parameters of each notebook (name -> kind); the notebooks' ``parameters`` cells
+#: hold exactly these names (tests/test_notebooks.py checks it).
+PARAMETERS: dict[str, dict[str, str]] = {
+    "01_vehicle_model": {**_COMMON, "nominal_design": "optional_design", "nominal_speed_kmh": "positive_float",
+                         "nominal_conicity": "positive_float"},
+    "02_design_process": {**_COMMON, **_SEARCH},
+    "03_matching_rules": {**_COMMON, **_SEARCH, **{k: "optional_float" for k in CONDITION_PARAMETERS}},
+    "04_stability_analysis": {**_COMMON, **{k: "optional_float" for k in THRESHOLD_PARAMETERS}, **_LOCI},
+}
+
+
+def _is_number(x) -> bool:
+    return isinstance(x, (int, float, np.integer, np.floating)) and not isinstance(x, bool)
+
+
+def _as_bool(name: str, x) -> bool:
+    if isinstance(x, (bool, np.bool_)):
+        return bool(x)
+    if isinstance(x, str) and x.strip().lower() in ("true", "false", "1", "0", "yes", "no"):
+        return x.strip().lower() in ("true", "1", "yes")
+    if _is_number(x) and x in (0, 1):
+        return bool(x)
+    raise ParameterError(f"parameter '{name}' must be True or False, got {x!r}")
+
+
+def _as_int(name: str, x, lo: int) -> int:
+    if _is_number(x) and float(x).is_integer():
+        x = int(x)
+    elif isinstance(x, str):
+        try:
+            x = int(x.replace("_", "").replace(",", ""))
+        except ValueError:
+            pass
+    if not isinstance(x, int) or isinstance(x, bool) or x < lo:
+        raise ParameterError(f"parameter '{name}' must be an integer >= {lo}, got {x!r}")
+    return x
+
+
+def _as_float(name: str, x, positive: bool = False) -> float:
+    if isinstance(x, str):
+        try:
+            x = float(x)
+        except ValueError:
+            pass
+    if not _is_number(x) or not math.isfinite(float(x)) or (positive and float(x) <= 0):
+        raise ParameterError(f"parameter '{name}' must be a finite number{' > 0' if positive else ''}, got {x!r}")
+    return float(x)
+
+
+def _convert(name: str, kind: str, x):
+    if kind == "bool":
+        return _as_bool(name, x)
+    if kind == "path":
+        if x is None:
+            return None
+        if not isinstance(x, (str, Path)) or not str(x).strip():
+            raise ParameterError(f"parameter '{name}' must be a folder path (a string) or None, got {x!r}")
+        return Path(x)
+    if kind == "method":
+        if x not in ("random", "lhs", "sobol"):
+            raise ParameterError(f"parameter '{name}' must be 'random', 'lhs' or 'sobol', got {x!r}")
+        return x
+    if kind.startswith("optional_") and x is None:
+        return None
+    base = kind.removeprefix("optional_")
+    if base == "float":
+        return _as_float(name, x)
+    if base == "positive_float":
+        return _as_float(name, x, positive=True)
+    if base in ("positive_int", "count"):
+        return _as_int(name, x, 2 if base == "count" else 1)
+    if base == "nonnegative_int":
+        return _as_int(name, x, 0)
+    if base == "positive_floats":
+        if isinstance(x, str):
+            x = [s for s in re.split(r"[,\s]+", x.strip("[]() ")) if s]
+        if not isinstance(x, (list, tuple)) or not x:
+            raise ParameterError(f"parameter '{name}' must be a non-empty list of numbers > 0, got {x!r}")
+        return [_as_float(f"{name}[{i}]", v, positive=True) for i, v in enumerate(x)]
+    if base == "design":
+        if isinstance(x, str):
+            x = [s for s in re.split(r"[,\s]+", x.strip("[]() ")) if s]
+        if not isinstance(x, (list, tuple)) or len(x) != 6:
+            raise ParameterError(f"parameter '{name}' must be 6 numbers {PARAMETER_NAMES} "
+                                 f"in {PARAMETER_UNITS}, or None, got {x!r}")
+        return [_as_float(f"{name}[{c}]", v, positive=True) for c, v in zip(PARAMETER_NAMES, x)]
+    raise AssertionError(f"unknown parameter kind {kind!r}")  # pragma: no cover
+
+
+def check_parameters(namespace: Mapping[str, Any], notebook: str, before: Iterable[str] = ()) -> dict[str, Any]:
+    """Validate a notebook's parameters → dict of converted values.
+
+    Args:
+        namespace: the notebook's ``globals()`` after the parameters (and papermill's
+            injected parameters) ran.
+        notebook: notebook name (a key of :data:`PARAMETERS`).
+        before: names defined before the parameters cell; any other new name that is not
+            a parameter of this notebook was injected by mistake (a typo, or a parameter of
+            another notebook) and is rejected.  Names starting with ``_`` are ignored
+            (IPython's own).
+
+    Raises :class:`ParameterError` for an unknown name, a missing parameter, a value of
+    the wrong type, or a range with min > max (after the defaults of ``data/`` are
+    filled in, see :func:`search_thresholds` and :func:`condition_list`).
+    """
+    spec = PARAMETERS[notebook]
+    before = set(before)
+    unknown = sorted(n for n in namespace if n not in before and n not in spec and not n.startswith("_"))
+    if unknown:
+        hints = []
+        for n in unknown:
+            close = difflib.get_close_matches(n, list(spec), n=1)
+            hints.append(f"'{n}'" + (f" (did you mean '{close[0]}'?)" if close else ""))
+        raise ParameterError(f"unknown parameter {', '.join(hints)} for notebook {notebook}; "
+                             f"its parameters are: {', '.join(spec)}")
+    missing = [n for n in spec if n not in namespace]
+    if missing:
+        raise ParameterError(f"notebook {notebook}: parameter {missing[0]!r} is not defined in its parameters cell")
+    out = {n: _convert(n, kind, namespace[n]) for n, kind in spec.items()}
+    if any(k in out for k in THRESHOLD_PARAMETERS):
+        search_thresholds(out)
+    if any(k in out for k in CONDITION_PARAMETERS):
+        condition_list(out)
+    for lo, hi in (("locus_speed_min_kmh", "locus_speed_max_kmh"), ("locus_conicity_min", "locus_conicity_max"),
+                   ("map_speed_min_kmh", "map_speed_max_kmh"), ("map_conicity_min", "map_conicity_max")):
+        if lo in out and out[lo] >= out[hi]:
+            raise ParameterError(f"parameters '{lo}' ({out[lo]}) must be below '{hi}' ({out[hi]})")
+    return out
+
+
+def _bounds(params: Mapping[str, Any], index: str, lo: float, hi: float,
+            bound_of: Mapping[str, str]) -> tuple[float, float]:
+    """(min, max) of one index with the given parameters applied (``None`` keeps ``lo``/``hi``).
+
+    ``bound_of`` maps each parameter that sets a bound of this index to "min" or "max".
+    A bound outside the index's :data:`MEANINGFUL_RANGE` is refused, naming the parameter.
+    """
+    allowed_lo, allowed_hi = MEANINGFUL_RANGE[index]
+    for pname, bound in bound_of.items():
+        if params.get(pname) is None:
+            continue
+        value = float(params[pname])
+        if not allowed_lo <= value <= allowed_hi:
+            raise ParameterError(f"parameter '{pname}' ({value}) is outside the meaningful range of {index}: "
+                                 f"[{allowed_lo:g}, {allowed_hi:g}]")
+        if bound == "min":
+            lo = value
+        else:
+            hi = value
+    return lo, hi
+
+
+def search_thresholds(params: Mapping[str, Any], base: Thresholds | None = None) -> Thresholds:
+    """Table 1 (``data/thresholds.csv``) with the notebook's threshold parameters applied.
+
+    A parameter left ``None`` keeps the value of ``data/``.  Raises
+    :class:`ParameterError` if a bound lies outside the index's meaningful range
+    (:data:`MEANINGFUL_RANGE`) or a resulting range has min > max.
+    """
+    base = base if base is not None else load_thresholds()
+    ranges = {}
+    for idx in INDEX_NAMES:
+        bound_of = {p: bound for p, (i, bound) in THRESHOLD_PARAMETERS.items() if i == idx}
+        lo, hi = _bounds(params, idx, base[idx].min, base[idx].max, bound_of)
+        if lo > hi:
+            raise ParameterError(f"threshold range of {idx} is upside down: min {lo} > max {hi} "
+                                 f"(parameters {', '.join(bound_of)}; data/thresholds.csv gives "
+                                 f"[{base[idx].min}, {base[idx].max}])")
+        if (lo, hi) != (base[idx].min, base[idx].max):
+            ranges[idx] = (lo, hi)
+    return base.override(ranges) if ranges else base
+
+
+def condition_list(params: Mapping[str, Any],
+                   base: Sequence[SingleIndexCondition] | None = None) -> list[SingleIndexCondition]:
+    """The Section 3.2 conditions (``data/single_index_conditions.csv``) with the
+    notebook's ``cond*`` parameters applied (``None`` keeps the value of ``data/``).
+
+    Raises :class:`ParameterError` as :func:`search_thresholds` does."""
+    base = list(base) if base is not None else load_conditions()
+    out = []
+    for c in base:
+        bound_of = {p: bound for p, (num, bound) in CONDITION_PARAMETERS.items() if num == c.number}
+        lo, hi = _bounds(params, c.index, c.min, c.max, bound_of)
+        if lo > hi:
+            raise ParameterError(f"{c.name} ({c.index}) range is upside down: min {lo} > max {hi} "
+                                 f"(parameters cond{c.number}_*)")
+        out.append(dataclasses.replace(c, min=lo, max=hi))
+    return out
+
+
+def effective_n_sets(params: Mapping[str, Any]) -> int:
+    """``n_sets``, or when it is None: :data:`PAPER_N_SETS` (or ``quick_n_sets`` if quick)."""
+    if params.get("n_sets") is not None:
+        return int(params["n_sets"])
+    return int(params["quick_n_sets"]) if params.get("quick") else PAPER_N_SETS
+
+
+def parameter_table(params: Mapping[str, Any]) -> pd.DataFrame:
+    """The validated parameters as a two-column table (for the notebooks)."""
+    return pd.DataFrame({"parameter": list(params), "value": [str(v) for v in params.values()]})
+
+
+@dataclasses.dataclass(frozen=True)
+class OutputFolders:
+    """Where a notebook writes: ``<root>/figures``, ``<root>/tables``, ``<root>/generated``.
+
+    ``root`` None means ``paper/``; a relative path is taken from the current directory.
+    """
+
+    root: Path
+
+    def __init__(self, root: str | Path | None = None):
+        object.__setattr__(self, "root", Path(root).resolve() if root is not None else paths.PAPER)
+        for sub in (self.figures, self.tables, self.generated):
+            sub.mkdir(parents=True, exist_ok=True)
+
+    @property
+    def figures(self) -> Path:
+        return self.root / "figures"
+
+    @property
+    def tables(self) -> Path:
+        return self.root / "tables"
+
+    @property
+    def generated(self) -> Path:
+        return self.root / "generated"
+
+    def check(self, files: Iterable[str]) -> list[Path]:
+        """Raise if any expected output file (relative to ``root``) is missing or empty."""
+        bad = [f for f in files if not (self.root / f).is_file() or (self.root / f).stat().st_size == 0]
+        if bad:
+            raise RuntimeError(f"outputs missing or empty under {self.root}: {', '.join(bad)}")
+        return [self.root / f for f in files]
+

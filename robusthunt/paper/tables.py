@@ -1,0 +1,223 @@
+"""The LaTeX tables of the paper and of the reproduction report, from computed data.
+
+Tables 1-3, Appendix Table 1 with the assumed values, the modes of the nominal design,
+the stages of the search, the polylines, the critical speeds, and the reproduction
+report (Table 3 values, condition counts, matching rules, sensitivity).  Each function
+returns the LaTeX text; :func:`robusthunt.paper.latex.write_tex` writes it.
+"""
+from __future__ import annotations
+
+import math
+from typing import Mapping, Sequence
+
+import numpy as np
+import pandas as pd
+
+from .. import paths
+from ..names import INDEX_NAMES, INDEX_TEX, LEVELS, PARAMETER_NAMES, PARAMETER_TEX, UNIT_TEX
+from ..thresholds import Thresholds
+from .latex import fmt, latex_table, tex_escape, threshold_text
+from .verdicts import verdict_tex
+
+def stages_tex(stages: pd.DataFrame, thresholds: Thresholds) -> str:
+    """The sequential filter of Fig. 2: designs reaching and passing each stage."""
+    rows = [[INDEX_TEX[r["stage"]], threshold_text(thresholds[r["stage"]].min, thresholds[r["stage"]].max),
+             fmt(int(r["reached"])), fmt(int(r["passed"])), fmt(100 * r["pass_fraction"], 1)]
+            for _, r in stages.iterrows()]
+    return latex_table(["Stage (in order)", "Threshold", "Reached", "Passed", r"Passed (\%)"], rows, "llrrr",
+                       caption="The sequential filter of the design search (Fig. 2): designs that reached and "
+                       "passed each index, in the order they were computed.", label="tab:stages")
+
+
+def table1_tex(thresholds: Thresholds, paper: Thresholds | None = None) -> str:
+    """Table 1: the indices, their speed and conicity, and the thresholds used.
+
+    If ``paper`` (the thresholds of ``data/``) is given and differs, it is shown beside.
+    """
+    rows = []
+    differs = paper is not None and any((thresholds[i].min, thresholds[i].max) != (paper[i].min, paper[i].max)
+                                        for i in INDEX_NAMES)
+    for i in INDEX_NAMES:
+        c = thresholds[i]
+        row = [INDEX_TEX[i], fmt(c.speed_kmh, 0), fmt(c.conicity, 2), threshold_text(c.min, c.max)]
+        if differs:
+            row.append(threshold_text(paper[i].min, paper[i].max))
+        row.append(tex_escape(c.description))
+        rows.append(row)
+    head = ["Index", r"$v$ (km/h)", r"$\lambda_e$", "Threshold"] + (["Paper"] if differs else []) + ["Description"]
+    return latex_table(head, rows, "lrrl" + ("l" if differs else "") + "l",
+                       caption="Robust stability indices, their calculation conditions and thresholds (Table 1).",
+                       label="tab:indices")
+
+
+def table2_tex(space) -> str:
+    """Table 2: the five intervals of each design parameter."""
+    head = ["$N$"] + [f"{PARAMETER_TEX[n]} ({UNIT_TEX.get(u, u)})" for n, u in zip(space.names, space.units)]
+    rows = []
+    for k in range(5):
+        rows.append([f"{k + 1} ({LEVELS[k]})"]
+                    + [f"{space.edges[p, k]:g}--{space.edges[p, k + 1]:g}" for p in range(6)])
+    return latex_table(head, rows, "lrrrrrr", caption="Calculation range and discrete intervals of the six "
+                       "suspension parameters (Table 2).", label="tab:space", size=r"\footnotesize")
+
+
+def appendix_table_tex(paper_rows: Sequence[Mapping], assumed_rows: Sequence[Mapping]) -> str:
+    """Appendix Table 1 (the printed vehicle values) followed by every assumed value."""
+    rows = []
+    for r in paper_rows:
+        rows.append([tex_escape(r["name"]), f"{r['value']:g}", tex_escape(r["unit"]), tex_escape(r.get("definition", "")),
+                     "paper"])
+    n_paper = len(rows)
+    for r in assumed_rows:
+        rows.append([tex_escape(r["name"]), f"{r['value']:g}", tex_escape(r["unit"]),
+                     tex_escape(r.get("reason", "")) + r" \emph{Source:} " + tex_escape(r.get("source", "")),
+                     r"\textbf{assumed}"])
+    return latex_table(["Field", "Value", "Unit", "Definition / reason", "Origin"], rows,
+                       r"l r l p{0.56\linewidth} l", caption="Vehicle model parameters: Appendix Table 1 of the "
+                       "paper as printed, then every value we had to assume (data/vehicle.toml).",
+                       label="tab:vehicle", long=True, size=r"\footnotesize", midrules_after=[n_paper - 1])
+
+
+def table3_tex(published: pd.DataFrame, ours: pd.DataFrame) -> str:
+    """Table 3: the six typical sets, the published indices and ours (same parameters)."""
+    head1 = [r"\multicolumn{7}{c}{Parameters (kN/mm, kN\,s/m)}"] + [
+        rf"\multicolumn{{2}}{{c}}{{{INDEX_TEX[i]}}}" for i in INDEX_NAMES]
+    head2 = ["Set"] + [PARAMETER_TEX[c] for c in PARAMETER_NAMES] + ["paper", "ours"] * 4
+    rows = []
+    for i, s in enumerate(published["set"]):
+        r = [rf"$s_{{{str(s).lstrip('s')}}}$"] + [f"{published[c].iloc[i]:g}" for c in PARAMETER_NAMES]
+        for idx in INDEX_NAMES:
+            r += [fmt(published[idx].iloc[i], 2), fmt(ours[idx].iloc[i], 3)]
+        rows.append(r)
+    return latex_table([head1, head2], rows, "l" + "r" * 6 + "rr" * 4,
+                       caption="Typical parameter sets $s_1$--$s_6$ and their robust stability indices: the "
+                       "published values (paper) and ours, computed for the same parameters (Table 3).",
+                       label="tab:sets", size=r"\scriptsize")
+
+
+def table3_report_tex(frame: pd.DataFrame) -> str:
+    """Reproduction report, part 1: the 24 values of Table 3 with difference and verdict."""
+    rows = []
+    for _, r in frame.iterrows():
+        rows.append([rf"$s_{{{str(r['set']).lstrip('s')}}}$", INDEX_TEX[r["index"]], fmt(r["published"], 2),
+                     fmt(r["ours"], 3), fmt(r["difference"], 3, signed=True), fmt(r["tolerance"], 2),
+                     verdict_tex(r["verdict"])])
+    return latex_table(["Set", "Index", "Published", "Ours", "Difference", "Tolerance", "Verdict"], rows, "llrrrrl",
+                       caption="Reproduction of the 24 index values of Table 3.", label="tab:repro-table3",
+                       long=True, size=r"\footnotesize", midrules_after=range(3, len(rows), 4))
+
+
+def counts_report_tex(rows: Sequence[Mapping]) -> str:
+    """Reproduction report, part 2: condition counts (keys: name, published, ours, n_sets,
+    scaled, ratio, verdict)."""
+    body = []
+    for r in rows:
+        body.append([tex_escape(r["name"]), fmt(int(r["published"])), f"{fmt(int(r['ours']))} of {fmt(int(r['n_sets']))}",
+                     fmt(r["scaled"], 1), fmt(r["ratio"], 2), verdict_tex(r["verdict"])])
+    return latex_table(["Condition", r"Published (of 50\,000)", "Ours", r"Ours per 50\,000", "Ratio", "Verdict"], body,
+                       "lrrrrl", caption="Passing designs of the three single-index conditions (Sections 3.3--3.5).",
+                       label="tab:repro-counts")
+
+
+def rules_report_tex(rules: Sequence, caption: str, label: str) -> str:
+    """Reproduction report, part 3: matching rules, paper's statement vs our evidence."""
+    body = [[r.where, r.statement, r.evidence, verdict_tex(r.verdict)] for r in rules]
+    return latex_table(["Where", "Paper states", "Our data", "Verdict"], body,
+                       r"p{0.09\linewidth} p{0.33\linewidth} p{0.37\linewidth} l", caption=caption, label=label,
+                       long=True, size=r"\footnotesize")
+
+# =============================================================================== model tables
+def modes_frame(m) -> pd.DataFrame:
+    """A :class:`robusthunt.modes.Modes` as a table: freq_hz, zeta, real, imag, shares, hunting."""
+    from ..model import GROUPS
+    df = pd.DataFrame({"freq_hz": m.freq_hz, "zeta": m.zeta, "real": m.s.real, "imag": m.s.imag})
+    for j, g in enumerate(GROUPS):
+        df[f"share_{g}"] = m.shares[:, j]
+    df["hunting"] = np.arange(len(df)) == m.hunting
+    return df
+
+
+def modes_tex(table: pd.DataFrame, design, speed_kmh: float, conicity: float) -> str:
+    """The modes of one design with their kinetic-energy shares (notebook 01)."""
+    rows = []
+    for _, r in table.iterrows():
+        rows.append([fmt(r["freq_hz"], 2), fmt(r["zeta"], 3), fmt(r["share_wheelset"], 2), fmt(r["share_frame"], 2),
+                     fmt(r["share_carbody"], 2), r"\textbf{hunting}" if r["hunting"] else ""])
+    d = ", ".join(f"{x:g}" for x in design)
+    return latex_table(["$f$ (Hz)", r"$\zeta$", "wheelsets", "frames", "carbody", ""], rows, "rrrrrl",
+                       caption=rf"Oscillatory modes below 30\,Hz of the nominal design ({d}) at "
+                       rf"{fmt(speed_kmh, 0)}\,km/h and $\lambda_e$ = {fmt(conicity, 2)}: damped frequency, $\zeta$, "
+                       "and the kinetic-energy share of each body group.", label="tab:modes", size=r"\footnotesize")
+
+
+def model_assumptions_tex() -> str:
+    """Every modelling choice that is not in the paper, besides the vehicle's [assumed]
+    values: how printed values are used, the hunting-mode rule, the index settings."""
+    import tomllib
+
+    from ..indices import load_index_settings
+    from ..modes import load_hunting_rule
+    notes = tomllib.loads(paths.VEHICLE.read_text(encoding="utf-8")).get("notes", {})
+    rule = load_hunting_rule()
+    st = load_index_settings()
+    rows = [[tex_escape(f"vehicle note: {k}"), tex_escape(v)] for k, v in notes.items()]
+    rows += [
+        ["hunting-mode rule", rf"Among oscillatory modes with {fmt(rule.f_min_hz, 1)}\,Hz $\leq f \leq$ "
+         rf"{fmt(rule.f_max_hz, 1)}\,Hz whose wheelset kinetic-energy share is $\geq$ {fmt(rule.min_wheelset_share, 2)}, "
+         r"the hunting mode is the least damped one (largest $\zeta$); none: $\zeta$ undefined (data/hunting\_rule.toml)."],
+        [r"$\mathrm{std}(\zeta_{par})$", rf"{st.n_par} perturbed designs, each of the six parameters times an independent factor "
+         rf"U({fmt(1 - st.relative_range, 2)}, {fmt(1 + st.relative_range, 2)}); the same factors (seed {st.seed}) for every "
+         rf"design; ddof = {st.ddof_par}."],
+        [r"$\mathrm{std}(\zeta_\lambda)$", rf"{st.n_conicities} evenly spaced conicities {fmt(st.conicity_min, 2)}--"
+         rf"{fmt(st.conicity_max, 2)} at the speed of Table 1; ddof = {st.ddof_lambda}."],
+        ["Fig. 11 conicity", r"The paper does not state the conicity of the speed root loci; we use the normal "
+         r"conicity of Table 1 (notebook 04, parameter locus\_conicity)."],
+        ["Fig. 13 ranges", r"The paper does not state the speed and conicity ranges of its contour maps; notebook 04's "
+         r"parameters map\_* set them."],
+        ["typical sets", r"$s_1$--$s_6$ are the published parameter values of Table 3, not designs of our own search."],
+    ]
+    return latex_table(["Item", "Assumption"], rows, r"p{0.2\linewidth} p{0.74\linewidth}",
+                       caption="Modelling and analysis choices the paper leaves open.", label="tab:assumptions",
+                       long=True, size=r"\footnotesize")
+
+
+def polylines_tex(poly: pd.DataFrame, top: int = 10) -> str:
+    """The most frequent discrete polylines of the passing designs (Fig. 3b)."""
+    head = ["Rank"] + [PARAMETER_TEX[c] for c in PARAMETER_NAMES] + ["Count", r"Share (\%)"]
+    rows = [[str(i + 1)] + [str(int(r[c])) for c in PARAMETER_NAMES] + [fmt(int(r["count"])), fmt(100 * r["share"], 1)]
+            for i, (_, r) in enumerate(poly.head(top).iterrows())]
+    if not rows:
+        rows = [["--"] + ["--"] * 6 + ["0", "--"]]
+    return latex_table(head, rows, "r" + "c" * 6 + "rr",
+                       caption=f"The {min(top, len(poly))} most frequent discrete polylines (interval numbers 1--5 of "
+                       f"Table 2) among the passing designs; {len(poly)} distinct polylines in all.",
+                       label="tab:polylines", size=r"\footnotesize")
+
+
+def critical_speeds_tex(crit: pd.DataFrame) -> str:
+    """Critical speeds [km/h] of the typical sets: columns (conicity, 'hunting'|'any')."""
+    lams = sorted({c[0] for c in crit.columns})
+    head1 = [""] + [rf"\multicolumn{{2}}{{c}}{{$\lambda_e$ = {fmt(l, 2)}}}" for l in lams]
+    head2 = ["Set"] + ["hunting", "any mode"] * len(lams)
+
+    def cell(x):
+        return r"$>$\,800" if math.isinf(x) else fmt(x, 0)
+
+    rows = [[rf"$s_{{{str(s).lstrip('s')}}}$"] + [cell(crit.loc[s, (l, m)]) for l in lams for m in ("hunting", "any")]
+            for s in crit.index]
+    return latex_table([head1, head2], rows, "l" + "rr" * len(lams),
+                       caption=r"Linear critical speeds (km/h) of the typical sets: the lowest speed at which the "
+                       r"hunting mode, or any mode, becomes unstable (scanned 20--800\,km/h).",
+                       label="tab:critical", size=r"\footnotesize")
+
+
+def sensitivity_tex(sens: pd.DataFrame) -> str:
+    """Reproduction report, part 4: MAE [-] against Table 3 per assumption variant
+    (:func:`robusthunt.sensitivity.assumption_sensitivity`)."""
+    return latex_table(
+        ["Variant (one assumed value changed)", *[INDEX_TEX[i] for i in INDEX_NAMES]],
+        [[tex_escape(r["variant"]), *[fmt(r[i], 3) for i in INDEX_NAMES]] for _, r in sens.iterrows()],
+        "l" + "r" * len(INDEX_NAMES),
+        caption="Mean absolute difference from the published Table 3 when one assumed value is changed "
+                "(data/sensitivity.toml); the first row is the adopted model.",
+        label="tab:sensitivity")
