@@ -8,6 +8,7 @@
 #   make run-notebook NB=03_matching_rules OUT=myrun NB_ARGS='-p zeta_low_max -0.30'   one notebook
 #   make search  the paper-size design search alone (progress bar; resumes after Ctrl-C)
 #   make bench   run the design-of-experiments benchmark
+#   make outputs list every figure, table and macro file of the paper (robusthunt/paper/outputs.py)
 #   make lock    regenerate environment.lock from requirements.in (needs `uv`)
 #   make clean   remove the venv and build/test byproducts
 
@@ -21,7 +22,7 @@ LOCK_CMD   = $(UV) pip compile requirements.in --generate-hashes \
              --python-version 3.11 --python-platform x86_64-unknown-linux-gnu \
              -o environment.lock
 
-.PHONY: venv test bench paper notebooks run-notebook tex lock clean paper-clean search FORCE
+.PHONY: venv test bench paper notebooks run-notebook tex lock clean paper-clean search outputs FORCE
 
 venv: $(VENV)/.installed
 
@@ -53,7 +54,7 @@ bench: $(VENV)/.installed
 # paper/figures, paper/tables and paper/generated/numbers.tex -> latexmk -> paper/main.pdf.
 # A notebook re-runs only when its source, the package, data/*, the run configuration
 # (QUICK, NB_ARGS) or an upstream notebook changed.  The design search is cached in
-# data/results/ by its configuration (robusthunt.report.cached_search).
+# data/results/ by its configuration (robusthunt.paper.cache.cached_search).
 #
 #   make paper                 the paper-size run (50,000 designs; minutes with a cached search)
 #   make paper QUICK=1         a small search (quick_n_sets designs) for a fast check
@@ -66,7 +67,7 @@ PAPER_DIR := paper
 NB_SRC   := $(addprefix notebooks/,$(addsuffix .ipynb,$(NB_NAMES)))
 NB_RUN   := $(addprefix $(RENDERED)/,$(addsuffix .ipynb,$(NB_NAMES)))
 NB_HTML  := $(NB_RUN:.ipynb=.html)
-PKG_SRC  := $(wildcard robusthunt/*.py) robusthunt/robusthunt.mplstyle
+PKG_SRC  := $(wildcard robusthunt/*.py robusthunt/*/*.py robusthunt/*/*/*.py) robusthunt/paper/robusthunt.mplstyle
 DATA_SRC := $(wildcard data/*.csv data/*.toml)
 RUN_CONFIG := build/paper-config.txt
 NB_PARAMS = -p output_dir $(CURDIR)/$(PAPER_DIR) $(if $(QUICK),-p quick True) $(NB_EXTRA) $(NB_ARGS)
@@ -114,7 +115,10 @@ $(RENDERED)/02_design_process.ipynb $(RENDERED)/03_matching_rules.ipynb: NB_EXTR
 $(RENDERED)/%.html: $(RENDERED)/%.ipynb
 	$(VENV)/bin/jupyter nbconvert --to html --log-level WARN --output-dir $(RENDERED) $<
 
+# Every figure, table and macro file the paper needs (robusthunt/paper/outputs.py, the one
+# registry the notebooks and tests read too) must be there before LaTeX runs.
 $(PAPER_DIR)/main.pdf: $(PAPER_DIR)/main.tex $(NB_RUN) | tex
+	$(VENV)/bin/python -m robusthunt.paper.outputs --check $(PAPER_DIR)
 	cd $(PAPER_DIR) && latexmk -pdf -interaction=nonstopmode -halt-on-error -file-line-error main.tex
 
 # latexmk + TeX Live: nothing to do if latexmk is there; apt-get install when root on
@@ -142,6 +146,10 @@ run-notebook:
 	@$(MAKE) --no-print-directory notebooks/$(NB).ipynb
 	@mkdir -p $(OUT)
 	$(VENV)/bin/papermill --cwd $(CURDIR) notebooks/$(NB).ipynb $(OUT)/$(NB).ipynb -p output_dir $(abspath $(OUT)) $(NB_ARGS)
+
+# The paper's outputs, one path a line (relative to paper/), from the registry.
+outputs: $(VENV)/.installed
+	@$(VENV)/bin/python -m robusthunt.paper.outputs
 
 # Remove the paper's generated outputs (not the cached design searches in data/results/).
 paper-clean:

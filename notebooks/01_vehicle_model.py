@@ -30,7 +30,9 @@ import numpy as np
 import pandas as pd
 
 import robusthunt as rh
-from robusthunt import model, modes, plots, report, statespace, units, vehicle
+from robusthunt import model, modes, statespace, units, vehicle
+from robusthunt.paper import latex, outputs, plots, tables
+from robusthunt.paper import params as parameters
 from robusthunt.designspace import load_design_space
 
 plots.use_style()
@@ -45,9 +47,9 @@ nominal_speed_kmh = 350.0     # speed of the modal analysis [km/h]
 nominal_conicity = 0.17       # equivalent conicity of the modal analysis [-]
 
 # %%
-params = report.check_parameters(globals(), "01_vehicle_model", before=_before)
-out = report.OutputFolders(params["output_dir"])
-report.parameter_table(params)
+params = parameters.check_parameters(globals(), "01_vehicle_model", before=_before)
+out = parameters.OutputFolders(params["output_dir"])
+parameters.parameter_table(params)
 
 # %% [markdown]
 # ## Coordinates
@@ -74,8 +76,8 @@ dofs
 # %%
 paper_rows = vehicle.paper_table()
 assumed_rows = vehicle.assumed_table()
-report.write_tex(out.tables, "appendix_vehicle", report.appendix_table_tex(paper_rows, assumed_rows))
-report.write_tex(out.tables, "assumptions_model", report.model_assumptions_tex())
+latex.write_tex(out.tables, "appendix_vehicle", tables.appendix_table_tex(paper_rows, assumed_rows))
+latex.write_tex(out.tables, "assumptions_model", tables.model_assumptions_tex())
 display(pd.DataFrame(paper_rows))
 pd.DataFrame(assumed_rows)
 
@@ -94,9 +96,9 @@ rule = modes.load_hunting_rule()
 A = statespace.state_matrix_for(parts, units.design_to_si(design), float(units.kmh_to_ms(params["nominal_speed_kmh"])),
                                 params["nominal_conicity"])
 m = modes.modes(A, mdl, rule)
-table = report.modes_frame(m)
+table = tables.modes_frame(m)
 table_shown = table[table["freq_hz"] <= 30].sort_values("freq_hz").reset_index(drop=True)
-report.write_tex(out.tables, "modes_nominal", report.modes_tex(table_shown, design, params["nominal_speed_kmh"],
+latex.write_tex(out.tables, "modes_nominal", tables.modes_tex(table_shown, design, params["nominal_speed_kmh"],
                                                               params["nominal_conicity"]))
 fig = plots.mode_shares(table_shown, title=f"nominal design at {params['nominal_speed_kmh']:g} km/h, "
                         f"conicity {params['nominal_conicity']:g}")
@@ -106,23 +108,22 @@ table_shown
 # %%
 hunt = table[table["hunting"]].iloc[0] if table["hunting"].any() else None
 numbers = {
-    "nCoordinates": report.fmt(len(dofs)),
-    "nBodyCoordinates": report.fmt(mdl.ndof),
-    "nDamperNodes": report.fmt(len(mdl.node_names)),
-    "nStates": report.fmt(parts.nstate),
-    "nAssumed": report.fmt(len(assumed_rows)),
-    "nominalSpeed": report.fmt(params["nominal_speed_kmh"], 0),
-    "nominalConicity": report.fmt(params["nominal_conicity"], 2),
+    "nCoordinates": latex.fmt(len(dofs)),
+    "nBodyCoordinates": latex.fmt(mdl.ndof),
+    "nDamperNodes": latex.fmt(len(mdl.node_names)),
+    "nStates": latex.fmt(parts.nstate),
+    "nAssumed": latex.fmt(len(assumed_rows)),
+    "nominalSpeed": latex.fmt(params["nominal_speed_kmh"], 0),
+    "nominalConicity": latex.fmt(params["nominal_conicity"], 2),
     "nominalDesign": ", ".join(f"{x:g}" for x in design),
-    "nominalHuntingFreq": report.fmt(hunt["freq_hz"], 2) if hunt is not None else "n/a",
-    "nominalHuntingZeta": report.fmt(hunt["zeta"], 3) if hunt is not None else "n/a",
-    "nominalHuntingWheelsetShare": report.fmt(hunt["share_wheelset"], 2) if hunt is not None else "n/a",
-    "nModesShown": report.fmt(len(table_shown)),
-    "ruleFmin": report.fmt(rule.f_min_hz, 1),
-    "ruleFmax": report.fmt(rule.f_max_hz, 1),
-    "ruleShare": report.fmt(rule.min_wheelset_share, 2),
+    "nominalHuntingFreq": latex.fmt(hunt["freq_hz"], 2) if hunt is not None else "n/a",
+    "nominalHuntingZeta": latex.fmt(hunt["zeta"], 3) if hunt is not None else "n/a",
+    "nominalHuntingWheelsetShare": latex.fmt(hunt["share_wheelset"], 2) if hunt is not None else "n/a",
+    "nModesShown": latex.fmt(len(table_shown)),
+    "ruleFmin": latex.fmt(rule.f_min_hz, 1),
+    "ruleFmax": latex.fmt(rule.f_max_hz, 1),
+    "ruleShare": latex.fmt(rule.min_wheelset_share, 2),
 }
-report.update_numbers(out.generated, "01", numbers)
-out.check(["tables/appendix_vehicle.tex", "tables/assumptions_model.tex", "tables/modes_nominal.tex",
-           "figures/fig_modes_nominal.pdf", "figures/fig_modes_nominal.png", "generated/numbers.tex"])
+latex.update_numbers(out.generated, "01", numbers)
+out.check(outputs.files("01_vehicle_model"))
 numbers

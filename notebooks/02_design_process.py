@@ -18,12 +18,14 @@
 # ranges and five intervals of the six suspension parameters), and the design search of
 # Fig. 2: N random designs, each index computed only for the designs that passed the
 # previous ones.  The search is cached in `data/results/` under a key of its
-# configuration, so it runs once per configuration (`robusthunt.report.cached_search`).
+# configuration, so it runs once per configuration (`robusthunt.cache.cached_search`).
 
 # %%
 import pandas as pd
 
-from robusthunt import doe, plots, report
+from robusthunt import discrete, doe
+from robusthunt.paper import cache, latex, outputs, plots, tables
+from robusthunt.paper import params as parameters
 from robusthunt.designspace import load_design_space
 from robusthunt.thresholds import load_thresholds
 
@@ -49,17 +51,17 @@ std_par_max = None
 std_lambda_max = None
 
 # %%
-params = report.check_parameters(globals(), "02_design_process", before=_before)
-out = report.OutputFolders(params["output_dir"])
-thresholds = report.search_thresholds(params)
-n = report.effective_n_sets(params)
-report.parameter_table(params)
+params = parameters.check_parameters(globals(), "02_design_process", before=_before)
+out = parameters.OutputFolders(params["output_dir"])
+thresholds = parameters.search_thresholds(params)
+n = parameters.effective_n_sets(params)
+parameters.parameter_table(params)
 
 # %% [markdown]
 # ## Table 1 — indices, conditions, thresholds
 
 # %%
-report.write_tex(out.tables, "table1", report.table1_tex(thresholds, paper=load_thresholds()))
+latex.write_tex(out.tables, "table1", tables.table1_tex(thresholds, paper=load_thresholds()))
 thresholds.table()
 
 # %% [markdown]
@@ -67,7 +69,7 @@ thresholds.table()
 
 # %%
 space = load_design_space()
-report.write_tex(out.tables, "table2", report.table2_tex(space))
+latex.write_tex(out.tables, "table2", tables.table2_tex(space))
 space.table()
 
 # %% [markdown]
@@ -77,41 +79,40 @@ space.table()
 # designs does not depend on that order.
 
 # %%
-search = report.cached_search(n, params["seed"], thresholds, params["results_dir"], method=params["method"],
+search = cache.cached_search(n, params["seed"], thresholds, params["results_dir"], method=params["method"],
                               workers=params["workers"], progress=params["progress"])
 df = search.results
-stages = doe.stage_counts(df)
+stages = discrete.stage_counts(df)
 print(f"{search.source}: {search.path}")
 print(f"{len(df)} designs, {int(df['passed'].sum())} pass all four indices")
 stages
 
 # %%
-report.write_tex(out.tables, "stages", report.stages_tex(stages, thresholds))
+latex.write_tex(out.tables, "stages", tables.stages_tex(stages, thresholds))
 fig = plots.search_funnel(stages, n_sets=len(df))
 plots.finish(fig, out.figures, "fig02_stages")
 
 # %%
 elapsed = search.elapsed_s
 numbers = {
-    "nSets": report.fmt(len(df)),
-    "searchSeed": report.fmt(int(search.config["seed"]), thousands=False),
-    "samplingMethod": report.tex_escape(search.config["method"]),
-    "nPassed": report.fmt(int(df["passed"].sum())),
-    "passPercent": report.fmt(100 * df["passed"].mean(), 1),
-    "paperNSets": report.fmt(report.PAPER_N_SETS),
-    "quickRun": "yes" if len(df) < report.PAPER_N_SETS else "no",
-    "searchMinutes": report.fmt(elapsed / 60, 1),
-    "searchSource": report.tex_escape(search.source),
-    "searchKey": report.tex_escape(search.path.stem),
-    "runNote": (rf"\textbf{{Quick build:}} this document was built from a reduced design search of {report.fmt(len(df))} "
-                rf"designs instead of the paper's {report.fmt(report.PAPER_N_SETS)}; counts are compared per design drawn."
-                if len(df) < report.PAPER_N_SETS else ""),
-    **{report.macro_key("reached", s): report.fmt(int(r)) for s, r in zip(stages["stage"], stages["reached"])},
-    **{report.macro_key("passedAt", s): report.fmt(int(p)) for s, p in zip(stages["stage"], stages["passed"])},
-    **report.threshold_macros(thresholds),
-    **report.index_settings_macros(),
+    "nSets": latex.fmt(len(df)),
+    "searchSeed": latex.fmt(int(search.config["seed"]), thousands=False),
+    "samplingMethod": latex.tex_escape(search.config["method"]),
+    "nPassed": latex.fmt(int(df["passed"].sum())),
+    "passPercent": latex.fmt(100 * df["passed"].mean(), 1),
+    "paperNSets": latex.fmt(parameters.PAPER_N_SETS),
+    "quickRun": "yes" if len(df) < parameters.PAPER_N_SETS else "no",
+    "searchMinutes": latex.fmt(elapsed / 60, 1),
+    "searchSource": latex.tex_escape(search.source),
+    "searchKey": latex.tex_escape(search.path.stem),
+    "runNote": (rf"\textbf{{Quick build:}} this document was built from a reduced design search of {latex.fmt(len(df))} "
+                rf"designs instead of the paper's {latex.fmt(parameters.PAPER_N_SETS)}; counts are compared per design drawn."
+                if len(df) < parameters.PAPER_N_SETS else ""),
+    **{latex.macro_key("reached", s): latex.fmt(int(r)) for s, r in zip(stages["stage"], stages["reached"])},
+    **{latex.macro_key("passedAt", s): latex.fmt(int(p)) for s, p in zip(stages["stage"], stages["passed"])},
+    **latex.threshold_macros(thresholds),
+    **latex.index_settings_macros(),
 }
-report.update_numbers(out.generated, "02", numbers)
-out.check(["tables/table1.tex", "tables/table2.tex", "tables/stages.tex", "figures/fig02_stages.pdf",
-           "figures/fig02_stages.png", "generated/numbers.tex"])
+latex.update_numbers(out.generated, "02", numbers)
+out.check(outputs.files("02_design_process"))
 numbers

@@ -18,7 +18,7 @@
 # discrete polylines (Fig. 3), counts per pair of parameter intervals (Figs. 4, 5), the
 # three single-index conditions of Section 3.2 (Fig. 6) and the designs of each (Figs.
 # 7–9, 10).  Each matching rule the paper states is then checked on our designs
-# (`robusthunt.report.rule_checks_search`).
+# (`robusthunt.rulebook.rule_checks_search`).
 #
 # The search itself is the cached one of notebook 02 (same parameters → same cache file).
 # Narrower thresholds than a stored run are answered from it without recomputation.
@@ -26,10 +26,13 @@
 # %%
 import numpy as np
 import pandas as pd
+from IPython.display import Markdown, display
 
-from robusthunt import discrete, paths, plots, report, units
+from robusthunt import discrete, names, table3, units
+from robusthunt.paper import cache, latex, outputs, plots, tables, verdicts
+from robusthunt.paper import params as parameters
+from robusthunt.paper import rules as rulebook
 from robusthunt.designspace import load_design_space
-from robusthunt.tables import read_csv
 
 plots.use_style()
 _before = set(globals())
@@ -57,20 +60,20 @@ cond2_std_par_max = None     # Second Condition (3.4); paper: std_par at most 0.
 cond3_std_lambda_max = None  # Third Condition (3.5); paper: std_lambda at most 0.055
 
 # %%
-params = report.check_parameters(globals(), "03_matching_rules", before=_before)
-out = report.OutputFolders(params["output_dir"])
-thresholds = report.search_thresholds(params)
-conditions = report.condition_list(params)
-n = report.effective_n_sets(params)
-report.parameter_table(params)
+params = parameters.check_parameters(globals(), "03_matching_rules", before=_before)
+out = parameters.OutputFolders(params["output_dir"])
+thresholds = parameters.search_thresholds(params)
+conditions = parameters.condition_list(params)
+n = parameters.effective_n_sets(params)
+parameters.parameter_table(params)
 
 # %%
-search = report.cached_search(n, params["seed"], thresholds, params["results_dir"], method=params["method"],
+search = cache.cached_search(n, params["seed"], thresholds, params["results_dir"], method=params["method"],
                               workers=params["workers"], progress=params["progress"])
 passed = search.passed
 space = load_design_space()
-cols = list(units.DESIGN_COLUMNS)
-published = read_csv(paths.PAPER_TABLE3, ["set", *cols, "zeta_low", "zeta_norm", "std_par", "std_lambda"])
+cols = list(names.PARAMETER_NAMES)
+published = table3.load_published()
 pub_norm = {s: space.normalise(published.loc[i, cols].to_numpy(float)) for i, s in enumerate(published["set"])}
 print(f"{search.source}: {search.path.name}; {len(passed)} of {len(search.results)} designs pass Table 1")
 
@@ -82,7 +85,7 @@ poly = discrete.polylines(passed, space)
 fig = plots.design_results(space.normalise(passed[cols].to_numpy(float)), poly, colour=passed["zeta_norm"].to_numpy(),
                            colour_label=r"$\zeta_{norm}$ (-)")
 plots.finish(fig, out.figures, "fig03_design_results")
-report.write_tex(out.tables, "polylines", report.polylines_tex(poly, top=10))
+latex.write_tex(out.tables, "polylines", tables.polylines_tex(poly, top=10))
 poly.head(10)
 
 
@@ -105,9 +108,9 @@ plots.finish(fig, out.figures, "fig05_kpx_kpy_csy")
 groups = {c.number: passed[c.passes(passed[c.index].to_numpy(float))] for c in conditions}
 labels = {1: "First", 2: "Second", 3: "Third"}
 fig = plots.index_boxplots({"Table 1": passed, **{labels[k]: g for k, g in groups.items()}},
-                           thresholds={i: (thresholds[i].min, thresholds[i].max) for i in report.INDEX_NAMES})
+                           thresholds={i: (thresholds[i].min, thresholds[i].max) for i in names.INDEX_NAMES})
 plots.finish(fig, out.figures, "fig06_index_boxplots")
-pd.DataFrame({labels[k]: g[list(report.INDEX_NAMES)].median() for k, g in groups.items()})
+pd.DataFrame({labels[k]: g[list(names.INDEX_NAMES)].median() for k, g in groups.items()})
 
 # %% [markdown]
 # ## 3.3–3.5 Designs of each condition — Figs. 7, 8, 9 and 10
@@ -136,41 +139,37 @@ paper_counts = discrete.load_paper_counts()
 count_rows = []
 for c in conditions:
     pub = int(paper_counts.loc[paper_counts["condition"] == c.number, "paper_count"].iloc[0])
-    scaled, ratio, verdict = report.count_verdict(len(groups[c.number]), len(search.results), pub)
+    scaled, ratio, verdict = verdicts.count_verdict(len(groups[c.number]), len(search.results), pub)
     count_rows.append({"name": c.name, "published": pub, "ours": len(groups[c.number]), "n_sets": len(search.results),
                        "scaled": scaled, "ratio": ratio, "verdict": verdict})
-report.write_tex(out.tables, "repro_counts", report.counts_report_tex(count_rows))
-rules = report.rule_checks_search(passed, conditions, space)
-report.write_tex(out.tables, "repro_rules_search", report.rules_report_tex(
+latex.write_tex(out.tables, "repro_counts", tables.counts_report_tex(count_rows))
+rules = rulebook.rule_checks_search(passed, conditions, space)
+latex.write_tex(out.tables, "repro_rules_search", tables.rules_report_tex(
     rules, "Matching rules of Section 3 checked on our passing designs.", "tab:repro-rules-search"))
 display(pd.DataFrame(count_rows))
-pd.DataFrame([r.__dict__ for r in rules])[["key", "where", "verdict"]]
+display(Markdown(rulebook.checks_markdown(rules)))
 
 # %%
-vc = report.verdict_counts(r.verdict for r in rules)
+vc = verdicts.verdict_counts(r.verdict for r in rules)
 numbers = {
-    "nPassedThree": report.fmt(len(passed)),
-    "nPolylines": report.fmt(len(poly)),
-    "topPolylineCount": report.fmt(int(poly["count"].iloc[0])) if len(poly) else "0",
+    "nPassedThree": latex.fmt(len(passed)),
+    "nPolylines": latex.fmt(len(poly)),
+    "topPolylineCount": latex.fmt(int(poly["count"].iloc[0])) if len(poly) else "0",
     "topPolyline": "(" + ", ".join(str(int(x)) for x in poly[cols].iloc[0]) + ")" if len(poly) else "n/a",
-    **report.condition_macros(conditions),
-    **{report.macro_key("count", labels[r_c.number]): report.fmt(len(groups[r_c.number])) for r_c in conditions},
-    **{report.macro_key("paperCount", labels[conditions[i].number]): report.fmt(int(r["published"]))
+    **latex.condition_macros(conditions),
+    **{latex.macro_key("count", labels[r_c.number]): latex.fmt(len(groups[r_c.number])) for r_c in conditions},
+    **{latex.macro_key("paperCount", labels[conditions[i].number]): latex.fmt(int(r["published"]))
        for i, r in enumerate(count_rows)},
-    **{report.macro_key("scaledCount", labels[conditions[i].number]): report.fmt(r["scaled"], 0)
+    **{latex.macro_key("scaledCount", labels[conditions[i].number]): latex.fmt(r["scaled"], 0)
        for i, r in enumerate(count_rows)},
-    **{report.macro_key("countRatio", labels[conditions[i].number]): report.fmt(r["ratio"], 1)
+    **{latex.macro_key("countRatio", labels[conditions[i].number]): latex.fmt(r["ratio"], 1)
        for i, r in enumerate(count_rows)},
-    **{report.macro_key("countVerdict", labels[conditions[i].number]): r["verdict"] for i, r in enumerate(count_rows)},
-    "nRulesSearch": report.fmt(len(rules)),
-    "nRulesSearchReproduced": report.fmt(vc[report.REPRODUCED]),
-    "nRulesSearchPartly": report.fmt(vc[report.PARTLY]),
-    "nRulesSearchNot": report.fmt(vc[report.NOT]),
+    **{latex.macro_key("countVerdict", labels[conditions[i].number]): r["verdict"] for i, r in enumerate(count_rows)},
+    "nRulesSearch": latex.fmt(len(rules)),
+    "nRulesSearchReproduced": latex.fmt(vc[verdicts.REPRODUCED]),
+    "nRulesSearchPartly": latex.fmt(vc[verdicts.PARTLY]),
+    "nRulesSearchNot": latex.fmt(vc[verdicts.NOT]),
 }
-report.update_numbers(out.generated, "03", numbers)
-out.check([f"figures/{f}.{e}" for f in ("fig03_design_results", "fig04_kpx_csx_kncsx", "fig05_kpx_kpy_csy",
-                                        "fig06_index_boxplots", "fig07_first_condition", "fig08_second_condition",
-                                        "fig09_third_condition", "fig10_third_kpx_csy_kncsx") for e in ("pdf", "png")]
-          + ["tables/polylines.tex", "tables/repro_counts.tex", "tables/repro_rules_search.tex",
-             "generated/numbers.tex"])
+latex.update_numbers(out.generated, "03", numbers)
+out.check(outputs.files("03_matching_rules"))
 numbers

@@ -18,15 +18,18 @@
 # beside the published ones, their linear critical speeds, root loci over speed (Fig. 11)
 # and over conicity (Fig. 12), and contours of the hunting ζ over speed × conicity
 # (Fig. 13).  The statements of Section 4 and of the conclusions are then checked on
-# these results (`robusthunt.report.rule_checks_sets`).
+# these results (`robusthunt.rulebook.rule_checks_sets`).
 
 # %%
 import numpy as np
 import pandas as pd
+from IPython.display import Markdown, display
 
 import robusthunt as rh
-from robusthunt import paths, plots, report, stability, units
-from robusthunt.tables import read_csv
+from robusthunt import names, sensitivity, stability, table3
+from robusthunt.paper import latex, outputs, plots, tables, verdicts
+from robusthunt.paper import params as parameters
+from robusthunt.paper import rules as rulebook
 from robusthunt.thresholds import load_thresholds
 
 plots.use_style()
@@ -60,24 +63,23 @@ critical_conicities = [0.05, 0.17, 0.30]   # conicities of the critical-speed ta
 f_max_hz = 15.0                # highest frequency drawn in the root loci [Hz]
 
 # %%
-params = report.check_parameters(globals(), "04_stability_analysis", before=_before)
-out = report.OutputFolders(params["output_dir"])
-thresholds = report.search_thresholds(params)
-report.parameter_table(params)
+params = parameters.check_parameters(globals(), "04_stability_analysis", before=_before)
+out = parameters.OutputFolders(params["output_dir"])
+thresholds = parameters.search_thresholds(params)
+parameters.parameter_table(params)
 
 # %% [markdown]
 # ## Table 3 — the typical sets and their indices
 
 # %%
-cols = list(units.DESIGN_COLUMNS)
-published = read_csv(paths.PAPER_TABLE3, ["set", *cols, *report.INDEX_NAMES])
+published = table3.load_published()
 sets = [str(s) for s in published["set"]]
-designs = published[cols].to_numpy(float)
-ours = rh.robust_indices(designs, thresholds=thresholds, index=sets)
-frame = report.table3_frame(ours, published)
-report.write_tex(out.tables, "table3", report.table3_tex(published, ours))
-report.write_tex(out.tables, "repro_table3", report.table3_report_tex(frame))
-mae = frame.assign(abs_diff=frame["difference"].abs()).groupby("index", sort=False)["abs_diff"].mean()
+designs = table3.designs(published)
+ours = table3.compute(published, thresholds=thresholds)
+frame = table3.compare(ours, published)
+latex.write_tex(out.tables, "table3", tables.table3_tex(published, ours))
+latex.write_tex(out.tables, "repro_table3", tables.table3_report_tex(frame))
+mae = table3.mae(frame)
 display(ours.round(3))
 mae
 
@@ -89,20 +91,15 @@ mae
 # fitting to the published numbers).  Quick runs use 100 perturbations for std(ζ_par).
 
 # %%
-from robusthunt import sensitivity
-from robusthunt.indices import load_index_settings
 import dataclasses
+
+from robusthunt.indices import load_index_settings
+
 sens_settings = load_index_settings()
 if params["quick"]:
     sens_settings = dataclasses.replace(sens_settings, n_par=100)
 sens = sensitivity.assumption_sensitivity(settings=sens_settings)
-report.write_tex(out.tables, "repro_sensitivity", report.latex_table(
-    ["Variant (one assumed value changed)", *[report.INDEX_TEX[i] for i in report.INDEX_NAMES]],
-    [[report.tex_escape(r["variant"]), *[report.fmt(r[i], 3) for i in report.INDEX_NAMES]] for _, r in sens.iterrows()],
-    "l" + "r" * len(report.INDEX_NAMES),
-    caption="Mean absolute difference from the published Table 3 when one assumed value is changed "
-            "(data/sensitivity.toml); the first row is the adopted model.",
-    label="tab:sensitivity"))
+latex.write_tex(out.tables, "repro_sensitivity", tables.sensitivity_tex(sens))
 sens.round(4)
 
 # %% [markdown]
@@ -117,7 +114,7 @@ for lam in sorted(set(params["critical_conicities"]) | {lam_norm}):
     crit[(lam, "hunting")] = rh.critical_speed(designs, lam, mode="hunting")
     crit[(lam, "any")] = rh.critical_speed(designs, lam, mode="any")
 crit = pd.DataFrame(crit, index=sets)
-report.write_tex(out.tables, "critical_speeds", report.critical_speeds_tex(crit))
+latex.write_tex(out.tables, "critical_speeds", tables.critical_speeds_tex(crit))
 crit.round(1)
 
 # %% [markdown]
@@ -149,44 +146,41 @@ plots.finish(fig, out.figures, "fig13_zeta_contours")
 # ## Reproduction: the statements of Section 4 and the conclusions
 
 # %%
-rules = report.rule_checks_sets(ours, published, thresholds, speed_loci, conicity_loci, maps, map_speeds, map_lams)
-report.write_tex(out.tables, "repro_rules_sets", report.rules_report_tex(
+rules = rulebook.rule_checks_sets(ours, published, thresholds, speed_loci, conicity_loci, maps, map_speeds, map_lams)
+latex.write_tex(out.tables, "repro_rules_sets", tables.rules_report_tex(
     rules, "Statements of Section 4 and of the conclusions checked on the typical sets.", "tab:repro-rules-sets"))
-pd.DataFrame([r.__dict__ for r in rules])[["key", "where", "verdict"]]
+display(Markdown(rulebook.checks_markdown(rules)))
 
 # %%
-vc_rules = report.verdict_counts(r.verdict for r in rules)
-vc_values = report.verdict_counts(frame["verdict"])
+vc_rules = verdicts.verdict_counts(r.verdict for r in rules)
+vc_values = verdicts.verdict_counts(frame["verdict"])
 numbers = {
-    **{report.macro_key("ours", i, s): report.fmt(ours.loc[s, i], 3) for s in sets for i in report.INDEX_NAMES},
-    **{report.macro_key("mae", i): report.fmt(mae[i], 3) for i in report.INDEX_NAMES},
-    **{report.macro_key("tol", i): report.fmt(report.TABLE3_TOLERANCE[i], 2) for i in report.INDEX_NAMES},
-    **{report.macro_key("crit", "hunting", s): report.fmt(crit.loc[s, (lam_norm, "hunting")], 0) for s in sets},
-    "critConicity": report.fmt(lam_norm, 2),
-    "fMaxHz": report.fmt(params["f_max_hz"], 0),
-    "nValues": report.fmt(len(frame)),
-    "nValuesReproduced": report.fmt(vc_values[report.REPRODUCED]),
-    "nValuesPartly": report.fmt(vc_values[report.PARTLY]),
-    "nValuesNot": report.fmt(vc_values[report.NOT]),
-    "nRulesSets": report.fmt(len(rules)),
-    "nRulesSetsReproduced": report.fmt(vc_rules[report.REPRODUCED]),
-    "nRulesSetsPartly": report.fmt(vc_rules[report.PARTLY]),
-    "nRulesSetsNot": report.fmt(vc_rules[report.NOT]),
-    "nSetsPassing": report.fmt(sum(all(thresholds[i].passes([ours.loc[s, i]])[0] for i in report.INDEX_NAMES)
+    **{latex.macro_key("ours", i, s): latex.fmt(ours.loc[s, i], 3) for s in sets for i in names.INDEX_NAMES},
+    **{latex.macro_key("mae", i): latex.fmt(mae[i], 3) for i in names.INDEX_NAMES},
+    **{latex.macro_key("tol", i): latex.fmt(verdicts.table3_tolerance()[i], 2) for i in names.INDEX_NAMES},
+    **{latex.macro_key("crit", "hunting", s): latex.fmt(crit.loc[s, (lam_norm, "hunting")], 0) for s in sets},
+    "critConicity": latex.fmt(lam_norm, 2),
+    "fMaxHz": latex.fmt(params["f_max_hz"], 0),
+    "nValues": latex.fmt(len(frame)),
+    "nValuesReproduced": latex.fmt(vc_values[verdicts.REPRODUCED]),
+    "nValuesPartly": latex.fmt(vc_values[verdicts.PARTLY]),
+    "nValuesNot": latex.fmt(vc_values[verdicts.NOT]),
+    "nRulesSets": latex.fmt(len(rules)),
+    "nRulesSetsReproduced": latex.fmt(vc_rules[verdicts.REPRODUCED]),
+    "nRulesSetsPartly": latex.fmt(vc_rules[verdicts.PARTLY]),
+    "nRulesSetsNot": latex.fmt(vc_rules[verdicts.NOT]),
+    "nSetsPassing": latex.fmt(sum(all(thresholds[i].passes([ours.loc[s, i]])[0] for i in names.INDEX_NAMES)
                                    for s in sets)),
-    "locusConicity": report.fmt(params["locus_conicity"], 2),
-    "locusSpeed": report.fmt(params["locus_speed_kmh"], 0),
-    "locusNSpeeds": report.fmt(params["locus_n_speeds"]),
-    "locusNConicities": report.fmt(params["locus_n_conicities"]),
+    "locusConicity": latex.fmt(params["locus_conicity"], 2),
+    "locusSpeed": latex.fmt(params["locus_speed_kmh"], 0),
+    "locusNSpeeds": latex.fmt(params["locus_n_speeds"]),
+    "locusNConicities": latex.fmt(params["locus_n_conicities"]),
     "locusSpeedRange": f"{params['locus_speed_min_kmh']:g}--{params['locus_speed_max_kmh']:g}",
     "locusConicityRange": f"{params['locus_conicity_min']:g}--{params['locus_conicity_max']:g}",
     "mapSpeedRange": f"{map_speeds[0]:g}--{map_speeds[-1]:g}",
     "mapConicityRange": f"{map_lams[0]:g}--{map_lams[-1]:g}",
     "mapGrid": rf"{n_v}\,$\times$\,{n_l}",
 }
-report.update_numbers(out.generated, "04", numbers)
-out.check([f"figures/{f}.{e}" for f in ("fig11_root_loci_speed", "fig12_root_loci_conicity", "fig13_zeta_contours")
-           for e in ("pdf", "png")]
-          + ["tables/table3.tex", "tables/repro_table3.tex", "tables/critical_speeds.tex", "tables/repro_rules_sets.tex",
-             "generated/numbers.tex"])
+latex.update_numbers(out.generated, "04", numbers)
+out.check(outputs.files("04_stability_analysis"))
 numbers

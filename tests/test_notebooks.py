@@ -15,15 +15,14 @@ import papermill as pm
 import pytest
 
 import robusthunt as rh
-from robusthunt import doe, paths, report, statespace, units
+from robusthunt import doe, paths, statespace, units
+from robusthunt.paper import latex, outputs
+from robusthunt.paper import params as parameters
 
-NOTEBOOKS = ("01_vehicle_model", "02_design_process", "03_matching_rules", "04_stability_analysis")
+NOTEBOOKS = outputs.NOTEBOOKS
 QUICK_N = 150
-FIGURES = ["fig_modes_nominal", "fig02_stages", "fig03_design_results", "fig04_kpx_csx_kncsx", "fig05_kpx_kpy_csy",
-           "fig06_index_boxplots", "fig07_first_condition", "fig08_second_condition", "fig09_third_condition",
-           "fig10_third_kpx_csy_kncsx", "fig11_root_loci_speed", "fig12_root_loci_conicity", "fig13_zeta_contours"]
-TABLES = ["appendix_vehicle", "assumptions_model", "modes_nominal", "table1", "table2", "stages", "polylines",
-          "repro_counts", "repro_rules_search", "table3", "repro_table3", "repro_sensitivity", "critical_speeds", "repro_rules_sets"]
+FIGURES = list(outputs.FIGURES)
+TABLES = list(outputs.TABLES)
 
 
 def to_ipynb(name: str, folder: Path) -> Path:
@@ -50,7 +49,7 @@ def sources(tmp_path_factory):
 def test_parameter_cells_hold_exactly_the_declared_parameters(sources):
     for name, src in sources.items():
         declared = set(pm.inspect_notebook(str(src)))
-        assert declared == set(report.PARAMETERS[name]), name
+        assert declared == set(parameters.PARAMETERS[name]), name
 
 
 @pytest.fixture(scope="module")
@@ -65,6 +64,14 @@ def built(sources, tmp_path_factory):
     return {"root": root, "out": out, "results": results, "executed": executed}
 
 
+def test_main_tex_uses_exactly_the_registered_outputs():
+    tex = (paths.PAPER / "main.tex").read_text()
+    figures = set(re.findall(r"\\includegraphics(?:\[[^\]]*\])?\{([^}]+)\}", tex))
+    inputs = set(re.findall(r"\\input\{([^}]+)\}", tex))
+    assert figures == set(outputs.FIGURES)
+    assert inputs == {f"tables/{t}.tex" for t in outputs.TABLES} | {outputs.NUMBERS}
+
+
 @pytest.mark.e2e
 def test_every_figure_table_and_macro_file_is_written(built):
     out = built["out"]
@@ -73,7 +80,7 @@ def test_every_figure_table_and_macro_file_is_written(built):
     missing += [f"tables/{t}.tex" for t in TABLES
                 if not (out / "tables" / f"{t}.tex").is_file() or (out / "tables" / f"{t}.tex").stat().st_size < 100]
     assert not missing
-    numbers = report.parse_numbers(out / "generated" / "numbers.tex")
+    numbers = latex.parse_numbers(out / "generated" / "numbers.tex")
     assert len(numbers) > 100
     # every generated macro main.tex uses (camelCase names; LaTeX's own are lower case) is defined
     tex = (paths.PAPER / "main.tex").read_text()
@@ -92,7 +99,7 @@ def _cell_numbers(tex: str, start: str) -> list[list[str]]:
 @pytest.mark.e2e
 def test_numbers_and_tables_equal_what_the_package_computes(built):
     out = built["out"]
-    num = report.parse_numbers(out / "generated" / "numbers.tex")
+    num = latex.parse_numbers(out / "generated" / "numbers.tex")
     # --- notebook 01: the model
     v = rh.load_vehicle()
     assert num["nStates"] == str(statespace.system_parts(v).nstate)
@@ -105,17 +112,17 @@ def test_numbers_and_tables_equal_what_the_package_computes(built):
     digits = ["One", "Two", "Three", "Four", "Five", "Six"]
     for i in range(6):
         for idx, w in words.items():
-            assert num[f"ours{w}S{digits[i]}"] == report.fmt(ours[idx].iloc[i], 3), (i, idx)
+            assert num[f"ours{w}S{digits[i]}"] == latex.fmt(ours[idx].iloc[i], 3), (i, idx)
     for idx, w in words.items():
         mae = float(np.mean(np.abs(ours[idx].to_numpy() - pub[idx].to_numpy())))
-        assert num[f"mae{w}"] == report.fmt(mae, 3)
+        assert num[f"mae{w}"] == latex.fmt(mae, 3)
     rows = _cell_numbers((out / "tables" / "table3.tex").read_text(), "$s_")
     assert len(rows) == 6
     for i, r in enumerate(rows):
-        assert r[8::2] == [report.fmt(ours[idx].iloc[i], 3) for idx in words], r
-        assert r[7::2] == [report.fmt(pub[idx].iloc[i], 2) for idx in words], r
+        assert r[8::2] == [latex.fmt(ours[idx].iloc[i], 3) for idx in words], r
+        assert r[7::2] == [latex.fmt(pub[idx].iloc[i], 2) for idx in words], r
     crit = rh.critical_speed(designs[0], 0.17)
-    assert num["critHuntingSOne"] == report.fmt(crit, 0)
+    assert num["critHuntingSOne"] == latex.fmt(crit, 0)
     # --- notebooks 02/03: the search, recounted from its results file
     files = sorted(built["results"].glob("doe-*.parquet"))
     assert len(files) == 1
@@ -127,15 +134,15 @@ def test_numbers_and_tables_equal_what_the_package_computes(built):
         lo = th.loc[idx, "min"] if np.isfinite(th.loc[idx, "min"]) else -np.inf
         hi = th.loc[idx, "max"] if np.isfinite(th.loc[idx, "max"]) else np.inf
         ok &= (df[idx] >= lo).to_numpy() & (df[idx] <= hi).to_numpy()
-    assert num["nPassed"] == report.fmt(int(ok.sum())) == num["nPassedThree"]
+    assert num["nPassed"] == latex.fmt(int(ok.sum())) == num["nPassedThree"]
     passed = df[ok]
     counts = [((passed.zeta_low >= -0.40) & (passed.zeta_low <= -0.25)).sum(), (passed.std_par <= 0.035).sum(),
               (passed.std_lambda <= 0.055).sum()]
-    assert [num["countFirst"], num["countSecond"], num["countThird"]] == [report.fmt(int(c)) for c in counts]
+    assert [num["countFirst"], num["countSecond"], num["countThird"]] == [latex.fmt(int(c)) for c in counts]
     paper_counts = pd.read_csv(paths.PAPER_COUNTS, comment="#")["count"].tolist()
     assert [num["paperCountFirst"], num["paperCountSecond"], num["paperCountThird"]] == [str(c) for c in paper_counts]
     crow = _cell_numbers((out / "tables" / "repro_counts.tex").read_text(), "First")
-    assert crow[0][2] == f"{report.fmt(int(counts[0]))} of {QUICK_N}"
+    assert crow[0][2] == f"{latex.fmt(int(counts[0]))} of {QUICK_N}"
     # --- Table 1 as written, against data/thresholds.csv
     t1 = (out / "tables" / "table1.tex").read_text()
     assert "[$-$0.40, 0.05]" in t1 and "[$-$0.25, $-$0.15]" in t1 and r"$\leq$ 0.045" in t1 and r"$\leq$ 0.15" in t1
@@ -152,12 +159,12 @@ def test_narrower_threshold_run_reuses_the_cached_search(built, sources):
     execute("03_matching_rules", sources["03_matching_rules"], built["root"] / "narrow_nb", output_dir=str(out2),
             quick=True, quick_n_sets=QUICK_N, results_dir=str(built["results"]), progress=False, zeta_low_max=-0.30)
     assert len(list(built["results"].glob("doe-*.parquet"))) == 1          # no new search was run
-    a = report.parse_numbers(built["out"] / "generated" / "numbers.tex")
-    b = report.parse_numbers(out2 / "generated" / "numbers.tex")
+    a = latex.parse_numbers(built["out"] / "generated" / "numbers.tex")
+    b = latex.parse_numbers(out2 / "generated" / "numbers.tex")
     assert int(b["nPassedThree"]) <= int(a["nPassedThree"])
     df, _ = doe.load_results(next(built["results"].glob("doe-*.parquet")))
     expect = df["passed"] & (df["zeta_low"] <= -0.30)
-    assert b["nPassedThree"] == report.fmt(int(expect.sum()))
+    assert b["nPassedThree"] == latex.fmt(int(expect.sum()))
     assert (out2 / "figures" / "fig03_design_results.png").stat().st_size > 1000
 
 

@@ -1,15 +1,18 @@
-"""robusthunt.report: notebook parameters, the search cache, numbers.tex, LaTeX tables, verdicts, rules."""
+"""robusthunt.paper: notebook parameters, the search cache, numbers.tex, LaTeX tables, verdicts, rules."""
 import math
 
 import numpy as np
 import pandas as pd
 import pytest
 
-from robusthunt import doe, report, units
+from robusthunt import doe, names, table3, units
+from robusthunt.paper import cache, latex, tables, verdicts
+from robusthunt.paper import params as parameters
+from robusthunt.paper import rules as rulebook
 from robusthunt.designspace import load_design_space
 from robusthunt.thresholds import SingleIndexCondition, load_conditions, load_thresholds
 
-SPEC03 = report.PARAMETERS["03_matching_rules"]
+SPEC03 = parameters.PARAMETERS["03_matching_rules"]
 
 
 def namespace(notebook="03_matching_rules", **over):
@@ -22,7 +25,7 @@ def namespace(notebook="03_matching_rules", **over):
                 "locus_n_conicities": 25, "map_speed_min_kmh": 100.0, "map_speed_max_kmh": 600.0, "map_n_speeds": 26,
                 "map_conicity_min": 0.02, "map_conicity_max": 0.5, "map_n_conicities": 25,
                 "critical_conicities": [0.05, 0.17, 0.3], "f_max_hz": 15.0}
-    ns = {k: defaults.get(k) for k in report.PARAMETERS[notebook]}
+    ns = {k: defaults.get(k) for k in parameters.PARAMETERS[notebook]}
     ns.update(over)
     ns.update({"_before": None, "_i3": "", "In": [], "np": np})
     return ns
@@ -33,34 +36,34 @@ BEFORE = {"_before", "_i3", "In", "np"}
 
 # ---------------------------------------------------------------------------- parameters
 def test_defaults_validate_and_resolve_to_data():
-    p = report.check_parameters(namespace(), "03_matching_rules", before=BEFORE)
-    th = report.search_thresholds(p)
+    p = parameters.check_parameters(namespace(), "03_matching_rules", before=BEFORE)
+    th = parameters.search_thresholds(p)
     base = load_thresholds()
-    assert all((th[i].min, th[i].max) == (base[i].min, base[i].max) for i in report.INDEX_NAMES)
-    assert [(c.min, c.max) for c in report.condition_list(p)] == [(c.min, c.max) for c in load_conditions()]
-    assert report.effective_n_sets(p) == 50_000
-    assert report.effective_n_sets({**p, "quick": True}) == 600
-    assert report.effective_n_sets({**p, "quick": True, "n_sets": 77}) == 77
+    assert all((th[i].min, th[i].max) == (base[i].min, base[i].max) for i in names.INDEX_NAMES)
+    assert [(c.min, c.max) for c in parameters.condition_list(p)] == [(c.min, c.max) for c in load_conditions()]
+    assert parameters.effective_n_sets(p) == 50_000
+    assert parameters.effective_n_sets({**p, "quick": True}) == 600
+    assert parameters.effective_n_sets({**p, "quick": True, "n_sets": 77}) == 77
 
 
 def test_unknown_parameter_is_named_with_a_suggestion():
     ns = namespace(zeta_lo_max=-0.3)
-    with pytest.raises(report.ParameterError, match=r"unknown parameter 'zeta_lo_max' \(did you mean 'zeta_low_max'\?\)"):
-        report.check_parameters(ns, "03_matching_rules", before=BEFORE)
+    with pytest.raises(parameters.ParameterError, match=r"unknown parameter 'zeta_lo_max' \(did you mean 'zeta_low_max'\?\)"):
+        parameters.check_parameters(ns, "03_matching_rules", before=BEFORE)
 
 
 def test_parameter_of_another_notebook_is_unknown():
     ns = namespace("01_vehicle_model", n_sets=100)
-    with pytest.raises(report.ParameterError, match="unknown parameter 'n_sets'.*01_vehicle_model"):
-        report.check_parameters(ns, "01_vehicle_model", before=BEFORE)
+    with pytest.raises(parameters.ParameterError, match="unknown parameter 'n_sets'.*01_vehicle_model"):
+        parameters.check_parameters(ns, "01_vehicle_model", before=BEFORE)
 
 
 def test_upside_down_threshold_after_defaults():
     # only the min is given: the max comes from data/thresholds.csv (0.05)
-    with pytest.raises(report.ParameterError, match=r"zeta_low is upside down: min 0.1 > max 0.05"):
-        report.check_parameters(namespace(zeta_low_min=0.1), "03_matching_rules", before=BEFORE)
-    with pytest.raises(report.ParameterError, match="First Condition.*upside down"):
-        report.check_parameters(namespace(cond1_zeta_low_min=-0.2, cond1_zeta_low_max=-0.3), "03_matching_rules",
+    with pytest.raises(parameters.ParameterError, match=r"zeta_low is upside down: min 0.1 > max 0.05"):
+        parameters.check_parameters(namespace(zeta_low_min=0.1), "03_matching_rules", before=BEFORE)
+    with pytest.raises(parameters.ParameterError, match="First Condition.*upside down"):
+        parameters.check_parameters(namespace(cond1_zeta_low_min=-0.2, cond1_zeta_low_max=-0.3), "03_matching_rules",
                                 before=BEFORE)
 
 
@@ -70,27 +73,27 @@ def test_upside_down_threshold_after_defaults():
     ("output_dir", 3, "folder path"),
 ])
 def test_bad_values(name, value, msg):
-    with pytest.raises(report.ParameterError, match=msg):
-        report.check_parameters(namespace(**{name: value}), "03_matching_rules", before=BEFORE)
+    with pytest.raises(parameters.ParameterError, match=msg):
+        parameters.check_parameters(namespace(**{name: value}), "03_matching_rules", before=BEFORE)
 
 
 def test_papermill_style_strings_are_converted():
-    p = report.check_parameters(namespace(quick="True", n_sets="1000", zeta_low_max="-0.3"), "03_matching_rules",
+    p = parameters.check_parameters(namespace(quick="True", n_sets="1000", zeta_low_max="-0.3"), "03_matching_rules",
                                 before=BEFORE)
     assert p["quick"] is True and p["n_sets"] == 1000 and p["zeta_low_max"] == -0.3
-    p4 = report.check_parameters(namespace("04_stability_analysis", critical_conicities="0.05, 0.2"),
+    p4 = parameters.check_parameters(namespace("04_stability_analysis", critical_conicities="0.05, 0.2"),
                                  "04_stability_analysis", before=BEFORE)
     assert p4["critical_conicities"] == [0.05, 0.2]
-    with pytest.raises(report.ParameterError, match="map_speed_min_kmh"):
-        report.check_parameters(namespace("04_stability_analysis", map_speed_min_kmh=700.0), "04_stability_analysis",
+    with pytest.raises(parameters.ParameterError, match="map_speed_min_kmh"):
+        parameters.check_parameters(namespace("04_stability_analysis", map_speed_min_kmh=700.0), "04_stability_analysis",
                                 before=BEFORE)
-    with pytest.raises(report.ParameterError, match="6 numbers"):
-        report.check_parameters(namespace("01_vehicle_model", nominal_design=[1, 2, 3]), "01_vehicle_model",
+    with pytest.raises(parameters.ParameterError, match="6 numbers"):
+        parameters.check_parameters(namespace("01_vehicle_model", nominal_design=[1, 2, 3]), "01_vehicle_model",
                                 before=BEFORE)
 
 
 def test_threshold_override_only_changes_what_is_given():
-    th = report.search_thresholds({"zeta_low_max": -0.30, "std_par_max": 0.04})
+    th = parameters.search_thresholds({"zeta_low_max": -0.30, "std_par_max": 0.04})
     base = load_thresholds()
     assert (th["zeta_low"].min, th["zeta_low"].max) == (base["zeta_low"].min, -0.30)
     assert th["std_par"].max == 0.04 and th["zeta_norm"] == base["zeta_norm"]
@@ -98,81 +101,81 @@ def test_threshold_override_only_changes_what_is_given():
 
 # ---------------------------------------------------------------------------- numbers.tex
 def test_macro_names():
-    assert report.macro_key("zetaLow", "s1") == "zetaLowSOne"
-    assert report.macro_key("count", "First") == "countFirst"
-    assert report.macro_key("thr", "std_lambda", "max") == "thrStdLambdaMax"
+    assert latex.macro_key("zetaLow", "s1") == "zetaLowSOne"
+    assert latex.macro_key("count", "First") == "countFirst"
+    assert latex.macro_key("thr", "std_lambda", "max") == "thrStdLambdaMax"
     for bad in ("a1", "with_underscore", "", "x y"):
         with pytest.raises(ValueError):
-            report.check_macro_name(bad)
+            latex.check_macro_name(bad)
 
 
 def test_fmt():
-    assert report.fmt(-0.25, 2) == "$-$0.25"
-    assert report.fmt(50000) == r"50\,000"
-    assert report.fmt(0.0449, 3) == "0.045"
-    assert report.fmt(float("nan")) == "n/a"
-    assert report.fmt(math.inf) == r"$\infty$"
-    assert report.fmt(0.5, 2, signed=True) == "+0.50"
-    assert report.fmt_bound(-0.40) == "$-$0.40" and report.fmt_bound(0.045) == "0.045"
+    assert latex.fmt(-0.25, 2) == "$-$0.25"
+    assert latex.fmt(50000) == r"50\,000"
+    assert latex.fmt(0.0449, 3) == "0.045"
+    assert latex.fmt(float("nan")) == "n/a"
+    assert latex.fmt(math.inf) == r"$\infty$"
+    assert latex.fmt(0.5, 2, signed=True) == "+0.50"
+    assert latex.fmt_bound(-0.40) == "$-$0.40" and latex.fmt_bound(0.045) == "0.045"
 
 
 def test_numbers_fragments_merge_and_refuse_duplicates(tmp_path):
-    report.update_numbers(tmp_path, "01", {"nStates": "42", "aValue": "$-$0.1"})
-    path = report.update_numbers(tmp_path, "02", {"nSets": r"50\,000"})
-    assert report.parse_numbers(path) == {"nStates": "42", "aValue": "$-$0.1", "nSets": r"50\,000"}
+    latex.update_numbers(tmp_path, "01", {"nStates": "42", "aValue": "$-$0.1"})
+    path = latex.update_numbers(tmp_path, "02", {"nSets": r"50\,000"})
+    assert latex.parse_numbers(path) == {"nStates": "42", "aValue": "$-$0.1", "nSets": r"50\,000"}
     text = path.read_text()
     assert r"\newcommand{\nSets}{50\,000}" in text and text.index("notebook 01") < text.index("notebook 02")
     # a re-run replaces its own fragment
-    report.update_numbers(tmp_path, "02", {"nSets": "600"})
-    assert report.parse_numbers(path)["nSets"] == "600"
+    latex.update_numbers(tmp_path, "02", {"nSets": "600"})
+    assert latex.parse_numbers(path)["nSets"] == "600"
     with pytest.raises(ValueError, match=r"nStates.*01.*03"):
-        report.update_numbers(tmp_path, "03", {"nStates": "1"})
+        latex.update_numbers(tmp_path, "03", {"nStates": "1"})
     with pytest.raises(TypeError):
-        report.update_numbers(tmp_path, "04", {"x": 1.0})
+        latex.update_numbers(tmp_path, "04", {"x": 1.0})
 
 
 # ---------------------------------------------------------------------------- tables
 def test_latex_table_shape_and_escape():
-    t = report.latex_table(["a", "b"], [["1", "2"], ["3", "4"]], "lr", caption="C", label="tab:x")
+    t = latex.latex_table(["a", "b"], [["1", "2"], ["3", "4"]], "lr", caption="C", label="tab:x")
     assert r"\toprule" in t and r"\bottomrule" in t and "1 & 2 \\\\" in t and r"\label{tab:x}" in t
     with pytest.raises(ValueError, match="2 columns"):
-        report.latex_table(["a", "b"], [["1"]], "lr")
-    long = report.latex_table(["a"], [["x"]] * 3, r"p{3cm}", long=True, midrules_after=[0])
+        latex.latex_table(["a", "b"], [["1"]], "lr")
+    long = latex.latex_table(["a"], [["x"]] * 3, r"p{3cm}", long=True, midrules_after=[0])
     assert r"\begin{longtable}" in long and r"\endhead" in long and long.count(r"\midrule") == 3
-    assert report.tex_escape("50% a_b & c~") == r"50\% a\_b \& c\textasciitilde{}"
+    assert latex.tex_escape("50% a_b & c~") == r"50\% a\_b \& c\textasciitilde{}"
 
 
 def test_table1_and_table2_from_data():
     th = load_thresholds()
-    t1 = report.table1_tex(th, paper=th)
+    t1 = tables.table1_tex(th, paper=th)
     assert "[$-$0.40, 0.05]" in t1 and r"$\leq$ 0.045" in t1 and "Paper" not in t1
-    t1b = report.table1_tex(th.override({"zeta_low": (-0.4, -0.3)}), paper=th)
+    t1b = tables.table1_tex(th.override({"zeta_low": (-0.4, -0.3)}), paper=th)
     assert "Paper" in t1b and "[$-$0.40, $-$0.30]" in t1b
-    t2 = report.table2_tex(load_design_space())
+    t2 = tables.table2_tex(load_design_space())
     assert "300--1240" in t2 and "21--25" in t2
 
 
 # ---------------------------------------------------------------------------- verdicts
 def test_value_and_count_verdicts():
-    assert report.value_verdict(-0.26, -0.25, 0.03) == report.REPRODUCED
-    assert report.value_verdict(-0.30, -0.25, 0.03) == report.PARTLY
-    assert report.value_verdict(-0.40, -0.25, 0.03) == report.NOT
-    assert report.value_verdict(float("nan"), -0.25, 0.03) == report.NOT
-    scaled, ratio, v = report.count_verdict(39, 50_000, 39)
-    assert (scaled, ratio, v) == (39, 1.0, report.REPRODUCED)
-    assert report.count_verdict(60, 1000, 39)[2] == report.NOT      # 3000 per 50,000
-    assert report.count_verdict(1, 1000, 39)[2] == report.REPRODUCED  # 50 per 50,000: ratio 1.28
-    assert report.count_verdict(1, 700, 39)[2] == report.PARTLY       # 71 per 50,000: ratio 1.83
-    assert report.count_verdict(2, 1000, 39)[2] == report.NOT         # ratio 2.56
+    assert verdicts.value_verdict(-0.26, -0.25, 0.03) == verdicts.REPRODUCED
+    assert verdicts.value_verdict(-0.30, -0.25, 0.03) == verdicts.PARTLY
+    assert verdicts.value_verdict(-0.40, -0.25, 0.03) == verdicts.NOT
+    assert verdicts.value_verdict(float("nan"), -0.25, 0.03) == verdicts.NOT
+    scaled, ratio, v = verdicts.count_verdict(39, 50_000, 39)
+    assert (scaled, ratio, v) == (39, 1.0, verdicts.REPRODUCED)
+    assert verdicts.count_verdict(60, 1000, 39)[2] == verdicts.NOT      # 3000 per 50,000
+    assert verdicts.count_verdict(1, 1000, 39)[2] == verdicts.REPRODUCED  # 50 per 50,000: ratio 1.28
+    assert verdicts.count_verdict(1, 700, 39)[2] == verdicts.PARTLY       # 71 per 50,000: ratio 1.83
+    assert verdicts.count_verdict(2, 1000, 39)[2] == verdicts.NOT         # ratio 2.56
 
 
 def test_table3_frame_and_report():
     pub = pd.DataFrame({"set": ["s1"], "zeta_low": [-0.25], "zeta_norm": [-0.24], "std_par": [0.04], "std_lambda": [0.11]})
     ours = pd.DataFrame({"zeta_low": [-0.26], "zeta_norm": [-0.30], "std_par": [0.07], "std_lambda": [0.11]})
-    f = report.table3_frame(ours, pub)
-    assert list(f["verdict"]) == [report.REPRODUCED, report.PARTLY, report.NOT, report.REPRODUCED]
+    f = table3.compare(ours, pub)
+    assert list(f["verdict"]) == [verdicts.REPRODUCED, verdicts.PARTLY, verdicts.NOT, verdicts.REPRODUCED]
     assert f["difference"].iloc[1] == pytest.approx(-0.06)
-    tex = report.table3_report_tex(f)
+    tex = tables.table3_report_tex(f)
     assert tex.count("reproduced}") == 3 and "$-$0.060" in tex
 
 
@@ -180,17 +183,17 @@ def test_table3_frame_and_report():
 def test_refilter_equals_a_fresh_search_with_narrower_thresholds(tmp_path):
     wide = load_thresholds()
     narrow = wide.override({"zeta_norm": (-0.22, -0.15), "std_par": (-math.inf, 0.040)})
-    a = report.cached_search(16, 5, wide, tmp_path, progress=False)
+    a = cache.cached_search(16, 5, wide, tmp_path, progress=False)
     assert a.source == "computed" and a.path.parent == tmp_path
-    again = report.cached_search(16, 5, wide, tmp_path, progress=False)
+    again = cache.cached_search(16, 5, wide, tmp_path, progress=False)
     assert again.source == "cache" and again.results.equals(a.results)
-    b = report.cached_search(16, 5, narrow, tmp_path, progress=False)
+    b = cache.cached_search(16, 5, narrow, tmp_path, progress=False)
     assert b.source.startswith("cache (refiltered")
     fresh = doe.run(n_sets=16, seed=5, thresholds=narrow, progress=False)
     assert list(b.results["passed"]) == list(fresh["passed"])
     # a wider range cannot be answered from the stored run: a new search is run
     wider = wide.override({"std_par": (-math.inf, 0.06)})
-    c = report.cached_search(16, 5, wider, tmp_path, progress=False)
+    c = cache.cached_search(16, 5, wider, tmp_path, progress=False)
     assert c.source == "computed" and c.passed.shape[0] >= a.passed.shape[0]
 
 
@@ -223,28 +226,28 @@ def test_rules_follow_the_data():
     df = _frame(d, zeta_low=rng.uniform(-0.4, 0.0, n), zeta_norm=rng.uniform(-0.25, -0.15, n),
                 std_par=rng.uniform(0.02, 0.045, n), std_lambda=std_lambda)
     conds = load_conditions()
-    rules = {r.key: r for r in report.rule_checks_search(df, conds, load_design_space())}
-    assert rules["thirdCsxMin"].verdict == report.REPRODUCED
-    assert rules["kncsxFewer"].verdict in (report.REPRODUCED, report.PARTLY)
+    rules = {r.key: r for r in rulebook.rule_checks_search(df, conds, load_design_space())}
+    assert rules["thirdCsxMin"].verdict == verdicts.REPRODUCED
+    assert rules["kncsxFewer"].verdict in (verdicts.REPRODUCED, verdicts.PARTLY)
     # the opposite: csx never in Min among Third-Condition designs
     df2 = df.assign(std_lambda=np.where(bins[:, 2] == 5, 0.04, 0.10))
-    rules2 = {r.key: r for r in report.rule_checks_search(df2, conds, load_design_space())}
-    assert rules2["thirdCsxMin"].verdict == report.NOT
+    rules2 = {r.key: r for r in rulebook.rule_checks_search(df2, conds, load_design_space())}
+    assert rules2["thirdCsxMin"].verdict == verdicts.NOT
     assert "0\\,\\%" in rules2["thirdCsxMin"].evidence
     # a negative kncsx-kpx correlation is detected, a positive one is not taken for it
     kn = rng.uniform(5, 25, n)
     neg = df.assign(kncsx=kn, kpx=100 - 3.5 * (kn - 5) + rng.normal(0, 3, n).clip(-9, 9),
                     csx=5000 - 200 * (kn - 5) + rng.normal(0, 50, n))
     pos = neg.assign(kpx=10 + 3.5 * (kn - 5), csx=300 + 200 * (kn - 5))
-    r_neg = {r.key: r for r in report.rule_checks_search(neg, conds, load_design_space())}["kncsxLongitudinal"]
-    r_pos = {r.key: r for r in report.rule_checks_search(pos, conds, load_design_space())}["kncsxLongitudinal"]
-    assert r_neg.verdict == report.REPRODUCED and r_pos.verdict == report.NOT
+    r_neg = {r.key: r for r in rulebook.rule_checks_search(neg, conds, load_design_space())}["kncsxLongitudinal"]
+    r_pos = {r.key: r for r in rulebook.rule_checks_search(pos, conds, load_design_space())}["kncsxLongitudinal"]
+    assert r_neg.verdict == verdicts.REPRODUCED and r_pos.verdict == verdicts.NOT
     # the zeta_low / std_lambda conflict of Section 3.2
     zl = rng.uniform(-0.4, 0.0, n)
     conflict = df.assign(zeta_low=zl, std_lambda=0.1 - 0.2 * zl + rng.normal(0, 0.01, n))
     agree = df.assign(zeta_low=zl, std_lambda=0.1 + 0.2 * zl + rng.normal(0, 0.01, n))
-    get = lambda d: {r.key: r for r in report.rule_checks_search(d, conds, load_design_space())}["lowVsLambda"].verdict
-    assert get(conflict) == report.REPRODUCED and get(agree) == report.NOT
+    get = lambda d: {r.key: r for r in rulebook.rule_checks_search(d, conds, load_design_space())}["lowVsLambda"].verdict
+    assert get(conflict) == verdicts.REPRODUCED and get(agree) == verdicts.NOT
 
 
 def test_rules_with_an_empty_condition_do_not_crash():
@@ -252,10 +255,10 @@ def test_rules_with_an_empty_condition_do_not_crash():
     bins = rng.integers(1, 6, (30, 6))
     df = _frame(_designs_from_bins(bins, rng), zeta_low=np.full(30, -0.1), zeta_norm=np.full(30, -0.2),
                 std_par=np.full(30, 0.04), std_lambda=np.full(30, 0.1))
-    rules = report.rule_checks_search(df, load_conditions(), load_design_space())  # no First/Second/Third designs
+    rules = rulebook.rule_checks_search(df, load_conditions(), load_design_space())  # no First/Second/Third designs
     keys = {r.key: r for r in rules}
-    assert keys["conditionsCompared"].verdict == report.NOT
-    assert keys["thirdCsxMin"].verdict == report.NOT
+    assert keys["conditionsCompared"].verdict == verdicts.NOT
+    assert keys["thirdCsxMin"].verdict == verdicts.NOT
 
 
 def _locus(by, xs, zeta, freq):
@@ -269,7 +272,7 @@ def _locus(by, xs, zeta, freq):
 def test_set_rules_on_synthetic_sets():
     sets = ["s1", "s2", "s3", "s4", "s5", "s6"]
     pub = pd.read_csv("data/paper_table3.csv", comment="#")
-    ours = pub[list(report.INDEX_NAMES)].copy()          # "ours" = the published values
+    ours = pub[list(names.INDEX_NAMES)].copy()          # "ours" = the published values
     v = np.linspace(20, 800, 40)
     lam = np.linspace(0.02, 0.5, 25)
     down = _locus("speed_kmh", v, -0.2 - 0.0002 * v, np.full(40, 1.5))   # more stable with speed, 1.5 Hz
@@ -279,18 +282,18 @@ def test_set_rules_on_synthetic_sets():
     conicity_loci = {s: bowl for s in sets}
     mv, ml = np.linspace(100, 600, 6), np.linspace(0.02, 0.5, 25)
     maps = {s: np.tile((ml - 0.2) ** 2 - 0.2, (6, 1)) + np.linspace(0, 0.1, 6)[:, None] * ml for s in sets}
-    rules = {r.key: r for r in report.rule_checks_sets(ours, pub, load_thresholds(), speed_loci, conicity_loci,
+    rules = {r.key: r for r in rulebook.rule_checks_sets(ours, pub, load_thresholds(), speed_loci, conicity_loci,
                                                        maps, mv, ml)}
-    assert rules["speedLoci"].verdict == report.REPRODUCED
-    assert rules["conicityTurning"].verdict == report.REPRODUCED
-    assert rules["sTwoVsThree"].verdict == report.REPRODUCED     # holds in the published Table 3
-    assert rules["setsPass"].verdict == report.REPRODUCED
-    assert rules["tooSmallConicity"].verdict == report.REPRODUCED
-    assert rules["speedEffectLowConicity"].verdict == report.REPRODUCED
-    assert rules["speedReducesDamping"].verdict == report.PARTLY          # 4 of 6 sets lose damping with speed
-    assert rules["criticalFrequency"].verdict == report.NOT               # no synthetic locus becomes unstable
+    assert rules["speedLoci"].verdict == verdicts.REPRODUCED
+    assert rules["conicityTurning"].verdict == verdicts.REPRODUCED
+    assert rules["sTwoVsThree"].verdict == verdicts.REPRODUCED     # holds in the published Table 3
+    assert rules["setsPass"].verdict == verdicts.REPRODUCED
+    assert rules["tooSmallConicity"].verdict == verdicts.REPRODUCED
+    assert rules["speedEffectLowConicity"].verdict == verdicts.REPRODUCED
+    assert rules["speedReducesDamping"].verdict == verdicts.PARTLY          # 4 of 6 sets lose damping with speed
+    assert rules["criticalFrequency"].verdict == verdicts.NOT               # no synthetic locus becomes unstable
     # flip the speed trend: the rule must fail
-    rules2 = {r.key: r for r in report.rule_checks_sets(ours, pub, load_thresholds(),
+    rules2 = {r.key: r for r in rulebook.rule_checks_sets(ours, pub, load_thresholds(),
                                                         {s: (up if s in ("s2", "s3") else down) for s in sets},
                                                         conicity_loci, maps, mv, ml)}
-    assert rules2["speedLoci"].verdict == report.NOT
+    assert rules2["speedLoci"].verdict == verdicts.NOT
