@@ -158,6 +158,15 @@ def test_results_table_columns_and_metadata(tmp_path):
 
 # ------------------------------------------------------------------ same results everywhere
 
+def _threads_available() -> int:
+    import os
+
+    import numba
+    return min(numba.config.NUMBA_NUM_THREADS, os.cpu_count() or 1)
+
+
+@pytest.mark.skipif(_threads_available() < 2, reason="fewer than 2 threads on this machine: 1 vs 2 threads "
+                    "would compare 1 thread with 1 thread (numba.config.NUMBA_NUM_THREADS, os.cpu_count())")
 def test_one_and_two_threads_give_identical_results():
     import numba
     before = numba.get_num_threads()

@@ -5,7 +5,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from robusthunt import doe, names, table3, units
+from robusthunt import discrete, doe, names, table3, units
+from robusthunt.indices import IndexSettings
 from robusthunt.paper import cache, latex, tables, verdicts
 from robusthunt.paper import params as parameters
 from robusthunt.paper import rules as rulebook
@@ -195,6 +196,65 @@ def test_refilter_equals_a_fresh_search_with_narrower_thresholds(tmp_path):
     wider = wide.override({"std_par": (-math.inf, 0.06)})
     c = cache.cached_search(16, 5, wider, tmp_path, progress=False)
     assert c.source == "computed" and c.passed.shape[0] >= a.passed.shape[0]
+
+
+SMALL_SETTINGS = IndexSettings(n_par=24, n_conicities=6)
+
+
+def _refiltered_and_fresh(narrow_ranges):
+    """A 300-design run at Table 1, refiltered to narrower ranges, and a fresh run at them."""
+    wide = load_thresholds()
+    narrow = wide.override(narrow_ranges)
+    stored = doe.run(n_sets=300, seed=11, thresholds=wide, settings=SMALL_SETTINGS, progress=False)
+    fresh = doe.run(n_sets=300, seed=11, thresholds=narrow, settings=SMALL_SETTINGS, progress=False)
+    return cache.refilter(stored, narrow), fresh, narrow
+
+
+def test_refilter_recomputes_failed_at_and_stages_like_a_fresh_run():
+    # narrower ranges on the first three stages: every column equals the fresh run's
+    refiltered, fresh, _ = _refiltered_and_fresh({"zeta_low": (-0.40, -0.05), "zeta_norm": (-0.22, -0.15),
+                                                  "std_lambda": (-math.inf, 0.10)})
+    pd.testing.assert_frame_equal(refiltered.reset_index(drop=True), fresh.reset_index(drop=True), check_exact=True)
+    pd.testing.assert_frame_equal(discrete.stage_counts(refiltered), discrete.stage_counts(fresh))
+
+
+def test_refilter_with_a_narrower_std_par_limit():
+    refiltered, fresh, narrow = _refiltered_and_fresh({"std_par": (-math.inf, 0.035), "zeta_norm": (-0.24, -0.15)})
+    for col in ("passed", "failed_at"):
+        assert list(refiltered[col]) == list(fresh[col]), col
+    pd.testing.assert_frame_equal(discrete.stage_counts(refiltered), discrete.stage_counts(fresh))
+    # every column equal, except the std_par value of a design that fails there: the stored one was
+    # computed under the wider limit (a fresh run's early rejection may stop sooner); both exceed the limit
+    at_par = (fresh["failed_at"] == "std_par").to_numpy()
+    others = [c for c in doe.COLUMNS if c not in ("std_par", "std_par_n")]
+    pd.testing.assert_frame_equal(refiltered[others], fresh[others], check_exact=True)
+    pd.testing.assert_frame_equal(refiltered.loc[~at_par, ["std_par", "std_par_n"]],
+                                  fresh.loc[~at_par, ["std_par", "std_par_n"]], check_exact=True)
+    limit = narrow["std_par"].max
+    assert (refiltered.loc[at_par, "std_par"] > limit).all() and (fresh.loc[at_par, "std_par"] > limit).all()
+
+
+@pytest.mark.parametrize("name,value", [("std_par_max", -0.01), ("std_lambda_max", -1.0), ("zeta_low_min", -1.5),
+                                        ("zeta_norm_max", 1.2), ("cond2_std_par_max", -0.1),
+                                        ("cond1_zeta_low_min", -2.0)])
+def test_parameter_outside_the_meaningful_range_is_refused(name, value):
+    with pytest.raises(parameters.ParameterError, match=rf"parameter '{name}' \({value}\) is outside the meaningful range"):
+        parameters.check_parameters(namespace(**{name: value}), "03_matching_rules", before=BEFORE)
+
+
+def test_verdict_criteria_each_have_a_reason():
+    c = verdicts.criteria()
+    assert c["table3"]["tolerance"] == {"zeta_low": 0.03, "zeta_norm": 0.03, "std_par": 0.01, "std_lambda": 0.02}
+    assert all(str(t.get("reason", "")).strip() for k, t in c.items() if k != "rules")
+    assert all(str(t.get("reason", "")).strip() for t in c["rules"].values())
+
+
+def test_every_rule_is_registered_with_statement_and_criterion():
+    reg = rulebook.REGISTRY
+    assert sum(r.group == "search" for r in reg.values()) == 19      # 18 + the stand-in for an empty condition
+    assert sum(r.group == "sets" for r in reg.values()) == 16
+    for key, r in reg.items():
+        assert r.key == key and r.where and r.criterion and r.statement
 
 
 # ---------------------------------------------------------------------------- rules

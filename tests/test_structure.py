@@ -1,0 +1,90 @@
+"""The package's shape: no module over about 500 lines, no import cycle inside the package,
+every public name of before the restructuring still importable."""
+import ast
+import importlib
+from pathlib import Path
+
+import pytest
+
+PACKAGE = Path(__file__).resolve().parent.parent / "robusthunt"
+MAX_LINES = 500
+
+
+def _modules() -> dict[str, Path]:
+    out = {}
+    for p in sorted(PACKAGE.rglob("*.py")):
+        parts = p.relative_to(PACKAGE.parent).with_suffix("").parts
+        name = ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+        out[name] = p
+    return out
+
+
+def _imports(name: str, path: Path, known: set[str]) -> set[str]:
+    """Package modules that ``name`` imports (at any level, function bodies included)."""
+    package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+    found = set()
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            found |= {a.name for a in node.names}
+        elif isinstance(node, ast.ImportFrom):
+            base = package.split(".")
+            if node.level:
+                base = base[:len(base) - node.level + 1]
+                target = ".".join(base + ([node.module] if node.module else []))
+            else:
+                target = node.module or ""
+            found.add(target)
+            found |= {f"{target}.{a.name}" for a in node.names}
+    return {m for m in found if m in known and m != name}
+
+
+def test_no_module_is_over_about_500_lines():
+    long = {n: len(p.read_text().splitlines()) for n, p in _modules().items()}
+    assert not {n: k for n, k in long.items() if k > MAX_LINES}
+
+
+def test_no_import_cycle_inside_the_package():
+    mods = _modules()
+    graph = {n: _imports(n, p, set(mods)) for n, p in mods.items()}
+    # a package's __init__ importing its own submodules, and a submodule importing a sibling
+    # through the package, are not cycles of logic; drop edges from a module to its parents
+    graph = {n: {m for m in deps if not n.startswith(m + ".")} for n, deps in graph.items()}
+    state: dict[str, int] = {}
+    path: list[str] = []
+
+    def visit(n):
+        state[n] = 1
+        path.append(n)
+        for m in graph[n]:
+            if state.get(m) == 1:
+                raise AssertionError("import cycle: " + " -> ".join(path[path.index(m):] + [m]))
+            if m not in state:
+                visit(m)
+        path.pop()
+        state[n] = 2
+
+    for n in graph:
+        if n not in state:
+            visit(n)
+
+
+@pytest.mark.parametrize("module,names", [
+    ("robusthunt", ["load_vehicle", "hunting_zeta", "robust_indices", "critical_speed", "wheelset_critical_speed"]),
+    ("robusthunt.cli", ["main", "build_parser", "UsageError"]),
+    ("robusthunt.report", ["fmt", "macro_key", "check_parameters", "cached_search", "refilter", "rule_checks_search",
+                           "rule_checks_sets", "table3_frame", "TABLE3_TOLERANCE", "INDEX_NAMES", "REPRODUCED"]),
+    ("robusthunt.plots", ["use_style", "finish", "root_loci", "INDEX_SYMBOLS"]),
+    ("robusthunt.doe", ["run", "stage_counts", "condition_results", "condition_designs", "check_order", "DoeError",
+                        "load_results", "COLUMNS"]),
+])
+def test_public_names_keep_working(module, names):
+    mod = importlib.import_module(module)
+    assert all(hasattr(mod, n) for n in names)
+
+
+def test_package_errors_share_one_base_and_stay_value_errors():
+    from robusthunt import doe, errors, indices, modes, tables, vehicle
+    from robusthunt.paper import params
+    for cls in (vehicle.VehicleFileError, tables.DataFileError, indices.IndexSettingsError, modes.HuntingRuleError,
+                doe.DoeError, doe.ConfigMismatchError, doe.CorruptFileError, params.ParameterError):
+        assert issubclass(cls, errors.RobusthuntError) and issubclass(cls, ValueError), cls
