@@ -113,6 +113,18 @@ def both_decrease(designs: pd.DataFrame, x: str, ys: Sequence[str], suffix: str)
     return Finding(evidence + suffix, grade(sum(significantly_negative(rho, p) for rho, p in correlations), len(ys)))
 
 
+def interval_trend(ev: SearchEvidence, name: str, peak: int, rising: bool) -> Finding:
+    """Designs per interval of ``name``: the most in interval ``peak``, and the count never
+    decreasing (``rising``) or never increasing with the interval; graded on the two."""
+    counts = ev.designs_per_interval(name)
+    largest_at_peak = int(np.argmax(counts)) == peak - 1 if counts.sum() else False
+    steps = np.diff(counts)
+    monotone = bool(np.all(steps >= 0) if rising else np.all(steps <= 0))
+    return Finding(rf"designs per {S[name]} interval 1--5: {counts_text(counts)}; largest in {LEVELS[peak - 1]}: "
+                   f"{fmt(largest_at_peak)}; never {'decreasing' if rising else 'increasing'}: {fmt(monotone)}.",
+                   grade(largest_at_peak + monotone, 2))
+
+
 def correlation_within(designs: pd.DataFrame, mask: np.ndarray, a: str, b: str, where: str) -> Finding:
     """Spearman ρ of a and b among the ``mask`` designs, expected negative."""
     n = int(mask.sum())
@@ -125,12 +137,7 @@ def correlation_within(designs: pd.DataFrame, mask: np.ndarray, a: str, b: str, 
       rf"Most passing designs have {S['kncsx']} in Min; the larger {S['kncsx']}, the fewer.",
       "the Min interval holds the most designs, and the count never increases with the interval")
 def kncsx_fewer(ev: SearchEvidence) -> Finding:
-    counts = ev.designs_per_interval("kncsx")
-    largest_in_min = int(np.argmax(counts)) == MIN - 1 if counts.sum() else False
-    never_increasing = bool(np.all(np.diff(counts) <= 0))
-    return Finding(rf"designs per {S['kncsx']} interval 1--5: {counts_text(counts)}; largest in Min: "
-                   f"{fmt(largest_in_min)}; never increasing: {fmt(never_increasing)}.",
-                   grade(largest_in_min + never_increasing, 2))
+    return interval_trend(ev, "kncsx", MIN, rising=False)
 
 
 @rule("kncsxMinEverywhere", GROUP, "3.1, Fig. 4",
@@ -165,12 +172,7 @@ def kncsx_medium(ev: SearchEvidence) -> Finding:
 @rule("csyMore", GROUP, "3.1, Fig. 5", rf"The larger {S['csy']}, the more passing designs.",
       "the Max interval holds the most designs, and the count never decreases with the interval")
 def csy_more(ev: SearchEvidence) -> Finding:
-    counts = ev.designs_per_interval("csy")
-    largest_in_max = int(np.argmax(counts)) == MAX - 1 if counts.sum() else False
-    never_decreasing = bool(np.all(np.diff(counts) >= 0))
-    return Finding(rf"designs per {S['csy']} interval 1--5: {counts_text(counts)}; largest in Max: "
-                   f"{fmt(largest_in_max)}; never decreasing: {fmt(never_decreasing)}.",
-                   grade(largest_in_max + never_decreasing, 2))
+    return interval_trend(ev, "csy", MAX, rising=True)
 
 
 @rule("csySmall", GROUP, "3.1, Fig. 5",
