@@ -18,7 +18,7 @@
 # ranges and five intervals of the six suspension parameters), and the design search of
 # Fig. 2: N random designs, each index computed only for the designs that passed the
 # previous ones.  The search is cached in `data/results/` under a key of its
-# configuration, so it runs once per configuration (`robusthunt.cache.cached_search`).
+# configuration, so it runs once per configuration (`robusthunt.paper.cache.cached_search`).
 
 # %%
 import pandas as pd

@@ -18,7 +18,7 @@
 # discrete polylines (Fig. 3), counts per pair of parameter intervals (Figs. 4, 5), the
 # three single-index conditions of Section 3.2 (Fig. 6) and the designs of each (Figs.
 # 7–9, 10).  Each matching rule the paper states is then checked on our designs
-# (`robusthunt.rulebook.rule_checks_search`).
+# (`robusthunt.paper.rules`: each rule with its statement, our evidence and the verdict).
 #
 # The search itself is the cached one of notebook 02 (same parameters → same cache file).
 # Narrower thresholds than a stored run are answered from it without recomputation.

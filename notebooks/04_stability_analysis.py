@@ -18,7 +18,7 @@
 # beside the published ones, their linear critical speeds, root loci over speed (Fig. 11)
 # and over conicity (Fig. 12), and contours of the hunting ζ over speed × conicity
 # (Fig. 13).  The statements of Section 4 and of the conclusions are then checked on
-# these results (`robusthunt.rulebook.rule_checks_sets`).
+# these results (`robusthunt.paper.rules`: each with the paper's statement, our evidence and the verdict).
 
 # %%
 import numpy as np

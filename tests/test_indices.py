@@ -5,7 +5,7 @@ import pytest
 
 import robusthunt
 from robusthunt import indices, stability
-from robusthunt.cli import table3_comparison, table3_wide
+from robusthunt import table3
 from robusthunt.thresholds import load_thresholds
 
 
@@ -43,8 +43,8 @@ TOLERANCE = {"zeta_low": 0.045, "zeta_norm": 0.045, "std_par": 0.015, "std_lambd
 
 
 def test_table3_against_published_values():
-    long, mae = table3_comparison()
-    wide = table3_wide(long)
+    long, mae = table3.comparison()
+    wide = table3.wide(long)
     with pd.option_context("display.width", 200, "display.max_columns", 20):
         print("\nTable 3, published vs ours:\n", wide.round(3).to_string(), "\nMAE:\n", mae.round(4).to_string())
     for name, tol in TOLERANCE.items():
