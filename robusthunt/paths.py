@@ -30,7 +30,7 @@ PAPER = ROOT / "paper"
 FIGURES = PAPER / "figures"
 TABLES = PAPER / "tables"
 GENERATED = PAPER / "generated"
-STYLE = Path(__file__).resolve().parent / "robusthunt.mplstyle"
+STYLE = Path(__file__).resolve().parent / "paper" / "robusthunt.mplstyle"
 
 
 #: the named models: (vehicle file, hunting-rule file, index-settings file).

@@ -158,6 +158,15 @@ def test_results_table_columns_and_metadata(tmp_path):
 
 # ------------------------------------------------------------------ same results everywhere
 
+def _threads_available() -> int:
+    import os
+
+    import numba
+    return min(numba.config.NUMBA_NUM_THREADS, os.cpu_count() or 1)
+
+
+@pytest.mark.skipif(_threads_available() < 2, reason="fewer than 2 threads on this machine: 1 vs 2 threads "
+                    "would compare 1 thread with 1 thread (numba.config.NUMBA_NUM_THREADS, os.cpu_count())")
 def test_one_and_two_threads_give_identical_results():
     import numba
     before = numba.get_num_threads()
@@ -302,7 +311,7 @@ def test_bad_doe_arguments_exit_2_with_one_line(argv, word, capsys):
 
 
 def test_threshold_parsing_accepts_open_bounds():
-    from robusthunt.cli_search import parse_threshold
+    from robusthunt.cli.search import parse_threshold
     assert parse_threshold("std_par=,0.035") == ("std_par", (-math.inf, 0.035))
     assert parse_threshold("zeta_low=-0.4,") == ("zeta_low", (-0.4, math.inf))
 
