@@ -8,20 +8,24 @@
 #   make run-notebook NB=03_matching_rules OUT=myrun NB_ARGS='-p zeta_low_max -0.30'   one notebook
 #   make search  the paper-size design search alone (progress bar; resumes after Ctrl-C)
 #   make bench   run the design-of-experiments benchmark
-#   make lock    regenerate environment.lock from requirements.in (needs `uv`)
+#   make lint    ruff (rules in pyproject.toml) over robusthunt/, tests/, benchmarks/, notebooks/*.py
+#   make docs    the documentation site (Sphinx + myst-nb) into docs/_build/html, warnings are errors
+#   make reproduce  rerun the paper-size search and compare it with data/shipped/ (about an hour)
+#   make lock    regenerate environment.lock from pyproject.toml, all extras (needs `uv`)
 #   make clean   remove the venv and build/test byproducts
 
 PYTHON ?= python3
 VENV   := .venv
 
-# Lock command: resolves requirements.in for CPython 3.11 on x86_64 Linux and
-# records sha256 hashes of every distribution (setuptools/wheel included).
+# Lock command: resolves pyproject.toml (core dependencies and every extra: paper, dask,
+# docs, test, beyond, build = setuptools/wheel) for CPython 3.11 on x86_64 Linux and records
+# sha256 hashes of every distribution. uv is a dev tool outside the venv (`pip install uv`).
 UV        ?= uv
-LOCK_CMD   = $(UV) pip compile requirements.in --generate-hashes \
+LOCK_CMD   = $(UV) pip compile pyproject.toml --all-extras --generate-hashes \
              --python-version 3.11 --python-platform x86_64-unknown-linux-gnu \
              -o environment.lock
 
-.PHONY: venv test bench paper notebooks run-notebook tex lock clean paper-clean search FORCE
+.PHONY: venv test lint docs reproduce bench paper notebooks run-notebook tex lock clean paper-clean search FORCE
 
 venv: $(VENV)/.installed
 
@@ -41,8 +45,29 @@ $(VENV)/.installed: environment.lock pyproject.toml
 	touch $@
 
 test: TEX_REQUIRED = 0
-test: $(VENV)/.installed tex
+test: $(VENV)/.installed lint tex
 	$(VENV)/bin/python -m pytest
+
+# ruff: rules and paths in [tool.ruff] of pyproject.toml (the jupytext percent sources
+# notebooks/*.py included).  `make lint RUFF_ARGS=--fix` applies the safe fixes.
+RUFF_ARGS ?=
+lint: $(VENV)/.installed
+	$(VENV)/bin/ruff check $(RUFF_ARGS) robusthunt tests benchmarks notebooks
+
+# The documentation site: docs/*.md + API reference from the docstrings + the committed
+# executed notebooks docs/notebooks/*.ipynb (shown as they are, never re-executed).
+# -W --keep-going: every warning fails the build, all of them are reported.
+DOCS_OUT := docs/_build/html
+docs: $(VENV)/.installed
+	$(VENV)/bin/sphinx-build -b html -W --keep-going -q docs $(DOCS_OUT)
+	@echo "docs: open $(DOCS_OUT)/index.html"
+
+# Recompute the shipped paper-size search (data/shipped/, see robusthunt/shipped.py) and
+# compare it bit for bit: prints "identical" or the differences (exit 1).  Resumable:
+# an interrupted `make reproduce` continues where it stopped.
+REPRODUCE_OUT ?= data/results/reproduce.parquet
+reproduce: $(VENV)/.installed
+	$(VENV)/bin/python -m robusthunt.shipped reproduce --out $(REPRODUCE_OUT)
 
 bench: $(VENV)/.installed
 	$(VENV)/bin/python benchmarks/bench_doe.py
@@ -148,11 +173,11 @@ paper-clean:
 	rm -rf $(PAPER_DIR)/figures $(PAPER_DIR)/tables $(PAPER_DIR)/generated $(RENDERED) $(RUN_CONFIG) $(NB_SRC)
 	cd $(PAPER_DIR) && rm -f main.pdf *.aux *.log *.out *.toc *.fls *.fdb_latexmk *.synctex.gz
 
-# Regenerate the lock after editing requirements.in (needs uv: `pip install uv`).
-# Commit requirements.in and environment.lock together.
+# Regenerate the lock after editing the dependencies in pyproject.toml (needs uv:
+# `pip install uv`, outside the venv).  Commit pyproject.toml and environment.lock together.
 lock:
 	$(LOCK_CMD)
 
 clean:
-	rm -rf $(VENV) build dist *.egg-info .pytest_cache
+	rm -rf $(VENV) build dist *.egg-info .pytest_cache .ruff_cache docs/_build
 	find . -name __pycache__ -type d -not -path './.git/*' -prune -exec rm -rf {} +

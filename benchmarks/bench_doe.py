@@ -62,7 +62,7 @@ def main(argv=None) -> int:
     import numba
     import scipy.linalg
 
-    from robusthunt import doe, kernels, stability, units
+    from robusthunt import doe, kernels, stability
     from robusthunt.indices import evaluator
 
     if args.workers:

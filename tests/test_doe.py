@@ -3,14 +3,12 @@
 The robustness indices use few samples here (``SMALL``: 24 perturbations, 6 conicities)
 so that the whole file runs in well under a minute of compute; the logic is the same.
 """
-import json
 import math
 import os
 import signal
 import subprocess
 import sys
 import time
-from pathlib import Path
 
 import numpy as np
 import pandas as pd

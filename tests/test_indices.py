@@ -69,9 +69,9 @@ def test_bad_threshold_file(tmp_path):
 
 
 def test_bad_design_space_file(tmp_path):
+    from robusthunt import paths
     from robusthunt.designspace import load_design_space
     from robusthunt.tables import DataFileError
-    from robusthunt import paths
     text = paths.DESIGN_SPACE.read_text().replace("csy,kN s/m,10,18", "csy,kN s/m,10,8")
     p = tmp_path / "design_space.csv"
     p.write_text(text)

@@ -1,5 +1,4 @@
 """The numba batched path against the plain numpy/scipy reference path."""
-import math
 
 import numpy as np
 import pytest

@@ -1,7 +1,6 @@
 """The paper pipeline end to end: the four notebooks through papermill (quick parameters, in a
 temporary folder), their outputs, the numbers they quote against the package, the PDF build,
 and early, clear failures on bad parameters."""
-import math
 import re
 import shutil
 import subprocess

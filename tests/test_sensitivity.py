@@ -3,7 +3,6 @@ import pytest
 
 from robusthunt import sensitivity
 from robusthunt.cli import table3_comparison
-from robusthunt.indices import IndexSettings
 
 
 def test_variants_load_and_change_one_assumption(vehicle):

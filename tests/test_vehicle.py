@@ -1,5 +1,4 @@
 """Loading and validating the vehicle file; unit conversion."""
-import math
 import re
 import tomllib
 
