@@ -116,10 +116,19 @@ $(RUN_CONFIG): FORCE
 
 FORCE:
 
-# Execute one notebook; on failure nothing is left that looks up to date.
+# Execute one notebook, then stamp it (robusthunt.rendered): metadata.robusthunt records the
+# sha256 of notebooks/<name>.py, the configuration key of the search it used and `quick`, so
+# tests/test_rendered.py can tell whether a committed rendering is current.  Only the
+# paper-size run (QUICK and NB_ARGS both empty) is stamped with the paper-size key; a QUICK=1
+# or NB_ARGS run is stamped with key "none" (its search is not the paper's, and NB_ARGS may
+# change anything), and quick as papermill ran it (true for QUICK=1), so committing such a
+# rendering fails the currency test instead of passing for the paper's.
+# On failure nothing is left that looks up to date.
+STAMP_KEY = $(if $(QUICK)$(NB_ARGS),none,paper)
 $(RENDERED)/%.ipynb: notebooks/%.ipynb $(PKG_SRC) $(DATA_SRC) $(RUN_CONFIG)
 	@mkdir -p $(RENDERED)
 	$(VENV)/bin/papermill --cwd $(CURDIR) $< $(RENDERED)/.$*.running.ipynb $(NB_PARAMS)
+	$(VENV)/bin/python -m robusthunt.rendered stamp $(RENDERED)/.$*.running.ipynb notebooks/$*.py $(STAMP_KEY)
 	@mv $(RENDERED)/.$*.running.ipynb $@
 
 # The paper-size design search runs first, from the terminal, so that its progress bar is
