@@ -9,20 +9,24 @@
 #   make search  the paper-size design search alone (progress bar; resumes after Ctrl-C)
 #   make bench   run the design-of-experiments benchmark
 #   make outputs list every figure, table and macro file of the paper (robusthunt/paper/outputs.py)
-#   make lock    regenerate environment.lock from requirements.in (needs `uv`)
+#   make lint    ruff (rules in pyproject.toml) over robusthunt/, tests/, benchmarks/, notebooks/*.py
+#   make docs    the documentation site (Sphinx + myst-nb) into docs/_build/html, warnings are errors
+#   make reproduce  rerun the paper-size search and compare it with data/shipped/ (about an hour)
+#   make lock    regenerate environment.lock from pyproject.toml, all extras (needs `uv`)
 #   make clean   remove the venv and build/test byproducts
 
 PYTHON ?= python3
 VENV   := .venv
 
-# Lock command: resolves requirements.in for CPython 3.11 on x86_64 Linux and
-# records sha256 hashes of every distribution (setuptools/wheel included).
+# Lock command: resolves pyproject.toml (core dependencies and every extra: paper, dask,
+# docs, test, beyond, build = setuptools/wheel) for CPython 3.11 on x86_64 Linux and records
+# sha256 hashes of every distribution. uv is a dev tool outside the venv (`pip install uv`).
 UV        ?= uv
-LOCK_CMD   = $(UV) pip compile requirements.in --generate-hashes \
+LOCK_CMD   = $(UV) pip compile pyproject.toml --all-extras --generate-hashes \
              --python-version 3.11 --python-platform x86_64-unknown-linux-gnu \
              -o environment.lock
 
-.PHONY: venv test bench paper notebooks run-notebook tex lock clean paper-clean search outputs FORCE
+.PHONY: venv test lint docs reproduce bench paper notebooks run-notebook tex lock clean paper-clean search outputs FORCE
 
 venv: $(VENV)/.installed
 
@@ -42,8 +46,29 @@ $(VENV)/.installed: environment.lock pyproject.toml
 	touch $@
 
 test: TEX_REQUIRED = 0
-test: $(VENV)/.installed tex
+test: $(VENV)/.installed lint tex
 	$(VENV)/bin/python -m pytest
+
+# ruff: rules and paths in [tool.ruff] of pyproject.toml (the jupytext percent sources
+# notebooks/*.py included).  `make lint RUFF_ARGS=--fix` applies the safe fixes.
+RUFF_ARGS ?=
+lint: $(VENV)/.installed
+	$(VENV)/bin/ruff check $(RUFF_ARGS) robusthunt tests benchmarks notebooks
+
+# The documentation site: docs/*.md + API reference from the docstrings + the committed
+# executed notebooks docs/notebooks/*.ipynb (shown as they are, never re-executed).
+# -W --keep-going: every warning fails the build, all of them are reported.
+DOCS_OUT := docs/_build/html
+docs: $(VENV)/.installed
+	$(VENV)/bin/sphinx-build -b html -W --keep-going -q docs $(DOCS_OUT)
+	@echo "docs: open $(DOCS_OUT)/index.html"
+
+# Recompute the shipped paper-size search (data/shipped/, see robusthunt/shipped.py) and
+# compare it bit for bit: prints "identical" or the differences (exit 1).  Resumable:
+# an interrupted `make reproduce` continues where it stopped.
+REPRODUCE_OUT ?= data/results/reproduce.parquet
+reproduce: $(VENV)/.installed
+	$(VENV)/bin/python -m robusthunt.shipped reproduce --out $(REPRODUCE_OUT)
 
 bench: $(VENV)/.installed
 	$(VENV)/bin/python benchmarks/bench_doe.py
@@ -92,10 +117,19 @@ $(RUN_CONFIG): FORCE
 
 FORCE:
 
-# Execute one notebook; on failure nothing is left that looks up to date.
+# Execute one notebook, then stamp it (robusthunt.rendered): metadata.robusthunt records the
+# sha256 of notebooks/<name>.py, the configuration key of the search it used and `quick`, so
+# tests/test_rendered.py can tell whether a committed rendering is current.  Only the
+# paper-size run (QUICK and NB_ARGS both empty) is stamped with the paper-size key; a QUICK=1
+# or NB_ARGS run is stamped with key "none" (its search is not the paper's, and NB_ARGS may
+# change anything), and quick as papermill ran it (true for QUICK=1), so committing such a
+# rendering fails the currency test instead of passing for the paper's.
+# On failure nothing is left that looks up to date.
+STAMP_KEY = $(if $(QUICK)$(NB_ARGS),none,paper)
 $(RENDERED)/%.ipynb: notebooks/%.ipynb $(PKG_SRC) $(DATA_SRC) $(RUN_CONFIG)
 	@mkdir -p $(RENDERED)
 	$(VENV)/bin/papermill --cwd $(CURDIR) $< $(RENDERED)/.$*.running.ipynb $(NB_PARAMS)
+	$(VENV)/bin/python -m robusthunt.rendered stamp $(RENDERED)/.$*.running.ipynb notebooks/$*.py $(STAMP_KEY)
 	@mv $(RENDERED)/.$*.running.ipynb $@
 
 # The paper-size design search runs first, from the terminal, so that its progress bar is
@@ -156,11 +190,11 @@ paper-clean:
 	rm -rf $(PAPER_DIR)/figures $(PAPER_DIR)/tables $(PAPER_DIR)/generated $(RENDERED) $(RUN_CONFIG) $(NB_SRC)
 	cd $(PAPER_DIR) && rm -f main.pdf *.aux *.log *.out *.toc *.fls *.fdb_latexmk *.synctex.gz
 
-# Regenerate the lock after editing requirements.in (needs uv: `pip install uv`).
-# Commit requirements.in and environment.lock together.
+# Regenerate the lock after editing the dependencies in pyproject.toml (needs uv:
+# `pip install uv`, outside the venv).  Commit pyproject.toml and environment.lock together.
 lock:
 	$(LOCK_CMD)
 
 clean:
-	rm -rf $(VENV) build dist *.egg-info .pytest_cache
+	rm -rf $(VENV) build dist *.egg-info .pytest_cache .ruff_cache docs/_build
 	find . -name __pycache__ -type d -not -path './.git/*' -prune -exec rm -rf {} +

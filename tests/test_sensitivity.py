@@ -2,8 +2,8 @@
 import pytest
 
 from robusthunt import sensitivity
-from robusthunt.table3 import comparison as table3_comparison
 from robusthunt.indices import IndexSettings
+from robusthunt.table3 import comparison as table3_comparison
 
 
 def test_variants_load_and_change_one_assumption(vehicle):
