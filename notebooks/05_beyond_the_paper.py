@@ -59,8 +59,8 @@ gsa_resamples = 200            # bootstrap resamples of the Sobol' intervals
 check_n_designs = None         # designs of the reduced-vs-full std(zeta_par) check; None: 100 (8)
 moo_seeds = [1, 2, 3]          # NSGA-II seeds (quick: the first two)
 doe_seeds = [2023, 2024, 2025]  # DOE seeds (random sampling, robusthunt.doe.run) (quick: the first two)
-pop_size = None                # NSGA-II population = offspring per generation; None: 60 (16)
-n_gen = None                   # generations; None: 50 (6).  Budget = pop_size * n_gen designs per run
+pop_size = None                # NSGA-II population, also the offspring per generation; None: 60 (16)
+n_gen = None                   # generations; None: 50 (6).  Budget: pop_size times n_gen designs per run
 moo_std_par_samples = None     # perturbations per std(zeta_par) for NSGA-II and DOE; None: 200 (20)
 ks = None                      # K of the three conditions; None: the paper's counts 39, 49, 137 (quick: 2, 2, 2)
 
