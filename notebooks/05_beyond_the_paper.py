@@ -35,14 +35,16 @@
 # subset against the full 1000.
 
 # %%
+import dataclasses
+import time
+
 import numpy as np
 import pandas as pd
 
 from robusthunt import doe, gsa, moo, plots, plots_beyond, report, units
+from robusthunt.designspace import load_design_space
 from robusthunt.indices import evaluator, load_index_settings
 from robusthunt.thresholds import load_conditions, load_thresholds
-import dataclasses
-import time
 
 plots.use_style()
 _t0 = time.time()
@@ -245,7 +247,7 @@ plots.finish(fig, out.figures, "fig_beyond_interval_shares")
 corr = match["correlations"]
 sig = corr[corr["doe_significant"]]
 third = [c for c in conditions if c.index == "std_lambda"][0]
-space = moo.load_design_space()
+space = load_design_space()
 csx_col = list(units.DESIGN_COLUMNS).index("csx")
 
 

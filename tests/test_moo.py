@@ -70,7 +70,8 @@ def test_vehicle_nsga2_tiny_budget(tiny_ev):
     assert np.allclose(h.loc[ran, "std_par"].to_numpy()[ok], full[ok])
     assert np.array_equal(h["feasible"], moo.satisfies(h, None))
     # box bounds respected
-    sp = moo.load_design_space()
+    from robusthunt.designspace import load_design_space
+    sp = load_design_space()
     assert np.all(d >= sp.lower - 1e-12) and np.all(d <= sp.upper + 1e-12)
 
 
