@@ -40,9 +40,8 @@ import json
 import numpy as np
 import pandas as pd
 
-from robusthunt import identify, paths, plots, report, units
-from robusthunt.indices import INDEX_NAMES, robust_indices
-from robusthunt.thresholds import load_thresholds
+from robusthunt import identify, paths, plots, report
+from robusthunt.indices import INDEX_NAMES
 
 plots.use_style()
 _before = set(globals())

@@ -31,9 +31,9 @@ import pandas as pd
 
 import robusthunt as rh
 from robusthunt import model, modes, statespace, units, vehicle
+from robusthunt.designspace import load_design_space
 from robusthunt.paper import latex, outputs, plots, tables
 from robusthunt.paper import params as parameters
-from robusthunt.designspace import load_design_space
 
 plots.use_style()
 _before = set(globals())

@@ -21,12 +21,11 @@
 # configuration, so it runs once per configuration (`robusthunt.paper.cache.cached_search`).
 
 # %%
-import pandas as pd
 
-from robusthunt import discrete, doe
+from robusthunt import discrete
+from robusthunt.designspace import load_design_space
 from robusthunt.paper import cache, latex, outputs, plots, tables
 from robusthunt.paper import params as parameters
-from robusthunt.designspace import load_design_space
 from robusthunt.thresholds import load_thresholds
 
 plots.use_style()

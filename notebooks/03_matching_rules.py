@@ -24,15 +24,14 @@
 # Narrower thresholds than a stored run are answered from it without recomputation.
 
 # %%
-import numpy as np
 import pandas as pd
 from IPython.display import Markdown, display
 
-from robusthunt import discrete, names, table3, units
+from robusthunt import discrete, names, table3
+from robusthunt.designspace import load_design_space
 from robusthunt.paper import cache, latex, outputs, plots, tables, verdicts
 from robusthunt.paper import params as parameters
 from robusthunt.paper import rules as rulebook
-from robusthunt.designspace import load_design_space
 
 plots.use_style()
 _before = set(globals())

@@ -30,7 +30,6 @@ from robusthunt import names, sensitivity, stability, table3
 from robusthunt.paper import latex, outputs, plots, tables, verdicts
 from robusthunt.paper import params as parameters
 from robusthunt.paper import rules as rulebook
-from robusthunt.thresholds import load_thresholds
 
 plots.use_style()
 _before = set(globals())

@@ -12,9 +12,7 @@ import numpy as np
 import pandas as pd
 
 from . import paths, units
-from .names import LEVELS
 from .tables import DataFileError, number, read_csv
-
 
 
 @dataclasses.dataclass(frozen=True)

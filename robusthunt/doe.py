@@ -46,10 +46,19 @@ from . import __version__, modes, paths
 from .designspace import DesignSpace, load_design_space
 from .discrete import check_order, condition_designs, condition_results, stage_counts  # noqa: F401 (aliases)
 from .errors import DoeError
-from .rundir import (COLUMNS, METADATA_KEY, RUN_KEY, ConfigMismatchError, CorruptFileError,  # noqa: F401
-                     RunDirectory, config_differences, load_results, run_dir_for)
 from .indices import IndexSettings, evaluator, load_index_settings
 from .names import INDEX_ORDER, PARAMETER_NAMES
+from .rundir import (  # noqa: F401
+    COLUMNS,
+    METADATA_KEY,
+    RUN_KEY,
+    ConfigMismatchError,
+    CorruptFileError,
+    RunDirectory,
+    config_differences,
+    load_results,
+    run_dir_for,
+)
 from .thresholds import Thresholds, load_thresholds
 from .vehicle import Vehicle, load_vehicle
 

@@ -34,7 +34,8 @@ import pandas as pd
 
 from . import units
 from .designspace import DesignSpace, load_design_space
-from .indices import INDEX_NAMES, Evaluator, evaluator as make_evaluator
+from .indices import INDEX_NAMES, Evaluator
+from .indices import evaluator as make_evaluator
 
 GSA_COLUMNS = ("output", "parameter", "S1", "S1_conf", "ST", "ST_conf")
 

@@ -47,7 +47,7 @@ import scipy.optimize
 from . import __version__, kernels, modes, paths, statespace, units
 from .indices import INDEX_NAMES, IndexSettings, load_index_settings, robust_indices
 from .stability import kernel_inputs
-from .tables import DataFileError, read_csv
+from .tables import read_csv
 from .thresholds import Thresholds, load_conditions, load_thresholds
 from .vehicle import FIELDS, IDENTIFIABLE, Vehicle, load_vehicle
 
@@ -488,7 +488,6 @@ def profiles(ctx: Context, grid: Grid, idx, chosen: dict, s2: float, n_points: i
     c = ctx.candidates
     delta = float(c.settings["profile_delta"]) * s2
     s, _, r, k = idx
-    fields = [x.field for x in c.continuous]
     out: dict[str, Any] = {"continuous": {}, "discrete": {}, "delta": delta}
 
     def loss_at(values: dict) -> float:
@@ -539,7 +538,7 @@ def holdout_screen(model: Model, n_sets: int, seed: int, n_par: int) -> dict:
     std(ζ_par) from ``n_par`` perturbations; counts of the three Section 3.2 conditions
     scaled to 50,000 designs, and the hunting frequency of s1–s6 at ζ_norm's condition.
     """
-    from . import doe                                      # the search pulls in pyarrow
+    from . import doe  # the search pulls in pyarrow
     settings = dataclasses.replace(model.settings, n_par=n_par)
     setup = doe.make_setup(n_sets=n_sets, seed=seed, vehicle=model.vehicle, rule=model.rule, settings=settings)
     df = doe.filter_designs(setup.designs(), setup)

@@ -28,7 +28,6 @@ from .thresholds import Thresholds, load_thresholds
 from .vehicle import Vehicle
 
 
-
 class IndexSettingsError(RobusthuntError):
     """A bad index-settings file."""
 

@@ -31,7 +31,6 @@ from . import paths
 from .errors import RobusthuntError
 from .model import GROUPS, Model
 
-
 #: a root counts as oscillatory when Im s > OSCILLATORY_TOL·|s| (a real pair that LAPACK
 #: returns with a round-off imaginary part is not a mode with a frequency)
 OSCILLATORY_TOL = 1e-8

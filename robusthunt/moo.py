@@ -42,7 +42,8 @@ import pandas as pd
 
 from . import units
 from .designspace import DesignSpace, load_design_space
-from .indices import INDEX_NAMES, Evaluator, evaluator as make_evaluator
+from .indices import INDEX_NAMES, Evaluator
+from .indices import evaluator as make_evaluator
 from .thresholds import SingleIndexCondition, Thresholds, load_conditions, load_thresholds
 
 OBJECTIVES: tuple[str, ...] = ("zeta_norm", "std_par", "std_lambda")

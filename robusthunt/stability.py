@@ -15,9 +15,9 @@ import pandas as pd
 import scipy.optimize
 
 from . import elements, kernels, modes, statespace, units
-from .model import GROUPS
-from .elements import spring
 from .creep import creep_matrices
+from .elements import spring
+from .model import GROUPS
 from .vehicle import Vehicle, load_vehicle
 
 

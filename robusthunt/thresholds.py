@@ -18,7 +18,6 @@ from .names import INDEX_NAMES
 from .tables import DataFileError, number, read_csv
 
 
-
 @dataclasses.dataclass(frozen=True)
 class Condition:
     """One row of Table 1: an index, where it is computed, and its accepted range."""

@@ -3,7 +3,6 @@ function, and the vehicle outputs on a tiny sample."""
 import math
 
 import numpy as np
-import pandas as pd
 import pytest
 
 pytest.importorskip("SALib")

@@ -4,8 +4,7 @@ import pandas as pd
 import pytest
 
 import robusthunt
-from robusthunt import indices, stability
-from robusthunt import table3
+from robusthunt import indices, stability, table3
 from robusthunt.thresholds import load_thresholds
 
 

@@ -1,7 +1,6 @@
 """robusthunt.moo: NSGA-II on problems with an analytic front, then a tiny vehicle run and the
 DOE side (evaluations-to-k, hypervolume, matching rules)."""
 import dataclasses
-import math
 
 import numpy as np
 import pandas as pd

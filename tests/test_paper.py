@@ -6,12 +6,12 @@ import pandas as pd
 import pytest
 
 from robusthunt import discrete, doe, names, table3, units
+from robusthunt.designspace import load_design_space
 from robusthunt.indices import IndexSettings
 from robusthunt.paper import cache, latex, tables, verdicts
 from robusthunt.paper import params as parameters
 from robusthunt.paper import rules as rulebook
-from robusthunt.designspace import load_design_space
-from robusthunt.thresholds import SingleIndexCondition, load_conditions, load_thresholds
+from robusthunt.thresholds import load_conditions, load_thresholds
 
 SPEC03 = parameters.PARAMETERS["03_matching_rules"]
 

@@ -2,7 +2,6 @@
 import pytest
 
 from robusthunt import sensitivity
-from robusthunt.indices import IndexSettings
 from robusthunt.table3 import comparison as table3_comparison
 
 

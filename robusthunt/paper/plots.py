@@ -24,7 +24,10 @@ from matplotlib.figure import Figure
 
 from .. import paths
 from ..names import INDEX_TEX as INDEX_SYMBOLS
-from ..names import LEVELS, PARAMETER_NAMES as PARAMS, PARAMETER_TEX as SYMBOLS, PARAMETER_UNIT as UNITS
+from ..names import LEVELS
+from ..names import PARAMETER_NAMES as PARAMS
+from ..names import PARAMETER_TEX as SYMBOLS
+from ..names import PARAMETER_UNIT as UNITS
 
 HUNTING_COLOUR = "#D55E00"
 OTHER_COLOUR = "#0072B2"

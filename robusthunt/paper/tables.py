@@ -19,6 +19,7 @@ from ..thresholds import Thresholds
 from .latex import fmt, latex_table, tex_escape, threshold_text
 from .verdicts import verdict_tex
 
+
 def stages_tex(stages: pd.DataFrame, thresholds: Thresholds) -> str:
     """The sequential filter of Fig. 2: designs reaching and passing each stage."""
     rows = [[INDEX_TEX[r["stage"]], threshold_text(thresholds[r["stage"]].min, thresholds[r["stage"]].max),

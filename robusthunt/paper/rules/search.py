@@ -19,8 +19,20 @@ from ...names import INDEX_NAMES, INDEX_TEX, LEVELS, PARAMETER_NAMES
 from ...thresholds import SingleIndexCondition
 from ..latex import fmt
 from ..verdicts import criteria, rule_criteria
-from .registry import (NOT, PARTLY, REPRODUCED, SYMBOL as S, Finding, counts_text, grade, negative_verdict,
-                       rho_text, rule, significantly_negative, spearman)
+from .registry import (
+    NOT,
+    PARTLY,
+    REPRODUCED,
+    Finding,
+    counts_text,
+    grade,
+    negative_verdict,
+    rho_text,
+    rule,
+    significantly_negative,
+    spearman,
+)
+from .registry import SYMBOL as S
 
 GROUP = "search"
 COLUMN = {name: j for j, name in enumerate(PARAMETER_NAMES)}
