@@ -86,7 +86,7 @@ bench: $(VENV)/.installed
 #   make paper NB_ARGS='-p seed 7'   extra papermill parameters for every notebook
 QUICK    ?=
 NB_ARGS  ?=
-NB_NAMES := 01_vehicle_model 02_design_process 03_matching_rules 04_stability_analysis
+NB_NAMES := 00_identification 01_vehicle_model 02_design_process 03_matching_rules 04_stability_analysis
 RENDERED := docs/notebooks
 PAPER_DIR := paper
 NB_SRC   := $(addprefix notebooks/,$(addsuffix .ipynb,$(NB_NAMES)))
@@ -137,7 +137,10 @@ $(RENDERED)/%.ipynb: notebooks/%.ipynb $(PKG_SRC) $(DATA_SRC) $(RUN_CONFIG)
 # `make paper`; notebook 02 then finds the finished run in data/results/ (same configuration).
 # Skipped for QUICK=1 and when NB_ARGS changes the notebooks' parameters.
 SEARCH_OUT := data/results/doe.parquet
+# When the shipped results (data/shipped/, robusthunt.shipped) are those of the current
+# configuration, nothing is computed: the notebooks read them.
 search: $(VENV)/.installed
+	@if $(VENV)/bin/python -m robusthunt.shipped current; then exit 0; fi; \
 	$(VENV)/bin/python -m robusthunt doe --n-sets 50000 --seed 2023 --out $(SEARCH_OUT) --resume
 $(RENDERED)/02_design_process.ipynb: | $(if $(QUICK)$(NB_ARGS),,search)
 

@@ -35,13 +35,13 @@
 # fit evidence or the handbook model change: `python -m robusthunt.identify --force`).
 
 # %%
-import json
-
 import numpy as np
 import pandas as pd
 
-from robusthunt import identify, paths, plots, report
-from robusthunt.indices import INDEX_NAMES
+from robusthunt import identify, names, paths
+from robusthunt.names import INDEX_NAMES
+from robusthunt.paper import latex, outputs, plots, plots_identify
+from robusthunt.paper import params as parameters
 
 plots.use_style()
 _before = set(globals())
@@ -53,8 +53,8 @@ output_dir = "paper"           # figures/, tables/, generated/ below this folder
 force = False                  # True: run the identification again even if the cache is current
 
 # %%
-params = report.check_parameters(globals(), "00_identification", before=_before)
-out = report.OutputFolders(params["output_dir"])
+params = parameters.check_parameters(globals(), "00_identification", before=_before)
+out = parameters.OutputFolders(params["output_dir"])
 result = identify.cached_identification(force=params["force"], progress=False)
 cands = identify.load_candidates()
 evidence = identify.load_evidence()
@@ -83,12 +83,12 @@ for r in result["candidates_table"]:
                  "fit loss": r["grid_loss"], "passed /50k": h["passed_per_50000"],
                  **{f"cond {k + 1} /50k (paper {paper_counts[k]})": h["counts_per_50000"][k] for k in range(3)}})
 cand_table = pd.DataFrame(rows)
-report.write_tex(out.tables, "ident_candidates", report.latex_table(
+latex.write_tex(out.tables, "ident_candidates", latex.latex_table(
     ["Candidate", "Value", "Fit loss", "Passed", "1st", "2nd", "3rd"],
-    [[report.tex_escape(r["candidate"]) + (" (prior)" if r["prior"] else ""),
-      report.tex_escape(str(r["value"])) + (r" $\checkmark$" if r["chosen"] else ""),
-      report.fmt(r["fit loss"], 1), report.fmt(r["passed /50k"], 0),
-      *[report.fmt(r[c], 0) for c in cand_table.columns[-3:]]] for r in rows],
+    [[latex.tex_escape(r["candidate"]) + (" (prior)" if r["prior"] else ""),
+      latex.tex_escape(str(r["value"])) + (r" $\checkmark$" if r["chosen"] else ""),
+      latex.fmt(r["fit loss"], 1), latex.fmt(r["passed /50k"], 0),
+      *[latex.fmt(r[c], 0) for c in cand_table.columns[-3:]]] for r in rows],
     "llrrrrr",
     caption="Discrete candidates: least fit loss with each value fixed, and the hold-out screening of the best "
             "model with it (designs passing Table 1 and each single-index condition per 50,000, from a "
@@ -106,14 +106,14 @@ chosen["interval"] = [cont[k]["interval"] if k in cont else "" for k in chosen["
 chosen["at bound"] = [cont[k]["at_bound"] if k in cont else "" for k in chosen["candidate"]]
 disc = result["profiles"]["discrete"]
 chosen["cannot tell apart from"] = [", ".join(disc[k]["cannot_tell_apart"]) if k in disc else "" for k in chosen["candidate"]]
-report.write_tex(out.tables, "ident_chosen", report.latex_table(
+latex.write_tex(out.tables, "ident_chosen", latex.latex_table(
     ["Candidate", "Identified", "Handbook", "Interval", "Not told apart"],
-    [[report.tex_escape(r["candidate"]),
-      report.fmt(r["identified"], 3) if isinstance(r["identified"], float) else report.tex_escape(str(r["identified"])),
-      report.tex_escape(str(r["prior"])),
-      (f"{report.fmt(r['interval'][0], 3)}--{report.fmt(r['interval'][1], 3)}" + (" (at bound)" if r["at bound"] else ""))
+    [[latex.tex_escape(r["candidate"]),
+      latex.fmt(r["identified"], 3) if isinstance(r["identified"], float) else latex.tex_escape(str(r["identified"])),
+      latex.tex_escape(str(r["prior"])),
+      (f"{latex.fmt(r['interval'][0], 3)}--{latex.fmt(r['interval'][1], 3)}" + (" (at bound)" if r["at bound"] else ""))
       if r["interval"] != "" else "",
-      report.tex_escape(r["cannot tell apart from"])] for _, r in chosen.iterrows()],
+      latex.tex_escape(r["cannot tell apart from"])] for _, r in chosen.iterrows()],
     "lrrll",
     caption="The identified values, the handbook values they replace, the profile interval of each continuous "
             "value and the discrete alternatives the fit evidence cannot tell apart.",
@@ -121,7 +121,7 @@ report.write_tex(out.tables, "ident_chosen", report.latex_table(
 chosen
 
 # %%
-fig = plots.identification_profiles(result)
+fig = plots_identify.identification_profiles(result)
 plots.finish(fig, out.figures, "ident_profiles")
 
 # %% [markdown]
@@ -135,17 +135,17 @@ sets = result["sets"]
 pub = np.array(result["published"])
 cols = {"handbook": np.array(result["prior_predicted"]), "identified": np.array(result["predicted"]),
         "left out": np.array(result["cv_predicted"])}
-acc = json.loads(json.dumps(__import__("tomllib").loads(paths.EVIDENCE.read_text(encoding="utf-8"))["acceptance"]))
+acc = identify.acceptance()
 mae = pd.DataFrame({"handbook": result["prior_mae"], "identified": result["mae"], "left out": result["cv_mae"],
                     "ratio left out / in sample": result["cv_ratio"],
                     "accepted MAE": acc["table3_mae_max"]}).loc[list(INDEX_NAMES)]
 t3_rows = []
 for i, s in enumerate(sets):
-    t3_rows.append([f"$s_{s[1:]}$", *[" / ".join(report.fmt(c[i, j], 3) for c in (pub, *cols.values()))
+    t3_rows.append([f"$s_{s[1:]}$", *[" / ".join(latex.fmt(c[i, j], 3) for c in (pub, *cols.values()))
                                       for j in range(len(INDEX_NAMES))]])
-t3_rows.append(["MAE", *[" / ".join(["--"] + [report.fmt(mae.loc[n, k], 3) for k in cols]) for n in INDEX_NAMES]])
-report.write_tex(out.tables, "ident_table3", report.latex_table(
-    ["Set", *[report.INDEX_TEX[n] for n in INDEX_NAMES]], t3_rows, "l" + "c" * len(INDEX_NAMES),
+t3_rows.append(["MAE", *[" / ".join(["--"] + [latex.fmt(mae.loc[n, k], 3) for k in cols]) for n in INDEX_NAMES]])
+latex.write_tex(out.tables, "ident_table3", latex.latex_table(
+    ["Set", *[names.INDEX_TEX[n] for n in INDEX_NAMES]], t3_rows, "l" + "c" * len(INDEX_NAMES),
     caption="Table 3: published / handbook model / identified model / left out (predicted by the model "
             "identified on the other five sets).",
     label="tab:ident-table3"))
@@ -187,39 +187,38 @@ folds
 cv_not = [n for n in INDEX_NAMES if result["cv_ratio"][n] > acc["cv_ratio_max"]]
 numbers = {
     "identKey": result["key"],
-    "identCombinations": report.fmt(result["n_combinations"]),
-    "identGridPoints": report.fmt(result["n_grid_points"]),
-    "identSeconds": report.fmt(result["seconds"], 0),
-    "identFitFacts": report.fmt(result["n_fit_facts"]),
-    "identFittedValues": report.fmt(result["n_fitted_values"]),
-    "identScreenNPar": report.fmt(cands.settings["screen_n_par"]),
-    "identHoldoutNSets": report.fmt(cands.settings["holdout_n_sets"]),
-    "identNotPredictive": ", ".join(report.INDEX_TEX[n] for n in cv_not) if cv_not else "none",
-    "identNNotPredictive": report.fmt(len(cv_not)),
-    "identCvRatioMax": report.fmt(acc["cv_ratio_max"], 1),
-    "identBYd": report.fmt(result["chosen"]["b_yd"], 3),
-    "identBYdPrior": report.fmt(result["prior"]["b_yd"], 2),
-    "identCreep": report.fmt(result["chosen"]["creep_factor"], 3),
-    "identShare": report.fmt(result["chosen"]["min_wheelset_share"], 2),
-    "identSharePrior": report.fmt(result["prior"]["min_wheelset_share"], 2),
-    "identNConicities": report.fmt(result["chosen"]["std_lambda.n_conicities"]),
+    "identCombinations": latex.fmt(result["n_combinations"]),
+    "identGridPoints": latex.fmt(result["n_grid_points"]),
+    "identSeconds": latex.fmt(result["seconds"], 0),
+    "identFitFacts": latex.fmt(result["n_fit_facts"]),
+    "identFittedValues": latex.fmt(result["n_fitted_values"]),
+    "identScreenNPar": latex.fmt(cands.settings["screen_n_par"]),
+    "identHoldoutNSets": latex.fmt(cands.settings["holdout_n_sets"]),
+    "identNotPredictive": ", ".join(names.INDEX_TEX[n] for n in cv_not) if cv_not else "none",
+    "identNNotPredictive": latex.fmt(len(cv_not)),
+    "identCvRatioMax": latex.fmt(acc["cv_ratio_max"], 1),
+    "identBYd": latex.fmt(result["chosen"]["b_yd"], 3),
+    "identBYdPrior": latex.fmt(result["prior"]["b_yd"], 2),
+    "identCreep": latex.fmt(result["chosen"]["creep_factor"], 3),
+    "identShare": latex.fmt(result["chosen"]["min_wheelset_share"], 2),
+    "identSharePrior": latex.fmt(result["prior"]["min_wheelset_share"], 2),
+    "identNConicities": latex.fmt(result["chosen"]["std_lambda.n_conicities"]),
     "identInertias": "exchanged" if result["chosen"]["carbody_inertias_exchanged"] else "as printed",
-    "identSetsPassing": report.fmt(sum(result["verdicts"]["passes_table1"])),
-    "identSetsPassingPrior": report.fmt(sum(result["prior_verdicts"]["passes_table1"])),
-    "identSetsCondition": report.fmt(sum(result["verdicts"]["meets_condition"])),
+    "identSetsPassing": latex.fmt(sum(result["verdicts"]["passes_table1"])),
+    "identSetsPassingPrior": latex.fmt(sum(result["prior_verdicts"]["passes_table1"])),
+    "identSetsCondition": latex.fmt(sum(result["verdicts"]["meets_condition"])),
     "identSetsFailing": ", ".join(f"$s_{s[1:]}$" for s, ok in zip(sets, result["verdicts"]["passes_table1"]) if not ok) or "none",
     "identSetsConditionFailing": ", ".join(f"$s_{s[1:]}$" for s, ok in zip(sets, result["verdicts"]["meets_condition"])
                                          if not ok) or "none",
-    **{report.macro_key("identMae", n): report.fmt(result["mae"][n], 3) for n in INDEX_NAMES},
-    **{report.macro_key("identCvMae", n): report.fmt(result["cv_mae"][n], 3) for n in INDEX_NAMES},
-    **{report.macro_key("identPriorMae", n): report.fmt(result["prior_mae"][n], 3) for n in INDEX_NAMES},
-    **{report.macro_key("identAccMae", n): report.fmt(acc["table3_mae_max"][n], 3) for n in INDEX_NAMES},
-    **{report.macro_key("identCvRatio", n): report.fmt(result["cv_ratio"][n], 2) for n in INDEX_NAMES},
-    **{report.macro_key("identHoldPrior", k): report.fmt(v, 0) for k, v in
+    **{latex.macro_key("identMae", n): latex.fmt(result["mae"][n], 3) for n in INDEX_NAMES},
+    **{latex.macro_key("identCvMae", n): latex.fmt(result["cv_mae"][n], 3) for n in INDEX_NAMES},
+    **{latex.macro_key("identPriorMae", n): latex.fmt(result["prior_mae"][n], 3) for n in INDEX_NAMES},
+    **{latex.macro_key("identAccMae", n): latex.fmt(acc["table3_mae_max"][n], 3) for n in INDEX_NAMES},
+    **{latex.macro_key("identCvRatio", n): latex.fmt(result["cv_ratio"][n], 2) for n in INDEX_NAMES},
+    **{latex.macro_key("identHoldPrior", k): latex.fmt(v, 0) for k, v in
        zip(("passed", "one", "two", "three"), hold["handbook"])},
-    **{report.macro_key("identHold", k): report.fmt(v, 0) for k, v in zip(("passed", "one", "two", "three"), hold["identified"])},
+    **{latex.macro_key("identHold", k): latex.fmt(v, 0) for k, v in zip(("passed", "one", "two", "three"), hold["identified"])},
 }
-report.update_numbers(out.generated, "00", numbers)
-out.check(["figures/ident_profiles.pdf", "figures/ident_profiles.png", "tables/ident_candidates.tex",
-           "tables/ident_chosen.tex", "tables/ident_table3.tex", "generated/numbers.tex"])
+latex.update_numbers(out.generated, "00", numbers)
+out.check(outputs.files("00_identification"))
 numbers

@@ -30,7 +30,7 @@ import numpy as np
 import pandas as pd
 
 import robusthunt as rh
-from robusthunt import model, modes, statespace, units, vehicle
+from robusthunt import model, models, modes, statespace, units, vehicle
 from robusthunt.designspace import load_design_space
 from robusthunt.paper import latex, outputs, plots, tables
 from robusthunt.paper import params as parameters
@@ -42,12 +42,14 @@ _before = set(globals())
 # Parameters (papermill).  Defaults reproduce the paper's set-up.
 quick = False                 # no effect here (nothing expensive); kept for a uniform interface
 output_dir = "paper"          # figures/, tables/, generated/ are written below this folder
+model_name = "identified"      # "identified" (data/vehicle.toml, the default) or "handbook" (data/handbook/)
 nominal_design = None         # 6 values (kpx, kpy [kN/mm], csx, csy [kN s/m], kncsx, kncsy [kN/mm]); None: centre of Table 2
 nominal_speed_kmh = 350.0     # speed of the modal analysis [km/h]
 nominal_conicity = 0.17       # equivalent conicity of the modal analysis [-]
 
 # %%
 params = parameters.check_parameters(globals(), "01_vehicle_model", before=_before)
+models.select_model(params["model_name"])    # every default below comes from this model
 out = parameters.OutputFolders(params["output_dir"])
 parameters.parameter_table(params)
 

@@ -22,7 +22,7 @@
 
 # %%
 
-from robusthunt import discrete
+from robusthunt import discrete, models
 from robusthunt.designspace import load_design_space
 from robusthunt.paper import cache, latex, outputs, plots, tables
 from robusthunt.paper import params as parameters
@@ -35,6 +35,7 @@ _before = set(globals())
 # Parameters (papermill).  None = the value of data/ (thresholds.csv, Table 1).
 quick = False            # True: a small search of quick_n_sets designs (unless n_sets is given)
 output_dir = "paper"     # figures/, tables/, generated/ below this folder
+model_name = "identified"      # "identified" (data/vehicle.toml, the default) or "handbook" (data/handbook/)
 results_dir = None       # cache of design searches; None: data/results
 n_sets = None            # designs drawn; None: 50,000 as in the paper (quick_n_sets when quick)
 quick_n_sets = 600
@@ -51,6 +52,7 @@ std_lambda_max = None
 
 # %%
 params = parameters.check_parameters(globals(), "02_design_process", before=_before)
+models.select_model(params["model_name"])    # every default below comes from this model
 out = parameters.OutputFolders(params["output_dir"])
 thresholds = parameters.search_thresholds(params)
 n = parameters.effective_n_sets(params)

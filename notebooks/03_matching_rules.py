@@ -27,7 +27,7 @@
 import pandas as pd
 from IPython.display import Markdown, display
 
-from robusthunt import discrete, names, table3
+from robusthunt import discrete, models, names, table3
 from robusthunt.designspace import load_design_space
 from robusthunt.paper import cache, latex, outputs, plots, tables, verdicts
 from robusthunt.paper import params as parameters
@@ -40,6 +40,7 @@ _before = set(globals())
 # Parameters (papermill).  None = the value of data/ (thresholds.csv, single_index_conditions.csv).
 quick = False            # True: a small search of quick_n_sets designs (unless n_sets is given)
 output_dir = "paper"     # figures/, tables/, generated/ below this folder
+model_name = "identified"      # "identified" (data/vehicle.toml, the default) or "handbook" (data/handbook/)
 results_dir = None       # cache of design searches; None: data/results
 n_sets = None            # designs drawn; None: 50,000 as in the paper (quick_n_sets when quick)
 quick_n_sets = 600
@@ -60,6 +61,7 @@ cond3_std_lambda_max = None  # Third Condition (3.5); paper: std_lambda at most 
 
 # %%
 params = parameters.check_parameters(globals(), "03_matching_rules", before=_before)
+models.select_model(params["model_name"])    # every default below comes from this model
 out = parameters.OutputFolders(params["output_dir"])
 thresholds = parameters.search_thresholds(params)
 conditions = parameters.condition_list(params)

@@ -26,7 +26,7 @@ import pandas as pd
 from IPython.display import Markdown, display
 
 import robusthunt as rh
-from robusthunt import names, sensitivity, stability, table3
+from robusthunt import models, names, sensitivity, stability, table3
 from robusthunt.paper import latex, outputs, plots, tables, verdicts
 from robusthunt.paper import params as parameters
 from robusthunt.paper import rules as rulebook
@@ -38,6 +38,7 @@ _before = set(globals())
 # Parameters (papermill).  None = the value of data/thresholds.csv (Table 1).
 quick = False                  # True: coarser grid for the contour maps
 output_dir = "paper"           # figures/, tables/, generated/ below this folder
+model_name = "identified"      # "identified" (data/vehicle.toml, the default) or "handbook" (data/handbook/)
 zeta_low_min = None            # Table 1 thresholds [-] (to mark which sets pass)
 zeta_low_max = None
 zeta_norm_min = None
@@ -63,6 +64,7 @@ f_max_hz = 15.0                # highest frequency drawn in the root loci [Hz]
 
 # %%
 params = parameters.check_parameters(globals(), "04_stability_analysis", before=_before)
+models.select_model(params["model_name"])    # every default below comes from this model
 out = parameters.OutputFolders(params["output_dir"])
 thresholds = parameters.search_thresholds(params)
 parameters.parameter_table(params)

@@ -12,6 +12,7 @@ Public interface (designs in the paper's units, speeds in km/h)::
     critical_speed(designs, conicity)               -> km/h
     wheelset_critical_speed(...)                    -> m/s
 """
+from . import models  # noqa: F401  (applies $ROBUSTHUNT_MODEL on import)
 from .indices import robust_indices
 from .stability import critical_speed, hunting_zeta, wheelset_critical_speed
 from .vehicle import Vehicle, VehicleFileError, load_vehicle

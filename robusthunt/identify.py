@@ -46,6 +46,7 @@ import scipy.optimize
 
 from . import __version__, kernels, modes, paths, statespace, units
 from .indices import INDEX_NAMES, IndexSettings, load_index_settings, robust_indices
+from .models import Model, load_model  # noqa: F401  (load_model: part of this module's interface)
 from .stability import kernel_inputs
 from .tables import read_csv
 from .thresholds import Thresholds, load_conditions, load_thresholds
@@ -251,21 +252,6 @@ def fit_targets(evidence: pd.DataFrame, table3_path: str | Path | None = None) -
 
 
 # ----------------------------------------------------------------------------- the model of a choice
-
-@dataclasses.dataclass(frozen=True)
-class Model:
-    """A complete model: vehicle, hunting rule and index settings."""
-
-    vehicle: Vehicle
-    rule: modes.HuntingRule
-    settings: IndexSettings
-
-
-def load_model(name: str = "identified") -> Model:
-    """A named model of :data:`robusthunt.paths.MODELS` ("identified" or "handbook")."""
-    v, r, s = paths.model_files(name)
-    return Model(load_vehicle(v), modes.load_hunting_rule(r), load_index_settings(s))
-
 
 def apply_choice(base: Model, choice: Mapping[str, Any], candidates: Candidates) -> Model:
     """``base`` with the candidate values of ``choice`` (field → SI value) applied."""
@@ -656,6 +642,15 @@ def identify(candidates_path: str | Path | None = None, evidence_path: str | Pat
         result["holdout_prior"] = holdout_screen(ctx.base, *args)
     result["seconds"] = time.perf_counter() - t0
     return _jsonable(result)
+
+
+def acceptance(path: str | Path | None = None) -> dict:
+    """The acceptance criteria of the identified model (``[acceptance]`` of data/evidence.toml)."""
+    path = Path(path) if path is not None else paths.EVIDENCE
+    try:
+        return dict(tomllib.loads(path.read_text(encoding="utf-8"))["acceptance"])
+    except KeyError:
+        raise IdentificationError(f"{path}: no [acceptance] table") from None
 
 
 def load_result(path: str | Path | None = None) -> dict | None:

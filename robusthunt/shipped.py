@@ -237,6 +237,11 @@ def lookup(key: str, directory: str | Path | None = None) -> Path | None:
 
 # --------------------------------------------------------------------------- comparison
 
+def verified_files(directory: str | Path | None = None) -> list[Path]:
+    """Every shipped results file, each verified against its sha256 (see :func:`lookup`)."""
+    return [p for e in read_manifest(directory) if (p := lookup(e["config_key"], directory)) is not None]
+
+
 def _bits(values: np.ndarray) -> np.ndarray:
     return np.ascontiguousarray(values).view(f"u{values.dtype.itemsize}")
 
@@ -347,6 +352,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--wall-time", type=float, default=None, help="wall time in s (default: the file's last session)")
     p.add_argument("--machine", default=None, help="machine description (default: this machine)")
     sub.add_parser("check", help="verify the sha256 of every shipped file")
+    sub.add_parser("current", help="exit 0 if the paper-size search of the current configuration is shipped "
+                                   "(and verifies), 1 if not")
     args = parser.parse_args(argv)
     try:
         if args.command == "reproduce":
@@ -362,6 +369,11 @@ def main(argv: list[str] | None = None) -> int:
             entry = ship(args.path, wall_time_s=args.wall_time, machine=args.machine)
             print(f"shipped {SHIPPED / entry['file']} (key {entry['config_key']}); manifest {SHIPPED / MANIFEST_NAME}")
             return 0
+        if args.command == "current":
+            key = paper_key()
+            found = lookup(key)
+            print(f"shipped: {found}" if found else f"no shipped results for the current configuration (key {key})")
+            return 0 if found else 1
         entries = read_manifest()
         for e in entries:
             lookup(e["config_key"])

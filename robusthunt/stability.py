@@ -31,6 +31,12 @@ def _default_rule() -> modes.HuntingRule:
     return modes.load_hunting_rule()
 
 
+def clear_defaults() -> None:
+    """Forget the cached default vehicle and rule (after :func:`robusthunt.models.select_model`)."""
+    _default_vehicle.cache_clear()
+    _default_rule.cache_clear()
+
+
 def resolve(vehicle: Vehicle | None, rule: modes.HuntingRule | None) -> tuple[Vehicle, modes.HuntingRule]:
     """The given vehicle and rule, or the defaults from ``data/``."""
     return (vehicle if vehicle is not None else _default_vehicle(),

@@ -3,7 +3,6 @@ from __future__ import annotations
 
 import dataclasses
 import json
-import tomllib
 from pathlib import Path
 
 import numpy as np
@@ -14,10 +13,6 @@ from robusthunt import identify, indices, kernels, modes, paths, stability, stat
 from robusthunt.thresholds import load_conditions, load_thresholds
 
 DATA = Path(__file__).parent / "data"
-
-
-def _acceptance() -> dict:
-    return tomllib.loads(paths.EVIDENCE.read_text(encoding="utf-8"))["acceptance"]
 
 
 @pytest.fixture(scope="module")
@@ -211,7 +206,7 @@ def test_identified_values_inside_their_ranges(result):
 
 def test_default_model_meets_table3_acceptance(published):
     """Issue #7: Table 3 MAE of the default model within the accepted bounds (data/evidence.toml)."""
-    acc = _acceptance()
+    acc = identify.acceptance()
     d = published[list(units.DESIGN_COLUMNS)].to_numpy(float)
     ours = indices.robust_indices(d)
     mae = (ours[list(indices.INDEX_NAMES)] - published[list(indices.INDEX_NAMES)]).abs().mean()
@@ -223,7 +218,7 @@ def test_default_model_meets_table3_acceptance(published):
 
 
 def test_result_reports_cross_validation_beside_in_sample(result):
-    acc = _acceptance()
+    acc = identify.acceptance()
     for name in indices.INDEX_NAMES:
         assert name in result["mae"] and name in result["cv_mae"]
         assert result["cv_ratio"][name] == pytest.approx(result["cv_mae"][name] / result["mae"][name])

@@ -10,8 +10,9 @@ from __future__ import annotations
 
 import sys
 
+from .. import models, paths
 from ..errors import RobusthuntError
-from . import evaluate, search
+from . import evaluate, identification, search
 from .errors import Parser, UsageError
 
 
@@ -19,9 +20,14 @@ def build_parser() -> Parser:
     """The parser of every command: evaluate, doe, stats."""
     parser = Parser(prog="python -m robusthunt", description="Robust hunting stability of high-speed trains.")
     parser.add_argument("--debug", action="store_true", help="show the traceback of an error")
+    parser.add_argument("--model", choices=tuple(paths.MODELS), default=None,
+                        help="the model: 'identified' (default; data/vehicle.toml, the values identified from the "
+                             "paper's evidence) or 'handbook' (data/handbook/, the model before the identification); "
+                             f"also set by ${models.ENVIRONMENT}")
     sub = parser.add_subparsers(dest="command", parser_class=Parser)
     evaluate.add_commands(sub)
     search.add_commands(sub)
+    identification.add_commands(sub)
     return parser
 
 
@@ -32,7 +38,9 @@ def main(argv: list[str] | None = None) -> int:
     try:
         args = build_parser().parse_args(argv)
         if not getattr(args, "func", None):
-            raise UsageError("choose a command: evaluate, doe, stats (see --help)")
+            raise UsageError("choose a command: evaluate, doe, stats, identify (see --help)")
+        if args.model is not None:
+            models.select_model(args.model)
         return args.func(args)
     except RobusthuntError as exc:
         if debug:

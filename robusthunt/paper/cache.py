@@ -18,7 +18,7 @@ from typing import Sequence
 import numpy as np
 import pandas as pd
 
-from .. import doe, paths
+from .. import doe, paths, shipped
 from ..discrete import stage_counts
 from ..names import INDEX_NAMES
 from ..thresholds import Thresholds
@@ -117,10 +117,13 @@ def _same(a, b) -> bool:
 
 
 def _wider_run(results_dir: Path, want: dict) -> Path | None:
-    """A stored run of the same designs whose thresholds all contain those of ``want``."""
-    if not results_dir.is_dir():
-        return None
-    for cand in sorted(results_dir.glob("*.parquet")):
+    """A stored run of the same designs whose thresholds all contain those of ``want``.
+
+    The runs in ``results_dir`` are looked at first, then the shipped results
+    (``data/shipped/``, each verified against its sha256 before use).
+    """
+    local = sorted(results_dir.glob("*.parquet")) if results_dir.is_dir() else []
+    for cand in [*local, *shipped.verified_files()]:
         cfg = _stored_config(cand)
         if not cfg or not isinstance(cfg.get("thresholds"), dict):
             continue
@@ -148,9 +151,11 @@ def cached_search(n_sets: int, seed: int, thresholds: Thresholds, results_dir: s
     Returns
     -------
     SearchResult
-        From ``results_dir/doe-<key>.parquet`` if present; else from a stored run of the
-        same configuration but *wider* thresholds, refiltered (:func:`refilter`); else
-        computed with :func:`robusthunt.doe.run` and stored.
+        From ``results_dir/doe-<key>.parquet`` if present; else from the shipped results
+        of the same key (``data/shipped/``, :mod:`robusthunt.shipped`, sha256-verified);
+        else from a stored or shipped run of the same configuration but *wider*
+        thresholds, refiltered (:func:`refilter`); else computed with
+        :func:`robusthunt.doe.run` (progress shown, resumable) and stored.
     """
     results_dir = Path(results_dir) if results_dir is not None else paths.RESULTS
     setup = doe.make_setup(n_sets=n_sets, seed=seed, thresholds=thresholds, method=method)
@@ -159,6 +164,10 @@ def cached_search(n_sets: int, seed: int, thresholds: Thresholds, results_dir: s
     if path.exists():
         df, info = doe.load_results(path)
         return SearchResult(df, info, path, "cache", _elapsed(info))
+    ship = shipped.lookup(setup.key())
+    if ship is not None:
+        df, info = doe.load_results(ship)
+        return SearchResult(df, info, ship, "shipped (data/shipped/)", _elapsed(info))
     wide = _wider_run(results_dir, want)
     if wide is not None:
         df, info = doe.load_results(wide)

@@ -49,6 +49,8 @@ _SEARCH = {**{k: "optional_float" for k in THRESHOLD_PARAMETERS},
            "n_sets": "optional_positive_int", "quick_n_sets": "positive_int", "seed": "nonnegative_int",
            "method": "method", "results_dir": "path", "workers": "optional_positive_int", "progress": "bool"}
 _COMMON = {"quick": "bool", "output_dir": "path"}
+#: the model a notebook computes with (robusthunt.models; applied by the notebook)
+_MODEL = {"model_name": "model"}
 _LOCI = {"locus_conicity": "positive_float", "locus_speed_min_kmh": "positive_float",
          "locus_speed_max_kmh": "positive_float", "locus_n_speeds": "count",
          "locus_speed_kmh": "positive_float", "locus_conicity_min": "positive_float",
@@ -60,11 +62,12 @@ _LOCI = {"locus_conicity": "positive_float", "locus_speed_min_kmh": "positive_fl
 #: the parameters of each notebook (name -> kind); the notebooks' ``parameters`` cells
 #: hold exactly these names (tests/test_notebooks.py checks it).
 PARAMETERS: dict[str, dict[str, str]] = {
-    "01_vehicle_model": {**_COMMON, "nominal_design": "optional_design", "nominal_speed_kmh": "positive_float",
+    "00_identification": {**_COMMON, "force": "bool"},
+    "01_vehicle_model": {**_COMMON, **_MODEL, "nominal_design": "optional_design", "nominal_speed_kmh": "positive_float",
                          "nominal_conicity": "positive_float"},
-    "02_design_process": {**_COMMON, **_SEARCH},
-    "03_matching_rules": {**_COMMON, **_SEARCH, **{k: "optional_float" for k in CONDITION_PARAMETERS}},
-    "04_stability_analysis": {**_COMMON, **{k: "optional_float" for k in THRESHOLD_PARAMETERS}, **_LOCI},
+    "02_design_process": {**_COMMON, **_MODEL, **_SEARCH},
+    "03_matching_rules": {**_COMMON, **_MODEL, **_SEARCH, **{k: "optional_float" for k in CONDITION_PARAMETERS}},
+    "04_stability_analysis": {**_COMMON, **_MODEL, **{k: "optional_float" for k in THRESHOLD_PARAMETERS}, **_LOCI},
 }
 
 
@@ -115,6 +118,10 @@ def _convert(name: str, kind: str, x):
         if not isinstance(x, (str, Path)) or not str(x).strip():
             raise ParameterError(f"parameter '{name}' must be a folder path (a string) or None, got {x!r}")
         return Path(x)
+    if kind == "model":
+        if x not in paths.MODELS:
+            raise ParameterError(f"parameter '{name}' must be one of {', '.join(map(repr, paths.MODELS))}, got {x!r}")
+        return str(x)
     if kind == "method":
         if x not in ("random", "lhs", "sobol"):
             raise ParameterError(f"parameter '{name}' must be 'random', 'lhs' or 'sobol', got {x!r}")

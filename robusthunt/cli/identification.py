@@ -1,0 +1,33 @@
+"""``robusthunt identify``: the identification of the unstated model values (issue #7)."""
+from __future__ import annotations
+
+import json
+
+
+def add_commands(subparsers) -> None:
+    """Register the ``identify`` command."""
+    p = subparsers.add_parser("identify", help="identify the values the paper leaves out (cached in "
+                                               "data/identification.json; about 5-10 min on 2 cores when recomputed)")
+    p.add_argument("--force", action="store_true", help="recompute even if the stored result is current")
+    p.add_argument("--json", action="store_true", help="print the whole result as JSON")
+    p.set_defaults(func=cmd_identify)
+
+
+def cmd_identify(args) -> int:
+    """Print the identified values, the Table 3 MAE in sample / left out / handbook."""
+    from .. import identify
+    res = identify.cached_identification(force=args.force)
+    if args.json:
+        print(json.dumps(res, indent=1, sort_keys=True))
+        return 0
+    print(f"identification {res['key']} ({res['n_combinations']} combinations x {res['n_grid_points']} grid points, "
+          f"{res['seconds']:.0f} s when computed)")
+    for k, v in res["chosen"].items():
+        print(f"  {k:28s} {v!r:>22}   (handbook {res['prior'][k]!r})")
+    print(f"  {'Table 3 MAE':28s} {'in sample':>10} {'left out':>10} {'handbook':>10}")
+    for k in res["mae"]:
+        print(f"  {k:28s} {res['mae'][k]:10.4f} {res['cv_mae'][k]:10.4f} {res['prior_mae'][k]:10.4f}")
+    if not res["predictive"]:
+        bad = [k for k, r in res["cv_ratio"].items() if r > 1.5]
+        print(f"  the fit is not predictive for: {', '.join(bad)} (left-out MAE > 1.5 x in-sample)")
+    return 0
