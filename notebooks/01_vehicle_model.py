@@ -78,7 +78,8 @@ dofs
 # %%
 paper_rows = vehicle.paper_table()
 assumed_rows = vehicle.assumed_table()
-latex.write_tex(out.tables, "appendix_vehicle", tables.appendix_table_tex(paper_rows, assumed_rows))
+identified_rows = vehicle.identified_table()
+latex.write_tex(out.tables, "appendix_vehicle", tables.appendix_table_tex(paper_rows, assumed_rows, identified_rows))
 latex.write_tex(out.tables, "assumptions_model", tables.model_assumptions_tex())
 display(pd.DataFrame(paper_rows))
 pd.DataFrame(assumed_rows)
@@ -115,6 +116,7 @@ numbers = {
     "nDamperNodes": latex.fmt(len(mdl.node_names)),
     "nStates": latex.fmt(parts.nstate),
     "nAssumed": latex.fmt(len(assumed_rows)),
+    "nIdentified": latex.fmt(len(identified_rows)),
     "nominalSpeed": latex.fmt(params["nominal_speed_kmh"], 0),
     "nominalConicity": latex.fmt(params["nominal_conicity"], 2),
     "nominalDesign": ", ".join(f"{x:g}" for x in design),

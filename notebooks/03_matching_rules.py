@@ -152,6 +152,7 @@ display(Markdown(rulebook.checks_markdown(rules)))
 
 # %%
 vc = verdicts.verdict_counts(r.verdict for r in rules)
+handbook = models.handbook_record()
 numbers = {
     "nPassedThree": latex.fmt(len(passed)),
     "nPolylines": latex.fmt(len(poly)),
@@ -166,6 +167,13 @@ numbers = {
     **{latex.macro_key("countRatio", labels[conditions[i].number]): latex.fmt(r["ratio"], 1)
        for i, r in enumerate(count_rows)},
     **{latex.macro_key("countVerdict", labels[conditions[i].number]): r["verdict"] for i, r in enumerate(count_rows)},
+    # the handbook model's recorded paper-size search, beside ours (data/handbook/search_record.toml)
+    **{latex.macro_key("hbCount", k.capitalize()): latex.fmt(v) for k, v in handbook["counts"].items()},
+    "hbPassed": latex.fmt(handbook["stages"]["std_par"]),
+    "hbNSets": latex.fmt(handbook["run"]["n_sets"]),
+    "hbRulesSearchReproduced": latex.fmt(handbook["rules_search"]["reproduced"]),
+    "hbRulesSearchTotal": latex.fmt(handbook["rules_search"]["total"]),
+    "hbCommit": handbook["run"]["commit"],
     "nRulesSearch": latex.fmt(len(rules)),
     "nRulesSearchReproduced": latex.fmt(vc[verdicts.REPRODUCED]),
     "nRulesSearchPartly": latex.fmt(vc[verdicts.PARTLY]),

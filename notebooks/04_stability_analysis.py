@@ -124,8 +124,15 @@ crit.round(1)
 # %%
 speeds = np.linspace(params["locus_speed_min_kmh"], params["locus_speed_max_kmh"], params["locus_n_speeds"])
 lams = np.linspace(params["locus_conicity_min"], params["locus_conicity_max"], params["locus_n_conicities"])
-speed_loci = {s: stability.root_locus_speed(d, params["locus_conicity"], speeds) for s, d in zip(sets, designs)}
-conicity_loci = {s: stability.root_locus_conicity(d, params["locus_speed_kmh"], lams) for s, d in zip(sets, designs)}
+
+
+def loci():
+    """Root loci over speed (Fig. 11) and conicity (Fig. 12) of s1-s6, with the model in use."""
+    return ({s: stability.root_locus_speed(d, params["locus_conicity"], speeds) for s, d in zip(sets, designs)},
+            {s: stability.root_locus_conicity(d, params["locus_speed_kmh"], lams) for s, d in zip(sets, designs)})
+
+
+speed_loci, conicity_loci = loci()
 label = {s: f"$s_{s[1:]}$" for s in sets}
 fig = plots.root_loci({label[s]: v for s, v in speed_loci.items()}, "speed_kmh", marker="+", f_max_hz=params["f_max_hz"])
 plots.finish(fig, out.figures, "fig11_root_loci_speed")
@@ -139,7 +146,14 @@ plots.finish(fig, out.figures, "fig12_root_loci_conicity")
 n_v, n_l = (11, 13) if params["quick"] else (params["map_n_speeds"], params["map_n_conicities"])
 map_speeds = np.linspace(params["map_speed_min_kmh"], params["map_speed_max_kmh"], n_v)
 map_lams = np.linspace(params["map_conicity_min"], params["map_conicity_max"], n_l)
-maps = {s: stability.zeta_map(d, map_speeds, map_lams) for s, d in zip(sets, designs)}
+
+
+def zeta_maps():
+    """Hunting ζ maps (Fig. 13) of s1-s6, with the model in use."""
+    return {s: stability.zeta_map(d, map_speeds, map_lams) for s, d in zip(sets, designs)}
+
+
+maps = zeta_maps()
 fig = plots.zeta_contours({label[s]: z for s, z in maps.items()}, map_speeds, map_lams)
 plots.finish(fig, out.figures, "fig13_zeta_contours")
 
@@ -151,6 +165,26 @@ rules = rulebook.rule_checks_sets(ours, published, thresholds, speed_loci, conic
 latex.write_tex(out.tables, "repro_rules_sets", tables.rules_report_tex(
     rules, "Statements of Section 4 and of the conclusions checked on the typical sets.", "tab:repro-rules-sets"))
 display(Markdown(rulebook.checks_markdown(rules)))
+
+# %% [markdown]
+# ## The other model beside it (issue #7)
+# The same indices and statements with the other named model (`robusthunt.models`: the
+# handbook model of `data/handbook/` beside the identified one), on the same grids; the
+# reproduction report sets the two side by side.
+
+# %%
+other = models.other(params["model_name"])
+with models.using(other):
+    alt_ours = table3.compute(published, thresholds=thresholds)
+    alt_speed_loci, alt_conicity_loci = loci()
+    alt_maps = zeta_maps()
+alt_mae = table3.mae(table3.compare(alt_ours, published))
+alt_rules = rulebook.rule_checks_sets(alt_ours, published, thresholds, alt_speed_loci, alt_conicity_loci, alt_maps,
+                                      map_speeds, map_lams)
+vc_alt = verdicts.verdict_counts(r.verdict for r in alt_rules)
+side = pd.DataFrame({params["model_name"]: [r.verdict for r in rules], other: [r.verdict for r in alt_rules]},
+                    index=[r.key for r in rules])
+side
 
 # %%
 vc_rules = verdicts.verdict_counts(r.verdict for r in rules)
@@ -172,6 +206,14 @@ numbers = {
     "nRulesSetsNot": latex.fmt(vc_rules[verdicts.NOT]),
     "nSetsPassing": latex.fmt(sum(all(thresholds[i].passes([ours.loc[s, i]])[0] for i in names.INDEX_NAMES)
                                    for s in sets)),
+    "modelName": params["model_name"],
+    "otherModel": other,
+    **{latex.macro_key("altMae", i): latex.fmt(alt_mae[i], 3) for i in names.INDEX_NAMES},
+    "altNSetsPassing": latex.fmt(sum(all(thresholds[i].passes([alt_ours.loc[s, i]])[0] for i in names.INDEX_NAMES)
+                                     for s in sets)),
+    "altRulesSetsReproduced": latex.fmt(vc_alt[verdicts.REPRODUCED]),
+    "altRulesSetsPartly": latex.fmt(vc_alt[verdicts.PARTLY]),
+    "altRulesSetsNot": latex.fmt(vc_alt[verdicts.NOT]),
     "locusConicity": latex.fmt(params["locus_conicity"], 2),
     "locusSpeed": latex.fmt(params["locus_speed_kmh"], 0),
     "locusNSpeeds": latex.fmt(params["locus_n_speeds"]),

@@ -14,8 +14,11 @@ parameter ``model``.
 """
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import os
+import tomllib
+from typing import Iterator
 
 from . import paths, stability
 from .errors import RobusthuntError
@@ -61,6 +64,32 @@ def select_model(name: str) -> None:
     paths.VEHICLE, paths.HUNTING_RULE, paths.INDEX_SETTINGS = files
     stability.clear_defaults()
     _current = name
+
+
+@contextlib.contextmanager
+def using(name: str) -> Iterator[None]:
+    """Use the model ``name`` inside a ``with`` block, then the one in use before."""
+    before = _current
+    select_model(name)
+    try:
+        yield
+    finally:
+        select_model(before)
+
+
+def other(name: str | None = None) -> str:
+    """The model to set beside ``name`` (default: the one in use) in side-by-side reports."""
+    name = name if name is not None else _current
+    return "handbook" if name != "handbook" else DEFAULT
+
+
+def handbook_record() -> dict:
+    """The recorded paper-size search of the handbook model (``data/handbook/search_record.toml``)."""
+    path = paths.HANDBOOK / "search_record.toml"
+    try:
+        return tomllib.loads(path.read_text(encoding="utf-8"))
+    except (OSError, tomllib.TOMLDecodeError) as exc:
+        raise ModelError(f"{path}: cannot read the handbook search record: {exc}") from None
 
 
 def load_model(name: str | None = None) -> Model:

@@ -62,8 +62,9 @@ def table2_tex(space) -> str:
                        "suspension parameters (Table 2).", label="tab:space", size=r"\footnotesize")
 
 
-def appendix_table_tex(paper_rows: Sequence[Mapping], assumed_rows: Sequence[Mapping]) -> str:
-    """Appendix Table 1 (the printed vehicle values) followed by every assumed value."""
+def appendix_table_tex(paper_rows: Sequence[Mapping], assumed_rows: Sequence[Mapping],
+                       identified_rows: Sequence[Mapping] = ()) -> str:
+    """Appendix Table 1 (the printed vehicle values), every assumed value, every identified value."""
     rows = []
     for r in paper_rows:
         rows.append([tex_escape(r["name"]), f"{r['value']:g}", tex_escape(r["unit"]), tex_escape(r.get("definition", "")),
@@ -73,10 +74,17 @@ def appendix_table_tex(paper_rows: Sequence[Mapping], assumed_rows: Sequence[Map
         rows.append([tex_escape(r["name"]), f"{r['value']:g}", tex_escape(r["unit"]),
                      tex_escape(r.get("reason", "")) + r" \emph{Source:} " + tex_escape(r.get("source", "")),
                      r"\textbf{assumed}"])
+    n_assumed = len(rows)
+    for r in identified_rows:
+        rows.append([tex_escape(r["name"]), f"{r['value']:g}", tex_escape(r["unit"]),
+                     f"handbook value {r.get('prior', '')!s}" + (" (at the bound of its range)" if r.get("at_bound") else "")
+                     + r"; \emph{Source:} " + tex_escape(r.get("source", "")), r"\textbf{identified}"])
     return latex_table(["Field", "Value", "Unit", "Definition / reason", "Origin"], rows,
                        r"l r l p{0.56\linewidth} l", caption="Vehicle model parameters: Appendix Table 1 of the "
-                       "paper as printed, then every value we had to assume (data/vehicle.toml).",
-                       label="tab:vehicle", long=True, size=r"\footnotesize", midrules_after=[n_paper - 1])
+                       "paper as printed, then every value taken from handbooks (assumed) and every value identified "
+                       "from the paper's evidence (data/vehicle.toml, Section~\\ref{sec:identification}).",
+                       label="tab:vehicle", long=True, size=r"\footnotesize",
+                       midrules_after=[n_paper - 1] + ([n_assumed - 1] if identified_rows else []))
 
 
 def table3_tex(published: pd.DataFrame, ours: pd.DataFrame) -> str:
