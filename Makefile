@@ -82,16 +82,18 @@ bench: $(VENV)/.installed
 # data/results/ by its configuration (robusthunt.paper.cache.cached_search).
 #
 #   make paper                 the paper-size run (50,000 designs; minutes with a cached search)
-#   make paper QUICK=1         a small search (quick_n_sets designs) for a fast check
+#   make paper QUICK=1         a small search (quick_n_sets designs) and notebook 05's quick mode
 #   make paper NB_ARGS='-p seed 7'   extra papermill parameters for every notebook
 QUICK    ?=
 NB_ARGS  ?=
-NB_NAMES := 01_vehicle_model 02_design_process 03_matching_rules 04_stability_analysis
+NB_NAMES := 01_vehicle_model 02_design_process 03_matching_rules 04_stability_analysis 05_beyond_the_paper
 RENDERED := docs/notebooks
 PAPER_DIR := paper
 NB_SRC   := $(addprefix notebooks/,$(addsuffix .ipynb,$(NB_NAMES)))
 NB_RUN   := $(addprefix $(RENDERED)/,$(addsuffix .ipynb,$(NB_NAMES)))
 NB_HTML  := $(NB_RUN:.ipynb=.html)
+# every module of the package (robusthunt/*.py, robusthunt/paper/*.py, robusthunt/paper/rules/*.py,
+# robusthunt/cli/*.py), the figure style and data/: a change re-runs the notebooks
 PKG_SRC  := $(wildcard robusthunt/*.py robusthunt/*/*.py robusthunt/*/*/*.py) robusthunt/paper/robusthunt.mplstyle
 DATA_SRC := $(wildcard data/*.csv data/*.toml)
 RUN_CONFIG := build/paper-config.txt
@@ -143,6 +145,10 @@ $(RENDERED)/02_design_process.ipynb: | $(if $(QUICK)$(NB_ARGS),,search)
 
 # Upstream results: 03 uses the design search run (and cached) by 02.
 $(RENDERED)/03_matching_rules.ipynb: $(RENDERED)/02_design_process.ipynb
+# 05 (beyond the paper: Sobol' indices, NSGA-II vs DOE) needs no upstream result; it runs
+# after 04 (also with make -j: the machine is busy enough).  QUICK=1 gives it its quick mode
+# (small samples and budgets, about a minute); the full run is much longer (README).
+$(RENDERED)/05_beyond_the_paper.ipynb: | $(RENDERED)/04_stability_analysis.ipynb
 # No progress bar in the executed notebooks of the search (it would fill them).
 $(RENDERED)/02_design_process.ipynb $(RENDERED)/03_matching_rules.ipynb: NB_EXTRA = -p progress False
 

@@ -40,10 +40,15 @@ import time
 
 import numpy as np
 import pandas as pd
+from IPython.display import Markdown, display
 
-from robusthunt import doe, gsa, moo, plots, plots_beyond, report, units
+from robusthunt import doe, gsa, moo, paths, units
 from robusthunt.designspace import load_design_space
 from robusthunt.indices import evaluator, load_index_settings
+from robusthunt.names import PARAMETER_TEX
+from robusthunt.paper import beyond, latex, outputs, plots, plots_beyond, tables
+from robusthunt.paper import params as parameters
+from robusthunt.paper import rules as rulebook
 from robusthunt.thresholds import load_conditions, load_thresholds
 
 plots.use_style()
@@ -55,7 +60,7 @@ _before = set(globals())
 quick = False                  # True: small samples and budgets, for a fast check
 output_dir = "paper"           # figures/, tables/, generated/ below this folder
 gsa_n = None                   # SALib base sample N (power of 2): 8 N designs; None: 512 (32)
-gsa_seed = 2023                # seed of the Sobol' sequence and of the bootstrap
+gsa_seed = 2023                # seed of the Sobol' sequence, the bootstrap and the check designs
 gsa_std_par_samples = None     # perturbations per std(zeta_par) in the GSA; None: 100 (20)
 gsa_resamples = 200            # bootstrap resamples of the Sobol' intervals
 check_n_designs = None         # designs of the reduced-vs-full std(zeta_par) check; None: 100 (8)
@@ -67,18 +72,7 @@ moo_std_par_samples = None     # perturbations per std(zeta_par) for NSGA-II and
 ks = None                      # K of the three conditions; None: the paper's counts 39, 49, 137 (quick: 2, 2, 2)
 
 # %%
-_PARAMS = {"quick": bool, "output_dir": str, "gsa_n": int, "gsa_seed": int, "gsa_std_par_samples": int,
-           "gsa_resamples": int, "check_n_designs": int, "moo_seeds": list, "doe_seeds": list, "pop_size": int,
-           "n_gen": int, "moo_std_par_samples": int, "ks": list}
-_unknown = sorted(n for n in globals() if n not in _before and n not in _PARAMS and not n.startswith("_"))
-if _unknown:
-    raise report.ParameterError(f"unknown parameter {', '.join(_unknown)} for notebook 05_beyond_the_paper; "
-                                f"its parameters are: {', '.join(_PARAMS)}")
-params = {n: globals()[n] for n in _PARAMS}
-for _n, _t in _PARAMS.items():
-    _v = params[_n]
-    if _v is not None and not isinstance(_v, _t) or (_t is int and isinstance(_v, bool)):
-        raise report.ParameterError(f"parameter {_n!r}: expected {_t.__name__}, got {_v!r}")
+params = parameters.check_parameters(globals(), "05_beyond_the_paper", before=_before)
 Q = params["quick"]
 _default = lambda name, full, fast: params[name] if params[name] is not None else (fast if Q else full)
 gsa_n_ = _default("gsa_n", 512, 32)
@@ -87,15 +81,16 @@ check_n = _default("check_n_designs", 100, 8)
 pop = _default("pop_size", 60, 16)
 gens = _default("n_gen", 50, 6)
 moo_np = _default("moo_std_par_samples", 200, 20)
-moo_seed_list = [int(s) for s in (params["moo_seeds"][:2] if Q else params["moo_seeds"])]
-doe_seed_list = [int(s) for s in (params["doe_seeds"][:2] if Q else params["doe_seeds"])]
+moo_seed_list = params["moo_seeds"][:2] if Q else params["moo_seeds"]
+doe_seed_list = params["doe_seeds"][:2] if Q else params["doe_seeds"]
 conditions = load_conditions()
-paper_counts = pd.read_csv(report.paths.PAPER_COUNTS, comment="#")["count"].tolist()
-k_list = [int(k) for k in params["ks"]] if params["ks"] is not None else ([2, 2, 2] if Q else paper_counts)
-if len(k_list) != len(conditions) or min(k_list) < 1:
-    raise report.ParameterError(f"parameter 'ks': need {len(conditions)} positive integers, got {k_list}")
+paper_counts = pd.read_csv(paths.PAPER_COUNTS, comment="#")["count"].tolist()
+k_list = params["ks"] if params["ks"] is not None else ([2, 2, 2] if Q else paper_counts)
+if len(k_list) != len(conditions):
+    raise parameters.ParameterError(f"parameter 'ks': need {len(conditions)} integers >= 1 (one K per "
+                                    f"Section 3.2 condition), got {k_list}")
 budget = pop * gens
-out = report.OutputFolders(params["output_dir"])
+out = parameters.OutputFolders(params["output_dir"])
 thresholds = load_thresholds()
 base_settings = load_index_settings()
 pd.DataFrame({"setting": ["gsa N", "gsa designs", "gsa std_par samples", "check designs", "NSGA-II seeds", "DOE seeds",
@@ -110,51 +105,47 @@ pd.DataFrame({"setting": ["gsa N", "gsa designs", "gsa std_par samples", "check 
 # no mode fitting the hunting rule (index NaN) gets the median of that index (counted).
 
 # %%
+conf_level = float(beyond.criteria()["beyond"]["conf_level"])
 ev_gsa = evaluator(settings=dataclasses.replace(base_settings, n_par=gsa_np))
 t = time.time()
-sobol = gsa.vehicle_sobol(gsa_n_, params["gsa_seed"], evaluator=ev_gsa, num_resamples=params["gsa_resamples"])
+sobol = gsa.vehicle_sobol(gsa_n_, params["gsa_seed"], evaluator=ev_gsa, num_resamples=params["gsa_resamples"],
+                          conf_level=conf_level)
 gsa_seconds = time.time() - t
 fig = plots_beyond.sobol_bars(sobol)
 plots.finish(fig, out.figures, "fig_beyond_sobol")
+latex.write_tex(out.tables, "beyond_sobol", beyond.sobol_tex(sobol, conf_level))
 top = gsa.dominant_parameters(sobol)
-print(f"{sobol.attrs['n_designs']} designs in {gsa_seconds:.0f} s; NaN replaced: "
-      f"{sobol.groupby('output')['n_nan'].first().to_dict()}")
+n_nan = sobol.groupby("output")["n_nan"].first()
+print(f"{sobol.attrs['n_designs']} designs in {gsa_seconds:.0f} s; NaN replaced: {n_nan.to_dict()}")
 top
 
 # %% [markdown]
 # **Beside the paper's rules.**  Third Condition (Section 3.5): conicity robustness needs
 # $c_{sx}$ in Min — then $c_{sx}$ should dominate std($\zeta_\lambda$).  First Condition
 # (3.3): low-conicity stability needs a larger $c_{sy}$ and a smaller $k_{ncsx}$ — then
-# these two should carry most of the variance of $\zeta_{low}$.
+# these two should carry most of the variance of $\zeta_{low}$.  A verdict is
+# *consistent* only when the $S_T$ intervals separate (`data/verdict_criteria.toml`,
+# `[beyond]`); overlapping intervals are *inconclusive*.
 
 # %%
-def st_rank(output, parameter):
-    g = sobol[sobol["output"] == output].sort_values("ST", ascending=False)["parameter"].tolist()
-    return g.index(parameter) + 1
-
-csx_rank_lambda = st_rank("std_lambda", "csx")
-first_top2 = set(sobol[sobol["output"] == "zeta_low"].nlargest(2, "ST")["parameter"])
-first_rule = first_top2 == {"csy", "kncsx"}
-pd.DataFrame({"statement": ["csx has the largest ST of std_lambda (Third Condition)",
-                            "csy and kncsx have the two largest ST of zeta_low (First Condition)"],
-              "holds": [csx_rank_lambda == 1, first_rule],
-              "detail": [f"csx rank {csx_rank_lambda}", f"top two: {sorted(first_top2)}"]})
+gsa_rules = beyond.gsa_checks(sobol)
+display(Markdown(rulebook.checks_markdown(gsa_rules)))
 
 # %% [markdown]
 # ## 2 · Reduced vs full std($\zeta_{par}$) on a subset
-# The same designs (the first `check_n_designs` of a random DOE sample) with the GSA's and
-# the MOO's reduced samples against the paper's 1000; verdicts compared at the Table 1
-# maximum and at the Second Condition's.
+# The same designs (the first `check_n_designs` of a random DOE sample, seed `gsa_seed`)
+# with the GSA's and the MOO's reduced samples against the paper's 1000; verdicts compared
+# at the Table 1 maximum and at the Second Condition's.
 
 # %%
 check_designs = doe.sample(check_n, params["gsa_seed"])
 cut = (thresholds["std_par"].max, [c for c in conditions if c.index == "std_par"][0].max)
-checks = {}
-for n_red in sorted({gsa_np, moo_np}):
-    frame, summary = gsa.compare_std_par_samples(check_designs, n_red, base_settings.n_par, thresholds=cut)
-    checks[n_red] = (frame, summary)
-    fig = plots_beyond.std_par_check(frame, n_red, base_settings.n_par, cut)
-    plots.finish(fig, out.figures, f"fig_beyond_std_par_check_{n_red}")
+checks = {n_red: gsa.compare_std_par_samples(check_designs, n_red, base_settings.n_par, thresholds=cut)
+          for n_red in sorted({gsa_np, moo_np})}
+fig = plots_beyond.std_par_check({n: f for n, (f, _) in checks.items()}, base_settings.n_par, cut)
+plots.finish(fig, out.figures, "fig_beyond_std_par_check")
+latex.write_tex(out.tables, "beyond_std_par_check",
+                beyond.std_par_check_tex({n: s for n, (_, s) in checks.items()}, cut, check_n))
 pd.DataFrame({n: s for n, (_, s) in checks.items()})
 
 # %% [markdown]
@@ -167,8 +158,7 @@ pd.DataFrame({n: s for n, (_, s) in checks.items()})
 # %%
 moo_settings = dataclasses.replace(base_settings, n_par=moo_np)
 ev_moo = evaluator(settings=moo_settings)
-runs = {}
-seconds = {}
+runs, seconds = {}, {}
 for s in moo_seed_list:
     t = time.time()
     r = moo.run_nsga2(gens, pop, s, evaluator=ev_moo)
@@ -179,21 +169,21 @@ for s in doe_seed_list:
     t = time.time()
     runs[f"DOE seed {s}"] = moo.run_doe(budget, s, settings=moo_settings)
     seconds[f"DOE seed {s}"] = time.time() - t
-summary_rows = []
-for label, h in runs.items():
-    summary_rows.append({"run": label, "evaluations": len(h), "eigen_solves": int(h["n_solves"].sum()),
-                         "distinct_feasible": int(moo.found_curve(h, None)["n_found"].iloc[-1]),
-                         **{c.name: int(moo.found_curve(h, c)["n_found"].iloc[-1]) for c in conditions},
-                         "seconds": round(seconds[label], 1)})
-run_table = pd.DataFrame(summary_rows)
+assert all(len(h) == budget for h in runs.values()), {k: len(h) for k, h in runs.items()}
+run_table = pd.DataFrame([{"run": label, "evaluations": len(h), "eigen_solves": int(h["n_solves"].sum()),
+                           "distinct_feasible": int(moo.found_curve(h, None)["n_found"].iloc[-1]),
+                           **{c.name: int(moo.found_curve(h, c)["n_found"].iloc[-1]) for c in conditions},
+                           "seconds": round(seconds[label], 1)} for label, h in runs.items()])
+latex.write_tex(out.tables, "beyond_runs", beyond.runs_tex(run_table, [c.name for c in conditions]))
 run_table
 
 # %% [markdown]
 # ### Evaluations to the first K designs of each condition
 # K = the paper's counts (39, 49, 137 of 50,000) unless `ks` is given; a run that never
-# gets there within the budget is "not reached".
+# gets there within the budget is "not reached" (it counts as $+\infty$ in the median).
 
 # %%
+method_of = lambda label: label.split(" seed")[0]
 curves, etk = {}, {}
 for c, k in zip(conditions, k_list):
     curves[f"{c.name} (K = {k})"] = {label: moo.found_curve(h, c) for label, h in runs.items()}
@@ -201,32 +191,40 @@ for c, k in zip(conditions, k_list):
         etk[(c.name, label)] = moo.evaluations_to_k(h, c, k)
 fig = plots_beyond.found_curves(curves, {f"{c.name} (K = {k})": k for c, k in zip(conditions, k_list)})
 plots.finish(fig, out.figures, "fig_beyond_evaluations_to_k")
-method_of = lambda label: label.split(" seed")[0]
-etk_summary = {}
-for c in conditions:
-    for m in ("NSGA-II", "DOE"):
-        etk_summary[(c.name, m)] = moo.summarise_runs({l: etk[(c.name, l)] for l in runs if method_of(l) == m})
-pd.DataFrame(etk_summary).T
+etk_summary = {c.name: {m: moo.summarise_runs({lab: etk[(c.name, lab)] for lab in runs if method_of(lab) == m})
+                        for m in ("NSGA-II", "DOE")} for c in conditions}
+pd.DataFrame({(c, m): s for c, d in etk_summary.items() for m, s in d.items()}).T
 
 # %% [markdown]
 # ### Hypervolume of the feasible designs found so far
 # Reference point: the Table 1 maxima of the three objectives ($\zeta_{norm} = -0.15$,
 # std($\zeta_{par}$) = 0.045, std($\zeta_\lambda$) = 0.15); normalised by the volume of the
-# Table 1 objective box (lower corner $-0.25$, 0, 0).
+# Table 1 objective box (lower corner $-0.25$, 0, 0).  "Per evaluation": the curve against
+# the evaluations spent.
 
 # %%
 hv = {label: moo.hypervolume_curve(h, thresholds=thresholds) for label, h in runs.items()}
 fig = plots_beyond.hypervolume_curves(hv)
 plots.finish(fig, out.figures, "fig_beyond_hypervolume")
-hv_final = {m: [float(hv[l]["hypervolume"].iloc[-1]) for l in runs if method_of(l) == m] for m in ("NSGA-II", "DOE")}
-hv_final
+half = budget // 2
+
+
+def hv_at(curve, n):
+    """Hypervolume after the first ``n`` evaluations (0 before the first feasible design)."""
+    c = curve[curve["evaluation"] <= n]
+    return float(c["hypervolume"].iloc[-1]) if len(c) else 0.0
+
+
+hv_final = {m: [hv_at(hv[lab], budget) for lab in runs if method_of(lab) == m] for m in ("NSGA-II", "DOE")}
+hv_half = {m: [hv_at(hv[lab], half) for lab in runs if method_of(lab) == m] for m in ("NSGA-II", "DOE")}
+pd.DataFrame({"after half the budget": hv_half, "after the budget": hv_final})
 
 # %% [markdown]
 # ### Pareto front: NSGA-II's non-dominated designs and the DOE's feasible designs
 
 # %%
-ga_feasible = pd.concat([h[h["feasible"]] for l, h in runs.items() if method_of(l) == "NSGA-II"], ignore_index=True)
-doe_feasible = pd.concat([h[h["feasible"]] for l, h in runs.items() if method_of(l) == "DOE"], ignore_index=True)
+ga_feasible = pd.concat([h[h["feasible"]] for lab, h in runs.items() if method_of(lab) == "NSGA-II"], ignore_index=True)
+doe_feasible = pd.concat([h[h["feasible"]] for lab, h in runs.items() if method_of(lab) == "DOE"], ignore_index=True)
 ga_front = moo.pareto_front(ga_feasible)
 doe_front = moo.pareto_front(doe_feasible)
 fig = plots_beyond.pareto_front({"DOE feasible": doe_feasible, "NSGA-II front": ga_front})
@@ -267,89 +265,101 @@ pd.DataFrame({"set": ["DOE", "NSGA-II"], "Third-Condition designs": [n_third_doe
               "share with csx in Min": [third_doe, third_ga]})
 
 # %% [markdown]
+# ## The paper's statements beside these results
+# The two Sobol' checks above and the Introduction's claim about genetic algorithms
+# (same budget, seeds as stated): *consistent* = our evidence agrees with the statement.
+
+# %%
+ga_rules = beyond.ga_checks(etk_summary, corr, budget)
+statements = gsa_rules + ga_rules
+latex.write_tex(out.tables, "beyond_statements", tables.rules_report_tex(
+    statements, "The paper's statements beside the Sobol' indices and NSGA-II (notebook 05).", "tab:beyond-statements"))
+display(Markdown(rulebook.checks_markdown(statements)))
+
+# %% [markdown]
 # ## Numbers for the manuscript
 
 # %%
-def etk_text(v):
-    return "not reached" if not np.isfinite(v) else report.fmt(int(v))
-
+fmt, key = latex.fmt, latex.macro_key
 W = {"First Condition": "First", "Second Condition": "Second", "Third Condition": "Third"}
 M = {"NSGA-II": "Nsga", "DOE": "Doe"}
+pct = lambda x: fmt(100 * x, 0) + r"\,\%" if np.isfinite(x) else "n/a"
 numbers = {
-    "gsaN": report.fmt(gsa_n_), "gsaNDesigns": report.fmt(int(sobol.attrs["n_designs"])),
-    "gsaSeed": report.fmt(params["gsa_seed"], thousands=False), "gsaStdParSamples": report.fmt(gsa_np),
-    "gsaConfLevel": report.fmt(int(round(100 * sobol.attrs["conf_level"]))) + r"\,\%",
-    "gsaResamples": report.fmt(params["gsa_resamples"]),
-    "gsaCsxRankStdLambda": report.fmt(csx_rank_lambda),
-    "gsaCsxTopStdLambda": report.fmt(bool(csx_rank_lambda == 1)),
-    "gsaFirstRuleTopTwo": report.fmt(bool(first_rule)),
-    **{report.macro_key("gsaTop", r["output"]): report.PARAM_TEX[r["parameter"]] for _, r in top.iterrows()},
-    **{report.macro_key("gsaTopClear", r["output"]): report.fmt(bool(r["clear"])) for _, r in top.iterrows()},
+    "gsaN": fmt(gsa_n_), "gsaNDesigns": fmt(int(sobol.attrs["n_designs"])),
+    "gsaSeed": fmt(params["gsa_seed"], thousands=False), "gsaStdParSamples": fmt(gsa_np),
+    "gsaConfLevel": fmt(int(round(100 * conf_level))) + r"\,\%", "gsaResamples": fmt(params["gsa_resamples"]),
+    "gsaSeconds": fmt(gsa_seconds, 0),
+    **{key("gsaNan", o): fmt(int(v)) for o, v in n_nan.items()},
+    **{key("gsaTop", r["output"]): PARAMETER_TEX[r["parameter"]] for _, r in top.iterrows()},
+    **{key("gsaSecond", r["output"]): PARAMETER_TEX[r["second"]] for _, r in top.iterrows()},
+    **{key("gsaTopClear", r["output"]): fmt(bool(r["clear"])) for _, r in top.iterrows()},
+    **{key("verdict", r.key): r.verdict for r in statements},
 }
 for _, r in sobol.iterrows():
     for col, src in (("SOne", "S1"), ("SOneConf", "S1_conf"), ("ST", "ST"), ("STConf", "ST_conf")):
-        numbers[report.macro_key("sobol", col, r["output"], r["parameter"])] = report.fmt(r[src], 3)
+        numbers[key("sobol", col, r["output"], r["parameter"])] = fmt(r[src], 3)
 for n_red, (_, s) in checks.items():
-    tags = (["Gsa"] if n_red == gsa_np else []) + (["Moo"] if n_red == moo_np else [])
-    for tag in tags:
+    for tag in (["Gsa"] if n_red == gsa_np else []) + (["Moo"] if n_red == moo_np else []):
         numbers.update({
-            report.macro_key("check", tag, "Samples"): report.fmt(s["reduced"]),
-            report.macro_key("check", tag, "Spearman"): report.fmt(s["spearman"], 3),
-            report.macro_key("check", tag, "MaxAbsDiff"): report.fmt(s["max_abs_diff"], 4),
-            report.macro_key("check", tag, "RelRmse"): report.fmt(100 * s["rel_rmse"], 1) + r"\,\%",
-            report.macro_key("check", tag, "AgreeMax"): report.fmt(100 * s[f"agreement_{cut[0]:g}"], 0) + r"\,\%",
-            report.macro_key("check", tag, "AgreeSecond"): report.fmt(100 * s[f"agreement_{cut[1]:g}"], 0) + r"\,\%",
+            key("check", tag, "Samples"): fmt(s["reduced"]),
+            key("check", tag, "Spearman"): fmt(s["spearman"], 3),
+            key("check", tag, "MaxAbsDiff"): fmt(s["max_abs_diff"], 4),
+            key("check", tag, "RelRmse"): fmt(100 * s["rel_rmse"], 1) + r"\,\%",
+            key("check", tag, "AgreeMax"): pct(s[f"agreement_{cut[0]:g}"]),
+            key("check", tag, "AgreeSecond"): pct(s[f"agreement_{cut[1]:g}"]),
         })
-numbers.update({"checkNDesigns": report.fmt(check_n), "checkFullSamples": report.fmt(base_settings.n_par)})
+numbers.update({"checkNDesigns": fmt(check_n), "checkFullSamples": fmt(base_settings.n_par),
+                "checkCutMax": latex.fmt_bound(cut[0]), "checkCutSecond": latex.fmt_bound(cut[1])})
 numbers.update({
-    "mooBudget": report.fmt(budget), "mooPopSize": report.fmt(pop), "mooNGen": report.fmt(gens),
-    "mooStdParSamples": report.fmt(moo_np), "mooNSeeds": report.fmt(len(moo_seed_list)),
-    "doeNSeeds": report.fmt(len(doe_seed_list)),
+    "mooBudget": fmt(budget), "mooHalfBudget": fmt(half), "mooPopSize": fmt(pop), "mooNGen": fmt(gens),
+    "mooStdParSamples": fmt(moo_np), "mooNSeeds": fmt(len(moo_seed_list)), "doeNSeeds": fmt(len(doe_seed_list)),
     "mooSeeds": ", ".join(str(s) for s in moo_seed_list), "doeSeeds": ", ".join(str(s) for s in doe_seed_list),
-    "mooHvRefZetaNorm": report.fmt(thresholds["zeta_norm"].max, 2), "mooHvRefStdPar": report.fmt(thresholds["std_par"].max, 3),
-    "mooHvRefStdLambda": report.fmt(thresholds["std_lambda"].max, 2),
-    "mooGaFrontSize": report.fmt(len(ga_front)), "mooDoeFrontSize": report.fmt(len(doe_front)),
+    "mooHvRefZetaNorm": latex.fmt_bound(thresholds["zeta_norm"].max),
+    "mooHvRefStdPar": latex.fmt_bound(thresholds["std_par"].max),
+    "mooHvRefStdLambda": latex.fmt_bound(thresholds["std_lambda"].max),
+    "mooGaFrontSize": fmt(len(ga_front)), "mooDoeFrontSize": fmt(len(doe_front)),
 })
 for c, k in zip(conditions, k_list):
-    numbers[report.macro_key("mooK", W[c.name])] = report.fmt(k)
+    numbers[key("mooK", W[c.name])] = fmt(k)
     for m in ("NSGA-II", "DOE"):
-        s = etk_summary[(c.name, m)]
-        labels = [l for l in runs if method_of(l) == m]
-        numbers[report.macro_key("evalsToK", W[c.name], M[m])] = etk_text(s["median"])
-        numbers[report.macro_key("reachedK", W[c.name], M[m])] = f"{s['n_reached']} of {s['n_runs']}"
-        found = [int(moo.found_curve(runs[l], c)["n_found"].iloc[-1]) for l in labels]
-        numbers[report.macro_key("found", W[c.name], M[m])] = report.fmt(int(np.median(found)))
+        s = etk_summary[c.name][m]
+        labels = [lab for lab in runs if method_of(lab) == m]
+        numbers[key("evalsToK", W[c.name], M[m])] = beyond.etk_text(s["median"])
+        numbers[key("reachedK", W[c.name], M[m])] = f"{s['n_reached']} of {s['n_runs']}"
+        found = [int(moo.found_curve(runs[lab], c)["n_found"].iloc[-1]) for lab in labels]
+        numbers[key("found", W[c.name], M[m])] = fmt(int(np.median(found)))
 for m in ("NSGA-II", "DOE"):
-    labels = [l for l in runs if method_of(l) == m]
-    numbers[report.macro_key("foundFeasible", M[m])] = report.fmt(int(np.median(
-        [moo.found_curve(runs[l], None)["n_found"].iloc[-1] for l in labels])))
-    numbers[report.macro_key("solves", M[m])] = report.fmt(int(np.median([runs[l]["n_solves"].sum() for l in labels])))
-    numbers[report.macro_key("hv", M[m])] = report.fmt(float(np.median(hv_final[m])), 3)
+    labels = [lab for lab in runs if method_of(lab) == m]
+    numbers[key("foundFeasible", M[m])] = fmt(int(np.median(
+        [moo.found_curve(runs[lab], None)["n_found"].iloc[-1] for lab in labels])))
+    numbers[key("solves", M[m])] = fmt(int(np.median([runs[lab]["n_solves"].sum() for lab in labels])))
+    numbers[key("hv", M[m])] = fmt(float(np.median(hv_final[m])), 3)
+    numbers[key("hvHalf", M[m])] = fmt(float(np.median(hv_half[m])), 3)
+    numbers[key("hvPerThousand", M[m])] = fmt(1000 * float(np.median(hv_final[m])) / budget, 4)
 dist = match["distance"].set_index("parameter")
 numbers.update({
-    "matchTvMax": report.fmt(float(dist["tv_distance"].max()), 2),
-    "matchTvMaxParam": report.PARAM_TEX[dist["tv_distance"].idxmax()],
-    "matchTvMean": report.fmt(float(dist["tv_distance"].mean()), 2),
-    "matchSameMode": report.fmt(int((dist["doe_mode"] == dist["ga_mode"]).sum())),
-    "matchNSignificant": report.fmt(len(sig)),
-    "matchSameSign": report.fmt(int(sig["same_sign"].sum())),
-    "matchNDoe": report.fmt(int(match["n"].set_index("set").loc["doe", "n_designs"])),
-    "matchNGa": report.fmt(int(match["n"].set_index("set").loc["ga", "n_designs"])),
-    "thirdCsxMinDoe": report.fmt(100 * third_doe, 0) + r"\,\%" if n_third_doe else "n/a",
-    "thirdCsxMinNsga": report.fmt(100 * third_ga, 0) + r"\,\%" if n_third_ga else "n/a",
-    "thirdNDoe": report.fmt(n_third_doe), "thirdNNsga": report.fmt(n_third_ga),
+    "matchTvMax": fmt(float(dist["tv_distance"].max()), 2),
+    "matchTvMaxParam": PARAMETER_TEX[dist["tv_distance"].idxmax()],
+    "matchTvMean": fmt(float(dist["tv_distance"].mean()), 2),
+    "matchSameMode": fmt(int((dist["doe_mode"] == dist["ga_mode"]).sum())),
+    "matchNSignificant": fmt(len(sig)), "matchSameSign": fmt(int(sig["same_sign"].sum())),
+    "matchNPairs": fmt(len(corr)),
+    "matchNDoe": fmt(int(match["n"].set_index("set").loc["doe", "n_designs"])),
+    "matchNGa": fmt(int(match["n"].set_index("set").loc["ga", "n_designs"])),
+    "thirdCsxMinDoe": pct(third_doe), "thirdCsxMinNsga": pct(third_ga),
+    "thirdNDoe": fmt(n_third_doe), "thirdNNsga": fmt(n_third_ga),
+    "beyondSeconds": fmt(time.time() - _t0, 0),
 })
-report.write_tex(out.tables, "beyond_evals_to_k", report.latex_table(
-    ["Condition", "K", "NSGA-II: evaluations to K (median)", "reached", "DOE: evaluations to K (median)", "reached"],
-    [[c.name, report.fmt(k), numbers[report.macro_key("evalsToK", W[c.name], "Nsga")],
-      numbers[report.macro_key("reachedK", W[c.name], "Nsga")], numbers[report.macro_key("evalsToK", W[c.name], "Doe")],
-      numbers[report.macro_key("reachedK", W[c.name], "Doe")]] for c, k in zip(conditions, k_list)],
-    "lrrrrr", caption=f"Evaluations needed to find the first K distinct designs of each Section 3.2 condition, "
-                      f"NSGA-II (seeds {numbers['mooSeeds']}) and random DOE (seeds {numbers['doeSeeds']}), "
-                      f"budget {numbers['mooBudget']} designs per run.", label="tab:beyond-evals-to-k"))
-report.update_numbers(out.generated, "05", numbers)
-out.check([f"figures/{f}.{e}" for f in ("fig_beyond_sobol", "fig_beyond_evaluations_to_k", "fig_beyond_hypervolume",
-                                        "fig_beyond_pareto", "fig_beyond_interval_shares") for e in ("pdf", "png")]
-          + ["tables/beyond_evals_to_k.tex", "generated/numbers.tex"])
+latex.write_tex(out.tables, "beyond_evals_to_k", latex.latex_table(
+    ["Condition", "K", "NSGA-II: median", "reached", "DOE: median", "reached"],
+    [[c.name, fmt(k), numbers[key("evalsToK", W[c.name], "Nsga")], numbers[key("reachedK", W[c.name], "Nsga")],
+      numbers[key("evalsToK", W[c.name], "Doe")], numbers[key("reachedK", W[c.name], "Doe")]]
+     for c, k in zip(conditions, k_list)],
+    "lrrrrr", caption=f"Evaluations needed to find the first K distinct designs of each Section 3.2 condition "
+                      f"(median over seeds; a seed that did not reach K counts as infinite): NSGA-II (seeds "
+                      f"{numbers['mooSeeds']}) and random DOE (seeds {numbers['doeSeeds']}), budget "
+                      f"{numbers['mooBudget']} designs per run.", label="tab:beyond-evals-to-k", size=r"\footnotesize"))
+latex.update_numbers(out.generated, "05", numbers)
+out.check(outputs.files("05_beyond_the_paper"))
 print(f"notebook 05: {time.time() - _t0:.0f} s, {len(numbers)} macros")
 numbers

@@ -51,6 +51,11 @@ REGISTRY: dict[str, NotebookOutputs] = {o.notebook: o for o in (
                     ("polylines", "repro_counts", "repro_rules_search"), "03"),
     NotebookOutputs("04_stability_analysis", ("fig11_root_loci_speed", "fig12_root_loci_conicity", "fig13_zeta_contours"),
                     ("table3", "repro_table3", "repro_sensitivity", "critical_speeds", "repro_rules_sets"), "04"),
+    NotebookOutputs("05_beyond_the_paper",
+                    ("fig_beyond_sobol", "fig_beyond_std_par_check", "fig_beyond_evaluations_to_k",
+                     "fig_beyond_hypervolume", "fig_beyond_pareto", "fig_beyond_interval_shares"),
+                    ("beyond_sobol", "beyond_std_par_check", "beyond_runs", "beyond_evals_to_k", "beyond_statements"),
+                    "05"),
 )}
 
 NOTEBOOKS: tuple[str, ...] = tuple(REGISTRY)

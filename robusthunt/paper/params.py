@@ -56,6 +56,13 @@ _LOCI = {"locus_conicity": "positive_float", "locus_speed_min_kmh": "positive_fl
          "map_speed_min_kmh": "positive_float", "map_speed_max_kmh": "positive_float", "map_n_speeds": "count",
          "map_conicity_min": "positive_float", "map_conicity_max": "positive_float", "map_n_conicities": "count",
          "critical_conicities": "positive_floats", "f_max_hz": "positive_float"}
+#: notebook 05 (beyond the paper): Sobol' indices (SALib) and NSGA-II vs DOE (pymoo).
+#: None = the full-mode default, or the quick one when ``quick`` (see the notebook).
+_BEYOND = {"gsa_n": "optional_power_of_two", "gsa_seed": "nonnegative_int",
+           "gsa_std_par_samples": "optional_positive_int", "gsa_resamples": "positive_int",
+           "check_n_designs": "optional_count", "moo_seeds": "seeds", "doe_seeds": "seeds",
+           "pop_size": "optional_count", "n_gen": "optional_positive_int",
+           "moo_std_par_samples": "optional_positive_int", "ks": "optional_positive_ints"}
 
 #: the parameters of each notebook (name -> kind); the notebooks' ``parameters`` cells
 #: hold exactly these names (tests/test_notebooks.py checks it).
@@ -65,6 +72,7 @@ PARAMETERS: dict[str, dict[str, str]] = {
     "02_design_process": {**_COMMON, **_SEARCH},
     "03_matching_rules": {**_COMMON, **_SEARCH, **{k: "optional_float" for k in CONDITION_PARAMETERS}},
     "04_stability_analysis": {**_COMMON, **{k: "optional_float" for k in THRESHOLD_PARAMETERS}, **_LOCI},
+    "05_beyond_the_paper": {**_COMMON, **_BEYOND},
 }
 
 
@@ -136,6 +144,21 @@ def _convert(name: str, kind: str, x):
         if not isinstance(x, (list, tuple)) or not x:
             raise ParameterError(f"parameter '{name}' must be a non-empty list of numbers > 0, got {x!r}")
         return [_as_float(f"{name}[{i}]", v, positive=True) for i, v in enumerate(x)]
+    if base == "power_of_two":
+        n = _as_int(name, x, 1)
+        if n & (n - 1):
+            raise ParameterError(f"parameter '{name}' must be a power of 2 (Saltelli's scheme), got {n}")
+        return n
+    if base in ("positive_ints", "seeds"):
+        lo = 0 if base == "seeds" else 1
+        if isinstance(x, str):
+            x = [s for s in re.split(r"[,\s]+", x.strip("[]() ")) if s]
+        if not isinstance(x, (list, tuple)) or not x:
+            raise ParameterError(f"parameter '{name}' must be a non-empty list of integers >= {lo}, got {x!r}")
+        out = [_as_int(f"{name}[{i}]", v, lo) for i, v in enumerate(x)]
+        if base == "seeds" and len(set(out)) != len(out):
+            raise ParameterError(f"parameter '{name}': the seeds must be distinct, got {out}")
+        return out
     if base == "design":
         if isinstance(x, str):
             x = [s for s in re.split(r"[,\s]+", x.strip("[]() ")) if s]

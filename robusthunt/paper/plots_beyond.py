@@ -4,7 +4,8 @@ shares of DOE vs NSGA-II.
 
 Every function takes results already computed by :mod:`robusthunt.gsa` /
 :mod:`robusthunt.moo` (no model evaluation here) and returns a Figure in the package style
-(``robusthunt.mplstyle``); save with :func:`robusthunt.plots.finish` / ``save``.
+(``robusthunt.mplstyle``, the style helpers of :mod:`robusthunt.paper.plots`); save with
+:func:`robusthunt.paper.plots.finish` / ``save``.
 Units: design parameters in the paper's units; indices dimensionless.
 """
 from __future__ import annotations
@@ -52,20 +53,24 @@ def sobol_bars(sobol: pd.DataFrame, outputs: Sequence[str] | None = None) -> Fig
     return fig
 
 
-def std_par_check(frame: pd.DataFrame, reduced: int, full: int, thresholds: Sequence[float] = (0.045, 0.035)) -> Figure:
-    """Scatter of std(ζ_par) with ``reduced`` vs ``full`` samples (frame of
-    :func:`robusthunt.gsa.compare_std_par_samples`), the diagonal and the thresholds."""
+def std_par_check(frames: Mapping[int, pd.DataFrame], full: int, thresholds: Sequence[float] = (0.045, 0.035)
+                  ) -> Figure:
+    """std(ζ_par) with reduced vs ``full`` samples, one panel per reduced sample size.
+
+    ``frames``: {reduced sample size: frame of :func:`robusthunt.gsa.compare_std_par_samples`};
+    the diagonal and the thresholds (dashed) are drawn."""
     with style():
-        fig, ax = plt.subplots(figsize=(3.4, 3.2))
-        a, b = frame["full"].to_numpy(float), frame["reduced"].to_numpy(float)
-        ax.scatter(a, b, s=10, color="#0072B2")
-        lim = [np.nanmin([a, b]) * 0.95, np.nanmax([a, b]) * 1.05]
-        ax.plot(lim, lim, "k-", lw=0.7)
-        for t in thresholds:
-            ax.axvline(t, color="#999999", ls="--", lw=0.7)
-            ax.axhline(t, color="#999999", ls="--", lw=0.7)
-        ax.set_xlabel(rf"std($\zeta_{{par}}$), {full} samples")
-        ax.set_ylabel(rf"std($\zeta_{{par}}$), {reduced} samples")
+        fig, axes = plt.subplots(1, len(frames), figsize=(3.2 * len(frames), 3.1), squeeze=False)
+        for ax, (reduced, frame) in zip(axes[0], frames.items()):
+            a, b = frame["full"].to_numpy(float), frame["reduced"].to_numpy(float)
+            ax.scatter(a, b, s=10, color="#0072B2")
+            lim = [np.nanmin([a, b]) * 0.95, np.nanmax([a, b]) * 1.05]
+            ax.plot(lim, lim, "k-", lw=0.7)
+            for t in thresholds:
+                ax.axvline(t, color="#999999", ls="--", lw=0.7)
+                ax.axhline(t, color="#999999", ls="--", lw=0.7)
+            ax.set_xlabel(rf"std($\zeta_{{par}}$), {full} samples")
+            ax.set_ylabel(rf"std($\zeta_{{par}}$), {reduced} samples")
         fig.tight_layout()
     return fig
 
