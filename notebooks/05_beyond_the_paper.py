@@ -289,6 +289,8 @@ numbers = {
     "gsaSeed": fmt(params["gsa_seed"], thousands=False), "gsaStdParSamples": fmt(gsa_np),
     "gsaConfLevel": fmt(int(round(100 * conf_level))) + r"\,\%", "gsaResamples": fmt(params["gsa_resamples"]),
     "gsaSeconds": fmt(gsa_seconds, 0),
+    "gsaCsxRankStdLambda": fmt(sobol[sobol["output"] == "std_lambda"].sort_values("ST", ascending=False)["parameter"]
+                               .tolist().index("csx") + 1),
     **{key("gsaNan", o): fmt(int(v)) for o, v in n_nan.items()},
     **{key("gsaTop", r["output"]): PARAMETER_TEX[r["parameter"]] for _, r in top.iterrows()},
     **{key("gsaSecond", r["output"]): PARAMETER_TEX[r["second"]] for _, r in top.iterrows()},
@@ -335,7 +337,7 @@ for m in ("NSGA-II", "DOE"):
     numbers[key("solves", M[m])] = fmt(int(np.median([runs[lab]["n_solves"].sum() for lab in labels])))
     numbers[key("hv", M[m])] = fmt(float(np.median(hv_final[m])), 3)
     numbers[key("hvHalf", M[m])] = fmt(float(np.median(hv_half[m])), 3)
-    numbers[key("hvPerThousand", M[m])] = fmt(1000 * float(np.median(hv_final[m])) / budget, 4)
+    numbers[key("hvPerThousand", M[m])] = fmt(1000 * float(np.median(hv_final[m])) / budget, 3)
 dist = match["distance"].set_index("parameter")
 numbers.update({
     "matchTvMax": fmt(float(dist["tv_distance"].max()), 2),

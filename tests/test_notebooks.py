@@ -1,6 +1,7 @@
-"""The paper pipeline end to end: the four notebooks through papermill (quick parameters, in a
-temporary folder), their outputs, the numbers they quote against the package, the PDF build,
-and early, clear failures on bad parameters."""
+"""The paper pipeline end to end: every registered notebook (robusthunt.paper.outputs) through
+papermill (quick parameters, in a temporary folder), their outputs, the numbers they quote
+against the package, the PDF build, and early, clear failures on bad parameters.  Notebook 05
+(beyond the paper) needs the extra `beyond` (SALib, pymoo), which the locked venv has."""
 import re
 import shutil
 import subprocess
@@ -53,12 +54,14 @@ def test_parameter_cells_hold_exactly_the_declared_parameters(sources):
 
 @pytest.fixture(scope="module")
 def built(sources, tmp_path_factory):
-    """All four notebooks run with quick parameters into a temporary output folder."""
+    """All registered notebooks run with quick parameters into a temporary output folder."""
+    pytest.importorskip("SALib")
+    pytest.importorskip("pymoo")
     root = tmp_path_factory.mktemp("paper")
     out, results = root / "out", root / "results"
     search = {"quick": True, "quick_n_sets": QUICK_N, "results_dir": str(results), "progress": False}
     params = {"01_vehicle_model": {"quick": True}, "02_design_process": search, "03_matching_rules": search,
-              "04_stability_analysis": {"quick": True}}
+              "04_stability_analysis": {"quick": True}, "05_beyond_the_paper": {"quick": True}}
     executed = {n: execute(n, sources[n], root / n, output_dir=str(out), **params[n]) for n in NOTEBOOKS}
     return {"root": root, "out": out, "results": results, "executed": executed}
 
@@ -152,6 +155,25 @@ def test_numbers_and_tables_equal_what_the_package_computes(built):
 
 
 @pytest.mark.e2e
+def test_beyond_numbers_state_the_same_budget_and_the_seeds(built):
+    """Notebook 05 in quick mode: NSGA-II and DOE on the same budget (16 x 6 designs), the
+    first two seeds of each, and every Sobol' index and evaluations-to-K as a macro."""
+    num = latex.parse_numbers(built["out"] / "generated" / "numbers.tex")
+    assert num["mooBudget"] == "96" and num["mooSeeds"] == "1, 2" and num["doeSeeds"] == "2023, 2024"
+    assert num["gsaNDesigns"] == "256" and num["gsaStdParSamples"] == "20" and num["checkFullSamples"] == r"1\,000"
+    assert len([k for k in num if k.startswith("sobol")]) == 4 * 6 * 4
+    for cond in ("First", "Second", "Third"):
+        for m in ("Nsga", "Doe"):
+            assert f"evalsToK{cond}{m}" in num and num[f"reachedK{cond}{m}"].endswith("of 2")
+    assert 0 <= float(num["hvNsga"]) <= 1 and 0 <= float(num["hvDoe"]) <= 1
+    for k in ("verdictGsaThird", "verdictGsaFirst", "verdictGaFinds", "verdictGaMatching"):
+        assert num[k] in ("consistent", "not consistent", "inconclusive"), k
+    runs = (built["out"] / "tables" / "beyond_runs.tex").read_text()
+    assert runs.count("NSGA-II seed") == 2 and runs.count("DOE seed") == 2
+    assert all(line.split("&")[1].strip() == "96" for line in runs.splitlines() if " seed " in line)
+
+
+@pytest.mark.e2e
 def test_narrower_threshold_run_reuses_the_cached_search(built, sources):
     """The README example: notebook 03 with ``-p quick True -p zeta_low_max -0.30``."""
     out2 = built["root"] / "narrow"
@@ -191,6 +213,8 @@ def test_pdf_builds(built):
     ("03_matching_rules", {"zeta_low_min": 0.1, "results_dir": "/nonexistent/never-created"},
      "threshold range of zeta_low is upside down: min 0.1 > max 0.05"),
     ("03_matching_rules", {"zeta_low_max": -0.3, "zeta_low_min": -0.2}, "upside down: min -0.2 > max -0.3"),
+    ("05_beyond_the_paper", {"quick": True, "popsize": 3}, "unknown parameter 'popsize' (did you mean 'pop_size'?)"),
+    ("05_beyond_the_paper", {"quick": True, "gsa_n": 30}, "parameter 'gsa_n' must be a power of 2"),
 ])
 def test_bad_parameter_fails_early_with_a_clear_message(sources, tmp_path, name, parameters, message):
     with pytest.raises(pm.PapermillExecutionError) as err:
