@@ -32,7 +32,7 @@
 #    the sixth.
 #
 # The result is cached in `data/identification.json` (recomputed when the candidates, the
-# fit evidence or the handbook model change: `python -m robusthunt.identify --force`).
+# fit evidence or the handbook model change: `robusthunt identify --force`).
 
 # %%
 import numpy as np

@@ -16,9 +16,8 @@ The unstated choices and the values each may take are written down first, in
 4. gives a profile of each fitted value and says which alternatives the evidence cannot
    tell apart.
 
-Hold-out evidence (the counts, the matching rules, the Section 4–5 statements) is never
-read here to choose anything: :func:`holdout_screen` only reports, for the notebook's
-table, what a small search says of each candidate.
+Hold-out evidence is never read here to choose anything: :func:`holdout_screen` only
+reports, for the notebook's table, what a small search says of each candidate.
 
 The loss of one set is ``Σ (max(|ours − published| − tol, 0) / s)²`` over its Table 3
 values plus ``Σ (violation / s)²`` of the Table 1 ranges and of its own condition, with
@@ -36,7 +35,6 @@ import math
 import os
 import sys
 import time
-import tomllib
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
@@ -45,211 +43,24 @@ import pandas as pd
 import scipy.optimize
 
 from . import __version__, kernels, modes, paths, statespace, units
+from .evidence import (  # noqa: F401 (re-exported)
+    SETTINGS_FIELDS,
+    Candidates,
+    Continuous,
+    Discrete,
+    FitTargets,
+    IdentificationError,
+    acceptance,
+    fit_targets,
+    load_candidates,
+    load_evidence,
+    set_losses,
+)
 from .indices import INDEX_NAMES, IndexSettings, load_index_settings, robust_indices
 from .models import Model, load_model  # noqa: F401  (load_model: part of this module's interface)
 from .stability import kernel_inputs
-from .tables import read_csv
 from .thresholds import Thresholds, load_conditions, load_thresholds
-from .vehicle import FIELDS, IDENTIFIABLE, Vehicle, load_vehicle
-
-#: index-setting keys of the candidates file → IndexSettings field
-SETTINGS_FIELDS = {"std_par.ddof": "ddof_par", "std_lambda.n_conicities": "n_conicities",
-                   "std_lambda.ddof": "ddof_lambda"}
-RULE_FIELDS = ("f_min_hz", "f_max_hz", "min_wheelset_share")
-TARGETS = ("vehicle", "rule", "settings")
-FACT_KINDS = ("table3", "passes_table1", "condition", "count", "rule_search", "rule_sets")
-ROLES = ("fit", "holdout")
-
-
-class IdentificationError(ValueError):
-    """A bad candidates or evidence file, or a cached identification that does not match."""
-
-
-# ----------------------------------------------------------------------------- data
-
-@dataclasses.dataclass(frozen=True)
-class Continuous:
-    """A continuous candidate: a value in [min, max] (SI), searched on ``grid`` points."""
-
-    field: str
-    target: str
-    unit: str
-    min: float
-    max: float
-    grid: int
-    prior: float
-    reason: str = ""
-    source: str = ""
-
-    def values(self) -> np.ndarray:
-        return np.linspace(self.min, self.max, self.grid)
-
-
-@dataclasses.dataclass(frozen=True)
-class Discrete:
-    """A discrete candidate: one of ``values``; ``prior`` is the handbook reading."""
-
-    field: str
-    target: str
-    values: tuple
-    prior: Any
-    reason: str = ""
-    source: str = ""
-
-
-@dataclasses.dataclass(frozen=True)
-class Candidates:
-    """The contents of ``data/model_candidates.toml``."""
-
-    continuous: tuple[Continuous, ...]
-    discrete: tuple[Discrete, ...]
-    held: tuple[dict, ...]
-    not_identifiable: tuple[dict, ...]
-    settings: dict
-    path: str
-    sha256: str
-
-    def base_files(self) -> tuple[Path, Path, Path]:
-        root = Path(self.path).parent
-        return tuple(root / self.settings[k] for k in ("base_vehicle", "base_rule", "base_settings"))
-
-
-def _need(table: Mapping, key: str, path, where: str):
-    if key not in table:
-        raise IdentificationError(f"{path}: field '{where}.{key}': missing")
-    return table[key]
-
-
-def _number(x, path, where: str) -> float:
-    if isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x):
-        raise IdentificationError(f"{path}: field '{where}': {x!r} is not a finite number")
-    return float(x)
-
-
-def _check_target(target: str, field: str, path, where: str) -> None:
-    if target not in TARGETS:
-        raise IdentificationError(f"{path}: field '{where}.target': must be one of {TARGETS}, got {target!r}")
-    ok = {"vehicle": field in IDENTIFIABLE, "rule": field in RULE_FIELDS, "settings": field in SETTINGS_FIELDS}[target]
-    if not ok:
-        raise IdentificationError(f"{path}: field '{where}.field': {field!r} cannot be a {target} candidate")
-
-
-def load_candidates(path: str | Path | None = None) -> Candidates:
-    """Read and validate the candidates file (values converted to SI)."""
-    path = Path(path) if path is not None else paths.MODEL_CANDIDATES
-    try:
-        raw = path.read_bytes()
-        data = tomllib.loads(raw.decode("utf-8"))
-    except (OSError, tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
-        raise IdentificationError(f"{path}: cannot read candidates: {exc}") from None
-    settings = dict(_need(data, "settings", path, "file"))
-    for key in ("base_vehicle", "base_rule", "base_settings", "screen_n_par", "refine_method", "refine_maxfev",
-                "profile_delta", "bound_flag_fraction", "holdout_n_sets", "holdout_seed", "loss_scale"):
-        _need(settings, key, path, "settings")
-    cont = []
-    for i, c in enumerate(data.get("continuous", [])):
-        where = f"continuous[{i}]"
-        field = str(_need(c, "field", path, where))
-        _check_target(str(_need(c, "target", path, where)), field, path, where)
-        f = units.factor(str(_need(c, "unit", path, where)))
-        lo, hi = (_number(_need(c, k, path, where), path, f"{where}.{k}") * f for k in ("min", "max"))
-        if not lo < hi:
-            raise IdentificationError(f"{path}: field '{where}.min': range upside down or empty ({lo} >= {hi})")
-        prior = _number(_need(c, "prior", path, where), path, f"{where}.prior") * f
-        if not lo <= prior <= hi:
-            raise IdentificationError(f"{path}: field '{where}.prior': {prior} outside [{lo}, {hi}]")
-        grid = int(_need(c, "grid", path, where))
-        if grid < 2:
-            raise IdentificationError(f"{path}: field '{where}.grid': must be >= 2")
-        cont.append(Continuous(field, c["target"], c["unit"], lo, hi, grid, prior, c.get("reason", ""), c.get("source", "")))
-    disc = []
-    for i, d in enumerate(data.get("discrete", [])):
-        where = f"discrete[{i}]"
-        field = str(_need(d, "field", path, where))
-        _check_target(str(_need(d, "target", path, where)), field, path, where)
-        values = tuple(_need(d, "values", path, where))
-        if not values or len(set(values)) != len(values):
-            raise IdentificationError(f"{path}: field '{where}.values': must be a non-empty list of distinct values")
-        prior = _need(d, "prior", path, where)
-        if prior not in values:
-            raise IdentificationError(f"{path}: field '{where}.prior': {prior!r} is not one of the values")
-        disc.append(Discrete(field, d["target"], values, prior, d.get("reason", ""), d.get("source", "")))
-    fields = [c.field for c in cont] + [d.field for d in disc]
-    if len(set(fields)) != len(fields):
-        raise IdentificationError(f"{path}: a candidate field appears twice")
-    return Candidates(tuple(cont), tuple(disc), tuple(data.get("held", [])), tuple(data.get("not_identifiable", [])),
-                      settings, str(path), hashlib.sha256(raw).hexdigest())
-
-
-def load_evidence(path: str | Path | None = None) -> pd.DataFrame:
-    """The evidence catalogue as a table (one row per fact), validated."""
-    path = Path(path) if path is not None else paths.EVIDENCE
-    try:
-        facts = tomllib.loads(path.read_text(encoding="utf-8")).get("fact", [])
-    except (OSError, tomllib.TOMLDecodeError) as exc:
-        raise IdentificationError(f"{path}: cannot read evidence: {exc}") from None
-    rows = []
-    for i, f in enumerate(facts):
-        where = f"fact[{i}]"
-        for key in ("key", "kind", "where", "computed", "reference", "role"):
-            _need(f, key, path, where)
-        if f["role"] not in ROLES:
-            raise IdentificationError(f"{path}: field '{where}.role': must be one of {ROLES}, got {f['role']!r}")
-        if f["kind"] not in FACT_KINDS:
-            raise IdentificationError(f"{path}: field '{where}.kind': unknown kind {f['kind']!r}")
-        if f["kind"] == "table3" and f.get("index") not in INDEX_NAMES:
-            raise IdentificationError(f"{path}: field '{where}.index': unknown index {f.get('index')!r}")
-        rows.append(f)
-    df = pd.DataFrame(rows)
-    if df["key"].duplicated().any():
-        raise IdentificationError(f"{path}: fact key {df['key'][df['key'].duplicated()].iloc[0]!r} appears twice")
-    return df
-
-
-@dataclasses.dataclass(frozen=True)
-class FitTargets:
-    """The fit evidence in arrays: one row per Table 3 set.
-
-    ``values``/``tol`` are (n_sets, 4) in the order of INDEX_NAMES, NaN where a value is
-    not a fit fact; ``passes`` marks sets said to pass Table 1; ``condition`` is the
-    number of the Section 3.2 condition a set is said to meet (0: none).
-    """
-
-    sets: tuple[str, ...]
-    designs: np.ndarray
-    values: np.ndarray
-    tol: np.ndarray
-    passes: np.ndarray
-    condition: np.ndarray
-    n_facts: int
-
-
-def fit_targets(evidence: pd.DataFrame, table3_path: str | Path | None = None) -> FitTargets:
-    """Collect the ``fit`` facts; published values are read for those facts only."""
-    table3_path = Path(table3_path) if table3_path is not None else paths.PAPER_TABLE3
-    paper = read_csv(table3_path, ["set", *units.DESIGN_COLUMNS, *INDEX_NAMES])
-    fit = evidence[evidence["role"] == "fit"]
-    sets = tuple(str(s) for s in paper["set"])
-    values = np.full((len(sets), len(INDEX_NAMES)), np.nan)
-    tol = np.zeros_like(values)
-    passes = np.zeros(len(sets), bool)
-    cond = np.zeros(len(sets), int)
-    for f in fit.to_dict("records"):
-        if f.get("set") not in sets:
-            raise IdentificationError(f"evidence: fact {f['key']!r}: unknown set {f.get('set')!r}")
-        i = sets.index(f["set"])
-        if f["kind"] == "table3":
-            j = INDEX_NAMES.index(f["index"])
-            values[i, j] = float(paper.iloc[i][f["index"]])
-            tol[i, j] = float(f["tolerance"])
-        elif f["kind"] == "passes_table1":
-            passes[i] = True
-        elif f["kind"] == "condition":
-            cond[i] = int(f["condition"])
-        else:
-            raise IdentificationError(f"evidence: fact {f['key']!r}: kind {f['kind']!r} cannot be a fit fact")
-    return FitTargets(sets, paper[list(units.DESIGN_COLUMNS)].to_numpy(float), values, tol, passes, cond, len(fit))
-
+from .vehicle import FIELDS, Vehicle, load_vehicle
 
 # ----------------------------------------------------------------------------- the model of a choice
 
@@ -312,27 +123,6 @@ def predict(vehicle: Vehicle, rules: Sequence[modes.HuntingRule], settings: Sequ
         out[:, k, :, 2] = np.std(z_par, axis=1, ddof=s.ddof_par).T
         out[:, k, :, 3] = np.std(z_lam[:, sel, :], axis=1, ddof=s.ddof_lambda).T
     return out
-
-
-def _violation(x: np.ndarray, lo: float, hi: float) -> np.ndarray:
-    v = np.maximum(lo - x, 0.0) + np.maximum(x - hi, 0.0)
-    return np.where(np.isfinite(x), v, 1.0)
-
-
-def set_losses(pred: np.ndarray, targets: FitTargets, thresholds: Thresholds, conditions, scale: float) -> np.ndarray:
-    """Loss of each set on the fit evidence (module docstring); pred (..., n_sets, 4) → (..., n_sets)."""
-    dev = np.where(np.isfinite(pred), pred - np.nan_to_num(targets.values), 1.0)
-    excess = np.maximum(np.abs(dev) - targets.tol, 0.0) / scale
-    loss = np.where(np.isnan(targets.values), 0.0, excess ** 2).sum(axis=-1)
-    for j, name in enumerate(INDEX_NAMES):
-        c = thresholds[name]
-        v = _violation(pred[..., j], c.min, c.max) / scale
-        loss = loss + np.where(targets.passes, v ** 2, 0.0)
-    for c in conditions:
-        j = INDEX_NAMES.index(c.index)
-        v = _violation(pred[..., j], c.min, c.max) / scale
-        loss = loss + np.where(targets.condition == c.number, v ** 2, 0.0)
-    return loss
 
 
 # ----------------------------------------------------------------------------- search
@@ -644,15 +434,6 @@ def identify(candidates_path: str | Path | None = None, evidence_path: str | Pat
     return _jsonable(result)
 
 
-def acceptance(path: str | Path | None = None) -> dict:
-    """The acceptance criteria of the identified model (``[acceptance]`` of data/evidence.toml)."""
-    path = Path(path) if path is not None else paths.EVIDENCE
-    try:
-        return dict(tomllib.loads(path.read_text(encoding="utf-8"))["acceptance"])
-    except KeyError:
-        raise IdentificationError(f"{path}: no [acceptance] table") from None
-
-
 def load_result(path: str | Path | None = None) -> dict | None:
     """A stored identification result, or None if there is none."""
     path = Path(path) if path is not None else paths.IDENTIFICATION
@@ -676,11 +457,6 @@ def cached_identification(path: str | Path | None = None, force: bool = False, p
     tmp.write_text(json.dumps(result, indent=1, sort_keys=True), encoding="utf-8")
     os.replace(tmp, path)
     return result
-
-
-def adopted_values(result: Mapping) -> dict[str, Any]:
-    """The chosen value of every candidate (field → SI value)."""
-    return dict(result["chosen"])
 
 
 def _toml_value(x) -> str:
@@ -722,8 +498,3 @@ def identified_section(result: Mapping, candidates: Candidates | None = None) ->
                      f"prior = {_toml_value(d.prior)}, values = {json.dumps(list(d.values))}, "
                      f"cannot_tell_apart = {json.dumps(p['cannot_tell_apart'])}, source = \"{origin}\" }}")
     return "\n".join(lines) + "\n"
-
-
-if __name__ == "__main__":                                     # python -m robusthunt.identify [--force]
-    res = cached_identification(force="--force" in sys.argv)
-    print(json.dumps({k: res[k] for k in ("chosen", "mae", "cv_mae", "prior_mae", "seconds")}, indent=1))

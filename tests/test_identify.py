@@ -18,7 +18,7 @@ DATA = Path(__file__).parent / "data"
 @pytest.fixture(scope="module")
 def result() -> dict:
     res = identify.load_result()
-    assert res is not None, "data/identification.json is missing: run `python -m robusthunt.identify`"
+    assert res is not None, "data/identification.json is missing: run `robusthunt identify`"
     return res
 
 
@@ -176,7 +176,7 @@ def test_handbook_model_gives_the_table3_numbers_of_before():
 
 def test_stored_identification_is_current(result):
     assert result["key"] == identify.config_key(identify.load_candidates(), identify.load_evidence()), \
-        "data/identification.json is stale: rerun `python -m robusthunt.identify --force`"
+        "data/identification.json is stale: rerun `robusthunt identify --force`"
 
 
 def test_adopted_values_are_the_identified_ones(result):

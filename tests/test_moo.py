@@ -56,8 +56,9 @@ def test_vehicle_nsga2_tiny_budget(tiny_ev):
     assert list(h.columns) == list(moo.HISTORY_COLUMNS)
     assert r.n_evaluations == 16 == r.config["n_evaluations"] and list(h["generation"].unique()) == [1, 2]
     assert r.config["n_par"] == 20 and r.objectives == moo.OBJECTIVES
-    # eigen-solves: 1 + 1 + 26 per design, plus the std_par samples actually used (<= 20, sequential)
-    assert (h["n_solves"] == 28 + h["std_par_n"]).all() and (h["std_par_n"] <= 20).all()
+    # eigen-solves: 1 + 1 + n_conicities per design, plus the std_par samples actually used (<= 20, sequential)
+    n_lam = tiny_ev.settings.n_conicities
+    assert (h["n_solves"] == 2 + n_lam + h["std_par_n"]).all() and (h["std_par_n"] <= 20).all()
     assert r.n_solves == int(h["n_solves"].sum())
     # the recorded indices are the kernels' (std_par only where the cheap three passed)
     d = h[list(units.DESIGN_COLUMNS)].to_numpy()
@@ -79,10 +80,10 @@ def test_doe_history_and_evaluations_to_k(tiny_ev):
     res = doe.run(n_sets=40, seed=4, settings=settings, progress=False)
     h = moo.doe_history(res, n_conicities=settings.n_conicities)
     assert list(h.columns) == list(moo.HISTORY_COLUMNS) and list(h["evaluation"]) == list(range(1, 41))
-    # solves: 1 for everybody, +1 when zeta_norm reached, +26 std_lambda reached, + std_par_n
+    # solves: 1 for everybody, +1 when zeta_norm reached, +n_conicities std_lambda reached, + std_par_n
     reached_norm = res["failed_at"] != "zeta_low"
     reached_lam = reached_norm & (res["failed_at"] != "zeta_norm")
-    assert (h["n_solves"] == 1 + reached_norm + 26 * reached_lam + res["std_par_n"].fillna(0)).all()
+    assert (h["n_solves"] == 1 + reached_norm + settings.n_conicities * reached_lam + res["std_par_n"].fillna(0)).all()
     assert np.array_equal(h["feasible"], res["passed"])
     for cond in (None, 1, 2, 3):
         ok = moo.satisfies(h, cond)
