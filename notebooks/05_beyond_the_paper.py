@@ -42,7 +42,7 @@ import numpy as np
 import pandas as pd
 from IPython.display import Markdown, display
 
-from robusthunt import doe, gsa, moo, paths, units
+from robusthunt import computed, doe, gsa, moo, paths, units
 from robusthunt.designspace import load_design_space
 from robusthunt.indices import evaluator, load_index_settings
 from robusthunt.names import PARAMETER_TEX
@@ -107,10 +107,14 @@ pd.DataFrame({"setting": ["gsa N", "gsa designs", "gsa std_par samples", "check 
 # %%
 conf_level = float(beyond.criteria()["beyond"]["conf_level"])
 ev_gsa = evaluator(settings=dataclasses.replace(base_settings, n_par=gsa_np))
-t = time.time()
-sobol = gsa.vehicle_sobol(gsa_n_, params["gsa_seed"], evaluator=ev_gsa, num_resamples=params["gsa_resamples"],
-                          conf_level=conf_level)
-gsa_seconds = time.time() - t
+# cached by its parameters and the model (robusthunt.computed): shipped, or computed once
+sobol, sobol_info = computed.cached_table(
+    "beyond-sobol", {"n": gsa_n_, "seed": params["gsa_seed"], "std_par_samples": gsa_np,
+                     "resamples": params["gsa_resamples"], "conf_level": conf_level},
+    lambda: gsa.vehicle_sobol(gsa_n_, params["gsa_seed"], evaluator=ev_gsa, num_resamples=params["gsa_resamples"],
+                              conf_level=conf_level))
+gsa_seconds = sobol_info["seconds"]
+print(f"Sobol' indices: {sobol_info['source']} ({gsa_seconds:.0f} s when computed)")
 fig = plots_beyond.sobol_bars(sobol)
 plots.finish(fig, out.figures, "fig_beyond_sobol")
 latex.write_tex(out.tables, "beyond_sobol", beyond.sobol_tex(sobol, conf_level))
@@ -159,16 +163,17 @@ pd.DataFrame({n: s for n, (_, s) in checks.items()})
 moo_settings = dataclasses.replace(base_settings, n_par=moo_np)
 ev_moo = evaluator(settings=moo_settings)
 runs, seconds = {}, {}
+# each run cached by its parameters and the model (robusthunt.computed): shipped, or computed once
+spec = {"n_gen": gens, "pop_size": pop, "std_par_samples": moo_np}
 for s in moo_seed_list:
-    t = time.time()
-    r = moo.run_nsga2(gens, pop, s, evaluator=ev_moo)
-    seconds[f"NSGA-II seed {s}"] = time.time() - t
-    assert r.n_evaluations == budget, (r.n_evaluations, budget)
-    runs[f"NSGA-II seed {s}"] = r.history
+    runs[f"NSGA-II seed {s}"], info = computed.cached_table(
+        "beyond-nsga2", {**spec, "seed": s}, lambda: moo.run_nsga2(gens, pop, s, evaluator=ev_moo).history)
+    seconds[f"NSGA-II seed {s}"] = info["seconds"]
 for s in doe_seed_list:
-    t = time.time()
-    runs[f"DOE seed {s}"] = moo.run_doe(budget, s, settings=moo_settings)
-    seconds[f"DOE seed {s}"] = time.time() - t
+    runs[f"DOE seed {s}"], info = computed.cached_table(
+        "beyond-doe", {"n_sets": budget, "std_par_samples": moo_np, "seed": s},
+        lambda: moo.run_doe(budget, s, settings=moo_settings))
+    seconds[f"DOE seed {s}"] = info["seconds"]
 assert all(len(h) == budget for h in runs.values()), {k: len(h) for k, h in runs.items()}
 run_table = pd.DataFrame([{"run": label, "evaluations": len(h), "eigen_solves": int(h["n_solves"].sum()),
                            "distinct_feasible": int(moo.found_curve(h, None)["n_found"].iloc[-1]),
