@@ -100,7 +100,8 @@ cand_table.round(1)
 # ## The identified model
 
 # %%
-chosen = pd.DataFrame([{"candidate": k, "identified": v, "prior": result["prior"][k]} for k, v in result["chosen"].items()])
+chosen = pd.DataFrame([{"candidate": k, "identified": v, "prior": result["prior"][k]} for k, v in result["chosen"].items()],
+                      dtype=object)
 cont = result["profiles"]["continuous"]
 chosen["interval"] = [cont[k]["interval"] if k in cont else "" for k in chosen["candidate"]]
 chosen["at bound"] = [cont[k]["at_bound"] if k in cont else "" for k in chosen["candidate"]]

@@ -99,11 +99,17 @@ def committed_renderings():
     return sorted(paths.ROOT / line for line in r.stdout.split()) if r.returncode == 0 else []
 
 
+def test_every_notebook_has_a_committed_rendering():
+    """The executed paper-size notebooks are committed (docs/notebooks/), one per registered notebook."""
+    from robusthunt.paper import outputs
+    committed = {nb.stem for nb in committed_renderings()}
+    missing = [n for n in outputs.NOTEBOOKS if n not in committed]
+    assert missing == [], f"not rendered and committed: {missing} (make paper, then git add docs/notebooks/)"
+
+
 def test_committed_renderings_are_current():
     notebooks = committed_renderings()
-    if not notebooks:
-        pytest.skip("no rendered notebook is committed under docs/notebooks/ yet (make paper, then commit "
-                    "docs/notebooks/0*.ipynb): nothing to check")
+    assert notebooks, "no rendered notebook is committed under docs/notebooks/"
     key = doe.make_setup(n_sets=50_000, seed=2023).key()
     problems = [p for nb in notebooks for p in rendered.check(nb, paths.NOTEBOOKS / f"{nb.stem}.py", key)]
     assert problems == []
@@ -111,7 +117,6 @@ def test_committed_renderings_are_current():
 
 def test_committed_renderings_are_small():
     notebooks = committed_renderings()
-    if not notebooks:
-        pytest.skip("no rendered notebook is committed under docs/notebooks/ yet")
+    assert notebooks, "no rendered notebook is committed under docs/notebooks/"
     big = [f"{nb.name}: {nb.stat().st_size / 1e6:.2f} MB" for nb in notebooks if nb.stat().st_size > rendered.MAX_BYTES]
     assert big == []
