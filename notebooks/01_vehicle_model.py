@@ -70,10 +70,11 @@ print(f"{len(dofs)} coordinates: {mdl.ndof} body + {len(mdl.node_names)} damper 
 dofs
 
 # %% [markdown]
-# ## Appendix Table 1 and our assumptions
+# ## Appendix Table 1, our assumptions and the identified values
 # The paper's values as printed (`data/vehicle.toml [paper]`), then the values the paper
-# does not give (`[assumed]`), each with its reason and source, and the notes on how some
-# printed values are used.
+# does not give: handbook values (`[assumed]`, each with its reason and source) and values
+# identified from the paper's evidence (`[identified]`, notebook 00), and the notes on how
+# some printed values are used.
 
 # %%
 paper_rows = vehicle.paper_table()

@@ -85,11 +85,12 @@ display(ours.round(3))
 mae
 
 # %% [markdown]
-# ## How much Table 3 depends on the assumed values
-# Each variant of `data/sensitivity.toml` changes one value the paper does not give; the
-# mean absolute difference from the published Table 3 is recomputed for each.  The adopted
-# values stay those of `data/vehicle.toml` (choosing the variant that fits best would be
-# fitting to the published numbers).  Quick runs use 100 perturbations for std(ζ_par).
+# ## How much Table 3 depends on single unstated values
+# Each variant of `data/sensitivity.toml` changes one value the paper does not give, starting
+# from the model in use; the mean absolute difference from the published Table 3 is
+# recomputed for each.  This is a one-at-a-time view only: the values are chosen by the
+# identification (notebook 00), which searches every combination of its candidates on the
+# fit evidence.  Quick runs use 100 perturbations for std(ζ_par).
 
 # %%
 import dataclasses

@@ -85,7 +85,6 @@ def ship(results_dir: str | Path | None = None, directory: str | Path | None = N
     results_dir = Path(results_dir) if results_dir is not None else paths.RESULTS
     directory = Path(directory) if directory is not None else shipped.SHIPPED
     directory.mkdir(parents=True, exist_ok=True)
-    entries = shipped.read_manifest(directory)
     added = []
     for src in sorted(results_dir.glob("*.parquet")):
         try:
@@ -99,10 +98,8 @@ def ship(results_dir: str | Path | None = None, directory: str | Path | None = N
         entry = {"file": dst.name, "config_key": meta["key"], "sha256": shipped.sha256_file(dst),
                  "date": datetime.date.today().isoformat(), "wall_time_s": round(float(meta["seconds"]), 1),
                  "machine": shipped.machine_description(), "note": f"computed table '{meta['name']}'"}
-        entries = [e for e in entries if e["config_key"] != entry["config_key"] and e["file"] != entry["file"]]
-        entries.append(entry)
         added.append(entry)
-    shipped._write_entries(directory / shipped.MANIFEST_NAME, entries)
+    shipped.add_entries(directory, added)
     return added
 
 

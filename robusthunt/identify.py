@@ -152,6 +152,16 @@ class Grid:
         i = np.unravel_index(int(np.argmin(total)), total.shape)
         return tuple(int(x) for x in i), float(total[i])
 
+    def best_with(self, d: Discrete, value) -> tuple[tuple[int, int, int, int], float]:
+        """The least total loss (all sets) with the discrete candidate ``d`` fixed at ``value``."""
+        axis, choices = {"vehicle": (0, self.structs), "rule": (2, self.rules), "settings": (3, self.settings)}[d.target]
+        total = self.loss.sum(axis=-1)
+        sl = [slice(None)] * 4
+        sl[axis] = [i for i, ch in enumerate(choices) if ch[d.field] != value]
+        total[tuple(sl)] = np.inf
+        i = np.unravel_index(int(np.argmin(total)), total.shape)
+        return tuple(int(x) for x in i), float(total[i])
+
 
 def _product(cands: Sequence[Discrete]) -> list[dict]:
     return [dict(zip([c.field for c in cands], vals)) for vals in itertools.product(*[c.values for c in cands])]
@@ -291,15 +301,11 @@ def profiles(ctx: Context, grid: Grid, idx, chosen: dict, s2: float, n_points: i
             "grid": vals.tolist(), "profile": prof.tolist(), "value": value, "unit": x.unit,
             "interval": [float(ok.min()), float(ok.max())], "range": [x.min, x.max],
             "at_bound": bool(value - x.min <= flag or x.max - value <= flag)}
-    total = grid.loss.sum(axis=-1)               # (struct, grid, rule, settings)
-    grid_min = float(total.min())
-    axes = {"vehicle": (0, grid.structs), "rule": (2, grid.rules), "settings": (3, grid.settings)}
+    grid_min = float(grid.loss.sum(axis=-1).min())
     for d in c.discrete:
-        axis, choices = axes[d.target]
         rows = {}
         for v in d.values:
-            sel = [i for i, ch in enumerate(choices) if ch[d.field] == v]
-            best = float(np.take(total, sel, axis=axis).min())
+            best = grid.best_with(d, v)[1]
             rows[str(v)] = {"loss": best, "told_apart": bool(best > grid_min + delta) or v == chosen[d.field]}
         out["discrete"][d.field] = {"value": chosen[d.field], "alternatives": rows,
                                     "cannot_tell_apart": [k for k, r in rows.items()
@@ -311,8 +317,8 @@ def holdout_screen(model: Model, n_sets: int, seed: int, n_par: int) -> dict:
     """Hold-out screening of one model (never used to choose): a small random search.
 
     ``n_sets`` designs of the Table 2 box (seed ``seed``), the Fig. 2 filter with
-    std(ζ_par) from ``n_par`` perturbations; counts of the three Section 3.2 conditions
-    scaled to 50,000 designs, and the hunting frequency of s1–s6 at ζ_norm's condition.
+    std(ζ_par) from ``n_par`` perturbations; the designs passing Table 1 and the counts of
+    the three Section 3.2 conditions, scaled to 50,000 designs.
     """
     from . import doe  # the search pulls in pyarrow
     settings = dataclasses.replace(model.settings, n_par=n_par)
@@ -391,20 +397,11 @@ def identify(candidates_path: str | Path | None = None, evidence_path: str | Pat
         held[h["field"]] = {"values": vals.tolist(), "loss": losses, "kept": getattr(model.vehicle, h["field"])}
     # per-candidate table: the best combination with each discrete value fixed
     table = []
-    total = grid.loss.sum(axis=-1)
-    axes = {"vehicle": (0, grid.structs), "rule": (2, grid.rules), "settings": (3, grid.settings)}
     for d in cands.discrete:
-        axis, choices = axes[d.target]
         for v in d.values:
-            masked = total.copy()
-            bad = [i for i, ch in enumerate(choices) if ch[d.field] != v]
-            sl = [slice(None)] * 4
-            sl[axis] = bad
-            masked[tuple(sl)] = np.inf
-            j = np.unravel_index(int(np.argmin(masked)), masked.shape)
-            table.append({"field": d.field, "value": v, "prior": v == d.prior,
-                          "chosen": v == chosen[d.field], "grid_loss": float(masked[j]),
-                          "choice": grid.choice(tuple(int(x) for x in j))})
+            j, best = grid.best_with(d, v)
+            table.append({"field": d.field, "value": v, "prior": v == d.prior, "chosen": v == chosen[d.field],
+                          "grid_loss": best, "choice": grid.choice(j)})
     result = {
         "key": config_key(cands, evidence), "version": __version__,
         "sets": list(ctx.targets.sets), "index_names": list(INDEX_NAMES),
@@ -414,7 +411,7 @@ def identify(candidates_path: str | Path | None = None, evidence_path: str | Pat
         "predicted": pred.tolist(), "prior_predicted": prior_pred.tolist(), "cv_predicted": cv_pred.tolist(),
         "published": ctx.targets.values.tolist(),
         "mae": mae_in, "prior_mae": _mae(prior_pred, ctx.targets), "cv_mae": mae_cv, "cv_ratio": ratio,
-        "predictive": bool(all(r <= 1.5 for r in ratio.values())),
+        "predictive": bool(all(r <= float(acceptance()["cv_ratio_max"]) for r in ratio.values())),
         "verdicts": _verdicts(pred, ctx), "prior_verdicts": _verdicts(prior_pred, ctx),
         "folds": folds, "profiles": prof, "held": held, "candidates_table": table,
         "grid_seconds": grid.seconds,

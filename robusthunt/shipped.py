@@ -206,11 +206,18 @@ def write_manifest(parquet_path: str | Path, config: Any = None, *, wall_time_s:
     if run.get("chunks_resumed"):
         entry["note"] = (f"resumed run: {run['chunks_resumed']} chunks from earlier sessions; "
                          "wall_time_s is the last session's")
-    manifest = path.parent / MANIFEST_NAME
-    entries = [e for e in read_manifest(path.parent) if e["config_key"] != key and e["file"] != path.name]
-    entries.append(entry)
-    _write_entries(manifest, entries)
+    add_entries(path.parent, [entry])
     return entry
+
+
+def add_entries(directory: str | Path, new: list[dict]) -> None:
+    """Add (or replace: same key or file name) entries of ``<directory>/manifest.toml``."""
+    directory = Path(directory)
+    entries = read_manifest(directory)
+    for entry in new:
+        entries = [e for e in entries if e["config_key"] != entry["config_key"] and e["file"] != entry["file"]]
+        entries.append(entry)
+    _write_entries(directory / MANIFEST_NAME, entries)
 
 
 def lookup(key: str, directory: str | Path | None = None) -> Path | None:

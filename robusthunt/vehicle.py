@@ -253,22 +253,23 @@ def load_vehicle(path: str | Path | None = None) -> Vehicle:
     return dataclasses.replace(vehicle, source=str(path), sha256=hashlib.sha256(raw).hexdigest())
 
 
-def assumed_table(path: str | Path | None = None) -> list[dict]:
-    """The ``[assumed]`` entries of a vehicle file as rows (name, value, unit, reason, source)."""
+def section_table(section: str, path: str | Path | None = None) -> list[dict]:
+    """The entries of one section of a vehicle file as rows (name, then the entry's keys)."""
     path = Path(path) if path is not None else paths.VEHICLE
     data = tomllib.loads(path.read_text(encoding="utf-8"))
-    return [{"name": k, **v} for k, v in data.get("assumed", {}).items()]
+    return [{"name": k, **v} for k, v in data.get(section, {}).items()]
+
+
+def assumed_table(path: str | Path | None = None) -> list[dict]:
+    """The ``[assumed]`` entries (name, value, unit, reason, source)."""
+    return section_table("assumed", path)
 
 
 def identified_table(path: str | Path | None = None) -> list[dict]:
-    """The ``[identified]`` entries of a vehicle file as rows (name, value, unit, reason, ...)."""
-    path = Path(path) if path is not None else paths.VEHICLE
-    data = tomllib.loads(path.read_text(encoding="utf-8"))
-    return [{"name": k, **v} for k, v in data.get("identified", {}).items()]
+    """The ``[identified]`` entries (name, value, unit, prior, range, source, ...)."""
+    return section_table("identified", path)
 
 
 def paper_table(path: str | Path | None = None) -> list[dict]:
-    """The ``[paper]`` entries of a vehicle file as rows (name, value, unit, definition)."""
-    path = Path(path) if path is not None else paths.VEHICLE
-    data = tomllib.loads(path.read_text(encoding="utf-8"))
-    return [{"name": k, **v} for k, v in data.get("paper", {}).items()]
+    """The ``[paper]`` entries (name, value, unit, definition)."""
+    return section_table("paper", path)

@@ -196,19 +196,28 @@ def test_adopted_values_are_the_identified_ones(result):
 
 def test_identified_values_inside_their_ranges(result):
     c = identify.load_candidates()
+    frac = float(c.settings["bound_flag_fraction"])
+    ident = {r["name"]: r for r in vehicle.identified_table()}
     for x in c.continuous:
         p = result["profiles"]["continuous"][x.field]
-        assert x.min <= p["value"] <= x.max
-        assert p["interval"][0] <= p["value"] + 1e-9 or p["at_bound"]
+        lo, hi = p["interval"]
+        assert x.min <= lo <= p["value"] <= hi <= x.max
+        near = min(p["value"] - x.min, x.max - p["value"]) <= frac * (x.max - x.min)
+        assert p["at_bound"] == near
+        if x.target == "vehicle":
+            assert ident[x.field]["at_bound"] == near          # the flag reaches the vehicle file
     for d in c.discrete:
         assert result["chosen"][d.field] in d.values
 
 
-def test_default_model_meets_table3_acceptance(published):
+def test_default_model_meets_table3_acceptance(published, result):
     """Issue #7: Table 3 MAE of the default model within the accepted bounds (data/evidence.toml)."""
     acc = identify.acceptance()
     d = published[list(units.DESIGN_COLUMNS)].to_numpy(float)
     ours = indices.robust_indices(d)
+    # the default model (data/vehicle.toml & co.) is the identified one: same indices as the result
+    np.testing.assert_allclose(ours[list(indices.INDEX_NAMES)].to_numpy(), np.array(result["predicted"]),
+                               rtol=0, atol=1e-12)
     mae = (ours[list(indices.INDEX_NAMES)] - published[list(indices.INDEX_NAMES)]).abs().mean()
     for name in indices.INDEX_NAMES:
         assert mae[name] <= acc["table3_mae_max"][name], (name, mae[name])

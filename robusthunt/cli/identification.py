@@ -28,6 +28,7 @@ def cmd_identify(args) -> int:
     for k in res["mae"]:
         print(f"  {k:28s} {res['mae'][k]:10.4f} {res['cv_mae'][k]:10.4f} {res['prior_mae'][k]:10.4f}")
     if not res["predictive"]:
-        bad = [k for k, r in res["cv_ratio"].items() if r > 1.5]
-        print(f"  the fit is not predictive for: {', '.join(bad)} (left-out MAE > 1.5 x in-sample)")
+        limit = float(identify.acceptance()["cv_ratio_max"])
+        bad = [k for k, r in res["cv_ratio"].items() if r > limit]
+        print(f"  the fit is not predictive for: {', '.join(bad)} (left-out MAE > {limit:g} x in-sample)")
     return 0

@@ -224,9 +224,9 @@ def sensitivity_tex(sens: pd.DataFrame) -> str:
     """Reproduction report, part 4: MAE [-] against Table 3 per assumption variant
     (:func:`robusthunt.sensitivity.assumption_sensitivity`)."""
     return latex_table(
-        ["Variant (one assumed value changed)", *[INDEX_TEX[i] for i in INDEX_NAMES]],
+        ["Variant (one unstated value changed)", *[INDEX_TEX[i] for i in INDEX_NAMES]],
         [[tex_escape(r["variant"]), *[fmt(r[i], 3) for i in INDEX_NAMES]] for _, r in sens.iterrows()],
         "l" + "r" * len(INDEX_NAMES),
-        caption="Mean absolute difference from the published Table 3 when one assumed value is changed "
-                "(data/sensitivity.toml); the first row is the adopted model.",
+        caption="Mean absolute difference from the published Table 3 when one value the paper does not give "
+                "is changed (data/sensitivity.toml); the first row is the model in use.",
         label="tab:sensitivity")
