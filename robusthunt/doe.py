@@ -151,7 +151,7 @@ class SearchSetup:
             "chunk_size": self.chunk_size,
             "vehicle_sha256": self.vehicle.sha256,
             "vehicle_source": _relative(self.vehicle.source),
-            "hunting_rule": dataclasses.asdict(self.rule),
+            "hunting_rule": self.rule.key_dict(),
             "index_settings": dataclasses.asdict(self.settings),
             "design_space": self.space.edges.tolist(),
             "package_version": __version__,

@@ -34,7 +34,7 @@ from .vehicle import IDENTIFIABLE
 #: index-setting keys of the candidates file → IndexSettings field
 SETTINGS_FIELDS = {"std_par.ddof": "ddof_par", "std_lambda.n_conicities": "n_conicities",
                    "std_lambda.ddof": "ddof_lambda"}
-RULE_FIELDS = ("f_min_hz", "f_max_hz", "min_wheelset_share")
+RULE_FIELDS = ("f_min_hz", "f_max_hz", "min_wheelset_share", "max_frame_share")
 TARGETS = ("vehicle", "rule", "settings")
 FACT_KINDS = ("table3", "passes_table1", "condition", "count", "rule_search", "rule_sets")
 ROLES = ("fit", "holdout")

@@ -94,7 +94,7 @@ def predict(vehicle: Vehicle, rules: Sequence[modes.HuntingRule], settings: Sequ
     """
     parts = statespace.system_parts(vehicle)
     mass, groups = kernel_inputs(parts, rules[0])[:2]
-    R = np.array([[r.f_min_hz, r.f_max_hz, r.min_wheelset_share] for r in rules])
+    R = np.array([r.as_row() for r in rules])
     si = units.design_to_si(designs)
     theta = statespace.design_coefficients(si)
 

@@ -94,12 +94,13 @@ def dynamic_matrix(A, s, ndof):
 
 
 @nb.njit(cache=True, nogil=True)
-def wheelset_share(A, s, mass, groups):
-    """Kinetic-energy share of the wheelsets (group 0) in the mode of eigenvalue ``s``.
+def mode_shares(A, s, mass, groups):
+    """Kinetic-energy shares (wheelsets, frames) in the mode of eigenvalue ``s``.
 
     The displacement shape φ (q-part of the eigenvector) is the null vector of the
     17 × 17 :func:`dynamic_matrix`, found by two steps of inverse iteration with the
     shift ``s (1 + 1e-10)`` (shifted so the factorised matrix is not exactly singular).
+    Group 0 is the wheelsets, group 1 the frames (:data:`robusthunt.model.GROUPS`).
     """
     ndof = mass.shape[0]
     T = dynamic_matrix(A, s * (1.0 + 1e-10) + 1e-12, ndof)
@@ -108,18 +109,34 @@ def wheelset_share(A, s, mass, groups):
         x = np.linalg.solve(T, x)
         x /= np.sqrt(np.sum(np.abs(x) ** 2))
     ew = 0.0
+    ef = 0.0
     et = 0.0
     for i in range(ndof):
         e = mass[i] * (x[i].real ** 2 + x[i].imag ** 2)
         et += e
         if groups[i] == 0:
             ew += e
-    return ew / et if et > 0 else 0.0
+        elif groups[i] == 1:
+            ef += e
+    if et > 0:
+        return ew / et, ef / et
+    return 0.0, 0.0
 
 
 @nb.njit(cache=True, nogil=True)
-def hunting_from_matrix(A, mass, groups, f_min, f_max, min_share):
-    """(ζ, frequency [Hz]) of the hunting mode of A by the rule; (NaN, NaN) if none."""
+def wheelset_share(A, s, mass, groups):
+    """Kinetic-energy share of the wheelsets (group 0) in the mode of eigenvalue ``s``."""
+    return mode_shares(A, s, mass, groups)[0]
+
+
+@nb.njit(cache=True, nogil=True)
+def hunting_pick_from_matrix(A, mass, groups, f_min, f_max, min_share, max_frame):
+    """(ζ, frequency [Hz], wheelset share, frame share) of the hunting mode of A; NaNs if none.
+
+    Candidates in the band are taken by decreasing ζ; the first whose wheelset share is
+    >= ``min_share`` and whose frame share is <= ``max_frame`` is the hunting mode
+    (:func:`robusthunt.modes.select_hunting` is the reference).
+    """
     s = eigvals(A)
     n = s.shape[0]
     z = np.empty(n)
@@ -135,16 +152,38 @@ def hunting_from_matrix(A, mass, groups, f_min, f_max, min_share):
         i = order[k]
         if z[i] == -np.inf:
             break
-        if wheelset_share(A, s[i], mass, groups) >= min_share:
-            return z[i], s[i].imag / two_pi
-    return np.nan, np.nan
+        ws, fs = mode_shares(A, s[i], mass, groups)
+        if ws >= min_share and fs <= max_frame:
+            return z[i], s[i].imag / two_pi, ws, fs
+    return np.nan, np.nan, np.nan, np.nan
+
+
+@nb.njit(cache=True, nogil=True)
+def hunting_from_matrix(A, mass, groups, f_min, f_max, min_share, max_frame):
+    """(ζ, frequency [Hz]) of the hunting mode of A by the rule; (NaN, NaN) if none."""
+    z, f, _, _ = hunting_pick_from_matrix(A, mass, groups, f_min, f_max, min_share, max_frame)
+    return z, f
+
+
+@nb.njit(cache=True, parallel=True)
+def hunting_pick_batch(bases, theta, mass, groups, f_min, f_max, min_share, max_frame):
+    """(ζ, f [Hz], wheelset share, frame share) of the hunting mode of each design at each basis → (n, nb, 4)."""
+    n = theta.shape[0]
+    m = bases.shape[0]
+    out = np.empty((n, m, 4))
+    for k in prange(n * m):
+        i = k // m
+        j = k % m
+        out[i, j, :] = np.array(hunting_pick_from_matrix(assemble(bases[j], theta[i]), mass, groups, f_min, f_max,
+                                                         min_share, max_frame))
+    return out
 
 
 @nb.njit(cache=True, nogil=True)
 def hunting_rules_from_matrix(A, mass, groups, rules):
     """ζ of the hunting mode of A under each of several rules → (r,); NaN where none.
 
-    ``rules`` is (r, 3): rows (f_min [Hz], f_max [Hz], min_share).  One eigen-solve
+    ``rules`` is (r, 4): rows (f_min [Hz], f_max [Hz], min_share, max_frame).  One eigen-solve
     serves every rule; a candidate's wheelset share is computed once, when first
     needed.  For one rule the result equals :func:`hunting_from_matrix` bit for bit
     (same ζ arithmetic, same candidate order).
@@ -168,6 +207,7 @@ def hunting_rules_from_matrix(A, mass, groups, rules):
             z[i] = -np.inf
     order = np.argsort(-z)
     share = np.full(n, -1.0)
+    frame = np.full(n, -1.0)
     out = np.full(r, np.nan)
     for j in range(r):
         for k in range(n):
@@ -177,8 +217,8 @@ def hunting_rules_from_matrix(A, mass, groups, rules):
             if f[i] < rules[j, 0] or f[i] > rules[j, 1]:
                 continue
             if share[i] < 0.0:
-                share[i] = wheelset_share(A, s[i], mass, groups)
-            if share[i] >= rules[j, 2]:
+                share[i], frame[i] = mode_shares(A, s[i], mass, groups)
+            if share[i] >= rules[j, 2] and frame[i] <= rules[j, 3]:
                 out[j] = z[i]
                 break
     return out
@@ -211,18 +251,18 @@ def max_zeta_from_matrix(A):
 
 
 @nb.njit(cache=True, parallel=True)
-def hunting_zeta_batch(basis, theta, mass, groups, f_min, f_max, min_share):
+def hunting_zeta_batch(basis, theta, mass, groups, f_min, f_max, min_share, max_frame):
     """Hunting ζ and frequency for each row of θ (n, p) at one speed/conicity basis."""
     n = theta.shape[0]
     z = np.empty(n)
     f = np.empty(n)
     for i in prange(n):
-        z[i], f[i] = hunting_from_matrix(assemble(basis, theta[i]), mass, groups, f_min, f_max, min_share)
+        z[i], f[i] = hunting_from_matrix(assemble(basis, theta[i]), mass, groups, f_min, f_max, min_share, max_frame)
     return z, f
 
 
 @nb.njit(cache=True, parallel=True)
-def hunting_zeta_multi(bases, theta, mass, groups, f_min, f_max, min_share):
+def hunting_zeta_multi(bases, theta, mass, groups, f_min, f_max, min_share, max_frame):
     """Hunting ζ for each design (rows of θ) at each of several bases → (n, nb)."""
     n = theta.shape[0]
     m = bases.shape[0]
@@ -230,7 +270,8 @@ def hunting_zeta_multi(bases, theta, mass, groups, f_min, f_max, min_share):
     for k in prange(n * m):
         i = k // m
         j = k % m
-        out[i, j] = hunting_from_matrix(assemble(bases[j], theta[i]), mass, groups, f_min, f_max, min_share)[0]
+        out[i, j] = hunting_from_matrix(assemble(bases[j], theta[i]), mass, groups, f_min, f_max, min_share,
+                                        max_frame)[0]
     return out
 
 
@@ -249,7 +290,7 @@ def theta_of(d):
 
 
 @nb.njit(cache=True, parallel=True)
-def std_par_batch(basis, designs_si, factors, mass, groups, f_min, f_max, min_share, ddof, reject_above):
+def std_par_batch(basis, designs_si, factors, mass, groups, f_min, f_max, min_share, max_frame, ddof, reject_above):
     """Standard deviation of hunting ζ over the perturbed designs ``design * factors[k]``.
 
     Returns (std, n_used).  If ``reject_above`` is finite, a design stops as soon as
@@ -270,7 +311,7 @@ def std_par_batch(basis, designs_si, factors, mass, groups, f_min, f_max, min_sh
         bad = False
         while k < N:
             d = designs_si[i] * factors[k]
-            z = hunting_from_matrix(assemble(basis, theta_of(d)), mass, groups, f_min, f_max, min_share)[0]
+            z = hunting_from_matrix(assemble(basis, theta_of(d)), mass, groups, f_min, f_max, min_share, max_frame)[0]
             k += 1
             if np.isnan(z):
                 bad = True

@@ -21,6 +21,7 @@ EVIDENCE = DATA / "evidence.toml"
 MODEL_CANDIDATES = DATA / "model_candidates.toml"
 IDENTIFICATION = DATA / "identification.json"
 HANDBOOK = DATA / "handbook"
+PHYSICAL = DATA / "physical"
 RESULTS = DATA / "results"
 DOE_RESULTS = RESULTS / "doe.parquet"
 
@@ -39,6 +40,7 @@ STYLE = Path(__file__).resolve().parent / "paper" / "robusthunt.mplstyle"
 MODELS = {
     "identified": (VEHICLE, HUNTING_RULE, INDEX_SETTINGS),
     "handbook": (HANDBOOK / "vehicle.toml", HANDBOOK / "hunting_rule.toml", HANDBOOK / "index_settings.toml"),
+    "physical": (PHYSICAL / "vehicle.toml", PHYSICAL / "hunting_rule.toml", PHYSICAL / "index_settings.toml"),
 }
 
 

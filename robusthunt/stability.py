@@ -57,9 +57,8 @@ def as_designs(designs) -> tuple[np.ndarray, bool]:
 
 
 def kernel_inputs(parts: statespace.SystemParts, rule: modes.HuntingRule):
-    """(mass, groups, f_min, f_max, min_share) as the kernels take them."""
-    return (parts.model.mass, modes.group_index(parts.model).astype(np.int64),
-            float(rule.f_min_hz), float(rule.f_max_hz), float(rule.min_wheelset_share))
+    """(mass, groups, f_min, f_max, min_share, max_frame) as the kernels take them."""
+    return (parts.model.mass, modes.group_index(parts.model).astype(np.int64), *rule.as_row())
 
 
 def hunting_zeta(designs, speed_kmh: float, conicity: float, vehicle: Vehicle | None = None,

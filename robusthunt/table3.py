@@ -14,6 +14,7 @@ import pandas as pd
 
 from . import paths
 from .indices import IndexSettings, robust_indices
+from .modes import HuntingRule
 from .names import INDEX_NAMES, PARAMETER_NAMES
 from .tables import read_csv
 from .thresholds import Thresholds
@@ -40,10 +41,11 @@ def design_of(name: str, published: pd.DataFrame | None = None) -> np.ndarray | 
 
 
 def compute(published: pd.DataFrame | None = None, vehicle: Vehicle | None = None,
-            settings: IndexSettings | None = None, thresholds: Thresholds | None = None) -> pd.DataFrame:
+            settings: IndexSettings | None = None, thresholds: Thresholds | None = None,
+            rule: HuntingRule | None = None) -> pd.DataFrame:
     """Our four indices [-] of the typical sets, computed for the published parameters (index: set)."""
     published = published if published is not None else load_published()
-    return robust_indices(designs(published), vehicle=vehicle, settings=settings, thresholds=thresholds,
+    return robust_indices(designs(published), vehicle=vehicle, rule=rule, settings=settings, thresholds=thresholds,
                           index=[str(s) for s in published["set"]])
 
 

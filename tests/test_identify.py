@@ -38,13 +38,12 @@ def test_multi_rule_kernel_equals_single_rule_kernel():
                          rng.uniform(10, 50, 20), rng.uniform(5, 25, 20), rng.uniform(5, 25, 20)])
     theta = statespace.design_coefficients(units.design_to_si(d))
     bases = np.array([statespace.affine_basis(parts, 350 / 3.6, lam) for lam in (0.05, 0.3)])
-    R = np.array([[r.f_min_hz, r.f_max_hz, r.min_wheelset_share] for r in rules])
+    R = np.array([r.as_row() for r in rules])
     mass, groups = stability.kernel_inputs(parts, rules[0])[:2]
     multi = kernels.hunting_zeta_rules(bases, theta, mass, groups, R)
     for j, r in enumerate(rules):
         for b in range(len(bases)):
-            one = kernels.hunting_zeta_batch(bases[b], theta, mass, groups, r.f_min_hz, r.f_max_hz,
-                                             r.min_wheelset_share)[0]
+            one = kernels.hunting_zeta_batch(bases[b], theta, mass, groups, *r.as_row())[0]
             np.testing.assert_array_equal(multi[:, b, j], one)
 
 

@@ -1,0 +1,79 @@
+"""The hunting-mode rule on a population (data/population.toml), not only on s1–s6."""
+import numpy as np
+import pytest
+
+from robusthunt import models, modes, population, stability, statespace, units
+
+
+@pytest.fixture(scope="module")
+def physical():
+    return models.load_model("physical")
+
+
+@pytest.fixture(scope="module")
+def report(physical):
+    return population.check(physical.vehicle, physical.rule, physical.settings)
+
+
+def test_population_file_lists_designs_and_criteria():
+    pop = population.load_population()
+    assert pop.designs.shape == (2000, 6)
+    # the designs file is the seeded uniform sample it says it is (independent redraw)
+    lo = np.array([10, 3, 300, 10, 5, 5], float)
+    hi = np.array([100, 15, 5000, 50, 25, 25], float)
+    redraw = lo + np.random.default_rng(pop.seed).uniform(size=(2000, 6)) * (hi - lo)
+    np.testing.assert_allclose(pop.designs, redraw, rtol=1e-9)
+
+
+def test_no_frame_mode_reported_as_hunting(report):
+    """Over 2,000 random designs at every index condition: no frame mode (frame share >= 0.9)."""
+    assert report["n_evaluations"] == 2000 * (3 + 26 + 1)
+    assert report["frame_picks"] == 0
+    assert report["max_frame_share"] < report["criteria"]["frame_mode_share"]
+
+
+def test_pick_not_decided_by_a_hair(report):
+    """Each threshold moved 10 % either way changes at most 2 % of the picks."""
+    assert len(report["changed"]) == 8
+    for name, frac in report["changed"].items():
+        assert frac <= report["criteria"]["max_changed"], name
+    assert report["passes"]
+
+
+def test_share_rule_alone_fails_the_frame_criterion(physical):
+    """The check can fail: without the frame criterion (the first identification's rule,
+    share 0.02) frame modes are reported as hunting for the same designs."""
+    import dataclasses
+    pop = population.load_population()
+    small = dataclasses.replace(pop, designs=pop.designs[:300])
+    old = dataclasses.replace(physical.rule, max_frame_share=1.0)
+    rep = population.check(physical.vehicle, old, physical.settings, small)
+    assert rep["frame_picks"] > 0 and not rep["passes"]
+
+
+def test_kernel_pick_equals_reference_eigenvectors(physical):
+    """ζ of the kernel pick = the scipy eigenvector path (modes.modes + select_hunting), and the
+    shares of the picked mode are its eigenvector's kinetic-energy shares."""
+    pop = population.load_population()
+    d = pop.designs[:40]
+    parts = statespace.system_parts(physical.vehicle)
+    for kmh, lam in ((200, 0.05), (350, 0.12), (350, 0.30)):
+        ref = stability.hunting_zeta_reference(d, kmh, lam, vehicle=physical.vehicle, rule=physical.rule)
+        got = stability.hunting_zeta(d, kmh, lam, vehicle=physical.vehicle, rule=physical.rule)
+        np.testing.assert_allclose(got, ref, rtol=0, atol=1e-10)
+    df = population.picks(physical.vehicle, physical.rule, physical.settings, d[:5], 0)
+    row = df[df["index"] == "zeta_norm"].iloc[0]
+    A = statespace.state_matrix_for(parts, units.design_to_si(d[0]), units.kmh_to_ms(row.speed_kmh), row.conicity)
+    m = modes.modes(A, parts.model, physical.rule)
+    assert m.zeta[m.hunting] == pytest.approx(row.zeta, abs=1e-10)
+    assert m.shares[m.hunting, 0] == pytest.approx(row.wheelset_share, abs=1e-7)
+    assert m.shares[m.hunting, 1] == pytest.approx(row.frame_share, abs=1e-7)
+
+
+def test_rule_file_without_frame_criterion_means_none(tmp_path):
+    p = tmp_path / "rule.toml"
+    p.write_text("[rule]\nf_min_hz = 0.5\nf_max_hz = 12.0\nmin_wheelset_share = 0.05\n")
+    assert modes.load_hunting_rule(p).max_frame_share == 1.0
+    p.write_text("[rule]\nf_min_hz = 0.5\nf_max_hz = 12.0\nmin_wheelset_share = 0.05\nmax_frame_share = 1.5\n")
+    with pytest.raises(modes.HuntingRuleError, match="max_frame_share"):
+        modes.load_hunting_rule(p)
