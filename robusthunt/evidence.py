@@ -61,6 +61,9 @@ class Continuous:
     source: str = ""
 
     def values(self) -> np.ndarray:
+        """The grid points; ``grid = 1``: the prior alone (the value is refined, not gridded)."""
+        if self.grid == 1:
+            return np.array([self.prior])
         return np.linspace(self.min, self.max, self.grid)
 
 
@@ -138,8 +141,8 @@ def load_candidates(path: str | Path | None = None) -> Candidates:
         if not lo <= prior <= hi:
             raise IdentificationError(f"{path}: field '{where}.prior': {prior} outside [{lo}, {hi}]")
         grid = int(_need(c, "grid", path, where))
-        if grid < 2:
-            raise IdentificationError(f"{path}: field '{where}.grid': must be >= 2")
+        if grid < 1:
+            raise IdentificationError(f"{path}: field '{where}.grid': must be >= 1 (1: refined from the prior only)")
         cont.append(Continuous(field, c["target"], c["unit"], lo, hi, grid, prior, c.get("reason", ""), c.get("source", "")))
     disc = []
     for i, d in enumerate(data.get("discrete", [])):

@@ -43,6 +43,7 @@ import pandas as pd
 import scipy.optimize
 
 from . import __version__, kernels, modes, paths, statespace, units
+from .acceptance import per_index_verdicts
 from .evidence import (  # noqa: F401 (re-exported)
     SETTINGS_FIELDS,
     Candidates,
@@ -61,6 +62,7 @@ from .models import Model, load_model  # noqa: F401  (load_model: part of this m
 from .stability import kernel_inputs
 from .thresholds import Thresholds, load_conditions, load_thresholds
 from .vehicle import FIELDS, Vehicle, load_vehicle
+from .vehicle_file import identified_section  # noqa: F401  (part of this module's interface)
 
 # ----------------------------------------------------------------------------- the model of a choice
 
@@ -228,10 +230,16 @@ def refine(ctx: Context, grid: Grid, idx, sets: np.ndarray) -> tuple[dict, float
         return float(ctx.losses(veh, [grid.rules[r]], [grid.settings[k]], ctx.n_screen)[0, 0, sets].sum())
 
     f0 = float(grid.loss[idx][sets].sum())
-    res = scipy.optimize.minimize(fun, x0, method=str(c.settings["refine_method"]),
-                                  bounds=[(x.min, x.max) for x in c.continuous],
-                                  options={"maxfev": int(c.settings["refine_maxfev"]), "xtol": 1e-3, "ftol": 1e-4})
-    x, fx = (np.asarray(res.x, float), float(res.fun)) if res.fun < f0 else (x0, f0)
+    # Powell on values scaled to [0, 1] of their ranges, so one tolerance fits all of them
+    lo = np.array([x.min for x in c.continuous])
+    span = np.array([x.max - x.min for x in c.continuous])
+    st = c.settings
+    res = scipy.optimize.minimize(lambda u: fun(lo + u * span), (x0 - lo) / span, method=str(st["refine_method"]),
+                                  bounds=[(0.0, 1.0)] * len(fields),
+                                  options={"maxfev": int(st["refine_maxfev"]), "xtol": float(st.get("refine_xtol", 1e-3)),
+                                           "ftol": float(st.get("refine_ftol", 1e-4))})
+    x, fx = (lo + np.asarray(res.x, float) * span, float(res.fun)) if res.fun < f0 else (x0, f0)
+    refine.converged = bool(res.success)
     return {**grid.structs[s], **dict(zip(fields, (float(v) for v in x))), **grid.rules[r], **grid.settings[k]}, fx, count[0]
 
 
@@ -263,7 +271,7 @@ def _s2(loss_min: float, n: int, p: int) -> float:
     return max(loss_min / max(n - p, 1), 1.0)
 
 
-def profiles(ctx: Context, grid: Grid, idx, chosen: dict, s2: float, n_points: int = 21) -> dict:
+def profiles(ctx: Context, grid: Grid, idx, chosen: dict, s2: float, n_points: int | None = None) -> dict:
     """Profiles of the fitted values and of the discrete alternatives.
 
     Continuous: for each value on ``n_points`` across its range (and the fitted value) the
@@ -272,6 +280,7 @@ def profiles(ctx: Context, grid: Grid, idx, chosen: dict, s2: float, n_points: i
     minimum.  Discrete: the least grid loss with each alternative fixed (all else free).
     """
     c = ctx.candidates
+    n_points = int(n_points if n_points is not None else c.settings.get("profile_points", 21))
     delta = float(c.settings["profile_delta"]) * s2
     s, _, r, k = idx
     out: dict[str, Any] = {"continuous": {}, "discrete": {}, "delta": delta}
@@ -284,9 +293,10 @@ def profiles(ctx: Context, grid: Grid, idx, chosen: dict, s2: float, n_points: i
         others = [y for y in c.continuous if y.field != x.field]
         vals = np.union1d(np.linspace(x.min, x.max, n_points), [chosen[x.field]])
         prof = []
+        reopt = bool(c.settings.get("profile_reoptimize", True))
         for v in vals:
-            if not others:
-                prof.append(loss_at({x.field: v}))
+            if not others or not reopt:
+                prof.append(loss_at({**{y.field: chosen[y.field] for y in others}, x.field: v}))
                 continue
             x0 = np.array([chosen[y.field] for y in others])
             res = scipy.optimize.minimize(lambda z: loss_at({x.field: v, **dict(zip([y.field for y in others], z))}), x0,
@@ -367,6 +377,7 @@ def identify(candidates_path: str | Path | None = None, evidence_path: str | Pat
     grid = search_grid(ctx, progress)
     idx, grid_loss = grid.best(everything)
     chosen, loss, nfev = refine(ctx, grid, idx, everything)
+    converged = refine.converged
     model = apply_choice(ctx.base, chosen, cands)
     pred = full_indices(model, ctx.targets.designs)
     prior_choice = {**{x.field: x.prior for x in cands.continuous}, **{d.field: d.prior for d in cands.discrete}}
@@ -407,6 +418,8 @@ def identify(candidates_path: str | Path | None = None, evidence_path: str | Pat
         "sets": list(ctx.targets.sets), "index_names": list(INDEX_NAMES),
         "n_fit_facts": ctx.targets.n_facts, "n_fitted_values": p, "s2": s2,
         "chosen": chosen, "prior": prior_choice, "grid_loss": grid_loss, "loss": loss, "refine_evaluations": nfev,
+        "refine_converged": converged,
+        "acceptance": per_index_verdicts(mae_in, mae_cv, _mae(prior_pred, ctx.targets)),
         "n_combinations": int(np.prod(grid.loss.shape[:1] + grid.loss.shape[2:4])), "n_grid_points": len(grid.points),
         "predicted": pred.tolist(), "prior_predicted": prior_pred.tolist(), "cv_predicted": cv_pred.tolist(),
         "published": ctx.targets.values.tolist(),
@@ -442,56 +455,20 @@ def load_result(path: str | Path | None = None) -> dict | None:
         raise IdentificationError(f"{path}: corrupt identification result: {exc}") from None
 
 
-def cached_identification(path: str | Path | None = None, force: bool = False, progress: bool = True) -> dict:
-    """The identification, from ``data/identification.json`` when its key matches, else run and store."""
+def cached_identification(path: str | Path | None = None, force: bool = False, progress: bool = True,
+                          candidates_path: str | Path | None = None, holdout: bool = True) -> dict:
+    """The identification, from ``data/identification.json`` when its key matches, else run and store.
+
+    ``candidates_path`` selects another candidates file (e.g. ``data/physical/model_candidates.toml``,
+    whose result is ``data/physical/identification.json``).
+    """
     path = Path(path) if path is not None else paths.IDENTIFICATION
-    key = config_key(load_candidates(), load_evidence())
+    key = config_key(load_candidates(candidates_path), load_evidence())
     stored = None if force else load_result(path)
     if stored is not None and stored.get("key") == key:
         return stored
-    result = identify(progress=progress)
+    result = identify(candidates_path, progress=progress, holdout=holdout)
     tmp = path.with_suffix(".json.tmp")
     tmp.write_text(json.dumps(result, indent=1, sort_keys=True), encoding="utf-8")
     os.replace(tmp, path)
     return result
-
-
-def _toml_value(x) -> str:
-    return json.dumps(x) if not isinstance(x, float) else repr(x)
-
-
-def identified_section(result: Mapping, candidates: Candidates | None = None) -> str:
-    """The ``[identified]`` section of the vehicle file for a result (generated, not typed).
-
-    Every vehicle candidate is there with its identified value, its prior, its physical
-    range, a flag for a value at a bound (continuous) or the alternatives the evidence
-    cannot tell apart (discrete), and where it came from.  Profile intervals and the
-    cross-validation are in the result file (they do not change the model).
-    """
-    c = candidates if candidates is not None else load_candidates()
-    mae = ", ".join(f"{k} {result['mae'][k]:.4f}" for k in INDEX_NAMES)
-    cv = ", ".join(f"{k} {result['cv_mae'][k]:.4f}" for k in INDEX_NAMES)
-    lines = ["[identified]",
-             "# IDENTIFIED by notebooks/00_identification (robusthunt.identify) from the evidence of role",
-             "# \"fit\" in data/evidence.toml, over the candidates of data/model_candidates.toml;",
-             f"# result data/identification.json, key {result['key']}.  Generated by",
-             "# robusthunt.identify.identified_section: do not edit by hand.",
-             f"# Table 3 MAE in sample: {mae}.",
-             f"# Leave-one-set-out MAE: {cv}."]
-    origin = f"identified (data/identification.json, key {result['key']})"
-    for x in c.continuous:
-        if x.target != "vehicle":
-            continue
-        p = result["profiles"]["continuous"][x.field]
-        f = units.factor(x.unit)
-        lines.append(f"{x.field} = {{ value = {_toml_value(result['chosen'][x.field] / f)}, unit = \"{x.unit}\", "
-                     f"prior = {_toml_value(x.prior / f)}, range = [{_toml_value(x.min / f)}, {_toml_value(x.max / f)}], "
-                     f"at_bound = {str(p['at_bound']).lower()}, source = \"{origin}\" }}")
-    for d in c.discrete:
-        if d.target != "vehicle":
-            continue
-        p = result["profiles"]["discrete"][d.field]
-        lines.append(f"{d.field} = {{ value = {_toml_value(result['chosen'][d.field])}, unit = \"-\", "
-                     f"prior = {_toml_value(d.prior)}, values = {json.dumps(list(d.values))}, "
-                     f"cannot_tell_apart = {json.dumps(p['cannot_tell_apart'])}, source = \"{origin}\" }}")
-    return "\n".join(lines) + "\n"

@@ -188,8 +188,8 @@ def check(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, pop: Pop
 
 def write_designs(path: str | Path | None = None, n: int = 2000, seed: int = 777) -> Path:
     """Draw the population's designs (uniform over Table 2, ``robusthunt.doe.sample``) and write them."""
-    from .doe import sample  # the search module pulls in pyarrow
     from .designspace import load_design_space
+    from .doe import sample  # the search module pulls in pyarrow
     path = Path(path) if path is not None else paths.DATA / "population_designs.csv"
     d = sample(n, seed, "random", load_design_space())
     header = ("# Designs of the hunting-rule population check (data/population.toml): "

@@ -67,12 +67,16 @@ FIELDS: dict[str, tuple[str, str, str]] = {
     "n_secondary": ("assumed", "dimensionless", "count"),
     "creep_factor": ("assumed", "dimensionless", "fraction"),
     "carbody_inertias_exchanged": ("assumed", "dimensionless", "flag"),
+    "carbody_roll_inertia": ("assumed", "inertia", "positive"),
 }
+#: fields a vehicle file may leave out (then None: the model uses the printed values)
+OPTIONAL = frozenset({"carbody_roll_inertia"})
 #: fields that the identification (robusthunt.identify) may set: they may sit in
 #: ``[assumed]`` (a handbook value) or in ``[identified]`` (a value identified from the
 #: paper's own evidence), never in both.
 IDENTIFIABLE = frozenset({"b_yd", "n_ld", "x_joint_inboard", "n_primary", "creep_factor",
-                          "carbody_inertias_exchanged", "h_c", "h_f", "h_s", "h_ld", "n_yd"})
+                          "carbody_inertias_exchanged", "h_c", "h_f", "h_s", "h_ld", "n_yd",
+                          "carbody_roll_inertia"})
 SECTIONS = ("paper", "assumed", "identified", "notes")
 
 
@@ -121,6 +125,7 @@ class Vehicle:
     n_secondary: int
     creep_factor: float
     carbody_inertias_exchanged: int
+    carbody_roll_inertia: float | None = None
     source: str = dataclasses.field(default="", compare=False)
     sha256: str = dataclasses.field(default="", compare=False)
 
@@ -161,7 +166,13 @@ class Vehicle:
 
     @property
     def I_c_roll(self) -> float:
-        """Carbody roll inertia used by the model [kg m²]: printed I_cx, or I_cz if exchanged."""
+        """Carbody roll inertia used by the model [kg m²].
+
+        ``carbody_roll_inertia`` where the file gives one (a value in the typical range,
+        identified), else the printed I_cx, or I_cz if the inertias are exchanged.
+        """
+        if self.carbody_roll_inertia is not None:
+            return self.carbody_roll_inertia
         return self.I_cz if self.carbody_inertias_exchanged else self.I_cx
 
     @property
@@ -233,7 +244,7 @@ def parse_vehicle(data: dict, path="<dict>") -> Vehicle:
                 raise VehicleFileError(path, f"{section}.{name}", "given twice ([assumed] and [identified])")
             values[name] = _check_value(path, f"{section}.{name}", entry, dim, rule)
     for name, (section, _, _) in FIELDS.items():
-        if name not in values:
+        if name not in values and name not in OPTIONAL:
             raise VehicleFileError(path, f"{section}.{name}", "missing")
     return Vehicle(**values)
 
