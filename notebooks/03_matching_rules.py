@@ -27,9 +27,9 @@
 import pandas as pd
 from IPython.display import Markdown, display
 
-from robusthunt import discrete, models, names, table3
+from robusthunt import discrete, forensics, models, names, table3
 from robusthunt.designspace import load_design_space
-from robusthunt.paper import cache, latex, outputs, plots, tables, verdicts
+from robusthunt.paper import cache, forensics_tex, latex, outputs, plots, tables, verdicts
 from robusthunt.paper import params as parameters
 from robusthunt.paper import rules as rulebook
 
@@ -149,6 +149,31 @@ latex.write_tex(out.tables, "repro_rules_search", tables.rules_report_tex(
     rules, "Matching rules of Section 3 checked on our passing designs.", "tab:repro-rules-search"))
 display(pd.DataFrame(count_rows))
 display(Markdown(rulebook.checks_markdown(rules)))
+
+# %% [markdown]
+# ## Count forensics
+# Why our counts differ from the paper's, computed from the search results and the model in
+# use (`robusthunt.forensics`): the filter stage by stage with the quantiles of each index;
+# the threshold and the offset of each condition's index that would give the paper's count,
+# and what the offset does to Table 3; distinct discrete polylines; the sample sizes the
+# counts imply; where s1–s6 sit among the passing designs; the 24 stage orders; one shared
+# extra tightening of the other thresholds.  The counts stay hold-out evidence: judged here,
+# never used to choose anything.  Values the filter did not compute (a design stops at the
+# first stage it fails) are NaN; a `std_par` that stopped early is a lower bound, marked.
+
+# %%
+ours = table3.compute(published)
+fx = forensics.analyse(search.results, ours, published, thresholds, conditions, paper_counts,
+                       order=search.config["order"], n_par=search.config["index_settings"]["n_par"], space=space)
+for name, text in forensics_tex.tables(fx, thresholds).items():
+    latex.write_tex(out.tables, name, text)
+latex.update_numbers(out.generated, "forensics", forensics_tex.macros(fx))
+display(fx.funnel, fx.thresholds, fx.offsets, fx.polylines, fx.implied, pd.Series(fx.spread, name="implied n"))
+
+# %%
+display(fx.positions.pivot(index="set", columns="index", values=["pct_ours", "pct_published"]), fx.membership)
+display(fx.orders.head(), pd.Series(fx.orders_summary, name="orders"), fx.tightening, fx.tightening_scan)
+display(Markdown("\n".join(f"- {s}" for s in fx.conclusion["sentences"])))
 
 # %%
 vc = verdicts.verdict_counts(r.verdict for r in rules)

@@ -25,18 +25,20 @@ NUMBERS = "generated/numbers.tex"
 
 @dataclasses.dataclass(frozen=True)
 class NotebookOutputs:
-    """What one notebook writes: figure names, table names, its macro fragment's section."""
+    """What one notebook writes: figure names, table names, its macro fragment's section
+    (and any further fragments, e.g. notebook 03's ``forensics``)."""
 
     notebook: str
     figures: tuple[str, ...]
     tables: tuple[str, ...]
     section: str
+    extra_sections: tuple[str, ...] = ()
 
     def files(self) -> list[str]:
         """Its files, relative to the output folder."""
         return ([f"figures/{f}.{e}" for f in self.figures for e in FIGURE_FORMATS]
                 + [f"tables/{t}.tex" for t in self.tables]
-                + [f"generated/numbers-{self.section}.json", NUMBERS])
+                + [f"generated/numbers-{s}.json" for s in (self.section, *self.extra_sections)] + [NUMBERS])
 
 
 #: notebook -> its outputs, in the order of the paper's sections
@@ -49,7 +51,8 @@ REGISTRY: dict[str, NotebookOutputs] = {o.notebook: o for o in (
                     ("fig03_design_results", "fig04_kpx_csx_kncsx", "fig05_kpx_kpy_csy", "fig06_index_boxplots",
                      "fig07_first_condition", "fig08_second_condition", "fig09_third_condition",
                      "fig10_third_kpx_csy_kncsx"),
-                    ("polylines", "repro_counts", "repro_rules_search"), "03"),
+                    ("polylines", "repro_counts", "repro_rules_search", "forensics_funnel", "forensics_counts"), "03",
+                    ("forensics",)),
     NotebookOutputs("04_stability_analysis", ("fig11_root_loci_speed", "fig12_root_loci_conicity", "fig13_zeta_contours"),
                     ("table3", "repro_table3", "repro_sensitivity", "critical_speeds", "repro_rules_sets"), "04"),
     NotebookOutputs("05_beyond_the_paper",
