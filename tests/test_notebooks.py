@@ -66,10 +66,22 @@ def built(sources, tmp_path_factory):
     return {"root": root, "out": out, "results": results, "executed": executed}
 
 
+def tex_sources() -> dict[str, str]:
+    """main.tex and the hand-written .tex files it \\inputs (e.g. forensics_section.tex): name -> text."""
+    main = (paths.PAPER / "main.tex").read_text()
+    out = {"main.tex": main}
+    for name in re.findall(r"\\input\{([^}]+)\}", main):
+        f = name if name.endswith(".tex") else name + ".tex"
+        if not f.startswith(("tables/", "generated/")) and (paths.PAPER / f).is_file():
+            out[name] = (paths.PAPER / f).read_text()
+    return out
+
+
 def test_main_tex_uses_exactly_the_registered_outputs():
-    tex = (paths.PAPER / "main.tex").read_text()
+    sources = tex_sources()
+    tex = "\n".join(sources.values())
     figures = set(re.findall(r"\\includegraphics(?:\[[^\]]*\])?\{([^}]+)\}", tex))
-    inputs = set(re.findall(r"\\input\{([^}]+)\}", tex))
+    inputs = set(re.findall(r"\\input\{([^}]+)\}", tex)) - set(sources)
     assert figures == set(outputs.FIGURES)
     assert inputs == {f"tables/{t}.tex" for t in outputs.TABLES} | {outputs.NUMBERS}
 
@@ -85,7 +97,7 @@ def test_every_figure_table_and_macro_file_is_written(built):
     numbers = latex.parse_numbers(out / "generated" / "numbers.tex")
     assert len(numbers) > 100
     # every generated macro main.tex uses (camelCase names; LaTeX's own are lower case) is defined
-    tex = (paths.PAPER / "main.tex").read_text()
+    tex = "\n".join(tex_sources().values())
     own = set(re.findall(r"\\newcommand\{\\([A-Za-z]+)\}", tex))
     used = {m for m in re.findall(r"\\([A-Za-z]+)", tex) if re.search(r"[a-z][A-Z]", m)} - own
     assert used and not sorted(used - set(numbers))
@@ -196,7 +208,9 @@ def test_pdf_builds(built):
         pytest.skip("latexmk not found: PDF build NOT tested (make test installs TeX Live only as root on "
                     "Debian/Ubuntu; see `make tex`)")
     out = built["out"]
-    shutil.copy(paths.PAPER / "main.tex", out / "main.tex")
+    for name in tex_sources():
+        f = name if name.endswith(".tex") else name + ".tex"
+        shutil.copy(paths.PAPER / f, out / f)
     r = subprocess.run([latexmk, "-pdf", "-interaction=nonstopmode", "-halt-on-error", "main.tex"], cwd=out,
                        capture_output=True, text=True, timeout=240)
     assert r.returncode == 0, r.stdout[-3000:]
