@@ -145,7 +145,8 @@ def conclusion(f: Forensics) -> dict:
     tolerance of ``data/verdict_criteria.toml`` and no typical set stops passing Table 1;
     judged apart: no set leaves its own condition; whether the stored values decide the
     shifted count); *distinct polylines* and the *smallest count of a shared
-    tightening* (within the reproduced band of ``[counts]`` of the criteria); one *common
+    tightening* (within the reproduced band of ``[counts]`` of the criteria; for the
+    tightening: the band reaches between the tightened and the untightened count); one *common
     sample size* (the implied sizes within the ratio of that band's limits); the *order*
     (every order gives the stored passing set).  The smallest count of any separate
     tightening that keeps the sets (``count_envelope``) is judged too.
@@ -172,11 +173,14 @@ def conclusion(f: Forensics) -> dict:
     poly = {r["name"]: count_verdict(int(r["n_polylines"]), f.n_sets, int(r["paper_count"]))[2] == REPRODUCED
             for _, r in f.polylines.iterrows()}
 
-    def reaches(col):
-        return {r["name"]: bool(pd.notna(r[col]) and count_verdict(int(r[col]), f.n_sets, int(r["paper_count"]))[1]
-                                <= band[1]) for _, r in f.tightening.iterrows()}
+    def ratio(n, r):
+        return count_verdict(int(n), f.n_sets, int(r["paper_count"]))[1]
+
+    def reaches(col):  # the paper's count lies between the tightened count and the untightened one
+        return {r["name"]: bool(pd.notna(r[col]) and ratio(r[col], r) <= band[1] and ratio(r["count_at_one"], r) >= band[0])
+                for _, r in f.tightening.iterrows()}
     tight, envelope = reaches("count_at_min"), reaches("count_envelope")
-    common_n = bool(f.spread["ratio"] <= band[1] / band[0])
+    common_n = bool(f.implied["implied_n"].notna().all() and f.spread["ratio"] <= band[1] / band[0])
     orders_same = bool(f.orders_summary["same"])
     single = {"threshold": all(thr.values()), "offset": all(off[k] and off_own[k] for k in off),
               "polylines": all(poly.values()), "tightening": all(tight.values()), "common_n": common_n}
@@ -191,6 +195,9 @@ def conclusion(f: Forensics) -> dict:
               "set no longer passing Table 1)."),
         _said(off_own, "For {which}, no typical set leaves its own condition under that offset.",
               "For {which}, a typical set leaves its own condition under that offset."),
+        _said(off_exact, "For {which}, the stored values decide the count at that offset.",
+              "For {which}, the stored values do not decide it: designs whose other indices were never computed "
+              "could enter the shifted range."),
         _said(poly, "For {which}, counting distinct discrete polylines reproduces the paper's count.",
               "For {which}, counting distinct discrete polylines does not reproduce the paper's count."),
         ("The implied sample sizes agree: one sample size would reproduce all three counts." if common_n
