@@ -187,3 +187,50 @@ def test_shared_tightening_keeps_the_sets_at_its_smallest_factor(search):
         assert r["count_at_min"] == int((keep & inside(passed[c.index], c.min, c.max)).sum())
         assert r["count_at_one"] == int(inside(passed[c.index], c.min, c.max).sum())
         assert scan[f"count_{c.number}"].iloc[0] == r["count_at_one"]
+
+
+# ------------------------------------------------------------------ 8. analyse, conclusion, LaTeX
+def test_analyse_macros_and_tables_quote_the_computed_numbers(search):
+    from robusthunt.paper import forensics_tex, latex
+    ours = search[search["passed"]][list(INDEX_NAMES)].iloc[:6].reset_index(drop=True)
+    published = ours.assign(set=[f"s{k}" for k in range(1, 7)])
+    fx = forensics.analyse(search, ours, published, order=ORDER, n_par=SMALL.n_par)
+    m = forensics_tex.macros(fx)
+    s = discrete.stage_counts(search, ORDER).set_index("stage")
+    assert m["fxPassedStdPar"] == latex.fmt(int(s.loc["std_par", "passed"]))
+    assert m["fxReachedZetaNorm"] == latex.fmt(int(s.loc["zeta_norm", "reached"]))
+    counts = discrete.condition_results(search).set_index("condition")["count"]
+    assert m["fxSecondCount"] == latex.fmt(int(counts.loc[2]))
+    assert m["fxOrdersSame"] == "yes" and m["fxNDrawn"] == latex.fmt(len(search))
+    tex = forensics_tex.tables(fx, load_thresholds())
+    assert set(tex) == {"forensics_funnel", "forensics_counts"} and all(r"\label{tab:forensics" in t for t in tex.values())
+
+
+def _hand_forensics(ratio_ok: bool, offset_ok: bool) -> forensics.Forensics:
+    """Three conditions whose offsets keep Table 3 (or not) and whose implied sizes agree (or not)."""
+    names = ["First Condition", "Second Condition", "Third Condition"]
+    poly = pd.DataFrame({"condition": [1, 2, 3], "name": names, "count": [400, 500, 600], "n_polylines": [300, 400, 500],
+                         "paper_count": [39, 49, 137]})
+    implied = pd.DataFrame({"condition": [1, 2, 3], "implied_n": [1000.0, 1000.0, 1000.0 if ratio_ok else 9000.0]})
+    thr = pd.DataFrame({"condition": [1, 2, 3], "bound": ["max"] * 3, "threshold": [0.1] * 3,
+                        "own_sets_published": [1] * 3, "own_sets_ours": [1] * 3, "n_own_sets": [2] * 3})
+    off = pd.DataFrame({"condition": [1, 2, 3], "delta": [0.01] * 3, "mae_after": [0.001 if offset_ok else 1.0] * 3,
+                        "tolerance": [0.01] * 3, "n_table1_before": [6] * 3, "n_table1_after": [6] * 3,
+                        "n_own_before": [4] * 3, "n_own_after": [4] * 3, "count": [39, 49, 137],
+                        "count_possible": [39, 49, 137]})
+    tight = pd.DataFrame({"name": names, "count_at_one": [400, 500, 600], "count_at_min": [300] * 3,
+                          "count_envelope": [200] * 3, "paper_count": [39, 49, 137]})
+    spread = forensics.implied_spread(implied)
+    f = forensics.Forensics(50_000, pd.DataFrame(), thr, off, poly, implied, spread, pd.DataFrame(), pd.DataFrame(),
+                            pd.DataFrame(), {"same": True}, tight, pd.DataFrame(), {})
+    return f
+
+
+@pytest.mark.parametrize("ratio_ok,offset_ok", [(False, False), (True, False), (False, True)])
+def test_conclusion_follows_the_numbers(ratio_ok, offset_ok):
+    c = forensics.conclusion(_hand_forensics(ratio_ok, offset_ok))
+    assert c["common_sample_size"] is ratio_ok
+    assert all(v is offset_ok for v in c["offset_keeps_table3"].values())
+    assert not any(c["threshold_keeps_own_sets"].values()) and not any(c["tightening_reaches"].values())
+    assert c["any_single_explanation"] is (ratio_ok or offset_ok)
+    assert c["sentences"][-1].startswith("One of these" if (ratio_ok or offset_ok) else "No single")
