@@ -168,7 +168,7 @@ fx = forensics.analyse(search.results, ours, published, thresholds, conditions, 
 for name, text in forensics_tex.tables(fx, thresholds).items():
     latex.write_tex(out.tables, name, text)
 latex.update_numbers(out.generated, "forensics", forensics_tex.macros(fx))
-display(fx.funnel, fx.thresholds, fx.offsets, fx.polylines, fx.implied, pd.Series(fx.spread, name="implied n"))
+display(fx.funnel, fx.funnel_quantiles, fx.thresholds, fx.offsets, fx.polylines, fx.implied, pd.Series(fx.spread, name="implied n"))
 
 # %%
 display(fx.positions.pivot(index="set", columns="index", values=["pct_ours", "pct_published"]), fx.membership)

@@ -56,6 +56,18 @@ def test_funnel_equals_stage_counts_and_a_plain_pandas_recount(search, table1):
     assert (f["passed"] < f["reached"]).all(), "every stage should reject some designs"
 
 
+def test_funnel_quantiles_of_every_stored_index(search):
+    fq = forensics.funnel_quantiles(search, ORDER, n_par=SMALL.n_par)
+    assert fq.groupby("stage", sort=False).size().tolist() == [1, 2, 3, 4, 4]  # earlier indices stored, then all
+    passed = search[search["passed"]]
+    for _, r in fq[fq["stage"] == "passed"].iterrows():
+        assert r["n"] == len(passed) and r["exact_up_to"] == 1.0
+        assert r["q50"] == pytest.approx(passed[r["index"]].median(), rel=0, abs=1e-15)
+    at_par = fq[(fq["stage"] == "std_par") & (fq["index"] == "zeta_low")].iloc[0]
+    reached = search[search["failed_at"].isin(["", "std_par"])]
+    assert at_par["n"] == len(reached) and at_par["q25"] == pytest.approx(reached["zeta_low"].quantile(0.25), abs=1e-15)
+
+
 def test_quantiles_below_exact_up_to_equal_those_of_a_run_without_early_rejection(search):
     full = doe.run(n_sets=300, seed=31, settings=SMALL, progress=False, chunk_size=300, early_reject=False)
     a = forensics.funnel(search, order=ORDER, n_par=SMALL.n_par).set_index("stage").loc["std_par"]
@@ -221,7 +233,7 @@ def _hand_forensics(ratio_ok: bool, offset_ok: bool) -> forensics.Forensics:
     tight = pd.DataFrame({"name": names, "count_at_one": [400, 500, 600], "count_at_min": [300] * 3,
                           "count_envelope": [200] * 3, "paper_count": [39, 49, 137]})
     spread = forensics.implied_spread(implied)
-    f = forensics.Forensics(50_000, pd.DataFrame(), thr, off, poly, implied, spread, pd.DataFrame(), pd.DataFrame(),
+    f = forensics.Forensics(50_000, pd.DataFrame(), pd.DataFrame(), thr, off, poly, implied, spread, pd.DataFrame(), pd.DataFrame(),
                             pd.DataFrame(), {"same": True}, tight, pd.DataFrame(), {})
     return f
 

@@ -38,6 +38,7 @@ from .counts import (
     count_thresholds,
     exact,
     funnel,
+    funnel_quantiles,
     offset_counts,
     offset_for_count,
     reached,
@@ -55,7 +56,7 @@ from .population import (
 )
 
 __all__ = ["QUANTILES", "Forensics", "analyse", "conclusion", "condition_polylines", "count_offsets",
-           "count_thresholds", "exact", "funnel", "implied_sample_sizes", "implied_spread", "offset_counts",
+           "count_thresholds", "exact", "funnel", "funnel_quantiles", "implied_sample_sizes", "implied_spread", "offset_counts",
            "offset_for_count", "order_check", "reached", "set_conditions", "threshold_for_count", "tightening",
            "typical_membership", "typical_positions"]
 
@@ -67,6 +68,7 @@ class Forensics:
 
     n_sets: int
     funnel: pd.DataFrame
+    funnel_quantiles: pd.DataFrame
     thresholds: pd.DataFrame
     offsets: pd.DataFrame
     polylines: pd.DataFrame
@@ -111,6 +113,7 @@ def analyse(results: pd.DataFrame, ours: pd.DataFrame, published: pd.DataFrame,
     orders, summary = order_check(results, thresholds, order, n_par)
     tight, scan = tightening(results, ours, published, thresholds, conditions, paper_counts)
     f = Forensics(len(results), funnel(results, thresholds, order, n_par=n_par),
+                  funnel_quantiles(results, order, n_par=n_par),
                   count_thresholds(results, ours, published, thresholds, conditions, paper_counts),
                   count_offsets(results, ours, published, thresholds, conditions, paper_counts, order, n_par),
                   poly, implied, implied_spread(implied), typical_positions(results, ours, published),

@@ -57,6 +57,21 @@ def exact(results: pd.DataFrame, index: str, n_par: int | None = None) -> np.nda
     return v & (n == n_par)
 
 
+def _quantiles(v: np.ndarray, ex: np.ndarray, quantiles: Sequence[float]) -> dict:
+    """Quantiles of the finite values and ``exact_up_to`` (levels above it use lower bounds)."""
+    fin = np.isfinite(v)
+    bound = fin & ~ex
+    vals = np.sort(v[fin])
+    qs = np.quantile(vals, list(quantiles)) if vals.size else np.full(len(quantiles), math.nan)
+    out = {_qname(q): float(x) for q, x in zip(quantiles, qs)}
+    if not bound.any():
+        out["exact_up_to"] = 1.0
+    else:  # the sorted values below the smallest bound are exact
+        k = int((v[fin & ex] < v[bound].min()).sum())
+        out["exact_up_to"] = (k - 1) / (vals.size - 1) if vals.size > 1 and k > 0 else 0.0
+    return out
+
+
 # --------------------------------------------------------------------------- 1. funnel
 def funnel(results: pd.DataFrame, thresholds: Thresholds | None = None, order: Sequence[str] | None = None,
            quantiles: Sequence[float] = QUANTILES, n_par: int | None = None) -> pd.DataFrame:
@@ -99,15 +114,29 @@ def funnel(results: pd.DataFrame, thresholds: Thresholds | None = None, order: S
                "pass_fraction": (n_reached - n_failed) / n_reached if n_reached else math.nan,
                "share_of_drawn": (n_reached - n_failed) / len(results) if len(results) else math.nan,
                "n_missing": int((~fin).sum()), "n_lower_bound": int(bound.sum())}
-        vals = np.sort(v[fin])
-        qs = np.quantile(vals, list(quantiles)) if vals.size else np.full(len(quantiles), math.nan)
-        row.update({_qname(q): float(x) for q, x in zip(quantiles, qs)})
-        if not bound.any():
-            row["exact_up_to"] = 1.0
-        else:  # the sorted values below the smallest bound are exact
-            k = int((v[fin & ex] < v[bound].min()).sum())
-            row["exact_up_to"] = (k - 1) / (vals.size - 1) if vals.size > 1 and k > 0 else 0.0
+        row.update(_quantiles(v, ex, quantiles))
         rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def funnel_quantiles(results: pd.DataFrame, order: Sequence[str] | None = None,
+                     quantiles: Sequence[float] = QUANTILES, n_par: int | None = None) -> pd.DataFrame:
+    """Quantiles of every index stored for all designs that reached each stage, and of all
+    four among the designs that passed (stage ``"passed"``).
+
+    At a stage, the indices of that stage and of the earlier ones are stored for every
+    design that reached it (the later ones only for those that went on): the table shows
+    those.  Columns: stage, index, n (finite values), the quantiles, ``exact_up_to``.
+    """
+    order = _order(order)
+    masks = reached(results, order)
+    masks["passed"] = results["passed"].astype(bool).to_numpy()
+    rows = []
+    for k, (stage, mask) in enumerate(masks.items()):
+        for name in (order[:k + 1] if stage != "passed" else order):
+            v = results.loc[mask, name].to_numpy(float)
+            rows.append({"stage": stage, "index": name, "n": int(np.isfinite(v).sum()),
+                         **_quantiles(v, exact(results, name, n_par)[mask], quantiles)})
     return pd.DataFrame(rows)
 
 
