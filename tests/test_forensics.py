@@ -111,13 +111,22 @@ def test_count_thresholds_reproduce_the_counts_asked_for(search):
     ours = search[search["passed"]][list(INDEX_NAMES)].iloc[:6].reset_index(drop=True)
     published = ours.assign(set=[f"s{k}" for k in range(1, 7)])
     got = forensics.condition_polylines(search, conditions)["count"].to_numpy()
-    paper = pd.DataFrame({"condition": [c.number for c in conditions], "paper_count": np.maximum(got // 2, 1)})
+    want = np.maximum(got // 2, 1)  # counts among our 300 designs; the paper's are per 50,000 (the criteria's)
+    paper = pd.DataFrame({"condition": [c.number for c in conditions],
+                          "paper_count": np.round(want * 50_000 / len(search)).astype(int)})
     t = forensics.count_thresholds(search, ours, published, conditions=conditions, paper_counts=paper)
     passed = search[search["passed"]]
     for _, r in t.iterrows():
         c = conditions[int(r["condition"]) - 1]
         lo, hi = (c.min, r["threshold"]) if r["bound"] == "max" else (r["threshold"], c.max)
-        assert inside(passed[c.index], lo, hi).sum() == r["paper_count"] == r["count_at_threshold"]
+        assert inside(passed[c.index], lo, hi).sum() == want[int(r["condition"]) - 1] == r["target_count"]
+        assert r["count_at_threshold"] == r["target_count"]
+
+
+def test_target_count_scales_the_paper_count_to_the_designs_drawn():
+    assert forensics.target_count(39, 50_000) == 39
+    assert forensics.target_count(137, 600) == 2  # 137 * 600 / 50,000 = 1.644
+    assert forensics.target_count(49, 100_000) == 98
 
 
 # ------------------------------------------------------------------ 3. offsets

@@ -43,6 +43,7 @@ from .counts import (
     offset_for_count,
     reached,
     set_conditions,
+    target_count,
     threshold_for_count,
 )
 from .population import (
@@ -57,7 +58,7 @@ from .population import (
 
 __all__ = ["QUANTILES", "Forensics", "analyse", "conclusion", "condition_polylines", "count_offsets",
            "count_thresholds", "exact", "funnel", "funnel_quantiles", "implied_sample_sizes", "implied_spread", "offset_counts",
-           "offset_for_count", "order_check", "reached", "set_conditions", "threshold_for_count", "tightening",
+           "offset_for_count", "order_check", "reached", "set_conditions", "target_count", "threshold_for_count", "tightening",
            "typical_membership", "typical_positions"]
 
 

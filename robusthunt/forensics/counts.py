@@ -199,6 +199,16 @@ def _paper_count(paper_counts: pd.DataFrame, number: int) -> int:
     return int(paper_counts.loc[paper_counts["condition"] == number, "paper_count"].iloc[0])
 
 
+def target_count(paper_count: int, n_sets: int) -> int:
+    """The paper's count scaled to ``n_sets`` drawn designs (nearest integer).
+
+    The paper's counts are among ``published_n_sets`` designs (``[counts]`` of
+    ``data/verdict_criteria.toml``); for a paper-size search the target is the count itself.
+    """
+    from ..paper.verdicts import criteria
+    return int(round(paper_count * n_sets / criteria()["counts"]["published_n_sets"]))
+
+
 def _sets_in(values: pd.DataFrame, thresholds: Thresholds, cond_index: str | None = None,
              lo: float = -math.inf, hi: float = math.inf) -> np.ndarray:
     """Rows of a table of indices that pass Table 1 and (optionally) ``lo <= index <= hi``."""
@@ -215,7 +225,8 @@ def count_thresholds(results: pd.DataFrame, ours: pd.DataFrame, published: pd.Da
                      paper_counts: pd.DataFrame | None = None) -> pd.DataFrame:
     """For each condition and each finite bound: the threshold that gives the paper's count.
 
-    Counted among the designs that pass Table 1, the other bound kept.  ``own_sets_ours`` /
+    Counted among the designs that pass Table 1, the other bound kept; the count aimed at
+    (``target_count``) is the paper's scaled to the designs drawn (:func:`target_count`).  ``own_sets_ours`` /
     ``own_sets_published``: how many of the typical sets picked from that condition
     (:func:`set_conditions`) would still meet it, by our indices (and Table 1) / by the
     published Table 3 values.  ``ours`` and ``published`` are tables of the four indices
@@ -230,7 +241,7 @@ def count_thresholds(results: pd.DataFrame, ours: pd.DataFrame, published: pd.Da
     rows = []
     for c in conditions:
         v = passed[c.index].to_numpy(float)
-        target = _paper_count(paper_counts, c.number)
+        target = target_count(_paper_count(paper_counts, c.number), len(results))
         mine = np.array([own.get(s) == c.number for s in sets])
         for bound in ("max", "min"):
             paper_value = c.max if bound == "max" else c.min
@@ -239,7 +250,8 @@ def count_thresholds(results: pd.DataFrame, ours: pd.DataFrame, published: pd.Da
             t = threshold_for_count(v, target, c.min, c.max, bound)
             lo, hi = (c.min, t["threshold"]) if bound == "max" else (t["threshold"], c.max)
             rows.append({"condition": c.number, "name": c.name, "index": c.index, "bound": bound,
-                         "paper_value": paper_value, "our_count": int(c.passes(v).sum()), "paper_count": target,
+                         "paper_value": paper_value, "our_count": int(c.passes(v).sum()),
+                         "paper_count": _paper_count(paper_counts, c.number), "target_count": target,
                          **t, "count_at_threshold": int(in_range(v, lo, hi).sum()),
                          "change": t["threshold"] - paper_value,
                          "passing_share_inside": float(in_range(v, lo, hi).mean()) if len(v) else math.nan,
@@ -336,8 +348,9 @@ def count_offsets(results: pd.DataFrame, ours: pd.DataFrame, published: pd.DataF
                   thresholds: Thresholds | None = None, conditions: Sequence[SingleIndexCondition] | None = None,
                   paper_counts: pd.DataFrame | None = None, order: Sequence[str] | None = None,
                   n_par: int | None = None) -> pd.DataFrame:
-    """Per condition: the offset δ of its index that reproduces the paper's count with the
-    paper's thresholds (:func:`offset_for_count`), and what δ does to Table 3.
+    """Per condition: the offset δ of its index that reproduces the paper's count (scaled to
+    the designs drawn, :func:`target_count`) with the paper's thresholds
+    (:func:`offset_for_count`), and what δ does to Table 3 (NaN where no δ does).
 
     Table 3 columns: ``mae_before`` / ``mae_after`` (mean |ours − published| of that index
     over the six sets, δ added to ours), ``tolerance`` (``data/verdict_criteria.toml``),
@@ -364,19 +377,21 @@ def count_offsets(results: pd.DataFrame, ours: pd.DataFrame, published: pd.DataF
     for c in conditions:
         t1 = thresholds[c.index]
         lo, hi = max(c.min, t1.min), min(c.max, t1.max)
-        target = _paper_count(paper_counts, c.number)
+        target = target_count(_paper_count(paper_counts, c.number), len(results))
         r = offset_for_count(results, c.index, target, lo, hi, thresholds, order, n_par)
         shifted = ours.copy()
         shifted[c.index] = shifted[c.index].to_numpy(float) + r["delta"]
         pub = published[c.index].to_numpy(float)
-        rows.append({"condition": c.number, "name": c.name, "index": c.index, "paper_count": target,
+        found = not math.isnan(r["delta"])
+        rows.append({"condition": c.number, "name": c.name, "index": c.index,
+                     "paper_count": _paper_count(paper_counts, c.number), "target_count": target,
                      "our_count": int(offset_counts(results, c.index, 0.0, lo, hi, thresholds, order, n_par)[0][0]),
                      **r, "mae_before": float(np.mean(np.abs(ours[c.index].to_numpy(float) - pub))),
                      "mae_after": float(np.mean(np.abs(shifted[c.index].to_numpy(float) - pub))),
                      "tolerance": float(tol[c.index]), "n_sets": len(sets),
                      "n_table1_before": int(_sets_in(ours, thresholds).sum()),
-                     "n_table1_after": int(_sets_in(shifted, thresholds).sum()),
-                     "n_own_before": own_ok(ours), "n_own_after": own_ok(shifted)})
+                     "n_table1_after": int(_sets_in(shifted, thresholds).sum()) if found else math.nan,
+                     "n_own_before": own_ok(ours), "n_own_after": own_ok(shifted) if found else math.nan})
     return pd.DataFrame(rows)
 
 

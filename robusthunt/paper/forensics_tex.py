@@ -59,7 +59,7 @@ def macros(f: Forensics) -> dict[str, str]:
         for col in ("mae_before", "mae_after", "tolerance"):
             m[macro_key(*k, col)] = fmt(r[col], _DIGITS)
         for col in ("n_table1_before", "n_table1_after", "n_own_before", "n_own_after", "n_sets"):
-            m[macro_key(*k, col.replace("table1", "tableOne"))] = fmt(int(r[col]))
+            m[macro_key(*k, col.replace("table1", "tableOne"))] = fmt(r[col], 0)
     for _, r in f.polylines.iterrows():
         k = (PREFIX, label(r["name"]))
         m[macro_key(*k, "count")] = fmt(int(r["count"]))
@@ -153,6 +153,8 @@ def counts_tex(f: Forensics) -> str:
     rows = [
         row("Index", lambda k: INDEX_TEX[off.loc[k, "index"]]),
         row("Paper's count", lambda k: fmt(int(poly.loc[k, "paper_count"]))),
+        row(f"Paper's count per {fmt(int(f.n_sets))} designs",
+            lambda k: fmt(int(off.loc[k, "target_count"]))),
         row(f"Our count (of {fmt(int(f.n_sets))})", lambda k: fmt(int(poly.loc[k, "count"]))),
         row("Distinct discrete polylines", lambda k: fmt(int(poly.loc[k, "n_polylines"]))),
         row("Most frequent polyline (designs)",
@@ -167,9 +169,9 @@ def counts_tex(f: Forensics) -> str:
             lambda k: f"{fmt(off.loc[k, 'mae_before'], 3)}, {fmt(off.loc[k, 'mae_after'], 3)} "
                       f"({fmt(off.loc[k, 'tolerance'], 2)})"),
         row("Sets passing Table 1: before, after",
-            lambda k: f"{int(off.loc[k, 'n_table1_before'])}, {int(off.loc[k, 'n_table1_after'])}"),
+            lambda k: f"{fmt(off.loc[k, 'n_table1_before'], 0)}, {fmt(off.loc[k, 'n_table1_after'], 0)}"),
         row("Sets in their own condition: before, after",
-            lambda k: f"{int(off.loc[k, 'n_own_before'])}, {int(off.loc[k, 'n_own_after'])}"),
+            lambda k: f"{fmt(off.loc[k, 'n_own_before'], 0)}, {fmt(off.loc[k, 'n_own_after'], 0)}"),
         row("Shared tightening of the other ranges: smallest factor",
             lambda k: fmt(tig.loc[k, "factor_min"], 3)),
         row("\\quad count there", lambda k: fmt(tig.loc[k, "count_at_min"], 0)),
@@ -179,7 +181,7 @@ def counts_tex(f: Forensics) -> str:
     return latex_table(head, rows, r"p{0.42\linewidth}" + "r" * len(conds),
                        caption="Count forensics per single-index condition: what would give the paper's counts, and "
                        "what it does to Table 3.", label="tab:forensics-counts", size=r"\footnotesize",
-                       midrules_after=[5, 8, 13],
+                       midrules_after=[6, 9, 14],
                        notes="Thresholds and offsets are counted among the designs that pass Table 1 (other bound "
                        "kept); an offset is added to our values of the condition's index. Certain--possible: designs "
                        "whose other indices were not computed (they failed earlier) could enter the shifted range.")
