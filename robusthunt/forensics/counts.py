@@ -352,7 +352,7 @@ def count_offsets(results: pd.DataFrame, ours: pd.DataFrame, published: pd.DataF
     the designs drawn, :func:`target_count`) with the paper's thresholds
     (:func:`offset_for_count`), and what δ does to Table 3 (NaN where no δ does).
 
-    Table 3 columns: ``mae_before`` / ``mae_after`` (mean |ours − published| of that index
+    Table 3 columns: ``mae_before`` / ``mae_after`` (mean of ``abs(ours - published)`` of that index
     over the six sets, δ added to ours), ``tolerance`` (``data/verdict_criteria.toml``),
     ``n_table1_*`` (sets passing Table 1) and ``n_own_*`` (sets passing Table 1 and their
     own condition, :func:`set_conditions`), before and after.
