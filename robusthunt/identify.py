@@ -32,7 +32,6 @@ import hashlib
 import itertools
 import json
 import math
-import os
 import sys
 import time
 from pathlib import Path
@@ -44,6 +43,7 @@ import scipy.optimize
 
 from . import __version__, kernels, modes, paths, statespace, units
 from .acceptance import per_index_verdicts
+from .atomic import write_text_atomic
 from .evidence import (  # noqa: F401 (re-exported)
     SETTINGS_FIELDS,
     Candidates,
@@ -468,7 +468,5 @@ def cached_identification(path: str | Path | None = None, force: bool = False, p
     if stored is not None and stored.get("key") == key:
         return stored
     result = identify(candidates_path, progress=progress, holdout=holdout)
-    tmp = path.with_suffix(".json.tmp")
-    tmp.write_text(json.dumps(result, indent=1, sort_keys=True), encoding="utf-8")
-    os.replace(tmp, path)
+    write_text_atomic(path, json.dumps(result, indent=1, sort_keys=True))
     return result

@@ -186,6 +186,36 @@ def check(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, pop: Pop
             "passes": bool(frame <= pop.max_frame_picks and worst <= pop.max_changed)}
 
 
+def report_key(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, spec: str | Path | None = None) -> str:
+    """Key of a population check: the model, the population file and its designs."""
+    import hashlib
+    spec = Path(spec) if spec is not None else SPEC
+    h = hashlib.sha256()
+    h.update(json.dumps({"vehicle": vehicle.sha256, "rule": dataclasses.asdict(rule),
+                         "settings": dataclasses.asdict(settings)}, sort_keys=True).encode())
+    h.update(spec.read_bytes())
+    h.update((spec.parent / tomllib.loads(spec.read_text(encoding="utf-8"))["population"]["designs"]).read_bytes())
+    return h.hexdigest()[:16]
+
+
+def cached_check(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, path: str | Path,
+                 force: bool = False) -> dict:
+    """:func:`check`, from the JSON file ``path`` when its key matches, else computed and stored."""
+    from .atomic import write_text_atomic
+    path = Path(path)
+    key = report_key(vehicle, rule, settings)
+    if not force and path.exists():
+        try:
+            stored = json.loads(path.read_text(encoding="utf-8"))
+        except (OSError, json.JSONDecodeError) as exc:
+            raise PopulationError(f"{path}: corrupt population report ({exc}); delete it to recompute") from None
+        if stored.get("key") == key:
+            return stored
+    rep = {"key": key, **check(vehicle, rule, settings)}
+    write_text_atomic(path, json.dumps(rep, indent=1, sort_keys=True) + "\n")
+    return rep
+
+
 def write_designs(path: str | Path | None = None, n: int = 2000, seed: int = 777) -> Path:
     """Draw the population's designs (uniform over Table 2, ``robusthunt.doe.sample``) and write them."""
     from .designspace import load_design_space
@@ -207,8 +237,13 @@ def main(argv: list[str] | None = None) -> int:
         print(write_designs())
         return 0
     if argv[:1] == ["check"]:
-        m = load_model(argv[1] if len(argv) > 1 else None)
-        print(json.dumps(check(m.vehicle, m.rule, m.settings), indent=1))
+        name = argv[1] if len(argv) > 1 else None
+        m = load_model(name)
+        if name == "physical":
+            rep = cached_check(m.vehicle, m.rule, m.settings, paths.PHYSICAL / "population_report.json")
+        else:
+            rep = check(m.vehicle, m.rule, m.settings)
+        print(json.dumps(rep, indent=1))
         return 0
     print("usage: python -m robusthunt.population designs | check [MODEL]", file=sys.stderr)
     return 2
