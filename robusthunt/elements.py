@@ -41,6 +41,12 @@ class Element:
         k: key of the stiffness parameter (spring, or Maxwell series spring).
         c: key of the damping parameter (dashpot, or Maxwell dashpot).
         count: how many identical elements act here (e.g. 2 dampers side by side).
+        point: where the element acts, car axes ``(x, y, z)`` [m] (x forward from the car
+            centre, y left, z up from rail level); ``None`` for an element with no point of
+            action (the anti-roll bar acts on a relative roll).  Only drawn
+            (:mod:`robusthunt.paper.plots_model`); the matrices use ``g`` alone.
+        bodies: names of the two bodies it connects, ``(from, to)`` with ``g`` the
+            elongation from the first to the second; ``None`` if not recorded.
     """
 
     name: str
@@ -49,6 +55,8 @@ class Element:
     k: str | None = None
     c: str | None = None
     count: float = 1.0
+    point: tuple[float, float, float] | None = None
+    bodies: tuple[str, str] | None = None
 
     def __post_init__(self):
         if self.kind == "spring" and (self.k is None or self.c is not None):
@@ -59,19 +67,22 @@ class Element:
             raise ValueError(f"Maxwell element {self.name} needs k and c")
 
 
-def spring(name: str, g: np.ndarray, k: str, count: float = 1.0) -> Element:
+def spring(name: str, g: np.ndarray, k: str, count: float = 1.0,
+           point: tuple[float, float, float] | None = None, bodies: tuple[str, str] | None = None) -> Element:
     """A linear spring on elongation ``g·q`` with stiffness parameter ``k``."""
-    return Element(name, np.asarray(g, float), "spring", k=k, count=count)
+    return Element(name, np.asarray(g, float), "spring", k=k, count=count, point=point, bodies=bodies)
 
 
-def dashpot(name: str, g: np.ndarray, c: str, count: float = 1.0) -> Element:
+def dashpot(name: str, g: np.ndarray, c: str, count: float = 1.0,
+            point: tuple[float, float, float] | None = None, bodies: tuple[str, str] | None = None) -> Element:
     """A linear viscous dashpot on elongation ``g·q`` with damping parameter ``c``."""
-    return Element(name, np.asarray(g, float), "dashpot", c=c, count=count)
+    return Element(name, np.asarray(g, float), "dashpot", c=c, count=count, point=point, bodies=bodies)
 
 
-def maxwell(name: str, g: np.ndarray, c: str, k: str, count: float = 1.0) -> Element:
+def maxwell(name: str, g: np.ndarray, c: str, k: str, count: float = 1.0,
+            point: tuple[float, float, float] | None = None, bodies: tuple[str, str] | None = None) -> Element:
     """A dashpot ``c`` in series with a spring ``k`` (one massless node)."""
-    return Element(name, np.asarray(g, float), "maxwell", k=k, c=c, count=count)
+    return Element(name, np.asarray(g, float), "maxwell", k=k, c=c, count=count, point=point, bodies=bodies)
 
 
 def parts_by_key(elements: Sequence[Element], which: Literal["k", "c"]) -> dict[str, np.ndarray]:

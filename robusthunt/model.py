@@ -157,6 +157,11 @@ def build_model(v: Vehicle, order: list[str] | None = None) -> Model:
         """Elongation form of an element from body a to body b at one point."""
         return b.displacement(point, direction, n) - a.displacement(point, direction, n)
 
+    def on(a: Body, b: Body, point, direction) -> dict:
+        """An element's geometry: its elongation form from a to b, its point, its bodies."""
+        return {"g": rel(a, b, point, direction), "point": tuple(float(p) for p in point),
+                "bodies": (a.name, b.name)}
+
     elements: list[Element] = []
     sides = (("left", 1.0), ("right", -1.0))
     for i, w in enumerate(wheelsets):
@@ -167,30 +172,30 @@ def build_model(v: Vehicle, order: list[str] | None = None) -> Model:
             box = (w.x, s * v.l1, v.r_0)
             tag = f"w{i + 1}_{side}"
             count = v.n_primary / 2
-            elements.append(spring(f"primary_x_{tag}", rel(w, f, joint, "x"), "kpx", count))
-            elements.append(spring(f"primary_y_{tag}", rel(w, f, joint, "y"), "kpy", count))
-            elements.append(spring(f"primary_z_{tag}", rel(w, f, box, "z"), "k_pz", count))
-            elements.append(dashpot(f"primary_cz_{tag}", rel(w, f, box, "z"), "c_pz", count))
+            elements.append(spring(f"primary_x_{tag}", k="kpx", count=count, **on(w, f, joint, "x")))
+            elements.append(spring(f"primary_y_{tag}", k="kpy", count=count, **on(w, f, joint, "y")))
+            elements.append(spring(f"primary_z_{tag}", k="k_pz", count=count, **on(w, f, box, "z")))
+            elements.append(dashpot(f"primary_cz_{tag}", c="c_pz", count=count, **on(w, f, box, "z")))
     for j, f in enumerate(frames):
         tag = f"f{j + 1}"
         for side, s in sides:
             point = (f.x, s * v.l2, v.h_s)
             count = v.n_secondary / 2
-            elements.append(spring(f"secondary_x_{tag}_{side}", rel(f, car, point, "x"), "k_sx", count))
-            elements.append(spring(f"secondary_y_{tag}_{side}", rel(f, car, point, "y"), "k_sy", count))
-            elements.append(spring(f"secondary_z_{tag}_{side}", rel(f, car, point, "z"), "k_sz", count))
-            elements.append(dashpot(f"secondary_cz_{tag}_{side}", rel(f, car, point, "z"), "c_sz", count))
+            elements.append(spring(f"secondary_x_{tag}_{side}", k="k_sx", count=count, **on(f, car, point, "x")))
+            elements.append(spring(f"secondary_y_{tag}_{side}", k="k_sy", count=count, **on(f, car, point, "y")))
+            elements.append(spring(f"secondary_z_{tag}_{side}", k="k_sz", count=count, **on(f, car, point, "z")))
+            elements.append(dashpot(f"secondary_cz_{tag}_{side}", c="c_sz", count=count, **on(f, car, point, "z")))
         g_roll = np.zeros(n)
         g_roll[car.phi_index] = 1.0
         g_roll[f.phi_index] = -1.0
-        elements.append(spring(f"antiroll_{tag}", g_roll, "k_phi"))
+        elements.append(spring(f"antiroll_{tag}", g_roll, "k_phi", bodies=(f.name, car.name)))
         for side, s in sides:
             for k in range(v.n_yd):
                 point = (f.x, s * v.b_yd, v.h_s)
-                elements.append(maxwell(f"yaw_damper_{tag}_{side}{k + 1}", rel(f, car, point, "x"), "csx", "kncsx"))
+                elements.append(maxwell(f"yaw_damper_{tag}_{side}{k + 1}", c="csx", k="kncsx", **on(f, car, point, "x")))
         for k in range(v.n_ld):
             point = (f.x, 0.0, v.h_ld)
-            elements.append(maxwell(f"lateral_damper_{tag}_{k + 1}", rel(f, car, point, "y"), "csy", "kncsy"))
+            elements.append(maxwell(f"lateral_damper_{tag}_{k + 1}", c="csy", k="kncsy", **on(f, car, point, "y")))
     return Model(
         dof_names=tuple(names),
         mass=mass,
