@@ -147,8 +147,8 @@ for i, s in enumerate(sets):
 t3_rows.append(["MAE", *[" / ".join(["--"] + [latex.fmt(mae.loc[n, k], 3) for k in cols]) for n in INDEX_NAMES]])
 latex.write_tex(out.tables, "ident_table3", latex.latex_table(
     ["Set", *[names.INDEX_TEX[n] for n in INDEX_NAMES]], t3_rows, "l" + "c" * len(INDEX_NAMES),
-    caption="Table 3: published / handbook model / identified model / left out (predicted by the model "
-            "identified on the other five sets).",
+    caption="Index values of the typical sets (Table 3), published / handbook model / identified model / left "
+            "out (predicted by the model identified on the other five sets).",
     label="tab:ident-table3"))
 mae
 

@@ -32,7 +32,7 @@ import pandas as pd
 import robusthunt as rh
 from robusthunt import model, models, modes, statespace, units, vehicle
 from robusthunt.designspace import load_design_space
-from robusthunt.paper import latex, outputs, plots, tables
+from robusthunt.paper import latex, outputs, plots, plots_model, tables
 from robusthunt.paper import params as parameters
 
 plots.use_style()
@@ -68,6 +68,21 @@ dofs = pd.DataFrame({"coordinate": list(mdl.dof_names) + list(mdl.node_names),
                      "group": list(mdl.group) + ["damper"] * len(mdl.node_names)})
 print(f"{len(dofs)} coordinates: {mdl.ndof} body + {len(mdl.node_names)} damper nodes; {parts.nstate} first-order states")
 dofs
+
+# %% [markdown]
+# ## The model drawn (the paper's Fig. 1)
+# The seven bodies and every suspension element, placed from the model itself: each element
+# records the point where it acts and the two bodies it connects, and its direction is the
+# one whose elongation at that point gives the element's row of the matrices
+# (`robusthunt.paper.plots_model`).
+
+# %%
+layout = plots_model.model_layout(veh, mdl)
+fig = plots_model.model_figure(layout)
+plots.finish(fig, out.figures, "fig01_model")
+pd.DataFrame([{"element": e.name, "kind": e.kind, "direction": e.direction, "from": e.bodies[0], "to": e.bodies[1],
+               "x (m)": round(e.point[0], 3), "y (m)": round(e.point[1], 3), "z (m)": round(e.point[2], 3)}
+              for e in layout.elements]).groupby(["kind", "direction"]).size().rename("elements").to_frame()
 
 # %% [markdown]
 # ## Appendix Table 1, our assumptions and the identified values
@@ -115,6 +130,7 @@ numbers = {
     "nCoordinates": latex.fmt(len(dofs)),
     "nBodyCoordinates": latex.fmt(mdl.ndof),
     "nDamperNodes": latex.fmt(len(mdl.node_names)),
+    "nElements": latex.fmt(len(layout.elements)),
     "nStates": latex.fmt(parts.nstate),
     "nAssumed": latex.fmt(len(assumed_rows)),
     "nIdentified": latex.fmt(len(identified_rows)),

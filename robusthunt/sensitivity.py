@@ -2,7 +2,7 @@
 
 Each variant of ``data/sensitivity.toml`` changes one assumed value of the vehicle; for
 each, the robust indices of s1–s6 are recomputed and their mean absolute difference from
-the published Table 3 reported.  The adopted values stay those of ``data/vehicle.toml``:
+the published Table 3 reported.  The model's own values stay those of its vehicle file:
 this shows the spread the paper's missing data allow, it does not fit them.
 """
 from __future__ import annotations
@@ -45,10 +45,21 @@ def table3_mae(vehicle: Vehicle, settings: IndexSettings | None = None) -> pd.Se
 
 def assumption_sensitivity(vehicle: Vehicle | None = None, variants: list[dict] | None = None,
                            settings: IndexSettings | None = None) -> pd.DataFrame:
-    """One row per variant (the adopted model first): MAE of each index against Table 3."""
+    """One row per variant (the unchanged model first): MAE of each index against Table 3."""
     vehicle = vehicle if vehicle is not None else load_vehicle()
     variants = variants if variants is not None else load_variants()
-    rows = [{"variant": "adopted (data/vehicle.toml)", "reason": "", **table3_mae(vehicle, settings)}]
+    rows = [{"variant": f"none ({_source_name(vehicle)} unchanged)", "reason": "", **table3_mae(vehicle, settings)}]
     for v in variants:
         rows.append({"variant": v["name"], "reason": v["reason"], **table3_mae(vehicle.replace(**v["changes"]), settings)})
     return pd.DataFrame(rows)
+
+
+def _source_name(vehicle: Vehicle) -> str:
+    """The vehicle's file relative to the repository (``data/vehicle.toml``), or "the model" if unknown."""
+    if not vehicle.source:
+        return "the model"
+    path = Path(vehicle.source)
+    try:
+        return path.resolve().relative_to(paths.ROOT.resolve()).as_posix()
+    except ValueError:
+        return path.name

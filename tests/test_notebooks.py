@@ -15,6 +15,7 @@ import papermill as pm
 import pytest
 
 import robusthunt as rh
+import test_manuscript
 from robusthunt import doe, paths, statespace, units
 from robusthunt.paper import latex, outputs
 from robusthunt.paper import params as parameters
@@ -197,6 +198,7 @@ def test_pdf_builds(built):
                     "Debian/Ubuntu; see `make tex`)")
     out = built["out"]
     shutil.copy(paths.PAPER / "main.tex", out / "main.tex")
+    shutil.copy(paths.PAPER / "references.bib", out / "references.bib")
     r = subprocess.run([latexmk, "-pdf", "-interaction=nonstopmode", "-halt-on-error", "main.tex"], cwd=out,
                        capture_output=True, text=True, timeout=240)
     assert r.returncode == 0, r.stdout[-3000:]
@@ -205,6 +207,7 @@ def test_pdf_builds(built):
     log = (out / "main.log").read_text(errors="replace")
     assert "Undefined control sequence" not in log
     assert not re.search(r"Reference `[^']+' on page \d+ undefined", log)
+    test_manuscript.check_build(out)        # numbering, caption clashes, citations (tests/test_manuscript.py)
 
 
 @pytest.mark.e2e

@@ -42,7 +42,7 @@ class NotebookOutputs:
 #: notebook -> its outputs, in the order of the paper's sections
 REGISTRY: dict[str, NotebookOutputs] = {o.notebook: o for o in (
     NotebookOutputs("00_identification", ("ident_profiles",), ("ident_candidates", "ident_chosen", "ident_table3"), "00"),
-    NotebookOutputs("01_vehicle_model", ("fig_modes_nominal",),
+    NotebookOutputs("01_vehicle_model", ("fig01_model", "fig_modes_nominal"),
                     ("appendix_vehicle", "assumptions_model", "modes_nominal"), "01"),
     NotebookOutputs("02_design_process", ("fig02_stages",), ("table1", "table2", "stages"), "02"),
     NotebookOutputs("03_matching_rules",
@@ -58,6 +58,43 @@ REGISTRY: dict[str, NotebookOutputs] = {o.notebook: o for o in (
                     ("beyond_sobol", "beyond_std_par_check", "beyond_runs", "beyond_evals_to_k", "beyond_statements"),
                     "05"),
 )}
+
+#: the paper's number of each output that shows what a table or figure of the paper shows
+#: (from the paper's captions; main.tex keeps these numbers, every other table and figure is
+#: numbered S1, S2, ... in the body and A.1, B.1, ... in the appendices)
+PAPER_NUMBERS: dict[str, str] = {
+    "table1": "Table 1", "table2": "Table 2", "table3": "Table 3",
+    "fig01_model": "Fig. 1", "fig02_stages": "Fig. 2", "fig03_design_results": "Fig. 3",
+    "fig04_kpx_csx_kncsx": "Fig. 4", "fig05_kpx_kpy_csy": "Fig. 5", "fig06_index_boxplots": "Fig. 6",
+    "fig07_first_condition": "Fig. 7", "fig08_second_condition": "Fig. 8", "fig09_third_condition": "Fig. 9",
+    "fig10_third_kpx_csy_kncsx": "Fig. 10", "fig11_root_loci_speed": "Fig. 11",
+    "fig12_root_loci_conicity": "Fig. 12", "fig13_zeta_contours": "Fig. 13",
+}
+
+#: the function that draws each figure (named in its caption in main.tex)
+DRAWN_BY: dict[str, str] = {
+    "ident_profiles": "robusthunt.paper.plots_identify.identification_profiles",
+    "fig01_model": "robusthunt.paper.plots_model.model_figure",
+    "fig_modes_nominal": "robusthunt.paper.plots.mode_shares",
+    "fig02_stages": "robusthunt.paper.plots.search_funnel",
+    "fig03_design_results": "robusthunt.paper.plots.design_results",
+    "fig04_kpx_csx_kncsx": "robusthunt.paper.plots.bar3d_counts",
+    "fig05_kpx_kpy_csy": "robusthunt.paper.plots.bar3d_counts",
+    "fig06_index_boxplots": "robusthunt.paper.plots.index_boxplots",
+    "fig07_first_condition": "robusthunt.paper.plots.condition_designs",
+    "fig08_second_condition": "robusthunt.paper.plots.condition_designs",
+    "fig09_third_condition": "robusthunt.paper.plots.condition_designs",
+    "fig10_third_kpx_csy_kncsx": "robusthunt.paper.plots.bar3d_counts",
+    "fig11_root_loci_speed": "robusthunt.paper.plots.root_loci",
+    "fig12_root_loci_conicity": "robusthunt.paper.plots.root_loci",
+    "fig13_zeta_contours": "robusthunt.paper.plots.zeta_contours",
+    "fig_beyond_sobol": "robusthunt.paper.plots_beyond.sobol_bars",
+    "fig_beyond_std_par_check": "robusthunt.paper.plots_beyond.std_par_check",
+    "fig_beyond_evaluations_to_k": "robusthunt.paper.plots_beyond.found_curves",
+    "fig_beyond_hypervolume": "robusthunt.paper.plots_beyond.hypervolume_curves",
+    "fig_beyond_pareto": "robusthunt.paper.plots_beyond.pareto_front",
+    "fig_beyond_interval_shares": "robusthunt.paper.plots_beyond.interval_shares",
+}
 
 NOTEBOOKS: tuple[str, ...] = tuple(REGISTRY)
 FIGURES: tuple[str, ...] = tuple(f for o in REGISTRY.values() for f in o.figures)
