@@ -240,10 +240,10 @@ def _plan_bodies(ax, lay: ModelLayout, lw: float = 0.8):
 
 #: where the label of an element goes, offset from the middle of its symbol [m] (plan, end view)
 LABEL_OFFSETS = {
-    "plan": {"kpx": (-0.05, -0.32), "kpy": (0.16, 0.05), "k_sx": (0.45, -0.3), "k_sy": (0.2, 0.14),
-             "csx": (-0.75, 0.3), "csy": (0.45, -0.35)},
+    "plan": {"kpx": (0.05, -0.3), "kpy": (0.2, 0.05), "k_sx": (-0.1, -0.38), "k_sy": (0.25, 0.12),
+             "csx": (-0.3, 0.32), "csy": (0.45, -0.35)},
     "end": {"kpy": (0.05, -0.2), "k_pz": (0.2, 0.0), "c_pz": (-0.3, 0.05), "k_sy": (0.0, -0.2), "k_sz": (0.2, 0.05),
-            "c_sz": (-0.35, 0.02), "csy": (-0.6, -0.3), "k_phi": (-0.35, 0.1)},
+            "c_sz": (-0.35, 0.02), "csy": (-0.45, -0.5), "k_phi": (-0.35, 0.1)},
 }
 
 
@@ -276,8 +276,14 @@ def _plan_symbols(ax, lay: ModelLayout, elements: Sequence[ElementPlacement]):
             continue
         shift = (e.slot - (_slots(elements, e) - 1) / 2) * 2 * D["offset"]
         if e.direction == "x":
+            # primary: from the arm's joint away from the axle; secondary: dampers behind the
+            # point, springs ahead of it (so that the two do not overlap)
             y = py + shift
-            p0, p1 = (px - length / 2, y), (px + length / 2, y)
+            if e.bodies[0].startswith("wheelset"):
+                ahead = np.sign(px - _body(lay, e.bodies[0]).x)
+            else:
+                ahead = -1.0 if e.kind == "maxwell" else 1.0
+            p0, p1 = (px, y), (px + ahead * length, y)
         else:
             side = np.sign(py) if py != 0 else 1.0
             x = px + shift
