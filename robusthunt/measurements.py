@@ -1,0 +1,87 @@
+"""Measured wall times (``data/measurements.toml``) and the README's table made from them.
+
+The README quotes no time by hand: its table between the markers ``<!-- timings:start -->``
+and ``<!-- timings:end -->`` is :func:`markdown_table` of the newest measurement of each
+command, written by ``python -m robusthunt.measurements readme``.
+"""
+from __future__ import annotations
+
+import re
+import sys
+import tomllib
+from pathlib import Path
+
+from . import paths
+from .atomic import write_text_atomic
+from .errors import RobusthuntError
+
+FILE = paths.DATA / "measurements.toml"
+START, END = "<!-- timings:start -->", "<!-- timings:end -->"
+
+
+class MeasurementsError(RobusthuntError):
+    """A bad measurements file or README markers."""
+
+
+def load(path: str | Path | None = None) -> list[dict]:
+    """The measurements (what, note, seconds, date), file order; errors name file and field."""
+    path = Path(path) if path is not None else FILE
+    try:
+        rows = tomllib.loads(path.read_text(encoding="utf-8")).get("measurement", [])
+    except (OSError, tomllib.TOMLDecodeError) as exc:
+        raise MeasurementsError(f"{path}: cannot read: {exc}") from None
+    for i, r in enumerate(rows):
+        for key in ("what", "seconds", "date"):
+            if key not in r:
+                raise MeasurementsError(f"{path}: field 'measurement[{i}].{key}': missing")
+        if not isinstance(r["seconds"], (int, float)) or r["seconds"] <= 0:
+            raise MeasurementsError(f"{path}: field 'measurement[{i}].seconds': must be a positive number")
+    return rows
+
+
+def newest(rows: list[dict]) -> list[dict]:
+    """The newest measurement of each command (by date, then file order), in first-seen order."""
+    out: dict[str, dict] = {}
+    for r in rows:
+        if r["what"] not in out or str(r["date"]) >= str(out[r["what"]]["date"]):
+            out[r["what"]] = r
+    return list(out.values())
+
+
+def duration(seconds: float) -> str:
+    """``1794`` → ``"29 min 54 s"``; under a minute ``"42 s"``."""
+    s = int(round(seconds))
+    return f"{s // 60} min {s % 60} s" if s >= 60 else f"{s} s"
+
+
+def markdown_table(rows: list[dict] | None = None) -> str:
+    """The README's table of times (newest of each command)."""
+    rows = newest(rows if rows is not None else load())
+    lines = ["| command | what ran | wall time | measured |", "|---|---|---:|---|"]
+    lines += [f"| `{r['what']}` | {r.get('note', '')} | {duration(r['seconds'])} | {r['date']} |" for r in rows]
+    return "\n".join(lines)
+
+
+def readme_block(text: str) -> str:
+    """The text between the timing markers of a README."""
+    m = re.search(re.escape(START) + r"\n(.*?)\n?" + re.escape(END), text, re.S)
+    if m is None:
+        raise MeasurementsError(f"README: markers {START} / {END} not found")
+    return m.group(1).strip()
+
+
+def update_readme(path: str | Path | None = None) -> Path:
+    """Write the current table between the README's timing markers."""
+    path = Path(path) if path is not None else paths.ROOT / "README.md"
+    text = path.read_text(encoding="utf-8")
+    readme_block(text)
+    new = re.sub(re.escape(START) + r".*?" + re.escape(END), lambda _: f"{START}\n{markdown_table()}\n{END}", text,
+                 flags=re.S)
+    return write_text_atomic(path, new)
+
+
+if __name__ == "__main__":
+    if sys.argv[1:] != ["readme"]:
+        print("usage: python -m robusthunt.measurements readme", file=sys.stderr)
+        raise SystemExit(2)
+    print(update_readme())

@@ -1,0 +1,62 @@
+"""The README for readers: short, current times, no tracker references, a re-run example that works."""
+import hashlib
+import os
+import re
+import shlex
+import subprocess
+
+import pytest
+
+from robusthunt import measurements, paths
+
+README = (paths.ROOT / "README.md").read_text(encoding="utf-8")
+
+
+def test_readme_is_short():
+    assert len(README.splitlines()) <= 300
+
+
+def test_readme_times_are_the_newest_measurements():
+    assert measurements.readme_block(README) == measurements.markdown_table()
+
+
+def test_newest_measurement_wins(tmp_path):
+    p = tmp_path / "m.toml"
+    p.write_text('[[measurement]]\nwhat = "x"\nseconds = 100\ndate = "2026-01-01"\n'
+                 '[[measurement]]\nwhat = "x"\nseconds = 70\ndate = "2026-02-01"\n')
+    rows = measurements.newest(measurements.load(p))
+    assert [r["seconds"] for r in rows] == [70]
+    assert measurements.duration(70) == "1 min 10 s"
+    p.write_text('[[measurement]]\nwhat = "x"\ndate = "2026-01-01"\n')
+    with pytest.raises(measurements.MeasurementsError, match=r"measurement\[0\]\.seconds': missing"):
+        measurements.load(p)
+
+
+def test_readme_names_no_issue_numbers():
+    assert not re.search(r"issue\s*#?\d|#\d+\b", README, re.I)
+
+
+def _sha(p):
+    return hashlib.sha256(p.read_bytes()).hexdigest()
+
+
+def test_rerun_example_works_as_written(tmp_path):
+    """The README's re-run command, run as written (its OUT folder moved to a temporary one):
+    it reuses the shipped search, writes its outputs there and touches no committed artefact."""
+    block = README.split("<!-- rerun-example -->", 1)[1]
+    cmd = re.search(r"```sh\n(.*?)\n```", block, re.S).group(1).strip()
+    args = shlex.split(cmd)
+    assert args[:2] == ["make", "run-notebook"]
+    out = tmp_path / "myrun"
+    args = [f"OUT={out}" if a.startswith("OUT=") else a for a in args]
+    committed = [paths.PAPER / "main.pdf", *sorted(paths.RENDERED.glob("*.ipynb"))]
+    before = {p: _sha(p) for p in committed}
+    r = subprocess.run(args, cwd=paths.ROOT, capture_output=True, text=True, timeout=1200,
+                       env={**os.environ, "PYTHONUNBUFFERED": "1"})
+    assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
+    nb = out / "03_matching_rules.ipynb"
+    assert nb.exists()
+    text = nb.read_text(encoding="utf-8")
+    assert "-0.3" in text                                   # the parameter reached the notebook
+    assert (out / "generated").is_dir() and any((out / "generated").iterdir())
+    assert {p: _sha(p) for p in committed} == before
