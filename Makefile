@@ -2,7 +2,8 @@
 #
 #   make venv    build .venv from environment.lock (hash-checked), install robusthunt editable
 #   make test    run the test suite (installs TeX Live first when it can: see `tex`)
-#   make paper   run the notebooks, build paper/main.pdf (main job); QUICK=1: small search
+#   make paper   run the notebooks, build paper/main.pdf (main job); QUICK=1: small search,
+#                into build/paper-quick/ (NB_ARGS: build/paper-args/), never over the committed files
 #   make notebooks  derive notebooks/*.ipynb from the jupytext sources notebooks/*.py
 #   make tex     make sure latexmk + TeX Live are there (apt-get install when root on Debian)
 #   make run-notebook NB=03_matching_rules OUT=myrun NB_ARGS='-p zeta_low_max -0.30'   one notebook
@@ -84,11 +85,26 @@ bench: $(VENV)/.installed
 #   make paper                 the paper-size run (50,000 designs; minutes with a cached search)
 #   make paper QUICK=1         a small search (quick_n_sets designs) and notebook 05's quick mode
 #   make paper NB_ARGS='-p seed 7'   extra papermill parameters for every notebook
+#
+# Where a run writes.  Only the paper-size run (QUICK and NB_ARGS both empty) writes the
+# committed artefacts: docs/notebooks/NN_*.ipynb and paper/main.pdf (+ the ignored
+# paper/figures, tables, generated).  A QUICK=1 run writes everything (figures/, tables/,
+# generated/, notebooks/, a copy of main.tex and its main.pdf) into build/paper-quick/, a run
+# with NB_ARGS into build/paper-args/ (both git-ignored), so that neither can overwrite the
+# paper-size results (tests/test_rendered.py checks the dry run `make -n paper QUICK=1`).
+#
+# Renders are reproducible: the notebooks get a relative output_dir, `rendered stamp`
+# removes timestamps, absolute paths and random cell ids (robusthunt/rendered.py), and
+# latexmk runs with a fixed SOURCE_DATE_EPOCH; main.tex's preamble drops the PDF's dates and
+# trailer /ID (\pdfinfoomitdate, \pdftrailerid{}, \pdfsuppressptexinfo), so a rerun on the same
+# results gives the same bytes and a fresh clone's `make paper` leaves `git status` clean.
 QUICK    ?=
 NB_ARGS  ?=
 NB_NAMES := 00_identification 01_vehicle_model 02_design_process 03_matching_rules 04_stability_analysis 05_beyond_the_paper
-RENDERED := docs/notebooks
-PAPER_DIR := paper
+ALT_RUN  := $(if $(strip $(QUICK)$(NB_ARGS)),1)
+ALT_DIR  := build/paper-$(if $(strip $(NB_ARGS)),args,quick)
+RENDERED := $(if $(ALT_RUN),$(ALT_DIR)/notebooks,docs/notebooks)
+PAPER_DIR := $(if $(ALT_RUN),$(ALT_DIR),paper)
 NB_SRC   := $(addprefix notebooks/,$(addsuffix .ipynb,$(NB_NAMES)))
 NB_RUN   := $(addprefix $(RENDERED)/,$(addsuffix .ipynb,$(NB_NAMES)))
 NB_HTML  := $(NB_RUN:.ipynb=.html)
@@ -96,15 +112,23 @@ NB_HTML  := $(NB_RUN:.ipynb=.html)
 # robusthunt/cli/*.py), the figure style and data/: a change re-runs the notebooks
 PKG_SRC  := $(wildcard robusthunt/*.py robusthunt/*/*.py robusthunt/*/*/*.py) robusthunt/paper/robusthunt.mplstyle
 DATA_SRC := $(wildcard data/*.csv data/*.toml)
-RUN_CONFIG := build/paper-config.txt
-NB_PARAMS = -p output_dir $(CURDIR)/$(PAPER_DIR) $(if $(QUICK),-p quick True) $(NB_EXTRA) $(NB_ARGS)
+RUN_CONFIG := $(if $(ALT_RUN),$(ALT_DIR)/run-config.txt,build/paper-config.txt)
+# output_dir relative to the repository root (papermill's --cwd): no absolute path is recorded
+NB_PARAMS = -p output_dir $(PAPER_DIR) $(if $(QUICK),-p quick True) $(NB_EXTRA) $(NB_ARGS)
+
+# The PDF's dates: main.tex omits them (\pdfinfoomitdate=1); a fixed SOURCE_DATE_EPOCH (with
+# FORCE_SOURCE_DATE=1, also for \today) keeps anything date-dependent the same on every build.
+SOURCE_DATE_EPOCH ?= 1700000000
+LATEX_ENV = SOURCE_DATE_EPOCH=$(SOURCE_DATE_EPOCH) FORCE_SOURCE_DATE=1 \
+            $(if $(ALT_RUN),TEXINPUTS=.:$(CURDIR)/paper: BIBINPUTS=.:$(CURDIR)/paper:)
 
 # Minimal TeX Live (Debian/Ubuntu package names) that builds paper/main.tex.
 TEX_PACKAGES := latexmk texlive-latex-recommended texlive-fonts-recommended
 TEX_REQUIRED ?= 1
 
 paper: $(VENV)/.installed tex $(PAPER_DIR)/main.pdf $(NB_HTML)
-	@echo "paper: $(PAPER_DIR)/main.pdf; rendered notebooks in $(RENDERED)/"
+	@echo "paper: wrote $(PAPER_DIR)/main.pdf; figures, tables, macros in $(PAPER_DIR)/{figures,tables,generated}/; rendered notebooks in $(RENDERED)/"
+	@$(if $(ALT_RUN),echo "paper: a QUICK=1 / NB_ARGS run: the committed renderings and PDF were not touched")
 
 notebooks: $(NB_SRC)
 
@@ -131,7 +155,7 @@ STAMP_KEY = $(if $(QUICK)$(NB_ARGS),none,paper)
 $(RENDERED)/%.ipynb: notebooks/%.ipynb $(PKG_SRC) $(DATA_SRC) $(RUN_CONFIG)
 	@mkdir -p $(RENDERED)
 	$(VENV)/bin/papermill --cwd $(CURDIR) $< $(RENDERED)/.$*.running.ipynb $(NB_PARAMS)
-	$(VENV)/bin/python -m robusthunt.rendered stamp $(RENDERED)/.$*.running.ipynb notebooks/$*.py $(STAMP_KEY)
+	$(VENV)/bin/python -m robusthunt.rendered stamp $(RENDERED)/.$*.running.ipynb notebooks/$*.py $(STAMP_KEY) --output $@
 	@mv $(RENDERED)/.$*.running.ipynb $@
 
 # The paper-size design search runs first, from the terminal, so that its progress bar is
@@ -160,9 +184,12 @@ $(RENDERED)/%.html: $(RENDERED)/%.ipynb
 
 # Every figure, table and macro file the paper needs (robusthunt/paper/outputs.py, the one
 # registry the notebooks and tests read too) must be there before LaTeX runs.
-$(PAPER_DIR)/main.pdf: $(PAPER_DIR)/main.tex $(NB_RUN) | tex
+# A QUICK=1 / NB_ARGS run builds a copy of paper/main.tex in its own folder (other inputs of
+# paper/, e.g. a bibliography, are found through TEXINPUTS/BIBINPUTS).
+$(PAPER_DIR)/main.pdf: paper/main.tex $(NB_RUN) | tex
 	$(VENV)/bin/python -m robusthunt.paper.outputs --check $(PAPER_DIR)
-	cd $(PAPER_DIR) && latexmk -pdf -interaction=nonstopmode -halt-on-error -file-line-error main.tex
+	$(if $(ALT_RUN),cp paper/main.tex $(PAPER_DIR)/main.tex)
+	cd $(PAPER_DIR) && $(LATEX_ENV) latexmk -pdf -interaction=nonstopmode -halt-on-error -file-line-error main.tex
 
 # latexmk + TeX Live: nothing to do if latexmk is there; apt-get install when root on
 # Debian/Ubuntu; otherwise say what to install and stop (make paper) or warn (make test,
@@ -196,7 +223,8 @@ outputs: $(VENV)/.installed
 
 # Remove the paper's generated outputs (not the cached design searches in data/results/).
 paper-clean:
-	rm -rf $(PAPER_DIR)/figures $(PAPER_DIR)/tables $(PAPER_DIR)/generated $(RENDERED) $(RUN_CONFIG) $(NB_SRC)
+	rm -rf $(PAPER_DIR)/figures $(PAPER_DIR)/tables $(PAPER_DIR)/generated $(RENDERED) $(RUN_CONFIG) $(NB_SRC) \
+	  build/paper-quick build/paper-args
 	cd $(PAPER_DIR) && rm -f main.pdf *.aux *.log *.out *.toc *.fls *.fdb_latexmk *.synctex.gz
 
 # Regenerate the lock after editing the dependencies in pyproject.toml (needs uv:

@@ -36,7 +36,6 @@
 
 # %%
 import dataclasses
-import time
 
 import numpy as np
 import pandas as pd
@@ -52,7 +51,6 @@ from robusthunt.paper import rules as rulebook
 from robusthunt.thresholds import load_conditions, load_thresholds
 
 plots.use_style()
-_t0 = time.time()
 _before = set(globals())
 
 # %% tags=["parameters"]
@@ -355,7 +353,6 @@ numbers.update({
     "matchNGa": fmt(int(match["n"].set_index("set").loc["ga", "n_designs"])),
     "thirdCsxMinDoe": pct(third_doe), "thirdCsxMinNsga": pct(third_ga),
     "thirdNDoe": fmt(n_third_doe), "thirdNNsga": fmt(n_third_ga),
-    "beyondSeconds": fmt(time.time() - _t0, 0),
 })
 latex.write_tex(out.tables, "beyond_evals_to_k", latex.latex_table(
     ["Condition", "K", "NSGA-II: median", "reached", "DOE: median", "reached"],
@@ -368,5 +365,5 @@ latex.write_tex(out.tables, "beyond_evals_to_k", latex.latex_table(
                       f"{numbers['mooBudget']} designs per run.", label="tab:beyond-evals-to-k", size=r"\footnotesize"))
 latex.update_numbers(out.generated, "05", numbers)
 out.check(outputs.files("05_beyond_the_paper"))
-print(f"notebook 05: {time.time() - _t0:.0f} s, {len(numbers)} macros")
+print(f"notebook 05: {len(numbers)} macros")  # no wall-clock time: the rendering is reproducible
 numbers

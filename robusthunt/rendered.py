@@ -20,6 +20,14 @@ Command line::
 
 ``KEY`` ``paper`` stands for the paper-size key.  Notebooks are read and written as plain
 JSON (no nbformat import), with nbformat's layout (indent 1, sorted keys).
+
+Stamping also makes the rendering reproducible (:func:`normalise`): a rerun of the same
+source on the same results gives the same bytes, wherever the checkout lies.  Papermill's
+and Jupyter's timestamps and durations are removed, the cell ids (random in papermill's
+output) are derived from the cell's position and source, and every absolute path of the
+checkout (``paths.ROOT``), of Python's standard library and of the home folder is
+written relative (``paper/figures/x.pdf``, ``<stdlib>/warnings.py``, ``~/...``).
+``tests/test_rendered.py`` checks that the committed renderings hold no absolute path.
 """
 from __future__ import annotations
 
@@ -27,7 +35,9 @@ import argparse
 import hashlib
 import json
 import os
+import re
 import sys
+import sysconfig
 from pathlib import Path
 
 STAMP_KEY = "robusthunt"
@@ -36,6 +46,13 @@ MAX_BYTES = 2_000_000
 """Largest size of a committed rendered notebook (2 MB)."""
 NOT_PAPER = "none"
 """``config_key`` stamped on a rendering that is not the paper-size run (QUICK=1, NB_ARGS)."""
+
+
+#: papermill's notebook metadata that changes on every run (removed by :func:`normalise`)
+VOLATILE_NOTEBOOK_KEYS = ("start_time", "end_time", "duration")
+#: papermill's per-cell metadata that changes on every run; Jupyter's ``execution``
+#: (iopub timestamps) goes too
+VOLATILE_CELL_KEYS = ("start_time", "end_time", "duration")
 
 
 class RenderedError(ValueError):
@@ -74,17 +91,139 @@ def _papermill_quick(nb: dict) -> bool:
     return bool(params.get("quick", False))
 
 
-def stamp(ipynb_path: str | Path, source_py_path: str | Path, config_key: str, quick: bool | None = None) -> dict:
-    """Write ``metadata.robusthunt = {source_sha256, config_key, quick}`` into a notebook.
+def path_replacements(root: str | Path | None = None) -> list[tuple[str, str]]:
+    """(absolute prefix, relative replacement) pairs that :func:`normalise` applies, longest first.
 
-    ``quick`` defaults to the ``quick`` parameter papermill ran the notebook with
-    (``metadata.papermill.parameters``; False when not given).  ``config_key`` ``"paper"``
-    stands for the paper-size key.  Returns the stamp.
+    Parameters
+    ----------
+    root : str or Path, optional
+        The checkout (default ``paths.ROOT``): ``<root>/x`` becomes ``x``, ``<root>`` ``.``.
+
+    Returns
+    -------
+    list of (str, str)
+        Also Python's standard library (``<stdlib>``) and the home folder (``~``).
+    """
+    from . import paths
+    pairs = {str(Path(root if root is not None else paths.ROOT).resolve()): "."}
+    for extra, label in ((sysconfig.get_paths().get("stdlib"), "<stdlib>"), (os.path.expanduser("~"), "~")):
+        if extra and len(Path(extra).parts) > 2:     # never "/" or "/root"-like one-part prefixes
+            pairs.setdefault(str(Path(extra).resolve()), label)
+            pairs.setdefault(str(Path(extra)), label)
+    return sorted(pairs.items(), key=lambda kv: -len(kv[0]))
+
+
+def _relative(text: str, pairs: list[tuple[str, str]]) -> str:
+    for prefix, label in pairs:
+        if prefix in text:
+            # "<root>/x" -> "x", a bare "<root>" -> "."; "<prefix>/x" -> "<label>/x" for the others
+            pat = re.compile(re.escape(prefix) + r"(?:(/)|(?![\w.-]))")
+            text = pat.sub(lambda m, lab=label: ("" if lab == "." else lab + "/") if m.group(1) else lab, text)
+    return text
+
+
+def _scrub(obj, pairs: list[tuple[str, str]]):
+    """``obj`` (notebook JSON) with the absolute paths made relative; image data untouched."""
+    if isinstance(obj, str):
+        return _relative(obj, pairs)
+    if isinstance(obj, list):
+        return [_scrub(v, pairs) for v in obj]
+    if isinstance(obj, dict):
+        return {k: v if k.startswith("image/") else _scrub(v, pairs) for k, v in obj.items()}
+    return obj
+
+
+def cell_id(index: int, cell: dict) -> str:
+    """A stable cell id: sha256 of the cell's position, type and source, 12 hex digits.
+
+    Parameters
+    ----------
+    index : int
+        Position of the cell in the notebook (0-based).
+    cell : dict
+        The cell (its ``cell_type`` and ``source``).
+
+    Returns
+    -------
+    str
+        Unique within a notebook (the position is part of it), valid for nbformat >= 4.5.
+    """
+    source = cell.get("source", "")
+    source = "".join(source) if isinstance(source, list) else str(source)
+    return hashlib.sha256(f"{index}\n{cell.get('cell_type', '')}\n{source}".encode()).hexdigest()[:12]
+
+
+def normalise(nb: dict, output_path: str | Path | None = None, root: str | Path | None = None) -> dict:
+    """Make an executed notebook reproducible (in place; returns it).
+
+    Parameters
+    ----------
+    nb : dict
+        The notebook as JSON data.
+    output_path : str or Path, optional
+        Recorded as papermill's ``output_path`` (the rendering's final name; papermill
+        records the temporary file it wrote).
+    root : str or Path, optional
+        The checkout (default ``paths.ROOT``) whose absolute path is made relative.
+
+    Returns
+    -------
+    dict
+        ``nb`` without papermill's timestamps and durations (notebook and cells) and
+        Jupyter's ``execution`` cell metadata, with stable cell ids (:func:`cell_id`) and
+        no absolute path (:func:`path_replacements`).
+    """
+    meta = nb.setdefault("metadata", {})
+    pm = meta.get("papermill")
+    if isinstance(pm, dict):
+        for key in VOLATILE_NOTEBOOK_KEYS:
+            pm.pop(key, None)
+        if output_path is not None:
+            pm["output_path"] = str(output_path)
+    for i, cell in enumerate(nb.get("cells", [])):
+        cmeta = cell.setdefault("metadata", {})
+        cmeta.pop("execution", None)
+        if isinstance(cmeta.get("papermill"), dict):
+            for key in VOLATILE_CELL_KEYS:
+                cmeta["papermill"].pop(key, None)
+        cell["id"] = cell_id(i, cell)
+    if nb.get("nbformat", 4) == 4 and nb.get("nbformat_minor", 5) < 5:
+        nb["nbformat_minor"] = 5                     # cell ids need nbformat 4.5
+    scrubbed = _scrub(nb, path_replacements(root))
+    nb.clear()
+    nb.update(scrubbed)
+    return nb
+
+
+def stamp(ipynb_path: str | Path, source_py_path: str | Path, config_key: str, quick: bool | None = None,
+          output_path: str | Path | None = None) -> dict:
+    """Normalise a notebook (:func:`normalise`) and write ``metadata.robusthunt`` into it.
+
+    Parameters
+    ----------
+    ipynb_path : str or Path
+        The executed notebook, rewritten in place.
+    source_py_path : str or Path
+        Its jupytext source ``notebooks/NN_*.py`` (hashed).
+    config_key : str
+        Configuration key of the design search it used; ``"paper"`` stands for the
+        paper-size key.
+    quick : bool, optional
+        Default: the ``quick`` parameter papermill ran the notebook with
+        (``metadata.papermill.parameters``; False when not given).
+    output_path : str or Path, optional
+        The rendering's final name, recorded as papermill's ``output_path``.
+
+    Returns
+    -------
+    dict
+        The stamp ``{source_sha256, config_key, quick}``.
     """
     path = Path(ipynb_path)
     nb = _read(path)
     info = {"source_sha256": sha256_file(source_py_path), "config_key": _resolve_key(config_key),
             "quick": _papermill_quick(nb) if quick is None else bool(quick)}
+    normalise(nb, output_path)
     nb.setdefault("metadata", {})[STAMP_KEY] = info
     tmp = path.with_name(f".{path.name}.stamp-{os.getpid()}")
     tmp.write_text(json.dumps(nb, indent=1, sort_keys=True, ensure_ascii=False) + "\n", encoding="utf-8")
@@ -139,11 +278,13 @@ def main(argv: list[str] | None = None) -> int:
         if name == "stamp":
             p.add_argument("--quick", choices=("true", "false"), default=None,
                            help="default: the quick parameter papermill used")
+            p.add_argument("--output", default=None,
+                           help="the rendering's final name, recorded as papermill's output_path")
     args = parser.parse_args(argv)
     try:
         if args.command == "stamp":
             quick = None if args.quick is None else args.quick == "true"
-            info = stamp(args.notebook, args.source, args.key, quick)
+            info = stamp(args.notebook, args.source, args.key, quick, args.output)
             print(f"stamped {args.notebook}: key {info['config_key']}, quick {str(info['quick']).lower()}")
             return 0
         problems = check(args.notebook, args.source, args.key)

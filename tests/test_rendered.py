@@ -1,7 +1,10 @@
 """Rendered-notebook currency (robusthunt.rendered): stamp/check, and the committed renderings."""
 import json
+import re
+import shutil
 import subprocess
 import sys
+import uuid
 
 import pytest
 
@@ -120,3 +123,152 @@ def test_committed_renderings_are_small():
     assert notebooks, "no rendered notebook is committed under docs/notebooks/"
     big = [f"{nb.name}: {nb.stat().st_size / 1e6:.2f} MB" for nb in notebooks if nb.stat().st_size > rendered.MAX_BYTES]
     assert big == []
+
+
+# ------------------------------------------------------------------ reproducible renderings
+
+#: an absolute POSIX path of two or more parts (``/work/x``, ``/usr/lib/...``), not a URL
+#: (``https://...``), not an HTML closing tag (``</td>``) and not a unit (``kN/m``)
+ABSOLUTE = re.compile(r"(?<![\w:/.<>~-])/[A-Za-z_.][\w.+-]*/[\w.+-]+")
+
+
+def papermill_like(path, root):
+    """A notebook as papermill leaves it: timestamps, random ids, absolute paths of ``root``."""
+    stamp_t = "2026-12-16T15:00:00.000000"
+    nb = {"nbformat": 4, "nbformat_minor": 5,
+          "metadata": {"kernelspec": {"name": "python3", "display_name": "Python 3", "language": "python"},
+                       "papermill": {"start_time": stamp_t, "end_time": stamp_t, "duration": 1.5, "exception": None,
+                                     "input_path": "notebooks/01_x.ipynb",
+                                     "output_path": "docs/notebooks/.01_x.running.ipynb",
+                                     "parameters": {"output_dir": f"{root}/paper"}, "environment_variables": {},
+                                     "version": "2.7.0"}},
+          "cells": [
+              {"cell_type": "code", "id": uuid.uuid4().hex[:8], "execution_count": 1, "source": "x = 1",
+               "metadata": {"execution": {"iopub.execute_input": stamp_t, "shell.execute_reply": stamp_t},
+                            "papermill": {"start_time": stamp_t, "end_time": stamp_t, "duration": 0.1,
+                                          "status": "completed", "exception": False}},
+               "outputs": [
+                   {"output_type": "stream", "name": "stderr",
+                    "text": [f"{root}/robusthunt/paper/plots.py:52: UserWarning: layout\n",
+                             f"{root}-old/x.py is another checkout\n"]},
+                   {"output_type": "execute_result", "execution_count": 1, "metadata": {},
+                    "data": {"text/plain": [f"[PosixPath('{root}/paper/figures/a.pdf'), PosixPath('{root}')]"],
+                             "image/png": f"{root}/not/a/path/but/image/data"}}]},
+              {"cell_type": "markdown", "id": uuid.uuid4().hex[:8], "metadata": {}, "source": "# Title"}]}
+    path.write_text(json.dumps(nb, indent=1), encoding="utf-8")
+    return path
+
+
+def test_stamp_removes_timestamps_absolute_paths_and_random_ids(tmp_path):
+    root = "/srv/checkouts/robusthunt"
+    nb = json.loads(json.dumps(json.loads(papermill_like(tmp_path / "a.ipynb", root).read_text())))
+    rendered.normalise(nb, "docs/notebooks/01_x.ipynb", root=root)
+    pm = nb["metadata"]["papermill"]
+    assert not {"start_time", "end_time", "duration"} & set(pm)
+    assert pm["output_path"] == "docs/notebooks/01_x.ipynb" and pm["input_path"] == "notebooks/01_x.ipynb"
+    assert pm["parameters"] == {"output_dir": "paper"}
+    code = nb["cells"][0]
+    assert code["metadata"] == {"papermill": {"status": "completed", "exception": False}}
+    assert code["outputs"][0]["text"] == ["robusthunt/paper/plots.py:52: UserWarning: layout\n",
+                                          f"{root}-old/x.py is another checkout\n"]   # another folder: kept
+    assert code["outputs"][1]["data"]["text/plain"] == ["[PosixPath('paper/figures/a.pdf'), PosixPath('.')]"]
+    assert code["outputs"][1]["data"]["image/png"] == f"{root}/not/a/path/but/image/data"  # image data untouched
+    nbformat = pytest.importorskip("nbformat")
+    nbformat.validate(nbformat.from_dict(nb))          # still a valid notebook (ids included)
+
+
+def test_stamp_gives_the_same_bytes_for_two_runs(tmp_path, pair):
+    """Two papermill runs (different random ids, other timestamps) stamp to identical files."""
+    _, src = pair
+    a = papermill_like(tmp_path / "a.ipynb", "/srv/a")
+    b = papermill_like(tmp_path / "b.ipynb", "/srv/a")
+    b.write_text(b.read_text().replace("15:00:00", "16:30:07"), encoding="utf-8")
+    assert a.read_bytes() != b.read_bytes()
+    for p in (a, b):
+        rendered.stamp(p, src, "abc", output_path="docs/notebooks/01_x.ipynb")
+    assert a.read_bytes() == b.read_bytes()
+    ids = [c["id"] for c in json.loads(a.read_text())["cells"]]
+    assert len(set(ids)) == len(ids) and all(re.fullmatch(r"[A-Za-z0-9_-]{1,64}", i) for i in ids)
+
+
+def _texts(nb: dict):
+    """Every text of a notebook but the image data: metadata, sources, outputs."""
+    yield json.dumps(nb.get("metadata", {}))
+    for cell in nb["cells"]:
+        yield "".join(cell["source"]) if isinstance(cell["source"], list) else cell["source"]
+        yield json.dumps(cell.get("metadata", {}))
+        for out in cell.get("outputs", []):
+            data = {k: v for k, v in out.get("data", {}).items() if not k.startswith("image/")}
+            yield json.dumps({**{k: v for k, v in out.items() if k != "data"}, "data": data}, ensure_ascii=False)
+
+
+def test_absolute_path_pattern_finds_paths():
+    found = [ABSOLUTE.search(t) for t in ("/work/main/paper", "'/usr/lib/python3.11/x.py:3'", " /tmp/abc/d")]
+    assert all(found)
+    assert not any(ABSOLUTE.search(t) for t in ("https://doi.org/10.1/x", "</td></tr>", "kN/m and N s/m",
+                                                 "paper/figures/a.pdf", "<stdlib>/warnings.py"))
+
+
+def test_committed_renderings_hold_no_absolute_path():
+    """The committed notebooks name no folder of the machine that rendered them."""
+    notebooks = committed_renderings()
+    assert notebooks, "no rendered notebook is committed under docs/notebooks/"
+    bad = []
+    for nb_path in notebooks:
+        nb = json.loads(nb_path.read_text(encoding="utf-8"))
+        for text in _texts(nb):
+            if str(paths.ROOT) in text:
+                bad.append(f"{nb_path.name}: the checkout's path {paths.ROOT}")
+            bad += [f"{nb_path.name}: {m.group(0)!r}" for m in ABSOLUTE.finditer(text)]
+    assert bad == []
+
+
+def test_committed_renderings_hold_no_timestamps_and_stable_ids():
+    for nb_path in committed_renderings():
+        nb = json.loads(nb_path.read_text(encoding="utf-8"))
+        pm = nb["metadata"].get("papermill", {})
+        assert not {"start_time", "end_time", "duration"} & set(pm), nb_path.name
+        for i, cell in enumerate(nb["cells"]):
+            assert "execution" not in cell["metadata"], (nb_path.name, i)
+            assert not {"start_time", "end_time", "duration"} & set(cell["metadata"].get("papermill", {}))
+            assert cell["id"] == rendered.cell_id(i, cell), (nb_path.name, i)
+
+
+# ------------------------------------------------------------------ where a run writes
+
+def dry_run(*args: str) -> str:
+    """The commands `make -n -B paper ARGS` would run (nothing is executed)."""
+    make = shutil.which("make")
+    if make is None:
+        pytest.skip("GNU make not found")
+    r = subprocess.run([make, "-n", "-B", "--no-print-directory", "paper", *args], cwd=paths.ROOT,
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    return r.stdout
+
+
+#: a path into the committed artefacts' folders as a command names it (not "build/paper-x",
+#: not ".../robusthunt/paper/...": the character before must not be part of a path)
+COMMITTED = re.compile(r"(?<![\w/.-])(?:docs/notebooks|paper)/[\w./{},-]*")
+
+
+def test_paper_size_run_writes_the_committed_artefacts():
+    """The check below can fail: the paper-size dry run names the committed files."""
+    out = dry_run()
+    named = set(COMMITTED.findall(out))
+    assert "docs/notebooks/.00_identification.running.ipynb" in named
+    assert "-p output_dir paper " in out and "cd paper &&" in out
+    assert {f"docs/notebooks/{n}.ipynb" for n in ("00_identification", "05_beyond_the_paper")} <= named
+
+
+@pytest.mark.parametrize("args, folder", [(("QUICK=1",), "build/paper-quick"),
+                                          (("NB_ARGS=-p seed 7",), "build/paper-args"),
+                                          (("QUICK=1", "NB_ARGS=-p seed 7"), "build/paper-args")])
+def test_quick_and_nb_args_runs_never_touch_the_committed_artefacts(args, folder):
+    out = dry_run(*args)
+    named = set(COMMITTED.findall(out))
+    assert named <= {"paper/main.tex"}, named        # read (copied), never written
+    assert f"-p output_dir {folder} " in out and f"cd {folder} &&" in out
+    assert f"{folder}/notebooks/.03_matching_rules.running.ipynb" in out
+    assert f"cp paper/main.tex {folder}/main.tex" in out
+    assert ("build/paper-quick" in out) == (folder == "build/paper-quick")
