@@ -187,6 +187,20 @@ side = pd.DataFrame({params["model_name"]: [r.verdict for r in rules], other: [r
                     index=[r.key for r in rules])
 side
 
+# %% [markdown]
+# ## The scorecard
+# Every table, figure, count, rule and statement of the paper: our artefact, its verdict and the role of
+# its evidence (`robusthunt.paper.scorecard`; Section 3 recomputed from the stored search, else "not recorded").
+
+# %%
+from robusthunt.paper import scorecard
+
+_search = scorecard.stored_search(parameters.effective_n_sets({**params, "quick_n_sets": parameters.QUICK_N_SETS}),
+                                  parameters.DEFAULT_SEED, thresholds)
+card = scorecard.build(frame, ours, rules, *(scorecard.search_verdicts(_search) if _search is not None else (None, None)))
+scorecard.write(out.root, card)
+display(Markdown(scorecard.markdown(card)))
+
 # %%
 vc_rules = verdicts.verdict_counts(r.verdict for r in rules)
 vc_values = verdicts.verdict_counts(frame["verdict"])

@@ -1,0 +1,308 @@
+"""The scorecard: every table, figure, count, rule and statement of the paper, ours beside it.
+
+One row per item of the paper that the reproduction knows of, built from the registries
+(nothing is typed here):
+
+* the paper's tables and figures: the outputs registry (:mod:`robusthunt.paper.outputs`;
+  ``tableN`` is the paper's Table N, ``figNN_*`` its Fig. NN; a number without a file of
+  ours is listed as *not drawn*);
+* Table 3 (the 24 values, :func:`robusthunt.table3.compare`), the typical sets' own
+  conditions and the three counts (:func:`robusthunt.paper.verdicts.count_verdict`,
+  ``data/paper_counts.csv``);
+* every matching rule and statement of the rule registry (:data:`robusthunt.paper.rules.REGISTRY`),
+  with the verdict of its check.
+
+The *role* of each row is the role its facts have in ``data/evidence.toml``: ``fit`` (the
+identification may have used it), ``holdout`` (it only judges the result) or ``none`` (no
+fact: an input such as Table 1, or a figure no rule refers to).  A figure's verdict
+combines those of the rules and counts that cite it.
+
+:func:`build` gives a DataFrame, :func:`latex_tex` the manuscript's table
+(``tables/scorecard.tex``), :func:`markdown` the README's; :func:`write` writes both.
+"""
+from __future__ import annotations
+
+import re
+from pathlib import Path
+from typing import Mapping, Sequence
+
+import pandas as pd
+
+from .. import discrete, doe, evidence, paths, shipped
+from ..designspace import load_design_space
+from ..thresholds import Thresholds, load_conditions
+from . import outputs, rules, verdicts
+from .latex import latex_table, tex_escape
+
+NOT_DRAWN = "not drawn"
+"""Verdict of a paper figure or table we have no file for."""
+NO_VERDICT = "drawn, no verdict"
+"""Verdict of a figure of ours no rule or count refers to."""
+INPUT = "input, used as given"
+"""Verdict of a table the reproduction takes from the paper (Tables 1 and 2)."""
+NOT_RECORDED = "not recorded"
+"""Verdict of a rule whose evidence this run did not have (e.g. no stored search)."""
+NOT_APPLICABLE = "does not apply"
+"""Verdict of a rule whose check found nothing to judge in this data."""
+ROLE_NONE = "none"
+
+#: report rules that state the same as a kind of fact of ``data/evidence.toml`` (its
+#: comment: "The report's rule 'setsPass' ... is the same statement as the facts passes.s1-s6")
+SAME_AS_FACTS = {"setsPass": "passes_table1"}
+
+COLUMNS = ("item", "kind", "where", "claim", "artefact", "ours", "verdict", "role", "evidence")
+SCORECARD = "scorecard"
+"""Name of the table (``tables/scorecard.tex``) and of the Markdown (``generated/scorecard.md``)."""
+
+
+def combine(found: Sequence[str]) -> str:
+    """One verdict of several: all reproduced → reproduced, all not → not, else partly.
+
+    Parameters
+    ----------
+    found : sequence of str
+        Verdicts (:data:`robusthunt.paper.verdicts.REPRODUCED`, ``PARTLY``, ``NOT``);
+        others (e.g. :data:`NOT_RECORDED`) are ignored.
+
+    Returns
+    -------
+    str
+        The combined verdict, :data:`NOT_RECORDED` when no verdict is left.
+    """
+    v = [x for x in found if x in (verdicts.REPRODUCED, verdicts.PARTLY, verdicts.NOT)]
+    if not v:
+        return NOT_RECORDED
+    if all(x == verdicts.REPRODUCED for x in v):
+        return verdicts.REPRODUCED
+    return verdicts.NOT if all(x == verdicts.NOT for x in v) else verdicts.PARTLY
+
+
+def _roles(keys: Sequence[str], facts: pd.DataFrame) -> str:
+    found = sorted(set(facts.set_index("key").loc[list(keys), "role"])) if len(keys) else []
+    return "+".join(found) if found else ROLE_NONE
+
+
+def _our_files() -> tuple[dict[int, str], dict[int, str]]:
+    """The paper's figure and table numbers → our file (from the outputs registry)."""
+    figs = {int(m.group(1)): f"figures/{f}.pdf" for f in outputs.FIGURES if (m := re.match(r"fig(\d+)_", f))}
+    tabs = {int(m.group(1)): f"tables/{t}.tex" for t in outputs.TABLES if (m := re.fullmatch(r"table(\d+)", t))}
+    return figs, tabs
+
+
+def _cited_figures(where: str) -> list[int]:
+    """Figure numbers a 'where' text cites: "Fig. 7(a)", "3.1, Fig. 4", "Figs. 7a, 8a"."""
+    return [int(n) for part in re.findall(r"Figs?\.\s*([\d\s,()a-z]+)", where) for n in re.findall(r"\d+", part)]
+
+
+def stored_search(n_sets: int, seed: int, thresholds: Thresholds | None = None,
+                  results_dir: str | Path | None = None) -> pd.DataFrame | None:
+    """The results of a design search if it is stored (cache or shipped), else None; never computes.
+
+    Parameters
+    ----------
+    n_sets, seed : int
+        The designs drawn (Section 2.3).
+    thresholds : Thresholds, optional
+        Table 1 ranges (default ``data/thresholds.csv``).
+    results_dir : path, optional
+        The search cache (default ``data/results``).
+
+    Returns
+    -------
+    DataFrame or None
+        One row per design (:func:`robusthunt.doe.load_results`).
+    """
+    key = doe.make_setup(n_sets=n_sets, seed=seed, thresholds=thresholds).key()
+    path = Path(results_dir if results_dir is not None else paths.RESULTS) / f"doe-{key}.parquet"
+    path = path if path.exists() else shipped.lookup(key)
+    return None if path is None else doe.load_results(path)[0]
+
+
+def search_verdicts(results: pd.DataFrame, conditions=None) -> tuple[list, list[dict]]:
+    """The Section 3 rule checks and the three counts from a search's results, as notebook 03 makes them.
+
+    Parameters
+    ----------
+    results : DataFrame
+        All designs of a search (column ``passed``, the indices, the parameters).
+    conditions : list of SingleIndexCondition, optional
+        Section 3.2 conditions (default ``data/single_index_conditions.csv``).
+
+    Returns
+    -------
+    (list of RuleCheck, list of dict)
+        The checks (:func:`robusthunt.paper.rules.rule_checks_search`) and one count row
+        per condition (keys name, condition, published, ours, n_sets, scaled, ratio, verdict).
+    """
+    conditions = conditions if conditions is not None else load_conditions()
+    passed = results[results["passed"].astype(bool)].reset_index(drop=True)
+    paper = discrete.load_paper_counts().set_index("condition")
+    counts = []
+    for c in conditions:
+        ours = int(c.passes(passed[c.index].to_numpy(float)).sum())
+        pub = int(paper.loc[c.number, "paper_count"])
+        scaled, ratio, verdict = verdicts.count_verdict(ours, len(results), pub)
+        counts.append({"name": c.name, "condition": c.number, "published": pub, "ours": ours,
+                       "n_sets": len(results), "scaled": scaled, "ratio": ratio, "verdict": verdict})
+    return rules.rule_checks_search(passed, conditions, load_design_space()), counts
+
+
+def _row(item, kind, where, claim, artefact, ours, verdict, keys=(), facts=None) -> dict:
+    return {"item": item, "kind": kind, "where": where, "claim": claim, "artefact": artefact, "ours": ours,
+            "verdict": verdict, "role": _roles(keys, facts), "evidence": tuple(keys)}
+
+
+def build(table3_frame: pd.DataFrame, ours: pd.DataFrame, sets_checks: Sequence | None,
+          search_checks: Sequence | None = None, count_rows: Sequence[Mapping] | None = None,
+          facts: pd.DataFrame | None = None) -> pd.DataFrame:
+    """The scorecard (one row per item of the paper; columns :data:`COLUMNS`).
+
+    Parameters
+    ----------
+    table3_frame : DataFrame
+        :func:`robusthunt.table3.compare` of our Table 3 with the published one.
+    ours : DataFrame
+        Our four indices of s1-s6 (index: set), for the sets' own conditions.
+    sets_checks, search_checks : sequence of RuleCheck or None
+        The rule checks of Sections 4-5 (:func:`~robusthunt.paper.rules.rule_checks_sets`)
+        and of Section 3 (:func:`search_verdicts`); None: not available to this run
+        (the rows say :data:`NOT_RECORDED`).
+    count_rows : sequence of dict, optional
+        The three counts (:func:`search_verdicts`; keys condition, published, ours, n_sets,
+        ratio, verdict).
+    facts : DataFrame, optional
+        The evidence catalogue (default :func:`robusthunt.evidence.load_evidence`).
+
+    Returns
+    -------
+    DataFrame
+        Columns item, kind (table / figure / count / rule / statement), where (in the
+        paper), claim (the paper's, LaTeX text), artefact (our file, relative to the output
+        folder), ours (our value in words), verdict, role (fit / holdout / none) and
+        evidence (the keys of its facts in ``data/evidence.toml``).
+    """
+    facts = facts if facts is not None else evidence.load_evidence()
+    by_kind = {k: list(g["key"]) for k, g in facts.groupby("kind", sort=False)}
+    figs, tabs = _our_files()
+    rows: list[dict] = []
+    # --- the paper's tables
+    t3_keys = by_kind.get("table3", [])
+    n_rep = int((table3_frame["verdict"] == verdicts.REPRODUCED).sum())
+    for n in range(1, max(tabs) + 1):
+        art = tabs.get(n, "")
+        if n == 3:
+            rows.append(_row("Table 3", "table", "Section 4, Table 3", "the four indices of the typical sets s1--s6",
+                             f"{art}, tables/repro_table3.tex", f"{n_rep} of {len(table3_frame)} values within tolerance",
+                             combine(table3_frame["verdict"]), t3_keys, facts))
+        else:
+            rows.append(_row(f"Table {n}", "table", f"Table {n}", "", art, "", INPUT if art else NOT_DRAWN, (), facts))
+    # --- the typical sets' own conditions (Sections 3.3-3.5)
+    conds = {c.number: c for c in load_conditions()}
+    cfacts = facts[facts["kind"] == "condition"]
+    met = [verdicts.REPRODUCED if conds[int(f["condition"])].passes([ours.loc[f["set"], conds[int(f["condition"])].index]])[0]
+           else verdicts.NOT for _, f in cfacts.iterrows()]
+    rows.append(_row("Sets' conditions", "statement", "Sections 3.3--3.5", "each typical set meets the condition it was "
+                     "picked for", "tables/table3.tex", f"{met.count(verdicts.REPRODUCED)} of {len(met)} sets",
+                     combine(met), list(cfacts["key"]), facts))
+    # --- the counts
+    counts = {int(r["condition"]): r for r in (count_rows or [])}
+    published = discrete.load_paper_counts().set_index("condition")["paper_count"]
+    n_paper = verdicts.criteria()["counts"]["published_n_sets"]
+    for _, f in facts[facts["kind"] == "count"].iterrows():
+        r = counts.get(int(f["condition"]))
+        fig = figs.get((_cited_figures(f["where"]) or [0])[0], "")
+        rows.append(_row(f"Count, condition {int(f['condition'])}", "count", f["where"],
+                         f"{int(published[int(f['condition'])]):,} of {n_paper:,} designs",
+                         ", ".join(x for x in ("tables/repro_counts.tex", fig) if x),
+                         f"{r['ours']} of {r['n_sets']} (ratio {r['ratio']:.2f})" if r else "",
+                         r["verdict"] if r else NOT_RECORDED, [f["key"]], facts))
+    # --- the rules and statements
+    checks = {c.key: c for group in (search_checks, sets_checks) if group for c in group}
+    given = {"search": search_checks is not None, "sets": sets_checks is not None}
+    for key, rule in rules.REGISTRY.items():
+        c = checks.get(key)
+        verdict = c.verdict if c else NOT_APPLICABLE if given.get(rule.group) else NOT_RECORDED
+        claim = c.statement if c else rule.statement if isinstance(rule.statement, str) else rule.criterion
+        if key in SAME_AS_FACTS:
+            keys = by_kind.get(SAME_AS_FACTS[key], [])
+        else:
+            keys = list(facts.loc[facts["rule"] == key, "key"]) if "rule" in facts else []
+        table = f"tables/repro_rules_{rule.group}.tex"
+        art = ", ".join([table, *(figs[n] for n in _cited_figures(rule.where) if n in figs)])
+        kind = "rule" if rule.group == "search" else "statement"
+        where = rule.where if rule.where.startswith("Section") else f"Section {rule.where}"
+        rows.append(_row(key, kind, where, claim, art, c.evidence if c else "", verdict, keys, facts))
+    # --- the paper's figures: verdict and role of what cites them
+    for n in range(1, max(figs) + 1):
+        citing = [r for r in rows if r["kind"] != "table" and n in _cited_figures(r["where"])]
+        keys = [k for r in citing for k in r["evidence"]]
+        verdict = combine([r["verdict"] for r in citing]) if citing else NO_VERDICT
+        rows.append(_row(f"Fig. {n}", "figure", f"Fig. {n}", "", figs.get(n, ""),
+                         f"{len(citing)} rules and counts cite it" if citing else "",
+                         verdict if n in figs else NOT_DRAWN, keys, facts))
+    order = {"table": 0, "figure": 1, "count": 2, "statement": 4, "rule": 3}
+    df = pd.DataFrame(rows, columns=list(COLUMNS))
+    return df.sort_values("kind", key=lambda s: s.map(order), kind="stable").reset_index(drop=True)
+
+
+def _verdict_cell(v: str) -> str:
+    return verdicts.verdict_tex(v) if v in (verdicts.REPRODUCED, verdicts.PARTLY, verdicts.NOT) else tex_escape(v)
+
+
+def latex_tex(card: pd.DataFrame) -> str:
+    """The scorecard as a LaTeX longtable (``\\input{tables/scorecard.tex}``).
+
+    Parameters
+    ----------
+    card : DataFrame
+        :func:`build`.
+
+    Returns
+    -------
+    str
+        Columns: the paper's item (where, and the claim for rules and statements), our
+        artefact, verdict, evidence role.
+    """
+    body, mids = [], []
+    for i, r in card.iterrows():
+        item = tex_escape(r["item"]) if r["kind"] in ("table", "figure", "count") else rf"{r['where']}: {r['claim']}"
+        if r["kind"] in ("table", "count") and r["claim"]:
+            item += rf" ({r['claim']})"
+        art = r["artefact"].replace("_", r"\_").replace(", ", r", \allowbreak ") or "---"
+        body.append([item, rf"\texttt{{\footnotesize {art}}}", _verdict_cell(r["verdict"]), r["role"]])
+        if i + 1 < len(card) and card["kind"].iloc[i + 1] != r["kind"]:
+            mids.append(i)
+    n = verdicts.verdict_counts(card["verdict"])
+    caption = (rf"Scorecard: every table, figure, count, rule and statement of the paper, our artefact (under "
+               rf"\texttt{{paper/}}), its verdict and the role of its evidence (fit: the identification may have "
+               rf"used it; holdout: it only judges the result). {n[verdicts.REPRODUCED]} reproduced, "
+               rf"{n[verdicts.PARTLY]} partly, {n[verdicts.NOT]} not reproduced.")
+    return latex_table(["The paper", "Ours", "Verdict", "Role"], body,
+                       r"p{0.47\linewidth} p{0.27\linewidth} l l", caption=caption, label="tab:scorecard",
+                       long=True, size=r"\footnotesize", midrules_after=mids)
+
+
+def markdown(card: pd.DataFrame) -> str:
+    """The scorecard as a Markdown table (for the README): item, where, ours, verdict, role."""
+    def text(s: str) -> str:
+        for a, b in ((r"\,\%", " %"), (r"\%", "%"), (r"\,", " "), ("--", "–"), ("|", r"\|")):
+            s = s.replace(a, b)
+        return s
+    lines = ["| the paper | ours | verdict | role |", "|---|---|---|---|"]
+    for _, r in card.iterrows():
+        item = r["item"] if r["kind"] in ("table", "figure", "count") else f"{r['where']}: {text(r['claim'])}"
+        art = ", ".join(f"`{a}`" for a in r["artefact"].split(", ") if a) or "—"
+        lines.append(f"| {item} | {art} | **{r['verdict']}** | {r['role']} |")
+    return "\n".join(lines) + "\n"
+
+
+def write(folder: str | Path, card: pd.DataFrame) -> list[Path]:
+    """Write ``<folder>/tables/scorecard.tex`` and ``<folder>/generated/scorecard.md``; returns the paths."""
+    folder = Path(folder)
+    out = []
+    for sub, name, text in (("tables", f"{SCORECARD}.tex", latex_tex(card)), ("generated", f"{SCORECARD}.md",
+                                                                               markdown(card))):
+        (folder / sub).mkdir(parents=True, exist_ok=True)
+        (folder / sub / name).write_text(text, encoding="utf-8")
+        out.append(folder / sub / name)
+    return out
