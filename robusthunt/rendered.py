@@ -15,7 +15,7 @@ and package version), so a rendering older than its source or model is caught by
 
 Command line::
 
-    python -m robusthunt.rendered stamp NB.ipynb SOURCE.py KEY [--quick true|false]
+    python -m robusthunt.rendered stamp NB.ipynb SOURCE.py KEY [--quick true|false] [--output FINAL.ipynb]
     python -m robusthunt.rendered check NB.ipynb SOURCE.py KEY      # exit 1 on problems
 
 ``KEY`` ``paper`` stands for the paper-size key.  Notebooks are read and written as plain
