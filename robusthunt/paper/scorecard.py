@@ -272,11 +272,13 @@ def latex_tex(card: pd.DataFrame) -> str:
         body.append([item, rf"\texttt{{\footnotesize {art}}}", _verdict_cell(r["verdict"]), r["role"]])
         if i + 1 < len(card) and card["kind"].iloc[i + 1] != r["kind"]:
             mids.append(i)
-    n = verdicts.verdict_counts(card["verdict"])
+    items = card[card["kind"] != "figure"]
+    n = verdicts.verdict_counts(items["verdict"])
     caption = (rf"Scorecard: every table, figure, count, rule and statement of the paper, our artefact (under "
                rf"\texttt{{paper/}}), its verdict and the role of its evidence (fit: the identification may have "
-               rf"used it; holdout: it only judges the result). {n[verdicts.REPRODUCED]} reproduced, "
-               rf"{n[verdicts.PARTLY]} partly, {n[verdicts.NOT]} not reproduced.")
+               rf"used it; holdout: it only judges the result). A figure's verdict combines those of the rules and "
+               rf"counts that cite it. Of the {len(items)} tables, counts, rules and statements, "
+               rf"{n[verdicts.REPRODUCED]} are reproduced, {n[verdicts.PARTLY]} partly, {n[verdicts.NOT]} not.")
     return latex_table(["The paper", "Ours", "Verdict", "Role"], body,
                        r"p{0.47\linewidth} p{0.27\linewidth} l l", caption=caption, label="tab:scorecard",
                        long=True, size=r"\footnotesize", midrules_after=mids)
