@@ -129,6 +129,7 @@ TEX_REQUIRED ?= 1
 paper: $(VENV)/.installed tex $(PAPER_DIR)/main.pdf $(NB_HTML)
 	@echo "paper: wrote $(PAPER_DIR)/main.pdf; figures, tables, macros in $(PAPER_DIR)/{figures,tables,generated}/; rendered notebooks in $(RENDERED)/"
 	@$(if $(ALT_RUN),echo "paper: a QUICK=1 / NB_ARGS run: the committed renderings and PDF were not touched")
+	@$(if $(ALT_RUN),,$(VENV)/bin/python -m robusthunt.readme >/dev/null && echo "paper: README.md's scorecard and times regenerated")
 
 notebooks: $(NB_SRC)
 

@@ -1,22 +1,17 @@
 """Measured wall times (``data/measurements.toml``) and the README's table made from them.
 
-The README quotes no time by hand: its table between the markers ``<!-- timings:start -->``
-and ``<!-- timings:end -->`` is :func:`markdown_table` of the newest measurement of each
-command, written by ``python -m robusthunt.measurements readme``.
+The README quotes no time by hand: its block ``timings`` (:mod:`robusthunt.readme`) is
+:func:`markdown_table` of the newest measurement of each command.
 """
 from __future__ import annotations
 
-import re
-import sys
 import tomllib
 from pathlib import Path
 
 from . import paths
-from .atomic import write_text_atomic
 from .errors import RobusthuntError
 
 FILE = paths.DATA / "measurements.toml"
-START, END = "<!-- timings:start -->", "<!-- timings:end -->"
 
 
 class MeasurementsError(RobusthuntError):
@@ -60,28 +55,3 @@ def markdown_table(rows: list[dict] | None = None) -> str:
     lines = ["| command | what ran | wall time | measured |", "|---|---|---:|---|"]
     lines += [f"| `{r['what']}` | {r.get('note', '')} | {duration(r['seconds'])} | {r['date']} |" for r in rows]
     return "\n".join(lines)
-
-
-def readme_block(text: str) -> str:
-    """The text between the timing markers of a README."""
-    m = re.search(re.escape(START) + r"\n(.*?)\n?" + re.escape(END), text, re.S)
-    if m is None:
-        raise MeasurementsError(f"README: markers {START} / {END} not found")
-    return m.group(1).strip()
-
-
-def update_readme(path: str | Path | None = None) -> Path:
-    """Write the current table between the README's timing markers."""
-    path = Path(path) if path is not None else paths.ROOT / "README.md"
-    text = path.read_text(encoding="utf-8")
-    readme_block(text)
-    new = re.sub(re.escape(START) + r".*?" + re.escape(END), lambda _: f"{START}\n{markdown_table()}\n{END}", text,
-                 flags=re.S)
-    return write_text_atomic(path, new)
-
-
-if __name__ == "__main__":
-    if sys.argv[1:] != ["readme"]:
-        print("usage: python -m robusthunt.measurements readme", file=sys.stderr)
-        raise SystemExit(2)
-    print(update_readme())

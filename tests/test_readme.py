@@ -7,7 +7,7 @@ import subprocess
 
 import pytest
 
-from robusthunt import measurements, paths
+from robusthunt import measurements, paths, readme
 
 README = (paths.ROOT / "README.md").read_text(encoding="utf-8")
 
@@ -17,7 +17,20 @@ def test_readme_is_short():
 
 
 def test_readme_times_are_the_newest_measurements():
-    assert measurements.readme_block(README) == measurements.markdown_table()
+    assert readme.block(README, "timings") == measurements.markdown_table()
+
+
+def test_readme_scorecard_has_a_row_per_item():
+    """The README's scorecard block has one row per item the registries know (as the PDF's)."""
+    from robusthunt import table3
+    from robusthunt.paper import rules, scorecard
+    pub = table3.load_published()
+    ours = pub.set_index("set")[list(table3.INDEX_NAMES)]
+    card = scorecard.build(table3.compare(ours, pub), ours, None, None, None)
+    rows = [l for l in readme.block(README, "scorecard").splitlines() if l.startswith("| ") and "---" not in l][1:]
+    assert len(rows) == len(card)
+    for key, rule in rules.REGISTRY.items():
+        assert any(rule.where in r for r in rows), key
 
 
 def test_newest_measurement_wins(tmp_path):
