@@ -38,7 +38,7 @@
 import numpy as np
 import pandas as pd
 
-from robusthunt import identify, names, paths
+from robusthunt import identify, names, paths, population
 from robusthunt.names import INDEX_NAMES
 from robusthunt.paper import latex, outputs, plots, plots_identify
 from robusthunt.paper import params as parameters
@@ -184,6 +184,40 @@ held.round(1)
 folds = pd.DataFrame([{"left out": f["left_out"], **{k: f["choice"][k] for k in result["chosen"]}} for f in result["folds"]])
 folds
 
+# %% [markdown]
+# ## The physical model: a hunting rule fixed before the fit
+# The rules above pick the hunting mode by the wheelsets' kinetic-energy share alone.  The
+# *physical* model (`data/physical/`) fixes its rule before any fit: the wheelsets take part
+# (share at least 0.02) **and** the frames carry at most 0.8 of the mode's kinetic energy,
+# so a frame roll mode is never called hunting; its sampling conventions are read from the
+# text (26 conicities, ddof 1); its vehicle values are identified again under these
+# constraints (`data/physical/model_candidates.toml`).  Each rule is judged on 2,000 random
+# designs of the Table 2 box at every condition the indices use (`data/population.toml`):
+# frame modes reported as hunting, and the share of picks that change when a threshold of
+# the rule moves by 10 %.
+
+# %%
+pop = {m: population.model_report(m) for m in ("handbook", "identified", "physical")}
+pop_table = pd.DataFrame({m: {"evaluations": r["n_evaluations"], "frame modes reported as hunting": r["frame_picks"],
+                              "largest frame share of a reported mode": round(r["max_frame_share"], 3),
+                              "picks changed by the worst 10 % move [%]": round(100 * r["max_changed"], 3),
+                              "designs with a changed pick, worst move [%]": round(100 * max(r["changed_designs"].values()), 2),
+                              "passes": r["passes"]} for m, r in pop.items()})
+pop_table
+
+# %%
+phys = identify.load_result(paths.PHYSICAL / "identification.json")
+phys_table = (pd.DataFrame(phys["acceptance"]).T[["in_sample", "left_out", "unfitted", "ratio", "predictive"]]
+              .rename(columns={"in_sample": "MAE in sample", "left_out": "MAE left out",
+                               "unfitted": "MAE unfitted", "ratio": "left out / in sample"}))
+phys_table
+
+# %%
+three = pd.DataFrame({"handbook": result["prior_mae"], "identified": result["mae"],
+                      "identified, left out": result["cv_mae"], "physical": phys["mae"],
+                      "physical, left out": phys["cv_mae"], "accepted MAE": acc["table3_mae_max"]}).loc[list(INDEX_NAMES)]
+three.round(4)
+
 # %%
 cv_not = [n for n in INDEX_NAMES if result["cv_ratio"][n] > acc["cv_ratio_max"]]
 numbers = {
@@ -211,6 +245,18 @@ numbers = {
     "identSetsFailing": ", ".join(f"$s_{s[1:]}$" for s, ok in zip(sets, result["verdicts"]["passes_table1"]) if not ok) or "none",
     "identSetsConditionFailing": ", ".join(f"$s_{s[1:]}$" for s, ok in zip(sets, result["verdicts"]["meets_condition"])
                                          if not ok) or "none",
+    "physFramePicks": latex.fmt(pop["physical"]["frame_picks"]),
+    "physFramePicksIdentified": latex.fmt(pop["identified"]["frame_picks"]),
+    "physFramePicksHandbook": latex.fmt(pop["handbook"]["frame_picks"]),
+    "physEvaluations": latex.fmt(pop["physical"]["n_evaluations"]),
+    "physMaxChanged": latex.fmt(100 * pop["physical"]["max_changed"], 2),
+    "physSetsPassing": latex.fmt(sum(phys["verdicts"]["passes_table1"])),
+    "physSetsCondition": latex.fmt(sum(phys["verdicts"]["meets_condition"])),
+    "physConverged": "converged" if phys["refine_converged"] else "did not converge",
+    "physNotPredictive": ", ".join(names.INDEX_TEX[n] for n in INDEX_NAMES if not phys["acceptance"][n]["predictive"])
+                         or "none",
+    **{latex.macro_key("physMae", n): latex.fmt(phys["mae"][n], 3) for n in INDEX_NAMES},
+    **{latex.macro_key("physCvMae", n): latex.fmt(phys["cv_mae"][n], 3) for n in INDEX_NAMES},
     **{latex.macro_key("identMae", n): latex.fmt(result["mae"][n], 3) for n in INDEX_NAMES},
     **{latex.macro_key("identCvMae", n): latex.fmt(result["cv_mae"][n], 3) for n in INDEX_NAMES},
     **{latex.macro_key("identPriorMae", n): latex.fmt(result["prior_mae"][n], 3) for n in INDEX_NAMES},
@@ -222,4 +268,4 @@ numbers = {
 }
 latex.update_numbers(out.generated, "00", numbers)
 out.check(outputs.files("00_identification"))
-numbers
+print(f"{len(numbers)} macros written to {out.generated.relative_to(paths.ROOT) if out.generated.is_absolute() else out.generated}/numbers.tex (section 00)")

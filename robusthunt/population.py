@@ -216,6 +216,19 @@ def cached_check(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, p
     return rep
 
 
+def report_path(model: str) -> Path:
+    """Where the population report of a named model is cached (beside its rule file)."""
+    return paths.model_files(model)[1].parent / ("population_report.json" if model != "identified"
+                                                 else "population_report_identified.json")
+
+
+def model_report(model: str, force: bool = False) -> dict:
+    """The cached population check of a named model (:func:`cached_check`)."""
+    from .models import load_model
+    m = load_model(model)
+    return cached_check(m.vehicle, m.rule, m.settings, report_path(model), force=force)
+
+
 def write_designs(path: str | Path | None = None, n: int = 2000, seed: int = 777) -> Path:
     """Draw the population's designs (uniform over Table 2, ``robusthunt.doe.sample``) and write them."""
     from .designspace import load_design_space
@@ -231,19 +244,13 @@ def write_designs(path: str | Path | None = None, n: int = 2000, seed: int = 777
 
 def main(argv: list[str] | None = None) -> int:
     """``python -m robusthunt.population designs|check [MODEL]``."""
-    from .models import load_model
     argv = list(sys.argv[1:] if argv is None else argv)
     if argv[:1] == ["designs"]:
         print(write_designs())
         return 0
     if argv[:1] == ["check"]:
-        name = argv[1] if len(argv) > 1 else None
-        m = load_model(name)
-        if name == "physical":
-            rep = cached_check(m.vehicle, m.rule, m.settings, paths.PHYSICAL / "population_report.json")
-        else:
-            rep = check(m.vehicle, m.rule, m.settings)
-        print(json.dumps(rep, indent=1))
+        from .models import current
+        print(json.dumps(model_report(argv[1] if len(argv) > 1 else current()), indent=1))
         return 0
     print("usage: python -m robusthunt.population designs | check [MODEL]", file=sys.stderr)
     return 2
