@@ -1,30 +1,50 @@
 """Sphinx configuration of the robusthunt documentation (`make docs`).
 
 Pages are MyST Markdown; the executed notebooks docs/notebooks/NN_*.ipynb are shown as
-committed (myst-nb, never re-executed); the API reference comes from the docstrings
-(autodoc + napoleon, which reads both the NumPy and the Google sections the package uses).
+committed (myst-nb, never re-executed).  Generated at build time, never committed
+(.gitignore):
+
+* ``docs/api/<module>.md``: one API page per public module of the package (every
+  ``robusthunt`` module found by :func:`pkgutil.walk_packages` whose name has no part
+  starting with ``_``), autodoc + numpydoc; :func:`public_modules` is the list;
+* ``docs/_generated/explorer.html`` and ``docs/_generated/static/plotly.min.js``: the design
+  explorer (:mod:`robusthunt.explorer`, its settings :data:`EXPLORER` below);
+* MyST substitutions (``{{ name }}``) of values read from the data files, so that
+  model.md states the values in force (:func:`data_substitutions`).
 """
+from __future__ import annotations
+
+import importlib
+import inspect
+import pkgutil
+import tomllib
+import warnings
 from pathlib import Path
 
 import robusthunt
+from robusthunt import explorer, paths, shipped
+from robusthunt.thresholds import load_conditions, load_thresholds
 
 HERE = Path(__file__).resolve().parent
+API_DIR = HERE / "api"
+GENERATED = HERE / "_generated"
 
 project = "robusthunt"
-author = "robusthunt authors"
-copyright = "2026, robusthunt authors"
+author = "robusthunt contributors"
+copyright = "2026, robusthunt contributors"
 release = version = robusthunt.__version__
 
 extensions = [
     "myst_nb",             # MyST Markdown pages + .ipynb (brings myst_parser)
     "sphinx.ext.autodoc",
-    "sphinx.ext.napoleon",  # NumPy and Google docstring sections, no strict validation
+    "numpydoc",            # the Parameters / Returns / Raises sections of the docstrings
     "sphinx.ext.mathjax",
 ]
 
 # --- sources
 exclude_patterns = [
     "_build",
+    "_generated",
     "**/.ipynb_checkpoints",
     "notebooks/*.html",       # nbconvert's copies (make paper)
     "notebooks/.*",           # papermill's unfinished runs (.NN_*.running.ipynb)
@@ -32,26 +52,153 @@ exclude_patterns = [
 ]
 source_suffix = {".md": "myst-nb", ".ipynb": "myst-nb"}
 
-# --- MyST: $...$ and $$...$$ math, amsmath environments
-myst_enable_extensions = ["dollarmath", "amsmath"]
+# --- MyST: $...$ and $$...$$ math, amsmath environments, {{ substitutions }}
+myst_enable_extensions = ["dollarmath", "amsmath", "substitution"]
 myst_heading_anchors = 3
 
 # --- notebooks: shown as committed, never executed here
 nb_execution_mode = "off"
 nb_merge_streams = True
 
-# --- API reference
+# --- API reference (autodoc + numpydoc)
 autodoc_member_order = "bysource"
 autodoc_typehints = "signature"
-autodoc_default_options = {"members": False}
-napoleon_google_docstring = True
-napoleon_numpy_docstring = True
-napoleon_use_rtype = False
+numpydoc_show_class_members = False   # autodoc lists the members; no autosummary tables
+numpydoc_class_members_toctree = False
+numpydoc_xref_param_type = False
+numpydoc_validation_checks: set[str] = set()  # parse, do not lint (ruff and the tests do that)
+# numpydoc also reads the docstrings of third-party objects the package exposes (numba's
+# dispatchers) and warns (a Python warning, not Sphinx's) about their Google sections
+warnings.filterwarnings("ignore", message="Unknown section", category=UserWarning, module="numpydoc")
 
-# --- HTML: Sphinx's default theme (alabaster), no extra package
-html_theme = "alabaster"
+# --- HTML: the pydata theme
+html_theme = "pydata_sphinx_theme"
 html_title = f"robusthunt {release}"
-html_static_path: list[str] = []
+html_static_path = ["_generated/static"]
+html_theme_options = {
+    "navigation_with_keys": False,
+    "show_toc_level": 2,
+    "header_links_before_dropdown": 7,
+}
+html_sidebars = {"**": ["sidebar-nav-bs"]}
+html_show_sourcelink = False
+
+# --- design explorer (robusthunt.explorer): subsample of the shipped paper-size search
+#: n designs drawn (seed) from those with all four indices computed; a few thousand keep the
+#: page (about 0.3 MB of data plus plotly's 4.8 MB bundle, loaded by that page only) light.
+EXPLORER = {"n": 3000, "seed": 0}
+
+
+def public_modules() -> list[str]:
+    """Every public module of the package: no name part starts with ``_`` (``__main__`` is not one)."""
+    names = ["robusthunt"]
+    for info in pkgutil.walk_packages(robusthunt.__path__, "robusthunt."):
+        if not any(part.startswith("_") for part in info.name.split(".")):
+            names.append(info.name)
+    return sorted(names)
+
+
+def _summary(name: str) -> str:
+    doc = inspect.getdoc(importlib.import_module(name)) or ""
+    first = doc.strip().split("\n\n")[0].replace("\n", " ").strip()
+    return first.replace("|", "\\|")
+
+
+def write_api_pages() -> str:
+    """Write ``docs/api/<module>.md`` for every public module; return the module table (Markdown)."""
+    API_DIR.mkdir(exist_ok=True)
+    names = public_modules()
+    wanted = {f"{n}.md" for n in names}
+    for old in API_DIR.glob("*.md"):
+        if old.name not in wanted:
+            old.unlink()
+    rows = ["| module | what it does |", "|---|---|"]
+    for n in names:
+        # the package's own __all__ is its public interface (documented there); elsewhere an
+        # __all__ re-exports (robusthunt.cli: main is also a submodule), so members are
+        # documented where they are defined
+        extra = "" if n == "robusthunt" else "   :ignore-module-all:\n"
+        page = (f"# `{n}`\n\n```{{eval-rst}}\n.. automodule:: {n}\n   :members:\n   :show-inheritance:\n"
+                f"{extra}```\n")
+        path = API_DIR / f"{n}.md"
+        if not path.is_file() or path.read_text(encoding="utf-8") != page:
+            path.write_text(page, encoding="utf-8")
+        rows.append(f"| {{doc}}`{n} <api/{n}>` | {_summary(n)} |")
+    return "\n".join(rows) + "\n"
+
+
+def _toml(path: Path) -> dict:
+    return tomllib.loads(path.read_text(encoding="utf-8"))
+
+
+def _get(data: dict, path: Path, key: str):
+    node = data
+    for part in key.split("."):
+        if not isinstance(node, dict) or part not in node:
+            raise KeyError(f"{path}: field '{key}' missing (docs/conf.py reads it for docs/model.md)")
+        node = node[part]
+    return node
+
+
+def _fmt(v) -> str:
+    return f"{v:g}" if isinstance(v, float) else str(v)
+
+
+def data_substitutions() -> dict[str, str]:
+    """MyST substitutions read from the data files (docs/model.md uses them).
+
+    ``hunting_rule``: every value of ``data/hunting_rule.toml`` as ``key = value`` (whatever
+    keys the rule has now); ``std_par_*`` / ``std_lambda_*``: data/index_settings.toml;
+    ``<index>_speed`` / ``<index>_conicity`` / ``<index>_range``: data/thresholds.csv;
+    ``conditions``: data/single_index_conditions.csv.
+    """
+    rule = _toml(paths.HUNTING_RULE)
+    flat = []
+
+    def walk(node, prefix=""):
+        for k, v in node.items():
+            if isinstance(v, dict):
+                walk(v, f"{prefix}{k}.")
+            else:
+                flat.append(f"`{prefix}{k} = {_fmt(v)}`")
+    walk(rule)
+    s = {"hunting_rule": ", ".join(flat)}
+    settings = _toml(paths.INDEX_SETTINGS)
+    for key in ("std_par.n_samples", "std_par.relative_range", "std_par.ddof", "std_lambda.conicity_min",
+                "std_lambda.conicity_max", "std_lambda.n_conicities", "std_lambda.ddof"):
+        s[key.replace(".", "_")] = _fmt(_get(settings, paths.INDEX_SETTINGS, key))
+    rr = float(_get(settings, paths.INDEX_SETTINGS, "std_par.relative_range"))
+    s["std_par_factor"] = f"U({1 - rr:g}, {1 + rr:g})"
+    for name, c in load_thresholds().items():
+        s[f"{name}_speed"] = _fmt(c.speed_kmh)
+        s[f"{name}_conicity"] = _fmt(c.conicity)
+        lo = "−∞" if c.min == float("-inf") else _fmt(c.min)
+        hi = "∞" if c.max == float("inf") else _fmt(c.max)
+        s[f"{name}_range"] = f"[{lo}, {hi}]"
+    s["conditions"] = "; ".join(f"{c.name}: {c.index} in [{'−∞' if c.min == float('-inf') else _fmt(c.min)}, "
+                                f"{'∞' if c.max == float('inf') else _fmt(c.max)}]" for c in load_conditions())
+    return s
+
+
+def write_explorer() -> dict[str, str]:
+    """Write the explorer's HTML fragment and plotly.min.js; return its substitutions."""
+    info = explorer.write(GENERATED / "explorer.html", GENERATED / "static", **EXPLORER)
+    try:
+        current = info["config_key"] == shipped.paper_key()
+    except Exception:  # the key needs the model files; the page says it could not tell
+        current = None
+    state = {True: "the configuration of the current model",
+             False: "not the configuration of the current model: the shipped search predates a change of "
+                    "the model or of its settings",
+             None: "whether it is the current configuration could not be determined"}[current]
+    return {"explorer_shown": f"{info['shown']:,}", "explorer_full": f"{info['full']:,}",
+            "explorer_n_sets": f"{info['n_sets']:,}", "explorer_key": info["config_key"],
+            "explorer_seed": str(info["seed"]), "explorer_table1": f"{info['table1']:,}",
+            "explorer_state": state}
+
+
+MODULE_TABLE = write_api_pages()
+myst_substitutions = {**data_substitutions(), **write_explorer()}
 
 
 def _notebooks_toctree(app, docname, source):
@@ -69,5 +216,11 @@ def _notebooks_toctree(app, docname, source):
                          + text[text.index(end) + len(end):])
 
 
+def _module_table(app, docname, source):
+    """``<!-- module-table -->`` in a page becomes the generated table of every public module."""
+    source[0] = source[0].replace("<!-- module-table -->", MODULE_TABLE)
+
+
 def setup(app):
     app.connect("source-read", _notebooks_toctree)
+    app.connect("source-read", _module_table)

@@ -313,30 +313,47 @@ def run(n_sets: int = 50_000, seed: int = 2023, out: str | Path | None = None, r
         settings: IndexSettings | None = None) -> pd.DataFrame:
     """Run the design search of Section 2.3 / Fig. 2 → the results table (see module docstring).
 
-    Args:
-        n_sets: number of random designs (the paper: 50,000).
-        seed: seed of the design sample (:func:`sample`).
-        out: results parquet file; chunks go to ``<out>.run/`` and are deleted once the
-            file is written (unless ``keep_chunks``).  ``None``: keep everything in memory.
-        resume: continue an interrupted run with the same configuration (finished chunks
-            are checked and reused; a different configuration is refused with
-            :class:`ConfigMismatchError`, a corrupt file with :class:`CorruptFileError`).
-            Without ``resume``, an existing run directory is refused.
-        workers: numba threads (``numba.set_num_threads``); with ``dask_local`` the number
-            of worker processes.  Default: all cores.
-        thresholds: :class:`~robusthunt.thresholds.Thresholds`, or overrides of Table 1
-            ranges ``{"zeta_norm": (-0.25, -0.15)}``.
-        order: evaluation order of the four indices (default :data:`INDEX_ORDER`).
-        method: ``random`` (the paper's), ``lhs`` or ``sobol``.
-        scheduler: address of a running dask.distributed scheduler (or a ``Client``): chunks
-            of designs are evaluated there.  ``dask_local``: start a ``LocalCluster``.
-        chunk_size: designs per chunk (the unit of checkpointing and of Dask tasks).
-        progress: show a tqdm bar.
-        early_reject: the exact early rejection of ``std_par`` (module docstring).
-        vehicle: default ``data/vehicle.toml``.
-        settings: index sampling settings, default ``data/index_settings.toml``.
+    Parameters
+    ----------
+    n_sets
+        number of random designs (the paper: 50,000).
+    seed
+        seed of the design sample (:func:`sample`).
+    out
+        results parquet file; chunks go to ``<out>.run/`` and are deleted once the
+        file is written (unless ``keep_chunks``).  ``None``: keep everything in memory.
+    resume
+        continue an interrupted run with the same configuration (finished chunks
+        are checked and reused; a different configuration is refused with
+        :class:`ConfigMismatchError`, a corrupt file with :class:`CorruptFileError`).
+        Without ``resume``, an existing run directory is refused.
+    workers
+        numba threads (``numba.set_num_threads``); with ``dask_local`` the number
+        of worker processes.  Default: all cores.
+    thresholds
+        :class:`~robusthunt.thresholds.Thresholds`, or overrides of Table 1
+        ranges ``{"zeta_norm": (-0.25, -0.15)}``.
+    order
+        evaluation order of the four indices (default :data:`INDEX_ORDER`).
+    method
+        ``random`` (the paper's), ``lhs`` or ``sobol``.
+    scheduler
+        address of a running dask.distributed scheduler (or a ``Client``): chunks
+        of designs are evaluated there.  ``dask_local``: start a ``LocalCluster``.
+    chunk_size
+        designs per chunk (the unit of checkpointing and of Dask tasks).
+    progress
+        show a tqdm bar.
+    early_reject
+        the exact early rejection of ``std_par`` (module docstring).
+    vehicle
+        default ``data/vehicle.toml``.
+    settings
+        index sampling settings, default ``data/index_settings.toml``.
 
-    Returns:
+    Returns
+    -------
+    results : pandas.DataFrame
         The results table, rows in ``design_id`` order; ``df.attrs["robusthunt"]`` holds the
         configuration.  The rows are the same bit for bit whatever ``workers`` and
         ``chunk_size``, with or without interruptions and resumes, locally or on Dask.

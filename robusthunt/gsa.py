@@ -14,7 +14,7 @@ False, and :func:`SALib.analyze.sobol.analyze`); confidence intervals by bootstr
 (``num_resamples``, ``conf_level``).  SALib is an optional dependency (extra ``beyond``).
 
 Units: designs in the paper's units (kpx, kpy, kncsx, kncsy [kN/mm]; csx, csy [kN s/m]);
-every index is dimensionless (ζ = Re s / |s|, Section 2.2, Eq. (3)).
+every index is dimensionless (ζ = ``Re s / |s|``, Section 2.2, Eq. (3)).
 
 **Reduced std(ζ_par).**  std(ζ_par) costs ``n_par`` eigen-solves per design (1000 in the
 paper, Table 1).  :func:`index_outputs` and :func:`vehicle_sobol` accept

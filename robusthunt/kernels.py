@@ -199,7 +199,7 @@ def hunting_zeta_rules(bases, theta, mass, groups, rules):
 
 @nb.njit(cache=True, nogil=True)
 def max_zeta_from_matrix(A):
-    """Largest ζ = Re(s)/|s| over all eigenvalues of A (any mode)."""
+    """Largest ζ = ``Re(s)/|s|`` over all eigenvalues of A (any mode)."""
     s = eigvals(A)
     best = -np.inf
     for i in range(s.shape[0]):

@@ -3,7 +3,7 @@
 For an eigenvalue s = σ + iω of A (Section 2.2):
 
 * damped frequency f = ω / 2π [Hz];
-* stability index ζ = σ / |s| (the paper's "ratio of the real part to the modulus";
+* stability index ζ = ``σ / |s|`` (the paper's "ratio of the real part to the modulus";
   negative = stable);
 * kinetic-energy share of a body group g in the mode with displacement shape φ
   (the first ndof entries of the eigenvector): ``Σ_{i∈g} m_i |φ_i|² / Σ_i m_i |φ_i|²``
@@ -31,7 +31,7 @@ from . import paths
 from .errors import RobusthuntError
 from .model import GROUPS, Model
 
-#: a root counts as oscillatory when Im s > OSCILLATORY_TOL·|s| (a real pair that LAPACK
+#: a root counts as oscillatory when ``Im s > OSCILLATORY_TOL·|s|`` (a real pair that LAPACK
 #: returns with a round-off imaginary part is not a mode with a frequency)
 OSCILLATORY_TOL = 1e-8
 
@@ -93,7 +93,7 @@ def frequency_hz(s) -> np.ndarray:
 
 
 def zeta(s) -> np.ndarray:
-    """Stability index ζ = Re(s)/|s| (negative = stable)."""
+    """Stability index ζ = ``Re(s)/|s|`` (negative = stable)."""
     s = np.asarray(s)
     return np.real(s) / np.abs(s)
 

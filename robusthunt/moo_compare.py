@@ -33,7 +33,7 @@ def matching_rules_compare(doe_passed: pd.DataFrame, ga_designs: pd.DataFrame, s
     -------
     dict of DataFrames
         ``bins``: share of each set's designs in each Table 2 interval (1–5) per parameter;
-        ``distance``: per parameter, the total-variation distance ½ Σ |p − q| of the two
+        ``distance``: per parameter, the total-variation distance ``½ Σ |p − q|`` of the two
         interval distributions (0 same, 1 disjoint) and each set's modal interval;
         ``correlations``: Spearman ρ (and p) of every parameter pair in each set, whether
         the signs agree, and whether the DOE's ρ is significant at ``alpha``.

@@ -39,7 +39,7 @@ def load_variants(path: str | Path | None = None) -> list[dict]:
 
 
 def table3_mae(vehicle: Vehicle, settings: IndexSettings | None = None) -> pd.Series:
-    """Mean |ours − published| [-] per index over s1–s6 for one vehicle (:mod:`robusthunt.table3`)."""
+    """Mean ``|ours − published|`` [-] per index over s1–s6 for one vehicle (:mod:`robusthunt.table3`)."""
     return table3.comparison(vehicle, settings)[1]
 
 

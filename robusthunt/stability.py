@@ -66,15 +66,24 @@ def hunting_zeta(designs, speed_kmh: float, conicity: float, vehicle: Vehicle | 
                  rule: modes.HuntingRule | None = None, return_frequency: bool = False):
     """Stability index ζ of the hunting mode (Section 2.2) for each design.
 
-    Args:
-        designs: (n, 6) or (6,) in the paper's units (see module docstring).
-        speed_kmh: running speed [km/h].
-        conicity: equivalent conicity λ [-].
-        vehicle: defaults to ``data/vehicle.toml``.
-        rule: hunting-mode rule, defaults to ``data/hunting_rule.toml``.
-        return_frequency: also return the hunting frequency [Hz].
+    Parameters
+    ----------
+    designs
+        (n, 6) or (6,) in the paper's units (see module docstring).
+    speed_kmh
+        running speed [km/h].
+    conicity
+        equivalent conicity λ [-].
+    vehicle
+        defaults to ``data/vehicle.toml``.
+    rule
+        hunting-mode rule, defaults to ``data/hunting_rule.toml``.
+    return_frequency
+        also return the hunting frequency [Hz].
 
-    Returns:
+    Returns
+    -------
+    zeta : float or numpy.ndarray
         ζ, shape (n,) (a float for a single design); NaN where no mode fits the rule.
         Computed by the numba kernel (:func:`hunting_zeta_reference` is the plain path).
     """
@@ -168,7 +177,7 @@ def track_modes(s_steps: list[np.ndarray]) -> np.ndarray:
     """Order eigenvalues step by step so that column k follows one mode.
 
     Eigenvalues come back unordered; between consecutive steps they are matched by the
-    assignment that minimises the total distance |s_i - s_j| (Hungarian algorithm).
+    assignment that minimises the total distance ``|s_i - s_j|`` (Hungarian algorithm).
     Returns indices (n_steps, k) into each step's array.
     """
     order = [np.arange(len(s_steps[0]))]

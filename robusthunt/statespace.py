@@ -3,12 +3,12 @@
 The paper writes Eq. (3) for a 25-coordinate second-order system.  Eight of its
 coordinates are the massless series nodes of the Maxwell dampers, so here they are kept
 exactly as first-order states: with q the 17 body coordinates and z the m node
-coordinates (dashpot elongations),
+coordinates (dashpot elongations), ::
 
     M q̈ + C q̇ + K q - G diag(kn) z = 0
     ż = diag(kn / c) (Gᵀ q - z)
 
-and the state y = [q, q̇, z] (2·17 + 8 = 42 states) has
+and the state y = [q, q̇, z] (2·17 + 8 = 42 states) has ::
 
         ⎡   0         I            0        ⎤
     A = ⎢ -M⁻¹K    -M⁻¹C    M⁻¹ G diag(kn)  ⎥

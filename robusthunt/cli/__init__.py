@@ -1,6 +1,7 @@
 """``robusthunt …`` / ``python -m robusthunt …``: the command line.
 
-Commands:
+Commands::
+
     evaluate   the four robust indices (Table 1) and critical speeds of one design
                (``--set s1`` from Table 3, or ``--kpx … --kncsy …``), or the whole
                Table 3 comparison (``--table3``) (:mod:`.evaluate`)

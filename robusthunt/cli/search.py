@@ -1,4 +1,4 @@
-"""The ``doe`` and ``stats`` subcommands of ``python -m robusthunt`` (Sections 2.3, 3).
+"""The ``doe`` and ``stats`` subcommands of ``python -m robusthunt`` (Sections 2.3, 3)::
 
     python -m robusthunt doe --n-sets 50000 --seed 2023 --out data/results/doe.parquet
         [--resume] [--workers N] [--scheduler ADDR | --dask local]

@@ -69,11 +69,16 @@ def fmt(x, digits: int = 3, signed: bool = False, thousands: bool = True) -> str
 def update_numbers(folder: str | Path, section: str, values: Mapping[str, str]) -> Path:
     """Store a notebook's macros and rebuild ``folder/numbers.tex`` from every fragment.
 
-    Args:
-        folder: the ``generated`` folder of the output (``paper/generated``).
-        section: fragment name (one per notebook, e.g. ``"03"``).
-        values: macro name (letters only) -> LaTeX text (already formatted, see :func:`fmt`).
     Returns the path of ``numbers.tex``.  A name defined in two fragments is an error.
+
+    Parameters
+    ----------
+    folder
+        the ``generated`` folder of the output (``paper/generated``).
+    section
+        fragment name (one per notebook, e.g. ``"03"``).
+    values
+        macro name (letters only) -> LaTeX text (already formatted, see :func:`fmt`).
     """
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
@@ -139,12 +144,18 @@ def latex_table(header: Sequence[str] | Sequence[Sequence[str]], rows: Sequence[
                 long: bool = False, size: str = r"\small", midrules_after: Iterable[int] = ()) -> str:
     """A booktabs table.  Cells are LaTeX already (use :func:`tex_escape` for plain text).
 
-    Args:
-        header: one header row, or several (e.g. a grouping row with ``\\multicolumn``).
-        rows: body rows; each must have as many cells as ``colspec`` has columns.
-        colspec: tabular column specification, e.g. ``"lrrr"``.
-        long: a ``longtable`` (page-breaking) instead of ``table`` + ``tabular``.
-        midrules_after: body row indices after which to draw a ``\\midrule``.
+    Parameters
+    ----------
+    header
+        one header row, or several (e.g. a grouping row with ``\\multicolumn``).
+    rows
+        body rows; each must have as many cells as ``colspec`` has columns.
+    colspec
+        tabular column specification, e.g. ``"lrrr"``.
+    long
+        a ``longtable`` (page-breaking) instead of ``table`` + ``tabular``.
+    midrules_after
+        body row indices after which to draw a ``\\midrule``.
     """
     ncol = len(re.findall(r"[lcrpXmb](?:\{[^}]*\})?", re.sub(r"@\{[^}]*\}|>\{[^}]*\}|<\{[^}]*\}", "", colspec)))
     heads = [header] if header and isinstance(header[0], str) else list(header)

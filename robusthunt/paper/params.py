@@ -27,7 +27,7 @@ PAPER_N_SETS = 50_000
 DEFAULT_SEED = 2023
 QUICK_N_SETS = 600
 
-#: the range in which a bound of each index means something: ζ = Re(s)/|s| lies in
+#: the range in which a bound of each index means something: ζ = ``Re(s)/|s|`` lies in
 #: [-1, 1]; a standard deviation is >= 0 (and a std of values in [-1, 1] is <= 1)
 MEANINGFUL_RANGE = {"zeta_low": (-1.0, 1.0), "zeta_norm": (-1.0, 1.0), "std_par": (0.0, 1.0),
                     "std_lambda": (0.0, 1.0)}
@@ -179,18 +179,22 @@ def _convert(name: str, kind: str, x):
 def check_parameters(namespace: Mapping[str, Any], notebook: str, before: Iterable[str] = ()) -> dict[str, Any]:
     """Validate a notebook's parameters → dict of converted values.
 
-    Args:
-        namespace: the notebook's ``globals()`` after the parameters (and papermill's
-            injected parameters) ran.
-        notebook: notebook name (a key of :data:`PARAMETERS`).
-        before: names defined before the parameters cell; any other new name that is not
-            a parameter of this notebook was injected by mistake (a typo, or a parameter of
-            another notebook) and is rejected.  Names starting with ``_`` are ignored
-            (IPython's own).
-
     Raises :class:`ParameterError` for an unknown name, a missing parameter, a value of
     the wrong type, or a range with min > max (after the defaults of ``data/`` are
     filled in, see :func:`search_thresholds` and :func:`condition_list`).
+
+    Parameters
+    ----------
+    namespace
+        the notebook's ``globals()`` after the parameters (and papermill's
+        injected parameters) ran.
+    notebook
+        notebook name (a key of :data:`PARAMETERS`).
+    before
+        names defined before the parameters cell; any other new name that is not
+        a parameter of this notebook was injected by mistake (a typo, or a parameter of
+        another notebook) and is rejected.  Names starting with ``_`` are ignored
+        (IPython's own).
     """
     spec = PARAMETERS[notebook]
     before = set(before)
