@@ -39,6 +39,7 @@ extensions = [
     "sphinx.ext.autodoc",
     "numpydoc",            # the Parameters / Returns / Raises sections of the docstrings
     "sphinx.ext.mathjax",
+    "sphinx-mathjax-offline",  # MathJax 3 copied into _static/mathjax: no CDN, works offline
 ]
 
 # --- sources
@@ -74,7 +75,9 @@ warnings.filterwarnings("ignore", message="Unknown section", category=UserWarnin
 # --- HTML: the pydata theme
 html_theme = "pydata_sphinx_theme"
 html_title = f"robusthunt {release}"
-html_static_path = ["_generated/static"]
+html_static_path = ["_static", "_generated/static"]
+html_favicon = "_static/favicon.svg"
+html_context = {"default_mode": "light"}  # the theme's switch starts from a valid mode
 html_theme_options = {
     "navigation_with_keys": False,
     "show_toc_level": 2,
@@ -85,8 +88,9 @@ html_show_sourcelink = False
 
 # --- design explorer (robusthunt.explorer): subsample of the shipped paper-size search
 #: n designs drawn (seed) from those with all four indices computed; a few thousand keep the
-#: page (about 0.3 MB of data plus plotly's 4.8 MB bundle, loaded by that page only) light.
-EXPLORER = {"n": 3000, "seed": 0}
+#: page (about 0.2 MB of data plus plotly's 4.8 MB bundle, loaded by that page only) light and its
+#: WebGL drawing quick also without a GPU (tests/test_docs_browser.py: software rendering).
+EXPLORER = {"n": 2000, "seed": 0}
 
 
 def public_modules() -> list[str]:
@@ -197,8 +201,21 @@ def write_explorer() -> dict[str, str]:
             "explorer_state": state}
 
 
-MODULE_TABLE = write_api_pages()
-myst_substitutions = {**data_substitutions(), **write_explorer()}
+MODULE_TABLE: list[str] = []  # filled by _generate
+
+
+def _generate(app, config):
+    """Write the generated pages and files, set the substitutions (config-inited).
+
+    ``-D robusthunt_generate=0`` (tests/test_docs.py's small site of notebooks only) skips
+    the API pages and the explorer."""
+    subs = data_substitutions()
+    if config.robusthunt_generate:
+        MODULE_TABLE[:] = [write_api_pages()]
+        subs.update(write_explorer())
+    else:
+        config.html_static_path = [p for p in config.html_static_path if not p.startswith("_generated")]
+    config.myst_substitutions = {**subs, **config.myst_substitutions}
 
 
 def _notebooks_toctree(app, docname, source):
@@ -218,9 +235,11 @@ def _notebooks_toctree(app, docname, source):
 
 def _module_table(app, docname, source):
     """``<!-- module-table -->`` in a page becomes the generated table of every public module."""
-    source[0] = source[0].replace("<!-- module-table -->", MODULE_TABLE)
+    source[0] = source[0].replace("<!-- module-table -->", "".join(MODULE_TABLE))
 
 
 def setup(app):
+    app.add_config_value("robusthunt_generate", True, "env", bool)
+    app.connect("config-inited", _generate)
     app.connect("source-read", _notebooks_toctree)
     app.connect("source-read", _module_table)
