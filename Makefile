@@ -5,12 +5,13 @@
 #   make paper   run the notebooks, build paper/main.pdf (main job); QUICK=1: small search
 #   make notebooks  derive notebooks/*.ipynb from the jupytext sources notebooks/*.py
 #   make tex     make sure latexmk + TeX Live are there (apt-get install when root on Debian)
+#   make browser make sure Debian's chromium is there, for the docs' browser test (apt-get as for tex)
 #   make run-notebook NB=03_matching_rules OUT=myrun NB_ARGS='-p zeta_low_max -0.30'   one notebook
 #   make search  the paper-size design search alone (progress bar; resumes after Ctrl-C)
 #   make bench   run the design-of-experiments benchmark
 #   make outputs list every figure, table and macro file of the paper (robusthunt/paper/outputs.py)
 #   make lint    ruff (rules in pyproject.toml) over robusthunt/, tests/, benchmarks/, notebooks/*.py
-#   make docs    the documentation site (Sphinx + myst-nb) into docs/_build/html, warnings are errors
+#   make docs    the documentation site (Sphinx + myst-nb, pydata theme) into docs/_build/html, warnings are errors
 #   make reproduce  rerun the paper-size search and compare it with data/shipped/ (about an hour)
 #   make lock    regenerate environment.lock from pyproject.toml, all extras (needs `uv`)
 #   make clean   remove the venv and build/test byproducts
@@ -26,7 +27,7 @@ LOCK_CMD   = $(UV) pip compile pyproject.toml --all-extras --generate-hashes \
              --python-version 3.11 --python-platform x86_64-unknown-linux-gnu \
              -o environment.lock
 
-.PHONY: venv test lint docs reproduce bench paper notebooks run-notebook tex lock clean paper-clean search outputs FORCE
+.PHONY: venv test lint docs reproduce bench paper notebooks run-notebook tex browser lock clean paper-clean search outputs FORCE
 
 venv: $(VENV)/.installed
 
@@ -46,7 +47,7 @@ $(VENV)/.installed: environment.lock pyproject.toml
 	touch $@
 
 test: TEX_REQUIRED = 0
-test: $(VENV)/.installed lint tex
+test: $(VENV)/.installed lint tex browser
 	$(VENV)/bin/python -m pytest
 
 # ruff: rules and paths in [tool.ruff] of pyproject.toml (the jupytext percent sources
@@ -181,6 +182,21 @@ tex:
 	if [ "$(TEX_REQUIRED)" = 1 ]; then exit 1; fi; \
 	echo "warning: continuing without TeX; the PDF step of the end-to-end test will be skipped." >&2
 
+# Chromium for tests/test_docs_browser.py (playwright drives it; playwright downloads no browser
+# here): nothing to do if `chromium` is there; apt-get install when root on Debian/Ubuntu (an
+# install that fails there is an error, as CI runs as root); otherwise say what to install and
+# continue: the browser test then skips with that message.
+BROWSER_PACKAGES := chromium
+browser:
+	@if command -v chromium >/dev/null 2>&1; then exit 0; fi; \
+	if [ "$$(id -u)" = 0 ] && [ -f /etc/debian_version ] && command -v apt-get >/dev/null 2>&1; then \
+	  echo "chromium not found: installing it with apt-get: $(BROWSER_PACKAGES)"; \
+	  if apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $(BROWSER_PACKAGES); then exit 0; fi; \
+	  echo "error: apt-get could not install $(BROWSER_PACKAGES)." >&2; exit 1; \
+	fi; \
+	echo "warning: chromium not found and not root on Debian/Ubuntu: install Chromium (Debian: apt-get install chromium)" >&2; \
+	echo "         or set ROBUSTHUNT_CHROMIUM=/path/to/chromium; tests/test_docs_browser.py will skip." >&2
+
 # One notebook, into a folder of your choice (nothing under paper/ is touched):
 #   make run-notebook NB=03_matching_rules OUT=myrun NB_ARGS='-p quick True -p zeta_low_max -0.30'
 run-notebook:
@@ -205,5 +221,5 @@ lock:
 	$(LOCK_CMD)
 
 clean:
-	rm -rf $(VENV) build dist *.egg-info .pytest_cache .ruff_cache docs/_build
+	rm -rf $(VENV) build dist *.egg-info .pytest_cache .ruff_cache docs/_build docs/api docs/_generated
 	find . -name __pycache__ -type d -not -path './.git/*' -prune -exec rm -rf {} +

@@ -87,10 +87,10 @@ html_sidebars = {"**": ["sidebar-nav-bs"]}
 html_show_sourcelink = False
 
 # --- design explorer (robusthunt.explorer): subsample of the shipped paper-size search
-#: n designs drawn (seed) from those with all four indices computed; a few thousand keep the
-#: page (about 0.2 MB of data plus plotly's 4.8 MB bundle, loaded by that page only) light and its
+#: n designs drawn (seed) from those with all four indices computed: 1,500 keep the
+#: page (about 0.15 MB of data plus plotly's 4.8 MB bundle, loaded by that page only) light and its
 #: WebGL drawing quick also without a GPU (tests/test_docs_browser.py: software rendering).
-EXPLORER = {"n": 2000, "seed": 0}
+EXPLORER = {"n": 1500, "seed": 0}
 
 
 def public_modules() -> list[str]:

@@ -35,7 +35,6 @@ COLUMNS: tuple[str, ...] = PARAMETER_NAMES + INDEX_NAMES
 PLOT_ID = "explorer-plot"
 COUNT_ID = "explorer-count"
 PLOTLY_JS = "plotly.min.js"
-SIGNIFICANT = 6  # digits kept per value in the page (the thresholds have at most 3)
 
 
 def shipped_search(directory: str | Path | None = None) -> tuple[pd.DataFrame, dict]:
@@ -68,17 +67,6 @@ def shipped_search(directory: str | Path | None = None) -> tuple[pd.DataFrame, d
     return pd.read_parquet(path), entry
 
 
-def _round(values: np.ndarray, digits: int = SIGNIFICANT) -> np.ndarray:
-    """Round to ``digits`` significant digits (keeps the page small)."""
-    values = np.asarray(values, dtype=float)
-    out = values.copy()
-    nz = np.isfinite(values) & (values != 0)
-    mag = np.floor(np.log10(np.abs(values[nz])))
-    scale = 10.0 ** (digits - 1 - mag)
-    out[nz] = np.round(values[nz] * scale) / scale
-    return out
-
-
 def designs(results: pd.DataFrame, n: int, seed: int) -> tuple[pd.DataFrame, int]:
     """The designs shown: ``n`` drawn at random from those with all four indices computed.
 
@@ -94,8 +82,8 @@ def designs(results: pd.DataFrame, n: int, seed: int) -> tuple[pd.DataFrame, int
     Returns
     -------
     shown : pandas.DataFrame
-        The :data:`COLUMNS` of the drawn designs, rounded to :data:`SIGNIFICANT` digits, in
-        the order of the search.
+        The :data:`COLUMNS` of the drawn designs, in the order of the search, values as
+        computed (not rounded: a design at a threshold must stay on its side of it).
     n_full : int
         Number of designs of the search with all four indices computed.
     """
@@ -108,7 +96,7 @@ def designs(results: pd.DataFrame, n: int, seed: int) -> tuple[pd.DataFrame, int
         full_shown = full.iloc[rows]
     else:
         full_shown = full
-    shown = pd.DataFrame({c: _round(full_shown[c].to_numpy()) for c in COLUMNS})
+    shown = pd.DataFrame({c: full_shown[c].to_numpy(dtype=float) for c in COLUMNS})
     return shown, len(full)
 
 
@@ -140,8 +128,8 @@ def presets(shown: pd.DataFrame) -> dict[str, dict[str, list[float]]]:
     for cond in load_conditions():
         ranges = dict(table1)
         lo, hi = table1[cond.index]
-        ranges[cond.index] = [max(lo, _span(shown[cond.index].to_numpy(), cond.min, cond.max)[0]),
-                              min(hi, _span(shown[cond.index].to_numpy(), cond.min, cond.max)[1])]
+        clo, chi = _span(shown[cond.index].to_numpy(), cond.min, cond.max)
+        ranges[cond.index] = [max(lo, clo), min(hi, chi)]
         out[f"{cond.name}: {INDEX_LABELS[cond.index]} in [{_bound(cond.min)}, {_bound(cond.max)}]"] = ranges
     return out
 
@@ -209,10 +197,11 @@ _SCRIPT = """
       if (ok) left++;
     }
     out.textContent = left + " of " + n + " designs remain";
-    out.setAttribute("data-remaining", left);
+    out.dataset.remaining = left;
+    out.dataset.updates = Number(out.dataset.updates || 0) + 1;
   }
   function apply(name) {
-    var ranges = spec.presets[name], upd = {};
+    var ranges = spec.presets[name] || {}, upd = {};  // "No constraint": none
     spec.columns.forEach(function (c, i) { upd["dimensions[" + i + "].constraintrange"] = [ranges[c] || null]; });
     Plotly.restyle(gd, upd);
   }

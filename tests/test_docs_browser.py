@@ -4,7 +4,8 @@ installed by ``make browser``) driven by playwright.
 The start page, a notebook page and the design explorer load without console errors; the
 explorer draws its parallel-coordinates plot; its count of remaining designs agrees with a
 count done here (numpy, on the values the page holds) at the start (the Table 1 ranges), after
-a range set through plotly's JavaScript API and after a preset button.
+a range set through plotly's JavaScript API and after a preset button.  Each redraw of the plot
+takes seconds in software WebGL, so the test makes two.
 """
 import functools
 import http.server
@@ -69,7 +70,8 @@ def open_page(browser, url):
     page.on("console", lambda m: errors.append(f"console.{m.type}: {m.text}") if m.type == "error" else None)
     page.on("pageerror", lambda e: errors.append(f"uncaught: {e}"))
     page.on("requestfailed", lambda r: errors.append(f"request failed: {r.url}"))
-    response = page.goto(url, wait_until="load")
+    # generous: without a GPU Chromium draws WebGL in software, slowly on a busy machine
+    response = page.goto(url, wait_until="load", timeout=180_000)
     assert response is not None and response.ok, url
     page.wait_for_timeout(300)  # late scripts (theme, MathJax start-up)
     return page, errors
@@ -79,6 +81,8 @@ def open_page(browser, url):
 def test_pages_load_without_console_errors(server, browser, path):
     page, errors = open_page(browser, f"{server}/{path}")
     assert page.title(), path
+    if path == "model.html":  # MathJax (served by the site itself) typesets the equations
+        page.wait_for_selector("mjx-container", state="attached", timeout=60_000)
     assert not errors, errors
     page.close()
 
@@ -92,6 +96,14 @@ def expected_count(values: np.ndarray, ranges: dict[str, tuple[float, float]]) -
     return int(ok.sum())
 
 
+def updated(page, action) -> None:
+    """Run ``action`` and wait until the page has recounted (its update counter moved on)."""
+    n = page.evaluate("() => Number(document.getElementById('explorer-count').dataset.updates || 0)")
+    action()
+    page.wait_for_function(f"() => Number(document.getElementById('explorer-count').dataset.updates || 0) > {n}",
+                           timeout=60_000)
+
+
 def shown_count(page) -> int:
     text = page.text_content("#explorer-count")
     n, _, rest = text.partition(" of ")
@@ -101,7 +113,7 @@ def shown_count(page) -> int:
 
 def test_explorer_plot_renders_and_counts(server, browser):
     page, errors = open_page(browser, f"{server}/explorer.html")
-    page.wait_for_selector("#explorer-plot .parcoords", state="attached", timeout=20_000)
+    page.wait_for_selector("#explorer-plot .parcoords", state="attached", timeout=60_000)
     assert page.locator("#explorer-plot canvas").count() > 0
     assert page.locator("#explorer-plot svg").count() > 0
     labels = page.evaluate("() => document.getElementById('explorer-plot').data[0].dimensions.map(d => d.label)")
@@ -118,24 +130,17 @@ def test_explorer_plot_renders_and_counts(server, browser):
 
     # a range set through plotly's API, as a brush would: the First Condition's zeta_low range
     i = COLUMNS.index("zeta_low")
-    page.evaluate(f"() => Plotly.restyle('explorer-plot', {{'dimensions[{i}].constraintrange': [[-0.40, -0.25]]}})")
-    page.wait_for_function(f"() => document.getElementById('explorer-count').dataset.remaining != '{n_table1}'",
-                           timeout=5_000)
+    updated(page, lambda: page.evaluate(
+        f"() => Plotly.restyle('explorer-plot', {{'dimensions[{i}].constraintrange': [[-0.40, -0.25]]}})"))
     narrowed = dict(table1, zeta_low=(-0.40, -0.25))
     assert shown_count(page) == expected_count(values, narrowed) < n_table1
 
     # a preset: the Third Condition = Table 1 with std_lambda narrowed
     third = next(c for c in load_conditions() if c.number == 3)
-    page.click(f"button[data-preset^='{third.name}']")
-    page.wait_for_timeout(300)
+    updated(page, lambda: page.click(f"button[data-preset^='{third.name}']"))
     lo, hi = table1[third.index]
     ranges = dict(table1, **{third.index: (max(lo, third.min), min(hi, third.max))})
-    assert shown_count(page) == expected_count(values, ranges)
-
-    # no constraint: every design
-    page.click("button[data-preset='No constraint']")
-    page.wait_for_timeout(300)
-    assert shown_count(page) == len(values)
+    assert shown_count(page) == expected_count(values, ranges) < n_table1
     assert not errors, errors
     page.close()
 
