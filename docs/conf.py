@@ -38,6 +38,7 @@ extensions = [
     "myst_nb",             # MyST Markdown pages + .ipynb (brings myst_parser)
     "sphinx.ext.autodoc",
     "numpydoc",            # the Parameters / Returns / Raises sections of the docstrings
+    "sphinx.ext.napoleon",  # Google sections only (napoleon_numpy_docstring = False), see below
     "sphinx.ext.mathjax",
     "sphinx-mathjax-offline",  # MathJax 3 copied into _static/mathjax: no CDN, works offline
 ]
@@ -68,6 +69,12 @@ numpydoc_show_class_members = False   # autodoc lists the members; no autosummar
 numpydoc_class_members_toctree = False
 numpydoc_xref_param_type = False
 numpydoc_validation_checks: set[str] = set()  # parse, do not lint (ruff and the tests do that)
+# napoleon for the docstrings still written with Google sections ("Args:", "Attributes:"):
+# numpydoc cannot parse those, and robusthunt/paper/plots.py, most of them, cannot take the
+# longer numpydoc form and stay under the 500-line limit (tests/test_structure.py).
+napoleon_google_docstring = True
+napoleon_numpy_docstring = False
+napoleon_use_rtype = False
 # numpydoc also reads the docstrings of third-party objects the package exposes (numba's
 # dispatchers) and warns (a Python warning, not Sphinx's) about their Google sections
 warnings.filterwarnings("ignore", message="Unknown section", category=UserWarning, module="numpydoc")

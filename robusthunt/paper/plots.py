@@ -132,18 +132,14 @@ def design_results(normalised, polylines: pd.DataFrame, title_a: str | None = No
                    colour_label: str = "") -> Figure:
     """Fig. 3: (a) normalised parameters of the passing designs, (b) their discrete polylines.
 
-    Parameters
-    ----------
-    normalised
-        (n, 6) designs mapped to [0, 1] per parameter (0 = lower end of the
-        Table 2 range, 1 = upper end).
-    polylines
-        one row per distinct 6-tuple of intervals, columns ``PARAMS`` (1-5)
-        and ``count`` (number of passing designs with that tuple).
-    colour
-        optional value per design (e.g. its ζ_norm) that colours the polylines of
-        (a), with a colour bar labelled ``colour_label``; the lowest values are drawn on
-        top.  Default: one colour per design.
+    Args:
+        normalised: (n, 6) designs mapped to [0, 1] per parameter (0 = lower end of the
+            Table 2 range, 1 = upper end).
+        polylines: one row per distinct 6-tuple of intervals, columns ``PARAMS`` (1-5)
+            and ``count`` (number of passing designs with that tuple).
+        colour: optional value per design (e.g. its ζ_norm) that colours the polylines of
+            (a), with a colour bar labelled ``colour_label``; the lowest values are drawn on
+            top.  Default: one colour per design.
     """
     values = _check_rows(normalised, 6, "normalised")
     with style():
@@ -197,16 +193,13 @@ def design_results(normalised, polylines: pd.DataFrame, title_a: str | None = No
 def bar3d_counts(counts, x_param: str, y_param: str, outer_param: str, title: str | None = None) -> Figure:
     """Figs. 4, 5, 10: 3-D bar histograms of passing designs per interval pair.
 
+    Args:
+        counts: (5, 5, 5) integer array; ``counts[k, i, j]`` = designs with ``outer_param``
+            in interval k+1, ``x_param`` in interval i+1 and ``y_param`` in interval j+1.
+        x_param, y_param, outer_param: parameter names (``PARAMS``).
+
     One 3-D panel per interval of ``outer_param`` (same vertical scale), and a sixth panel
     with the total count per interval of ``outer_param``.
-
-    Parameters
-    ----------
-    counts
-        (5, 5, 5) integer array; ``counts[k, i, j]`` = designs with ``outer_param``
-        in interval k+1, ``x_param`` in interval i+1 and ``y_param`` in interval j+1.
-    x_param, y_param, outer_param
-        parameter names (``PARAMS``).
     """
     c = np.asarray(counts)
     if c.shape != (5, 5, 5):
@@ -250,13 +243,10 @@ def bar3d_counts(counts, x_param: str, y_param: str, outer_param: str, title: st
 def index_boxplots(groups: Mapping[str, pd.DataFrame], thresholds: Mapping[str, tuple[float, float]] | None = None) -> Figure:
     """Fig. 6: box plots of the four indices, one box per single-index condition.
 
-    Parameters
-    ----------
-    groups
-        ordered mapping label -> DataFrame with columns zeta_low, zeta_norm,
-        std_par, std_lambda (the designs of that condition).
-    thresholds
-        optional index -> (min, max) of Table 1, drawn as dotted lines.
+    Args:
+        groups: ordered mapping label -> DataFrame with columns zeta_low, zeta_norm,
+            std_par, std_lambda (the designs of that condition).
+        thresholds: optional index -> (min, max) of Table 1, drawn as dotted lines.
     """
     names = list(INDEX_SYMBOLS)
     labels = list(groups)
@@ -295,16 +285,11 @@ def condition_designs(normalised, bins, highlight: Mapping[str, Sequence[float]]
                       title: str = "") -> Figure:
     """Figs. 7-9: the passing designs of one single-index condition and their distribution.
 
+    Args:
+        normalised: (n, 6) designs of the condition, normalised to [0, 1] per parameter.
+        bins: (n, 6) their interval numbers 1-5.
+        highlight: name -> normalised 6-vector drawn in black (the paper's typical sets).
     (a) polylines; (b) number of designs per interval of each parameter (a 5 × 6 grid).
-
-    Parameters
-    ----------
-    normalised
-        (n, 6) designs of the condition, normalised to [0, 1] per parameter.
-    bins
-        (n, 6) their interval numbers 1-5.
-    highlight
-        name -> normalised 6-vector drawn in black (the paper's typical sets).
     """
     values = _check_rows(normalised, 6, "normalised")
     b = np.asarray(bins, int).reshape(-1, 6)
@@ -350,23 +335,16 @@ def root_loci(loci: Mapping[str, pd.DataFrame], by: str, *, marker: str = "+", f
               zeta_range: tuple[float, float] = (-0.7, 0.15), ncols: int = 3) -> Figure:
     """Figs. 11 and 12: root loci of each design, ζ on x, damped frequency on y.
 
+    Args:
+        loci: set name -> long DataFrame from :func:`robusthunt.stability.root_locus_speed`
+            or :func:`~robusthunt.stability.root_locus_conicity` (columns ``by``, zeta,
+            freq_hz, hunting).
+        by: ``"speed_kmh"`` (Fig. 11) or ``"conicity"`` (Fig. 12); the marker size grows
+            with it, as in the paper.
+        marker: ``"+"`` (Fig. 11) or ``"o"`` (Fig. 12).
+        f_max_hz: modes above this frequency are not drawn.
+        zeta_range: x-axis limits.
     The rule's hunting mode at each step is drawn in orange, the other modes in blue.
-
-    Parameters
-    ----------
-    loci
-        set name -> long DataFrame from :func:`robusthunt.stability.root_locus_speed`
-        or :func:`~robusthunt.stability.root_locus_conicity` (columns ``by``, zeta,
-        freq_hz, hunting).
-    by
-        ``"speed_kmh"`` (Fig. 11) or ``"conicity"`` (Fig. 12); the marker size grows
-        with it, as in the paper.
-    marker
-        ``"+"`` (Fig. 11) or ``"o"`` (Fig. 12).
-    f_max_hz
-        modes above this frequency are not drawn.
-    zeta_range
-        x-axis limits.
     """
     if by not in ("speed_kmh", "conicity"):
         raise ValueError(f"by must be 'speed_kmh' or 'conicity', got {by!r}")
@@ -405,23 +383,15 @@ def zeta_contours(maps: Mapping[str, np.ndarray], speeds_kmh, conicities, *, nco
                   marks: Sequence[tuple[float, float]] = ((200.0, 0.05), (350.0, 0.17))) -> Figure:
     """Fig. 13: contours of the hunting ζ over equivalent conicity (x) and speed (y).
 
+    Args:
+        maps: set name -> (len(speeds_kmh), len(conicities)) array from
+            :func:`robusthunt.stability.zeta_map`.
+        speeds_kmh: speeds [km/h]; conicities: equivalent conicities [-].
+        levels: contour levels of ζ (a common colour scale for every panel); the ζ = 0
+            line (stability boundary) is drawn in black; thin lines every 0.1.
+        marks: (speed [km/h], conicity) points marked with a cross (default: the
+            conditions of ζ_low and ζ_norm in Table 1).
     White areas: no mode fits the hunting rule (ζ undefined).
-
-    Parameters
-    ----------
-    maps
-        set name -> (len(speeds_kmh), len(conicities)) array from
-        :func:`robusthunt.stability.zeta_map`.
-    speeds_kmh
-        speeds [km/h].
-    conicities
-        equivalent conicities [-].
-    levels
-        contour levels of ζ (a common colour scale for every panel); the ζ = 0
-        line (stability boundary) is drawn in black; thin lines every 0.1.
-    marks
-        (speed [km/h], conicity) points marked with a cross (default: the
-        conditions of ζ_low and ζ_norm in Table 1).
     """
     v = np.asarray(speeds_kmh, float)
     lam = np.asarray(conicities, float)
@@ -462,11 +432,9 @@ def zeta_contours(maps: Mapping[str, np.ndarray], speeds_kmh, conicities, *, nco
 def mode_shares(table: pd.DataFrame, title: str = "") -> Figure:
     """Kinetic-energy shares (wheelsets, frames, carbody) of each mode, with f and ζ.
 
-    Parameters
-    ----------
-    table
-        one row per mode, columns freq_hz, zeta, share_wheelset, share_frame,
-        share_carbody and hunting (bool), ordered as they should appear.
+    Args:
+        table: one row per mode, columns freq_hz, zeta, share_wheelset, share_frame,
+            share_carbody and hunting (bool), ordered as they should appear.
     """
     groups = ("wheelset", "frame", "carbody")
     with style():
@@ -494,13 +462,10 @@ def mode_shares(table: pd.DataFrame, title: str = "") -> Figure:
 def search_funnel(stages: pd.DataFrame, n_sets: int) -> Figure:
     """The sequential filter of Fig. 2 as numbers: designs reaching and passing each index.
 
-    Parameters
-    ----------
-    stages
-        one row per stage in evaluation order, columns stage (index name),
-        reached, passed (:func:`robusthunt.doe.stage_counts`).
-    n_sets
-        designs drawn.
+    Args:
+        stages: one row per stage in evaluation order, columns stage (index name),
+            reached, passed (:func:`robusthunt.doe.stage_counts`).
+        n_sets: designs drawn.
     """
     with style():
         fig, ax = plt.subplots(figsize=(6.5, 1.9))
