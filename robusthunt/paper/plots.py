@@ -6,7 +6,7 @@ in the single style :data:`robusthunt.paths.STYLE`.  :func:`save` writes a figur
 (for LaTeX) and PNG (for the notebooks and the README).
 
 Units: design parameters in the paper's units (kpx, kpy, kncsx, kncsy [kN/mm]; csx, csy
-[kN s/m]); speeds in km/h; frequencies in Hz; ζ = Re(s)/|s| dimensionless, negative =
+[kN s/m]); speeds in km/h; frequencies in Hz; ζ = ``Re(s)/|s|`` dimensionless, negative =
 stable.  Interval numbers 1-5 are the Min ... Max intervals of Table 2.
 """
 from __future__ import annotations
