@@ -38,7 +38,7 @@
 import numpy as np
 import pandas as pd
 
-from robusthunt import identify, names, paths, population
+from robusthunt import acceptance, identify, names, paths, population
 from robusthunt.names import INDEX_NAMES
 from robusthunt.paper import latex, outputs, plots, plots_identify
 from robusthunt.paper import params as parameters
@@ -219,7 +219,9 @@ three = pd.DataFrame({"handbook": result["prior_mae"], "identified": result["mae
 three.round(4)
 
 # %%
-cv_not = [n for n in INDEX_NAMES if result["cv_ratio"][n] > acc["cv_ratio_max"]]
+# predictive: left out within cv_ratio_max of in sample AND no worse than the unfitted model
+ident_verdicts = acceptance.per_index_verdicts(result["mae"], result["cv_mae"], result["prior_mae"])
+cv_not = [n for n in INDEX_NAMES if not ident_verdicts[n]["predictive"]]
 numbers = {
     "identKey": result["key"],
     "identCombinations": latex.fmt(result["n_combinations"]),
@@ -245,6 +247,10 @@ numbers = {
     "identSetsFailing": ", ".join(f"$s_{s[1:]}$" for s, ok in zip(sets, result["verdicts"]["passes_table1"]) if not ok) or "none",
     "identSetsConditionFailing": ", ".join(f"$s_{s[1:]}$" for s, ok in zip(sets, result["verdicts"]["meets_condition"])
                                          if not ok) or "none",
+    "identWithinFitTol": latex.fmt(int(np.sum(np.abs(np.array(result["predicted"]) - pub)
+                                              <= np.array(identify.fit_targets(evidence).tol) + 1e-12))),
+    "identNFitValues": latex.fmt(int(np.isfinite(pub).sum())),
+    "identFitTol": latex.fmt(float(np.max(identify.fit_targets(evidence).tol)), 3),
     "physFramePicks": latex.fmt(pop["physical"]["frame_picks"]),
     "physFramePicksIdentified": latex.fmt(pop["identified"]["frame_picks"]),
     "physFramePicksHandbook": latex.fmt(pop["handbook"]["frame_picks"]),
