@@ -42,9 +42,10 @@ from typing import Any, Iterable, Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from . import __version__, modes, paths
+from . import __version__, eigen, modes, paths
 from .designspace import DesignSpace, load_design_space
 from .discrete import check_order, condition_designs, condition_results, stage_counts  # noqa: F401 (aliases)
+from .eigen import SOLVERS, solver_code
 from .errors import DoeError
 from .indices import IndexSettings, evaluator, load_index_settings
 from .names import INDEX_ORDER, PARAMETER_NAMES
@@ -138,9 +139,15 @@ class SearchSetup:
     rule: modes.HuntingRule
     settings: IndexSettings
     space: DesignSpace
+    solver: str = "lapack"
 
     def config(self) -> dict:
-        """The configuration as plain JSON data (stored in the results' metadata)."""
+        """The configuration as plain JSON data (stored in the results' metadata).
+
+        The eigenvalue solver is recorded only when it is not LAPACK (the solver of every
+        earlier run), so earlier results keep their configuration key.
+        """
+        solver = {} if self.solver == "lapack" else {"eigen_solver": self.solver}
         return {
             "n_sets": self.n_sets,
             "seed": self.seed,
@@ -155,6 +162,7 @@ class SearchSetup:
             "index_settings": dataclasses.asdict(self.settings),
             "design_space": self.space.edges.tolist(),
             "package_version": __version__,
+            **solver,
         }
 
     def key(self) -> str:
@@ -179,7 +187,7 @@ def _relative(path: str) -> str:
 def make_setup(n_sets: int = 50_000, seed: int = 2023, thresholds=None, order=None, method: str = "random",
                early_reject: bool = True, chunk_size: int = DEFAULT_CHUNK, vehicle: Vehicle | None = None,
                rule: modes.HuntingRule | None = None, settings: IndexSettings | None = None,
-               space: DesignSpace | None = None) -> SearchSetup:
+               space: DesignSpace | None = None, solver: str = eigen.DEFAULT_SOLVER) -> SearchSetup:
     """Validate the arguments of a search and load the defaults from ``data/``."""
     n_sets = _positive_int(n_sets, "n_sets")
     seed = _seed(seed)
@@ -191,7 +199,8 @@ def make_setup(n_sets: int = 50_000, seed: int = 2023, thresholds=None, order=No
                        chunk_size=chunk_size, vehicle=vehicle if vehicle is not None else load_vehicle(),
                        rule=rule if rule is not None else modes.load_hunting_rule(),
                        settings=settings if settings is not None else load_index_settings(),
-                       space=space if space is not None else load_design_space())
+                       space=space if space is not None else load_design_space(),
+                       solver=SOLVERS[solver_code(solver)])
 
 
 # --------------------------------------------------------------------------- one chunk
@@ -206,7 +215,7 @@ def _evaluator(setup: SearchSetup):
     key = setup.key()
     if key not in _EVALUATORS:
         _EVALUATORS.clear()
-        _EVALUATORS[key] = evaluator(setup.vehicle, setup.rule, setup.settings, setup.thresholds)
+        _EVALUATORS[key] = evaluator(setup.vehicle, setup.rule, setup.settings, setup.thresholds, setup.solver)
     return _EVALUATORS[key]
 
 
@@ -310,7 +319,7 @@ def run(n_sets: int = 50_000, seed: int = 2023, out: str | Path | None = None, r
         method: str = "random", scheduler: str | Any | None = None, dask_local: bool = False,
         chunk_size: int = DEFAULT_CHUNK, progress: bool = True, early_reject: bool = True,
         keep_chunks: bool = False, vehicle: Vehicle | None = None,
-        settings: IndexSettings | None = None) -> pd.DataFrame:
+        settings: IndexSettings | None = None, solver: str = eigen.DEFAULT_SOLVER) -> pd.DataFrame:
     """Run the design search of Section 2.3 / Fig. 2 → the results table (see module docstring).
 
     Args:
@@ -335,6 +344,7 @@ def run(n_sets: int = 50_000, seed: int = 2023, out: str | Path | None = None, r
         early_reject: the exact early rejection of ``std_par`` (module docstring).
         vehicle: default ``data/vehicle.toml``.
         settings: index sampling settings, default ``data/index_settings.toml``.
+        solver: eigenvalue solver of the kernels (:data:`robusthunt.eigen.SOLVERS`).
 
     Returns:
         The results table, rows in ``design_id`` order; ``df.attrs["robusthunt"]`` holds the
@@ -347,7 +357,7 @@ def run(n_sets: int = 50_000, seed: int = 2023, out: str | Path | None = None, r
     if workers is not None:
         workers = _positive_int(workers, "workers")
     setup = make_setup(n_sets, seed, thresholds, order, method, early_reject, chunk_size, vehicle=vehicle,
-                       settings=settings)
+                       settings=settings, solver=solver)
     files = RunDirectory(out, setup)
     complete = files.completed(resume)
     if complete is not None:

@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from . import kernels, modes, paths, statespace, units
+from . import eigen, kernels, modes, paths, statespace, units
 from .errors import RobusthuntError
 from .names import INDEX_NAMES
 from .stability import as_designs, kernel_inputs, resolve
@@ -89,14 +89,17 @@ class Evaluator:
     """Computes each index for a batch of designs (the kernels, with all set-up done once).
 
     Build with :func:`evaluator`; each method takes (n, 6) designs in the paper's units.
+    ``solver`` names the eigenvalue solver of the kernels (:data:`robusthunt.eigen.SOLVERS`).
     """
 
     vehicle: Vehicle
     rule: modes.HuntingRule
     settings: IndexSettings
     thresholds: Thresholds
+    solver: str = eigen.DEFAULT_SOLVER
 
     def __post_init__(self):
+        self._solver = eigen.solver_code(self.solver)
         self.parts = statespace.system_parts(self.vehicle)
         self.kin = kernel_inputs(self.parts, self.rule)
         self._basis: dict[tuple[float, float], np.ndarray] = {}
@@ -113,7 +116,8 @@ class Evaluator:
 
     def zeta_at(self, designs, index: str) -> np.ndarray:
         cond = self.thresholds[index]
-        return kernels.hunting_zeta_batch(self.basis(cond.speed_kmh, cond.conicity), self._theta(designs), *self.kin)[0]
+        return kernels.hunting_zeta_batch(self.basis(cond.speed_kmh, cond.conicity), self._theta(designs), *self.kin,
+                                          self._solver)[0]
 
     def zeta_low(self, designs) -> np.ndarray:
         """ζ_low for each design."""
@@ -127,7 +131,7 @@ class Evaluator:
         """std(ζ_λ) for each design (NaN if ζ is NaN at any conicity)."""
         cond = self.thresholds["std_lambda"]
         bases = np.array([self.basis(cond.speed_kmh, c) for c in self.settings.conicities()])
-        z = kernels.hunting_zeta_multi(bases, self._theta(designs), *self.kin)
+        z = kernels.hunting_zeta_multi(bases, self._theta(designs), *self.kin, self._solver)
         return np.std(z, axis=1, ddof=self.settings.ddof_lambda)
 
     def std_par(self, designs, reject_above: float = math.inf) -> tuple[np.ndarray, np.ndarray]:
@@ -140,7 +144,7 @@ class Evaluator:
         cond = self.thresholds["std_par"]
         d = units.design_to_si(np.atleast_2d(designs))
         return kernels.std_par_batch(self.basis(cond.speed_kmh, cond.conicity), d, self._factors, *self.kin,
-                                     self.settings.ddof_par, float(reject_above))
+                                     self.settings.ddof_par, float(reject_above), self._solver)
 
     def compute(self, index: str, designs, reject_above: float = math.inf) -> np.ndarray:
         """One index by name, for each design."""
@@ -152,11 +156,12 @@ class Evaluator:
 
 
 def evaluator(vehicle: Vehicle | None = None, rule: modes.HuntingRule | None = None,
-              settings: IndexSettings | None = None, thresholds: Thresholds | None = None) -> Evaluator:
-    """An :class:`Evaluator` with defaults from ``data/``."""
+              settings: IndexSettings | None = None, thresholds: Thresholds | None = None,
+              solver: str = eigen.DEFAULT_SOLVER) -> Evaluator:
+    """An :class:`Evaluator` with defaults from ``data/`` (``solver``: see :mod:`robusthunt.eigen`)."""
     vehicle, rule = resolve(vehicle, rule)
     return Evaluator(vehicle, rule, settings if settings is not None else load_index_settings(),
-                     thresholds if thresholds is not None else load_thresholds())
+                     thresholds if thresholds is not None else load_thresholds(), solver)
 
 
 def robust_indices(designs, vehicle: Vehicle | None = None, rule: modes.HuntingRule | None = None,

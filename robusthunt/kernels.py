@@ -6,7 +6,9 @@ Each kernel has a plain numpy/scipy reference it is tested against
 * A is built from the affine basis of :func:`robusthunt.statespace.affine_basis`,
   ``A = Σ_j θ_j B_j`` (no Python per design);
 * eigenvalues only, by LAPACK ``dgeev`` (called through scipy's Cython LAPACK, since
-  numba's own ``eigvals`` refuses real matrices with complex eigenvalues);
+  numba's own ``eigvals`` refuses real matrices with complex eigenvalues), or by the
+  numba Francis QR of :mod:`robusthunt.eigen`: every kernel takes a ``solver`` code
+  (:func:`robusthunt.eigen.solver_code`, default LAPACK);
 * the hunting rule of :mod:`robusthunt.modes`: candidates in the frequency band are taken
   by decreasing ζ, and the eigenvector — needed only for the wheelset energy share — is
   computed for a candidate alone, by two steps of inverse iteration on the 17 × 17
@@ -24,6 +26,8 @@ import numba as nb
 import numpy as np
 from numba import prange, types
 from numba.extending import get_cython_function_address
+
+from . import eigen
 
 # LAPACK dgeev from scipy, declared by symbol name so that the kernels can be cached
 llvm.add_symbol("robusthunt_dgeev", get_cython_function_address("scipy.linalg.cython_lapack", "dgeev"))
@@ -52,6 +56,20 @@ def eigvals(A):
     for i in range(n):
         out[i] = wr[i] + 1j * wi[i]
     return out
+
+
+@nb.njit(cache=True, nogil=True)
+def solve_eigvals(A, solver):
+    """Eigenvalues of A by solver code ``solver`` (:func:`robusthunt.eigen.solver_code`) → complex (n,).
+
+    ``eigen.LAPACK``: :func:`eigvals`; ``eigen.HQR``: :func:`robusthunt.eigen.eigvals_hqr`,
+    falling back to :func:`eigvals` for a matrix where its QR iteration does not converge.
+    """
+    if solver == eigen.HQR:
+        s, ok = eigen.eigvals_hqr(A)
+        if ok:
+            return s
+    return eigvals(A)
 
 
 @nb.njit(cache=True, nogil=True)
@@ -118,9 +136,9 @@ def wheelset_share(A, s, mass, groups):
 
 
 @nb.njit(cache=True, nogil=True)
-def hunting_from_matrix(A, mass, groups, f_min, f_max, min_share):
+def hunting_from_matrix(A, mass, groups, f_min, f_max, min_share, solver=eigen.DEFAULT_CODE):
     """(ζ, frequency [Hz]) of the hunting mode of A by the rule; (NaN, NaN) if none."""
-    s = eigvals(A)
+    s = solve_eigvals(A, solver)
     n = s.shape[0]
     z = np.empty(n)
     two_pi = 2.0 * np.pi
@@ -141,7 +159,7 @@ def hunting_from_matrix(A, mass, groups, f_min, f_max, min_share):
 
 
 @nb.njit(cache=True, nogil=True)
-def hunting_rules_from_matrix(A, mass, groups, rules):
+def hunting_rules_from_matrix(A, mass, groups, rules, solver=eigen.DEFAULT_CODE):
     """ζ of the hunting mode of A under each of several rules → (r,); NaN where none.
 
     ``rules`` is (r, 3): rows (f_min [Hz], f_max [Hz], min_share).  One eigen-solve
@@ -149,7 +167,7 @@ def hunting_rules_from_matrix(A, mass, groups, rules):
     needed.  For one rule the result equals :func:`hunting_from_matrix` bit for bit
     (same ζ arithmetic, same candidate order).
     """
-    s = eigvals(A)
+    s = solve_eigvals(A, solver)
     n = s.shape[0]
     r = rules.shape[0]
     f_lo = rules[0, 0]
@@ -185,7 +203,7 @@ def hunting_rules_from_matrix(A, mass, groups, rules):
 
 
 @nb.njit(cache=True, parallel=True)
-def hunting_zeta_rules(bases, theta, mass, groups, rules):
+def hunting_zeta_rules(bases, theta, mass, groups, rules, solver=eigen.DEFAULT_CODE):
     """Hunting ζ of each design (rows of θ) at each basis under each rule → (n, nb, r)."""
     n = theta.shape[0]
     m = bases.shape[0]
@@ -193,14 +211,14 @@ def hunting_zeta_rules(bases, theta, mass, groups, rules):
     for k in prange(n * m):
         i = k // m
         j = k % m
-        out[i, j, :] = hunting_rules_from_matrix(assemble(bases[j], theta[i]), mass, groups, rules)
+        out[i, j, :] = hunting_rules_from_matrix(assemble(bases[j], theta[i]), mass, groups, rules, solver)
     return out
 
 
 @nb.njit(cache=True, nogil=True)
-def max_zeta_from_matrix(A):
+def max_zeta_from_matrix(A, solver=eigen.DEFAULT_CODE):
     """Largest ζ = Re(s)/|s| over all eigenvalues of A (any mode)."""
-    s = eigvals(A)
+    s = solve_eigvals(A, solver)
     best = -np.inf
     for i in range(s.shape[0]):
         a = abs(s[i])
@@ -211,18 +229,18 @@ def max_zeta_from_matrix(A):
 
 
 @nb.njit(cache=True, parallel=True)
-def hunting_zeta_batch(basis, theta, mass, groups, f_min, f_max, min_share):
+def hunting_zeta_batch(basis, theta, mass, groups, f_min, f_max, min_share, solver=eigen.DEFAULT_CODE):
     """Hunting ζ and frequency for each row of θ (n, p) at one speed/conicity basis."""
     n = theta.shape[0]
     z = np.empty(n)
     f = np.empty(n)
     for i in prange(n):
-        z[i], f[i] = hunting_from_matrix(assemble(basis, theta[i]), mass, groups, f_min, f_max, min_share)
+        z[i], f[i] = hunting_from_matrix(assemble(basis, theta[i]), mass, groups, f_min, f_max, min_share, solver)
     return z, f
 
 
 @nb.njit(cache=True, parallel=True)
-def hunting_zeta_multi(bases, theta, mass, groups, f_min, f_max, min_share):
+def hunting_zeta_multi(bases, theta, mass, groups, f_min, f_max, min_share, solver=eigen.DEFAULT_CODE):
     """Hunting ζ for each design (rows of θ) at each of several bases → (n, nb)."""
     n = theta.shape[0]
     m = bases.shape[0]
@@ -230,7 +248,8 @@ def hunting_zeta_multi(bases, theta, mass, groups, f_min, f_max, min_share):
     for k in prange(n * m):
         i = k // m
         j = k % m
-        out[i, j] = hunting_from_matrix(assemble(bases[j], theta[i]), mass, groups, f_min, f_max, min_share)[0]
+        out[i, j] = hunting_from_matrix(assemble(bases[j], theta[i]), mass, groups, f_min, f_max, min_share,
+                                        solver)[0]
     return out
 
 
@@ -249,7 +268,8 @@ def theta_of(d):
 
 
 @nb.njit(cache=True, parallel=True)
-def std_par_batch(basis, designs_si, factors, mass, groups, f_min, f_max, min_share, ddof, reject_above):
+def std_par_batch(basis, designs_si, factors, mass, groups, f_min, f_max, min_share, ddof, reject_above,
+                  solver=eigen.DEFAULT_CODE):
     """Standard deviation of hunting ζ over the perturbed designs ``design * factors[k]``.
 
     Returns (std, n_used).  If ``reject_above`` is finite, a design stops as soon as
@@ -270,7 +290,7 @@ def std_par_batch(basis, designs_si, factors, mass, groups, f_min, f_max, min_sh
         bad = False
         while k < N:
             d = designs_si[i] * factors[k]
-            z = hunting_from_matrix(assemble(basis, theta_of(d)), mass, groups, f_min, f_max, min_share)[0]
+            z = hunting_from_matrix(assemble(basis, theta_of(d)), mass, groups, f_min, f_max, min_share, solver)[0]
             k += 1
             if np.isnan(z):
                 bad = True

@@ -14,7 +14,7 @@ import numpy as np
 import pandas as pd
 import scipy.optimize
 
-from . import elements, kernels, modes, statespace, units
+from . import eigen, elements, kernels, modes, statespace, units
 from .creep import creep_matrices
 from .elements import spring
 from .model import GROUPS
@@ -63,7 +63,8 @@ def kernel_inputs(parts: statespace.SystemParts, rule: modes.HuntingRule):
 
 
 def hunting_zeta(designs, speed_kmh: float, conicity: float, vehicle: Vehicle | None = None,
-                 rule: modes.HuntingRule | None = None, return_frequency: bool = False):
+                 rule: modes.HuntingRule | None = None, return_frequency: bool = False,
+                 solver: str = eigen.DEFAULT_SOLVER):
     """Stability index ζ of the hunting mode (Section 2.2) for each design.
 
     Args:
@@ -73,6 +74,7 @@ def hunting_zeta(designs, speed_kmh: float, conicity: float, vehicle: Vehicle | 
         vehicle: defaults to ``data/vehicle.toml``.
         rule: hunting-mode rule, defaults to ``data/hunting_rule.toml``.
         return_frequency: also return the hunting frequency [Hz].
+        solver: eigenvalue solver, one of :data:`robusthunt.eigen.SOLVERS`.
 
     Returns:
         ζ, shape (n,) (a float for a single design); NaN where no mode fits the rule.
@@ -83,7 +85,7 @@ def hunting_zeta(designs, speed_kmh: float, conicity: float, vehicle: Vehicle | 
     parts = statespace.system_parts(vehicle)
     basis = statespace.affine_basis(parts, float(units.kmh_to_ms(speed_kmh)), float(conicity))
     theta = statespace.design_coefficients(units.design_to_si(d))
-    z, f = kernels.hunting_zeta_batch(basis, theta, *kernel_inputs(parts, rule))
+    z, f = kernels.hunting_zeta_batch(basis, theta, *kernel_inputs(parts, rule), eigen.solver_code(solver))
     if single:
         z, f = float(z[0]), float(f[0])
     return (z, f) if return_frequency else z
