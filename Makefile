@@ -72,6 +72,13 @@ reproduce: $(VENV)/.installed
 
 bench: $(VENV)/.installed
 	$(VENV)/bin/python benchmarks/bench_doe.py
+	$(VENV)/bin/python benchmarks/bench_eigen.py
+
+# The GPU variant of the eigen-solver (robusthunt/eigen_cuda.py) timed against the CPU
+# solvers; says so and stops cleanly where no GPU (or numba.cuda) is present.
+.PHONY: bench-gpu
+bench-gpu: $(VENV)/.installed
+	$(VENV)/bin/python benchmarks/bench_gpu.py
 
 # ---------------------------------------------------------------------------- the paper
 # notebooks/NN_*.py (jupytext sources) -> notebooks/NN_*.ipynb (derived, git-ignored)
