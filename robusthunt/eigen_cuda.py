@@ -42,6 +42,8 @@ def _balance(H, n, scale):
                 ra = max(ra, abs(y))
             c = math.sqrt(c)
             r = math.sqrt(r)
+            if c + r != c + r:       # NaN: stop (dgebal returns an error); the QR then fails
+                return
             if c == 0.0 or r == 0.0:
                 continue
             g = r / 2.0

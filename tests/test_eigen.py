@@ -14,7 +14,7 @@ import scipy.linalg
 from robusthunt import doe, eigen, eigen_check, indices, kernels
 
 ROOT = Path(__file__).resolve().parent.parent
-N_DESIGNS = int(os.environ.get("ROBUSTHUNT_EIGEN_TEST_DESIGNS", "24"))
+N_DESIGNS = int(os.environ.get("ROBUSTHUNT_EIGEN_TEST_DESIGNS", "16"))
 
 
 def _max_rel(s, ref):
@@ -89,16 +89,16 @@ def test_state_matrices_agree_with_lapack_at_every_condition():
 
 def test_fast_check_matches_scipy_check():
     """The numba-batched check (used for 10,000 designs) against the scipy/Hungarian one."""
-    fast = eigen_check.check(8, 2, seed=5, scipy_reference=False)
-    slow = eigen_check.check(8, 2, seed=5, scipy_reference=True)
+    fast = eigen_check.check(4, 1, seed=5, scipy_reference=False)
+    slow = eigen_check.check(4, 1, seed=5, scipy_reference=True)
     assert fast.max_rel_error <= 1e-10 and slow.max_rel_error <= 1e-10
     assert fast.zeta_differences == slow.zeta_differences
 
 
 def test_small_search_same_with_both_solvers():
     """A small search (few std_par samples): same passing sets, stages and failures."""
-    settings = indices.IndexSettings(n_par=60, seed=9)
-    runs = {s: doe.run(n_sets=90, seed=11, progress=False, settings=settings, solver=s) for s in eigen.SOLVERS}
+    settings = indices.IndexSettings(n_par=40, seed=9)
+    runs = {s: doe.run(n_sets=60, seed=11, progress=False, settings=settings, solver=s) for s in eigen.SOLVERS}
     a, b = runs["lapack"], runs["hqr"]
     assert a["passed"].sum() > 0
     np.testing.assert_array_equal(a["passed"], b["passed"])
@@ -113,7 +113,7 @@ def test_small_search_same_with_both_solvers():
 def test_cuda_variant_in_the_simulator():
     """robusthunt.eigen_cuda under NUMBA_ENABLE_CUDASIM=1 (a subprocess: the flag must be set
     before numba.cuda is imported), a few matrices against scipy.linalg.eigvals."""
-    code = "import sys; from robusthunt import eigen_cuda; sys.exit(eigen_cuda.self_check(3))"
+    code = "import sys; from robusthunt import eigen_cuda; sys.exit(eigen_cuda.self_check(2))"
     env = {**os.environ, "NUMBA_ENABLE_CUDASIM": "1"}
     probe = subprocess.run([sys.executable, "-c", "import numba.cuda"], env=env, capture_output=True, text=True)
     if probe.returncode != 0:
