@@ -34,7 +34,7 @@ import scipy.linalg
 SOLVERS: tuple[str, ...] = ("lapack", "hqr")
 LAPACK = 0
 HQR = 1
-#: the solver the kernels use unless told otherwise (issue 16: LAPACK unless >= 1.5x slower)
+#: the solver the kernels use unless told otherwise (issue 16: the new one only if >= 1.5x faster per solve)
 DEFAULT_SOLVER = "lapack"
 DEFAULT_CODE = SOLVERS.index(DEFAULT_SOLVER)
 #: the matrix size the kernel is specialised for at compile time (the state size 2·17 + 8 of
@@ -48,8 +48,8 @@ _SFMAX1 = 1.0 / _SFMIN1
 _SFMIN2 = _SFMIN1 * 2.0
 _SFMAX2 = 1.0 / _SFMIN2
 # Floating-point contraction (a·b + c as one fused multiply-add) is allowed, nothing else of
-# fastmath: no reassociation, NaN and inf kept.  Measured (benchmarks/bench_eigen.py) about
-# 1.15x faster than strict IEEE with the same accuracy against LAPACK; every matrix still
+# fastmath: no reassociation, NaN and inf kept.  Measured (interleaved, CPU time of the thread)
+# about 1.15x faster than strict IEEE with the same accuracy against LAPACK; every matrix still
 # gets the same arithmetic whatever the thread count.
 _FASTMATH = {"contract"}
 
