@@ -25,13 +25,14 @@
 # `robusthunt.modes`); this notebook only calls it and writes tables, figures and the
 # numbers quoted in `paper/main.tex`.
 
-# %%
+# %% tags=["remove-input"]
 import numpy as np
 import pandas as pd
 
 import robusthunt as rh
 from robusthunt import model, models, modes, statespace, units, vehicle
 from robusthunt.designspace import load_design_space
+from robusthunt.paper import display as show
 from robusthunt.paper import latex, outputs, plots, plots_model, tables
 from robusthunt.paper import params as parameters
 
@@ -47,7 +48,7 @@ nominal_design = None         # 6 values (kpx, kpy [kN/mm], csx, csy [kN s/m], k
 nominal_speed_kmh = 350.0     # speed of the modal analysis [km/h]
 nominal_conicity = 0.17       # equivalent conicity of the modal analysis [-]
 
-# %%
+# %% tags=["remove-input"]
 params = parameters.check_parameters(globals(), "01_vehicle_model", before=_before)
 models.select_model(params["model_name"])    # every default below comes from this model
 out = parameters.OutputFolders(params["output_dir"])
@@ -86,10 +87,11 @@ pd.DataFrame([{"element": e.name, "kind": e.kind, "direction": e.direction, "fro
 
 # %% [markdown]
 # ## Appendix Table 1, our assumptions and the identified values
-# The paper's values as printed (`data/vehicle.toml [paper]`), then the values the paper
-# does not give: handbook values (`[assumed]`, each with its reason and source) and values
-# identified from the paper's evidence (`[identified]`, notebook 00), and the notes on how
-# some printed values are used.
+# The paper's values (`data/vehicle.toml [paper]`, in the paper's units) beside the values
+# our model uses, then the values the paper does not give: handbook values (`[assumed]`,
+# each with its reason and source) and values identified from the paper's evidence
+# (`[identified]`, notebook 00).  The identification found the carbody's roll and yaw
+# inertias exchanged, so the model uses the paper's two values the other way round.
 
 # %%
 paper_rows = vehicle.paper_table()
@@ -97,7 +99,8 @@ assumed_rows = vehicle.assumed_table()
 identified_rows = vehicle.identified_table()
 latex.write_tex(out.tables, "appendix_vehicle", tables.appendix_table_tex(paper_rows, assumed_rows, identified_rows))
 latex.write_tex(out.tables, "assumptions_model", tables.model_assumptions_tex())
-display(pd.DataFrame(paper_rows))
+vehicle_table = show.vehicle_frame(paper_rows, veh)
+display(vehicle_table)
 pd.DataFrame(assumed_rows)
 
 # %% [markdown]
@@ -124,7 +127,7 @@ fig = plots.mode_shares(table_shown, title=f"nominal design at {params['nominal_
 plots.finish(fig, out.figures, "fig_modes_nominal")
 table_shown
 
-# %%
+# %% tags=["remove-input"]
 hunt = table[table["hunting"]].iloc[0] if table["hunting"].any() else None
 numbers = {
     "nCoordinates": latex.fmt(len(dofs)),
@@ -147,4 +150,11 @@ numbers = {
 }
 latex.update_numbers(out.generated, "01", numbers)
 out.check(outputs.files("01_vehicle_model"))
-numbers
+show.macros_line(numbers, out.generated, "01")
+
+# %% [markdown]
+# ## Summary
+# What agrees with the paper and what does not, from the tables above.
+
+# %%
+show.vehicle_summary(vehicle_table, len(assumed_rows), len(identified_rows), hunt)

@@ -20,11 +20,11 @@
 # previous ones.  The search is cached in `data/results/` under a key of its
 # configuration, so it runs once per configuration (`robusthunt.paper.cache.cached_search`).
 
-# %%
-
+# %% tags=["remove-input"]
 from robusthunt import discrete, models
 from robusthunt.designspace import load_design_space
 from robusthunt.paper import cache, latex, outputs, plots, tables
+from robusthunt.paper import display as show
 from robusthunt.paper import params as parameters
 from robusthunt.thresholds import load_thresholds
 
@@ -50,7 +50,7 @@ zeta_norm_max = None
 std_par_max = None
 std_lambda_max = None
 
-# %%
+# %% tags=["remove-input"]
 params = parameters.check_parameters(globals(), "02_design_process", before=_before)
 models.select_model(params["model_name"])    # every default below comes from this model
 out = parameters.OutputFolders(params["output_dir"])
@@ -60,10 +60,14 @@ parameters.parameter_table(params)
 
 # %% [markdown]
 # ## Table 1 — indices, conditions, thresholds
+# The published thresholds (`data/thresholds.csv`) beside the ones this run uses (they
+# differ only where a parameter changed them).
 
 # %%
-latex.write_tex(out.tables, "table1", tables.table1_tex(thresholds, paper=load_thresholds()))
-thresholds.table()
+paper_thresholds = load_thresholds()
+latex.write_tex(out.tables, "table1", tables.table1_tex(thresholds, paper=paper_thresholds))
+threshold_table = show.thresholds_frame(thresholds, paper_thresholds)
+threshold_table
 
 # %% [markdown]
 # ## Table 2 — ranges and intervals of the design parameters
@@ -84,8 +88,8 @@ search = cache.cached_search(n, params["seed"], thresholds, params["results_dir"
                               workers=params["workers"], progress=params["progress"])
 df = search.results
 stages = discrete.stage_counts(df)
-print(f"{search.source}: {search.path}")
-print(f"{len(df)} designs, {int(df['passed'].sum())} pass all four indices")
+print(f"{search.source}: {search.path.name}")
+display(show.search_size_frame(len(df), parameters.PAPER_N_SETS, int(df["passed"].sum())))
 stages
 
 # %%
@@ -93,7 +97,7 @@ latex.write_tex(out.tables, "stages", tables.stages_tex(stages, thresholds))
 fig = plots.search_funnel(stages, n_sets=len(df))
 plots.finish(fig, out.figures, "fig02_stages")
 
-# %%
+# %% tags=["remove-input"]
 elapsed = search.elapsed_s
 numbers = {
     "nSets": latex.fmt(len(df)),
@@ -116,4 +120,11 @@ numbers = {
 }
 latex.update_numbers(out.generated, "02", numbers)
 out.check(outputs.files("02_design_process"))
-numbers
+show.macros_line(numbers, out.generated, "02")
+
+# %% [markdown]
+# ## Summary
+# Which Table 1 thresholds and which sample size are the paper's.
+
+# %%
+show.search_summary(threshold_table, len(df), parameters.PAPER_N_SETS, int(df["passed"].sum()))

@@ -23,15 +23,17 @@
 # The search itself is the cached one of notebook 02 (same parameters → same cache file).
 # Narrower thresholds than a stored run are answered from it without recomputation.
 
-# %%
+# %% tags=["remove-input"]
 import pandas as pd
 from IPython.display import Markdown, display
 
 from robusthunt import discrete, forensics, models, names, table3
 from robusthunt.designspace import load_design_space
 from robusthunt.paper import cache, forensics_tex, latex, outputs, plots, tables, verdicts
+from robusthunt.paper import display as show
 from robusthunt.paper import params as parameters
 from robusthunt.paper import rules as rulebook
+from robusthunt.thresholds import load_conditions
 
 plots.use_style()
 _before = set(globals())
@@ -59,7 +61,7 @@ cond1_zeta_low_max = None
 cond2_std_par_max = None     # Second Condition (3.4); paper: std_par at most 0.035
 cond3_std_lambda_max = None  # Third Condition (3.5); paper: std_lambda at most 0.055
 
-# %%
+# %% tags=["remove-input"]
 params = parameters.check_parameters(globals(), "03_matching_rules", before=_before)
 models.select_model(params["model_name"])    # every default below comes from this model
 out = parameters.OutputFolders(params["output_dir"])
@@ -132,8 +134,10 @@ plots.finish(fig, out.figures, "fig10_third_kpx_csy_kncsx")
 
 # %% [markdown]
 # ## Reproduction: counts and matching rules
-# The paper found 39, 49 and 137 designs for the three conditions among 50,000.  Our
-# counts are scaled to 50,000 designs for the comparison.
+# The paper's counts of designs per condition (`data/paper_counts.csv`) beside ours, ours
+# scaled to the paper's number of designs drawn; the condition bounds of this run beside
+# the paper's (`data/single_index_conditions.csv`); then each matching rule the paper
+# states, checked on our designs.
 
 # %%
 paper_counts = discrete.load_paper_counts()
@@ -147,8 +151,9 @@ latex.write_tex(out.tables, "repro_counts", tables.counts_report_tex(count_rows)
 rules = rulebook.rule_checks_search(passed, conditions, space)
 latex.write_tex(out.tables, "repro_rules_search", tables.rules_report_tex(
     rules, "Matching rules of Section 3 checked on our passing designs.", "tab:repro-rules-search"))
-display(pd.DataFrame(count_rows))
-display(Markdown(rulebook.checks_markdown(rules)))
+display(show.conditions_frame(conditions, load_conditions()))
+display(show.counts_frame(count_rows, parameters.PAPER_N_SETS))
+show.checks_frame(rules)
 
 # %% [markdown]
 # ## Count forensics
@@ -175,7 +180,7 @@ display(fx.positions.pivot(index="set", columns="index", values=["pct_ours", "pc
 display(fx.orders.head(), pd.Series(fx.orders_summary, name="orders"), fx.tightening, fx.tightening_scan)
 display(Markdown("\n".join(f"- {s}" for s in fx.conclusion["sentences"])))
 
-# %%
+# %% tags=["remove-input"]
 vc = verdicts.verdict_counts(r.verdict for r in rules)
 handbook = models.handbook_record()
 numbers = {
@@ -206,4 +211,13 @@ numbers = {
 }
 latex.update_numbers(out.generated, "03", numbers)
 out.check(outputs.files("03_matching_rules"))
-numbers
+show.macros_line(numbers, out.generated, "03")
+
+# %% [markdown]
+# ## Summary
+# What agrees with the paper and what does not: the counts per condition and the matching
+# rules of Section 3, from the verdicts above.
+
+# %%
+show.summary_markdown({"Counts per single-index condition": show.verdicts_of(count_rows),
+                       "Matching rules of Section 3": show.verdicts_of(rules)})

@@ -20,13 +20,14 @@
 # (Fig. 13).  The statements of Section 4 and of the conclusions are then checked on
 # these results (`robusthunt.paper.rules`: each with the paper's statement, our evidence and the verdict).
 
-# %%
+# %% tags=["remove-input"]
 import numpy as np
 import pandas as pd
 from IPython.display import Markdown, display
 
 import robusthunt as rh
 from robusthunt import models, names, sensitivity, stability, table3
+from robusthunt.paper import display as show
 from robusthunt.paper import latex, outputs, plots, tables, verdicts
 from robusthunt.paper import params as parameters
 from robusthunt.paper import rules as rulebook
@@ -62,7 +63,7 @@ map_n_conicities = 25
 critical_conicities = [0.05, 0.17, 0.30]   # conicities of the critical-speed table (Appendix Table 1)
 f_max_hz = 15.0                # highest frequency drawn in the root loci [Hz]
 
-# %%
+# %% tags=["remove-input"]
 params = parameters.check_parameters(globals(), "04_stability_analysis", before=_before)
 models.select_model(params["model_name"])    # every default below comes from this model
 out = parameters.OutputFolders(params["output_dir"])
@@ -71,6 +72,9 @@ parameters.parameter_table(params)
 
 # %% [markdown]
 # ## Table 3 — the typical sets and their indices
+# The published indices of s1–s6 (`data/paper_table3.csv`) beside ours, computed for the
+# published parameters; then the verdict of each value (tolerances of
+# `data/verdict_criteria.toml`) and the mean absolute difference per index.
 
 # %%
 published = table3.load_published()
@@ -81,8 +85,9 @@ frame = table3.compare(ours, published)
 latex.write_tex(out.tables, "table3", tables.table3_tex(published, ours))
 latex.write_tex(out.tables, "repro_table3", tables.table3_report_tex(frame))
 mae = table3.mae(frame)
-display(ours.round(3))
-mae
+display(show.table3_frame(frame))
+display(show.table3_verdicts(frame))
+mae.round(3).rename("mean |ours - paper| (-)").to_frame()
 
 # %% [markdown]
 # ## How much Table 3 depends on single unstated values
@@ -102,12 +107,12 @@ if params["quick"]:
     sens_settings = dataclasses.replace(sens_settings, n_par=100)
 sens = sensitivity.assumption_sensitivity(settings=sens_settings)
 latex.write_tex(out.tables, "repro_sensitivity", tables.sensitivity_tex(sens))
-sens.round(4)
+sens.round(3)
 
 # %% [markdown]
 # ## Critical speeds
 # The lowest speed at which the hunting mode (and, separately, any mode) becomes unstable,
-# scanned from 20 to 800 km/h.
+# scanned from 20 to 800 km/h (km/h; the paper gives no critical speeds).
 
 # %%
 crit = {}
@@ -117,7 +122,7 @@ for lam in sorted(set(params["critical_conicities"]) | {lam_norm}):
     crit[(lam, "any")] = rh.critical_speed(designs, lam, mode="any")
 crit = pd.DataFrame(crit, index=sets)
 latex.write_tex(out.tables, "critical_speeds", tables.critical_speeds_tex(crit))
-crit.round(1)
+crit.round(0)
 
 # %% [markdown]
 # ## Fig. 11 — root loci over speed; Fig. 12 — over conicity
@@ -165,10 +170,10 @@ plots.finish(fig, out.figures, "fig13_zeta_contours")
 rules = rulebook.rule_checks_sets(ours, published, thresholds, speed_loci, conicity_loci, maps, map_speeds, map_lams)
 latex.write_tex(out.tables, "repro_rules_sets", tables.rules_report_tex(
     rules, "Statements of Section 4 and of the conclusions checked on the typical sets.", "tab:repro-rules-sets"))
-display(Markdown(rulebook.checks_markdown(rules)))
+show.checks_frame(rules)
 
 # %% [markdown]
-# ## The other model beside it (issue #7)
+# ## The other model beside it
 # The same indices and statements with the other named model (`robusthunt.models`: the
 # handbook model of `data/handbook/` beside the identified one), on the same grids; the
 # reproduction report sets the two side by side.
@@ -201,7 +206,7 @@ card = scorecard.build(frame, ours, rules, *(scorecard.search_verdicts(_search) 
 scorecard.write(out.root, card)
 display(Markdown(scorecard.markdown(card)))
 
-# %%
+# %% tags=["remove-input"]
 vc_rules = verdicts.verdict_counts(r.verdict for r in rules)
 vc_values = verdicts.verdict_counts(frame["verdict"])
 numbers = {
@@ -241,4 +246,16 @@ numbers = {
 }
 latex.update_numbers(out.generated, "04", numbers)
 out.check(outputs.files("04_stability_analysis"))
-numbers
+show.macros_line(numbers, out.generated, "04")
+
+# %% [markdown]
+# ## Summary
+# What agrees with the paper and what does not: the values of Table 3 and the statements
+# of Section 4, with the model in use and with the other model.
+
+# %%
+show.summary_markdown({"Table 3 values": show.verdicts_of(frame),
+                       f"Statements of Section 4 ({params['model_name']} model)": show.verdicts_of(rules),
+                       f"Statements of Section 4 ({other} model)": show.verdicts_of(alt_rules)},
+                      [show.difference_note(f"Mean |ours - paper| of Table 3 per index ({params['model_name']} model)", mae),
+                       show.difference_note(f"Mean |ours - paper| of Table 3 per index ({other} model)", alt_mae)])

@@ -34,20 +34,20 @@
 # the reduced samples are the first rows of the full 1000).  The effect is measured on a
 # subset against the full 1000.
 
-# %%
+# %% tags=["remove-input"]
 import dataclasses
 
 import numpy as np
 import pandas as pd
-from IPython.display import Markdown, display
+from IPython.display import display
 
-from robusthunt import computed, doe, gsa, moo, paths, units
+from robusthunt import computed, discrete, doe, gsa, moo, units
 from robusthunt.designspace import load_design_space
 from robusthunt.indices import evaluator, load_index_settings
 from robusthunt.names import PARAMETER_TEX
 from robusthunt.paper import beyond, latex, outputs, plots, plots_beyond, tables
+from robusthunt.paper import display as show
 from robusthunt.paper import params as parameters
-from robusthunt.paper import rules as rulebook
 from robusthunt.thresholds import load_conditions, load_thresholds
 
 plots.use_style()
@@ -69,7 +69,7 @@ n_gen = None                   # generations; None: 50 (6).  Budget: pop_size ti
 moo_std_par_samples = None     # perturbations per std(zeta_par) for NSGA-II and DOE; None: 200 (20)
 ks = None                      # K of the three conditions; None: the paper's counts 39, 49, 137 (quick: 2, 2, 2)
 
-# %%
+# %% tags=["remove-input"]
 params = parameters.check_parameters(globals(), "05_beyond_the_paper", before=_before)
 Q = params["quick"]
 _default = lambda name, full, fast: params[name] if params[name] is not None else (fast if Q else full)
@@ -82,7 +82,7 @@ moo_np = _default("moo_std_par_samples", 200, 20)
 moo_seed_list = params["moo_seeds"][:2] if Q else params["moo_seeds"]
 doe_seed_list = params["doe_seeds"][:2] if Q else params["doe_seeds"]
 conditions = load_conditions()
-paper_counts = pd.read_csv(paths.PAPER_COUNTS, comment="#")["count"].tolist()
+paper_counts = discrete.load_paper_counts()["paper_count"].tolist()
 k_list = params["ks"] if params["ks"] is not None else ([2, 2, 2] if Q else paper_counts)
 if len(k_list) != len(conditions):
     raise parameters.ParameterError(f"parameter 'ks': need {len(conditions)} integers >= 1 (one K per "
@@ -131,7 +131,7 @@ top
 
 # %%
 gsa_rules = beyond.gsa_checks(sobol)
-display(Markdown(rulebook.checks_markdown(gsa_rules)))
+show.checks_frame(gsa_rules)
 
 # %% [markdown]
 # ## 2 · Reduced vs full std($\zeta_{par}$) on a subset
@@ -277,12 +277,12 @@ ga_rules = beyond.ga_checks(etk_summary, corr, budget)
 statements = gsa_rules + ga_rules
 latex.write_tex(out.tables, "beyond_statements", tables.rules_report_tex(
     statements, "The paper's statements beside the Sobol' indices and NSGA-II (notebook 05).", "tab:beyond-statements"))
-display(Markdown(rulebook.checks_markdown(statements)))
+show.checks_frame(statements)
 
 # %% [markdown]
 # ## Numbers for the manuscript
 
-# %%
+# %% tags=["remove-input"]
 fmt, key = latex.fmt, latex.macro_key
 W = {"First Condition": "First", "Second Condition": "Second", "Third Condition": "Third"}
 M = {"NSGA-II": "Nsga", "DOE": "Doe"}
@@ -365,5 +365,11 @@ latex.write_tex(out.tables, "beyond_evals_to_k", latex.latex_table(
                       f"{numbers['mooBudget']} designs per run.", label="tab:beyond-evals-to-k", size=r"\footnotesize"))
 latex.update_numbers(out.generated, "05", numbers)
 out.check(outputs.files("05_beyond_the_paper"))
-print(f"notebook 05: {len(numbers)} macros")  # no wall-clock time: the rendering is reproducible
-numbers
+show.macros_line(numbers, out.generated, "05")
+
+# %% [markdown]
+# ## Summary
+# The paper's statements beside the Sobol' indices and NSGA-II, from the verdicts above.
+
+# %%
+show.summary_markdown({"The paper's statements beside the Sobol' indices and NSGA-II": show.verdicts_of(statements)})
