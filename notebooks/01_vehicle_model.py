@@ -101,7 +101,8 @@ latex.write_tex(out.tables, "appendix_vehicle", tables.appendix_table_tex(paper_
 latex.write_tex(out.tables, "assumptions_model", tables.model_assumptions_tex())
 vehicle_table = show.vehicle_frame(paper_rows, veh)
 display(vehicle_table)
-pd.DataFrame(assumed_rows)
+display(pd.DataFrame(assumed_rows))
+show.identified_frame(identified_rows)
 
 # %% [markdown]
 # ## Modes of a nominal design
@@ -125,7 +126,7 @@ latex.write_tex(out.tables, "modes_nominal", tables.modes_tex(table_shown, desig
 fig = plots.mode_shares(table_shown, title=f"nominal design at {params['nominal_speed_kmh']:g} km/h, "
                         f"conicity {params['nominal_conicity']:g}")
 plots.finish(fig, out.figures, "fig_modes_nominal")
-table_shown
+show.rounded(table_shown)
 
 # %% tags=["remove-input"]
 hunt = table[table["hunting"]].iloc[0] if table["hunting"].any() else None

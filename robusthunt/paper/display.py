@@ -83,10 +83,35 @@ def vehicle_frame(paper_rows: Sequence[Mapping], vehicle) -> pd.DataFrame:
         note = SAME if same else CHANGED
         if name in ("I_cx", "I_cz") and not same and getattr(vehicle, "carbody_inertias_exchanged", 0):
             note = "exchanged (identified)"
+        if name in ("f_11", "f_22") and not same:
+            note = "× creep factor (identified)"
         rows.append({"symbol": name, "definition": _clean_definition(str(r.get("definition", ""))), "unit": unit,
                      "paper": plain(paper), "ours": plain(ours),
                      "difference": plain(ours - paper) if not same else "0", "status": note})
     return pd.DataFrame(rows)
+
+
+def identified_frame(rows: Sequence[Mapping]) -> pd.DataFrame:
+    """The ``[identified]`` entries (``vehicle.identified_table()``) with readable values:
+    name, value (4 significant digits, integers as such), unit, prior, candidates, at bound, source."""
+    out = []
+    for r in rows:
+        cands = r.get("range", r.get("values"))
+        out.append({"name": r["name"], "value": plain(r["value"]), "unit": r.get("unit", ""),
+                    "prior": plain(r["prior"]) if "prior" in r else "",
+                    "range or candidates": ", ".join(plain(c) for c in cands) if cands is not None else "",
+                    "at a bound": {True: "yes", False: "no"}.get(r.get("at_bound"), ""), "source": r.get("source", "")})
+    return pd.DataFrame(out)
+
+
+#: Decimals of the columns of the notebooks' frames, by the start of the column name.
+ROUNDING = (("freq", 2), ("zeta", 3), ("std", 3), ("share", 3), ("speed", 0), ("real", 2), ("imag", 2))
+
+
+def rounded(frame: pd.DataFrame) -> pd.DataFrame:
+    """A copy with sensible decimals per column: frequencies 2, ζ and std 3, shares 3, speeds 0."""
+    dec = {c: d for c in frame.columns for p, d in ROUNDING if isinstance(c, str) and c.startswith(p)}
+    return frame.round(dec)
 
 
 def thresholds_frame(ours, paper) -> pd.DataFrame:
@@ -236,11 +261,11 @@ def summary_frame(groups: Mapping[str, Mapping[str, str]]) -> pd.DataFrame:
             counts[v] = counts.get(v, 0) + 1
         others = [k for k, v in items.items() if v not in ("reproduced", "consistent", SAME)]
         rows.append({"what": label, "items": len(items), **{v: counts[v] for v in _ordered(counts)},
-                     "not agreeing": ", ".join(others) if others else "—"})
+                     "differing": ", ".join(others) if others else "—"})
     df = pd.DataFrame(rows)
-    verdict_cols = [c for c in df.columns if c not in ("what", "items", "not agreeing")]
+    verdict_cols = [c for c in df.columns if c not in ("what", "items", "differing")]
     df[verdict_cols] = df[verdict_cols].fillna(0).astype(int)
-    return df[["what", "items", *_ordered({c: 0 for c in verdict_cols}), "not agreeing"]]
+    return df[["what", "items", *_ordered({c: 0 for c in verdict_cols}), "differing"]]
 
 
 def summary_markdown(groups: Mapping[str, Mapping[str, str]], notes: Iterable[str] = ()):
@@ -262,8 +287,8 @@ def summary_markdown(groups: Mapping[str, Mapping[str, str]], notes: Iterable[st
             counts[v] = counts.get(v, 0) + 1
         parts = ", ".join(f"{counts[v]} {v}" for v in _ordered(counts))
         bad = [k for k, v in items.items() if v not in ("reproduced", "consistent", SAME)]
-        tail = f"; not agreeing: {', '.join(bad)}" if bad and len(bad) <= 12 else (
-            f"; {len(bad)} not agreeing" if bad else "; all agree")
+        tail = f"; differing from the paper: {', '.join(bad)}" if bad and len(bad) <= 12 else (
+            f"; {len(bad)} differing from the paper" if bad else "; all agree")
         lines.append(f"- **{label}** ({len(items)}): {parts}{tail}.")
     lines += [f"- {n}" for n in notes]
     return Markdown("\n".join(lines))
@@ -308,10 +333,12 @@ def macros_line(numbers: Mapping[str, str], generated: str | Path, section: str)
         rel = path.relative_to(paths.ROOT)
     except ValueError:
         rel = Path(os.path.relpath(path))
+        if rel.parts and rel.parts[0] == "..":      # outside the repository and the current directory
+            rel = path.relative_to(path.parent.parent.parent)
     return Markdown(f"{len(numbers)} macros written to `{rel.as_posix()}` (collected in "
                     f"`{(rel.parent / 'numbers.tex').as_posix()}`).")
 
 
 __all__ = ["plain", "vehicle_frame", "thresholds_frame", "conditions_frame", "search_size_frame", "counts_frame",
-           "table3_frame", "table3_verdicts", "checks_frame", "verdicts_of", "summary_frame", "summary_markdown",
+           "identified_frame", "rounded", "table3_frame", "table3_verdicts", "checks_frame", "verdicts_of", "summary_frame", "summary_markdown",
            "difference_note", "vehicle_summary", "search_summary", "macros_line", "SAME", "CHANGED"]
