@@ -95,7 +95,7 @@ stages
 # %%
 latex.write_tex(out.tables, "stages", tables.stages_tex(stages, thresholds))
 fig = plots.search_funnel(stages, n_sets=len(df))
-plots.finish(fig, out.figures, "fig02_stages")
+_ = plots.finish(fig, out.figures, "fig02_stages")
 
 # %% tags=["remove-input"]
 elapsed = search.elapsed_s

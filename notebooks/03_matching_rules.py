@@ -102,7 +102,7 @@ def counts3(designs, a, b, by):
 fig = plots.bar3d_counts(counts3(passed, "kpx", "csx", "kncsx"), "kpx", "csx", "kncsx")
 plots.finish(fig, out.figures, "fig04_kpx_csx_kncsx")
 fig = plots.bar3d_counts(counts3(passed, "kpx", "kpy", "csy"), "kpx", "kpy", "csy")
-plots.finish(fig, out.figures, "fig05_kpx_kpy_csy")
+_ = plots.finish(fig, out.figures, "fig05_kpx_kpy_csy")
 
 # %% [markdown]
 # ## 3.2 Single-index analysis — Fig. 6
@@ -130,7 +130,7 @@ for k, name in ((1, "fig07_first_condition"), (2, "fig08_second_condition"), (3,
                                   title=f"{c.name}, {plots.INDEX_SYMBOLS[c.index]}")
     plots.finish(fig, out.figures, name)
 fig = plots.bar3d_counts(counts3(groups[3], "kpx", "csy", "kncsx"), "kpx", "csy", "kncsx")
-plots.finish(fig, out.figures, "fig10_third_kpx_csy_kncsx")
+_ = plots.finish(fig, out.figures, "fig10_third_kpx_csy_kncsx")
 
 # %% [markdown]
 # ## Reproduction: counts and matching rules

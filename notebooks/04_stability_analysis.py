@@ -143,7 +143,7 @@ label = {s: f"$s_{s[1:]}$" for s in sets}
 fig = plots.root_loci({label[s]: v for s, v in speed_loci.items()}, "speed_kmh", marker="+", f_max_hz=params["f_max_hz"])
 plots.finish(fig, out.figures, "fig11_root_loci_speed")
 fig = plots.root_loci({label[s]: v for s, v in conicity_loci.items()}, "conicity", marker="o", f_max_hz=params["f_max_hz"])
-plots.finish(fig, out.figures, "fig12_root_loci_conicity")
+_ = plots.finish(fig, out.figures, "fig12_root_loci_conicity")
 
 # %% [markdown]
 # ## Fig. 13 — the hunting ζ over speed and conicity
@@ -161,7 +161,7 @@ def zeta_maps():
 
 maps = zeta_maps()
 fig = plots.zeta_contours({label[s]: z for s, z in maps.items()}, map_speeds, map_lams)
-plots.finish(fig, out.figures, "fig13_zeta_contours")
+_ = plots.finish(fig, out.figures, "fig13_zeta_contours")
 
 # %% [markdown]
 # ## Reproduction: the statements of Section 4 and the conclusions

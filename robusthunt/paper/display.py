@@ -287,8 +287,8 @@ def summary_markdown(groups: Mapping[str, Mapping[str, str]], notes: Iterable[st
             counts[v] = counts.get(v, 0) + 1
         parts = ", ".join(f"{counts[v]} {v}" for v in _ordered(counts))
         bad = [k for k, v in items.items() if v not in ("reproduced", "consistent", SAME)]
-        tail = f"; differing from the paper: {', '.join(bad)}" if bad and len(bad) <= 12 else (
-            f"; {len(bad)} differing from the paper" if bad else "; all agree")
+        tail = f"; not fully agreeing: {', '.join(bad)}" if bad and len(bad) <= 12 else (
+            f"; {len(bad)} not fully agreeing" if bad else "; all agree")
         lines.append(f"- **{label}** ({len(items)}): {parts}{tail}.")
     lines += [f"- {n}" for n in notes]
     return Markdown("\n".join(lines))
