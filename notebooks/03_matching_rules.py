@@ -113,7 +113,7 @@ labels = {1: "First", 2: "Second", 3: "Third"}
 fig = plots.index_boxplots({"Table 1": passed, **{labels[k]: g for k, g in groups.items()}},
                            thresholds={i: (thresholds[i].min, thresholds[i].max) for i in names.INDEX_NAMES})
 plots.finish(fig, out.figures, "fig06_index_boxplots")
-pd.DataFrame({labels[k]: g[list(names.INDEX_NAMES)].median() for k, g in groups.items()})
+pd.DataFrame({labels[k]: g[list(names.INDEX_NAMES)].median() for k, g in groups.items()}).round(3)
 
 # %% [markdown]
 # ## 3.3–3.5 Designs of each condition — Figs. 7, 8, 9 and 10

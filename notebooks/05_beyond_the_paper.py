@@ -148,7 +148,7 @@ fig = plots_beyond.std_par_check({n: f for n, (f, _) in checks.items()}, base_se
 plots.finish(fig, out.figures, "fig_beyond_std_par_check")
 latex.write_tex(out.tables, "beyond_std_par_check",
                 beyond.std_par_check_tex({n: s for n, (_, s) in checks.items()}, cut, check_n))
-pd.DataFrame({n: s for n, (_, s) in checks.items()})
+pd.DataFrame({n: s for n, (_, s) in checks.items()}).round(3)
 
 # %% [markdown]
 # ## 3 · NSGA-II vs DOE on the same evaluation budget

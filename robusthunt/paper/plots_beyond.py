@@ -49,7 +49,6 @@ def sobol_bars(sobol: pd.DataFrame, outputs: Sequence[str] | None = None) -> Fig
             ax.set_title(INDEX_SYMBOLS.get(out, out))
         axes[0, 0].set_ylabel("Sobol' index (-)")
         axes[0, 0].legend(loc="upper left", fontsize="small")
-        fig.tight_layout()
     return fig
 
 
@@ -71,7 +70,6 @@ def std_par_check(frames: Mapping[int, pd.DataFrame], full: int, thresholds: Seq
                 ax.axhline(t, color="#999999", ls="--", lw=0.7)
             ax.set_xlabel(rf"std($\zeta_{{par}}$), {full} samples")
             ax.set_ylabel(rf"std($\zeta_{{par}}$), {reduced} samples")
-        fig.tight_layout()
     return fig
 
 
@@ -95,7 +93,6 @@ def found_curves(curves: Mapping[str, Mapping[str, pd.DataFrame]], ks: Mapping[s
         h, l = axes[0, 0].get_legend_handles_labels()
         seen = dict(zip(l, h))
         axes[0, 0].legend(seen.values(), seen.keys(), loc="upper left", fontsize="small")
-        fig.tight_layout()
     return fig
 
 
@@ -111,7 +108,6 @@ def hypervolume_curves(curves: Mapping[str, pd.DataFrame]) -> Figure:
         ax.legend(seen.values(), seen.keys(), fontsize="small")
         ax.set_xlabel("evaluations")
         ax.set_ylabel("hypervolume (share of the Table 1 box)")
-        fig.tight_layout()
     return fig
 
 
@@ -127,7 +123,6 @@ def pareto_front(sets: Mapping[str, pd.DataFrame], objectives: Sequence[str] = (
             ax.set_xlabel(INDEX_SYMBOLS.get(x, x))
             ax.set_ylabel(INDEX_SYMBOLS.get(y, y))
         axes[0, 0].legend(fontsize="small")
-        fig.tight_layout()
     return fig
 
 
@@ -146,5 +141,4 @@ def interval_shares(bins: pd.DataFrame) -> Figure:
             ax.set_title(SYMBOLS.get(p, p))
         axes[0, 0].set_ylabel("share of feasible designs")
         axes[0, 0].legend(fontsize="small")
-        fig.tight_layout()
     return fig
