@@ -40,7 +40,7 @@ import pandas as pd
 
 from robusthunt import acceptance, identify, names, paths, population
 from robusthunt.names import INDEX_NAMES
-from robusthunt.paper import latex, outputs, plots, plots_identify
+from robusthunt.paper import display, latex, outputs, plots, plots_identify
 from robusthunt.paper import params as parameters
 
 plots.use_style()
@@ -274,4 +274,4 @@ numbers = {
 }
 latex.update_numbers(out.generated, "00", numbers)
 out.check(outputs.files("00_identification"))
-print(f"{len(numbers)} macros written to {out.generated.relative_to(paths.ROOT) if out.generated.is_absolute() else out.generated}/numbers.tex (section 00)")
+display.macros_line(numbers, out.generated, "00")
