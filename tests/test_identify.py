@@ -259,3 +259,41 @@ def test_identify_end_to_end_small(tmp_path):
     assert res["loss"] <= res["grid_loss"]
     assert len(res["folds"]) == 6
     json.dumps(res)
+
+
+# ------------------------------------------------------------------ the physical model
+
+@pytest.fixture(scope="module")
+def physical_result():
+    from robusthunt import evidence
+    res = identify.load_result(paths.PHYSICAL / "identification.json")
+    cands = evidence.load_candidates(paths.PHYSICAL / "model_candidates.toml")
+    assert res["key"] == identify.config_key(cands, identify.load_evidence()), "physical identification stale"
+    return res
+
+
+def test_physical_rule_and_settings_are_not_fitted():
+    """The physical candidates hold no rule and no settings value: both are fixed before the fit."""
+    from robusthunt import evidence
+    cands = evidence.load_candidates(paths.PHYSICAL / "model_candidates.toml")
+    assert all(c.target == "vehicle" for c in (*cands.continuous, *cands.discrete))
+    m = identify.load_model("physical")
+    assert m.rule == modes.load_hunting_rule(paths.PHYSICAL / "hunting_rule.toml") and m.rule.max_frame_share < 1
+    assert m.settings.n_conicities == 26 and m.settings.ddof_par == 1
+
+
+def test_physical_model_is_its_identification(published, physical_result):
+    """data/physical/ gives the indices the identification predicted, and its per-index verdicts
+    follow from the reported MAEs (left out <= ratio x in sample and <= unfitted)."""
+    m = identify.load_model("physical")
+    d = published[list(units.DESIGN_COLUMNS)].to_numpy(float)
+    ours = indices.robust_indices(d, vehicle=m.vehicle, rule=m.rule, settings=m.settings)
+    np.testing.assert_allclose(ours[list(indices.INDEX_NAMES)].to_numpy(), np.array(physical_result["predicted"]),
+                               rtol=0, atol=1e-12)
+    mae = (ours[list(indices.INDEX_NAMES)] - published[list(indices.INDEX_NAMES)]).abs().mean()
+    ratio_max = identify.acceptance()["cv_ratio_max"]
+    for name in indices.INDEX_NAMES:
+        v = physical_result["acceptance"][name]
+        assert v["in_sample"] == pytest.approx(mae[name], abs=1e-12)
+        assert v["predictive"] == (v["left_out"] <= ratio_max * v["in_sample"] and v["left_out"] <= v["unfitted"])
+    assert physical_result["refine_converged"]
