@@ -33,7 +33,7 @@ SAME, CHANGED = "as in the paper", "changed"
 
 def plain(x, digits: int | None = None) -> str:
     """A number as plain text: integers with thousands separators, else ``digits`` decimals
-    (None: four significant digits, never in exponent notation for |x| in [1e-4, 1e9))."""
+    (None: four significant digits, never in exponent notation for ``abs(x)`` in [1e-4, 1e9))."""
     if x is None or (isinstance(x, float) and math.isnan(x)):
         return "n/a"
     xf = float(x)

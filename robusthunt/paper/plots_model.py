@@ -364,10 +364,10 @@ def model_figure(layout: ModelLayout) -> Figure:
     Returns
     -------
     matplotlib.figure.Figure
-        (a) plan view of the car with every element at its point (marker by kind);
-        (b) plan view of the leading bogie (x > 0) with the element symbols;
-        (c) end view of the leading bogie.  Springs blue, dashpots orange, Maxwell elements
-        (dashpot in series with a spring) green; + marks a centre of gravity.
+        Panel a: plan view of the car with every element at its point (marker by kind);
+        panel b: plan view of the leading bogie (x > 0) with the element symbols; panel c: end
+        view of the leading bogie.  Springs blue, dashpots orange, Maxwell elements (dashpot
+        in series with a spring) green; a plus sign marks a centre of gravity.
     """
     lead = [e for e in layout.elements if e.point[0] > 0]
     with style():
