@@ -215,7 +215,7 @@ def search_grid(ctx: Context, progress: bool = True) -> Grid:
 def refine(ctx: Context, grid: Grid, idx, sets: np.ndarray) -> tuple[dict, float, int]:
     """Bounded scipy.optimize over the continuous values, discrete values of ``idx`` fixed.
 
-    Starts from the grid point of ``idx``; returns (choice, loss, evaluations).  The grid
+    Starts from the grid point of ``idx``; returns (choice, loss, evaluations, converged).  The grid
     point is kept if the optimiser finds nothing better.
     """
     c = ctx.candidates
@@ -239,8 +239,8 @@ def refine(ctx: Context, grid: Grid, idx, sets: np.ndarray) -> tuple[dict, float
                                   options={"maxfev": int(st["refine_maxfev"]), "xtol": float(st.get("refine_xtol", 1e-3)),
                                            "ftol": float(st.get("refine_ftol", 1e-4))})
     x, fx = (lo + np.asarray(res.x, float) * span, float(res.fun)) if res.fun < f0 else (x0, f0)
-    refine.converged = bool(res.success)
-    return {**grid.structs[s], **dict(zip(fields, (float(v) for v in x))), **grid.rules[r], **grid.settings[k]}, fx, count[0]
+    return ({**grid.structs[s], **dict(zip(fields, (float(v) for v in x))), **grid.rules[r], **grid.settings[k]},
+            fx, count[0], bool(res.success))
 
 
 # ----------------------------------------------------------------------------- the identification
@@ -376,8 +376,7 @@ def identify(candidates_path: str | Path | None = None, evidence_path: str | Pat
     everything = np.ones(n, bool)
     grid = search_grid(ctx, progress)
     idx, grid_loss = grid.best(everything)
-    chosen, loss, nfev = refine(ctx, grid, idx, everything)
-    converged = refine.converged
+    chosen, loss, nfev, converged = refine(ctx, grid, idx, everything)
     model = apply_choice(ctx.base, chosen, cands)
     pred = full_indices(model, ctx.targets.designs)
     prior_choice = {**{x.field: x.prior for x in cands.continuous}, **{d.field: d.prior for d in cands.discrete}}
@@ -389,7 +388,7 @@ def identify(candidates_path: str | Path | None = None, evidence_path: str | Pat
         train = everything.copy()
         train[k] = False
         fidx, _ = grid.best(train)
-        fchoice, floss, _ = refine(ctx, grid, fidx, train)
+        fchoice, floss, _, _ = refine(ctx, grid, fidx, train)
         cv_pred[k] = full_indices(apply_choice(ctx.base, fchoice, cands), ctx.targets.designs[k:k + 1])[0]
         folds.append({"left_out": ctx.targets.sets[k], "choice": fchoice, "train_loss": floss})
         if progress:
