@@ -29,8 +29,7 @@
 import numpy as np
 import pandas as pd
 
-import robusthunt as rh
-from robusthunt import model, models, modes, statespace, units, vehicle
+from robusthunt import model, modes, statespace, units, vehicle
 from robusthunt.designspace import load_design_space
 from robusthunt.paper import display as show
 from robusthunt.paper import latex, outputs, plots, plots_model, tables
@@ -50,7 +49,7 @@ nominal_conicity = 0.17       # equivalent conicity of the modal analysis [-]
 
 # %% tags=["remove-input"]
 params = parameters.check_parameters(globals(), "01_vehicle_model", before=_before)
-models.select_model(params["model_name"])    # every default below comes from this model
+setup = parameters.model_setup(params)       # the model (vehicle, rule, settings) every call below is given
 out = parameters.OutputFolders(params["output_dir"])
 parameters.parameter_table(params)
 
@@ -61,7 +60,7 @@ parameters.parameter_table(params)
 # entries although the paper's Eq. (3) is written for 25 second-order coordinates.
 
 # %%
-veh = rh.load_vehicle()
+veh = setup.vehicle
 mdl = model.build_model(veh)
 parts = statespace.system_parts(veh)
 dofs = pd.DataFrame({"coordinate": list(mdl.dof_names) + list(mdl.node_names),
@@ -94,11 +93,11 @@ pd.DataFrame([{"element": e.name, "kind": e.kind, "direction": e.direction, "fro
 # inertias exchanged, so the model uses the paper's two values the other way round.
 
 # %%
-paper_rows = vehicle.paper_table()
-assumed_rows = vehicle.assumed_table()
-identified_rows = vehicle.identified_table()
+paper_rows = vehicle.paper_table(veh.source)
+assumed_rows = vehicle.assumed_table(veh.source)
+identified_rows = vehicle.identified_table(veh.source)
 latex.write_tex(out.tables, "appendix_vehicle", tables.appendix_table_tex(paper_rows, assumed_rows, identified_rows))
-latex.write_tex(out.tables, "assumptions_model", tables.model_assumptions_tex())
+latex.write_tex(out.tables, "assumptions_model", tables.model_assumptions_tex(setup))
 vehicle_table = show.vehicle_frame(paper_rows, veh)
 display(vehicle_table)
 display(pd.DataFrame(assumed_rows))
@@ -115,7 +114,7 @@ show.identified_frame(identified_rows)
 space = load_design_space()
 design = np.array(params["nominal_design"] if params["nominal_design"] is not None
                   else 0.5 * (space.lower + space.upper))
-rule = modes.load_hunting_rule()
+rule = setup.rule
 A = statespace.state_matrix_for(parts, units.design_to_si(design), float(units.kmh_to_ms(params["nominal_speed_kmh"])),
                                 params["nominal_conicity"])
 m = modes.modes(A, mdl, rule)

@@ -21,7 +21,7 @@
 # configuration, so it runs once per configuration (`robusthunt.paper.cache.cached_search`).
 
 # %% tags=["remove-input"]
-from robusthunt import discrete, models
+from robusthunt import discrete
 from robusthunt.designspace import load_design_space
 from robusthunt.paper import cache, latex, outputs, plots, tables
 from robusthunt.paper import display as show
@@ -52,7 +52,7 @@ std_lambda_max = None
 
 # %% tags=["remove-input"]
 params = parameters.check_parameters(globals(), "02_design_process", before=_before)
-models.select_model(params["model_name"])    # every default below comes from this model
+setup = parameters.model_setup(params)       # the model (vehicle, rule, settings) every call below is given
 out = parameters.OutputFolders(params["output_dir"])
 thresholds = parameters.search_thresholds(params)
 n = parameters.effective_n_sets(params)
@@ -85,7 +85,7 @@ space.table()
 
 # %%
 search = cache.cached_search(n, params["seed"], thresholds, params["results_dir"], method=params["method"],
-                              workers=params["workers"], progress=params["progress"])
+                              workers=params["workers"], progress=params["progress"], setup=setup)
 df = search.results
 stages = discrete.stage_counts(df)
 print(f"{search.source}: {search.path.name}")
@@ -116,7 +116,7 @@ numbers = {
     **{latex.macro_key("reached", s): latex.fmt(int(r)) for s, r in zip(stages["stage"], stages["reached"])},
     **{latex.macro_key("passedAt", s): latex.fmt(int(p)) for s, p in zip(stages["stage"], stages["passed"])},
     **latex.threshold_macros(thresholds),
-    **latex.index_settings_macros(),
+    **latex.index_settings_macros(setup.settings),
 }
 latex.update_numbers(out.generated, "02", numbers)
 out.check(outputs.files("02_design_process"))

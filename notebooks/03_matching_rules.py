@@ -63,7 +63,7 @@ cond3_std_lambda_max = None  # Third Condition (3.5); paper: std_lambda at most 
 
 # %% tags=["remove-input"]
 params = parameters.check_parameters(globals(), "03_matching_rules", before=_before)
-models.select_model(params["model_name"])    # every default below comes from this model
+setup = parameters.model_setup(params)       # the model (vehicle, rule, settings) every call below is given
 out = parameters.OutputFolders(params["output_dir"])
 thresholds = parameters.search_thresholds(params)
 conditions = parameters.condition_list(params)
@@ -72,7 +72,7 @@ parameters.parameter_table(params)
 
 # %%
 search = cache.cached_search(n, params["seed"], thresholds, params["results_dir"], method=params["method"],
-                              workers=params["workers"], progress=params["progress"])
+                              workers=params["workers"], progress=params["progress"], setup=setup)
 passed = search.passed
 space = load_design_space()
 cols = list(names.PARAMETER_NAMES)
@@ -167,7 +167,7 @@ show.checks_frame(rules)
 # first stage it fails) are NaN; a `std_par` that stopped early is a lower bound, marked.
 
 # %%
-ours = table3.compute(published)
+ours = table3.compute(published, setup)
 fx = forensics.analyse(search.results, ours, published, thresholds, conditions, paper_counts,
                        order=search.config["order"], n_par=search.config["index_settings"]["n_par"], space=space)
 for name, text in forensics_tex.tables(fx, thresholds).items():

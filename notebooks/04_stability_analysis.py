@@ -65,7 +65,7 @@ f_max_hz = 15.0                # highest frequency drawn in the root loci [Hz]
 
 # %% tags=["remove-input"]
 params = parameters.check_parameters(globals(), "04_stability_analysis", before=_before)
-models.select_model(params["model_name"])    # every default below comes from this model
+setup = parameters.model_setup(params)       # the model (vehicle, rule, settings) every call below is given
 out = parameters.OutputFolders(params["output_dir"])
 thresholds = parameters.search_thresholds(params)
 parameters.parameter_table(params)
@@ -80,7 +80,7 @@ parameters.parameter_table(params)
 published = table3.load_published()
 sets = [str(s) for s in published["set"]]
 designs = table3.designs(published)
-ours = table3.compute(published, thresholds=thresholds)
+ours = table3.compute(published, setup, thresholds)
 frame = table3.compare(ours, published)
 latex.write_tex(out.tables, "table3", tables.table3_tex(published, ours))
 latex.write_tex(out.tables, "repro_table3", tables.table3_report_tex(frame))
@@ -100,12 +100,10 @@ mae.round(3).rename("mean |ours - paper| (-)").to_frame()
 # %%
 import dataclasses
 
-from robusthunt.indices import load_index_settings
-
-sens_settings = load_index_settings()
+sens_settings = setup.settings
 if params["quick"]:
     sens_settings = dataclasses.replace(sens_settings, n_par=100)
-sens = sensitivity.assumption_sensitivity(settings=sens_settings)
+sens = sensitivity.assumption_sensitivity(setup.replace(settings=sens_settings))
 latex.write_tex(out.tables, "repro_sensitivity", tables.sensitivity_tex(sens))
 sens.round(3)
 
@@ -118,8 +116,8 @@ sens.round(3)
 crit = {}
 lam_norm = thresholds["zeta_norm"].conicity          # the critical speeds quoted in the text are at this conicity
 for lam in sorted(set(params["critical_conicities"]) | {lam_norm}):
-    crit[(lam, "hunting")] = rh.critical_speed(designs, lam, mode="hunting")
-    crit[(lam, "any")] = rh.critical_speed(designs, lam, mode="any")
+    crit[(lam, "hunting")] = rh.critical_speed(designs, lam, setup.vehicle, mode="hunting", rule=setup.rule)
+    crit[(lam, "any")] = rh.critical_speed(designs, lam, setup.vehicle, mode="any", rule=setup.rule)
 crit = pd.DataFrame(crit, index=sets)
 latex.write_tex(out.tables, "critical_speeds", tables.critical_speeds_tex(crit))
 crit.round(0)
@@ -132,13 +130,15 @@ speeds = np.linspace(params["locus_speed_min_kmh"], params["locus_speed_max_kmh"
 lams = np.linspace(params["locus_conicity_min"], params["locus_conicity_max"], params["locus_n_conicities"])
 
 
-def loci():
-    """Root loci over speed (Fig. 11) and conicity (Fig. 12) of s1-s6, with the model in use."""
-    return ({s: stability.root_locus_speed(d, params["locus_conicity"], speeds) for s, d in zip(sets, designs)},
-            {s: stability.root_locus_conicity(d, params["locus_speed_kmh"], lams) for s, d in zip(sets, designs)})
+def loci(m):
+    """Root loci over speed (Fig. 11) and conicity (Fig. 12) of s1-s6, with the model ``m``."""
+    return ({s: stability.root_locus_speed(d, params["locus_conicity"], speeds, m.vehicle, m.rule)
+             for s, d in zip(sets, designs)},
+            {s: stability.root_locus_conicity(d, params["locus_speed_kmh"], lams, m.vehicle, m.rule)
+             for s, d in zip(sets, designs)})
 
 
-speed_loci, conicity_loci = loci()
+speed_loci, conicity_loci = loci(setup)
 label = {s: f"$s_{s[1:]}$" for s in sets}
 fig = plots.root_loci({label[s]: v for s, v in speed_loci.items()}, "speed_kmh", marker="+", f_max_hz=params["f_max_hz"])
 plots.finish(fig, out.figures, "fig11_root_loci_speed")
@@ -154,12 +154,12 @@ map_speeds = np.linspace(params["map_speed_min_kmh"], params["map_speed_max_kmh"
 map_lams = np.linspace(params["map_conicity_min"], params["map_conicity_max"], n_l)
 
 
-def zeta_maps():
-    """Hunting ζ maps (Fig. 13) of s1-s6, with the model in use."""
-    return {s: stability.zeta_map(d, map_speeds, map_lams) for s, d in zip(sets, designs)}
+def zeta_maps(m):
+    """Hunting ζ maps (Fig. 13) of s1-s6, with the model ``m``."""
+    return {s: stability.zeta_map(d, map_speeds, map_lams, m.vehicle, m.rule) for s, d in zip(sets, designs)}
 
 
-maps = zeta_maps()
+maps = zeta_maps(setup)
 fig = plots.zeta_contours({label[s]: z for s, z in maps.items()}, map_speeds, map_lams)
 _ = plots.finish(fig, out.figures, "fig13_zeta_contours")
 
@@ -167,7 +167,8 @@ _ = plots.finish(fig, out.figures, "fig13_zeta_contours")
 # ## Reproduction: the statements of Section 4 and the conclusions
 
 # %%
-rules = rulebook.rule_checks_sets(ours, published, thresholds, speed_loci, conicity_loci, maps, map_speeds, map_lams)
+rules = rulebook.rule_checks_sets(ours, published, thresholds, speed_loci, conicity_loci, maps, map_speeds, map_lams,
+                                  setup)
 latex.write_tex(out.tables, "repro_rules_sets", tables.rules_report_tex(
     rules, "Statements of Section 4 and of the conclusions checked on the typical sets.", "tab:repro-rules-sets"))
 show.checks_frame(rules)
@@ -179,16 +180,16 @@ show.checks_frame(rules)
 # reproduction report sets the two side by side.
 
 # %%
-other = models.other(params["model_name"])
-with models.using(other):
-    alt_ours = table3.compute(published, thresholds=thresholds)
-    alt_speed_loci, alt_conicity_loci = loci()
-    alt_maps = zeta_maps()
+other = models.other(setup.name)
+alt = models.load(other)
+alt_ours = table3.compute(published, alt, thresholds)
+alt_speed_loci, alt_conicity_loci = loci(alt)
+alt_maps = zeta_maps(alt)
 alt_mae = table3.mae(table3.compare(alt_ours, published))
 alt_rules = rulebook.rule_checks_sets(alt_ours, published, thresholds, alt_speed_loci, alt_conicity_loci, alt_maps,
-                                      map_speeds, map_lams)
+                                      map_speeds, map_lams, alt)
 vc_alt = verdicts.verdict_counts(r.verdict for r in alt_rules)
-side = pd.DataFrame({params["model_name"]: [r.verdict for r in rules], other: [r.verdict for r in alt_rules]},
+side = pd.DataFrame({setup.name: [r.verdict for r in rules], other: [r.verdict for r in alt_rules]},
                     index=[r.key for r in rules])
 side
 
@@ -201,7 +202,7 @@ side
 from robusthunt.paper import scorecard
 
 _search = scorecard.stored_search(parameters.effective_n_sets({**params, "quick_n_sets": parameters.QUICK_N_SETS}),
-                                  parameters.DEFAULT_SEED, thresholds)
+                                  parameters.DEFAULT_SEED, thresholds, setup=setup)
 card = scorecard.build(frame, ours, rules, *(scorecard.search_verdicts(_search) if _search is not None else (None, None)))
 scorecard.write(out.root, card)
 display(Markdown(scorecard.markdown(card)))
@@ -226,7 +227,7 @@ numbers = {
     "nRulesSetsNot": latex.fmt(vc_rules[verdicts.NOT]),
     "nSetsPassing": latex.fmt(sum(all(thresholds[i].passes([ours.loc[s, i]])[0] for i in names.INDEX_NAMES)
                                    for s in sets)),
-    "modelName": params["model_name"],
+    "modelName": setup.name,
     "otherModel": other,
     **{latex.macro_key("altMae", i): latex.fmt(alt_mae[i], 3) for i in names.INDEX_NAMES},
     "altNSetsPassing": latex.fmt(sum(all(thresholds[i].passes([alt_ours.loc[s, i]])[0] for i in names.INDEX_NAMES)
@@ -255,7 +256,7 @@ show.macros_line(numbers, out.generated, "04")
 
 # %%
 show.summary_markdown({"Table 3 values": show.verdicts_of(frame),
-                       f"Statements of Section 4 ({params['model_name']} model)": show.verdicts_of(rules),
+                       f"Statements of Section 4 ({setup.name} model)": show.verdicts_of(rules),
                        f"Statements of Section 4 ({other} model)": show.verdicts_of(alt_rules)},
-                      [show.difference_note(f"Mean |ours - paper| of Table 3 per index ({params['model_name']} model)", mae),
+                      [show.difference_note(f"Mean |ours - paper| of Table 3 per index ({setup.name} model)", mae),
                        show.difference_note(f"Mean |ours - paper| of Table 3 per index ({other} model)", alt_mae)])

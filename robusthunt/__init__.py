@@ -6,13 +6,14 @@ High-speed Train": a 25-coordinate linear lateral model, the hunting stability i
 
 Public interface (designs in the paper's units, speeds in km/h)::
 
+    models.load(name="identified")                  -> Setup (vehicle, hunting rule, index settings)
     load_vehicle(path=None)                         -> Vehicle (SI)
     hunting_zeta(designs, speed_kmh, conicity)      -> ζ
-    robust_indices(designs)                         -> DataFrame
+    robust_indices(designs, setup=None)             -> DataFrame
     critical_speed(designs, conicity)               -> km/h
     wheelset_critical_speed(...)                    -> m/s
 """
-from . import models  # noqa: F401  (applies $ROBUSTHUNT_MODEL on import)
+from . import models  # noqa: F401  (rh.models.load(name) -> Setup; no model is "in use")
 from .indices import robust_indices
 from .stability import critical_speed, hunting_zeta, wheelset_critical_speed
 from .vehicle import Vehicle, VehicleFileError, load_vehicle

@@ -29,6 +29,7 @@ temporary file, then :func:`os.replace`), and can be resumed; see :func:`run`.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import hashlib
 import json
 import math
@@ -42,12 +43,13 @@ from typing import Any, Iterable, Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from . import __version__, eigen, modes, paths
+from . import __version__, eigen, models, modes, paths
 from .designspace import DesignSpace, load_design_space
 from .discrete import check_order, condition_designs, condition_results, stage_counts  # noqa: F401 (aliases)
 from .eigen import SOLVERS, solver_code
 from .errors import DoeError
-from .indices import IndexSettings, evaluator, load_index_settings
+from .indices import Evaluator, IndexSettings
+from .models import Setup
 from .names import INDEX_ORDER, PARAMETER_NAMES
 from .rundir import (  # noqa: F401
     COLUMNS,
@@ -61,7 +63,7 @@ from .rundir import (  # noqa: F401
     run_dir_for,
 )
 from .thresholds import Thresholds, load_thresholds
-from .vehicle import Vehicle, load_vehicle
+from .vehicle import Vehicle
 
 INDEX_COLUMNS: tuple[str, ...] = INDEX_ORDER
 METHODS = ("random", "lhs", "sobol")
@@ -185,38 +187,45 @@ def _relative(path: str) -> str:
 
 
 def make_setup(n_sets: int = 50_000, seed: int = 2023, thresholds=None, order=None, method: str = "random",
-               early_reject: bool = True, chunk_size: int = DEFAULT_CHUNK, vehicle: Vehicle | None = None,
-               rule: modes.HuntingRule | None = None, settings: IndexSettings | None = None,
-               space: DesignSpace | None = None, solver: str = eigen.DEFAULT_SOLVER) -> SearchSetup:
-    """Validate the arguments of a search and load the defaults from ``data/``."""
+               early_reject: bool = True, chunk_size: int = DEFAULT_CHUNK, setup: Setup | None = None,
+               space: DesignSpace | None = None, solver: str = eigen.DEFAULT_SOLVER, *,
+               settings: IndexSettings | None = None) -> SearchSetup:
+    """Validate the arguments of a search → its :class:`SearchSetup`.
+
+    ``setup`` is the model (:class:`robusthunt.models.Setup`: vehicle, hunting rule, index
+    settings), default the default model read from its files at call time; ``settings``
+    replaces ``setup.settings``.  Thresholds and the design space default to ``data/``.
+    """
     n_sets = _positive_int(n_sets, "n_sets")
     seed = _seed(seed)
     if method not in METHODS:
         raise DoeError(f"method: must be one of {METHODS}, got {method!r}")
     chunk_size = _positive_int(chunk_size, "chunk_size")
+    setup = models.resolve(setup)
     return SearchSetup(n_sets=n_sets, seed=seed, method=method, order=check_order(order),
                        thresholds=resolve_thresholds(thresholds), early_reject=bool(early_reject),
-                       chunk_size=chunk_size, vehicle=vehicle if vehicle is not None else load_vehicle(),
-                       rule=rule if rule is not None else modes.load_hunting_rule(),
-                       settings=settings if settings is not None else load_index_settings(),
+                       chunk_size=chunk_size, vehicle=setup.vehicle, rule=setup.rule,
+                       settings=settings if settings is not None else setup.settings,
                        space=space if space is not None else load_design_space(),
                        solver=SOLVERS[solver_code(solver)])
 
 
 # --------------------------------------------------------------------------- one chunk
 
-_EVALUATORS: dict[str, Any] = {}
 # One chunk at a time per process: the kernels already use every numba thread, and Dask
 # workers with several threads would otherwise oversubscribe the cores.
 _KERNEL_LOCK = threading.Lock()
 
 
+@functools.lru_cache(maxsize=4)
+def _evaluator_of(vehicle: Vehicle, rule: modes.HuntingRule, settings: IndexSettings, thresholds: Thresholds,
+                  solver: str):
+    """The evaluator of one model and Table 1, cached by their values (never "the current model")."""
+    return Evaluator(vehicle, rule, settings, thresholds, solver)
+
+
 def _evaluator(setup: SearchSetup):
-    key = setup.key()
-    if key not in _EVALUATORS:
-        _EVALUATORS.clear()
-        _EVALUATORS[key] = evaluator(setup.vehicle, setup.rule, setup.settings, setup.thresholds, setup.solver)
-    return _EVALUATORS[key]
+    return _evaluator_of(setup.vehicle, setup.rule, setup.settings, setup.thresholds, setup.solver)
 
 
 def evaluate_chunk(setup: SearchSetup, start: int, stop: int, numba_threads: int | None = None) -> pd.DataFrame:
@@ -318,8 +327,8 @@ def run(n_sets: int = 50_000, seed: int = 2023, out: str | Path | None = None, r
         workers: int | None = None, thresholds=None, order: Sequence[str] | None = None,
         method: str = "random", scheduler: str | Any | None = None, dask_local: bool = False,
         chunk_size: int = DEFAULT_CHUNK, progress: bool = True, early_reject: bool = True,
-        keep_chunks: bool = False, vehicle: Vehicle | None = None,
-        settings: IndexSettings | None = None, solver: str = eigen.DEFAULT_SOLVER) -> pd.DataFrame:
+        keep_chunks: bool = False, setup: Setup | None = None, solver: str = eigen.DEFAULT_SOLVER, *,
+        settings: IndexSettings | None = None) -> pd.DataFrame:
     """Run the design search of Section 2.3 / Fig. 2 → the results table (see module docstring).
 
     Parameters
@@ -355,12 +364,13 @@ def run(n_sets: int = 50_000, seed: int = 2023, out: str | Path | None = None, r
         show a tqdm bar.
     early_reject
         the exact early rejection of ``std_par`` (module docstring).
-    vehicle
-        default ``data/vehicle.toml``.
-    settings
-        index sampling settings, default ``data/index_settings.toml``.
+    setup
+        the model (:class:`robusthunt.models.Setup`: vehicle, hunting rule, index
+        settings); default the default model read from its files at call time.
     solver
         eigenvalue solver of the kernels (:data:`robusthunt.eigen.SOLVERS`).
+    settings
+        index sampling settings replacing ``setup.settings`` (e.g. fewer std_par samples).
 
     Returns
     -------
@@ -374,16 +384,16 @@ def run(n_sets: int = 50_000, seed: int = 2023, out: str | Path | None = None, r
         raise DoeError("scheduler and dask_local: give one or the other")
     if workers is not None:
         workers = _positive_int(workers, "workers")
-    setup = make_setup(n_sets, seed, thresholds, order, method, early_reject, chunk_size, vehicle=vehicle,
-                       settings=settings, solver=solver)
-    files = RunDirectory(out, setup)
+    search = make_setup(n_sets, seed, thresholds, order, method, early_reject, chunk_size, setup=setup,
+                        solver=solver, settings=settings)
+    files = RunDirectory(out, search)
     complete = files.completed(resume)
     if complete is not None:
         return complete
     done = files.open(resume)
-    chunks = setup.chunks()
+    chunks = search.chunks()
     todo = [i for i in range(len(chunks)) if i not in done]
-    bar = _Progress(setup.n_sets, [done[i] for i in sorted(done)], setup.order, progress)
+    bar = _Progress(search.n_sets, [done[i] for i in sorted(done)], search.order, progress)
     t0 = time.perf_counter()
 
     def finish(i: int, df: pd.DataFrame) -> None:
@@ -393,13 +403,13 @@ def run(n_sets: int = 50_000, seed: int = 2023, out: str | Path | None = None, r
 
     try:
         if todo and (scheduler is not None or dask_local):
-            _run_dask(setup, chunks, todo, finish, scheduler, dask_local, workers)
+            _run_dask(search, chunks, todo, finish, scheduler, dask_local, workers)
         else:
             if workers is not None:
                 import numba
                 numba.set_num_threads(min(workers, numba.config.NUMBA_NUM_THREADS))
             for i in todo:
-                finish(i, evaluate_chunk(setup, *chunks[i]))
+                finish(i, evaluate_chunk(search, *chunks[i]))
     finally:
         bar.close()
     elapsed = time.perf_counter() - t0
@@ -408,9 +418,9 @@ def run(n_sets: int = 50_000, seed: int = 2023, out: str | Path | None = None, r
     df["std_par_n"] = df["std_par_n"].astype("Int64")
     run_info = {"elapsed_s_this_session": round(elapsed, 3), "chunks_computed_this_session": len(todo),
                 "chunks_resumed": len(chunks) - len(todo),
-                "stages": stage_counts(df, setup.order).to_dict(orient="records")}
+                "stages": stage_counts(df, search.order).to_dict(orient="records")}
     files.finalise(df, run_info, keep_chunks)
-    df.attrs["robusthunt"] = {**setup.config(), "run": run_info}
+    df.attrs["robusthunt"] = {**search.config(), "run": run_info}
     return df
 
 

@@ -58,7 +58,7 @@ from .evidence import (  # noqa: F401 (re-exported)
     set_losses,
 )
 from .indices import INDEX_NAMES, IndexSettings, load_index_settings, robust_indices
-from .models import Model, load_model  # noqa: F401  (load_model: part of this module's interface)
+from .models import Setup
 from .stability import kernel_inputs
 from .thresholds import Thresholds, load_conditions, load_thresholds
 from .vehicle import FIELDS, Vehicle, load_vehicle
@@ -66,7 +66,7 @@ from .vehicle_file import identified_section  # noqa: F401  (part of this module
 
 # ----------------------------------------------------------------------------- the model of a choice
 
-def apply_choice(base: Model, choice: Mapping[str, Any], candidates: Candidates) -> Model:
+def apply_choice(base: Setup, choice: Mapping[str, Any], candidates: Candidates) -> Setup:
     """``base`` with the candidate values of ``choice`` (field → SI value) applied."""
     target = {c.field: c.target for c in (*candidates.continuous, *candidates.discrete)}
     veh, rule, sett = {}, {}, {}
@@ -79,7 +79,7 @@ def apply_choice(base: Model, choice: Mapping[str, Any], candidates: Candidates)
             rule[field] = float(value)
         else:
             sett[SETTINGS_FIELDS[field]] = int(value)
-    return Model(base.vehicle.replace(**veh), dataclasses.replace(base.rule, **rule),
+    return Setup("identified", base.vehicle.replace(**veh), dataclasses.replace(base.rule, **rule),
                  dataclasses.replace(base.settings, **sett))
 
 
@@ -176,7 +176,7 @@ class Context:
         self.candidates = candidates
         self.targets = fit_targets(evidence)
         v, r, s = candidates.base_files()
-        self.base = Model(load_vehicle(v), modes.load_hunting_rule(r), load_index_settings(s))
+        self.base = Setup("base", load_vehicle(v), modes.load_hunting_rule(r), load_index_settings(s))
         self.thresholds = load_thresholds()
         self.conditions = load_conditions()
         st = candidates.settings
@@ -250,9 +250,9 @@ def _mae(pred: np.ndarray, targets: FitTargets) -> dict[str, float]:
     return {name: float(np.nanmean(d[:, j])) for j, name in enumerate(INDEX_NAMES)}
 
 
-def full_indices(model: Model, designs: np.ndarray) -> np.ndarray:
+def full_indices(model: Setup, designs: np.ndarray) -> np.ndarray:
     """The four indices with the model's full settings (the production path) → (n, 4)."""
-    df = robust_indices(designs, vehicle=model.vehicle, rule=model.rule, settings=model.settings)
+    df = robust_indices(designs, model)
     return df[list(INDEX_NAMES)].to_numpy(float)
 
 
@@ -323,7 +323,7 @@ def profiles(ctx: Context, grid: Grid, idx, chosen: dict, s2: float, n_points: i
     return out
 
 
-def holdout_screen(model: Model, n_sets: int, seed: int, n_par: int) -> dict:
+def holdout_screen(model: Setup, n_sets: int, seed: int, n_par: int) -> dict:
     """Hold-out screening of one model (never used to choose): a small random search.
 
     ``n_sets`` designs of the Table 2 box (seed ``seed``), the Fig. 2 filter with
@@ -332,7 +332,7 @@ def holdout_screen(model: Model, n_sets: int, seed: int, n_par: int) -> dict:
     """
     from . import doe  # the search pulls in pyarrow
     settings = dataclasses.replace(model.settings, n_par=n_par)
-    setup = doe.make_setup(n_sets=n_sets, seed=seed, vehicle=model.vehicle, rule=model.rule, settings=settings)
+    setup = doe.make_setup(n_sets=n_sets, seed=seed, setup=model, settings=settings)
     df = doe.filter_designs(setup.designs(), setup)
     counts = doe.condition_results(df)
     return {"n_sets": n_sets, "seed": seed, "n_par": n_par, "passed": int(df["passed"].sum()),

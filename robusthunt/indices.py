@@ -16,6 +16,7 @@ import dataclasses
 import math
 import tomllib
 from pathlib import Path
+from typing import Protocol
 
 import numpy as np
 import pandas as pd
@@ -82,6 +83,20 @@ def load_index_settings(path: str | Path | None = None) -> IndexSettings:
         raise IndexSettingsError(f"{path}: field {exc.args[0]!r} missing") from None
     except (OSError, tomllib.TOMLDecodeError, TypeError, ValueError) as exc:
         raise IndexSettingsError(f"{path}: {exc}") from None
+
+
+class ModelParts(Protocol):
+    """What the indices need of a model: a :class:`robusthunt.models.Setup` (defined there, since
+    :mod:`robusthunt.models` builds on this module)."""
+
+    @property
+    def vehicle(self) -> Vehicle: ...
+
+    @property
+    def rule(self) -> modes.HuntingRule: ...
+
+    @property
+    def settings(self) -> IndexSettings: ...
 
 
 @dataclasses.dataclass
@@ -155,23 +170,58 @@ class Evaluator:
         return getattr(self, index)(designs)
 
 
-def evaluator(vehicle: Vehicle | None = None, rule: modes.HuntingRule | None = None,
-              settings: IndexSettings | None = None, thresholds: Thresholds | None = None,
-              solver: str = eigen.DEFAULT_SOLVER) -> Evaluator:
-    """An :class:`Evaluator` with defaults from ``data/`` (``solver``: see :mod:`robusthunt.eigen`)."""
-    vehicle, rule = resolve(vehicle, rule)
-    return Evaluator(vehicle, rule, settings if settings is not None else load_index_settings(),
+def evaluator(setup: ModelParts | None = None, thresholds: Thresholds | None = None,
+              solver: str = eigen.DEFAULT_SOLVER, *, settings: IndexSettings | None = None) -> Evaluator:
+    """An :class:`Evaluator` of the model ``setup``.
+
+    Parameters
+    ----------
+    setup : robusthunt.models.Setup, optional
+        The model (vehicle, hunting rule, index settings); default the default model read
+        from its files at call time (:func:`robusthunt.models.load`).
+    thresholds : Thresholds, optional
+        Table 1 (speeds and conicities of the indices); default ``data/thresholds.csv``.
+    solver : str
+        Eigenvalue solver of the kernels (:data:`robusthunt.eigen.SOLVERS`).
+    settings : IndexSettings, optional
+        Replaces ``setup.settings`` (e.g. fewer std(ζ_par) samples).
+
+    Returns
+    -------
+    Evaluator
+    """
+    if setup is not None:
+        vehicle, rule, base = setup.vehicle, setup.rule, setup.settings
+    else:
+        vehicle, rule = resolve(None, None)
+        base = load_index_settings(paths.model_files(paths.DEFAULT_MODEL)[2]) if settings is None else settings
+    return Evaluator(vehicle, rule, settings if settings is not None else base,
                      thresholds if thresholds is not None else load_thresholds(), solver)
 
 
-def robust_indices(designs, vehicle: Vehicle | None = None, rule: modes.HuntingRule | None = None,
-                   settings: IndexSettings | None = None, thresholds: Thresholds | None = None,
-                   index: list[str] | None = None) -> pd.DataFrame:
+def robust_indices(designs, setup: ModelParts | None = None, thresholds: Thresholds | None = None,
+                   index: list[str] | None = None, *, settings: IndexSettings | None = None) -> pd.DataFrame:
     """The four indices of Table 1 for each design → DataFrame (zeta_low, zeta_norm, std_par, std_lambda).
 
-    ``designs`` is (n, 6) or (6,) in the paper's units.  Every index is computed for every
-    design (no filtering; see :mod:`robusthunt.doe` for the sequential search).
+    Parameters
+    ----------
+    designs : array_like
+        (n, 6) or (6,) in the paper's units (kN/mm, kN s/m).
+    setup : robusthunt.models.Setup, optional
+        The model; default the default model read from its files at call time.
+    thresholds : Thresholds, optional
+        Table 1; default ``data/thresholds.csv``.
+    index : list of str, optional
+        Row labels of the result.
+    settings : IndexSettings, optional
+        Replaces ``setup.settings``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The four indices [-] of every design (no filtering; see :mod:`robusthunt.doe` for
+        the sequential search).
     """
     d, _ = as_designs(designs)
-    ev = evaluator(vehicle, rule, settings, thresholds)
+    ev = evaluator(setup, thresholds, settings=settings)
     return pd.DataFrame({name: ev.compute(name, d) for name in INDEX_NAMES}, index=index)

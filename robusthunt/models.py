@@ -1,34 +1,41 @@
-"""The named models and which one is in use: vehicle, hunting-rule and index-settings files.
+"""The named models: a :class:`Setup` (vehicle, hunting rule, index settings), loaded by name.
 
-Two models exist (:data:`robusthunt.paths.MODELS`):
+Three models exist (:data:`robusthunt.paths.MODELS`):
 
-* ``"identified"`` (the default): the values the paper leaves out identified from its own
-  evidence (:mod:`robusthunt.identify`, notebooks/00_identification);
-* ``"handbook"``: the model before that, handbook values throughout (``data/handbook/``).
+* ``"identified"`` (the default, :data:`DEFAULT`): the values the paper leaves out identified
+  from its own evidence (:mod:`robusthunt.identify`, notebooks/00_identification);
+* ``"handbook"``: the model before that, handbook values throughout (``data/handbook/``);
+* ``"physical"``: the values decided from the text alone (``data/physical/``).
 
-Every function that loads a default (``load_vehicle()``, ``load_hunting_rule()``,
-``load_index_settings()`` and everything built on them: the indices, the search, the
-notebooks) reads the files of the model in use.  Select one with :func:`select_model`,
-the environment variable ``ROBUSTHUNT_MODEL``, the CLI option ``--model`` or the notebook
-parameter ``model``.
+There is no "model in use": a model is an explicit object, a :class:`Setup`, loaded with
+:func:`load` and passed to every function that computes with it (the indices, the Table 3
+comparison, the search, the population check, the identification, the paper's helpers).
+Two models live side by side in one process and never disturb each other: every cache is
+keyed by the object itself (a frozen, hashable dataclass compared by value).  The name of a
+model is chosen only at the edges: the command line (``--model``, or the environment
+variable :data:`ENVIRONMENT`, read by :mod:`robusthunt.cli.main`) and the notebooks'
+parameter ``model_name`` (read by :func:`robusthunt.paper.params.model_setup`).
+
+Naming decision: the class is called ``Setup``, not ``Model``, because
+:class:`robusthunt.model.Model` is the car itself (its coordinates, bodies and elements); a
+``Setup`` is what an analysis is run with: the vehicle data, the rule that picks the hunting
+mode and the sampling of the robustness indices, under one name.
 """
 from __future__ import annotations
 
-import contextlib
 import dataclasses
-import os
 import tomllib
-from typing import Iterator
 
-from . import paths, stability
+from . import paths
 from .errors import RobusthuntError
 from .indices import IndexSettings, load_index_settings
 from .modes import HuntingRule, load_hunting_rule
 from .vehicle import Vehicle, load_vehicle
 
-DEFAULT = "identified"
+#: the name of the default model (its files are the constants paths.VEHICLE, ... of ``data/``)
+DEFAULT = paths.DEFAULT_MODEL
+#: the environment variable the command line reads for its ``--model`` default
 ENVIRONMENT = "ROBUSTHUNT_MODEL"
-_current = DEFAULT
 
 
 class ModelError(RobusthuntError):
@@ -36,50 +43,72 @@ class ModelError(RobusthuntError):
 
 
 @dataclasses.dataclass(frozen=True)
-class Model:
-    """A complete model: vehicle (SI), hunting rule and index settings."""
+class Setup:
+    """One model of the analysis: a vehicle (SI), its hunting-mode rule and the index settings.
 
+    Frozen and compared by value (the vehicle by its values, not its file), so a ``Setup``
+    is a dictionary key: caches of results computed with it are keyed by it.
+
+    Attributes
+    ----------
+    name : str
+        The model's name (a key of :data:`robusthunt.paths.MODELS`; a derived setup, e.g.
+        with fewer ``std_par`` samples, keeps its name but is a different key).
+    vehicle : Vehicle
+        The vehicle parameters, SI units (:mod:`robusthunt.vehicle`).
+    rule : HuntingRule
+        Which eigenvalue is the hunting mode (:mod:`robusthunt.modes`, Section 2.2).
+    settings : IndexSettings
+        Sampling of std(ζ_par) and std(ζ_λ) (:mod:`robusthunt.indices`, Table 1).
+    """
+
+    name: str
     vehicle: Vehicle
     rule: HuntingRule
     settings: IndexSettings
 
+    def replace(self, **changes) -> Setup:
+        """A copy with some of ``vehicle``, ``rule``, ``settings`` (or ``name``) replaced."""
+        return dataclasses.replace(self, **changes)
+
 
 def names() -> tuple[str, ...]:
-    """The names of the models."""
+    """The names of the models (:data:`robusthunt.paths.MODELS`)."""
     return tuple(paths.MODELS)
 
 
-def current() -> str:
-    """The name of the model in use."""
-    return _current
+def load(name: str = DEFAULT) -> Setup:
+    """The model ``name`` read from its files and validated.
 
+    Parameters
+    ----------
+    name : str
+        One of :func:`names` (default :data:`DEFAULT`, resolved at call time).
 
-def select_model(name: str) -> None:
-    """Use the model ``name`` for every default from now on (clears the cached defaults)."""
-    global _current
+    Returns
+    -------
+    Setup
+        A fresh object each call; equal setups (same values) are equal keys.
+
+    Raises
+    ------
+    ModelError
+        For an unknown name (the message lists the known ones).
+    """
     try:
-        files = paths.model_files(name)
+        v, r, s = paths.model_files(name)
     except ValueError as exc:
         raise ModelError(str(exc)) from None
-    paths.VEHICLE, paths.HUNTING_RULE, paths.INDEX_SETTINGS = files
-    stability.clear_defaults()
-    _current = name
+    return Setup(name, load_vehicle(v), load_hunting_rule(r), load_index_settings(s))
 
 
-@contextlib.contextmanager
-def using(name: str) -> Iterator[None]:
-    """Use the model ``name`` inside a ``with`` block, then the one in use before."""
-    before = _current
-    select_model(name)
-    try:
-        yield
-    finally:
-        select_model(before)
+def resolve(setup: Setup | None) -> Setup:
+    """``setup``, or when it is None the default model read from its files now (:func:`load`)."""
+    return setup if setup is not None else load()
 
 
-def other(name: str | None = None) -> str:
-    """The model to set beside ``name`` (default: the one in use) in side-by-side reports."""
-    name = name if name is not None else _current
+def other(name: str) -> str:
+    """The model to set beside the model ``name`` in side-by-side reports."""
     return "handbook" if name != "handbook" else DEFAULT
 
 
@@ -90,15 +119,3 @@ def handbook_record() -> dict:
         return tomllib.loads(path.read_text(encoding="utf-8"))
     except (OSError, tomllib.TOMLDecodeError) as exc:
         raise ModelError(f"{path}: cannot read the handbook search record: {exc}") from None
-
-
-def load_model(name: str | None = None) -> Model:
-    """The model ``name`` (default: the one in use), loaded and validated."""
-    if name is not None and name not in paths.MODELS:
-        raise ModelError(f"model: unknown model {name!r}; known: {', '.join(paths.MODELS)}")
-    v, r, s = paths.model_files(name if name is not None else _current)
-    return Model(load_vehicle(v), load_hunting_rule(r), load_index_settings(s))
-
-
-if os.environ.get(ENVIRONMENT):
-    select_model(os.environ[ENVIRONMENT])

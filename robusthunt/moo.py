@@ -315,11 +315,10 @@ def doe_history(results: pd.DataFrame, n_conicities: int | None = None, order: S
     ``n_conicities`` (default from ``data/index_settings.toml``), std(ζ_par) ``std_par_n``).
     ``feasible`` = the DOE's ``passed``.  ``budget``: keep the first ``budget`` evaluations.
     """
-    from . import doe
-    from .indices import load_index_settings
+    from . import doe, models
 
     order = doe.check_order(order)
-    n_lam = int(n_conicities) if n_conicities is not None else load_index_settings().n_conicities
+    n_lam = int(n_conicities) if n_conicities is not None else models.load().settings.n_conicities
     df = results.sort_values("design_id").reset_index(drop=True)
     if budget is not None:
         df = df.iloc[:int(budget)].copy()

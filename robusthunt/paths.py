@@ -34,9 +34,11 @@ GENERATED = PAPER / "generated"
 STYLE = Path(__file__).resolve().parent / "paper" / "robusthunt.mplstyle"
 
 
-#: the named models: (vehicle file, hunting-rule file, index-settings file).
+#: the named models: (vehicle file, hunting-rule file, index-settings file); constants, never
+#: rebound (a model is an explicit robusthunt.models.Setup, loaded by name).
 #: "identified" (the default) holds the values identified from the paper's own evidence
 #: (robusthunt.identify, notebooks/00_identification); "handbook" the model before that.
+DEFAULT_MODEL = "identified"
 MODELS = {
     "identified": (VEHICLE, HUNTING_RULE, INDEX_SETTINGS),
     "handbook": (HANDBOOK / "vehicle.toml", HANDBOOK / "hunting_rule.toml", HANDBOOK / "index_settings.toml"),

@@ -29,6 +29,7 @@ import pandas as pd
 from . import kernels, paths, statespace, units
 from .errors import RobusthuntError
 from .indices import IndexSettings
+from .models import Setup
 from .modes import HuntingRule
 from .names import PARAMETER_NAMES
 from .stability import kernel_inputs
@@ -222,11 +223,20 @@ def report_path(model: str) -> Path:
                                                  else "population_report_identified.json")
 
 
-def model_report(model: str, force: bool = False) -> dict:
-    """The cached population check of a named model (:func:`cached_check`)."""
-    from .models import load_model
-    m = load_model(model)
-    return cached_check(m.vehicle, m.rule, m.settings, report_path(model), force=force)
+def model_report(setup: Setup | str, force: bool = False) -> dict:
+    """The cached population check of a model (:func:`cached_check`).
+
+    Parameters
+    ----------
+    setup : robusthunt.models.Setup or str
+        The model, or the name of one (loaded from its files); the report is cached at
+        :func:`report_path` of its name.
+    force : bool
+        Recompute even when the cached report's key matches.
+    """
+    from . import models
+    setup = models.load(setup) if isinstance(setup, str) else setup
+    return cached_check(setup.vehicle, setup.rule, setup.settings, report_path(setup.name), force=force)
 
 
 def write_designs(path: str | Path | None = None, n: int = 2000, seed: int = 777) -> Path:
@@ -249,8 +259,8 @@ def main(argv: list[str] | None = None) -> int:
         print(write_designs())
         return 0
     if argv[:1] == ["check"]:
-        from .models import current
-        print(json.dumps(model_report(argv[1] if len(argv) > 1 else current()), indent=1))
+        from .models import DEFAULT
+        print(json.dumps(model_report(argv[1] if len(argv) > 1 else DEFAULT), indent=1))
         return 0
     print("usage: python -m robusthunt.population designs | check [MODEL]", file=sys.stderr)
     return 2

@@ -12,10 +12,10 @@ from pathlib import Path
 
 import pandas as pd
 
-from . import paths, table3, units
-from .indices import IndexSettings
+from . import models, paths, table3, units
+from .models import Setup
 from .tables import DataFileError
-from .vehicle import FIELDS, Vehicle, load_vehicle
+from .vehicle import FIELDS, Vehicle
 
 
 def load_variants(path: str | Path | None = None) -> list[dict]:
@@ -38,19 +38,33 @@ def load_variants(path: str | Path | None = None) -> list[dict]:
     return out
 
 
-def table3_mae(vehicle: Vehicle, settings: IndexSettings | None = None) -> pd.Series:
-    """Mean ``|ours − published|`` [-] per index over s1–s6 for one vehicle (:mod:`robusthunt.table3`)."""
-    return table3.comparison(vehicle, settings)[1]
+def table3_mae(setup: Setup) -> pd.Series:
+    """Mean ``|ours − published|`` [-] per index over s1–s6 for one model (:mod:`robusthunt.table3`)."""
+    return table3.comparison(setup)[1]
 
 
-def assumption_sensitivity(vehicle: Vehicle | None = None, variants: list[dict] | None = None,
-                           settings: IndexSettings | None = None) -> pd.DataFrame:
-    """One row per variant (the unchanged model first): MAE of each index against Table 3."""
-    vehicle = vehicle if vehicle is not None else load_vehicle()
+def assumption_sensitivity(setup: Setup | None = None, variants: list[dict] | None = None) -> pd.DataFrame:
+    """One row per variant (the unchanged model first): MAE of each index against Table 3.
+
+    Parameters
+    ----------
+    setup : robusthunt.models.Setup, optional
+        The model whose vehicle each variant changes (its rule and index settings are
+        kept); default the default model read from its files at call time.
+    variants : list of dict, optional
+        :func:`load_variants` (the default: ``data/sensitivity.toml``).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns variant, reason and the MAE [-] of each index.
+    """
+    setup = models.resolve(setup)
     variants = variants if variants is not None else load_variants()
-    rows = [{"variant": f"none ({_source_name(vehicle)} unchanged)", "reason": "", **table3_mae(vehicle, settings)}]
+    rows = [{"variant": f"none ({_source_name(setup.vehicle)} unchanged)", "reason": "", **table3_mae(setup)}]
     for v in variants:
-        rows.append({"variant": v["name"], "reason": v["reason"], **table3_mae(vehicle.replace(**v["changes"]), settings)})
+        changed = setup.replace(vehicle=setup.vehicle.replace(**v["changes"]))
+        rows.append({"variant": v["name"], "reason": v["reason"], **table3_mae(changed)})
     return pd.DataFrame(rows)
 
 

@@ -6,7 +6,6 @@ converted to SI once, here, through :mod:`robusthunt.units`.
 """
 from __future__ import annotations
 
-import functools
 import math
 from typing import Callable
 
@@ -14,33 +13,24 @@ import numpy as np
 import pandas as pd
 import scipy.optimize
 
-from . import eigen, elements, kernels, modes, statespace, units
+from . import eigen, elements, kernels, modes, paths, statespace, units
 from .creep import creep_matrices
 from .elements import spring
 from .model import GROUPS
 from .vehicle import Vehicle, load_vehicle
 
 
-@functools.lru_cache(maxsize=4)
-def _default_vehicle() -> Vehicle:
-    return load_vehicle()
-
-
-@functools.lru_cache(maxsize=4)
-def _default_rule() -> modes.HuntingRule:
-    return modes.load_hunting_rule()
-
-
-def clear_defaults() -> None:
-    """Forget the cached default vehicle and rule (after :func:`robusthunt.models.select_model`)."""
-    _default_vehicle.cache_clear()
-    _default_rule.cache_clear()
-
-
 def resolve(vehicle: Vehicle | None, rule: modes.HuntingRule | None) -> tuple[Vehicle, modes.HuntingRule]:
-    """The given vehicle and rule, or the defaults from ``data/``."""
-    return (vehicle if vehicle is not None else _default_vehicle(),
-            rule if rule is not None else _default_rule())
+    """The given vehicle and rule; either one None: the default model's, read from its files now.
+
+    There is no model "in use": a caller with another model passes its ``setup.vehicle``
+    and ``setup.rule`` (:class:`robusthunt.models.Setup`).
+    """
+    if vehicle is None or rule is None:
+        v, r, _ = paths.model_files(paths.DEFAULT_MODEL)
+        vehicle = vehicle if vehicle is not None else load_vehicle(v)
+        rule = rule if rule is not None else modes.load_hunting_rule(r)
+    return vehicle, rule
 
 
 def as_designs(designs) -> tuple[np.ndarray, bool]:

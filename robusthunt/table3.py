@@ -13,12 +13,11 @@ import numpy as np
 import pandas as pd
 
 from . import paths
-from .indices import IndexSettings, robust_indices
-from .modes import HuntingRule
+from .indices import robust_indices
+from .models import Setup
 from .names import INDEX_NAMES, PARAMETER_NAMES
 from .tables import read_csv
 from .thresholds import Thresholds
-from .vehicle import Vehicle
 
 COLUMNS: tuple[str, ...] = ("set", *PARAMETER_NAMES, *INDEX_NAMES)
 
@@ -40,13 +39,21 @@ def design_of(name: str, published: pd.DataFrame | None = None) -> np.ndarray | 
     return None if row.empty else designs(row)[0]
 
 
-def compute(published: pd.DataFrame | None = None, vehicle: Vehicle | None = None,
-            settings: IndexSettings | None = None, thresholds: Thresholds | None = None,
-            rule: HuntingRule | None = None) -> pd.DataFrame:
-    """Our four indices [-] of the typical sets, computed for the published parameters (index: set)."""
+def compute(published: pd.DataFrame | None = None, setup: Setup | None = None,
+            thresholds: Thresholds | None = None) -> pd.DataFrame:
+    """Our four indices [-] of the typical sets, computed for the published parameters (index: set).
+
+    Parameters
+    ----------
+    published : DataFrame, optional
+        The published Table 3 (:func:`load_published`, the default).
+    setup : robusthunt.models.Setup, optional
+        The model; default the default model read from its files at call time.
+    thresholds : Thresholds, optional
+        Table 1; default ``data/thresholds.csv``.
+    """
     published = published if published is not None else load_published()
-    return robust_indices(designs(published), vehicle=vehicle, rule=rule, settings=settings, thresholds=thresholds,
-                          index=[str(s) for s in published["set"]])
+    return robust_indices(designs(published), setup, thresholds, index=[str(s) for s in published["set"]])
 
 
 def compare(ours: pd.DataFrame, published: pd.DataFrame, tolerance: dict[str, float] | None = None) -> pd.DataFrame:
@@ -77,10 +84,11 @@ def mae(frame: pd.DataFrame) -> pd.Series:
     return frame.assign(abs_diff=frame["difference"].abs()).groupby("index", sort=False)["abs_diff"].mean()
 
 
-def comparison(vehicle: Vehicle | None = None, settings: IndexSettings | None = None) -> tuple[pd.DataFrame, pd.Series]:
-    """Our indices of s1-s6 beside the published Table 3 → (:func:`compare` frame, :func:`mae`)."""
+def comparison(setup: Setup | None = None) -> tuple[pd.DataFrame, pd.Series]:
+    """Our indices of s1-s6 (model ``setup``, default the default model) beside the published
+    Table 3 → (:func:`compare` frame, :func:`mae`)."""
     published = load_published()
-    frame = compare(compute(published, vehicle, settings), published)
+    frame = compare(compute(published, setup), published)
     return frame, mae(frame)
 
 

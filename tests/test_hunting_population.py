@@ -7,7 +7,7 @@ from robusthunt import models, modes, population, stability, statespace, units
 
 @pytest.fixture(scope="module")
 def physical():
-    return models.load_model("physical")
+    return models.load("physical")
 
 
 @pytest.fixture(scope="module")

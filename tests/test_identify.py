@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from robusthunt import identify, indices, kernels, modes, paths, stability, statespace, units, vehicle
+from robusthunt import identify, indices, kernels, models, modes, paths, stability, statespace, units, vehicle
 from robusthunt.thresholds import load_conditions, load_thresholds
 
 DATA = Path(__file__).parent / "data"
@@ -48,10 +48,10 @@ def test_multi_rule_kernel_equals_single_rule_kernel():
 
 
 def test_predict_matches_robust_indices(published):
-    m = identify.load_model("handbook")
+    m = models.load("handbook")
     d = published[list(units.DESIGN_COLUMNS)].to_numpy(float)
     pred = identify.predict(m.vehicle, [m.rule], [m.settings], d, load_thresholds())[0, 0]
-    ref = indices.robust_indices(d, vehicle=m.vehicle, rule=m.rule, settings=m.settings)
+    ref = indices.robust_indices(d, m)
     np.testing.assert_allclose(pred, ref[list(indices.INDEX_NAMES)].to_numpy(), rtol=0, atol=1e-12)
 
 
@@ -165,9 +165,8 @@ def test_handbook_model_gives_the_table3_numbers_of_before():
     """Regression: data/handbook/ reproduces, bit for bit, the Table 3 indices of commit b7bdee2."""
     ref = pd.read_csv(DATA / "handbook_table3.csv", comment="#")
     pub = pd.read_csv(paths.PAPER_TABLE3, comment="#")
-    m = identify.load_model("handbook")
-    ours = indices.robust_indices(pub[list(units.DESIGN_COLUMNS)].to_numpy(float),
-                                  vehicle=m.vehicle, rule=m.rule, settings=m.settings)
+    m = models.load("handbook")
+    ours = indices.robust_indices(pub[list(units.DESIGN_COLUMNS)].to_numpy(float), m)
     np.testing.assert_array_equal(ours[list(indices.INDEX_NAMES)].to_numpy(), ref[list(indices.INDEX_NAMES)].to_numpy())
 
 
@@ -179,7 +178,7 @@ def test_stored_identification_is_current(result):
 
 
 def test_adopted_values_are_the_identified_ones(result):
-    m = identify.load_model("identified")
+    m = models.load("identified")
     c = identify.load_candidates()
     chosen = result["chosen"]
     for x in (*c.continuous, *c.discrete):
@@ -277,7 +276,7 @@ def test_physical_rule_and_settings_are_not_fitted():
     from robusthunt import evidence
     cands = evidence.load_candidates(paths.PHYSICAL / "model_candidates.toml")
     assert all(c.target == "vehicle" for c in (*cands.continuous, *cands.discrete))
-    m = identify.load_model("physical")
+    m = models.load("physical")
     assert m.rule == modes.load_hunting_rule(paths.PHYSICAL / "hunting_rule.toml") and m.rule.max_frame_share < 1
     assert m.settings.n_conicities == 26 and m.settings.ddof_par == 1
 
@@ -285,9 +284,9 @@ def test_physical_rule_and_settings_are_not_fitted():
 def test_physical_model_is_its_identification(published, physical_result):
     """data/physical/ gives the indices the identification predicted, and its per-index verdicts
     follow from the reported MAEs (left out <= ratio x in sample and <= unfitted)."""
-    m = identify.load_model("physical")
+    m = models.load("physical")
     d = published[list(units.DESIGN_COLUMNS)].to_numpy(float)
-    ours = indices.robust_indices(d, vehicle=m.vehicle, rule=m.rule, settings=m.settings)
+    ours = indices.robust_indices(d, m)
     np.testing.assert_allclose(ours[list(indices.INDEX_NAMES)].to_numpy(), np.array(physical_result["predicted"]),
                                rtol=0, atol=1e-12)
     mae = (ours[list(indices.INDEX_NAMES)] - published[list(indices.INDEX_NAMES)]).abs().mean()

@@ -1,7 +1,7 @@
 """The assumption-sensitivity table."""
 import pytest
 
-from robusthunt import sensitivity
+from robusthunt import models, sensitivity
 from robusthunt.table3 import comparison as table3_comparison
 
 
@@ -13,10 +13,10 @@ def test_variants_load_and_change_one_assumption(vehicle):
         assert changed != vehicle
 
 
-def test_adopted_row_equals_table3_comparison(vehicle):
+def test_adopted_row_equals_table3_comparison():
     _, mae = table3_comparison()
     small = [sensitivity.load_variants()[0]]
-    df = sensitivity.assumption_sensitivity(vehicle, small)
+    df = sensitivity.assumption_sensitivity(models.load(), small)
     assert df.iloc[0]["zeta_low"] == pytest.approx(mae["zeta_low"])
     assert df.iloc[0]["std_par"] == pytest.approx(mae["std_par"])
     assert df.iloc[1]["zeta_norm"] != pytest.approx(df.iloc[0]["zeta_norm"])

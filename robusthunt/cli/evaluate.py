@@ -8,21 +8,22 @@ import math
 import numpy as np
 
 from .. import table3
+from ..models import Setup
 from ..names import PARAMETER_NAMES, PARAMETER_UNITS
 from .errors import UsageError
 
 CONICITIES = (0.05, 0.17, 0.30)  # Appendix Table 1: the conicities of the model
 
 
-def evaluate_design(design, vehicle=None) -> dict:
-    """Indices [-] and critical speeds [km/h] of one design (paper units) as plain data."""
+def evaluate_design(design, setup: Setup) -> dict:
+    """Indices [-] and critical speeds [km/h] of one design (paper units) with the model ``setup``, as plain data."""
     from .. import critical_speed, robust_indices
-    idx = robust_indices(design, vehicle=vehicle).iloc[0].to_dict()
+    idx = robust_indices(design, setup).iloc[0].to_dict()
     crit = {}
     for lam in CONICITIES:
         crit[f"{lam:.2f}"] = {
-            "hunting_kmh": float(critical_speed(design, lam, vehicle=vehicle)),
-            "any_mode_kmh": float(critical_speed(design, lam, vehicle=vehicle, mode="any")),
+            "hunting_kmh": float(critical_speed(design, lam, setup.vehicle, rule=setup.rule)),
+            "any_mode_kmh": float(critical_speed(design, lam, setup.vehicle, mode="any", rule=setup.rule)),
         }
     return {"design": dict(zip(PARAMETER_NAMES, map(float, design))),
             "units": dict(zip(PARAMETER_NAMES, PARAMETER_UNITS)),
@@ -42,9 +43,9 @@ def clean(obj):
     return obj
 
 
-def print_table3(vehicle, as_json: bool) -> None:
-    """The Table 3 comparison: published (paper) vs ours, difference, MAE per index."""
-    frame, mae = table3.comparison(vehicle)
+def print_table3(setup: Setup, as_json: bool) -> None:
+    """The Table 3 comparison with the model ``setup``: published (paper) vs ours, difference, MAE per index."""
+    frame, mae = table3.comparison(setup)
     if as_json:
         rows = frame.rename(columns={"published": "paper"})[["set", "index", "paper", "ours", "difference"]]
         print(json.dumps(clean({"rows": rows.to_dict(orient="records"), "mae": mae.to_dict()}), allow_nan=False))
@@ -81,11 +82,11 @@ def design_from_args(args) -> np.ndarray:
 def cmd_evaluate(args) -> int:
     """Run ``evaluate``."""
     from ..vehicle import load_vehicle
-    vehicle = load_vehicle(args.vehicle) if args.vehicle else None
+    setup = args.setup.replace(vehicle=load_vehicle(args.vehicle)) if args.vehicle else args.setup
     if args.table3:
-        print_table3(vehicle, args.json)
+        print_table3(setup, args.json)
         return 0
-    out = evaluate_design(design_from_args(args), vehicle)
+    out = evaluate_design(design_from_args(args), setup)
     if args.json:
         print(json.dumps(clean(out), allow_nan=False))
         return 0
@@ -105,6 +106,6 @@ def add_commands(subparsers) -> None:
     for c, u in zip(PARAMETER_NAMES, PARAMETER_UNITS):
         ev.add_argument(f"--{c}", type=float, help=f"{c} [{u}]")
     ev.add_argument("--table3", action="store_true", help="compare s1-s6 with the published Table 3")
-    ev.add_argument("--vehicle", help="vehicle file (default data/vehicle.toml)")
+    ev.add_argument("--vehicle", help="vehicle file (default: the vehicle of --model)")
     ev.add_argument("--json", action="store_true", help="print JSON")
     ev.set_defaults(func=cmd_evaluate)

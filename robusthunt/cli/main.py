@@ -8,9 +8,10 @@ error.
 """
 from __future__ import annotations
 
+import os
 import sys
 
-from .. import models, paths
+from .. import models
 from ..errors import RobusthuntError
 from . import evaluate, identification, search
 from .errors import Parser, UsageError
@@ -20,7 +21,7 @@ def build_parser() -> Parser:
     """The parser of every command: evaluate, doe, stats."""
     parser = Parser(prog="python -m robusthunt", description="Robust hunting stability of high-speed trains.")
     parser.add_argument("--debug", action="store_true", help="show the traceback of an error")
-    parser.add_argument("--model", choices=tuple(paths.MODELS), default=None,
+    parser.add_argument("--model", choices=models.names(), default=None,
                         help="the model: 'identified' (default; data/vehicle.toml, the values identified from the "
                              "paper's evidence) or 'handbook' (data/handbook/, the model before the identification); "
                              f"also set by ${models.ENVIRONMENT}")
@@ -31,6 +32,20 @@ def build_parser() -> Parser:
     return parser
 
 
+def model_name(option: str | None) -> str:
+    """The model of a command: ``--model``, else ``$ROBUSTHUNT_MODEL``, else the default.
+
+    The one place the environment variable is read; an unknown name in it is refused with
+    :class:`robusthunt.models.ModelError` naming the variable.
+    """
+    if option is not None:
+        return option
+    name = os.environ.get(models.ENVIRONMENT) or models.DEFAULT
+    if name not in models.names():
+        raise models.ModelError(f"${models.ENVIRONMENT}: unknown model {name!r}; known: {', '.join(models.names())}")
+    return name
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run one command → exit code (0 success, 2 error, 130 interrupted)."""
     argv = list(sys.argv[1:] if argv is None else argv)
@@ -39,8 +54,7 @@ def main(argv: list[str] | None = None) -> int:
         args = build_parser().parse_args(argv)
         if not getattr(args, "func", None):
             raise UsageError("choose a command: evaluate, doe, stats, identify (see --help)")
-        if args.model is not None:
-            models.select_model(args.model)
+        args.setup = models.load(model_name(args.model))
         return args.func(args)
     except RobusthuntError as exc:
         if debug:

@@ -90,8 +90,8 @@ def add_commands(subparsers) -> None:
     p.add_argument("--no-early-reject", action="store_true",
                    help="compute the full std_par of every design reaching it (default: exact early rejection)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
-    p.add_argument("--index-settings", metavar="TOML", help="index sampling settings (default data/index_settings.toml)")
-    p.add_argument("--vehicle", metavar="TOML", help="vehicle file (default data/vehicle.toml)")
+    p.add_argument("--index-settings", metavar="TOML", help="index sampling settings (default: those of --model)")
+    p.add_argument("--vehicle", metavar="TOML", help="vehicle file (default: the vehicle of --model)")
     p.set_defaults(func=cmd_doe)
 
     s = subparsers.add_parser("stats", help="pass counts, single-index conditions and polylines of a search")
@@ -107,12 +107,15 @@ def cmd_doe(args) -> int:
         order = doe.check_order(args.order) if args.order is not None else None
     except doe.DoeError as exc:
         raise UsageError(f"--{exc}") from None
-    settings = load_index_settings(args.index_settings) if args.index_settings else None
-    vehicle = load_vehicle(args.vehicle) if args.vehicle else None
+    setup = args.setup
+    if args.index_settings:
+        setup = setup.replace(settings=load_index_settings(args.index_settings))
+    if args.vehicle:
+        setup = setup.replace(vehicle=load_vehicle(args.vehicle))
     df = doe.run(n_sets=args.n_sets, seed=args.seed, out=args.out, resume=args.resume, workers=args.workers,
                  thresholds=overrides or None, order=order, method=args.method, scheduler=args.scheduler,
                  dask_local=args.dask == "local", chunk_size=args.chunk_size, progress=not args.no_progress,
-                 early_reject=not args.no_early_reject, vehicle=vehicle, settings=settings)
+                 early_reject=not args.no_early_reject, setup=setup)
     cfg = df.attrs.get("robusthunt", {})
     run = cfg.get("run", {})
     if df.attrs.get("robusthunt_reused"):

@@ -12,9 +12,8 @@ from typing import Sequence
 import numpy as np
 import pandas as pd
 
-from .. import discrete
+from .. import discrete, models
 from ..evidence import load_evidence
-from ..indices import load_index_settings
 from ..names import INDEX_NAMES
 from ..thresholds import SingleIndexCondition, Thresholds, in_range, load_conditions, load_thresholds
 
@@ -52,7 +51,7 @@ def exact(results: pd.DataFrame, index: str, n_par: int | None = None) -> np.nda
     v = np.isfinite(results[index].to_numpy(float))
     if index != "std_par":
         return v
-    n_par = n_par if n_par is not None else load_index_settings().n_par
+    n_par = n_par if n_par is not None else models.load().settings.n_par
     n = results["std_par_n"].astype("Int64").fillna(-1).to_numpy(np.int64)
     return v & (n == n_par)
 

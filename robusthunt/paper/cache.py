@@ -20,6 +20,7 @@ import pandas as pd
 
 from .. import doe, paths, shipped
 from ..discrete import stage_counts
+from ..models import Setup
 from ..names import INDEX_NAMES
 from ..thresholds import Thresholds
 
@@ -134,7 +135,8 @@ def _wider_run(results_dir: Path, want: dict) -> Path | None:
 
 
 def cached_search(n_sets: int, seed: int, thresholds: Thresholds, results_dir: str | Path | None = None,
-                  method: str = "random", workers: int | None = None, progress: bool = True) -> SearchResult:
+                  method: str = "random", workers: int | None = None, progress: bool = True,
+                  setup: Setup | None = None) -> SearchResult:
     """The design search of Section 2.3, from ``results_dir`` if it was run before.
 
     Parameters
@@ -147,6 +149,8 @@ def cached_search(n_sets: int, seed: int, thresholds: Thresholds, results_dir: s
         The cache folder (default ``data/results``).
     workers, progress : int or None, bool
         Passed to :func:`robusthunt.doe.run` when the search has to be run.
+    setup : robusthunt.models.Setup, optional
+        The model searched with; default the default model read from its files now.
 
     Returns
     -------
@@ -158,13 +162,13 @@ def cached_search(n_sets: int, seed: int, thresholds: Thresholds, results_dir: s
         :func:`robusthunt.doe.run` (progress shown, resumable) and stored.
     """
     results_dir = Path(results_dir) if results_dir is not None else paths.RESULTS
-    setup = doe.make_setup(n_sets=n_sets, seed=seed, thresholds=thresholds, method=method)
-    want = setup.config()
-    path = results_dir / f"doe-{setup.key()}.parquet"
+    search = doe.make_setup(n_sets=n_sets, seed=seed, thresholds=thresholds, method=method, setup=setup)
+    want = search.config()
+    path = results_dir / f"doe-{search.key()}.parquet"
     if path.exists():
         df, info = doe.load_results(path)
         return SearchResult(df, info, path, "cache", _elapsed(info))
-    ship = shipped.lookup(setup.key())
+    ship = shipped.lookup(search.key())
     if ship is not None:
         df, info = doe.load_results(ship)
         return SearchResult(df, info, ship, "shipped (data/shipped/)", _elapsed(info))
@@ -172,14 +176,14 @@ def cached_search(n_sets: int, seed: int, thresholds: Thresholds, results_dir: s
     if wide is not None:
         df, info = doe.load_results(wide)
         identical = all(_same(info["thresholds"][i], want["thresholds"][i]) for i in INDEX_NAMES)
-        df = refilter(df, thresholds, setup.order)
-        run = {**info.get("run", {}), "stages": stage_counts(df, setup.order).to_dict(orient="records")}
+        df = refilter(df, thresholds, search.order)
+        run = {**info.get("run", {}), "stages": stage_counts(df, search.order).to_dict(orient="records")}
         info = {**info, "thresholds": want["thresholds"], "order": want["order"], "run": run}
         source = "cache" if identical else "cache (refiltered from a run with wider thresholds)"
         return SearchResult(df, info, wide, source, _elapsed(info))
     t0 = time.perf_counter()
     doe.run(n_sets=n_sets, seed=seed, out=path, thresholds=thresholds, method=method, workers=workers,
-            progress=progress, resume=doe.run_dir_for(path).exists())
+            progress=progress, resume=doe.run_dir_for(path).exists(), setup=setup)
     wall = time.perf_counter() - t0
     df, info = doe.load_results(path)
     return SearchResult(df, info, path, "computed", wall)

@@ -16,6 +16,7 @@ from typing import Iterable, Mapping, Sequence
 
 import numpy as np
 
+from ..indices import IndexSettings
 from ..names import INDEX_NAMES
 from ..thresholds import SingleIndexCondition, Thresholds
 
@@ -235,10 +236,8 @@ def threshold_macros(thresholds: Thresholds, prefix: str = "thr") -> dict[str, s
     return out
 
 
-def index_settings_macros() -> dict[str, str]:
-    """Macros of how the robustness indices are sampled (``data/index_settings.toml``)."""
-    from ..indices import load_index_settings
-    st = load_index_settings()
+def index_settings_macros(st: IndexSettings) -> dict[str, str]:
+    """Macros of how the robustness indices are sampled (the index settings ``st`` of a model)."""
     return {"nParSamples": fmt(st.n_par), "parRangePercent": fmt(100 * st.relative_range, 0),
             "lambdaRange": f"{fmt(st.conicity_min, 2)}--{fmt(st.conicity_max, 2)}", "nLambda": fmt(st.n_conicities)}
 

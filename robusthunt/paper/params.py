@@ -18,8 +18,9 @@ from typing import Any, Iterable, Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from .. import paths
+from .. import models, paths
 from ..errors import RobusthuntError
+from ..models import Setup
 from ..names import INDEX_NAMES, PARAMETER_NAMES, PARAMETER_UNITS
 from ..thresholds import SingleIndexCondition, Thresholds, load_conditions, load_thresholds
 
@@ -49,7 +50,7 @@ _SEARCH = {**{k: "optional_float" for k in THRESHOLD_PARAMETERS},
            "n_sets": "optional_positive_int", "quick_n_sets": "positive_int", "seed": "nonnegative_int",
            "method": "method", "results_dir": "path", "workers": "optional_positive_int", "progress": "bool"}
 _COMMON = {"quick": "bool", "output_dir": "path"}
-#: the model a notebook computes with (robusthunt.models; applied by the notebook)
+#: the model a notebook computes with (robusthunt.models; loaded by :func:`model_setup`)
 _MODEL = {"model_name": "model"}
 _LOCI = {"locus_conicity": "positive_float", "locus_speed_min_kmh": "positive_float",
          "locus_speed_max_kmh": "positive_float", "locus_n_speeds": "count",
@@ -287,6 +288,24 @@ def effective_n_sets(params: Mapping[str, Any]) -> int:
     if params.get("n_sets") is not None:
         return int(params["n_sets"])
     return int(params["quick_n_sets"]) if params.get("quick") else PAPER_N_SETS
+
+
+def model_setup(params: Mapping[str, Any]) -> Setup:
+    """The model a notebook computes with: its parameter ``model_name`` loaded.
+
+    The one place the notebooks' ``model_name`` becomes a model; the notebook then passes
+    the returned :class:`robusthunt.models.Setup` to every call (there is no model "in use").
+
+    Parameters
+    ----------
+    params : mapping
+        The checked parameters (:func:`check_parameters`); ``model_name`` absent: the default.
+
+    Returns
+    -------
+    robusthunt.models.Setup
+    """
+    return models.load(params.get("model_name", models.DEFAULT))
 
 
 def parameter_table(params: Mapping[str, Any]) -> pd.DataFrame:

@@ -22,7 +22,7 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Circle, Rectangle
 
 from ..model import Body, Model, build_model
-from ..vehicle import Vehicle, load_vehicle
+from ..vehicle import Vehicle
 from .plots import style
 
 #: drawing margins and symbol sizes [m]: schematic only, not model values
@@ -128,13 +128,13 @@ def element_direction(g: np.ndarray, a: Body, b: Body, point: tuple[float, float
                      f"{b.name} at {point}")
 
 
-def model_layout(vehicle: Vehicle | None = None, model: Model | None = None) -> ModelLayout:
+def model_layout(vehicle: Vehicle, model: Model | None = None) -> ModelLayout:
     """Place the seven bodies and every element of the model (Section 2.1, Fig. 1).
 
     Parameters
     ----------
-    vehicle : Vehicle, optional
-        The vehicle (SI); default: the model in use (:func:`robusthunt.load_vehicle`).
+    vehicle : Vehicle
+        The vehicle (SI), e.g. ``setup.vehicle`` of a :class:`robusthunt.models.Setup`.
     model : robusthunt.model.Model, optional
         The assembled model; default ``build_model(vehicle)``.
 
@@ -146,7 +146,6 @@ def model_layout(vehicle: Vehicle | None = None, model: Model | None = None) -> 
         elongation at its recorded point reproduces its elongation form ``g``
         (:func:`element_direction`), so the drawing shows where the matrices act.
     """
-    vehicle = vehicle if vehicle is not None else load_vehicle()
     model = model if model is not None else build_model(vehicle)
     bodies = {bd.name: bd for bd in model.bodies}
     placed: list[ElementPlacement] = []

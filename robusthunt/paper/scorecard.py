@@ -30,6 +30,7 @@ import pandas as pd
 
 from .. import discrete, doe, evidence, paths, shipped
 from ..designspace import load_design_space
+from ..models import Setup
 from ..thresholds import Thresholds, load_conditions
 from . import outputs, rules, verdicts
 from .latex import latex_table, tex_escape
@@ -95,7 +96,7 @@ def _cited_figures(where: str) -> list[int]:
 
 
 def stored_search(n_sets: int, seed: int, thresholds: Thresholds | None = None,
-                  results_dir: str | Path | None = None) -> pd.DataFrame | None:
+                  results_dir: str | Path | None = None, setup: Setup | None = None) -> pd.DataFrame | None:
     """The results of a design search if it is stored (cache or shipped), else None; never computes.
 
     Parameters
@@ -106,13 +107,15 @@ def stored_search(n_sets: int, seed: int, thresholds: Thresholds | None = None,
         Table 1 ranges (default ``data/thresholds.csv``).
     results_dir : path, optional
         The search cache (default ``data/results``).
+    setup : robusthunt.models.Setup, optional
+        The model of the search; default the default model read from its files now.
 
     Returns
     -------
     DataFrame or None
         One row per design (:func:`robusthunt.doe.load_results`).
     """
-    key = doe.make_setup(n_sets=n_sets, seed=seed, thresholds=thresholds).key()
+    key = doe.make_setup(n_sets=n_sets, seed=seed, thresholds=thresholds, setup=setup).key()
     path = Path(results_dir if results_dir is not None else paths.RESULTS) / f"doe-{key}.parquet"
     path = path if path.exists() else shipped.lookup(key)
     return None if path is None else doe.load_results(path)[0]

@@ -14,6 +14,7 @@ import numpy as np
 import pandas as pd
 
 from .. import paths
+from ..models import Setup
 from ..names import INDEX_NAMES, INDEX_TEX, LEVELS, PARAMETER_NAMES, PARAMETER_TEX, UNIT_TEX
 from ..thresholds import Thresholds
 from .latex import fmt, latex_table, tex_escape, threshold_text
@@ -159,16 +160,16 @@ def modes_tex(table: pd.DataFrame, design, speed_kmh: float, conicity: float) ->
                        "and the kinetic-energy share of each body group.", label="tab:modes", size=r"\footnotesize")
 
 
-def model_assumptions_tex() -> str:
-    """Every modelling choice that is not in the paper, besides the vehicle's [assumed]
-    values: how printed values are used, the hunting-mode rule, the index settings."""
+def model_assumptions_tex(setup: Setup) -> str:
+    """Every modelling choice of the model ``setup`` that is not in the paper, besides the
+    vehicle's [assumed] values: how printed values are used (the ``[notes]`` of its vehicle
+    file), the hunting-mode rule, the index settings."""
     import tomllib
+    from pathlib import Path
 
-    from ..indices import load_index_settings
-    from ..modes import load_hunting_rule
-    notes = tomllib.loads(paths.VEHICLE.read_text(encoding="utf-8")).get("notes", {})
-    rule = load_hunting_rule()
-    st = load_index_settings()
+    source = Path(setup.vehicle.source) if setup.vehicle.source else paths.model_files(setup.name)[0]
+    notes = tomllib.loads(source.read_text(encoding="utf-8")).get("notes", {})
+    rule, st = setup.rule, setup.settings
     rows = [[tex_escape(f"vehicle note: {k}"), tex_escape(v)] for k, v in notes.items()]
     rows += [
         ["hunting-mode rule", rf"Among oscillatory modes with {fmt(rule.f_min_hz, 1)}\,Hz $\leq f \leq$ "

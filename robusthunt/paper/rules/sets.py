@@ -17,7 +17,8 @@ from typing import Callable, Mapping
 import numpy as np
 import pandas as pd
 
-from ...indices import load_index_settings
+from ... import models
+from ...models import Setup
 from ...names import INDEX_NAMES, INDEX_TEX
 from ...thresholds import Thresholds
 from ..latex import fmt
@@ -57,6 +58,9 @@ class SetsEvidence:
         Set -> root-locus table (Figs. 11, 12).
     maps : mapping
         Set -> hunting-ζ map (Fig. 13) over ``map_speeds`` [km/h] × ``map_conicities`` [-].
+    setup : robusthunt.models.Setup, optional
+        The model the evidence was computed with (its std(ζ_λ) range gives the high
+        conicity); default the default model read from its files.
     """
 
     ours: pd.DataFrame
@@ -67,6 +71,7 @@ class SetsEvidence:
     maps: Mapping[str, np.ndarray]
     map_speeds: np.ndarray
     map_conicities: np.ndarray
+    setup: Setup | None = None
 
     @functools.cached_property
     def sets(self) -> list[str]:
@@ -97,7 +102,7 @@ class SetsEvidence:
 
     @property
     def high_conicity(self) -> float:
-        return load_index_settings().conicity_max
+        return models.resolve(self.setup).settings.conicity_max
 
     @functools.cached_property
     def turning_points(self) -> dict[str, float]:
@@ -355,12 +360,13 @@ def speed_effect_low_conicity(ev: SetsEvidence) -> Finding:
 
 def rule_checks_sets(ours: pd.DataFrame, published: pd.DataFrame, thresholds: Thresholds,
                      speed_loci: Mapping[str, pd.DataFrame], conicity_loci: Mapping[str, pd.DataFrame],
-                     maps: Mapping[str, np.ndarray], map_speeds, map_conicities) -> list:
+                     maps: Mapping[str, np.ndarray], map_speeds, map_conicities, setup: Setup | None = None) -> list:
     """The statements of Section 4 and the conclusions checked on the typical sets.
 
-    Parameters are the attributes of :class:`SetsEvidence`; returns one
+    Parameters are the attributes of :class:`SetsEvidence` (``setup``: the model of ``ours``
+    and the loci, default the default model; its std(ζ_λ) range gives the high conicity); returns one
     :class:`~robusthunt.paper.rules.registry.RuleCheck` per registered Section 4 rule.
     """
     from .registry import run_group
     return run_group(GROUP, SetsEvidence(ours, published, thresholds, speed_loci, conicity_loci, maps,
-                                         np.asarray(map_speeds), np.asarray(map_conicities)))
+                                         np.asarray(map_speeds), np.asarray(map_conicities), setup))
