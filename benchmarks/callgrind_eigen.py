@@ -17,12 +17,26 @@ import subprocess
 import sys
 import tempfile
 
+import numba
+
+from robusthunt import kernels
+
+#: the AVX2 feature set of a Haswell core (valgrind knows no AVX-512)
+HASWELL_FEATURES = "+64bit,+avx,+avx2,+bmi,+bmi2,+cmov,+cx16,+f16c,+fma,+fsgsbase,+lzcnt,+movbe,+mmx,+popcnt,+sse,+sse2,+sse3,+sse4.1,+sse4.2,+ssse3,+xsave"
+
+@numba.njit(cache=True)
+def _loop(As, n, solver):
+    """Sum of the first eigenvalue's real part over ``n`` solves (cached, so valgrind never compiles it)."""
+    acc = 0.0
+    for k in range(n):
+        acc += kernels.solve_eigvals(As[k], solver)[0].real
+    return acc
+
 
 def _child(n: int, solver: int) -> None:
-    import numba
     import numpy as np
 
-    from robusthunt import doe, kernels
+    from robusthunt import doe
     from robusthunt.indices import evaluator
 
     ev = evaluator()
@@ -31,15 +45,8 @@ def _child(n: int, solver: int) -> None:
     theta = ev._theta(doe.sample(max(n, 1), 2023))
     As = np.array([kernels.assemble(basis, t) for t in theta])
 
-    @numba.njit(cache=False)
-    def loop(As, n, solver):
-        acc = 0.0
-        for k in range(n):
-            acc += kernels.solve_eigvals(As[k], solver)[0].real
-        return acc
-
-    loop(As, 0, solver)   # compile outside the counted difference: both runs compile the same
-    loop(As, n, solver)
+    _loop(As, 0, solver)   # loaded from numba's cache, filled outside valgrind
+    _loop(As, n, solver)
 
 
 def _count(n: int, solver: int, env: dict) -> int:
@@ -59,7 +66,8 @@ def main(argv=None) -> int:
     ap.add_argument("-n", type=int, default=200, help="solves per counted run")
     args = ap.parse_args(argv)
     from robusthunt import eigen
-    env = {**os.environ, "NUMBA_CPU_NAME": "haswell", "NUMBA_CACHE_DIR": tempfile.mkdtemp(prefix="cg-numba-"),
+    # name and features fixed, so that numba's cache (filled outside valgrind) is also valid inside it
+    env = {**os.environ, "NUMBA_CPU_NAME": "haswell", "NUMBA_CPU_FEATURES": HASWELL_FEATURES, "NUMBA_CACHE_DIR": tempfile.mkdtemp(prefix="cg-numba-"),
            "OPENBLAS_NUM_THREADS": "1"}
     for code in (eigen.LAPACK, eigen.HQR):   # fill the haswell numba cache outside valgrind
         subprocess.run([sys.executable, __file__, "--child", "2", str(code)], env=env, check=True)
