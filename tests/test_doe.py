@@ -301,11 +301,26 @@ def test_upside_down_threshold_override_is_refused(capsys):
     (["doe", "--order", "zeta_low,zeta_norm"], "order"),
     (["doe", "--method", "grid"], "method"),
     (["doe", "--scheduler", "tcp://x:1", "--dask", "local"], "not allowed"),
+    (["doe", "--solver", "magma"], "invalid choice"),
 ])
 def test_bad_doe_arguments_exit_2_with_one_line(argv, word, capsys):
     assert cli.main(argv) == 2
     err = capsys.readouterr().err
     assert word in err and len(err.strip().splitlines()) == 1 and "Traceback" not in err
+
+
+def test_solver_option_is_recorded_and_gives_the_lapack_verdicts(tmp_path, capsys):
+    from robusthunt.rundir import load_results
+    runs = {}
+    for solver in ("lapack", "hqr"):
+        out = tmp_path / f"{solver}.parquet"
+        assert cli.main(["doe", "--n-sets", "12", "--seed", "3", "--out", str(out), "--no-progress", "--solver", solver]) == 0
+        runs[solver] = load_results(out)
+    (a, ca), (b, cb) = runs["lapack"], runs["hqr"]
+    assert "eigen_solver" not in ca and cb["eigen_solver"] == "hqr"     # LAPACK runs keep their old keys
+    assert np.array_equal(a["passed"], b["passed"]) and np.array_equal(a["failed_at"], b["failed_at"])
+    for c in doe.INDEX_COLUMNS:
+        assert np.allclose(a[c], b[c], rtol=0, atol=1e-10, equal_nan=True)
 
 
 def test_threshold_parsing_accepts_open_bounds():

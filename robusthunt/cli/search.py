@@ -4,7 +4,7 @@
         [--resume] [--workers N] [--scheduler ADDR | --dask local]
         [--threshold zeta_norm=-0.25,-0.15] [--order zeta_low,zeta_norm,std_lambda,std_par]
         [--method random|lhs|sobol] [--chunk-size 250] [--no-early-reject] [--no-progress]
-        [--index-settings TOML] [--vehicle TOML]
+        [--index-settings TOML] [--vehicle TOML] [--solver lapack|hqr]
     python -m robusthunt stats data/results/doe.parquet [--top 10]
 
 Bad arguments raise :class:`robusthunt.cli.UsageError` (one line, exit code 2).
@@ -15,7 +15,7 @@ import argparse
 import math
 import sys
 
-from .. import discrete, doe, paths
+from .. import discrete, doe, eigen, paths
 from ..indices import load_index_settings
 from ..names import INDEX_ORDER
 from ..vehicle import load_vehicle
@@ -92,6 +92,9 @@ def add_commands(subparsers) -> None:
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--index-settings", metavar="TOML", help="index sampling settings (default data/index_settings.toml)")
     p.add_argument("--vehicle", metavar="TOML", help="vehicle file (default data/vehicle.toml)")
+    p.add_argument("--solver", choices=eigen.SOLVERS, default=eigen.DEFAULT_SOLVER,
+                   help=f"eigenvalue solver (default {eigen.DEFAULT_SOLVER}: LAPACK dgeev, the reference; hqr: "
+                        "robusthunt.eigen, recorded in the run's configuration)")
     p.set_defaults(func=cmd_doe)
 
     s = subparsers.add_parser("stats", help="pass counts, single-index conditions and polylines of a search")
@@ -112,7 +115,7 @@ def cmd_doe(args) -> int:
     df = doe.run(n_sets=args.n_sets, seed=args.seed, out=args.out, resume=args.resume, workers=args.workers,
                  thresholds=overrides or None, order=order, method=args.method, scheduler=args.scheduler,
                  dask_local=args.dask == "local", chunk_size=args.chunk_size, progress=not args.no_progress,
-                 early_reject=not args.no_early_reject, vehicle=vehicle, settings=settings)
+                 early_reject=not args.no_early_reject, vehicle=vehicle, settings=settings, solver=args.solver)
     cfg = df.attrs.get("robusthunt", {})
     run = cfg.get("run", {})
     if df.attrs.get("robusthunt_reused"):
