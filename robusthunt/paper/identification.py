@@ -1,0 +1,254 @@
+"""The identification's tables, frames and macros (notebook 00, Section 2.1 of the manuscript).
+
+Everything notebook 00 shows or writes about an identification result
+(:func:`robusthunt.identify.identify`) is built here, so the notebook holds only its
+parameters, calls, displays and prose:
+
+* :func:`candidates` — the discrete candidates with their fit loss and hold-out screening;
+* :func:`chosen` — the identified values, their handbook values, profile intervals and the
+  alternatives the fit evidence cannot tell apart;
+* :func:`table3` — Table 3 published / handbook / identified / left out, with the MAE;
+* :func:`macros` — the numbers the manuscript quotes (``numbers-00.json``).
+
+Each table function returns ``(frame, latex)``: the frame to display, the booktabs table to
+write (:func:`robusthunt.paper.latex.write_tex`).
+"""
+from __future__ import annotations
+
+from typing import Mapping, Sequence
+
+import numpy as np
+import pandas as pd
+
+from .. import acceptance, identify, names
+from ..names import INDEX_NAMES
+from . import latex
+
+#: the hold-out screening rows: passed Table 1, then the three single-index conditions
+HOLD_ROWS = ("passed Table 1", "First Condition", "Second Condition", "Third Condition")
+
+
+def candidates(result: Mapping, paper_counts: Sequence[int]) -> tuple[pd.DataFrame, str]:
+    """The discrete candidates: least fit loss with each value fixed, and the hold-out screening.
+
+    Parameters
+    ----------
+    result : an identification result with its hold-out screening (``candidates_table``).
+    paper_counts : the paper's three single-index condition counts (``data/paper_counts.csv``).
+    """
+    rows = []
+    for r in result["candidates_table"]:
+        h = r["holdout"]
+        rows.append({"candidate": r["field"], "value": r["value"], "prior": r["prior"], "chosen": r["chosen"],
+                     "fit loss": r["grid_loss"], "passed /50k": h["passed_per_50000"],
+                     **{f"cond {k + 1} /50k (paper {paper_counts[k]})": h["counts_per_50000"][k] for k in range(3)}})
+    frame = pd.DataFrame(rows)
+    tex = latex.latex_table(
+        ["Candidate", "Value", "Fit loss", "Passed", "1st", "2nd", "3rd"],
+        [[latex.tex_escape(r["candidate"]) + (" (prior)" if r["prior"] else ""),
+          latex.tex_escape(str(r["value"])) + (r" $\checkmark$" if r["chosen"] else ""),
+          latex.fmt(r["fit loss"], 1), latex.fmt(r["passed /50k"], 0),
+          *[latex.fmt(r[c], 0) for c in frame.columns[-3:]]] for r in rows],
+        "llrrrrr",
+        caption="Discrete candidates: least fit loss with each value fixed, and the hold-out screening of the best "
+                "model with it (designs passing Table 1 and each single-index condition per 50,000, from a "
+                "1,000-design search; never used to choose). Prior = the handbook reading; $\\checkmark$ = identified.",
+        label="tab:ident-candidates")
+    return frame, tex
+
+
+def chosen(result: Mapping) -> tuple[pd.DataFrame, str]:
+    """The identified values beside the handbook values, with profile intervals and look-alikes."""
+    frame = pd.DataFrame([{"candidate": k, "identified": v, "prior": result["prior"][k]}
+                          for k, v in result["chosen"].items()], dtype=object)
+    cont = result["profiles"]["continuous"]
+    frame["interval"] = [cont[k]["interval"] if k in cont else "" for k in frame["candidate"]]
+    frame["at bound"] = [cont[k]["at_bound"] if k in cont else "" for k in frame["candidate"]]
+    disc = result["profiles"]["discrete"]
+    frame["cannot tell apart from"] = [", ".join(disc[k]["cannot_tell_apart"]) if k in disc else ""
+                                       for k in frame["candidate"]]
+    tex = latex.latex_table(
+        ["Candidate", "Identified", "Handbook", "Interval", "Not told apart"],
+        [[latex.tex_escape(r["candidate"]),
+          latex.fmt(r["identified"], 3) if isinstance(r["identified"], float) else latex.tex_escape(str(r["identified"])),
+          latex.tex_escape(str(r["prior"])),
+          (f"{latex.fmt(r['interval'][0], 3)}--{latex.fmt(r['interval'][1], 3)}" + (" (at bound)" if r["at bound"] else ""))
+          if r["interval"] != "" else "",
+          latex.tex_escape(r["cannot tell apart from"])] for _, r in frame.iterrows()],
+        "lrrll",
+        caption="The identified values, the handbook values they replace, the profile interval of each continuous "
+                "value and the discrete alternatives the fit evidence cannot tell apart.",
+        label="tab:ident-chosen")
+    return frame, tex
+
+
+def table3(result: Mapping, accepted_mae: Mapping[str, float]) -> tuple[pd.DataFrame, str]:
+    """Table 3 published / handbook / identified / left out; the frame is the MAE per index.
+
+    Parameters
+    ----------
+    result : an identification result.
+    accepted_mae : index → the accepted Table 3 MAE (``[acceptance]`` of ``data/evidence.toml``).
+    """
+    sets = result["sets"]
+    pub = np.array(result["published"])
+    cols = {"handbook": np.array(result["prior_predicted"]), "identified": np.array(result["predicted"]),
+            "left out": np.array(result["cv_predicted"])}
+    mae = pd.DataFrame({"handbook": result["prior_mae"], "identified": result["mae"], "left out": result["cv_mae"],
+                        "ratio left out / in sample": result["cv_ratio"],
+                        "accepted MAE": accepted_mae}).loc[list(INDEX_NAMES)]
+    rows = []
+    for i, s in enumerate(sets):
+        rows.append([f"$s_{s[1:]}$", *[" / ".join(latex.fmt(c[i, j], 3) for c in (pub, *cols.values()))
+                                       for j in range(len(INDEX_NAMES))]])
+    rows.append(["MAE", *[" / ".join(["--"] + [latex.fmt(mae.loc[n, k], 3) for k in cols]) for n in INDEX_NAMES]])
+    tex = latex.latex_table(
+        ["Set", *[names.INDEX_TEX[n] for n in INDEX_NAMES]], rows, "l" + "c" * len(INDEX_NAMES),
+        caption="Index values of the typical sets (Table 3), published / handbook model / identified model / left "
+                "out (predicted by the model identified on the other five sets).",
+        label="tab:ident-table3")
+    return mae, tex
+
+
+def holdout(result: Mapping, paper_counts: Sequence[int]) -> pd.DataFrame:
+    """The hold-out screening of the handbook and the identified model beside the paper's counts."""
+    return pd.DataFrame({"handbook": [result["holdout_prior"]["passed_per_50000"],
+                                      *result["holdout_prior"]["counts_per_50000"]],
+                         "identified": [result["holdout_chosen"]["passed_per_50000"],
+                                        *result["holdout_chosen"]["counts_per_50000"]],
+                         "paper": [np.nan, *paper_counts]}, index=list(HOLD_ROWS))
+
+
+def _set_list(sets: Sequence[str], ok: Sequence[bool]) -> str:
+    return ", ".join(f"$s_{s[1:]}$" for s, good in zip(sets, ok) if not good) or "none"
+
+
+def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidates_settings: Mapping,
+           evidence: pd.DataFrame, accepted: Mapping, hold: pd.DataFrame) -> dict[str, str]:
+    """The numbers of Section 2.1 that the manuscript quotes, as LaTeX macro text.
+
+    Parameters
+    ----------
+    result : the identification result of the identified model (``data/identification.json``).
+    phys : the identification result of the physical model (``data/physical/identification.json``).
+    pop : model name → its population report (:func:`robusthunt.population.model_report`).
+    candidates_settings : the ``[settings]`` of the candidates file.
+    evidence : the evidence catalogue (:func:`robusthunt.identify.load_evidence`).
+    accepted : the ``[acceptance]`` table (:func:`robusthunt.identify.acceptance`).
+    hold : :func:`holdout` of ``result``.
+    """
+    sets = result["sets"]
+    pub = np.array(result["published"])
+    tol = np.array(identify.fit_targets(evidence).tol)
+    # predictive: left out within cv_ratio_max of in sample AND no worse than the unfitted model
+    verdicts = acceptance.per_index_verdicts(result["mae"], result["cv_mae"], result["prior_mae"])
+    cv_not = [n for n in INDEX_NAMES if not verdicts[n]["predictive"]]
+    return {
+        "identKey": result["key"],
+        "identCombinations": latex.fmt(result["n_combinations"]),
+        "identGridPoints": latex.fmt(result["n_grid_points"]),
+        "identSeconds": latex.fmt(result["seconds"], 0),
+        "identFitFacts": latex.fmt(result["n_fit_facts"]),
+        "identFittedValues": latex.fmt(result["n_fitted_values"]),
+        "identScreenNPar": latex.fmt(candidates_settings["screen_n_par"]),
+        "identHoldoutNSets": latex.fmt(candidates_settings["holdout_n_sets"]),
+        "identNotPredictive": ", ".join(names.INDEX_TEX[n] for n in cv_not) if cv_not else "none",
+        "identNNotPredictive": latex.fmt(len(cv_not)),
+        "identCvRatioMax": latex.fmt(accepted["cv_ratio_max"], 1),
+        "identBYd": latex.fmt(result["chosen"]["b_yd"], 3),
+        "identBYdPrior": latex.fmt(result["prior"]["b_yd"], 2),
+        "identCreep": latex.fmt(result["chosen"]["creep_factor"], 3),
+        "identShare": latex.fmt(result["chosen"]["min_wheelset_share"], 2),
+        "identSharePrior": latex.fmt(result["prior"]["min_wheelset_share"], 2),
+        "identNConicities": latex.fmt(result["chosen"]["std_lambda.n_conicities"]),
+        "identInertias": "exchanged" if result["chosen"]["carbody_inertias_exchanged"] else "as printed",
+        "identSetsPassing": latex.fmt(sum(result["verdicts"]["passes_table1"])),
+        "identSetsPassingPrior": latex.fmt(sum(result["prior_verdicts"]["passes_table1"])),
+        "identSetsCondition": latex.fmt(sum(result["verdicts"]["meets_condition"])),
+        "identSetsFailing": _set_list(sets, result["verdicts"]["passes_table1"]),
+        "identSetsConditionFailing": _set_list(sets, result["verdicts"]["meets_condition"]),
+        "identWithinFitTol": latex.fmt(int(np.sum(np.abs(np.array(result["predicted"]) - pub) <= tol + 1e-12))),
+        "identNFitValues": latex.fmt(int(np.isfinite(pub).sum())),
+        "identFitTol": latex.fmt(float(np.max(tol)), 3),
+        "physFramePicks": latex.fmt(pop["physical"]["frame_picks"]),
+        "physFramePicksIdentified": latex.fmt(pop["identified"]["frame_picks"]),
+        "physFramePicksHandbook": latex.fmt(pop["handbook"]["frame_picks"]),
+        "physEvaluations": latex.fmt(pop["physical"]["n_evaluations"]),
+        "physMaxChanged": latex.fmt(100 * pop["physical"]["max_changed"], 2),
+        "physSetsPassing": latex.fmt(sum(phys["verdicts"]["passes_table1"])),
+        "physSetsCondition": latex.fmt(sum(phys["verdicts"]["meets_condition"])),
+        "physConverged": "converged" if phys["refine_converged"] else "did not converge",
+        "physNotPredictive": ", ".join(names.INDEX_TEX[n] for n in INDEX_NAMES if not phys["acceptance"][n]["predictive"])
+                             or "none",
+        **{latex.macro_key("physMae", n): latex.fmt(phys["mae"][n], 3) for n in INDEX_NAMES},
+        **{latex.macro_key("physCvMae", n): latex.fmt(phys["cv_mae"][n], 3) for n in INDEX_NAMES},
+        **{latex.macro_key("identMae", n): latex.fmt(result["mae"][n], 3) for n in INDEX_NAMES},
+        **{latex.macro_key("identCvMae", n): latex.fmt(result["cv_mae"][n], 3) for n in INDEX_NAMES},
+        **{latex.macro_key("identPriorMae", n): latex.fmt(result["prior_mae"][n], 3) for n in INDEX_NAMES},
+        **{latex.macro_key("identAccMae", n): latex.fmt(accepted["table3_mae_max"][n], 3) for n in INDEX_NAMES},
+        **{latex.macro_key("identCvRatio", n): latex.fmt(result["cv_ratio"][n], 2) for n in INDEX_NAMES},
+        **{latex.macro_key("identHoldPrior", k): latex.fmt(v, 0) for k, v in
+           zip(("passed", "one", "two", "three"), hold["handbook"])},
+        **{latex.macro_key("identHold", k): latex.fmt(v, 0) for k, v in
+           zip(("passed", "one", "two", "three"), hold["identified"])},
+    }
+
+
+def set_verdicts(result: Mapping) -> pd.DataFrame:
+    """Per set: passes Table 1 and meets its own condition, handbook and identified."""
+    return pd.DataFrame({"passes Table 1 (handbook)": result["prior_verdicts"]["passes_table1"],
+                         "passes Table 1 (identified)": result["verdicts"]["passes_table1"],
+                         "meets own condition (handbook)": result["prior_verdicts"]["meets_condition"],
+                         "meets own condition (identified)": result["verdicts"]["meets_condition"]},
+                        index=result["sets"])
+
+
+def held(result: Mapping) -> pd.DataFrame:
+    """The held values' one-at-a-time profiles (fit loss), one column per value."""
+    return pd.DataFrame({k: pd.Series(v["loss"], index=[f"{x:.3f}" for x in v["values"]])
+                         for k, v in result["held"].items()})
+
+
+def held_verdicts(result: Mapping) -> pd.DataFrame:
+    """Per held value: kept, best over its range, the loss gained by fitting it, and the verdict."""
+    v = acceptance.held_verdicts(result["held"], result["profiles"]["delta"])
+    frame = pd.DataFrame(v).T
+    frame["threshold"] = result["profiles"]["delta"]
+    return frame[["kept", "best", "gain", "threshold", "spread", "justified"]]
+
+
+def folds(result: Mapping) -> pd.DataFrame:
+    """The choice of each leave-one-set-out fold."""
+    return pd.DataFrame([{"left out": f["left_out"], **{k: f["choice"][k] for k in result["chosen"]}}
+                         for f in result["folds"]])
+
+
+def population(reports: Mapping[str, Mapping]) -> pd.DataFrame:
+    """The population check of each model's hunting rule (:mod:`robusthunt.population`), side by side."""
+    return pd.DataFrame({m: {"evaluations": r["n_evaluations"], "frame modes reported as hunting": r["frame_picks"],
+                             "largest frame share of a reported mode": round(r["max_frame_share"], 3),
+                             "picks changed by the worst 10 % move [%]": round(100 * r["max_changed"], 3),
+                             "designs with a changed pick, worst move [%]": round(100 * max(r["changed_designs"].values()), 2),
+                             "passes": r["passes"]} for m, r in reports.items()})
+
+
+def predictive(result: Mapping) -> pd.DataFrame:
+    """The per-index predictive verdict of an identification (:func:`robusthunt.acceptance.per_index_verdicts`)."""
+    return (pd.DataFrame(result["acceptance"]).T[["in_sample", "left_out", "unfitted", "ratio", "predictive"]]
+            .rename(columns={"in_sample": "MAE in sample", "left_out": "MAE left out",
+                             "unfitted": "MAE unfitted", "ratio": "left out / in sample"}))
+
+
+def three_models(result: Mapping, phys: Mapping, accepted_mae: Mapping[str, float]) -> pd.DataFrame:
+    """Table 3 MAE of the handbook, identified and physical models, in sample and left out."""
+    return pd.DataFrame({"handbook": result["prior_mae"], "identified": result["mae"],
+                         "identified, left out": result["cv_mae"], "physical": phys["mae"],
+                         "physical, left out": phys["cv_mae"], "accepted MAE": accepted_mae}).loc[list(INDEX_NAMES)]
+
+
+def misses(result: Mapping, evidence: pd.DataFrame, thresholds, conditions, n_par: int) -> pd.DataFrame:
+    """Where the typical sets miss Table 1 or their own condition (:func:`robusthunt.acceptance.misses`)."""
+    rows = acceptance.misses(result["predicted"], result["sets"], thresholds, conditions,
+                             list(identify.fit_targets(evidence).condition), result["mae"], n_par)
+    cols = ["set", "check", "index", "value", "bound", "beyond", "mae", "within_mae", "sampling_se"]
+    return pd.DataFrame(rows, columns=cols)

@@ -1,0 +1,44 @@
+"""Notebooks are thin: parameters, calls, displays and prose.  No function definitions, no
+lambdas, no LaTeX built in a code cell; the tables and macros come from robusthunt.paper."""
+import ast
+import re
+
+import pytest
+
+from robusthunt import paths
+
+NOTEBOOKS = sorted(p.stem for p in paths.NOTEBOOKS.glob("[0-9][0-9]_*.py"))
+#: notebooks whose logic has not yet moved into robusthunt.paper (strict: the mark must go
+#: as soon as one is thin)
+NOT_YET_THIN = {"02_design_process", "03_matching_rules", "04_stability_analysis", "05_beyond_the_paper"}
+#: LaTeX in a string of a code cell: a control word, a math-mode command or a table environment
+LATEX = re.compile(r"\\(?:[a-zA-Z]+\{|[,;!]|begin|end|toprule|midrule|bottomrule|hline|checkmark|textbf|emph)|\$\\")
+
+
+def code_of(name: str) -> str:
+    """The code cells of a jupytext percent notebook (markdown cells are comments, so prose drops out)."""
+    return (paths.NOTEBOOKS / f"{name}.py").read_text(encoding="utf-8")
+
+
+def offences(source: str) -> list[str]:
+    found = []
+    for node in ast.walk(ast.parse(source)):
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+            found.append(f"line {node.lineno}: defines {node.name}")
+        elif isinstance(node, ast.Lambda):
+            found.append(f"line {node.lineno}: lambda")
+        elif isinstance(node, ast.Constant) and isinstance(node.value, str) and LATEX.search(node.value):
+            found.append(f"line {node.lineno}: LaTeX string {node.value[:40]!r}")
+    return found
+
+
+def test_the_checker_finds_each_kind_of_offence():
+    src = 'def f(x):\n    return x\ng = lambda y: y\nt = r"\\toprule a & b"\nok = "plain text"\n'
+    assert [o.split(":")[1].split()[0] for o in offences(src)] == ["defines", "lambda", "LaTeX"]
+    assert offences('print("ζ = 0.1", 2 * 3)\n') == []
+
+
+@pytest.mark.parametrize("name", [pytest.param(n, marks=pytest.mark.xfail(strict=True, reason="logic not moved yet"))
+                                  if n in NOT_YET_THIN else n for n in NOTEBOOKS])
+def test_notebook_is_thin(name):
+    assert offences(code_of(name)) == []
