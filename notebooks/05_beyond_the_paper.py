@@ -36,16 +36,16 @@
 
 # %% tags=["remove-input"]
 import dataclasses
+import functools
 
-import numpy as np
 import pandas as pd
 from IPython.display import display
 
-from robusthunt import computed, discrete, doe, gsa, moo, units
+from robusthunt import computed, discrete, doe, gsa, moo
 from robusthunt.designspace import load_design_space
 from robusthunt.indices import evaluator, load_index_settings
-from robusthunt.names import PARAMETER_TEX
 from robusthunt.paper import beyond, latex, outputs, plots, plots_beyond, tables
+from robusthunt.paper import beyond_report as report
 from robusthunt.paper import display as show
 from robusthunt.paper import params as parameters
 from robusthunt.thresholds import load_conditions, load_thresholds
@@ -71,30 +71,13 @@ ks = None                      # K of the three conditions; None: the paper's co
 
 # %% tags=["remove-input"]
 params = parameters.check_parameters(globals(), "05_beyond_the_paper", before=_before)
-Q = params["quick"]
-_default = lambda name, full, fast: params[name] if params[name] is not None else (fast if Q else full)
-gsa_n_ = _default("gsa_n", 512, 32)
-gsa_np = _default("gsa_std_par_samples", 100, 20)
-check_n = _default("check_n_designs", 100, 8)
-pop = _default("pop_size", 60, 16)
-gens = _default("n_gen", 50, 6)
-moo_np = _default("moo_std_par_samples", 200, 20)
-moo_seed_list = params["moo_seeds"][:2] if Q else params["moo_seeds"]
-doe_seed_list = params["doe_seeds"][:2] if Q else params["doe_seeds"]
 conditions = load_conditions()
-paper_counts = discrete.load_paper_counts()["paper_count"].tolist()
-k_list = params["ks"] if params["ks"] is not None else ([2, 2, 2] if Q else paper_counts)
-if len(k_list) != len(conditions):
-    raise parameters.ParameterError(f"parameter 'ks': need {len(conditions)} integers >= 1 (one K per "
-                                    f"Section 3.2 condition), got {k_list}")
-budget = pop * gens
+sizes = report.run_sizes(params, discrete.load_paper_counts()["paper_count"].tolist(), len(conditions))
+budget = sizes["budget"]
 out = parameters.OutputFolders(params["output_dir"])
 thresholds = load_thresholds()
 base_settings = load_index_settings()
-pd.DataFrame({"setting": ["gsa N", "gsa designs", "gsa std_par samples", "check designs", "NSGA-II seeds", "DOE seeds",
-                          "pop size", "generations", "budget per run", "moo std_par samples", "K"],
-              "value": [gsa_n_, 8 * gsa_n_, gsa_np, check_n, moo_seed_list, doe_seed_list, pop, gens, budget, moo_np,
-                        k_list]})
+report.sizes_frame(sizes)
 
 # %% [markdown]
 # ## 1 · Sobol' indices of the four robust indices over the Table 2 box
@@ -104,13 +87,13 @@ pd.DataFrame({"setting": ["gsa N", "gsa designs", "gsa std_par samples", "check 
 
 # %%
 conf_level = float(beyond.criteria()["beyond"]["conf_level"])
-ev_gsa = evaluator(settings=dataclasses.replace(base_settings, n_par=gsa_np))
+ev_gsa = evaluator(settings=dataclasses.replace(base_settings, n_par=sizes["gsa_std_par_samples"]))
 # cached by its parameters and the model (robusthunt.computed): shipped, or computed once
 sobol, sobol_info = computed.cached_table(
-    "beyond-sobol", {"n": gsa_n_, "seed": params["gsa_seed"], "std_par_samples": gsa_np,
+    "beyond-sobol", {"n": sizes["gsa_n"], "seed": params["gsa_seed"], "std_par_samples": sizes["gsa_std_par_samples"],
                      "resamples": params["gsa_resamples"], "conf_level": conf_level},
-    lambda: gsa.vehicle_sobol(gsa_n_, params["gsa_seed"], evaluator=ev_gsa, num_resamples=params["gsa_resamples"],
-                              conf_level=conf_level))
+    functools.partial(gsa.vehicle_sobol, sizes["gsa_n"], params["gsa_seed"], evaluator=ev_gsa,
+                      num_resamples=params["gsa_resamples"], conf_level=conf_level))
 gsa_seconds = sobol_info["seconds"]
 print(f"Sobol' indices: {sobol_info['source']} ({gsa_seconds:.0f} s when computed)")
 fig = plots_beyond.sobol_bars(sobol)
@@ -140,14 +123,14 @@ show.checks_frame(gsa_rules)
 # at the Table 1 maximum and at the Second Condition's.
 
 # %%
-check_designs = doe.sample(check_n, params["gsa_seed"])
+check_designs = doe.sample(sizes["check_n_designs"], params["gsa_seed"])
 cut = (thresholds["std_par"].max, [c for c in conditions if c.index == "std_par"][0].max)
 checks = {n_red: gsa.compare_std_par_samples(check_designs, n_red, base_settings.n_par, thresholds=cut)
-          for n_red in sorted({gsa_np, moo_np})}
+          for n_red in sorted({sizes["gsa_std_par_samples"], sizes["moo_std_par_samples"]})}
 fig = plots_beyond.std_par_check({n: f for n, (f, _) in checks.items()}, base_settings.n_par, cut)
 plots.finish(fig, out.figures, "fig_beyond_std_par_check")
 latex.write_tex(out.tables, "beyond_std_par_check",
-                beyond.std_par_check_tex({n: s for n, (_, s) in checks.items()}, cut, check_n))
+                beyond.std_par_check_tex({n: s for n, (_, s) in checks.items()}, cut, sizes["check_n_designs"]))
 pd.DataFrame({n: s for n, (_, s) in checks.items()}).round(3)
 
 # %% [markdown]
@@ -158,25 +141,24 @@ pd.DataFrame({n: s for n, (_, s) in checks.items()}).round(3)
 # three cheaper ranges), so eigen-solves are comparable too.
 
 # %%
-moo_settings = dataclasses.replace(base_settings, n_par=moo_np)
+moo_settings = dataclasses.replace(base_settings, n_par=sizes["moo_std_par_samples"])
 ev_moo = evaluator(settings=moo_settings)
+methods = report.run_labels(sizes["moo_seeds"], sizes["doe_seeds"])
 runs, seconds = {}, {}
 # each run cached by its parameters and the model (robusthunt.computed): shipped, or computed once
-spec = {"n_gen": gens, "pop_size": pop, "std_par_samples": moo_np}
-for s in moo_seed_list:
+spec = {"n_gen": sizes["n_gen"], "pop_size": sizes["pop_size"], "std_par_samples": sizes["moo_std_par_samples"]}
+for s in sizes["moo_seeds"]:
     runs[f"NSGA-II seed {s}"], info = computed.cached_table(
-        "beyond-nsga2", {**spec, "seed": s}, lambda: moo.run_nsga2(gens, pop, s, evaluator=ev_moo).history)
+        "beyond-nsga2", {**spec, "seed": s},
+        functools.partial(report.nsga2_history, sizes["n_gen"], sizes["pop_size"], s, ev_moo))
     seconds[f"NSGA-II seed {s}"] = info["seconds"]
-for s in doe_seed_list:
+for s in sizes["doe_seeds"]:
     runs[f"DOE seed {s}"], info = computed.cached_table(
-        "beyond-doe", {"n_sets": budget, "std_par_samples": moo_np, "seed": s},
-        lambda: moo.run_doe(budget, s, settings=moo_settings))
+        "beyond-doe", {"n_sets": budget, "std_par_samples": sizes["moo_std_par_samples"], "seed": s},
+        functools.partial(moo.run_doe, budget, s, settings=moo_settings))
     seconds[f"DOE seed {s}"] = info["seconds"]
 assert all(len(h) == budget for h in runs.values()), {k: len(h) for k, h in runs.items()}
-run_table = pd.DataFrame([{"run": label, "evaluations": len(h), "eigen_solves": int(h["n_solves"].sum()),
-                           "distinct_feasible": int(moo.found_curve(h, None)["n_found"].iloc[-1]),
-                           **{c.name: int(moo.found_curve(h, c)["n_found"].iloc[-1]) for c in conditions},
-                           "seconds": round(seconds[label], 1)} for label, h in runs.items()])
+run_table = report.run_table(runs, seconds, conditions)
 latex.write_tex(out.tables, "beyond_runs", beyond.runs_tex(run_table, [c.name for c in conditions]))
 run_table
 
@@ -186,16 +168,9 @@ run_table
 # gets there within the budget is "not reached" (it counts as $+\infty$ in the median).
 
 # %%
-method_of = lambda label: label.split(" seed")[0]
-curves, etk = {}, {}
-for c, k in zip(conditions, k_list):
-    curves[f"{c.name} (K = {k})"] = {label: moo.found_curve(h, c) for label, h in runs.items()}
-    for label, h in runs.items():
-        etk[(c.name, label)] = moo.evaluations_to_k(h, c, k)
-fig = plots_beyond.found_curves(curves, {f"{c.name} (K = {k})": k for c, k in zip(conditions, k_list)})
+curves, etk_summary = report.evaluations_to_k(runs, methods, conditions, sizes["ks"])
+fig = plots_beyond.found_curves(curves, {f"{c.name} (K = {k})": k for c, k in zip(conditions, sizes["ks"])})
 plots.finish(fig, out.figures, "fig_beyond_evaluations_to_k")
-etk_summary = {c.name: {m: moo.summarise_runs({lab: etk[(c.name, lab)] for lab in runs if method_of(lab) == m})
-                        for m in ("NSGA-II", "DOE")} for c in conditions}
 pd.DataFrame({(c, m): s for c, d in etk_summary.items() for m, s in d.items()}).T
 
 # %% [markdown]
@@ -209,25 +184,15 @@ pd.DataFrame({(c, m): s for c, d in etk_summary.items() for m, s in d.items()}).
 hv = {label: moo.hypervolume_curve(h, thresholds=thresholds) for label, h in runs.items()}
 fig = plots_beyond.hypervolume_curves(hv)
 plots.finish(fig, out.figures, "fig_beyond_hypervolume")
-half = budget // 2
-
-
-def hv_at(curve, n):
-    """Hypervolume after the first ``n`` evaluations (0 before the first feasible design)."""
-    c = curve[curve["evaluation"] <= n]
-    return float(c["hypervolume"].iloc[-1]) if len(c) else 0.0
-
-
-hv_final = {m: [hv_at(hv[lab], budget) for lab in runs if method_of(lab) == m] for m in ("NSGA-II", "DOE")}
-hv_half = {m: [hv_at(hv[lab], half) for lab in runs if method_of(lab) == m] for m in ("NSGA-II", "DOE")}
-pd.DataFrame({"after half the budget": hv_half, "after the budget": hv_final})
+hv_summary = report.hypervolumes(hv, methods, budget)
+pd.DataFrame(hv_summary)
 
 # %% [markdown]
 # ### Pareto front: NSGA-II's non-dominated designs and the DOE's feasible designs
 
 # %%
-ga_feasible = pd.concat([h[h["feasible"]] for lab, h in runs.items() if method_of(lab) == "NSGA-II"], ignore_index=True)
-doe_feasible = pd.concat([h[h["feasible"]] for lab, h in runs.items() if method_of(lab) == "DOE"], ignore_index=True)
+ga_feasible = report.feasible(runs, methods, "NSGA-II")
+doe_feasible = report.feasible(runs, methods, "DOE")
 ga_front = moo.pareto_front(ga_feasible)
 doe_front = moo.pareto_front(doe_feasible)
 fig = plots_beyond.pareto_front({"DOE feasible": doe_feasible, "NSGA-II front": ga_front})
@@ -247,25 +212,14 @@ fig = plots_beyond.interval_shares(match["bins"])
 plots.finish(fig, out.figures, "fig_beyond_interval_shares")
 corr = match["correlations"]
 sig = corr[corr["doe_significant"]]
-third = [c for c in conditions if c.index == "std_lambda"][0]
+third_condition = [c for c in conditions if c.index == "std_lambda"][0]
 space = load_design_space()
-csx_col = list(units.DESIGN_COLUMNS).index("csx")
-
-
-def csx_min_share(h):
-    """Share of the distinct Third-Condition designs with csx in its Min interval, and their number."""
-    sel = h[moo.satisfies(h, third)].drop_duplicates(subset=list(units.DESIGN_COLUMNS))
-    if not len(sel):
-        return float("nan"), 0
-    return float(np.mean(space.bins(sel[list(units.DESIGN_COLUMNS)].to_numpy())[:, csx_col] == 1)), len(sel)
-
-
-third_doe, n_third_doe = csx_min_share(doe_feasible)
-third_ga, n_third_ga = csx_min_share(ga_feasible)
+third = {"DOE": report.csx_min_share(doe_feasible, third_condition, space),
+         "NSGA-II": report.csx_min_share(ga_feasible, third_condition, space)}
 display(match["distance"])
 display(sig)
-pd.DataFrame({"set": ["DOE", "NSGA-II"], "Third-Condition designs": [n_third_doe, n_third_ga],
-              "share with csx in Min": [third_doe, third_ga]})
+pd.DataFrame({"set": list(third), "Third-Condition designs": [n for _, n in third.values()],
+              "share with csx in Min": [share for share, _ in third.values()]})
 
 # %% [markdown]
 # ## The paper's statements beside these results
@@ -283,86 +237,12 @@ show.checks_frame(statements)
 # ## Numbers for the manuscript
 
 # %% tags=["remove-input"]
-fmt, key = latex.fmt, latex.macro_key
-W = {"First Condition": "First", "Second Condition": "Second", "Third Condition": "Third"}
-M = {"NSGA-II": "Nsga", "DOE": "Doe"}
-pct = lambda x: fmt(100 * x, 0) + r"\,\%" if np.isfinite(x) else "n/a"
-numbers = {
-    "gsaN": fmt(gsa_n_), "gsaNDesigns": fmt(int(sobol.attrs["n_designs"])),
-    "gsaSeed": fmt(params["gsa_seed"], thousands=False), "gsaStdParSamples": fmt(gsa_np),
-    "gsaConfLevel": fmt(int(round(100 * conf_level))) + r"\,\%", "gsaResamples": fmt(params["gsa_resamples"]),
-    "gsaSeconds": fmt(gsa_seconds, 0),
-    "gsaCsxRankStdLambda": fmt(sobol[sobol["output"] == "std_lambda"].sort_values("ST", ascending=False)["parameter"]
-                               .tolist().index("csx") + 1),
-    **{key("gsaNan", o): fmt(int(v)) for o, v in n_nan.items()},
-    **{key("gsaTop", r["output"]): PARAMETER_TEX[r["parameter"]] for _, r in top.iterrows()},
-    **{key("gsaSecond", r["output"]): PARAMETER_TEX[r["second"]] for _, r in top.iterrows()},
-    **{key("gsaTopClear", r["output"]): fmt(bool(r["clear"])) for _, r in top.iterrows()},
-    **{key("verdict", r.key): r.verdict for r in statements},
-}
-for _, r in sobol.iterrows():
-    for col, src in (("SOne", "S1"), ("SOneConf", "S1_conf"), ("ST", "ST"), ("STConf", "ST_conf")):
-        numbers[key("sobol", col, r["output"], r["parameter"])] = fmt(r[src], 3)
-for n_red, (_, s) in checks.items():
-    for tag in (["Gsa"] if n_red == gsa_np else []) + (["Moo"] if n_red == moo_np else []):
-        numbers.update({
-            key("check", tag, "Samples"): fmt(s["reduced"]),
-            key("check", tag, "Spearman"): fmt(s["spearman"], 3),
-            key("check", tag, "MaxAbsDiff"): fmt(s["max_abs_diff"], 4),
-            key("check", tag, "RelRmse"): fmt(100 * s["rel_rmse"], 1) + r"\,\%",
-            key("check", tag, "AgreeMax"): pct(s[f"agreement_{cut[0]:g}"]),
-            key("check", tag, "AgreeSecond"): pct(s[f"agreement_{cut[1]:g}"]),
-        })
-numbers.update({"checkNDesigns": fmt(check_n), "checkFullSamples": fmt(base_settings.n_par),
-                "checkCutMax": latex.fmt_bound(cut[0]), "checkCutSecond": latex.fmt_bound(cut[1])})
-numbers.update({
-    "mooBudget": fmt(budget), "mooHalfBudget": fmt(half), "mooPopSize": fmt(pop), "mooNGen": fmt(gens),
-    "mooStdParSamples": fmt(moo_np), "mooNSeeds": fmt(len(moo_seed_list)), "doeNSeeds": fmt(len(doe_seed_list)),
-    "mooSeeds": ", ".join(str(s) for s in moo_seed_list), "doeSeeds": ", ".join(str(s) for s in doe_seed_list),
-    "mooHvRefZetaNorm": latex.fmt_bound(thresholds["zeta_norm"].max),
-    "mooHvRefStdPar": latex.fmt_bound(thresholds["std_par"].max),
-    "mooHvRefStdLambda": latex.fmt_bound(thresholds["std_lambda"].max),
-    "mooGaFrontSize": fmt(len(ga_front)), "mooDoeFrontSize": fmt(len(doe_front)),
-})
-for c, k in zip(conditions, k_list):
-    numbers[key("mooK", W[c.name])] = fmt(k)
-    for m in ("NSGA-II", "DOE"):
-        s = etk_summary[c.name][m]
-        labels = [lab for lab in runs if method_of(lab) == m]
-        numbers[key("evalsToK", W[c.name], M[m])] = beyond.etk_text(s["median"])
-        numbers[key("reachedK", W[c.name], M[m])] = f"{s['n_reached']} of {s['n_runs']}"
-        found = [int(moo.found_curve(runs[lab], c)["n_found"].iloc[-1]) for lab in labels]
-        numbers[key("found", W[c.name], M[m])] = fmt(int(np.median(found)))
-for m in ("NSGA-II", "DOE"):
-    labels = [lab for lab in runs if method_of(lab) == m]
-    numbers[key("foundFeasible", M[m])] = fmt(int(np.median(
-        [moo.found_curve(runs[lab], None)["n_found"].iloc[-1] for lab in labels])))
-    numbers[key("solves", M[m])] = fmt(int(np.median([runs[lab]["n_solves"].sum() for lab in labels])))
-    numbers[key("hv", M[m])] = fmt(float(np.median(hv_final[m])), 3)
-    numbers[key("hvHalf", M[m])] = fmt(float(np.median(hv_half[m])), 3)
-    numbers[key("hvPerThousand", M[m])] = fmt(1000 * float(np.median(hv_final[m])) / budget, 3)
-dist = match["distance"].set_index("parameter")
-numbers.update({
-    "matchTvMax": fmt(float(dist["tv_distance"].max()), 2),
-    "matchTvMaxParam": PARAMETER_TEX[dist["tv_distance"].idxmax()],
-    "matchTvMean": fmt(float(dist["tv_distance"].mean()), 2),
-    "matchSameMode": fmt(int((dist["doe_mode"] == dist["ga_mode"]).sum())),
-    "matchNSignificant": fmt(len(sig)), "matchSameSign": fmt(int(sig["same_sign"].sum())),
-    "matchNPairs": fmt(len(corr)),
-    "matchNDoe": fmt(int(match["n"].set_index("set").loc["doe", "n_designs"])),
-    "matchNGa": fmt(int(match["n"].set_index("set").loc["ga", "n_designs"])),
-    "thirdCsxMinDoe": pct(third_doe), "thirdCsxMinNsga": pct(third_ga),
-    "thirdNDoe": fmt(n_third_doe), "thirdNNsga": fmt(n_third_ga),
-})
-latex.write_tex(out.tables, "beyond_evals_to_k", latex.latex_table(
-    ["Condition", "K", "NSGA-II: median", "reached", "DOE: median", "reached"],
-    [[c.name, fmt(k), numbers[key("evalsToK", W[c.name], "Nsga")], numbers[key("reachedK", W[c.name], "Nsga")],
-      numbers[key("evalsToK", W[c.name], "Doe")], numbers[key("reachedK", W[c.name], "Doe")]]
-     for c, k in zip(conditions, k_list)],
-    "lrrrrr", caption=f"Evaluations needed to find the first K distinct designs of each Section 3.2 condition "
-                      f"(median over seeds; a seed that did not reach K counts as infinite): NSGA-II (seeds "
-                      f"{numbers['mooSeeds']}) and random DOE (seeds {numbers['doeSeeds']}), budget "
-                      f"{numbers['mooBudget']} designs per run.", label="tab:beyond-evals-to-k", size=r"\footnotesize"))
+numbers = report.macros(sizes=sizes, gsa_seed=params["gsa_seed"], gsa_resamples=params["gsa_resamples"],
+                        conf_level=conf_level, sobol=sobol, gsa_seconds=gsa_seconds, top=top, statements=statements,
+                        checks=checks, cut=cut, full_n_par=base_settings.n_par, thresholds=thresholds, runs=runs,
+                        methods=methods, conditions=conditions, etk_summary=etk_summary, hv=hv_summary,
+                        ga_front=ga_front, doe_front=doe_front, match=match, third=third)
+latex.write_tex(out.tables, "beyond_evals_to_k", report.evals_to_k_tex(numbers, conditions, sizes["ks"]))
 latex.update_numbers(out.generated, "05", numbers)
 out.check(outputs.files("05_beyond_the_paper"))
 show.macros_line(numbers, out.generated, "05")

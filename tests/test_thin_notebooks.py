@@ -10,7 +10,7 @@ from robusthunt import paths
 NOTEBOOKS = sorted(p.stem for p in paths.NOTEBOOKS.glob("[0-9][0-9]_*.py"))
 #: notebooks whose logic has not yet moved into robusthunt.paper (strict: the mark must go
 #: as soon as one is thin)
-NOT_YET_THIN = {"02_design_process", "03_matching_rules", "04_stability_analysis", "05_beyond_the_paper"}
+NOT_YET_THIN = {"02_design_process", "03_matching_rules", "04_stability_analysis"}
 #: LaTeX in a string of a code cell: a control word, a math-mode command or a table environment
 LATEX = re.compile(r"\\(?:[a-zA-Z]+\{|[,;!]|begin|end|toprule|midrule|bottomrule|hline|checkmark|textbf|emph)|\$\\")
 
