@@ -22,7 +22,8 @@ import numba
 from robusthunt import kernels
 
 #: the AVX2 feature set of a Haswell core (valgrind knows no AVX-512)
-HASWELL_FEATURES = "+64bit,+avx,+avx2,+bmi,+bmi2,+cmov,+cx16,+f16c,+fma,+fsgsbase,+lzcnt,+movbe,+mmx,+popcnt,+sse,+sse2,+sse3,+sse4.1,+sse4.2,+ssse3,+xsave"
+HASWELL_FEATURES = ("+64bit,+avx,+avx2,+bmi,+bmi2,+cmov,+cx16,+f16c,+fma,+fsgsbase,+lzcnt,+movbe,+mmx,+popcnt,"
+                    "+sse,+sse2,+sse3,+sse4.1,+sse4.2,+ssse3,+xsave")
 
 @numba.njit(cache=True)
 def _loop(As, n, solver):
@@ -67,7 +68,8 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     from robusthunt import eigen
     # name and features fixed, so that numba's cache (filled outside valgrind) is also valid inside it
-    env = {**os.environ, "NUMBA_CPU_NAME": "haswell", "NUMBA_CPU_FEATURES": HASWELL_FEATURES, "NUMBA_CACHE_DIR": tempfile.mkdtemp(prefix="cg-numba-"),
+    env = {**os.environ, "NUMBA_CPU_NAME": "haswell", "NUMBA_CPU_FEATURES": HASWELL_FEATURES,
+           "NUMBA_CACHE_DIR": tempfile.mkdtemp(prefix="cg-numba-"),
            "OPENBLAS_NUM_THREADS": "1"}
     for code in (eigen.LAPACK, eigen.HQR):   # fill the haswell numba cache outside valgrind
         subprocess.run([sys.executable, __file__, "--child", "2", str(code)], env=env, check=True)

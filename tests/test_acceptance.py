@@ -9,7 +9,8 @@ from robusthunt.thresholds import Condition, SingleIndexCondition, Thresholds
 
 # hand-made Table 1 and one single-index condition (independent of data/)
 TH = Thresholds((Condition("zeta_low", 200, 0.05, -0.40, 0.05), Condition("zeta_norm", 350, 0.17, -0.25, -0.15),
-                 Condition("std_par", 350, 0.17, -math.inf, 0.045), Condition("std_lambda", 350, 0.17, -math.inf, 0.15)),
+                 Condition("std_par", 350, 0.17, -math.inf, 0.045),
+                 Condition("std_lambda", 350, 0.17, -math.inf, 0.15)),
                 "hand-made")
 COND = [SingleIndexCondition(1, "First Condition", "zeta_low", -0.40, -0.25)]
 MAE = dict(zip(INDEX_NAMES, (0.02, 0.01, 0.003, 0.01)))

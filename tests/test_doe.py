@@ -314,7 +314,8 @@ def test_solver_option_is_recorded_and_gives_the_lapack_verdicts(tmp_path, capsy
     runs = {}
     for solver in ("lapack", "hqr"):
         out = tmp_path / f"{solver}.parquet"
-        assert cli.main(["doe", "--n-sets", "12", "--seed", "3", "--out", str(out), "--no-progress", "--solver", solver]) == 0
+        argv = ["doe", "--n-sets", "12", "--seed", "3", "--out", str(out), "--no-progress", "--solver", solver]
+        assert cli.main(argv) == 0
         runs[solver] = load_results(out)
     (a, ca), (b, cb) = runs["lapack"], runs["hqr"]
     assert "eigen_solver" not in ca and cb["eigen_solver"] == "hqr"     # LAPACK runs keep their old keys

@@ -66,7 +66,8 @@ def run_sizes(params: Mapping[str, Any], paper_counts: Sequence[int], n_conditio
 def sizes_frame(sizes: Mapping[str, Any]) -> pd.DataFrame:
     """The run sizes as a two-column table for display."""
     return pd.DataFrame({"setting": ["gsa N", "gsa designs", "gsa std_par samples", "check designs", "NSGA-II seeds",
-                                     "DOE seeds", "pop size", "generations", "budget per run", "moo std_par samples", "K"],
+                                     "DOE seeds", "pop size", "generations", "budget per run", "moo std_par samples",
+                                     "K"],
                          "value": [sizes["gsa_n"], 8 * sizes["gsa_n"], sizes["gsa_std_par_samples"],
                                    sizes["check_n_designs"], sizes["moo_seeds"], sizes["doe_seeds"], sizes["pop_size"],
                                    sizes["n_gen"], sizes["budget"], sizes["moo_std_par_samples"], sizes["ks"]]})
@@ -118,8 +119,9 @@ def hv_at(curve: pd.DataFrame, n: int) -> float:
 
 def hypervolumes(hv: Mapping[str, pd.DataFrame], methods: Mapping[str, str], budget: int) -> dict[str, dict]:
     """Per method the hypervolumes of its runs after half the budget and after the budget."""
-    return {"after half the budget": {m: [hv_at(hv[lab], budget // 2) for lab in of_method(methods, m)] for m in METHODS},
-            "after the budget": {m: [hv_at(hv[lab], budget) for lab in of_method(methods, m)] for m in METHODS}}
+    def at(n: int) -> dict[str, list[float]]:
+        return {m: [hv_at(hv[lab], n) for lab in of_method(methods, m)] for m in METHODS}
+    return {"after half the budget": at(budget // 2), "after the budget": at(budget)}
 
 
 def feasible(runs: Mapping[str, pd.DataFrame], methods: Mapping[str, str], method: str) -> pd.DataFrame:
@@ -141,10 +143,12 @@ def _pct(x: float) -> str:
 
 
 def macros(*, sizes: Mapping[str, Any], gsa_seed: int, gsa_resamples: int, conf_level: float, sobol: pd.DataFrame,
-           gsa_seconds: float, top: pd.DataFrame, statements: Sequence, checks: Mapping[int, tuple], cut: Sequence[float],
+           gsa_seconds: float, top: pd.DataFrame, statements: Sequence, checks: Mapping[int, tuple],
+           cut: Sequence[float],
            full_n_par: int, thresholds, runs: Mapping[str, pd.DataFrame], methods: Mapping[str, str],
            conditions: Sequence[SingleIndexCondition], etk_summary: Mapping, hv: Mapping[str, dict],
-           ga_front: pd.DataFrame, doe_front: pd.DataFrame, match: Mapping, third: Mapping[str, tuple]) -> dict[str, str]:
+           ga_front: pd.DataFrame, doe_front: pd.DataFrame, match: Mapping,
+           third: Mapping[str, tuple]) -> dict[str, str]:
     """The numbers of Section 6 (beyond the paper) that the manuscript quotes, as LaTeX macro text.
 
     ``third`` maps ``"DOE"`` / ``"NSGA-II"`` to :func:`csx_min_share`; ``hv`` is :func:`hypervolumes`;
@@ -153,13 +157,13 @@ def macros(*, sizes: Mapping[str, Any], gsa_seed: int, gsa_resamples: int, conf_
     fmt, key = latex.fmt, latex.macro_key
     n_nan = sobol.groupby("output")["n_nan"].first()
     budget = sizes["budget"]
+    ranked = sobol[sobol["output"] == "std_lambda"].sort_values("ST", ascending=False)["parameter"].tolist()
     numbers = {
         "gsaN": fmt(sizes["gsa_n"]), "gsaNDesigns": fmt(int(sobol.attrs["n_designs"])),
         "gsaSeed": fmt(gsa_seed, thousands=False), "gsaStdParSamples": fmt(sizes["gsa_std_par_samples"]),
         "gsaConfLevel": fmt(int(round(100 * conf_level))) + r"\,\%", "gsaResamples": fmt(gsa_resamples),
         "gsaSeconds": fmt(gsa_seconds, 0),
-        "gsaCsxRankStdLambda": fmt(sobol[sobol["output"] == "std_lambda"].sort_values("ST", ascending=False)["parameter"]
-                                   .tolist().index("csx") + 1),
+        "gsaCsxRankStdLambda": fmt(ranked.index("csx") + 1),
         **{key("gsaNan", o): fmt(int(v)) for o, v in n_nan.items()},
         **{key("gsaTop", r["output"]): PARAMETER_TEX[r["parameter"]] for _, r in top.iterrows()},
         **{key("gsaSecond", r["output"]): PARAMETER_TEX[r["second"]] for _, r in top.iterrows()},

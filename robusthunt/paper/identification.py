@@ -70,10 +70,11 @@ def chosen(result: Mapping) -> tuple[pd.DataFrame, str]:
     tex = latex.latex_table(
         ["Candidate", "Identified", "Handbook", "Interval", "Not told apart"],
         [[latex.tex_escape(r["candidate"]),
-          latex.fmt(r["identified"], 3) if isinstance(r["identified"], float) else latex.tex_escape(str(r["identified"])),
+          (latex.fmt(r["identified"], 3) if isinstance(r["identified"], float)
+           else latex.tex_escape(str(r["identified"]))),
           latex.tex_escape(str(r["prior"])),
-          (f"{latex.fmt(r['interval'][0], 3)}--{latex.fmt(r['interval'][1], 3)}" + (" (at bound)" if r["at bound"] else ""))
-          if r["interval"] != "" else "",
+          (f"{latex.fmt(r['interval'][0], 3)}--{latex.fmt(r['interval'][1], 3)}"
+           + (" (at bound)" if r["at bound"] else "")) if r["interval"] != "" else "",
           latex.tex_escape(r["cannot tell apart from"])] for _, r in frame.iterrows()],
         "lrrll",
         caption="The identified values, the handbook values they replace, the profile interval of each continuous "
@@ -178,8 +179,8 @@ def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidate
         "physSetsPassing": latex.fmt(sum(phys["verdicts"]["passes_table1"])),
         "physSetsCondition": latex.fmt(sum(phys["verdicts"]["meets_condition"])),
         "physConverged": "converged" if phys["refine_converged"] else "did not converge",
-        "physNotPredictive": ", ".join(names.INDEX_TEX[n] for n in INDEX_NAMES if not phys["acceptance"][n]["predictive"])
-                             or "none",
+        "physNotPredictive": ", ".join(names.INDEX_TEX[n] for n in INDEX_NAMES
+                                       if not phys["acceptance"][n]["predictive"]) or "none",
         **{latex.macro_key("physMae", n): latex.fmt(phys["mae"][n], 3) for n in INDEX_NAMES},
         **{latex.macro_key("physCvMae", n): latex.fmt(phys["cv_mae"][n], 3) for n in INDEX_NAMES},
         **{latex.macro_key("identMae", n): latex.fmt(result["mae"][n], 3) for n in INDEX_NAMES},
@@ -228,7 +229,8 @@ def population(reports: Mapping[str, Mapping]) -> pd.DataFrame:
     return pd.DataFrame({m: {"evaluations": r["n_evaluations"], "frame modes reported as hunting": r["frame_picks"],
                              "largest frame share of a reported mode": round(r["max_frame_share"], 3),
                              "picks changed by the worst 10 % move [%]": round(100 * r["max_changed"], 3),
-                             "designs with a changed pick, worst move [%]": round(100 * max(r["changed_designs"].values()), 2),
+                             "designs with a changed pick, worst move [%]":
+                                 round(100 * max(r["changed_designs"].values()), 2),
                              "passes": r["passes"]} for m, r in reports.items()})
 
 
