@@ -8,7 +8,8 @@
 #   make tex     make sure latexmk + TeX Live are there (apt-get install when root on Debian)
 #   make browser make sure Debian's chromium is there, for the docs' browser test (apt-get as for tex)
 #   make run-notebook NB=03_matching_rules OUT=myrun NB_ARGS='-p zeta_low_max -0.30'   one notebook
-#   make search  the paper-size design search alone (progress bar; resumes after Ctrl-C)
+#   make search  the paper-size design search alone (progress bar; resumes after Ctrl-C;
+#                RECOMPUTE=1: recompute it when its shipped file is corrupt)
 #   make bench   run the design-of-experiments benchmark
 #   make outputs list every figure, table and macro file of the paper (robusthunt/paper/outputs.py)
 #   make lint    ruff (rules in pyproject.toml) over robusthunt/, tests/, benchmarks/, notebooks/*.py
@@ -169,14 +170,22 @@ $(RENDERED)/%.ipynb: notebooks/%.ipynb $(PKG_SRC) $(DATA_SRC) $(RUN_CONFIG)
 
 # The paper-size design search runs first, from the terminal, so that its progress bar is
 # visible (in the notebook it is switched off) and an interrupted run resumes on the next
-# `make paper`; notebook 02 then finds the finished run in data/results/ (same configuration).
+# `make paper`; it writes the search cache's own file, data/results/doe-<key>.parquet, where
+# notebooks 02-04 find it before any shipped file.  Its size and seed are the doe command's
+# defaults, defined once in data/paper_search.toml (nothing is passed here).
 # Skipped for QUICK=1 and when NB_ARGS changes the notebooks' parameters.
-SEARCH_OUT := data/results/doe.parquet
 # When the shipped results (data/shipped/, robusthunt.shipped) are those of the current
-# configuration, nothing is computed: the notebooks read them.
+# configuration, nothing is computed: the notebooks read them.  `shipped current` exits 1
+# when nothing is shipped for the configuration (then the search runs) and 2 when the
+# shipped file is corrupt (sha256 mismatch): `make paper` stops with the restore command,
+# unless RECOMPUTE=1 asks for the search to be computed instead.
+RECOMPUTE ?=
 search: $(VENV)/.installed
-	@if $(VENV)/bin/python -m robusthunt.shipped current; then exit 0; fi; \
-	$(VENV)/bin/python -m robusthunt doe --n-sets 50000 --seed 2023 --out $(SEARCH_OUT) --resume
+	@rc=0; $(VENV)/bin/python -m robusthunt.shipped current || rc=$$?; \
+	if [ $$rc = 0 ]; then exit 0; fi; \
+	if [ $$rc != 1 ] && [ -z "$(RECOMPUTE)" ]; then exit $$rc; fi; \
+	key=$$($(VENV)/bin/python -m robusthunt.shipped key) || exit 2; \
+	$(VENV)/bin/python -m robusthunt doe --out data/results/doe-$$key.parquet --resume
 $(RENDERED)/02_design_process.ipynb: | $(if $(QUICK)$(NB_ARGS),,search)
 
 # Upstream results: 03 uses the design search run (and cached) by 02.

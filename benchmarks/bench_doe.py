@@ -79,7 +79,8 @@ def main(argv=None) -> int:
     basis = ev.basis(cond.speed_kmh, cond.conicity)
     theta = ev._theta(designs)
     As = [kernels.assemble(basis, t) for t in theta]
-    print(f"state matrix: {As[0].shape[0]}x{As[0].shape[1]}; {len(As)} designs at {cond.speed_kmh:g} km/h, conicity {cond.conicity:g}")
+    print(f"state matrix: {As[0].shape[0]}x{As[0].shape[1]}; {len(As)} designs at {cond.speed_kmh:g} km/h, conicity "
+          f"{cond.conicity:g}")
 
     # 1. the batched kernel
     kernels.hunting_zeta_batch(basis, theta[:2], *ev.kin)
@@ -122,8 +123,9 @@ def main(argv=None) -> int:
           f"{s_pilot} solves = {s_pilot / t_pilot:.0f} solves/s ==")
     print(doe.stage_counts(pilot).to_string(index=False, float_format=lambda x: f"{x:.3f}"))
     per_design = s_pilot / args.pilot
-    print(f"solves per design: {per_design:.0f}; std_par solves saved by the exact early rejection: "
-          f"{(pilot['std_par_n'].notna().sum() * ev.settings.n_par - pilot['std_par_n'].fillna(0).sum()) / max(1, pilot['std_par_n'].notna().sum() * ev.settings.n_par):.1%}")
+    full_std_par = pilot["std_par_n"].notna().sum() * ev.settings.n_par
+    saved = (full_std_par - pilot["std_par_n"].fillna(0).sum()) / max(1, full_std_par)
+    print(f"solves per design: {per_design:.0f}; std_par solves saved by the exact early rejection: {saved:.1%}")
     proj = PAPER_N * per_design / (s_pilot / t_pilot)
     floor = PAPER_N * per_design / (kv * threads)
     print(f"projected paper-size search ({PAPER_N} designs, {PAPER_N * per_design / 1e6:.1f}M solves): "
@@ -142,7 +144,8 @@ def main(argv=None) -> int:
     if args.results is not None:
         res, cfg = doe.load_results(args.results)
         run = cfg.get("run", {})
-        print(f"\n== {args.results}: {len(res)} designs, {solves_of(res, cfg['index_settings']['n_conicities'])} solves; "
+        print(f"\n== {args.results}: {len(res)} designs, {solves_of(res, cfg['index_settings']['n_conicities'])} "
+              f"solves; "
               f"stored time of its last session {run.get('elapsed_s_this_session', float('nan')) / 60:.1f} min "
               f"(chunks resumed {run.get('chunks_resumed')}) ==")
     return 0

@@ -105,7 +105,8 @@ def main(argv=None) -> int:
     print(f"\n== per solve, 1 thread, {m} matrices {As.shape[1]}x{As.shape[2]} at {cond.speed_kmh:g} km/h, "
           f"λ {cond.conicity:g}; {args.reps} interleaved repetitions ==")
     for k, (med, mn, wall) in res.items():
-        print(f"{k:18s}: median {1e6 * med / m:7.1f} µs CPU, min {1e6 * mn / m:7.1f} µs CPU, median {1e6 * wall / m:7.1f} µs wall")
+        print(f"{k:18s}: median {1e6 * med / m:7.1f} µs CPU, min {1e6 * mn / m:7.1f} µs CPU, median "
+              f"{1e6 * wall / m:7.1f} µs wall")
     for what in ("eigvals", "hunting ζ"):
         lp, hq = res[f"{what} LAPACK"], res[f"{what} HQR"]
         print(f"ratio LAPACK / HQR, {what}: {lp[0] / hq[0]:.2f} (median CPU), {lp[1] / hq[1]:.2f} (min CPU), "

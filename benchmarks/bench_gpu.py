@@ -58,13 +58,15 @@ def main(argv=None) -> int:
             s, ok = eigen_cuda.eigvals_batch(As, args.threads_per_block)
             gpu.append(time.perf_counter() - t)
         err = max(eigen_check.rel_error(s[k], eigen.eigvals_reference(As[k])) for k in range(0, m, max(1, m // 50)))
-        line = f"batch {m:6d}: GPU {m / np.median(gpu):10.0f} solves/s (converged {int(ok.sum())}/{m}, max rel err {err:.1e})"
+        line = (f"batch {m:6d}: GPU {m / np.median(gpu):10.0f} solves/s (converged {int(ok.sum())}/{m}, "
+                f"max rel err {err:.1e})")
         n_cpu = min(m, 4096)
         for name, code in (("LAPACK", eigen.LAPACK), ("HQR", eigen.HQR)):
             cpu_batch(As[:2], code)
             t = time.perf_counter()
             cpu_batch(As[:n_cpu], code)
-            line += f"; CPU {name} {n_cpu / (time.perf_counter() - t):8.0f} solves/s ({numba.get_num_threads()} threads)"
+            rate = n_cpu / (time.perf_counter() - t)
+            line += f"; CPU {name} {rate:8.0f} solves/s ({numba.get_num_threads()} threads)"
         print(line)
     return 0
 

@@ -1,7 +1,10 @@
 """ζ of the 274 cases where hqr and kernels.eigvals differ by more than 1e-12 in the 10,000-design check:
 how far LAPACK on A (scipy.linalg.eigvals) and LAPACK on Aᵀ (kernels.eigvals) are apart there.
 
-Usage: python -m robusthunt.eigen_check --n-designs 10000 --out diff.csv; python benchmarks/eigen_lapack_transpose.py diff.csv
+Usage::
+
+    python -m robusthunt.eigen_check --n-designs 10000 --out diff.csv
+    python benchmarks/eigen_lapack_transpose.py diff.csv
 """
 import sys
 
@@ -26,10 +29,13 @@ for r in big.itertuples():
     s_h = eigen.eigvals_hqr(A)[0]
     zs = s_sp.real / np.abs(s_sp)
     zh = s_h.real / np.abs(s_h)
-    j = np.argmin(np.abs(zs - z_t)); k = np.argmin(np.abs(zh - z_t))
+    j = np.argmin(np.abs(zs - z_t))
+    k = np.argmin(np.abs(zh - z_t))
     rows.append((abs(zs[j] - z_t), abs(zh[k] - z_t), abs(zs[j] - zh[k])))
 a = np.array(rows)
 print(len(a), "cases with |dz(hqr - dgeev A^T)| > 1e-12")
-print("|dz| scipy(A) vs dgeev(A^T): median %.2e max %.2e; cases > 1e-12: %d" % (np.median(a[:,0]), a[:,0].max(), (a[:,0] > 1e-12).sum()))
-print("|dz| hqr vs dgeev(A^T): median %.2e max %.2e" % (np.median(a[:,1]), a[:,1].max()))
-print("|dz| hqr vs scipy(A): median %.2e max %.2e; cases > 1e-12: %d" % (np.median(a[:,2]), a[:,2].max(), (a[:,2] > 1e-12).sum()))
+print(f"|dz| scipy(A) vs dgeev(A^T): median {np.median(a[:, 0]):.2e} max {a[:, 0].max():.2e}; "
+      f"cases > 1e-12: {(a[:, 0] > 1e-12).sum():d}")
+print(f"|dz| hqr vs dgeev(A^T): median {np.median(a[:, 1]):.2e} max {a[:, 1].max():.2e}")
+print(f"|dz| hqr vs scipy(A): median {np.median(a[:, 2]):.2e} max {a[:, 2].max():.2e}; "
+      f"cases > 1e-12: {(a[:, 2] > 1e-12).sum():d}")

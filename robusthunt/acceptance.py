@@ -9,7 +9,7 @@ MAE (the candidates' priors: nothing fitted).  The bound ``cv_ratio_max`` is in 
 from __future__ import annotations
 
 import math
-from typing import Mapping
+from collections.abc import Mapping
 
 from .evidence import acceptance
 from .names import INDEX_NAMES

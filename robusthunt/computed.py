@@ -17,20 +17,21 @@ from __future__ import annotations
 
 import argparse
 import datetime
-import hashlib
 import json
-import os
 import shutil
 import sys
 import time
+from collections.abc import Callable, Mapping
 from pathlib import Path
-from typing import Any, Callable, Mapping
+from typing import Any
 
 import pandas as pd
 import pyarrow as pa
 import pyarrow.parquet as pq
 
 from . import paths, shipped
+from .errors import run_command
+from .store import atomic_write, config_hash, make_dir, sha256_file
 
 METADATA_KEY = b"robusthunt_table"
 
@@ -38,7 +39,7 @@ METADATA_KEY = b"robusthunt_table"
 def table_key(name: str, spec: Mapping[str, Any]) -> str:
     """The key of a table: its name, its specification and the model (16 hex digits)."""
     data = {"name": name, "spec": spec, "model": shipped.paper_key()}
-    return hashlib.sha256(json.dumps(data, sort_keys=True, default=str).encode()).hexdigest()[:16]
+    return config_hash(data, default=str)
 
 
 def _read(path: Path) -> tuple[pd.DataFrame, dict]:
@@ -73,10 +74,9 @@ def cached_table(name: str, spec: Mapping[str, Any], compute: Callable[[], pd.Da
     table = pa.Table.from_pandas(df, preserve_index=False)
     table = table.replace_schema_metadata({**(table.schema.metadata or {}),
                                            METADATA_KEY: json.dumps(meta, default=str).encode()})
-    results_dir.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
-    pq.write_table(table, tmp)
-    os.replace(tmp, path)
+    kept = f"the tables already in {results_dir} (this one is computed again on the next run)"
+    make_dir(results_dir, kept=kept)
+    atomic_write(path, lambda tmp: pq.write_table(table, tmp), kept=kept)
     return df, {**meta, "source": "computed", "path": str(path)}
 
 
@@ -84,7 +84,7 @@ def ship(results_dir: str | Path | None = None, directory: str | Path | None = N
     """Copy every cached table of ``results_dir`` whose key is current into ``data/shipped/``."""
     results_dir = Path(results_dir) if results_dir is not None else paths.RESULTS
     directory = Path(directory) if directory is not None else shipped.SHIPPED
-    directory.mkdir(parents=True, exist_ok=True)
+    make_dir(directory, kept=f"the tables in {results_dir}")
     added = []
     for src in sorted(results_dir.glob("*.parquet")):
         try:
@@ -94,8 +94,9 @@ def ship(results_dir: str | Path | None = None, directory: str | Path | None = N
         if not meta or table_key(meta["name"], meta["spec"]) != meta["key"]:
             continue                                    # not a table, or computed with another model
         dst = directory / src.name
-        shutil.copyfile(src, dst)
-        entry = {"file": dst.name, "config_key": meta["key"], "sha256": shipped.sha256_file(dst),
+        atomic_write(dst, lambda tmp, src=src: shutil.copyfile(src, tmp),
+                     kept=f"the tables in {results_dir}; the manifest is unchanged (run the same command again)")
+        entry = {"file": dst.name, "config_key": meta["key"], "sha256": sha256_file(dst),
                  "date": datetime.date.today().isoformat(), "wall_time_s": round(float(meta["seconds"]), 1),
                  "machine": shipped.machine_description(), "note": f"computed table '{meta['name']}'"}
         added.append(entry)
@@ -107,10 +108,15 @@ def main(argv: list[str] | None = None) -> int:
     """``python -m robusthunt.computed ship``: ship the current cached tables."""
     parser = argparse.ArgumentParser(prog="python -m robusthunt.computed", description=__doc__.split("\n")[0])
     parser.add_argument("command", choices=("ship",))
+    argv = list(sys.argv[1:] if argv is None else argv)
     parser.parse_args(argv)
-    for e in ship():
-        print(f"shipped {e['file']} ({e['note']}, key {e['config_key']})")
-    return 0
+
+    def body() -> int:
+        for e in ship():
+            print(f"shipped {e['file']} ({e['note']}, key {e['config_key']})")
+        return 0
+
+    return run_command("python -m robusthunt.computed", body, argv)
 
 
 if __name__ == "__main__":

@@ -19,7 +19,7 @@ Units: f [N], l0, r0 [m], v [m/s]; C in N s/m (N m s/rad), K in N/m (N/rad, N m/
 """
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 

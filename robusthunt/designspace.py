@@ -6,6 +6,7 @@ is split into five intervals numbered 1–5 = Min, Small, Medium, Large, Max (Se
 from __future__ import annotations
 
 import dataclasses
+import tomllib
 from pathlib import Path
 
 import numpy as np
@@ -83,3 +84,32 @@ def load_design_space(path: str | Path | None = None) -> DesignSpace:
         if np.any(np.diff(edges[p]) <= 0):
             raise DataFileError(path, f"{names[p]}", "interval edges must increase (e0 < e1 < ... < e5)")
     return DesignSpace(names, tuple(units.DESIGN_UNITS), edges, str(path))
+
+
+def load_paper_search(path: str | Path | None = None) -> dict[str, int]:
+    """The paper's design search (Section 2.3): ``n_sets``, ``seed``, ``quick_n_sets``.
+
+    Read from ``data/paper_search.toml`` (the one definition; each value's source is
+    written there).  A missing or bad value raises :class:`DataFileError` naming it.
+    """
+    path = Path(path) if path is not None else paths.DATA / "paper_search.toml"
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except (OSError, tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
+        raise DataFileError(path, None, f"cannot read ({exc})") from None
+    out = {}
+    for field, lo in (("n_sets", 1), ("seed", 0), ("quick_n_sets", 1)):
+        v = data.get(field)
+        if not isinstance(v, int) or isinstance(v, bool) or v < lo:
+            raise DataFileError(path, field, f"must be an integer >= {lo}, got {v!r}")
+        out[field] = v
+    return out
+
+
+_PAPER_SEARCH = load_paper_search()
+#: designs of the paper's search (Section 2.3), from ``data/paper_search.toml``
+PAPER_N_SETS: int = _PAPER_SEARCH["n_sets"]
+#: seed of the paper-size search's random designs (assumed), from ``data/paper_search.toml``
+PAPER_SEED: int = _PAPER_SEARCH["seed"]
+#: designs of a quick run (``make paper QUICK=1``), from ``data/paper_search.toml``
+QUICK_N_SETS: int = _PAPER_SEARCH["quick_n_sets"]

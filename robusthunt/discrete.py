@@ -17,8 +17,8 @@ a DataFrame with the columns kpx, kpy, csx, csy, kncsx, kncsy (e.g. the results 
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Mapping, Sequence
 
 import numpy as np
 import pandas as pd
@@ -26,7 +26,7 @@ import pandas as pd
 from . import paths
 from .designspace import DesignSpace, load_design_space
 from .errors import DoeError
-from .names import INDEX_ORDER, LEVELS, PARAMETER_NAMES
+from .names import INDEX_ORDER, PARAMETER_NAMES
 from .tables import number, read_csv
 from .thresholds import load_conditions
 
@@ -111,11 +111,6 @@ def count_table(designs, a: str, b: str, by: str | None = None, long: bool = Fal
     wide = counts.unstack(b)
     wide.columns.name = b
     return wide
-
-
-def level_names(bin_numbers) -> list[str]:
-    """Interval numbers 1–5 → Min, Small, Medium, Large, Max."""
-    return [LEVELS[int(k) - 1] for k in bin_numbers]
 
 
 def load_paper_counts(path: str | Path | None = None) -> pd.DataFrame:

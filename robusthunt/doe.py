@@ -29,27 +29,26 @@ temporary file, then :func:`os.replace`), and can be resumed; see :func:`run`.
 from __future__ import annotations
 
 import dataclasses
-import hashlib
-import json
 import math
 import os
 import threading
 import time
 import warnings
+from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
-from typing import Any, Iterable, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 import pandas as pd
 
 from . import __version__, eigen, modes, paths
-from .designspace import DesignSpace, load_design_space
+from .designspace import PAPER_N_SETS, PAPER_SEED, DesignSpace, load_design_space
 from .discrete import check_order, condition_designs, condition_results, stage_counts  # noqa: F401 (aliases)
 from .eigen import SOLVERS, solver_code
 from .errors import DoeError
 from .indices import IndexSettings, evaluator, load_index_settings
 from .names import INDEX_ORDER, PARAMETER_NAMES
-from .rundir import (  # noqa: F401
+from .rundir import (  # noqa: F401 (aliases: robusthunt.doe is the search's interface)
     COLUMNS,
     METADATA_KEY,
     RUN_KEY,
@@ -60,6 +59,7 @@ from .rundir import (  # noqa: F401
     load_results,
     run_dir_for,
 )
+from .store import config_hash
 from .thresholds import Thresholds, load_thresholds
 from .vehicle import Vehicle, load_vehicle
 
@@ -167,7 +167,7 @@ class SearchSetup:
 
     def key(self) -> str:
         """A short hash of :meth:`config` (written into every chunk)."""
-        return hashlib.sha256(json.dumps(self.config(), sort_keys=True).encode()).hexdigest()[:16]
+        return config_hash(self.config())
 
     def designs(self) -> np.ndarray:
         return sample(self.n_sets, self.seed, self.method, self.space)
@@ -184,7 +184,7 @@ def _relative(path: str) -> str:
         return str(path)
 
 
-def make_setup(n_sets: int = 50_000, seed: int = 2023, thresholds=None, order=None, method: str = "random",
+def make_setup(n_sets: int = PAPER_N_SETS, seed: int = PAPER_SEED, thresholds=None, order=None, method: str = "random",
                early_reject: bool = True, chunk_size: int = DEFAULT_CHUNK, vehicle: Vehicle | None = None,
                rule: modes.HuntingRule | None = None, settings: IndexSettings | None = None,
                space: DesignSpace | None = None, solver: str = eigen.DEFAULT_SOLVER) -> SearchSetup:
@@ -314,7 +314,7 @@ class _Progress:
             self.bar.close()
 
 
-def run(n_sets: int = 50_000, seed: int = 2023, out: str | Path | None = None, resume: bool = False,
+def run(n_sets: int = PAPER_N_SETS, seed: int = PAPER_SEED, out: str | Path | None = None, resume: bool = False,
         workers: int | None = None, thresholds=None, order: Sequence[str] | None = None,
         method: str = "random", scheduler: str | Any | None = None, dask_local: bool = False,
         chunk_size: int = DEFAULT_CHUNK, progress: bool = True, early_reject: bool = True,
@@ -435,7 +435,8 @@ def _run_dask(setup: SearchSetup, chunks, todo, finish, scheduler, dask_local: b
         threads = workers
     try:
         remote_setup = client.scatter(setup, broadcast=True)
-        futures = {client.submit(evaluate_chunk, remote_setup, *chunks[i], threads, pure=False, key=f"doe-chunk-{setup.key()}-{i}"): i
+        futures = {client.submit(evaluate_chunk, remote_setup, *chunks[i], threads, pure=False,
+                                 key=f"doe-chunk-{setup.key()}-{i}"): i
                    for i in todo}
         for fut in as_completed(futures):
             finish(futures[fut], fut.result())

@@ -103,7 +103,8 @@ def _batch_errors(basis, theta):
     return err, ok
 
 
-def check(n_designs: int = 20, n_perturbed: int | None = None, seed: int = 16, scipy_reference: bool = True) -> CheckResult:
+def check(n_designs: int = 20, n_perturbed: int | None = None, seed: int = 16,
+          scipy_reference: bool = True) -> CheckResult:
     """Run the comparison on ``n_designs`` box designs and ``n_perturbed`` perturbed ones.
 
     Parameters
@@ -153,18 +154,21 @@ def check(n_designs: int = 20, n_perturbed: int | None = None, seed: int = 16, s
         n_z += len(zl)
         z_diff += [(int(i), kmh, lam, float(zl[i]), float(zh[i])) for i in np.flatnonzero(~same)]
         both = np.isfinite(fl) & np.isfinite(fh)
-        pick += int(np.sum(np.abs(fl[both] - fh[both]) > 1e-9 * np.abs(fl[both])) + np.sum(np.isnan(fl) != np.isnan(fh)))
+        pick += int(np.sum(np.abs(fl[both] - fh[both]) > 1e-9 * np.abs(fl[both]))
+                    + np.sum(np.isnan(fl) != np.isnan(fh)))
     return CheckResult(len(d), n_mat, conds, worst, where, n_z, n_same, z_diff, pick, fallback,
                        "scipy.linalg.eigvals" if scipy_reference else "kernels.eigvals (dgeev)")
 
 
 def report(res: CheckResult) -> str:
     """A few lines for the terminal."""
-    lines = [f"{res.n_designs} designs (box + perturbed) x {len(res.conditions)} conditions = {res.n_matrices} matrices",
+    lines = [f"{res.n_designs} designs (box + perturbed) x {len(res.conditions)} conditions "
+             f"= {res.n_matrices} matrices",
              f"max relative eigenvalue error hqr vs {res.reference}: {res.max_rel_error:.2e} "
              f"(design row {res.worst[0]}, {res.worst[1]:g} km/h, conicity {res.worst[2]:g})",
              f"QR not converged (LAPACK fallback): {res.n_fallback}",
-             f"hunting ζ: {res.n_zeta_identical} of {res.n_zeta} identical bit for bit; {len(res.zeta_differences)} differ, "
+             f"hunting ζ: {res.n_zeta_identical} of {res.n_zeta} identical bit for bit; "
+             f"{len(res.zeta_differences)} differ, "
              f"largest |Δζ| {res.max_zeta_difference:.2e}; picks differing: {res.pick_differences}"]
     big = [z for z in res.zeta_differences if not abs(z[4] - z[3]) <= 1e-12]
     lines.append(f"|Δζ| > 1e-12: {len(big)} cases" + (":" if big else ""))
@@ -178,7 +182,8 @@ def main(argv=None) -> int:
     ap.add_argument("--n-designs", type=int, default=10_000, help="box designs (default 10000)")
     ap.add_argument("--n-perturbed", type=int, default=None, help="of them also perturbed (default a quarter)")
     ap.add_argument("--seed", type=int, default=16)
-    ap.add_argument("--scipy", action="store_true", help="reference scipy.linalg.eigvals (slow) instead of kernels.eigvals")
+    ap.add_argument("--scipy", action="store_true",
+                    help="reference scipy.linalg.eigvals (slow) instead of kernels.eigvals")
     ap.add_argument("--out", default=None, help="CSV file for every ζ difference")
     args = ap.parse_args(argv)
     t = time.perf_counter()

@@ -23,7 +23,8 @@ design and the state matrix is affine in the design parameters.
 from __future__ import annotations
 
 import dataclasses
-from typing import Literal, Mapping, Sequence
+from collections.abc import Mapping, Sequence
+from typing import Literal
 
 import numpy as np
 

@@ -18,8 +18,9 @@ import dataclasses
 import hashlib
 import math
 import tomllib
+from collections.abc import Mapping
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -143,7 +144,8 @@ def load_candidates(path: str | Path | None = None) -> Candidates:
         grid = int(_need(c, "grid", path, where))
         if grid < 1:
             raise IdentificationError(f"{path}: field '{where}.grid': must be >= 1 (1: refined from the prior only)")
-        cont.append(Continuous(field, c["target"], c["unit"], lo, hi, grid, prior, c.get("reason", ""), c.get("source", "")))
+        cont.append(Continuous(field, c["target"], c["unit"], lo, hi, grid, prior, c.get("reason", ""),
+                               c.get("source", "")))
     disc = []
     for i, d in enumerate(data.get("discrete", [])):
         where = f"discrete[{i}]"

@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Callable, Sequence
+from collections.abc import Callable, Sequence
 
 import numpy as np
 import pandas as pd
@@ -47,17 +47,6 @@ def _salib():
     except ImportError as exc:  # pragma: no cover - depends on the environment
         raise ImportError("robusthunt.gsa needs SALib (pip install SALib; optional extra 'beyond')") from exc
     return sample_sobol, analyze_sobol
-
-
-def sobol_sample(problem_bounds: Sequence[Sequence[float]], names: Sequence[str], n: int, seed: int,
-                 calc_second_order: bool = False) -> np.ndarray:
-    """The Saltelli sample of SALib for a box → (N (d + 2), d) or (N (2 d + 2), d) points.
-
-    ``n`` (SALib's base sample size N) should be a power of two (Sobol' sequence balance).
-    """
-    sample_sobol, _ = _salib()
-    problem = _problem(problem_bounds, names)
-    return sample_sobol.sample(problem, int(n), calc_second_order=calc_second_order, scramble=True, seed=int(seed))
 
 
 def _problem(problem_bounds, names) -> dict:
@@ -252,7 +241,8 @@ def compare_std_par_samples(designs: np.ndarray, reduced: int, full: int | None 
                "spearman": float(spearmanr(a[ok], b[ok])[0]) if ok.sum() > 2 else math.nan,
                "max_abs_diff": float(np.max(np.abs(a[ok] - b[ok]))) if ok.any() else math.nan,
                "mean_abs_diff": float(np.mean(np.abs(a[ok] - b[ok]))) if ok.any() else math.nan,
-               "rel_rmse": float(np.sqrt(np.mean((a[ok] - b[ok]) ** 2)) / np.sqrt(np.mean(b[ok] ** 2))) if ok.any() else math.nan}
+               "rel_rmse": (float(np.sqrt(np.mean((a[ok] - b[ok]) ** 2)) / np.sqrt(np.mean(b[ok] ** 2)))
+                            if ok.any() else math.nan)}
     for t in thresholds:
         summary[f"agreement_{t:g}"] = float(np.mean((a[ok] <= t) == (b[ok] <= t))) if ok.any() else math.nan
     return frame, summary

@@ -28,14 +28,14 @@ recomputed with the full index settings (:func:`robusthunt.indices.robust_indice
 from __future__ import annotations
 
 import dataclasses
-import hashlib
 import itertools
 import json
 import math
 import sys
 import time
+from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -43,7 +43,6 @@ import scipy.optimize
 
 from . import __version__, kernels, modes, paths, statespace, units
 from .acceptance import per_index_verdicts
-from .atomic import write_text_atomic
 from .evidence import (  # noqa: F401 (re-exported)
     SETTINGS_FIELDS,
     Candidates,
@@ -60,6 +59,7 @@ from .evidence import (  # noqa: F401 (re-exported)
 from .indices import INDEX_NAMES, IndexSettings, load_index_settings, robust_indices
 from .models import Model, load_model  # noqa: F401  (load_model: part of this module's interface)
 from .stability import kernel_inputs
+from .store import jsonable, short_hash, write_text_atomic
 from .thresholds import Thresholds, load_conditions, load_thresholds
 from .vehicle import FIELDS, Vehicle, load_vehicle
 from .vehicle_file import identified_section  # noqa: F401  (part of this module's interface)
@@ -101,7 +101,8 @@ def predict(vehicle: Vehicle, rules: Sequence[modes.HuntingRule], settings: Sequ
     theta = statespace.design_coefficients(si)
 
     def zetas(speed_kmh, conicities, th):
-        bases = np.array([statespace.affine_basis(parts, float(units.kmh_to_ms(speed_kmh)), float(c)) for c in conicities])
+        bases = np.array([statespace.affine_basis(parts, float(units.kmh_to_ms(speed_kmh)),
+                                                  float(c)) for c in conicities])
         return kernels.hunting_zeta_rules(bases, th, mass, groups, R)        # (n, nb, r)
 
     low, norm, lam, par = (thresholds[k] for k in INDEX_NAMES[:2] + ("std_lambda", "std_par"))
@@ -156,7 +157,8 @@ class Grid:
 
     def best_with(self, d: Discrete, value) -> tuple[tuple[int, int, int, int], float]:
         """The least total loss (all sets) with the discrete candidate ``d`` fixed at ``value``."""
-        axis, choices = {"vehicle": (0, self.structs), "rule": (2, self.rules), "settings": (3, self.settings)}[d.target]
+        axis, choices = {"vehicle": (0, self.structs), "rule": (2, self.rules),
+                         "settings": (3, self.settings)}[d.target]
         total = self.loss.sum(axis=-1)
         sl = [slice(None)] * 4
         sl[axis] = [i for i, ch in enumerate(choices) if ch[d.field] != value]
@@ -185,7 +187,8 @@ class Context:
 
     def losses(self, model_vehicle: Vehicle, rules: list[dict], settings: list[dict], n_par: int | None) -> np.ndarray:
         rr = [dataclasses.replace(self.base.rule, **{k: float(x) for k, x in r.items()}) for r in rules]
-        ss = [dataclasses.replace(self.base.settings, **{SETTINGS_FIELDS[k]: int(x) for k, x in s.items()}) for s in settings]
+        ss = [dataclasses.replace(self.base.settings,
+                                  **{SETTINGS_FIELDS[k]: int(x) for k, x in s.items()}) for s in settings]
         pred = predict(model_vehicle, rr, ss, self.targets.designs, self.thresholds, n_par)
         return set_losses(pred, self.targets, self.thresholds, self.conditions, self.scale)
 
@@ -197,7 +200,8 @@ def search_grid(ctx: Context, progress: bool = True) -> Grid:
     structs = _product([d for d in c.discrete if d.target == "vehicle"])
     rules = _product([d for d in c.discrete if d.target == "rule"])
     settings = _product([d for d in c.discrete if d.target == "settings"])
-    points = [dict(zip([x.field for x in c.continuous], vals)) for vals in itertools.product(*[x.values() for x in c.continuous])]
+    points = [dict(zip([x.field for x in c.continuous], vals))
+              for vals in itertools.product(*[x.values() for x in c.continuous])]
     loss = np.empty((len(structs), len(points), len(rules), len(settings), len(ctx.targets.sets)))
     total = len(structs) * len(points)
     for a, st in enumerate(structs):
@@ -206,7 +210,8 @@ def search_grid(ctx: Context, progress: bool = True) -> Grid:
             loss[a, g] = ctx.losses(veh, rules, settings, ctx.n_screen)
             if progress:
                 k = a * len(points) + g + 1
-                print(f"\ridentify: grid {k}/{total} ({time.perf_counter() - t0:.0f} s)", end="", file=sys.stderr, flush=True)
+                print(f"\ridentify: grid {k}/{total} ({time.perf_counter() - t0:.0f} s)", end="", file=sys.stderr,
+                      flush=True)
     if progress:
         print(file=sys.stderr)
     return Grid(structs, points, rules, settings, loss, time.perf_counter() - t0)
@@ -236,7 +241,8 @@ def refine(ctx: Context, grid: Grid, idx, sets: np.ndarray) -> tuple[dict, float
     st = c.settings
     res = scipy.optimize.minimize(lambda u: fun(lo + u * span), (x0 - lo) / span, method=str(st["refine_method"]),
                                   bounds=[(0.0, 1.0)] * len(fields),
-                                  options={"maxfev": int(st["refine_maxfev"]), "xtol": float(st.get("refine_xtol", 1e-3)),
+                                  options={"maxfev": int(st["refine_maxfev"]),
+                                           "xtol": float(st.get("refine_xtol", 1e-3)),
                                            "ftol": float(st.get("refine_ftol", 1e-4))})
     x, fx = (lo + np.asarray(res.x, float) * span, float(res.fun)) if res.fun < f0 else (x0, f0)
     return ({**grid.structs[s], **dict(zip(fields, (float(v) for v in x))), **grid.rules[r], **grid.settings[k]},
@@ -299,8 +305,10 @@ def profiles(ctx: Context, grid: Grid, idx, chosen: dict, s2: float, n_points: i
                 prof.append(loss_at({**{y.field: chosen[y.field] for y in others}, x.field: v}))
                 continue
             x0 = np.array([chosen[y.field] for y in others])
-            res = scipy.optimize.minimize(lambda z: loss_at({x.field: v, **dict(zip([y.field for y in others], z))}), x0,
-                                          method=str(c.settings["refine_method"]), bounds=[(y.min, y.max) for y in others],
+            res = scipy.optimize.minimize(lambda z, x=x, v=v, others=others:
+                                          loss_at({x.field: v, **dict(zip([y.field for y in others], z))}), x0,
+                                          method=str(c.settings["refine_method"]),
+                                          bounds=[(y.min, y.max) for y in others],
                                           options={"maxfev": 20, "xtol": 1e-3, "ftol": 1e-4})
             prof.append(min(float(res.fun), loss_at({x.field: v, **dict(zip([y.field for y in others], x0))})))
         prof = np.array(prof)
@@ -340,29 +348,13 @@ def holdout_screen(model: Model, n_sets: int, seed: int, n_par: int) -> dict:
             "counts_per_50000": [float(x * 50_000 / n_sets) for x in counts["count"]]}
 
 
-def _jsonable(x):
-    if isinstance(x, dict):
-        return {str(k): _jsonable(v) for k, v in x.items()}
-    if isinstance(x, (list, tuple)):
-        return [_jsonable(v) for v in x]
-    if isinstance(x, (np.integer,)):
-        return int(x)
-    if isinstance(x, (np.floating,)):
-        return float(x)
-    return x
-
-
 def config_key(candidates: Candidates, evidence: pd.DataFrame) -> str:
     """Key of an identification: candidates, fit evidence, base model files, thresholds, version."""
     fit = [{k: v for k, v in rec.items() if not (isinstance(v, float) and math.isnan(v))}
            for rec in evidence[evidence["role"] == "fit"].to_dict("records")]
-    h = hashlib.sha256()
-    h.update(candidates.sha256.encode())
-    h.update(json.dumps(_jsonable(fit), sort_keys=True, default=str).encode())
-    for p in (*candidates.base_files(), paths.PAPER_TABLE3, paths.THRESHOLDS, paths.CONDITIONS):
-        h.update(Path(p).read_bytes())
-    h.update(__version__.encode())
-    return h.hexdigest()[:16]
+    files = (*candidates.base_files(), paths.PAPER_TABLE3, paths.THRESHOLDS, paths.CONDITIONS)
+    return short_hash(candidates.sha256, json.dumps(jsonable(fit), sort_keys=True, default=str),
+                      *(Path(p).read_bytes() for p in files), __version__)
 
 
 def identify(candidates_path: str | Path | None = None, evidence_path: str | Path | None = None,
@@ -433,14 +425,14 @@ def identify(candidates_path: str | Path | None = None, evidence_path: str | Pat
         args = (int(st["holdout_n_sets"]), int(st["holdout_seed"]), int(st["screen_n_par"]))
         seen: dict[str, dict] = {}
         for row in table:
-            k = json.dumps(_jsonable(row["choice"]), sort_keys=True)
+            k = json.dumps(jsonable(row["choice"]), sort_keys=True)
             if k not in seen:
                 seen[k] = holdout_screen(apply_choice(ctx.base, row["choice"], cands), *args)
             row["holdout"] = seen[k]
         result["holdout_chosen"] = holdout_screen(model, *args)
         result["holdout_prior"] = holdout_screen(ctx.base, *args)
     result["seconds"] = time.perf_counter() - t0
-    return _jsonable(result)
+    return jsonable(result)
 
 
 def load_result(path: str | Path | None = None) -> dict | None:

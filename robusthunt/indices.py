@@ -49,10 +49,12 @@ class IndexSettings:
         if self.n_par < 2 or self.n_conicities < 2:
             raise IndexSettingsError("index settings: n_samples and n_conicities must be >= 2")
         if not 0 < self.relative_range < 1:
-            raise IndexSettingsError(f"index settings: std_par.relative_range must be in (0, 1), got {self.relative_range}")
+            raise IndexSettingsError(f"index settings: std_par.relative_range must be in (0, 1), got "
+                                     f"{self.relative_range}")
         if not 0 < self.conicity_min < self.conicity_max:
             raise IndexSettingsError(
-                f"index settings: need 0 < std_lambda.conicity_min < conicity_max, got {self.conicity_min}, {self.conicity_max}")
+                f"index settings: need 0 < std_lambda.conicity_min < conicity_max, got {self.conicity_min}, "
+                f"{self.conicity_max}")
         for name in ("ddof_par", "ddof_lambda"):
             if getattr(self, name) not in (0, 1):
                 raise IndexSettingsError(f"index settings: {name} must be 0 or 1")

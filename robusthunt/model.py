@@ -104,10 +104,6 @@ class Model:
         """Names of the massless Maxwell-damper nodes, in state order."""
         return tuple(e.name for e in self.elements if e.kind == "maxwell")
 
-    def group_mask(self, group: str) -> np.ndarray:
-        """Boolean mask of the coordinates that belong to a body group."""
-        return np.array([g == group for g in self.group])
-
 
 def dof_layout(order: list[str] | None = None) -> list[str]:
     """The 17 body coordinate names, in the default order or a permutation of it."""
@@ -192,7 +188,8 @@ def build_model(v: Vehicle, order: list[str] | None = None) -> Model:
         for side, s in sides:
             for k in range(v.n_yd):
                 point = (f.x, s * v.b_yd, v.h_s)
-                elements.append(maxwell(f"yaw_damper_{tag}_{side}{k + 1}", c="csx", k="kncsx", **on(f, car, point, "x")))
+                elements.append(maxwell(f"yaw_damper_{tag}_{side}{k + 1}", c="csx", k="kncsx",
+                                        **on(f, car, point, "x")))
         for k in range(v.n_ld):
             point = (f.x, 0.0, v.h_ld)
             elements.append(maxwell(f"lateral_damper_{tag}_{k + 1}", c="csy", k="kncsy", **on(f, car, point, "y")))

@@ -35,7 +35,8 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Callable, Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -44,6 +45,7 @@ from . import units
 from .designspace import DesignSpace, load_design_space
 from .indices import INDEX_NAMES, Evaluator
 from .indices import evaluator as make_evaluator
+from .moo_compare import matching_rules_compare  # noqa: F401 (notebook 05 reads it as moo.matching_rules_compare)
 from .thresholds import SingleIndexCondition, Thresholds, load_conditions, load_thresholds
 
 OBJECTIVES: tuple[str, ...] = ("zeta_norm", "std_par", "std_lambda")
@@ -399,10 +401,12 @@ def evaluations_to_k(history: pd.DataFrame, condition: SingleIndexCondition | in
     return int(c["evaluation"].iloc[hit[0]]) if len(hit) else None
 
 
-def doe_evaluations_to_k(results: pd.DataFrame, condition: SingleIndexCondition | int | str | None, k: int,
-                         thresholds: Thresholds | None = None) -> int | None:
-    """:func:`evaluations_to_k` for a :func:`robusthunt.doe.run` results frame (id order)."""
-    return evaluations_to_k(doe_history(results), condition, k, thresholds)
+def summarise_runs(values: Mapping[Any, int | None]) -> dict[str, float]:
+    """Median / min / max of evaluations-to-k over seeds; ``n_reached`` counts the seeds
+    that reached k (a seed that did not counts as +∞ in the median)."""
+    v = np.array([np.inf if x is None else float(x) for x in values.values()])
+    return {"median": float(np.median(v)) if len(v) else math.nan, "min": float(v.min()) if len(v) else math.nan,
+            "max": float(v.max()) if len(v) else math.nan, "n_reached": int(np.isfinite(v).sum()), "n_runs": len(v)}
 
 
 # =============================================================================== hypervolume
@@ -475,6 +479,3 @@ def pareto_front(history: pd.DataFrame, objectives: Sequence[str] = OBJECTIVES,
     front = NonDominatedSorting().do(f, only_non_dominated_front=True)
     return h.iloc[np.sort(front)].reset_index(drop=True)
 
-
-# the comparison of the designs found and the summary over seeds (robusthunt.moo_compare)
-from .moo_compare import RULE_PAIRS, matching_rules_compare, summarise_runs  # noqa: E402,F401

@@ -1,12 +1,13 @@
-"""The designs found by NSGA-II beside the DOE's (beyond the paper): matching tendencies
-(:func:`matching_rules_compare`) and evaluations-to-k over seeds (:func:`summarise_runs`).
+"""Where the designs found by NSGA-II lie beside the DOE's (beyond the paper): do they show
+the DOE's matching tendencies of Section 3 (:func:`matching_rules_compare`)?
 
-Re-exported by :mod:`robusthunt.moo`.  Designs in the paper's units (kN/mm, kN s/m).
+The search itself, its histories and evaluations-to-k are in :mod:`robusthunt.moo`,
+which imports nothing from here but :func:`matching_rules_compare` (notebook 05 calls
+it as ``moo.matching_rules_compare``).  Designs in the paper's units (kN/mm, kN s/m).
 """
 from __future__ import annotations
 
 import math
-from typing import Any, Mapping
 
 import numpy as np
 import pandas as pd
@@ -65,10 +66,3 @@ def matching_rules_compare(doe_passed: pd.DataFrame, ga_designs: pd.DataFrame, s
     return {"bins": pd.DataFrame(rows), "distance": pd.DataFrame(dist), "correlations": pd.DataFrame(corr),
             "n": pd.DataFrame({"set": ["doe", "ga"], "n_designs": [len(a), len(b)]})}
 
-
-def summarise_runs(values: Mapping[Any, int | None]) -> dict[str, float]:
-    """Median / min / max of evaluations-to-k over seeds; ``n_reached`` counts the seeds
-    that reached k (a seed that did not counts as +∞ in the median)."""
-    v = np.array([np.inf if x is None else float(x) for x in values.values()])
-    return {"median": float(np.median(v)) if len(v) else math.nan, "min": float(v.min()) if len(v) else math.nan,
-            "max": float(v.max()) if len(v) else math.nan, "n_reached": int(np.isfinite(v).sum()), "n_runs": len(v)}

@@ -32,6 +32,7 @@ from .indices import IndexSettings
 from .modes import HuntingRule
 from .names import PARAMETER_NAMES
 from .stability import kernel_inputs
+from .store import short_hash, write_text_atomic
 from .tables import read_csv
 from .thresholds import load_thresholds
 from .vehicle import Vehicle
@@ -71,7 +72,8 @@ def load_population(path: str | Path | None = None) -> Population:
     except KeyError as exc:
         raise PopulationError(f"{path}: field {exc.args[0]!r}: missing") from None
     if len(designs) != int(pop["n_designs"]):
-        raise PopulationError(f"{path}: field 'population.n_designs': {pop['n_designs']} but the designs file has {len(designs)}")
+        raise PopulationError(f"{path}: field 'population.n_designs': {pop['n_designs']} but the designs file has "
+                              f"{len(designs)}")
     if not 0 < out.move < 1 or not 0 <= out.max_changed < 1:
         raise PopulationError(f"{path}: field 'criteria.move' / 'criteria.max_changed': must be in (0, 1)")
     return out
@@ -142,7 +144,7 @@ def picks(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, designs:
 def moved_rules(rule: HuntingRule, move: float) -> dict[str, HuntingRule]:
     """The rule with each threshold moved by ±``move`` (module docstring), by name."""
     out = {}
-    for sign, tag in ((-1, "toward"), (1, "away")):
+    for sign, _tag in ((-1, "toward"), (1, "away")):
         k = 1 + sign * move
         out[f"min_wheelset_share x{k:g}"] = dataclasses.replace(rule, min_wheelset_share=rule.min_wheelset_share * k)
         if rule.max_frame_share < 1:
@@ -188,20 +190,15 @@ def check(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, pop: Pop
 
 def report_key(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, spec: str | Path | None = None) -> str:
     """Key of a population check: the model, the population file and its designs."""
-    import hashlib
     spec = Path(spec) if spec is not None else SPEC
-    h = hashlib.sha256()
-    h.update(json.dumps({"vehicle": vehicle.sha256, "rule": dataclasses.asdict(rule),
-                         "settings": dataclasses.asdict(settings)}, sort_keys=True).encode())
-    h.update(spec.read_bytes())
-    h.update((spec.parent / tomllib.loads(spec.read_text(encoding="utf-8"))["population"]["designs"]).read_bytes())
-    return h.hexdigest()[:16]
+    model = {"vehicle": vehicle.sha256, "rule": dataclasses.asdict(rule), "settings": dataclasses.asdict(settings)}
+    designs = spec.parent / tomllib.loads(spec.read_text(encoding="utf-8"))["population"]["designs"]
+    return short_hash(json.dumps(model, sort_keys=True), spec.read_bytes(), designs.read_bytes())
 
 
 def cached_check(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, path: str | Path,
                  force: bool = False) -> dict:
     """:func:`check`, from the JSON file ``path`` when its key matches, else computed and stored."""
-    from .atomic import write_text_atomic
     path = Path(path)
     key = report_key(vehicle, rule, settings)
     if not force and path.exists():

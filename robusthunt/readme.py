@@ -13,8 +13,8 @@ import sys
 from pathlib import Path
 
 from . import measurements, paths
-from .atomic import write_text_atomic
 from .errors import RobusthuntError
+from .store import write_text_atomic
 
 README = paths.ROOT / "README.md"
 SCORECARD_MD = paths.GENERATED / "scorecard.md"

@@ -40,12 +40,13 @@ import sys
 import sysconfig
 from pathlib import Path
 
+from .errors import RobusthuntError, run_command
+from .store import sha256_file, write_text_atomic
+
 STAMP_KEY = "robusthunt"
 """Key of the stamp in the notebook's metadata."""
 MAX_BYTES = 2_000_000
 """Largest size of a committed rendered notebook (2 MB)."""
-NOT_PAPER = "none"
-"""``config_key`` stamped on a rendering that is not the paper-size run (QUICK=1, NB_ARGS)."""
 
 
 #: papermill's notebook metadata that changes on every run (removed by :func:`normalise`)
@@ -55,12 +56,8 @@ VOLATILE_NOTEBOOK_KEYS = ("start_time", "end_time", "duration")
 VOLATILE_CELL_KEYS = ("start_time", "end_time", "duration")
 
 
-class RenderedError(ValueError):
+class RenderedError(RobusthuntError):
     """A notebook that cannot be read or stamped (names the file)."""
-
-
-def sha256_file(path: str | Path) -> str:
-    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
 def paper_key() -> str:
@@ -225,9 +222,8 @@ def stamp(ipynb_path: str | Path, source_py_path: str | Path, config_key: str, q
             "quick": _papermill_quick(nb) if quick is None else bool(quick)}
     normalise(nb, output_path)
     nb.setdefault("metadata", {})[STAMP_KEY] = info
-    tmp = path.with_name(f".{path.name}.stamp-{os.getpid()}")
-    tmp.write_text(json.dumps(nb, indent=1, sort_keys=True, ensure_ascii=False) + "\n", encoding="utf-8")
-    os.replace(tmp, path)
+    write_text_atomic(path, json.dumps(nb, indent=1, sort_keys=True, ensure_ascii=False) + "\n",
+                      kept=f"the unstamped {path} (stamp it again with the same command)")
     return info
 
 
@@ -280,22 +276,23 @@ def main(argv: list[str] | None = None) -> int:
                            help="default: the quick parameter papermill used")
             p.add_argument("--output", default=None,
                            help="the rendering's final name, recorded as papermill's output_path")
+    argv = list(sys.argv[1:] if argv is None else argv)
     args = parser.parse_args(argv)
-    try:
+
+    def body() -> int:
         if args.command == "stamp":
             quick = None if args.quick is None else args.quick == "true"
             info = stamp(args.notebook, args.source, args.key, quick, args.output)
             print(f"stamped {args.notebook}: key {info['config_key']}, quick {str(info['quick']).lower()}")
             return 0
         problems = check(args.notebook, args.source, args.key)
-    except (ValueError, OSError) as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
-    for p in problems:
-        print(p)
-    if not problems:
-        print(f"{args.notebook}: current")
-    return 1 if problems else 0
+        for p in problems:
+            print(p)
+        if not problems:
+            print(f"{args.notebook}: current")
+        return 1 if problems else 0
+
+    return run_command("python -m robusthunt.rendered", body, argv)
 
 
 if __name__ == "__main__":

@@ -9,9 +9,8 @@ a results file back.
 from __future__ import annotations
 
 import json
-import os
+from collections.abc import Mapping
 from pathlib import Path
-from typing import Mapping
 
 import numpy as np
 import pandas as pd
@@ -21,12 +20,11 @@ import pyarrow.parquet as pq
 from . import paths
 from .errors import DoeError
 from .names import INDEX_ORDER, PARAMETER_NAMES
+from .store import METADATA_KEY, RUN_KEY, atomic_write, make_dir, write_text_atomic
 
 INDEX_COLUMNS: tuple[str, ...] = INDEX_ORDER
 #: the columns of a results table, in order
 COLUMNS: tuple[str, ...] = ("design_id", *PARAMETER_NAMES, *INDEX_COLUMNS, "std_par_n", "failed_at", "passed")
-METADATA_KEY = b"robusthunt"
-RUN_KEY = b"robusthunt_run"
 
 
 class ConfigMismatchError(DoeError):
@@ -65,19 +63,11 @@ def config_differences(stored: Mapping, current: Mapping) -> list[str]:
     return out
 
 
-def _write_parquet(df: pd.DataFrame, path: Path, metadata: Mapping[bytes, bytes]) -> None:
-    """Write atomically: a temporary file next to ``path``, then :func:`os.replace`."""
+def _write_parquet(df: pd.DataFrame, path: Path, metadata: Mapping[bytes, bytes], kept: str) -> None:
+    """Write atomically (:func:`robusthunt.store.atomic_write`, flushed to disk)."""
     table = pa.Table.from_pandas(df, preserve_index=False)
     table = table.replace_schema_metadata({**(table.schema.metadata or {}), **metadata})
-    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
-    try:
-        pq.write_table(table, tmp)
-        with open(tmp, "rb") as fh:
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
+    atomic_write(path, lambda tmp: pq.write_table(table, tmp), fsync=True, kept=kept)
 
 
 def _read_parquet(path: Path, what: str) -> tuple[pd.DataFrame, dict]:
@@ -144,7 +134,8 @@ def _check_config_file(run_dir: Path, setup) -> None:
     try:
         stored = json.loads(cfg_path.read_text(encoding="utf-8"))
     except FileNotFoundError:
-        raise CorruptFileError(cfg_path, "missing: this run directory has no configuration; delete the directory") from None
+        raise CorruptFileError(cfg_path,
+                               "missing: this run directory has no configuration; delete the directory") from None
     except (OSError, json.JSONDecodeError, UnicodeDecodeError) as exc:
         raise CorruptFileError(cfg_path, f"corrupt configuration ({exc}); delete the directory to start over") from None
     diffs = config_differences(stored, setup.config())
@@ -215,30 +206,35 @@ class RunDirectory:
                 if i >= len(chunks):
                     raise CorruptFileError(p, f"chunk number {i} is beyond the {len(chunks)} chunks of this run")
                 done[i] = _read_chunk(p, self.setup, *chunks[i])
-        run_dir.mkdir(parents=True, exist_ok=True)
+        make_dir(run_dir, kept=self._kept(len(done)))
         for tmp in run_dir.glob(".*.tmp-*"):  # half-written files of a killed run (never finished chunks)
             tmp.unlink()
         cfg_path = run_dir / "config.json"
         if not cfg_path.exists():
-            tmp = run_dir / f".config.json.tmp-{os.getpid()}"
-            tmp.write_text(json.dumps(self.setup.config(), indent=1, sort_keys=True), encoding="utf-8")
-            os.replace(tmp, cfg_path)
+            write_text_atomic(cfg_path, json.dumps(self.setup.config(), indent=1, sort_keys=True),
+                              kept=self._kept(len(done)))
         return done
+
+    def _kept(self, n_done: int | None = None) -> str:
+        """What a failed write leaves: the finished chunks (resumable) and any earlier results file."""
+        n = len(self._chunk_files()) if n_done is None else n_done
+        return (f"{n} finished chunk(s) of {len(self.setup.chunks())} in {self.path} (a resume starts from them)"
+                + (f"; the earlier {self.out}" if self.out is not None and self.out.exists() else ""))
 
     def write_chunk(self, i: int, df: pd.DataFrame) -> None:
         """Store chunk ``i`` (atomically); nothing for a run kept in memory."""
         if self.path is not None:
             _write_parquet(df, _chunk_path(self.path, i),
-                           {METADATA_KEY: json.dumps({"key": self.setup.key(), "chunk": i}).encode()})
+                           {METADATA_KEY: json.dumps({"key": self.setup.key(), "chunk": i}).encode()}, self._kept())
 
     def finalise(self, df: pd.DataFrame, run_info: Mapping, keep_chunks: bool = False) -> None:
         """Write the results file ``out`` with the configuration and ``run_info``; remove
         the chunks and the directory unless ``keep_chunks``."""
         if self.out is None:
             return
-        self.out.parent.mkdir(parents=True, exist_ok=True)
+        make_dir(self.out.parent, kept=self._kept())
         _write_parquet(df, self.out, {METADATA_KEY: json.dumps(self.setup.config(), sort_keys=True).encode(),
-                                      RUN_KEY: json.dumps(run_info).encode()})
+                                      RUN_KEY: json.dumps(run_info).encode()}, self._kept())
         if keep_chunks:
             return
         for p in self._chunk_files():

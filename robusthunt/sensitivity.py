@@ -50,7 +50,8 @@ def assumption_sensitivity(vehicle: Vehicle | None = None, variants: list[dict] 
     variants = variants if variants is not None else load_variants()
     rows = [{"variant": f"none ({_source_name(vehicle)} unchanged)", "reason": "", **table3_mae(vehicle, settings)}]
     for v in variants:
-        rows.append({"variant": v["name"], "reason": v["reason"], **table3_mae(vehicle.replace(**v["changes"]), settings)})
+        rows.append({"variant": v["name"], "reason": v["reason"],
+                     **table3_mae(vehicle.replace(**v["changes"]), settings)})
     return pd.DataFrame(rows)
 
 

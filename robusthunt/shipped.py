@@ -30,34 +30,44 @@ from __future__ import annotations
 
 import argparse
 import datetime
-import hashlib
 import json
 import os
 import platform
 import shutil
 import sys
 import tomllib
+from collections.abc import Mapping
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 import pandas as pd
 import pyarrow.parquet as pq
 
 from . import paths
+from .designspace import PAPER_N_SETS, PAPER_SEED
+from .errors import RobusthuntError, run_command
+from .store import (
+    METADATA_KEY,
+    RUN_KEY,
+    atomic_write,
+    config_hash,
+    make_dir,
+    sha256_file,
+    toml_value,
+    write_text_atomic,
+)
 
 SHIPPED = paths.DATA / "shipped"
 """Folder of the shipped results and their manifest."""
 MANIFEST_NAME = "manifest.toml"
-PAPER_N_SETS = 50_000
-PAPER_SEED = 2023
 REPRODUCE_OUT = paths.RESULTS / "reproduce.parquet"
-_METADATA_KEY = b"robusthunt"  # = robusthunt.doe.METADATA_KEY (doe is imported lazily)
-_RUN_KEY = b"robusthunt_run"
+#: the `make paper` variable that recomputes the paper-size search when its shipped file is corrupt
+RECOMPUTE_VARIABLE = "RECOMPUTE"
 _FIELDS = ("file", "config_key", "sha256", "n_sets", "seed", "date", "wall_time_s", "machine")
 
 
-class ShippedError(ValueError):
+class ShippedError(RobusthuntError):
     """A shipped results file or its manifest is missing, corrupt or does not verify."""
 
 
@@ -71,13 +81,11 @@ class ShippedFileError(ShippedError):
 
 # --------------------------------------------------------------------------- keys and hashes
 
-def sha256_file(path: str | Path) -> str:
-    """sha256 hex digest of a file's bytes."""
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
+def _rel(path: Path) -> str:
+    try:
+        return str(Path(path).resolve().relative_to(paths.ROOT))
+    except ValueError:
+        return str(path)
 
 
 def config_key(config: Any) -> str:
@@ -92,7 +100,7 @@ def config_key(config: Any) -> str:
     if not isinstance(config, Mapping):
         raise TypeError(f"config: expected a SearchSetup or a configuration dict, got {type(config).__name__}")
     data = {k: v for k, v in config.items() if k != "run"}
-    return hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()[:16]
+    return config_hash(data)
 
 
 def paper_key() -> str:
@@ -105,8 +113,8 @@ def _file_metadata(path: Path) -> tuple[dict, dict]:
     """(configuration, run information) stored in a results parquet's schema metadata."""
     try:
         meta = pq.read_schema(path).metadata or {}
-        config = json.loads(meta[_METADATA_KEY])
-        run = json.loads(meta[_RUN_KEY]) if _RUN_KEY in meta else {}
+        config = json.loads(meta[METADATA_KEY])
+        run = json.loads(meta[RUN_KEY]) if RUN_KEY in meta else {}
     except KeyError:
         raise ShippedFileError(path, "not a robusthunt results file (no 'robusthunt' metadata)") from None
     except Exception as exc:  # pyarrow raises several types for a damaged file
@@ -117,14 +125,6 @@ def _file_metadata(path: Path) -> tuple[dict, dict]:
 
 
 # --------------------------------------------------------------------------- manifest
-
-def _toml_value(v) -> str:
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, (int, float)) and not isinstance(v, bool):
-        return repr(v)
-    return json.dumps(str(v), ensure_ascii=False)  # a JSON string is a valid TOML basic string
-
 
 def read_manifest(directory: str | Path | None = None) -> list[dict]:
     """The entries of ``<directory>/manifest.toml`` (``[]`` when there is no manifest)."""
@@ -153,11 +153,9 @@ def _write_entries(path: Path, entries: list[dict]) -> None:
         lines.append("[[results]]")
         for k in [*_FIELDS, *sorted(set(e) - set(_FIELDS))]:
             if k in e and e[k] is not None:
-                lines.append(f"{k} = {_toml_value(e[k])}")
+                lines.append(f"{k} = {toml_value(e[k])}")
         lines.append("")
-    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
-    tmp.write_text("\n".join(lines), encoding="utf-8")
-    os.replace(tmp, path)
+    write_text_atomic(path, "\n".join(lines), kept=f"the earlier manifest {path}")
 
 
 def machine_description() -> str:
@@ -237,7 +235,8 @@ def lookup(key: str, directory: str | Path | None = None) -> Path | None:
         digest = sha256_file(path)
         if digest != e["sha256"]:
             raise ShippedFileError(path, f"sha256 mismatch: the file has {digest}, the manifest says {e['sha256']} "
-                                         "(corrupt or changed; restore it from git or ship it again)")
+                                         f"(corrupt or changed); restore it with `git checkout -- {_rel(path)}`, "
+                                         f"or recompute it instead: `make paper {RECOMPUTE_VARIABLE}=1`")
         return path
     return None
 
@@ -339,16 +338,16 @@ def ship(results: str | Path, directory: str | Path | None = None, **manifest_kw
         raise ShippedFileError(src, "no such results file")
     key = config_key(config)
     directory = Path(directory if directory is not None else SHIPPED)
-    directory.mkdir(parents=True, exist_ok=True)
+    make_dir(directory, kept=f"the results file {src}")
     dst = directory / f"doe-{key}.parquet"
     if src.resolve() != dst.resolve():
-        tmp = dst.with_name(f".{dst.name}.tmp-{os.getpid()}")
-        shutil.copyfile(src, tmp)
-        os.replace(tmp, dst)
+        atomic_write(dst, lambda tmp: shutil.copyfile(src, tmp), kept=f"the results file {src} and {directory}")
     return write_manifest(dst, config, **manifest_kwargs)
 
 
 def main(argv: list[str] | None = None) -> int:
+    """The command line (module docstring) → exit code: 0, 1 (differences; ``current``: not
+    shipped), 2 (an error, one line: :func:`robusthunt.errors.run_command`), 130."""
     parser = argparse.ArgumentParser(prog="python -m robusthunt.shipped", description=__doc__.split("\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
     p = sub.add_parser("reproduce", help="rerun the paper-size search (resumable) and compare with the shipped file")
@@ -360,9 +359,12 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--machine", default=None, help="machine description (default: this machine)")
     sub.add_parser("check", help="verify the sha256 of every shipped file")
     sub.add_parser("current", help="exit 0 if the paper-size search of the current configuration is shipped "
-                                   "(and verifies), 1 if not")
+                                   "(and verifies), 1 if not, 2 if its file is corrupt")
+    sub.add_parser("key", help="print the configuration key of the paper-size search")
+    argv = list(sys.argv[1:] if argv is None else argv)
     args = parser.parse_args(argv)
-    try:
+
+    def body() -> int:
         if args.command == "reproduce":
             diffs = reproduce(args.out, progress=not args.no_progress)
             if diffs:
@@ -376,6 +378,9 @@ def main(argv: list[str] | None = None) -> int:
             entry = ship(args.path, wall_time_s=args.wall_time, machine=args.machine)
             print(f"shipped {SHIPPED / entry['file']} (key {entry['config_key']}); manifest {SHIPPED / MANIFEST_NAME}")
             return 0
+        if args.command == "key":
+            print(paper_key())
+            return 0
         if args.command == "current":
             key = paper_key()
             found = lookup(key)
@@ -388,12 +393,8 @@ def main(argv: list[str] | None = None) -> int:
         if not entries:
             print(f"nothing shipped ({SHIPPED / MANIFEST_NAME} has no entries)")
         return 0
-    except (ValueError, OSError) as exc:  # ShippedError, doe.DoeError (a refused resume), I/O
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt:
-        print("interrupted: run the same command again to resume", file=sys.stderr)
-        return 130
+
+    return run_command("python -m robusthunt.shipped", body, argv)
 
 
 if __name__ == "__main__":
@@ -401,4 +402,4 @@ if __name__ == "__main__":
 
 
 __all__ = ["SHIPPED", "ShippedError", "ShippedFileError", "compare", "config_key", "lookup", "paper_key",
-           "read_manifest", "reproduce", "ship", "sha256_file", "write_manifest", "machine_description"]
+           "read_manifest", "reproduce", "ship", "write_manifest", "machine_description"]

@@ -38,7 +38,8 @@ def read_csv(path: str | Path, columns: list[str]) -> pd.DataFrame:
 
 def number(path, field: str, value, allow_empty: bool = False) -> float:
     """A finite float from a CSV cell; empty cells become NaN when allowed."""
-    if value is None or (isinstance(value, float) and math.isnan(value)) or (isinstance(value, str) and not value.strip()):
+    if (value is None or (isinstance(value, float) and math.isnan(value))
+            or (isinstance(value, str) and not value.strip())):
         if allow_empty:
             return math.nan
         raise DataFileError(path, field, "is empty")

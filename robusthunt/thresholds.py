@@ -7,8 +7,8 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Iterator, Mapping
 from pathlib import Path
-from typing import Iterator, Mapping
 
 import numpy as np
 import pandas as pd
@@ -59,7 +59,7 @@ class Thresholds(Mapping):
     def __len__(self) -> int:
         return len(self.conditions)
 
-    def override(self, ranges: Mapping[str, tuple[float, float]]) -> "Thresholds":
+    def override(self, ranges: Mapping[str, tuple[float, float]]) -> Thresholds:
         """A copy with some ranges replaced: ``{"zeta_norm": (-0.25, -0.15)}``."""
         for key, (lo, hi) in ranges.items():
             self[key]
@@ -70,7 +70,9 @@ class Thresholds(Mapping):
 
     def as_dict(self) -> dict:
         """Plain data for metadata: {index: [speed_kmh, conicity, min, max]} (inf as None)."""
-        f = lambda x: None if math.isinf(x) else x
+        def f(x):
+            return None if math.isinf(x) else x
+
         return {c.index: [c.speed_kmh, c.conicity, f(c.min), f(c.max)] for c in self.conditions}
 
     def table(self) -> pd.DataFrame:

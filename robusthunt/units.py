@@ -68,22 +68,12 @@ def to_si(value, unit: str):
     return np.asarray(value, dtype=float) * factor(unit) if np.ndim(value) else float(value) * factor(unit)
 
 
-def from_si(value, unit: str):
-    """Convert an SI ``value`` to ``unit``."""
-    return np.asarray(value, dtype=float) / factor(unit) if np.ndim(value) else float(value) / factor(unit)
-
-
 DESIGN_FACTORS = np.array([factor(u) for u in DESIGN_UNITS])
 
 
 def kmh_to_ms(speed_kmh):
     """km/h -> m/s."""
     return to_si(speed_kmh, "km/h")
-
-
-def ms_to_kmh(speed_ms):
-    """m/s -> km/h."""
-    return from_si(speed_ms, "km/h")
 
 
 def design_to_si(designs) -> np.ndarray:
@@ -97,7 +87,3 @@ def design_to_si(designs) -> np.ndarray:
         raise ValueError(f"designs must have 6 columns {DESIGN_COLUMNS}, got shape {d.shape}")
     return d * DESIGN_FACTORS
 
-
-def design_from_si(designs_si) -> np.ndarray:
-    """Inverse of :func:`design_to_si`."""
-    return np.asarray(designs_si, dtype=float) / DESIGN_FACTORS

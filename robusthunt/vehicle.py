@@ -180,7 +180,7 @@ class Vehicle:
         """Carbody yaw inertia used by the model [kg m²]: printed I_cz, or I_cx if exchanged."""
         return self.I_cx if self.carbody_inertias_exchanged else self.I_cz
 
-    def replace(self, **changes) -> "Vehicle":
+    def replace(self, **changes) -> Vehicle:
         """A copy with some fields changed (SI values)."""
         return dataclasses.replace(self, **changes)
 

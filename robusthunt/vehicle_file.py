@@ -9,15 +9,12 @@ from __future__ import annotations
 
 import json
 import re
-from typing import Mapping
+from collections.abc import Mapping
 
 from . import units
 from .evidence import Candidates, load_candidates
 from .indices import INDEX_NAMES
-
-
-def _toml_value(x) -> str:
-    return json.dumps(x) if not isinstance(x, float) else repr(x)
+from .store import toml_value
 
 
 def _rel(path) -> str:
@@ -55,15 +52,15 @@ def identified_section(result: Mapping, candidates: Candidates | None = None,
             continue
         p = result["profiles"]["continuous"][x.field]
         f = units.factor(x.unit)
-        lines.append(f"{x.field} = {{ value = {_toml_value(result['chosen'][x.field] / f)}, unit = \"{x.unit}\", "
-                     f"prior = {_toml_value(x.prior / f)}, range = [{_toml_value(x.min / f)}, {_toml_value(x.max / f)}], "
+        lines.append(f"{x.field} = {{ value = {toml_value(result['chosen'][x.field] / f)}, unit = \"{x.unit}\", "
+                     f"prior = {toml_value(x.prior / f)}, range = [{toml_value(x.min / f)}, {toml_value(x.max / f)}], "
                      f"at_bound = {str(p['at_bound']).lower()}, source = \"{origin}\" }}")
     for d in c.discrete:
         if d.target != "vehicle":
             continue
         p = result["profiles"]["discrete"][d.field]
-        lines.append(f"{d.field} = {{ value = {_toml_value(result['chosen'][d.field])}, unit = \"-\", "
-                     f"prior = {_toml_value(d.prior)}, values = {json.dumps(list(d.values))}, "
+        lines.append(f"{d.field} = {{ value = {toml_value(result['chosen'][d.field])}, unit = \"-\", "
+                     f"prior = {toml_value(d.prior)}, values = {json.dumps(list(d.values))}, "
                      f"cannot_tell_apart = {json.dumps(p['cannot_tell_apart'])}, source = \"{origin}\" }}")
     return "\n".join(lines) + "\n"
 

@@ -27,7 +27,8 @@ def test_evaluate_set_json_equals_parameters_json():
     (["evaluate", "--set", "s9"], "unknown set"),
     (["evaluate", "--kpx", "abc"], "invalid float"),
     (["evaluate", "--kpx", "10"], "missing --kpy"),
-    (["evaluate", "--kpx", "88.4", "--kpy", "-5", "--csx", "4009", "--csy", "43.6", "--kncsx", "6.67", "--kncsy", "15.4"], "--kpy"),
+    (["evaluate", "--kpx", "88.4", "--kpy", "-5", "--csx", "4009", "--csy", "43.6", "--kncsx", "6.67", "--kncsy",
+      "15.4"], "--kpy"),
     (["evaluate", "--set", "s1", "--vehicle", "/nonexistent.toml"], "/nonexistent.toml"),
     (["frobnicate"], "invalid choice"),
 ])

@@ -94,6 +94,3 @@ def test_comparison_with_the_paper_gives_the_ratio():
     assert cmp["paper_count"].tolist() == [39, 49, 137]  # Figs. 7(a), 8(a), 9(a)
     np.testing.assert_allclose(cmp["ratio"], [2.0, 1.0, 0.0])
 
-
-def test_level_names():
-    assert discrete.level_names([1, 3, 5]) == ["Min", "Medium", "Max"]

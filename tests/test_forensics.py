@@ -224,13 +224,15 @@ def test_analyse_macros_and_tables_quote_the_computed_numbers(search):
     assert m["fxSecondCount"] == latex.fmt(int(counts.loc[2]))
     assert m["fxOrdersSame"] == "yes" and m["fxNDrawn"] == latex.fmt(len(search))
     tex = forensics_tex.tables(fx, load_thresholds())
-    assert set(tex) == {"forensics_funnel", "forensics_counts"} and all(r"\label{tab:forensics" in t for t in tex.values())
+    assert set(tex) == {"forensics_funnel", "forensics_counts"}
+    assert all(r"\label{tab:forensics" in t for t in tex.values())
 
 
 def _hand_forensics(ratio_ok: bool, offset_ok: bool) -> forensics.Forensics:
     """Three conditions whose offsets keep Table 3 (or not) and whose implied sizes agree (or not)."""
     names = ["First Condition", "Second Condition", "Third Condition"]
-    poly = pd.DataFrame({"condition": [1, 2, 3], "name": names, "count": [400, 500, 600], "n_polylines": [300, 400, 500],
+    poly = pd.DataFrame({"condition": [1, 2, 3], "name": names, "count": [400, 500, 600],
+                         "n_polylines": [300, 400, 500],
                          "paper_count": [39, 49, 137]})
     implied = pd.DataFrame({"condition": [1, 2, 3], "implied_n": [1000.0, 1000.0, 1000.0 if ratio_ok else 9000.0]})
     thr = pd.DataFrame({"condition": [1, 2, 3], "bound": ["max"] * 3, "threshold": [0.1] * 3,
@@ -242,7 +244,8 @@ def _hand_forensics(ratio_ok: bool, offset_ok: bool) -> forensics.Forensics:
     tight = pd.DataFrame({"name": names, "count_at_one": [400, 500, 600], "count_at_min": [300] * 3,
                           "count_envelope": [200] * 3, "paper_count": [39, 49, 137]})
     spread = forensics.implied_spread(implied)
-    f = forensics.Forensics(50_000, pd.DataFrame(), pd.DataFrame(), thr, off, poly, implied, spread, pd.DataFrame(), pd.DataFrame(),
+    f = forensics.Forensics(50_000, pd.DataFrame(), pd.DataFrame(), thr, off, poly, implied, spread, pd.DataFrame(),
+                            pd.DataFrame(),
                             pd.DataFrame(), {"same": True}, tight, pd.DataFrame(), {})
     return f
 

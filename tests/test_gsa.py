@@ -42,11 +42,13 @@ def test_ishigami_indices_within_their_intervals():
 
 
 def test_several_outputs_and_nan_policy():
-    f = lambda x: np.column_stack([x[:, 0], 2 * x[:, 1] + 0.0 * x[:, 0]])
+    def f(x):
+        return np.column_stack([x[:, 0], 2 * x[:, 1] + 0.0 * x[:, 0]])
     df = gsa.sobol_indices(f, [[0, 1], [0, 1]], ["a", "b"], n=256, seed=1, output_names=["ya", "yb"])
     top = gsa.dominant_parameters(df)
     assert list(top["parameter"]) == ["a", "b"] and top["clear"].all()
-    g = lambda x: np.where(x[:, 0] > 0.99, np.nan, x[:, 0])
+    def g(x):
+        return np.where(x[:, 0] > 0.99, np.nan, x[:, 0])
     with pytest.raises(ValueError, match="NaN"):
         gsa.sobol_indices(g, [[0, 1], [0, 1]], ["a", "b"], n=256, seed=1)
     df = gsa.sobol_indices(g, [[0, 1], [0, 1]], ["a", "b"], n=256, seed=1, nan_policy="median")

@@ -145,7 +145,8 @@ def test_holdout_facts_cannot_influence_the_fit(tmp_path):
 def test_vehicle_identified_section(tmp_path):
     text = (paths.HANDBOOK / "vehicle.toml").read_text(encoding="utf-8")
     line = next(l for l in text.splitlines() if l.startswith("b_yd"))
-    moved = text.replace(line + "\n", "") + "\n[identified]\n" + line.replace("b_yd  = { value = 1.35", "b_yd = { value = 1.2") + "\n"
+    moved = (text.replace(line + "\n", "") + "\n[identified]\n"
+             + line.replace("b_yd  = { value = 1.35", "b_yd = { value = 1.2") + "\n")
     v = vehicle.load_vehicle(_write(tmp_path, moved, "v.toml"))
     assert v.b_yd == pytest.approx(1.2)
     twice = text + "\n[identified]\n" + line + "\n"
@@ -221,7 +222,8 @@ def test_default_model_meets_table3_acceptance(published, result):
     for name in indices.INDEX_NAMES:
         assert mae[name] <= acc["table3_mae_max"][name], (name, mae[name])
     th = load_thresholds()
-    passing = sum(all(th[n].passes(np.array([ours.iloc[i][n]]))[0] for n in indices.INDEX_NAMES) for i in range(len(ours)))
+    passing = sum(all(th[n].passes(np.array([ours.iloc[i][n]]))[0] for n in indices.INDEX_NAMES)
+                  for i in range(len(ours)))
     assert passing >= acc["min_sets_passing_table1"]
 
 
@@ -240,7 +242,8 @@ def test_result_reports_cross_validation_beside_in_sample(result):
 
 def test_identify_end_to_end_small(tmp_path):
     text = paths.MODEL_CANDIDATES.read_text(encoding="utf-8")
-    text = text.replace("grid = 10", "grid = 2").replace("grid = 6", "grid = 2").replace("screen_n_par = 100", "screen_n_par = 10")
+    text = text.replace("grid = 10", "grid = 2").replace("grid = 6", "grid = 2")
+    text = text.replace("screen_n_par = 100", "screen_n_par = 10")
     text = text.replace('base_vehicle = "handbook/vehicle.toml"', f'base_vehicle = "{paths.HANDBOOK}/vehicle.toml"')
     text = text.replace('base_rule = "handbook/hunting_rule.toml"', f'base_rule = "{paths.HANDBOOK}/hunting_rule.toml"')
     text = text.replace('base_settings = "handbook/index_settings.toml"',

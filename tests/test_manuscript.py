@@ -114,7 +114,8 @@ def test_the_checks_catch_what_they_look_for():
     assert empty_headings(tex) == ["B"]
     assert len(hardcoded_references(tex)) == 1 and "Section~2" in hardcoded_references(tex)[0]
     aux = (r"\@writefile{lot}{\contentsline {table}{\numberline {S3}{\ignorespaces Table 3: published}}{7}{table.S3}}"
-           "\n" r"\@writefile{lof}{\contentsline {figure}{\numberline {4}{\ignorespaces Passing designs}}{9}{figure.4}}")
+           "\n" r"\@writefile{lof}{\contentsline {figure}{\numberline {4}{\ignorespaces Passing "
+                r"designs}}{9}{figure.4}}")
     assert caption_clashes(aux) == ["S3: Table 3: published"]
 
 

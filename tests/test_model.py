@@ -98,5 +98,6 @@ def test_maxwell_node_tends_to_plain_dashpot(vehicle, table3_designs):
     Kc, Cc = creep_matrices(m.ndof, m.wheelsets, vehicle.f11, vehicle.f22, vehicle.l0, vehicle.r_0, 300 / 3.6, 0.17)
     A2 = statespace.state_matrix(m.mass, K + Kc, C + Cc, np.zeros((m.ndof, 0)), np.zeros(0), np.zeros(0))
     s2 = np.linalg.eigvals(A2)
-    osc = lambda x: np.sort_complex(x[(x.imag > 0) & (np.abs(x) < 200)])
+    def osc(x):
+        return np.sort_complex(x[(x.imag > 0) & (np.abs(x) < 200)])
     np.testing.assert_allclose(osc(s), osc(s2), rtol=1e-4)

@@ -37,7 +37,8 @@ def test_nsga2_finds_the_schaffer_front_and_its_hypervolume():
 
 def test_nsga2_respects_constraints():
     # the same problem with x >= 1 (g = 1 - x <= 0): the front shrinks to x in [1, 2]
-    f = lambda x: {"F": schaffer(x)[0], "G": 1.0 - x[:, :1]}
+    def f(x):
+        return {"F": schaffer(x)[0], "G": 1.0 - x[:, :1]}
     r = moo.run_nsga2(n_gen=20, pop_size=30, seed=2, fun=f, bounds=[[-10, 10]], n_ieq_constr=1)
     assert {"g0", "cv", "feasible"} <= set(r.history.columns)
     x = r.pareto()["x0"].to_numpy()
@@ -90,7 +91,7 @@ def test_doe_history_and_evaluations_to_k(tiny_ev):
         k = int(ok.sum())
         if k:
             assert moo.evaluations_to_k(h, cond, k) == int(np.flatnonzero(ok)[-1]) + 1
-            assert moo.doe_evaluations_to_k(res, cond, 1) == int(np.flatnonzero(ok)[0]) + 1
+            assert moo.evaluations_to_k(h, cond, 1) == int(np.flatnonzero(ok)[0]) + 1
         assert moo.evaluations_to_k(h, cond, k + 1) is None
     assert moo.resolve_condition("Third").index == "std_lambda" and moo.resolve_condition(2).max == 0.035
     # duplicates count once

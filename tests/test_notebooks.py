@@ -61,7 +61,8 @@ def built(sources, tmp_path_factory):
     root = tmp_path_factory.mktemp("paper")
     out, results = root / "out", root / "results"
     search = {"quick": True, "quick_n_sets": QUICK_N, "results_dir": str(results), "progress": False}
-    params = {"00_identification": {"quick": True}, "01_vehicle_model": {"quick": True}, "02_design_process": search, "03_matching_rules": search,
+    params = {"00_identification": {"quick": True}, "01_vehicle_model": {"quick": True}, "02_design_process": search,
+              "03_matching_rules": search,
               "04_stability_analysis": {"quick": True}, "05_beyond_the_paper": {"quick": True}}
     executed = {n: execute(n, sources[n], root / n, output_dir=str(out), **params[n]) for n in NOTEBOOKS}
     return {"root": root, "out": out, "results": results, "executed": executed}

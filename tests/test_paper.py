@@ -18,7 +18,8 @@ SPEC03 = parameters.PARAMETERS["03_matching_rules"]
 
 def namespace(notebook="03_matching_rules", **over):
     """A notebook namespace with every parameter at its notebook default, plus overrides."""
-    defaults = {"quick": False, "output_dir": "paper", "model_name": "identified", "force": False, "results_dir": None, "n_sets": None, "quick_n_sets": 600,
+    defaults = {"quick": False, "output_dir": "paper", "model_name": "identified", "force": False, "results_dir": None,
+                "n_sets": None, "quick_n_sets": 600,
                 "seed": 2023, "method": "random", "workers": None, "progress": True, "nominal_design": None,
                 "nominal_speed_kmh": 350.0, "nominal_conicity": 0.17, "locus_conicity": 0.17,
                 "locus_speed_min_kmh": 20.0, "locus_speed_max_kmh": 800.0, "locus_n_speeds": 40,
@@ -49,7 +50,8 @@ def test_defaults_validate_and_resolve_to_data():
 
 def test_unknown_parameter_is_named_with_a_suggestion():
     ns = namespace(zeta_lo_max=-0.3)
-    with pytest.raises(parameters.ParameterError, match=r"unknown parameter 'zeta_lo_max' \(did you mean 'zeta_low_max'\?\)"):
+    with pytest.raises(parameters.ParameterError,
+                       match=r"unknown parameter 'zeta_lo_max' \(did you mean 'zeta_low_max'\?\)"):
         parameters.check_parameters(ns, "03_matching_rules", before=BEFORE)
 
 
@@ -86,7 +88,8 @@ def test_papermill_style_strings_are_converted():
                                  "04_stability_analysis", before=BEFORE)
     assert p4["critical_conicities"] == [0.05, 0.2]
     with pytest.raises(parameters.ParameterError, match="map_speed_min_kmh"):
-        parameters.check_parameters(namespace("04_stability_analysis", map_speed_min_kmh=700.0), "04_stability_analysis",
+        parameters.check_parameters(namespace("04_stability_analysis", map_speed_min_kmh=700.0),
+                                    "04_stability_analysis",
                                 before=BEFORE)
     with pytest.raises(parameters.ParameterError, match="6 numbers"):
         parameters.check_parameters(namespace("01_vehicle_model", nominal_design=[1, 2, 3]), "01_vehicle_model",
@@ -171,7 +174,8 @@ def test_value_and_count_verdicts():
 
 
 def test_table3_frame_and_report():
-    pub = pd.DataFrame({"set": ["s1"], "zeta_low": [-0.25], "zeta_norm": [-0.24], "std_par": [0.04], "std_lambda": [0.11]})
+    pub = pd.DataFrame({"set": ["s1"], "zeta_low": [-0.25], "zeta_norm": [-0.24], "std_par": [0.04],
+                        "std_lambda": [0.11]})
     ours = pd.DataFrame({"zeta_low": [-0.26], "zeta_norm": [-0.30], "std_par": [0.07], "std_lambda": [0.11]})
     f = table3.compare(ours, pub)
     assert list(f["verdict"]) == [verdicts.REPRODUCED, verdicts.PARTLY, verdicts.NOT, verdicts.REPRODUCED]
@@ -238,7 +242,8 @@ def test_refilter_with_a_narrower_std_par_limit():
                                         ("zeta_norm_max", 1.2), ("cond2_std_par_max", -0.1),
                                         ("cond1_zeta_low_min", -2.0)])
 def test_parameter_outside_the_meaningful_range_is_refused(name, value):
-    with pytest.raises(parameters.ParameterError, match=rf"parameter '{name}' \({value}\) is outside the meaningful range"):
+    with pytest.raises(parameters.ParameterError,
+                       match=rf"parameter '{name}' \({value}\) is outside the meaningful range"):
         parameters.check_parameters(namespace(**{name: value}), "03_matching_rules", before=BEFORE)
 
 
@@ -306,7 +311,9 @@ def test_rules_follow_the_data():
     zl = rng.uniform(-0.4, 0.0, n)
     conflict = df.assign(zeta_low=zl, std_lambda=0.1 - 0.2 * zl + rng.normal(0, 0.01, n))
     agree = df.assign(zeta_low=zl, std_lambda=0.1 + 0.2 * zl + rng.normal(0, 0.01, n))
-    get = lambda d: {r.key: r for r in rulebook.rule_checks_search(d, conds, load_design_space())}["lowVsLambda"].verdict
+    def get(d):
+        return {r.key: r for r in rulebook.rule_checks_search(d, conds,
+                                                                       load_design_space())}["lowVsLambda"].verdict
     assert get(conflict) == verdicts.REPRODUCED and get(agree) == verdicts.NOT
 
 

@@ -1,4 +1,4 @@
-"""robusthunt.plots: every figure function on small synthetic data (no model evaluation)."""
+"""robusthunt.paper.plots: every figure function on small synthetic data (no model evaluation)."""
 import matplotlib
 
 matplotlib.use("Agg")
@@ -8,7 +8,7 @@ import pandas as pd  # noqa: E402
 import pytest  # noqa: E402
 from matplotlib.collections import LineCollection, PathCollection  # noqa: E402
 
-from robusthunt import plots  # noqa: E402
+from robusthunt.paper import plots  # noqa: E402
 
 PARAMS = list(plots.PARAMS)
 
@@ -72,7 +72,8 @@ def test_bar3d_counts_panels_and_totals():
 
 def test_index_boxplots_one_box_per_nonempty_group():
     rng = np.random.default_rng(1)
-    g = lambda n: pd.DataFrame(rng.random((n, 4)), columns=["zeta_low", "zeta_norm", "std_par", "std_lambda"])
+    def g(n):
+        return pd.DataFrame(rng.random((n, 4)), columns=["zeta_low", "zeta_norm", "std_par", "std_lambda"])
     fig = plots.index_boxplots({"A": g(10), "B": g(0), "C": g(5)}, thresholds={"zeta_low": (-0.4, 0.05)})
     assert len(fig.axes) == 4
     for ax in fig.axes:

@@ -1,4 +1,5 @@
 """Rendered-notebook currency (robusthunt.rendered): stamp/check, and the committed renderings."""
+import hashlib
 import json
 import re
 import shutil
@@ -32,7 +33,7 @@ def pair(tmp_path):
 def test_stamp_then_check_is_current(pair):
     nb, src = pair
     info = rendered.stamp(nb, src, "abc")
-    assert info == {"source_sha256": rendered.sha256_file(src), "config_key": "abc", "quick": False}
+    assert info == {"source_sha256": hashlib.sha256(src.read_bytes()).hexdigest(), "config_key": "abc", "quick": False}
     assert json.loads(nb.read_text())["metadata"]["robusthunt"] == info
     assert json.loads(nb.read_text())["cells"][0]["source"] == "x = 1"  # content kept
     assert rendered.check(nb, src, "abc") == []

@@ -1,4 +1,5 @@
 """Shipped results (robusthunt.shipped): manifest, lookup by key with sha256, comparison, reproduce."""
+import hashlib
 import shutil
 import subprocess
 import sys
@@ -34,7 +35,7 @@ def test_write_manifest_and_lookup_hit(tiny):
     assert entry["wall_time_s"] >= 0
     manifest = shipped.read_manifest(root / "shipped")
     assert [e["file"] for e in manifest] == [f"doe-{setup.key()}.parquet"]
-    assert manifest[0]["sha256"] == shipped.sha256_file(out)
+    assert manifest[0]["sha256"] == hashlib.sha256(out.read_bytes()).hexdigest()
     hit = shipped.lookup(setup.key(), root / "shipped")
     assert hit == root / "shipped" / f"doe-{setup.key()}.parquet"
     assert shipped.compare(pd.read_parquet(hit), pd.read_parquet(out)) == []

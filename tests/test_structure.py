@@ -71,9 +71,6 @@ def test_no_import_cycle_inside_the_package():
 @pytest.mark.parametrize("module,names", [
     ("robusthunt", ["load_vehicle", "hunting_zeta", "robust_indices", "critical_speed", "wheelset_critical_speed"]),
     ("robusthunt.cli", ["main", "build_parser", "UsageError"]),
-    ("robusthunt.report", ["fmt", "macro_key", "check_parameters", "cached_search", "refilter", "rule_checks_search",
-                           "rule_checks_sets", "table3_frame", "TABLE3_TOLERANCE", "INDEX_NAMES", "REPRODUCED"]),
-    ("robusthunt.plots", ["use_style", "finish", "root_loci", "INDEX_SYMBOLS"]),
     ("robusthunt.doe", ["run", "stage_counts", "condition_results", "condition_designs", "check_order", "DoeError",
                         "load_results", "COLUMNS"]),
 ])
@@ -88,3 +85,27 @@ def test_package_errors_share_one_base_and_stay_value_errors():
     for cls in (vehicle.VehicleFileError, tables.DataFileError, indices.IndexSettingsError, modes.HuntingRuleError,
                 doe.DoeError, doe.ConfigMismatchError, doe.CorruptFileError, params.ParameterError):
         assert issubclass(cls, errors.RobusthuntError) and issubclass(cls, ValueError), cls
+
+
+def test_every_package_exception_derives_from_robusthunt_error():
+    """Every exception class defined in robusthunt/ (found by parsing, not listed by hand)."""
+    import ast
+
+    from robusthunt import errors
+    found = []
+    for path in sorted(PACKAGE.rglob("*.py")):
+        module = "robusthunt." + ".".join(path.relative_to(PACKAGE).with_suffix("").parts).replace(".__init__", "")
+        module = module.removesuffix(".__init__")
+        for node in ast.parse(path.read_text(encoding="utf-8")).body:
+            if isinstance(node, ast.ClassDef) and node.name.endswith(("Error", "Exception")):
+                found.append(getattr(importlib.import_module(module), node.name))
+    assert len(found) >= 19
+    for cls in found:
+        assert issubclass(cls, errors.RobusthuntError), cls
+
+
+def test_side_command_lines_share_the_error_path():
+    """shipped, computed, rendered and paper.outputs report through robusthunt.errors.run_command."""
+    for module in ("shipped", "computed", "rendered", "paper/outputs", "cli/main"):
+        text = (PACKAGE / f"{module}.py").read_text(encoding="utf-8")
+        assert "run_command(" in text and "except (ValueError, OSError)" not in text, module

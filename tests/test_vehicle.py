@@ -36,7 +36,8 @@ def test_design_units_round_trip():
     d = np.array([88.4, 5.92, 4009, 43.6, 6.67, 15.4])
     si = units.design_to_si(d)
     assert si[0] == pytest.approx(88.4e6) and si[2] == pytest.approx(4.009e6)
-    np.testing.assert_allclose(units.design_from_si(si), d)
+    # kN/mm = 1e6 N/m, kN s/m = 1e3 N s/m
+    np.testing.assert_allclose(si, d * np.array([1e6, 1e6, 1e3, 1e3, 1e6, 1e6]))
     assert units.kmh_to_ms(360.0) == pytest.approx(100.0)
 
 
@@ -45,9 +46,12 @@ def test_design_units_round_trip():
     (lambda s: s.replace("value = 1639,", "value = -1639,"), "paper.m_w", "positive"),
     (lambda s: s.replace("value = 2328,", "value = 0,"), "paper.m_f", "positive"),
     (lambda s: s.replace("value = 822,", "value = nan,"), "paper.I_wz", "not finite"),
-    (lambda s: s.replace("[assumed]\n", "[assumed]\nh_x = { value = 1, unit = \"m\" }\n"), "assumed.h_x", "unknown key"),
-    (lambda s: s.replace('value = 0.75,    unit = "kN/mm"', 'value = 0.75, unit = "kN/inch"'), "paper.k_pz", "unknown unit"),
-    (lambda s: s.replace('value = 1639,    unit = "kg"', 'value = 1639, unit = "kN/mm"'), "paper.m_w", "expected a mass"),
+    (lambda s: s.replace("[assumed]\n", "[assumed]\nh_x = { value = 1, unit = \"m\" }\n"), "assumed.h_x",
+     "unknown key"),
+    (lambda s: s.replace('value = 0.75,    unit = "kN/mm"', 'value = 0.75, unit = "kN/inch"'), "paper.k_pz",
+     "unknown unit"),
+    (lambda s: s.replace('value = 1639,    unit = "kg"', 'value = 1639, unit = "kN/mm"'), "paper.m_w",
+     "expected a mass"),
     (lambda s: s.replace('value = 1639,    unit = "kg"', 'value = "heavy", unit = "kg"'), "paper.m_w", "not a number"),
 ])
 def test_bad_vehicle_file_names_file_and_field(tmp_path, original, edit, field, words):

@@ -9,6 +9,7 @@ import numpy as np
 
 from .. import table3
 from ..names import PARAMETER_NAMES, PARAMETER_UNITS
+from ..store import jsonable
 from .errors import UsageError
 
 CONICITIES = (0.05, 0.17, 0.30)  # Appendix Table 1: the conicities of the model
@@ -32,14 +33,8 @@ def evaluate_design(design, vehicle=None) -> dict:
 
 def clean(obj):
     """Plain JSON data: non-finite floats (an infinite critical speed: stable up to the
-    scanned maximum; NaN: undefined) become null."""
-    if isinstance(obj, dict):
-        return {k: clean(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [clean(v) for v in obj]
-    if isinstance(obj, (float, np.floating)):
-        return float(obj) if math.isfinite(obj) else None
-    return obj
+    scanned maximum; NaN: undefined) become null (:func:`robusthunt.store.jsonable`)."""
+    return jsonable(obj, nonfinite_as_none=True)
 
 
 def print_table3(vehicle, as_json: bool) -> None:

@@ -1,17 +1,19 @@
 """The parser of ``python -m robusthunt …`` and how errors are reported.
 
-Bad command lines (:class:`UsageError`) and the package's own errors
+Bad command lines (:class:`UsageError`), the package's own errors
 (:class:`robusthunt.errors.RobusthuntError`: bad data files, bad arguments, a refused
-resume) print one line, ``robusthunt: error: …``, and exit with code 2.  Any other
-exception is a bug and shows its traceback; ``--debug`` shows the traceback of every
-error.
+resume) and OS-level failures (no space, read-only folder, permission, missing file) print
+one line, ``robusthunt: error: …`` (for a failed write: the path, what was kept and the
+command that resumes), and exit with code 2 (:func:`robusthunt.errors.run_command`, the
+one path of every command line).  Any other exception is a bug and shows its traceback;
+``--debug`` shows the traceback of every error.
 """
 from __future__ import annotations
 
 import sys
 
 from .. import models, paths
-from ..errors import RobusthuntError
+from ..errors import run_command
 from . import evaluate, identification, search
 from .errors import Parser, UsageError
 
@@ -31,22 +33,24 @@ def build_parser() -> Parser:
     return parser
 
 
+def resume_command(argv: list[str]) -> str:
+    """The command line that resumes ``argv`` after a failure (``doe``: with ``--resume``)."""
+    words = ["python -m robusthunt", *argv]
+    if "doe" in argv and "--resume" not in argv:
+        words.append("--resume")
+    return " ".join(words)
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run one command → exit code (0 success, 2 error, 130 interrupted)."""
     argv = list(sys.argv[1:] if argv is None else argv)
-    debug = "--debug" in argv
-    try:
+
+    def body() -> int:
         args = build_parser().parse_args(argv)
         if not getattr(args, "func", None):
             raise UsageError("choose a command: evaluate, doe, stats, identify (see --help)")
         if args.model is not None:
             models.select_model(args.model)
         return args.func(args)
-    except RobusthuntError as exc:
-        if debug:
-            raise
-        print(f"robusthunt: error: {exc}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt:
-        print("robusthunt: interrupted", file=sys.stderr)
-        return 130
+
+    return run_command("robusthunt", body, argv, resume=resume_command(argv))

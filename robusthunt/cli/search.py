@@ -1,6 +1,6 @@
 """The ``doe`` and ``stats`` subcommands of ``python -m robusthunt`` (Sections 2.3, 3)::
 
-    python -m robusthunt doe --n-sets 50000 --seed 2023 --out data/results/doe.parquet
+    python -m robusthunt doe [--n-sets 50000] [--seed 2023] [--out data/results/doe.parquet]
         [--resume] [--workers N] [--scheduler ADDR | --dask local]
         [--threshold zeta_norm=-0.25,-0.15] [--order zeta_low,zeta_norm,std_lambda,std_par]
         [--method random|lhs|sobol] [--chunk-size 250] [--no-early-reject] [--no-progress]
@@ -16,6 +16,7 @@ import math
 import sys
 
 from .. import discrete, doe, paths
+from ..designspace import PAPER_N_SETS, PAPER_SEED
 from ..indices import load_index_settings
 from ..names import INDEX_ORDER
 from ..vehicle import load_vehicle
@@ -73,8 +74,10 @@ def add_commands(subparsers) -> None:
     """Add ``doe`` and ``stats`` to the ``python -m robusthunt`` subparsers."""
 
     p = subparsers.add_parser("doe", help="the design search of Section 2.3 (Fig. 2)")
-    p.add_argument("--n-sets", type=_positive, default=50_000, help="number of random designs (default 50000)")
-    p.add_argument("--seed", type=_nonneg, default=2023, help="seed of the design sample (default 2023)")
+    p.add_argument("--n-sets", type=_positive, default=PAPER_N_SETS,
+                   help=f"number of random designs (default {PAPER_N_SETS}, the paper's: data/paper_search.toml)")
+    p.add_argument("--seed", type=_nonneg, default=PAPER_SEED,
+                   help=f"seed of the design sample (default {PAPER_SEED}: data/paper_search.toml)")
     p.add_argument("--out", default=str(paths.DOE_RESULTS), help="results parquet (default data/results/doe.parquet)")
     p.add_argument("--resume", action="store_true", help="continue an interrupted run with the same options")
     p.add_argument("--workers", type=_positive, help="numba threads (with --dask local: worker processes)")
@@ -90,7 +93,8 @@ def add_commands(subparsers) -> None:
     p.add_argument("--no-early-reject", action="store_true",
                    help="compute the full std_par of every design reaching it (default: exact early rejection)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
-    p.add_argument("--index-settings", metavar="TOML", help="index sampling settings (default data/index_settings.toml)")
+    p.add_argument("--index-settings", metavar="TOML",
+                   help="index sampling settings (default data/index_settings.toml)")
     p.add_argument("--vehicle", metavar="TOML", help="vehicle file (default data/vehicle.toml)")
     p.set_defaults(func=cmd_doe)
 
@@ -151,7 +155,9 @@ def cmd_stats(args) -> int:
           + (f"; last session {run['elapsed_s_this_session']:.1f} s" if "elapsed_s_this_session" in run else ""))
     thr = cfg.get("thresholds", {})
     if thr:
-        fmt = lambda v: "-inf" if v is None else f"{v:g}"
+        def fmt(v):
+            return "-inf" if v is None else f"{v:g}"
+
         print("thresholds: " + "; ".join(f"{k} [{fmt(v[2])}, {fmt(v[3]) if v[3] is not None else 'inf'}]"
                                           for k, v in thr.items()))
     _print_summary(df, cfg, top=args.top)

@@ -25,7 +25,7 @@ values (quantiles, offsets) say where a value is a bound.
 from __future__ import annotations
 
 import dataclasses
-from typing import Sequence
+from collections.abc import Sequence
 
 import pandas as pd
 
@@ -57,8 +57,10 @@ from .population import (
 )
 
 __all__ = ["QUANTILES", "Forensics", "analyse", "conclusion", "condition_polylines", "count_offsets",
-           "count_thresholds", "exact", "funnel", "funnel_quantiles", "implied_sample_sizes", "implied_spread", "offset_counts",
-           "offset_for_count", "order_check", "reached", "set_conditions", "target_count", "threshold_for_count", "tightening",
+           "count_thresholds", "exact", "funnel", "funnel_quantiles", "implied_sample_sizes", "implied_spread",
+           "offset_counts",
+           "offset_for_count", "order_check", "reached", "set_conditions", "target_count", "threshold_for_count",
+           "tightening",
            "typical_membership", "typical_positions"]
 
 
@@ -169,7 +171,8 @@ def conclusion(f: Forensics) -> dict:
     thr_ours = {names[k]: bool(((g["own_sets_ours"] == g["n_own_sets"]) & g["threshold"].notna()).any())
                 for k, g in f.thresholds.groupby("condition", sort=False)}
     off = {names[r["condition"]]: bool(pd.notna(r["delta"]) and r["mae_after"] <= r["tolerance"]
-                                       and r["n_table1_after"] >= r["n_table1_before"]) for _, r in f.offsets.iterrows()}
+                                       and r["n_table1_after"] >= r["n_table1_before"])
+           for _, r in f.offsets.iterrows()}
     off_own = {names[r["condition"]]: bool(pd.notna(r["delta"]) and r["n_own_after"] >= r["n_own_before"])
                for _, r in f.offsets.iterrows()}
     off_exact = {names[r["condition"]]: bool(pd.notna(r["delta"]) and r["count"] == r["count_possible"])
@@ -181,7 +184,8 @@ def conclusion(f: Forensics) -> dict:
         return count_verdict(int(n), f.n_sets, int(r["paper_count"]))[1]
 
     def reaches(col):  # the paper's count lies between the tightened count and the untightened one
-        return {r["name"]: bool(pd.notna(r[col]) and ratio(r[col], r) <= band[1] and ratio(r["count_at_one"], r) >= band[0])
+        return {r["name"]: bool(pd.notna(r[col]) and ratio(r[col], r) <= band[1]
+                                and ratio(r["count_at_one"], r) >= band[0])
                 for _, r in f.tightening.iterrows()}
     tight, envelope = reaches("count_at_min"), reaches("count_envelope")
     common_n = bool(f.implied["implied_n"].notna().all() and f.spread["ratio"] <= band[1] / band[0])

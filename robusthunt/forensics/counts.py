@@ -7,7 +7,7 @@ early-rejection lower bounds of ``std_par``).
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 import pandas as pd
@@ -257,7 +257,8 @@ def count_thresholds(results: pd.DataFrame, ours: pd.DataFrame, published: pd.Da
                          "passing_share_inside": float(in_range(v, lo, hi).mean()) if len(v) else math.nan,
                          "n_own_sets": int(mine.sum()),
                          "own_sets_ours": int((_sets_in(ours, thresholds, c.index, lo, hi) & mine).sum()),
-                         "own_sets_published": int((in_range(published[c.index].to_numpy(float), lo, hi) & mine).sum())})
+                         "own_sets_published": int((in_range(published[c.index].to_numpy(float), lo, hi)
+                                                    & mine).sum())})
     return pd.DataFrame(rows)
 
 

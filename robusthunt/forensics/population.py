@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import itertools
 import math
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 import pandas as pd
@@ -75,7 +75,10 @@ def typical_positions(results: pd.DataFrame, ours: pd.DataFrame, published: pd.D
         for i in INDEX_NAMES:
             v = np.sort(passed[i].to_numpy(float))
             o, p = float(ours[i].iloc[j]), float(published[i].iloc[j])
-            pct = (lambda x: 100.0 * np.searchsorted(v, x, "right") / len(v) if len(v) else math.nan)
+
+            def pct(x, v=v):
+                return 100.0 * np.searchsorted(v, x, "right") / len(v) if len(v) else math.nan
+
             rows.append({"set": str(s), "index": i, "ours": o, "published": p, "pct_ours": pct(o),
                          "pct_published": pct(p)})
     return pd.DataFrame(rows)
@@ -131,7 +134,8 @@ def order_check(results: pd.DataFrame, thresholds: Thresholds | None = None, ord
             alive[alive] = ok[i][alive]
         sets.add(tuple(np.flatnonzero(alive)))
         rows.append({"order": " > ".join(perm), "passed_complete": int(alive_c.sum()), "passed_all": int(alive.sum()),
-                     "same_as_stored": bool(np.array_equal(alive, stored) and np.array_equal(alive_c, stored & complete))})
+                     "same_as_stored": bool(np.array_equal(alive, stored)
+                                            and np.array_equal(alive_c, stored & complete))})
     incomplete = ~complete
     known = np.logical_or.reduce([kfail[i] for i in INDEX_NAMES])
     df = pd.DataFrame(rows)
@@ -168,8 +172,9 @@ def tightening(results: pd.DataFrame, ours: pd.DataFrame, published: pd.DataFram
     set (our indices) still passes Table 1; ``count_at_min`` the condition's count there
     (the fewest reachable that way).  ``count_envelope``: the count when each other
     range is cut to the span of the six sets' values (upper bounds: their maximum), the
-    fewest any separate tightening of those ranges that keeps every set can reach.  Tightening only removes passing designs, so the
-    stored passing designs decide every count exactly.
+    fewest any separate tightening of those ranges that keeps every set can reach.
+    Tightening only removes passing designs, so the stored passing designs decide every
+    count exactly.
 
     Returns
     -------

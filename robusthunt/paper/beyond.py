@@ -2,14 +2,14 @@
 
 The paper's statements that Sobol' indices (:mod:`robusthunt.gsa`) and NSGA-II against the
 DOE (:mod:`robusthunt.moo`) can test are checked here as :class:`~.rules.RuleCheck` rows
-(shown with :func:`~.rules.checks_markdown`, written with :func:`~.tables.rules_report_tex`).
+(written with :func:`~.tables.rules_report_tex`).
 Verdicts: :data:`CONSISTENT`, :data:`NOT_CONSISTENT`, :data:`INCONCLUSIVE`, with the
 criteria of ``[beyond]`` in ``data/verdict_criteria.toml``.
 """
 from __future__ import annotations
 
 import math
-from typing import Mapping, Sequence
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 import pandas as pd
@@ -108,7 +108,10 @@ def sobol_tex(sobol: pd.DataFrame, conf_level: float) -> str:
     g = sobol.set_index(["output", "parameter"])
     head = [["", *[rf"\multicolumn{{2}}{{c}}{{{INDEX_TEX[o]}}}" for o in outs]],
             ["Parameter", *[r"$S_1$", r"$S_T$"] * len(outs)]]
-    cell = lambda o, p, k: rf"{fmt(g.loc[(o, p), k], 2)}\,$\pm$\,{fmt(g.loc[(o, p), k + '_conf'], 2)}"
+
+    def cell(o, p, k):
+        return rf"{fmt(g.loc[(o, p), k], 2)}\,$\pm$\,{fmt(g.loc[(o, p), k + '_conf'], 2)}"
+
     rows = [[PARAMETER_TEX[p], *[cell(o, p, k) for o in outs for k in ("S1", "ST")]]
             for p in dict.fromkeys(sobol["parameter"])]
     return latex_table(head, rows, "l" + "rr" * len(outs), size=r"\scriptsize", label="tab:beyond-sobol",

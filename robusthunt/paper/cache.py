@@ -12,8 +12,8 @@ import dataclasses
 import json
 import math
 import time
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Sequence
 
 import numpy as np
 import pandas as pd
@@ -21,6 +21,7 @@ import pandas as pd
 from .. import doe, paths, shipped
 from ..discrete import stage_counts
 from ..names import INDEX_NAMES
+from ..store import METADATA_KEY
 from ..thresholds import Thresholds
 
 #: configuration fields that may differ between a stored run and the one asked for
@@ -33,7 +34,7 @@ def _stored_config(path: Path) -> dict | None:
     import pyarrow.parquet as pq
     try:
         meta = pq.read_schema(path).metadata or {}
-        return json.loads(meta[b"robusthunt"])
+        return json.loads(meta[METADATA_KEY])
     except Exception:  # noqa: BLE001 - an unreadable file is simply not a candidate
         return None
 

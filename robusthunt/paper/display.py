@@ -240,34 +240,6 @@ def _ordered(counts: Mapping[str, int]) -> list[str]:
     return [v for v in VERDICT_ORDER if v in counts] + [v for v in counts if v not in VERDICT_ORDER]
 
 
-def summary_frame(groups: Mapping[str, Mapping[str, str]]) -> pd.DataFrame:
-    """How many items of each group got each verdict, and which did not agree.
-
-    Parameters
-    ----------
-    groups : mapping
-        Group label → {item name: verdict} (see :func:`verdicts_of`).
-
-    Returns
-    -------
-    DataFrame
-        One row per group: items, one column per verdict (integers), and the items whose
-        verdict is not "reproduced", "consistent" or "as in the paper".
-    """
-    rows = []
-    for label, items in groups.items():
-        counts: dict[str, int] = {}
-        for v in items.values():
-            counts[v] = counts.get(v, 0) + 1
-        others = [k for k, v in items.items() if v not in ("reproduced", "consistent", SAME)]
-        rows.append({"what": label, "items": len(items), **{v: counts[v] for v in _ordered(counts)},
-                     "differing": ", ".join(others) if others else "—"})
-    df = pd.DataFrame(rows)
-    verdict_cols = [c for c in df.columns if c not in ("what", "items", "differing")]
-    df[verdict_cols] = df[verdict_cols].fillna(0).astype(int)
-    return df[["what", "items", *_ordered({c: 0 for c in verdict_cols}), "differing"]]
-
-
 def summary_markdown(groups: Mapping[str, Mapping[str, str]], notes: Iterable[str] = ()):
     """A short Markdown summary of what agrees and what does not (IPython Markdown).
 
@@ -340,5 +312,6 @@ def macros_line(numbers: Mapping[str, str], generated: str | Path, section: str)
 
 
 __all__ = ["plain", "vehicle_frame", "thresholds_frame", "conditions_frame", "search_size_frame", "counts_frame",
-           "identified_frame", "rounded", "table3_frame", "table3_verdicts", "checks_frame", "verdicts_of", "summary_frame", "summary_markdown",
+           "identified_frame", "rounded", "table3_frame", "table3_verdicts", "checks_frame", "verdicts_of",
+           "summary_markdown",
            "difference_note", "vehicle_summary", "search_summary", "macros_line", "SAME", "CHANGED"]

@@ -11,12 +11,13 @@ from __future__ import annotations
 import json
 import math
 import re
+from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
-from typing import Iterable, Mapping, Sequence
 
 import numpy as np
 
 from ..names import INDEX_NAMES
+from ..store import write_text_atomic
 from ..thresholds import SingleIndexCondition, Thresholds
 
 _MACRO = re.compile(r"^[A-Za-z]+$")
@@ -89,7 +90,7 @@ def update_numbers(folder: str | Path, section: str, values: Mapping[str, str]) 
             raise TypeError(f"macro {k}: value must be formatted LaTeX text (str), got {type(v).__name__}")
         vals[k] = v
     frag = folder / f"numbers-{section}.json"
-    frag.write_text(json.dumps(vals, indent=1, sort_keys=True, ensure_ascii=False) + "\n", encoding="utf-8")
+    write_text_atomic(frag, json.dumps(vals, indent=1, sort_keys=True, ensure_ascii=False) + "\n")
     return write_numbers(folder)
 
 
@@ -115,11 +116,7 @@ def write_numbers(folder: str | Path) -> Path:
             seen[k] = section
             lines.append(f"\\newcommand{{\\{k}}}{{{vals[k]}}}")
     path = folder / "numbers.tex"
-    text = "\n".join(lines) + "\n"
-    tmp = path.with_suffix(".tex.tmp")
-    tmp.write_text(text, encoding="utf-8")
-    tmp.replace(path)
-    return path
+    return write_text_atomic(path, "\n".join(lines) + "\n")
 
 
 def parse_numbers(path: str | Path) -> dict[str, str]:

@@ -19,6 +19,8 @@ import dataclasses
 import sys
 from pathlib import Path
 
+from ..errors import run_command
+
 FIGURE_FORMATS = ("pdf", "png")
 NUMBERS = "generated/numbers.tex"
 
@@ -43,7 +45,8 @@ class NotebookOutputs:
 
 #: notebook -> its outputs, in the order of the paper's sections
 REGISTRY: dict[str, NotebookOutputs] = {o.notebook: o for o in (
-    NotebookOutputs("00_identification", ("ident_profiles",), ("ident_candidates", "ident_chosen", "ident_table3"), "00"),
+    NotebookOutputs("00_identification", ("ident_profiles",),
+                    ("ident_candidates", "ident_chosen", "ident_table3"), "00"),
     NotebookOutputs("01_vehicle_model", ("fig01_model", "fig_modes_nominal"),
                     ("appendix_vehicle", "assumptions_model", "modes_nominal"), "01"),
     NotebookOutputs("02_design_process", ("fig02_stages",), ("table1", "table2", "stages"), "02"),
@@ -53,7 +56,8 @@ REGISTRY: dict[str, NotebookOutputs] = {o.notebook: o for o in (
                      "fig10_third_kpx_csy_kncsx"),
                     ("polylines", "repro_counts", "repro_rules_search", "forensics_funnel", "forensics_counts"), "03",
                     ("forensics",)),
-    NotebookOutputs("04_stability_analysis", ("fig11_root_loci_speed", "fig12_root_loci_conicity", "fig13_zeta_contours"),
+    NotebookOutputs("04_stability_analysis",
+                    ("fig11_root_loci_speed", "fig12_root_loci_conicity", "fig13_zeta_contours"),
                     ("table3", "repro_table3", "repro_sensitivity", "critical_speeds", "repro_rules_sets", "scorecard"),
                     "04"),
     NotebookOutputs("05_beyond_the_paper",
@@ -122,15 +126,20 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m robusthunt.paper.outputs", description=__doc__.split("\n\n")[0])
     parser.add_argument("--notebook", choices=NOTEBOOKS, help="only this notebook's outputs")
     parser.add_argument("--check", metavar="ROOT", help="check that every output exists under ROOT and is not empty")
+    argv = list(sys.argv[1:] if argv is None else argv)
     args = parser.parse_args(argv)
-    if args.check is None:
-        print("\n".join(files(args.notebook)))
+
+    def body() -> int:
+        if args.check is None:
+            print("\n".join(files(args.notebook)))
+            return 0
+        bad = missing(args.check, args.notebook)
+        if bad:
+            print(f"outputs missing or empty under {args.check}: {', '.join(bad)}", file=sys.stderr)
+            return 1
         return 0
-    bad = missing(args.check, args.notebook)
-    if bad:
-        print(f"outputs missing or empty under {args.check}: {', '.join(bad)}", file=sys.stderr)
-        return 1
-    return 0
+
+    return run_command("python -m robusthunt.paper.outputs", body, argv)
 
 
 if __name__ == "__main__":

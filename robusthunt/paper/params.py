@@ -12,20 +12,19 @@ import dataclasses
 import difflib
 import math
 import re
+from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
-from typing import Any, Iterable, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 import pandas as pd
 
 from .. import paths
+from ..designspace import PAPER_N_SETS, QUICK_N_SETS  # noqa: F401 (QUICK_N_SETS: read by notebook 04)
+from ..designspace import PAPER_SEED as DEFAULT_SEED  # noqa: F401 (read by notebook 04)
 from ..errors import RobusthuntError
 from ..names import INDEX_NAMES, PARAMETER_NAMES, PARAMETER_UNITS
 from ..thresholds import SingleIndexCondition, Thresholds, load_conditions, load_thresholds
-
-PAPER_N_SETS = 50_000
-DEFAULT_SEED = 2023
-QUICK_N_SETS = 600
 
 #: the range in which a bound of each index means something: ζ = ``Re(s)/|s|`` lies in
 #: [-1, 1]; a standard deviation is >= 0 (and a std of values in [-1, 1] is <= 1)
@@ -70,7 +69,8 @@ _BEYOND = {"gsa_n": "optional_power_of_two", "gsa_seed": "nonnegative_int",
 #: hold exactly these names (tests/test_notebooks.py checks it).
 PARAMETERS: dict[str, dict[str, str]] = {
     "00_identification": {**_COMMON, "force": "bool"},
-    "01_vehicle_model": {**_COMMON, **_MODEL, "nominal_design": "optional_design", "nominal_speed_kmh": "positive_float",
+    "01_vehicle_model": {**_COMMON, **_MODEL, "nominal_design": "optional_design",
+                         "nominal_speed_kmh": "positive_float",
                          "nominal_conicity": "positive_float"},
     "02_design_process": {**_COMMON, **_MODEL, **_SEARCH},
     "03_matching_rules": {**_COMMON, **_MODEL, **_SEARCH, **{k: "optional_float" for k in CONDITION_PARAMETERS}},

@@ -12,8 +12,8 @@ stable.  Interval numbers 1-5 are the Min ... Max intervals of Table 2.
 from __future__ import annotations
 
 import contextlib
+from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Mapping, Sequence
 
 import matplotlib
 import matplotlib.pyplot as plt
@@ -114,7 +114,8 @@ def _parallel(ax, values: np.ndarray, *, ylim=(0, 1), highlight: Mapping[str, Se
             lc.set_array(np.asarray(colour_values if colour_values is not None else np.linspace(0, 1, n), float))
         ax.add_collection(lc)
     for k, (name, row) in enumerate((highlight or {}).items()):
-        ax.plot(x, row, color="black", lw=1.6, ls=["-", "--", ":", "-."][k % 4], marker="o", ms=2.5, label=name, zorder=5)
+        ax.plot(x, row, color="black", lw=1.6, ls=["-", "--", ":", "-."][k % 4], marker="o", ms=2.5, label=name,
+                zorder=5)
     ax.set_xlim(-0.2, 5.2)
     ax.set_ylim(*ylim)
     ax.set_xticks(x)
@@ -240,7 +241,8 @@ def bar3d_counts(counts, x_param: str, y_param: str, outer_param: str, title: st
 
 
 # ----------------------------------------------------------------------------- Fig. 6
-def index_boxplots(groups: Mapping[str, pd.DataFrame], thresholds: Mapping[str, tuple[float, float]] | None = None) -> Figure:
+def index_boxplots(groups: Mapping[str, pd.DataFrame],
+                   thresholds: Mapping[str, tuple[float, float]] | None = None) -> Figure:
     """Fig. 6: box plots of the four indices, one box per single-index condition.
 
     Args:
@@ -352,7 +354,8 @@ def root_loci(loci: Mapping[str, pd.DataFrame], by: str, *, marker: str = "+", f
     nrows = int(np.ceil(len(names) / ncols))
     what = "speed" if by == "speed_kmh" else "conicity"
     with style():
-        fig, axes = plt.subplots(nrows, ncols, figsize=(6.5, 2.3 * nrows + 0.3), sharex=True, sharey=True, squeeze=False)
+        fig, axes = plt.subplots(nrows, ncols, figsize=(6.5, 2.3 * nrows + 0.3), sharex=True, sharey=True,
+                                 squeeze=False)
         for ax, name in zip(axes.flat, names):
             df = loci[name]
             df = df[(df["freq_hz"] <= f_max_hz) & (df["freq_hz"] > 0)]
@@ -407,7 +410,8 @@ def zeta_contours(maps: Mapping[str, np.ndarray], speeds_kmh, conicities, *, nco
         levels = np.round(np.arange(lo, hi + 1e-9, 0.05), 3)
     nrows = int(np.ceil(len(names) / ncols))
     with style():
-        fig, axes = plt.subplots(nrows, ncols, figsize=(6.5, 2.2 * nrows + 0.2), sharex=True, sharey=True, squeeze=False)
+        fig, axes = plt.subplots(nrows, ncols, figsize=(6.5, 2.2 * nrows + 0.2), sharex=True, sharey=True,
+                                 squeeze=False)
         cs = None
         for ax, name in zip(axes.flat, names):
             z = np.asarray(maps[name], float)
@@ -478,11 +482,14 @@ def search_funnel(stages: pd.DataFrame, n_sets: int) -> Figure:
             ax.annotate(f"{v:,} ({100 * v / max(n_sets, 1):.1f} %)", (v, yi), xytext=(3, 0), textcoords="offset points",
                         va="center", fontsize=7)
         ax.set_yticks(y)
-        ax.set_yticklabels(["designs drawn"] + [f"pass {n}" + (" and all before" if i else "") for i, n in enumerate(names[1:])])
+        ax.set_yticklabels(["designs drawn"]
+                           + [f"pass {n}" + (" and all before" if i else "") for i, n in enumerate(names[1:])])
         ax.set_xlabel("number of designs")
         ax.set_xlim(0, n_sets * 1.25)
         ax.grid(axis="y", visible=False)
     return fig
 
 
-__all__ = ["PARAMS", "SYMBOLS", "UNITS", "INDEX_SYMBOLS", "LEVELS", "param_label", "style", "use_style", "save", "finish", "design_results", "bar3d_counts", "index_boxplots", "condition_designs", "root_loci", "zeta_contours", "mode_shares", "search_funnel", "HUNTING_COLOUR", "OTHER_COLOUR"]
+__all__ = ["PARAMS", "SYMBOLS", "UNITS", "INDEX_SYMBOLS", "LEVELS", "param_label", "style", "use_style", "save",
+           "finish", "design_results", "bar3d_counts", "index_boxplots", "condition_designs", "root_loci",
+           "zeta_contours", "mode_shares", "search_funnel", "HUNTING_COLOUR", "OTHER_COLOUR"]

@@ -10,7 +10,7 @@ Units: design parameters in the paper's units; indices dimensionless.
 """
 from __future__ import annotations
 
-from typing import Mapping, Sequence
+from collections.abc import Mapping, Sequence
 
 import matplotlib.pyplot as plt
 import numpy as np

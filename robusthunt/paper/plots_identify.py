@@ -5,7 +5,7 @@ module only draws them, in the package style of :mod:`robusthunt.paper.plots`.
 """
 from __future__ import annotations
 
-from typing import Mapping
+from collections.abc import Mapping
 
 import matplotlib.pyplot as plt
 import numpy as np

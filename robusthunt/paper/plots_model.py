@@ -14,7 +14,7 @@ outlines): their sizes come from the vehicle's spacings plus the drawing margins
 from __future__ import annotations
 
 import dataclasses
-from typing import Sequence
+from collections.abc import Sequence
 
 import matplotlib.pyplot as plt
 import numpy as np

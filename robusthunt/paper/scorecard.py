@@ -23,8 +23,8 @@ combines those of the rules and counts that cite it.
 from __future__ import annotations
 
 import re
+from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Mapping, Sequence
 
 import pandas as pd
 
@@ -192,16 +192,19 @@ def build(table3_frame: pd.DataFrame, ours: pd.DataFrame, sets_checks: Sequence 
         art = tabs.get(n, "")
         if n == 3:
             rows.append(_row("Table 3", "table", "Section 4, Table 3", "the four indices of the typical sets s1--s6",
-                             f"{art}, tables/repro_table3.tex", f"{n_rep} of {len(table3_frame)} values within tolerance",
+                             f"{art}, tables/repro_table3.tex",
+                             f"{n_rep} of {len(table3_frame)} values within tolerance",
                              combine(table3_frame["verdict"]), t3_keys, facts))
         else:
             rows.append(_row(f"Table {n}", "table", f"Table {n}", "", art, "", INPUT if art else NOT_DRAWN, (), facts))
     # --- the typical sets' own conditions (Sections 3.3-3.5)
     conds = {c.number: c for c in load_conditions()}
     cfacts = facts[facts["kind"] == "condition"]
-    met = [verdicts.REPRODUCED if conds[int(f["condition"])].passes([ours.loc[f["set"], conds[int(f["condition"])].index]])[0]
+    met = [verdicts.REPRODUCED
+           if conds[int(f["condition"])].passes([ours.loc[f["set"], conds[int(f["condition"])].index]])[0]
            else verdicts.NOT for _, f in cfacts.iterrows()]
-    rows.append(_row("Sets' conditions", "statement", "Sections 3.3--3.5", "each typical set meets the condition it was "
+    rows.append(_row("Sets' conditions", "statement", "Sections 3.3--3.5",
+                     "each typical set meets the condition it was "
                      "picked for", "tables/table3.tex", f"{met.count(verdicts.REPRODUCED)} of {len(met)} sets",
                      combine(met), list(cfacts["key"]), facts))
     # --- the counts

@@ -8,7 +8,7 @@ returns the LaTeX text; :func:`robusthunt.paper.latex.write_tex` writes it.
 from __future__ import annotations
 
 import math
-from typing import Mapping, Sequence
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 import pandas as pd
@@ -67,7 +67,8 @@ def appendix_table_tex(paper_rows: Sequence[Mapping], assumed_rows: Sequence[Map
     """Appendix Table 1 (the printed vehicle values), every assumed value, every identified value."""
     rows = []
     for r in paper_rows:
-        rows.append([tex_escape(r["name"]), f"{r['value']:g}", tex_escape(r["unit"]), tex_escape(r.get("definition", "")),
+        rows.append([tex_escape(r["name"]), f"{r['value']:g}", tex_escape(r["unit"]),
+                     tex_escape(r.get("definition", "")),
                      "paper"])
     n_paper = len(rows)
     for r in assumed_rows:
@@ -77,7 +78,8 @@ def appendix_table_tex(paper_rows: Sequence[Mapping], assumed_rows: Sequence[Map
     n_assumed = len(rows)
     for r in identified_rows:
         rows.append([tex_escape(r["name"]), f"{r['value']:g}", tex_escape(r["unit"]),
-                     f"handbook value {r.get('prior', '')!s}" + (" (at the bound of its range)" if r.get("at_bound") else "")
+                     f"handbook value "
+                     f"{r.get('prior', '')!s}" + (" (at the bound of its range)" if r.get("at_bound") else "")
                      + r"; \emph{Source:} " + tex_escape(r.get("source", "")), r"\textbf{identified}"])
     return latex_table(["Field", "Value", "Unit", "Definition / reason", "Origin"], rows,
                        r"l r l p{0.56\linewidth} l", caption="Vehicle model parameters: Appendix Table 1 of the "
@@ -121,7 +123,8 @@ def counts_report_tex(rows: Sequence[Mapping]) -> str:
     scaled, ratio, verdict)."""
     body = []
     for r in rows:
-        body.append([tex_escape(r["name"]), fmt(int(r["published"])), f"{fmt(int(r['ours']))} of {fmt(int(r['n_sets']))}",
+        body.append([tex_escape(r["name"]), fmt(int(r["published"])),
+                     f"{fmt(int(r['ours']))} of {fmt(int(r['n_sets']))}",
                      fmt(r["scaled"], 1), fmt(r["ratio"], 2), verdict_tex(r["verdict"])])
     return latex_table(["Condition", r"Published (of 50\,000)", "Ours", r"Ours per 50\,000", "Ratio", "Verdict"], body,
                        "lrrrrl", caption="Passing designs of the three single-index conditions (Sections 3.3--3.5).",
@@ -172,10 +175,14 @@ def model_assumptions_tex() -> str:
     rows = [[tex_escape(f"vehicle note: {k}"), tex_escape(v)] for k, v in notes.items()]
     rows += [
         ["hunting-mode rule", rf"Among oscillatory modes with {fmt(rule.f_min_hz, 1)}\,Hz $\leq f \leq$ "
-         rf"{fmt(rule.f_max_hz, 1)}\,Hz whose wheelset kinetic-energy share is $\geq$ {fmt(rule.min_wheelset_share, 2)}, "
-         r"the hunting mode is the least damped one (largest $\zeta$); none: $\zeta$ undefined (data/hunting\_rule.toml)."],
-        [r"$\mathrm{std}(\zeta_{par})$", rf"{st.n_par} perturbed designs, each of the six parameters times an independent factor "
-         rf"U({fmt(1 - st.relative_range, 2)}, {fmt(1 + st.relative_range, 2)}); the same factors (seed {st.seed}) for every "
+         rf"{fmt(rule.f_max_hz, 1)}\,Hz whose wheelset kinetic-energy share is $\geq$ "
+         rf"{fmt(rule.min_wheelset_share, 2)}, "
+         r"the hunting mode is the least damped one (largest $\zeta$); none: $\zeta$ undefined "
+         r"(data/hunting\_rule.toml)."],
+        [r"$\mathrm{std}(\zeta_{par})$",
+         rf"{st.n_par} perturbed designs, each of the six parameters times an independent factor "
+         rf"U({fmt(1 - st.relative_range, 2)}, {fmt(1 + st.relative_range, 2)}); "
+         rf"the same factors (seed {st.seed}) for every "
          rf"design; ddof = {st.ddof_par}."],
         [r"$\mathrm{std}(\zeta_\lambda)$", rf"{st.n_conicities} evenly spaced conicities {fmt(st.conicity_min, 2)}--"
          rf"{fmt(st.conicity_max, 2)} at the speed of Table 1; ddof = {st.ddof_lambda}."],

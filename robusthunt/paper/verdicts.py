@@ -8,8 +8,9 @@ from __future__ import annotations
 import functools
 import math
 import tomllib
+from collections.abc import Iterable
 from pathlib import Path
-from typing import Any, Iterable
+from typing import Any
 
 from .. import paths
 from ..tables import DataFileError
@@ -32,7 +33,8 @@ def criteria(path: str | Path | None = None) -> dict[str, Any]:
         raise DataFileError(path, None, "file not found") from None
     except tomllib.TOMLDecodeError as exc:
         raise DataFileError(path, None, f"cannot be parsed as TOML: {exc}") from None
-    tables = [(k, v) for k, v in data.items() if k != "rules"] + [(f"rules.{k}", v) for k, v in data.get("rules", {}).items()]
+    tables = ([(k, v) for k, v in data.items() if k != "rules"]
+              + [(f"rules.{k}", v) for k, v in data.get("rules", {}).items()])
     for name, table in tables:
         if not isinstance(table, dict) or not str(table.get("reason", "")).strip():
             raise DataFileError(path, name, "every criterion needs a 'reason'")

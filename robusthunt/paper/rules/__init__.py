@@ -7,9 +7,10 @@ checks the rules of Section 3 on our passing designs (:mod:`.search`);
 (:mod:`.sets`).  Each check returns a :class:`RuleCheck`: key, where, the paper's
 statement, our evidence and the verdict.
 """
-from .registry import REGISTRY, Finding, Rule, RuleCheck, checks_markdown, rule, run_group
+from .registry import REGISTRY, Finding, Rule, RuleCheck, rule, run_group
 from .search import SearchEvidence, rule_checks_search
 from .sets import SetsEvidence, hunting_curve, rule_checks_sets
 
-__all__ = ["REGISTRY", "checks_markdown", "Finding", "Rule", "RuleCheck", "rule", "run_group", "SearchEvidence", "SetsEvidence",
+__all__ = ["REGISTRY", "Finding", "Rule", "RuleCheck", "rule", "run_group", "SearchEvidence",
+           "SetsEvidence",
            "rule_checks_search", "rule_checks_sets", "hunting_curve"]

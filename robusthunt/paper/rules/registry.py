@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Callable, Sequence
+from collections.abc import Callable, Sequence
 
 import numpy as np
 
@@ -130,18 +130,3 @@ def set_symbol(name: str) -> str:
 __all__ = ["Finding", "RuleCheck", "Rule", "REGISTRY", "rule", "run_group", "spearman", "rho_text",
            "significantly_negative", "negative_verdict", "counts_text", "set_symbol", "SYMBOL", "grade",
            "REPRODUCED", "PARTLY", "NOT"]
-
-
-def _markdown_text(tex: str) -> str:
-    """LaTeX text of a rule check made readable in Markdown (math stays in $...$)."""
-    for a, b in ((r"\,\%", " %"), (r"\%", "%"), (r"\,", " "), ("--", "–"), ("|", r"\|")):
-        tex = tex.replace(a, b)
-    return tex
-
-
-def checks_markdown(checks: Sequence[RuleCheck]) -> str:
-    """Rule checks as a Markdown table: key, where, the paper's statement, our evidence, verdict."""
-    lines = ["| rule | where | the paper states | our evidence | verdict |", "|---|---|---|---|---|"]
-    lines += [f"| {c.key} | {c.where} | {_markdown_text(c.statement)} | {_markdown_text(c.evidence)} | **{c.verdict}** |"
-              for c in checks]
-    return "\n".join(lines)

@@ -10,7 +10,7 @@ from __future__ import annotations
 import dataclasses
 import functools
 import math
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 import pandas as pd
@@ -38,7 +38,6 @@ GROUP = "search"
 COLUMN = {name: j for j, name in enumerate(PARAMETER_NAMES)}
 #: interval numbers (1-5) of the named intervals of Table 2
 MIN, SMALL, MEDIUM, LARGE, MAX = (LEVELS.index(level) + 1 for level in LEVELS)
-CONDITION_LABELS = {1: "First", 2: "Second", 3: "Third"}
 
 
 @dataclasses.dataclass
@@ -206,7 +205,8 @@ def low_vs_lambda(ev: SearchEvidence) -> Finding:
 
 
 # ------------------------------------------------------------------------ Section 3.2, Fig. 6
-@rule("firstMostStable", GROUP, "3.2, Fig. 6", r"The First Condition has the smallest $\zeta_{low}$ and $\zeta_{norm}$.",
+@rule("firstMostStable", GROUP, "3.2, Fig. 6",
+      r"The First Condition has the smallest $\zeta_{low}$ and $\zeta_{norm}$.",
       "the First Condition's medians of zeta_low and zeta_norm below the other two")
 def first_most_stable(ev: SearchEvidence) -> Finding | None:
     if not ev.every_condition_has_designs:

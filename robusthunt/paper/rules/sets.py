@@ -12,7 +12,7 @@ from __future__ import annotations
 import dataclasses
 import functools
 import math
-from typing import Callable, Mapping
+from collections.abc import Callable, Mapping
 
 import numpy as np
 import pandas as pd
@@ -143,10 +143,12 @@ def sets_pass(ev: SetsEvidence) -> Finding:
       r"stability but the worse conicity robustness.", "both comparisons hold with our indices")
 def s_two_vs_three(ev: SetsEvidence) -> Finding:
     ours, _ = ev.by_set
-    flags = ev.both(lambda T: (T["s2"]["zeta_low"] < T["s3"]["zeta_low"], T["s2"]["std_lambda"] > T["s3"]["std_lambda"]))
+    flags = ev.both(lambda T: (T["s2"]["zeta_low"] < T["s3"]["zeta_low"],
+                               T["s2"]["std_lambda"] > T["s3"]["std_lambda"]))
     return Finding(rf"$\zeta_{{low}}$ {fmt(ours['s2']['zeta_low'], 3)} vs {fmt(ours['s3']['zeta_low'], 3)}; "
                    rf"$\mathrm{{std}}(\zeta_\lambda)$ {fmt(ours['s2']['std_lambda'], 3)} vs "
-                   rf"{fmt(ours['s3']['std_lambda'], 3)} (both hold: {both_hold_text((all(flags[0]), all(flags[1])))}).",
+                   rf"{fmt(ours['s3']['std_lambda'], 3)} (both hold: "
+                   rf"{both_hold_text((all(flags[0]), all(flags[1])))}).",
                    grade(sum(flags[0]), 2))
 
 
@@ -207,8 +209,10 @@ def sets_four_to_six(ev: SetsEvidence) -> Finding:
     flags = ev.both(lambda T: (max(T[s]["std_lambda"] for s in robust) < min(T[s]["std_lambda"] for s in others),))
     verdict = (REPRODUCED if flags[0][0] else
                PARTLY if mean(ours, robust, "std_lambda") < mean(ours, others, "std_lambda") else NOT)
-    return Finding(r"$\mathrm{std}(\zeta_\lambda)$ $s_1$--$s_6$: " + ", ".join(fmt(ours[s]["std_lambda"], 3) for s in ev.sets)
-                   + rf" (max of $s_4$--$s_6$ below min of $s_1$--$s_3$: {both_hold_text((flags[0][0], flags[1][0]))}).",
+    return Finding(r"$\mathrm{std}(\zeta_\lambda)$ $s_1$--$s_6$: "
+                   + ", ".join(fmt(ours[s]["std_lambda"], 3) for s in ev.sets)
+                   + rf" (max of $s_4$--$s_6$ below min of $s_1$--$s_3$: "
+                     rf"{both_hold_text((flags[0][0], flags[1][0]))}).",
                    verdict)
 
 
@@ -229,10 +233,12 @@ def speed_loci(ev: SetsEvidence) -> Finding:
            + sum(math.isfinite(v[0]) and v[0] > 0 for v in type2.values()))
 
     def slope_text(slope_of):
-        return "; ".join(rf"{set_symbol(s)} {fmt(100 * v[0], 3, signed=True)} ({v[1]} speeds)" for s, v in slope_of.items())
+        return "; ".join(rf"{set_symbol(s)} {fmt(100 * v[0], 3, signed=True)} ({v[1]} speeds)"
+                         for s, v in slope_of.items())
 
     lo2, hi2 = c["type2_band_hz"]
-    return Finding(rf"slope of the hunting $\zeta$ per 100\,km/h where its frequency is below {c['type1_band_hz'][1]:g}\,Hz: "
+    return Finding(rf"slope of the hunting $\zeta$ per 100\,km/h where its frequency is below "
+                   rf"{c['type1_band_hz'][1]:g}\,Hz: "
                    + slope_text(type1) + rf"; where it is within {lo2:g}--{hi2:g}\,Hz: " + slope_text(type2)
                    + r" (expected: negative, positive).", grade(met, len(type1) + len(type2)))
 
@@ -297,7 +303,8 @@ def turning_at_normal(ev: SetsEvidence) -> Finding:
 def high_conicity_text(ev: SetsEvidence, sets) -> str:
     lo, hi = ev.normal_conicity, ev.high_conicity
     return (rf"hunting $\zeta$ at {fmt(ev.normal_speed_kmh, 0)}\,km/h, $\lambda_e$ {fmt(lo, 2)} $\to$ {fmt(hi, 2)}: "
-            + ", ".join(rf"{set_symbol(s)} {fmt(ev.zeta_at(s, lo), 3)} $\to$ {fmt(ev.zeta_at(s, hi), 3)}" for s in sets))
+            + ", ".join(rf"{set_symbol(s)} {fmt(ev.zeta_at(s, lo), 3)} $\to$ "
+                        rf"{fmt(ev.zeta_at(s, hi), 3)}" for s in sets))
 
 
 @rule("typeOneHighConicity", GROUP, "4, Fig. 13",
@@ -331,7 +338,8 @@ def _map_columns(ev: SetsEvidence) -> tuple[np.ndarray, np.ndarray, int, int]:
 
 
 @rule("tooSmallConicity", GROUP, "4, Fig. 13", r"Whatever the set, stability worsens when the conicity "
-      r"is too small.", "zeta at the smallest mapped conicity above zeta at the low conicity of Table 1, per (set, speed)")
+      r"is too small.",
+      "zeta at the smallest mapped conicity above zeta at the low conicity of Table 1, per (set, speed)")
 def too_small_conicity(ev: SetsEvidence) -> Finding:
     speeds, lams, i_low, _ = _map_columns(ev)
     worse = sum(int(np.sum(np.asarray(z, float)[:, 0] > np.asarray(z, float)[:, i_low])) for z in ev.maps.values())
@@ -343,7 +351,8 @@ def too_small_conicity(ev: SetsEvidence) -> Finding:
 
 
 @rule("speedEffectLowConicity", GROUP, "4, Fig. 13", r"Speed affects the stability less at low conicity "
-      r"than at high conicity.", "range of zeta over the mapped speeds smaller at the low than at the high conicity, per set")
+      r"than at high conicity.",
+      "range of zeta over the mapped speeds smaller at the low than at the high conicity, per set")
 def speed_effect_low_conicity(ev: SetsEvidence) -> Finding:
     speeds, lams, i_low, i_high = _map_columns(ev)
     narrower = sum(int(np.ptp(np.asarray(z, float)[:, i_low]) < np.ptp(np.asarray(z, float)[:, i_high]))
