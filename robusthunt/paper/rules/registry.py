@@ -130,3 +130,10 @@ def set_symbol(name: str) -> str:
 __all__ = ["Finding", "RuleCheck", "Rule", "REGISTRY", "rule", "run_group", "spearman", "rho_text",
            "significantly_negative", "negative_verdict", "counts_text", "set_symbol", "SYMBOL", "grade",
            "REPRODUCED", "PARTLY", "NOT"]
+
+
+def _markdown_text(tex: str) -> str:
+    """LaTeX text of a rule check made readable in Markdown (math stays in $...$)."""
+    for a, b in ((r"\,\%", " %"), (r"\%", "%"), (r"\,", " "), ("--", "–"), ("|", r"\|")):
+        tex = tex.replace(a, b)
+    return tex
