@@ -14,7 +14,7 @@ indistinguishability threshold).  The bound ``cv_ratio_max`` is in the
 from __future__ import annotations
 
 import math
-from typing import Mapping, Sequence
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 

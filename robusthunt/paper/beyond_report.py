@@ -9,7 +9,8 @@ Runs are kept as ``{label: history}`` with ``label = "<method> seed <s>"`` and, 
 """
 from __future__ import annotations
 
-from typing import Any, Mapping, Sequence
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 import numpy as np
 import pandas as pd

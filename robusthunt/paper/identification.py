@@ -15,7 +15,7 @@ write (:func:`robusthunt.paper.latex.write_tex`).
 """
 from __future__ import annotations
 
-from typing import Mapping, Sequence
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 import pandas as pd

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Callable, Sequence
+from collections.abc import Callable, Sequence
 
 import numpy as np
 
@@ -137,11 +137,3 @@ def _markdown_text(tex: str) -> str:
     for a, b in ((r"\,\%", " %"), (r"\%", "%"), (r"\,", " "), ("--", "–"), ("|", r"\|")):
         tex = tex.replace(a, b)
     return tex
-
-
-def checks_markdown(checks: Sequence[RuleCheck]) -> str:
-    """Rule checks as a Markdown table: key, where, the paper's statement, our evidence, verdict."""
-    lines = ["| rule | where | the paper states | our evidence | verdict |", "|---|---|---|---|---|"]
-    lines += [f"| {c.key} | {c.where} | {_markdown_text(c.statement)} | {_markdown_text(c.evidence)} | **{c.verdict}** |"
-              for c in checks]
-    return "\n".join(lines)
