@@ -67,7 +67,7 @@ def misses(pred, sets: Sequence[str], thresholds, conditions: Sequence, set_cond
     -------
     list of dict
         One row per miss: ``set``, ``check`` ("Table 1" or the condition's name), ``index``,
-        ``value``, ``bound`` (the bound crossed), ``beyond`` (|value − bound|), ``mae``,
+        ``value``, ``bound`` (the bound crossed), ``beyond`` (the distance of the value beyond the bound, ≥ 0), ``mae``,
         ``within_mae`` (beyond ≤ MAE) and, for std(ζ_par), ``sampling_se`` = value / √(2 (n_par − 1)),
         the large-sample standard error of a standard deviation estimated from ``n_par`` draws.
     """
