@@ -16,19 +16,8 @@ import pytest
 
 from robusthunt import doe, errors, shipped, store
 from robusthunt.cli import main as cli_main
+from test_doe import SMALL_TOML  # the small index settings of the search tests, one copy
 
-SMALL_TOML = """
-[std_par]
-n_samples = 24
-relative_range = 0.20
-seed = 20230101
-ddof = 1
-[std_lambda]
-conicity_min = 0.05
-conicity_max = 0.30
-n_conicities = 6
-ddof = 1
-"""
 FAILURES = {errno.ENOSPC: "No space left on device", errno.EROFS: "Read-only file system",
             errno.EACCES: "Permission denied"}
 
