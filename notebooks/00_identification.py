@@ -16,12 +16,22 @@
 #
 # The paper prints the vehicle (Appendix Table 1) but not everything a 25-DOF model needs:
 # heights, the yaw-damper lever arm, damper counts, the direction of the rotating arm, how
-# the hunting mode is picked, how the two robustness indices are sampled.  Until now these
-# came from handbooks (the *handbook model*, `data/handbook/`).  Here they are
-# **identified** from the paper's own evidence, in the open:
+# the hunting mode is picked, how the two robustness indices are sampled.  Three models are
+# selectable by name (`--model`, the notebooks' `model_name`):
+#
+# * **physical** (the default, `data/physical/`): the hunting-mode rule is fixed by the
+#   physics *before any fit* — the wheelsets take part (kinetic-energy share ≥ 0.02) **and**
+#   the bogie frames carry at most 0.8 of the mode's energy, so a frame roll mode is never
+#   called hunting; the sampling conventions are read from the text (26 conicities, ddof 1);
+#   the vehicle values the paper leaves out are identified under these constraints;
+# * **identified** (`data/vehicle.toml`, …): the first identification, whose rule looks at
+#   the wheelset share alone (fitted to 0.02) and whose std(ζ_λ) grid was fitted;
+# * **handbook** (`data/handbook/`): nothing fitted.
+#
+# Every identification follows one protocol:
 #
 # 1. the candidates and their physical ranges were written down first
-#    (`data/model_candidates.toml`);
+#    (`data/physical/model_candidates.toml`, `data/model_candidates.toml`);
 # 2. every published fact is catalogued with its role (`data/evidence.toml`): the 24 Table 3
 #    values and the statement that s1–s6 pass Table 1 and their own condition are **fit**
 #    evidence; the three counts, the matching rules of Sections 3.1–3.5 and the statements
@@ -29,10 +39,12 @@
 # 3. every combination of the discrete candidates is searched on the grid of the continuous
 #    ones, the best is refined with bounded `scipy.optimize` (`robusthunt.identify`);
 # 4. leave-one-set-out cross-validation repeats the whole choice on five sets and predicts
-#    the sixth.
+#    the sixth; a value is adopted only if, for every index, the left-out error is within
+#    1.5× the in-sample error **and** no worse than the unfitted model's.
 #
-# The result is cached in `data/identification.json` (recomputed when the candidates, the
-# fit evidence or the handbook model change: `robusthunt identify --force`).
+# The results are cached (`data/physical/identification.json`, `data/identification.json`;
+# recomputed when the candidates, the fit evidence or the unfitted model change:
+# `robusthunt --model physical identify --force`).
 
 # %%
 import pandas as pd
@@ -49,18 +61,22 @@ _before = set(globals())
 
 # %% tags=["parameters"]
 # Parameters (papermill).
-quick = False                  # no effect: the identification is cached (data/identification.json)
+quick = False                  # no effect: the identifications are cached
 output_dir = "paper"           # figures/, tables/, generated/ below this folder
-force = False                  # True: run the identification again even if the cache is current
+force = False                  # True: run the first identification again even if its cache is current
 
 # %%
 params = parameters.check_parameters(globals(), "00_identification", before=_before)
 out = parameters.OutputFolders(params["output_dir"])
+phys = identify.load_result(paths.PHYSICAL / "identification.json")
 result = identify.cached_identification(force=params["force"], progress=False)
 cands = identify.load_candidates()
 evidence = identify.load_evidence()
-print(f"identification key {result['key']}: {result['n_combinations']} discrete combinations x "
-      f"{result['n_grid_points']} grid points, {result['seconds']:.0f} s")
+acc = identify.acceptance()
+paper_counts = pd.read_csv(paths.PAPER_COUNTS, comment="#")["count"].tolist()
+for name, r in (("physical", phys), ("identified", result)):
+    print(f"{name}: identification key {r['key']}: {r['n_combinations']} discrete combinations x "
+          f"{r['n_grid_points']} grid points, {r['seconds']:.0f} s")
 
 # %% [markdown]
 # ## The evidence and its roles
@@ -69,101 +85,67 @@ print(f"identification key {result['key']}: {result['n_combinations']} discrete 
 evidence.groupby(["role", "kind"]).size().rename("facts").to_frame()
 
 # %% [markdown]
-# ## The candidates, with their fit score and their hold-out screening side by side
-# For each discrete alternative: the least fit loss with it fixed (everything else free),
-# and what a small random search (1,000 designs, std(ζ_par) from 100 perturbations;
-# counts scaled to 50,000 designs) says of the best model with it — hold-out evidence,
-# shown and never used to choose.  The paper's counts are 39, 49 and 137.
-
-# %%
-paper_counts = pd.read_csv(paths.PAPER_COUNTS, comment="#")["count"].tolist()
-cand_table, tex = tables.candidates(result, paper_counts)
-latex.write_tex(out.tables, "ident_candidates", tex)
-cand_table.round(1)
-
-# %% [markdown]
-# ## The identified model
-
-# %%
-chosen, tex = tables.chosen(result)
-latex.write_tex(out.tables, "ident_chosen", tex)
-chosen
-
-# %%
-fig = plots_identify.identification_profiles(result)
-plots.finish(fig, out.figures, "ident_profiles")
-
-# %% [markdown]
-# ## Table 3 before and after, in sample and cross-validated
-# In sample: the identified model; leave-one-set-out: each set predicted by the model
-# identified on the other five.  If the cross-validated error is more than 1.5 times the
-# in-sample error for an index, the fit is not predictive for it.
-
-# %%
-acc = identify.acceptance()
-mae, tex = tables.table3(result, acc["table3_mae_max"])
-latex.write_tex(out.tables, "ident_table3", tex)
-mae
-
-# %%
-tables.set_verdicts(result)
-
-# %% [markdown]
-# ## Hold-out evidence before and after (screening)
-# The small search for the handbook and the identified model; the paper-size search of
-# the identified model (notebooks 02, 03 and the reproduction report) is the real judge.
-
-# %%
-hold = tables.holdout(result, paper_counts)
-hold
-
-# %% [markdown]
-# ## The heights, held at their handbook values
-# One at a time over their range, at the identified model (screening loss).  They are not
-# fitted: 36 fit facts cannot carry more free values.
-
-# %%
-tables.held(result).round(1)
-
-# %%
-tables.folds(result)
-
-# %% [markdown]
-# ## The physical model: a hunting rule fixed before the fit
-# The rules above pick the hunting mode by the wheelsets' kinetic-energy share alone.  The
-# *physical* model (`data/physical/`) fixes its rule before any fit: the wheelsets take part
-# (share at least 0.02) **and** the frames carry at most 0.8 of the mode's kinetic energy,
-# so a frame roll mode is never called hunting; its sampling conventions are read from the
-# text (26 conicities, ddof 1); its vehicle values are identified again under these
-# constraints (`data/physical/model_candidates.toml`).  Each rule is judged on 2,000 random
-# designs of the Table 2 box at every condition the indices use (`data/population.toml`):
-# frame modes reported as hunting, and the share of picks that change when a threshold of
-# the rule moves by 10 %.
+# ## The hunting-mode rule, checked on a population before any fit
+# Each model's rule over 2,000 random designs of the Table 2 box at every condition the
+# indices use (`data/population.toml`, `data/population_designs.csv`): frame modes
+# (frame kinetic-energy share ≥ 0.9) reported as hunting, and the largest share of picks and
+# of designs whose pick changes when a threshold of the rule moves by 10 % toward or away
+# from the modes it separates (limit: 2 % of the designs).
 
 # %%
 pop = {m: population.model_report(m) for m in ("handbook", "identified", "physical")}
 tables.population(pop)
 
+# %% [markdown]
+# ## The adopted model (physical): the candidates and their fit loss
+# For each discrete alternative: the least fit loss with it fixed, everything else free.
+
 # %%
-phys = identify.load_result(paths.PHYSICAL / "identification.json")
+cand_table, tex = tables.candidates(phys, paper_counts)
+latex.write_tex(out.tables, "ident_candidates", tex)
+cand_table.round(1)
+
+# %%
+chosen, tex = tables.chosen(phys)
+latex.write_tex(out.tables, "ident_chosen", tex)
+chosen
+
+# %%
+fig = plots_identify.identification_profiles(phys)
+plots.finish(fig, out.figures, "ident_profiles")
+
+# %% [markdown]
+# ## Table 3: unfitted, identified and cross-validated
+# In sample: the identified model; leave-one-set-out: each set predicted by the model
+# identified on the other five; unfitted: the handbook values with the same rule and
+# conventions.  The verdict of each index is *predictive* when the left-out error is within
+# 1.5× the in-sample error and no worse than the unfitted model's.
+
+# %%
+mae, tex = tables.table3(phys, acc["table3_mae_max"], prior_label="unfitted model")
+latex.write_tex(out.tables, "ident_table3", tex)
+mae
+
+# %%
 tables.predictive(phys)
 
 # %%
-tables.three_models(result, phys, acc["table3_mae_max"]).round(4)
+tables.set_verdicts(phys)
 
 # %% [markdown]
-# ### Where the physical model's typical sets miss, against its own error
+# ### Where the typical sets miss, against the model's own error
 # Every miss of Table 1 or of a set's own condition, how far beyond the bound it lies, the
 # model's Table 3 MAE for that index and, for std(ζ_par), the sampling standard error of a
 # standard deviation estimated from its perturbations.  A miss smaller than both is within
 # what the model and the sampling can resolve; the paper prints these values to two decimals.
 
 # %%
-tables.misses(phys, evidence, load_thresholds(), load_conditions(),
-              load_index_settings(paths.PHYSICAL / "index_settings.toml").n_par).round(4)
+phys_misses = tables.misses(phys, evidence, load_thresholds(), load_conditions(),
+                            load_index_settings(paths.PHYSICAL / "index_settings.toml").n_par)
+phys_misses.round(4)
 
 # %% [markdown]
-# ### The physical model's held heights, justified by their profiles
+# ### The held heights, justified by their profiles
 # Each height one at a time over its physical range, the other values as identified: the
 # loss gained by fitting it (kept − least) against the indistinguishability threshold
 # (profile_delta · s²).  *Justified* means the evidence cannot tell the handbook value from the
@@ -173,7 +155,31 @@ tables.misses(phys, evidence, load_thresholds(), load_conditions(),
 tables.held_verdicts(phys)
 
 # %%
-numbers = tables.macros(result, phys, pop, cands.settings, evidence, acc, hold)
+tables.folds(phys)
+
+# %% [markdown]
+# ## The first identification (model `identified`), kept beside it
+# Its rule picks by the wheelset share alone and reports frame roll modes as hunting (the
+# population table above); its fit does not predict std(ζ_λ) and std(ζ_par).  It stays
+# selectable and is reported here and in the manuscript's appendix, never adopted.  Its
+# candidates carry a small hold-out screening (1,000 designs, counts scaled to 50,000),
+# shown and never used to choose; the paper's counts are 39, 49 and 137.
+
+# %%
+tables.candidates(result, paper_counts)[0].round(1)
+
+# %%
+tables.predictive(result)
+
+# %%
+hold = tables.holdout(result, paper_counts)
+hold
+
+# %%
+tables.three_models(result, phys, acc["table3_mae_max"]).round(4)
+
+# %%
+numbers = tables.macros(result, phys, pop, cands.settings, evidence, acc, hold, phys_misses)
 latex.update_numbers(out.generated, "00", numbers)
 out.check(outputs.files("00_identification"))
 display.macros_line(numbers, out.generated, "00")

@@ -42,7 +42,7 @@ _before = set(globals())
 # Parameters (papermill).  Defaults reproduce the paper's set-up.
 quick = False                 # no effect here (nothing expensive); kept for a uniform interface
 output_dir = "paper"          # figures/, tables/, generated/ are written below this folder
-model_name = "identified"      # "identified" (data/vehicle.toml, the default) or "handbook" (data/handbook/)
+model_name = "physical"        # "physical" (data/physical/, the default), "identified" (data/vehicle.toml) or "handbook"
 nominal_design = None         # 6 values (kpx, kpy [kN/mm], csx, csy [kN s/m], kncsx, kncsy [kN/mm]); None: centre of Table 2
 nominal_speed_kmh = 350.0     # speed of the modal analysis [km/h]
 nominal_conicity = 0.17       # equivalent conicity of the modal analysis [-]
@@ -143,10 +143,12 @@ numbers = {
     "nominalHuntingFreq": latex.fmt(hunt["freq_hz"], 2) if hunt is not None else "n/a",
     "nominalHuntingZeta": latex.fmt(hunt["zeta"], 3) if hunt is not None else "n/a",
     "nominalHuntingWheelsetShare": latex.fmt(hunt["share_wheelset"], 2) if hunt is not None else "n/a",
+    "nominalHuntingFrameShare": latex.fmt(hunt["share_frame"], 2) if hunt is not None else "n/a",
     "nModesShown": latex.fmt(len(table_shown)),
     "ruleFmin": latex.fmt(rule.f_min_hz, 1),
     "ruleFmax": latex.fmt(rule.f_max_hz, 1),
     "ruleShare": latex.fmt(rule.min_wheelset_share, 2),
+    "ruleMaxFrame": latex.fmt(rule.max_frame_share, 2),
 }
 latex.update_numbers(out.generated, "01", numbers)
 out.check(outputs.files("01_vehicle_model"))

@@ -43,7 +43,7 @@ from IPython.display import display
 
 from robusthunt import computed, discrete, doe, gsa, moo
 from robusthunt.designspace import load_design_space
-from robusthunt.indices import evaluator, load_index_settings
+from robusthunt.indices import evaluator
 from robusthunt.paper import beyond, latex, outputs, plots, plots_beyond, tables
 from robusthunt.paper import beyond_report as report
 from robusthunt.paper import display as show
@@ -76,7 +76,8 @@ sizes = report.run_sizes(params, discrete.load_paper_counts()["paper_count"].tol
 budget = sizes["budget"]
 out = parameters.OutputFolders(params["output_dir"])
 thresholds = load_thresholds()
-base_settings = load_index_settings()
+setup = parameters.model_setup(params)   # the default model (vehicle, rule, settings), passed to every call
+base_settings = setup.settings
 report.sizes_frame(sizes)
 
 # %% [markdown]
@@ -87,13 +88,13 @@ report.sizes_frame(sizes)
 
 # %%
 conf_level = float(beyond.criteria()["beyond"]["conf_level"])
-ev_gsa = evaluator(settings=dataclasses.replace(base_settings, n_par=sizes["gsa_std_par_samples"]))
+ev_gsa = evaluator(setup, settings=dataclasses.replace(base_settings, n_par=sizes["gsa_std_par_samples"]))
 # cached by its parameters and the model (robusthunt.computed): shipped, or computed once
 sobol, sobol_info = computed.cached_table(
     "beyond-sobol", {"n": sizes["gsa_n"], "seed": params["gsa_seed"], "std_par_samples": sizes["gsa_std_par_samples"],
                      "resamples": params["gsa_resamples"], "conf_level": conf_level},
     functools.partial(gsa.vehicle_sobol, sizes["gsa_n"], params["gsa_seed"], evaluator=ev_gsa,
-                      num_resamples=params["gsa_resamples"], conf_level=conf_level))
+                      num_resamples=params["gsa_resamples"], conf_level=conf_level), setup=setup)
 gsa_seconds = sobol_info["seconds"]
 print(f"Sobol' indices: {sobol_info['source']} ({gsa_seconds:.0f} s when computed)")
 fig = plots_beyond.sobol_bars(sobol)
@@ -125,7 +126,8 @@ show.checks_frame(gsa_rules)
 # %%
 check_designs = doe.sample(sizes["check_n_designs"], params["gsa_seed"])
 cut = (thresholds["std_par"].max, [c for c in conditions if c.index == "std_par"][0].max)
-checks = {n_red: gsa.compare_std_par_samples(check_designs, n_red, base_settings.n_par, thresholds=cut)
+checks = {n_red: gsa.compare_std_par_samples(check_designs, n_red, base_settings.n_par, evaluator(setup),
+                                             thresholds=cut)
           for n_red in sorted({sizes["gsa_std_par_samples"], sizes["moo_std_par_samples"]})}
 fig = plots_beyond.std_par_check({n: f for n, (f, _) in checks.items()}, base_settings.n_par, cut)
 plots.finish(fig, out.figures, "fig_beyond_std_par_check")
@@ -142,7 +144,7 @@ pd.DataFrame({n: s for n, (_, s) in checks.items()}).round(3)
 
 # %%
 moo_settings = dataclasses.replace(base_settings, n_par=sizes["moo_std_par_samples"])
-ev_moo = evaluator(settings=moo_settings)
+ev_moo = evaluator(setup, settings=moo_settings)
 methods = report.run_labels(sizes["moo_seeds"], sizes["doe_seeds"])
 runs, seconds = {}, {}
 # each run cached by its parameters and the model (robusthunt.computed): shipped, or computed once
@@ -150,12 +152,12 @@ spec = {"n_gen": sizes["n_gen"], "pop_size": sizes["pop_size"], "std_par_samples
 for s in sizes["moo_seeds"]:
     runs[f"NSGA-II seed {s}"], info = computed.cached_table(
         "beyond-nsga2", {**spec, "seed": s},
-        functools.partial(report.nsga2_history, sizes["n_gen"], sizes["pop_size"], s, ev_moo))
+        functools.partial(report.nsga2_history, sizes["n_gen"], sizes["pop_size"], s, ev_moo), setup=setup)
     seconds[f"NSGA-II seed {s}"] = info["seconds"]
 for s in sizes["doe_seeds"]:
     runs[f"DOE seed {s}"], info = computed.cached_table(
         "beyond-doe", {"n_sets": budget, "std_par_samples": sizes["moo_std_par_samples"], "seed": s},
-        functools.partial(moo.run_doe, budget, s, settings=moo_settings))
+        functools.partial(moo.run_doe, budget, s, settings=moo_settings, setup=setup), setup=setup)
     seconds[f"DOE seed {s}"] = info["seconds"]
 assert all(len(h) == budget for h in runs.values()), {k: len(h) for k, h in runs.items()}
 run_table = report.run_table(runs, seconds, conditions)

@@ -6,7 +6,7 @@ High-speed Train": a 25-coordinate linear lateral model, the hunting stability i
 
 Public interface (designs in the paper's units, speeds in km/h)::
 
-    models.load(name="identified")                  -> Setup (vehicle, hunting rule, index settings)
+    models.load(name="physical")                    -> Setup (vehicle, hunting rule, index settings)
     load_vehicle(path=None)                         -> Vehicle (SI)
     hunting_zeta(designs, speed_kmh, conicity)      -> ζ
     robust_indices(designs, setup=None)             -> DataFrame

@@ -29,16 +29,21 @@ import pandas as pd
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from . import paths, shipped
+from . import models, paths, shipped
 from .errors import run_command
+from .models import Setup
 from .store import atomic_write, config_hash, make_dir, sha256_file
 
 METADATA_KEY = b"robusthunt_table"
 
 
-def table_key(name: str, spec: Mapping[str, Any]) -> str:
-    """The key of a table: its name, its specification and the model (16 hex digits)."""
-    data = {"name": name, "spec": spec, "model": shipped.paper_key()}
+def table_key(name: str, spec: Mapping[str, Any], setup: Setup | None = None) -> str:
+    """The key of a table: its name, its specification and the model (16 hex digits).
+
+    ``setup`` (:class:`robusthunt.models.Setup`) is the model the table is computed with,
+    default the default model; it enters through its paper-size search key.
+    """
+    data = {"name": name, "spec": spec, "model": shipped.paper_key(setup)}
     return config_hash(data, default=str)
 
 
@@ -52,13 +57,15 @@ def _read(path: Path) -> tuple[pd.DataFrame, dict]:
 
 
 def cached_table(name: str, spec: Mapping[str, Any], compute: Callable[[], pd.DataFrame],
-                 results_dir: str | Path | None = None) -> tuple[pd.DataFrame, dict]:
+                 results_dir: str | Path | None = None, setup: Setup | None = None) -> tuple[pd.DataFrame, dict]:
     """The table ``name`` for ``spec``: shipped, cached or computed (module docstring).
 
-    Returns ``(table, info)``; ``info`` has ``source`` ("shipped", "cache" or "computed"),
-    ``seconds`` (the time it took when it was computed), ``key`` and ``path``.
+    ``setup`` is the model ``compute`` computes with (default the default model): it is part
+    of the key and its name is stored with the table. Returns ``(table, info)``; ``info`` has
+    ``source`` ("shipped", "cache" or "computed"), ``seconds`` (the time it took when it was
+    computed), ``key`` and ``path``.
     """
-    key = table_key(name, spec)
+    key = table_key(name, spec, setup)
     found = shipped.lookup(key)
     if found is not None:
         df, meta = _read(found)
@@ -70,7 +77,8 @@ def cached_table(name: str, spec: Mapping[str, Any], compute: Callable[[], pd.Da
         return df, {**meta, "source": "cache", "path": str(path)}
     t0 = time.perf_counter()
     df = compute()
-    meta = {"name": name, "spec": spec, "key": key, "seconds": time.perf_counter() - t0}
+    meta = {"name": name, "spec": spec, "key": key, "seconds": time.perf_counter() - t0,
+            "model": setup.name if setup is not None else models.DEFAULT}
     table = pa.Table.from_pandas(df, preserve_index=False)
     table = table.replace_schema_metadata({**(table.schema.metadata or {}),
                                            METADATA_KEY: json.dumps(meta, default=str).encode()})
@@ -91,7 +99,9 @@ def ship(results_dir: str | Path | None = None, directory: str | Path | None = N
             meta = json.loads((pq.read_schema(src).metadata or {}).get(METADATA_KEY, b"null"))
         except (OSError, pa.ArrowInvalid):
             continue
-        if not meta or table_key(meta["name"], meta["spec"]) != meta["key"]:
+        if not meta or meta.get("model", models.DEFAULT) not in models.names():
+            continue
+        if table_key(meta["name"], meta["spec"], models.load(meta.get("model", models.DEFAULT))) != meta["key"]:
             continue                                    # not a table, or computed with another model
         dst = directory / src.name
         atomic_write(dst, lambda tmp, src=src: shutil.copyfile(src, tmp),

@@ -342,13 +342,15 @@ def doe_history(results: pd.DataFrame, n_conicities: int | None = None, order: S
     return out
 
 
-def run_doe(n_sets: int, seed: int, settings=None, method: str = "random", thresholds=None) -> pd.DataFrame:
+def run_doe(n_sets: int, seed: int, settings=None, method: str = "random", thresholds=None,
+            setup=None) -> pd.DataFrame:
     """A DOE of ``n_sets`` designs (:func:`robusthunt.doe.run`, in memory, no progress bar)
-    as a history (:func:`doe_history`)."""
+    as a history (:func:`doe_history`); ``setup`` is the model (default the default model),
+    ``settings`` replaces its index settings."""
     from . import doe
 
     res = doe.run(n_sets=int(n_sets), seed=int(seed), settings=settings, method=method, progress=False,
-                  thresholds=thresholds)
+                  thresholds=thresholds, setup=setup)
     return doe_history(res, n_conicities=settings.n_conicities if settings is not None else None)
 
 

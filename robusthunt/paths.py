@@ -36,9 +36,12 @@ STYLE = Path(__file__).resolve().parent / "paper" / "robusthunt.mplstyle"
 
 #: the named models: (vehicle file, hunting-rule file, index-settings file); constants, never
 #: rebound (a model is an explicit robusthunt.models.Setup, loaded by name).
-#: "identified" (the default) holds the values identified from the paper's own evidence
-#: (robusthunt.identify, notebooks/00_identification); "handbook" the model before that.
-DEFAULT_MODEL = "identified"
+#: "physical" (the default): the hunting-mode rule fixed by the physics before any fit, the
+#: sampling conventions read from the text, the values the paper leaves out identified under
+#: these constraints (data/physical/, notebooks/00_identification); "identified": the first
+#: identification (rule and std(zeta_lambda) grid fitted too; its rule picks frame modes, its
+#: fit does not predict: kept for comparison); "handbook": nothing fitted.
+DEFAULT_MODEL = "physical"
 MODELS = {
     "identified": (VEHICLE, HUNTING_RULE, INDEX_SETTINGS),
     "handbook": (HANDBOOK / "vehicle.toml", HANDBOOK / "hunting_rule.toml", HANDBOOK / "index_settings.toml"),

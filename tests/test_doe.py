@@ -14,10 +14,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from robusthunt import cli, doe, paths, units
+from robusthunt import cli, doe, models, paths, units
 from robusthunt.indices import IndexSettings, robust_indices
 from robusthunt.thresholds import load_thresholds
-from robusthunt.vehicle import load_vehicle
 
 SMALL = IndexSettings(n_par=24, n_conicities=6)
 SMALL_TOML = """
@@ -145,7 +144,7 @@ def test_results_table_columns_and_metadata(tmp_path):
     pd.testing.assert_frame_equal(loaded, df)
     assert cfg["n_sets"] == 12 and cfg["seed"] == 3 and cfg["method"] == "random"
     assert cfg["order"] == list(ORDER)
-    assert cfg["vehicle_sha256"] == load_vehicle().sha256
+    assert cfg["vehicle_sha256"] == models.load().vehicle.sha256
     assert cfg["thresholds"]["std_par"][3] == load_thresholds()["std_par"].max
     assert cfg["index_settings"]["n_par"] == 24
     import robusthunt

@@ -96,13 +96,13 @@ def test_a_setup_is_a_value_and_a_cache_key():
     assert doe.make_setup(n_sets=10, seed=1).key() == keys[models.DEFAULT]
 
 
-def test_the_default_is_the_identified_model_read_from_its_files():
-    assert models.DEFAULT == "identified" and models.names() == tuple(paths.MODELS)
+def test_the_default_is_the_physical_model_read_from_its_files():
+    assert models.DEFAULT == "physical" and models.names() == tuple(paths.MODELS)
     s = models.load()
-    assert s.name == "identified" and s.vehicle == rh.load_vehicle(paths.VEHICLE)
-    assert s.vehicle.carbody_inertias_exchanged == 1
+    assert s.name == "physical" and s.vehicle == rh.load_vehicle(paths.PHYSICAL / "vehicle.toml")
+    assert models.load("identified").vehicle.carbody_inertias_exchanged == 1
     assert models.load("handbook").vehicle.b_yd == pytest.approx(1.35)
-    assert models.other("identified") == "handbook" and models.other("handbook") == "identified"
+    assert models.other("identified") == "handbook" and models.other("handbook") == "physical"
 
 
 def test_unknown_model_is_refused():

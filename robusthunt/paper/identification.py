@@ -33,27 +33,51 @@ def candidates(result: Mapping, paper_counts: Sequence[int]) -> tuple[pd.DataFra
 
     Parameters
     ----------
-    result : an identification result with its hold-out screening (``candidates_table``).
-    paper_counts : the paper's three single-index condition counts (``data/paper_counts.csv``).
+    result : Mapping
+        An identification result (``candidates_table``). Where its rows carry a hold-out
+        screening (the first identification, ``data/identification.json``), it is shown;
+        an identification without one (the physical model's) shows the fit loss only.
+    paper_counts : sequence of int
+        The paper's three single-index condition counts (``data/paper_counts.csv``).
+
+    Returns
+    -------
+    frame : pandas.DataFrame
+        One row per discrete candidate value: its fit loss [-] and, if screened, the designs
+        per 50,000 passing Table 1 and each condition.
+    tex : str
+        The booktabs table ``tab:ident-candidates``.
     """
+    screened = all("holdout" in r for r in result["candidates_table"])
     rows = []
     for r in result["candidates_table"]:
-        h = r["holdout"]
-        rows.append({"candidate": r["field"], "value": r["value"], "prior": r["prior"], "chosen": r["chosen"],
-                     "fit loss": r["grid_loss"], "passed /50k": h["passed_per_50000"],
-                     **{f"cond {k + 1} /50k (paper {paper_counts[k]})": h["counts_per_50000"][k] for k in range(3)}})
+        row = {"candidate": r["field"], "value": r["value"], "prior": r["prior"], "chosen": r["chosen"],
+               "fit loss": r["grid_loss"]}
+        if screened:
+            h = r["holdout"]
+            row.update({"passed /50k": h["passed_per_50000"],
+                        **{f"cond {k + 1} /50k (paper {paper_counts[k]})": h["counts_per_50000"][k] for k in range(3)}})
+        rows.append(row)
     frame = pd.DataFrame(rows)
-    tex = latex.latex_table(
-        ["Candidate", "Value", "Fit loss", "Passed", "1st", "2nd", "3rd"],
-        [[latex.tex_escape(r["candidate"]) + (" (prior)" if r["prior"] else ""),
-          latex.tex_escape(str(r["value"])) + (r" $\checkmark$" if r["chosen"] else ""),
-          latex.fmt(r["fit loss"], 1), latex.fmt(r["passed /50k"], 0),
-          *[latex.fmt(r[c], 0) for c in frame.columns[-3:]]] for r in rows],
-        "llrrrrr",
-        caption="Discrete candidates: least fit loss with each value fixed, and the hold-out screening of the best "
-                "model with it (designs passing Table 1 and each single-index condition per 50,000, from a "
-                "1,000-design search; never used to choose). Prior = the handbook reading; $\\checkmark$ = identified.",
-        label="tab:ident-candidates")
+    head = [latex.tex_escape(r["candidate"]) + (" (prior)" if r["prior"] else "") for r in rows]
+    value = [latex.tex_escape(str(r["value"])) + (r" $\checkmark$" if r["chosen"] else "") for r in rows]
+    key = "Prior = the handbook reading; $\\checkmark$ = identified."
+    if screened:
+        tex = latex.latex_table(
+            ["Candidate", "Value", "Fit loss", "Passed", "1st", "2nd", "3rd"],
+            [[h, v, latex.fmt(r["fit loss"], 1), latex.fmt(r["passed /50k"], 0),
+              *[latex.fmt(r[c], 0) for c in frame.columns[-3:]]] for h, v, r in zip(head, value, rows)],
+            "llrrrrr",
+            caption="Discrete candidates: least fit loss with each value fixed, and the hold-out screening of the "
+                    "best model with it (designs passing Table 1 and each single-index condition per 50,000, from a "
+                    "1,000-design search; never used to choose). " + key,
+            label="tab:ident-candidates")
+    else:
+        tex = latex.latex_table(
+            ["Candidate", "Value", "Fit loss"],
+            [[h, v, latex.fmt(r["fit loss"], 1)] for h, v, r in zip(head, value, rows)], "llr",
+            caption="Discrete candidates: least fit loss with each value fixed (everything else free). " + key,
+            label="tab:ident-candidates")
     return frame, tex
 
 
@@ -83,13 +107,26 @@ def chosen(result: Mapping) -> tuple[pd.DataFrame, str]:
     return frame, tex
 
 
-def table3(result: Mapping, accepted_mae: Mapping[str, float]) -> tuple[pd.DataFrame, str]:
-    """Table 3 published / handbook / identified / left out; the frame is the MAE per index.
+def table3(result: Mapping, accepted_mae: Mapping[str, float],
+           prior_label: str = "handbook model") -> tuple[pd.DataFrame, str]:
+    """Table 3 published / unfitted / identified / left out; the frame is the MAE per index.
 
     Parameters
     ----------
-    result : an identification result.
-    accepted_mae : index → the accepted Table 3 MAE (``[acceptance]`` of ``data/evidence.toml``).
+    result : Mapping
+        An identification result.
+    accepted_mae : Mapping
+        Index → the accepted Table 3 MAE [-] (``[acceptance]`` of ``data/evidence.toml``).
+    prior_label : str
+        What the unfitted model is called in the caption.
+
+    Returns
+    -------
+    mae : pandas.DataFrame
+        Per index: MAE [-] of the unfitted, identified and left-out predictions, their ratio
+        and the accepted MAE.
+    tex : str
+        The booktabs table ``tab:ident-table3``.
     """
     sets = result["sets"]
     pub = np.array(result["published"])
@@ -105,7 +142,7 @@ def table3(result: Mapping, accepted_mae: Mapping[str, float]) -> tuple[pd.DataF
     rows.append(["MAE", *[" / ".join(["--"] + [latex.fmt(mae.loc[n, k], 3) for k in cols]) for n in INDEX_NAMES]])
     tex = latex.latex_table(
         ["Set", *[names.INDEX_TEX[n] for n in INDEX_NAMES]], rows, "l" + "c" * len(INDEX_NAMES),
-        caption="Index values of the typical sets (Table 3), published / handbook model / identified model / left "
+        caption=f"Index values of the typical sets (Table 3), published / {prior_label} / identified model / left "
                 "out (predicted by the model identified on the other five sets).",
         label="tab:ident-table3")
     return mae, tex
@@ -124,19 +161,29 @@ def _set_list(sets: Sequence[str], ok: Sequence[bool]) -> str:
     return ", ".join(f"$s_{s[1:]}$" for s, good in zip(sets, ok) if not good) or "none"
 
 
-def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidates_settings: Mapping,
-           evidence: pd.DataFrame, accepted: Mapping, hold: pd.DataFrame) -> dict[str, str]:
-    """The numbers of Section 2.1 that the manuscript quotes, as LaTeX macro text.
+def model_macros(prefix: str, result: Mapping, evidence: pd.DataFrame) -> dict[str, str]:
+    """The numbers the manuscript quotes about one identification, as LaTeX macro text.
+
+    The same family for every identified model, so the text can name the default model's
+    numbers and set another's beside them (Section 2.1, Appendix ``app:models``).
 
     Parameters
     ----------
-    result : the identification result of the identified model (``data/identification.json``).
-    phys : the identification result of the physical model (``data/physical/identification.json``).
-    pop : model name → its population report (:func:`robusthunt.population.model_report`).
-    candidates_settings : the ``[settings]`` of the candidates file.
-    evidence : the evidence catalogue (:func:`robusthunt.identify.load_evidence`).
-    accepted : the ``[acceptance]`` table (:func:`robusthunt.identify.acceptance`).
-    hold : :func:`holdout` of ``result``.
+    prefix : str
+        Macro prefix: ``ident`` (the first identification, ``data/identification.json``) or
+        ``phys`` (the physical model, ``data/physical/identification.json``).
+    result : Mapping
+        The identification result (:func:`robusthunt.identify.identify`).
+    evidence : pandas.DataFrame
+        The evidence catalogue (:func:`robusthunt.identify.load_evidence`): the fit
+        tolerance of each Table 3 value.
+
+    Returns
+    -------
+    dict of str to str
+        Macro name (without backslash) → text: sizes of the search, the chosen continuous
+        values [m, -, kg m²], sets passing Table 1 and their own condition, Table 3 MAE [-] in
+        sample, left out and unfitted per index, the cross-validation ratio and verdict.
     """
     sets = result["sets"]
     pub = np.array(result["published"])
@@ -144,50 +191,100 @@ def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidate
     # predictive: left out within cv_ratio_max of in sample AND no worse than the unfitted model
     verdicts = acceptance.per_index_verdicts(result["mae"], result["cv_mae"], result["prior_mae"])
     cv_not = [n for n in INDEX_NAMES if not verdicts[n]["predictive"]]
+    chosen, prior = result["chosen"], result["prior"]
+    out = {
+        "Key": result["key"],
+        "Combinations": latex.fmt(result["n_combinations"]),
+        "GridPoints": latex.fmt(result["n_grid_points"]),
+        "Seconds": latex.fmt(result["seconds"], 0),
+        "FitFacts": latex.fmt(result["n_fit_facts"]),
+        "FittedValues": latex.fmt(result["n_fitted_values"]),
+        "NotPredictive": ", ".join(names.INDEX_TEX[n] for n in cv_not) if cv_not else "none",
+        "NNotPredictive": latex.fmt(len(cv_not)),
+        "CvVerdict": ("the fit predicts every index, and every identified value is adopted" if not cv_not else
+                      "the fit does not predict " + ", ".join(names.INDEX_TEX[n] for n in cv_not)),
+        "BYd": latex.fmt(chosen["b_yd"], 3),
+        "BYdPrior": latex.fmt(prior["b_yd"], 2),
+        "Creep": latex.fmt(chosen["creep_factor"], 3),
+        "Inertias": "exchanged" if chosen["carbody_inertias_exchanged"] else "as printed",
+        # the first identification's cache predates the convergence record
+        "Converged": {True: "converged", False: "did not converge", None: "not recorded"}[
+            result.get("refine_converged")],
+        "RefineEvaluations": latex.fmt(result["refine_evaluations"]),
+        "SetsPassing": latex.fmt(sum(result["verdicts"]["passes_table1"])),
+        "SetsPassingPrior": latex.fmt(sum(result["prior_verdicts"]["passes_table1"])),
+        "SetsCondition": latex.fmt(sum(result["verdicts"]["meets_condition"])),
+        "SetsFailing": _set_list(sets, result["verdicts"]["passes_table1"]),
+        "SetsConditionFailing": _set_list(sets, result["verdicts"]["meets_condition"]),
+        "WithinFitTol": latex.fmt(int(np.sum(np.abs(np.array(result["predicted"]) - pub) <= tol + 1e-12))),
+        "NFitValues": latex.fmt(int(np.isfinite(pub).sum())),
+        "FitTol": latex.fmt(float(np.max(tol)), 3),
+        **{latex.macro_key("Mae", n): latex.fmt(result["mae"][n], 3) for n in INDEX_NAMES},
+        **{latex.macro_key("CvMae", n): latex.fmt(result["cv_mae"][n], 3) for n in INDEX_NAMES},
+        **{latex.macro_key("PriorMae", n): latex.fmt(result["prior_mae"][n], 3) for n in INDEX_NAMES},
+        **{latex.macro_key("CvRatio", n): latex.fmt(result["cv_ratio"][n], 2) for n in INDEX_NAMES},
+    }
+    if "carbody_roll_inertia" in chosen:
+        out["RollInertia"] = latex.fmt(chosen["carbody_roll_inertia"] / 1e5, 2)
+        out["RollInertiaPrior"] = latex.fmt(prior["carbody_roll_inertia"] / 1e5, 2)
+    if "min_wheelset_share" in chosen:
+        out["Share"] = latex.fmt(chosen["min_wheelset_share"], 2)
+        out["SharePrior"] = latex.fmt(prior["min_wheelset_share"], 2)
+    if "std_lambda.n_conicities" in chosen:
+        out["NConicities"] = latex.fmt(chosen["std_lambda.n_conicities"])
+    return {prefix + k: v for k, v in out.items()}
+
+
+def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidates_settings: Mapping,
+           evidence: pd.DataFrame, accepted: Mapping, hold: pd.DataFrame, phys_misses: pd.DataFrame) -> dict[str, str]:
+    """The numbers of Section 2.1 that the manuscript quotes, as LaTeX macro text.
+
+    Parameters
+    ----------
+    result : Mapping
+        The identification result of the identified model (``data/identification.json``).
+    phys : Mapping
+        The identification result of the physical model (``data/physical/identification.json``).
+    pop : Mapping
+        Model name → its population report (:func:`robusthunt.population.model_report`).
+    candidates_settings : Mapping
+        The ``[settings]`` of the candidates file.
+    evidence : pandas.DataFrame
+        The evidence catalogue (:func:`robusthunt.identify.load_evidence`).
+    accepted : Mapping
+        The ``[acceptance]`` table (:func:`robusthunt.identify.acceptance`).
+    hold : pandas.DataFrame
+        :func:`holdout` of ``result``.
+    phys_misses : pandas.DataFrame
+        :func:`misses` of ``phys``: where its typical sets miss Table 1 or their condition.
+
+    Returns
+    -------
+    dict of str to str
+        :func:`model_macros` of both identifications (``ident…``, ``phys…``), the population
+        check of the three rules (``physFramePicks…``), the physical model's misses
+        (``physMisses…``: how many, how many within its Table 3 MAE, the largest distance
+        beyond a bound [-]), the acceptance bounds and the hold-out screening.
+    """
     return {
-        "identKey": result["key"],
-        "identCombinations": latex.fmt(result["n_combinations"]),
-        "identGridPoints": latex.fmt(result["n_grid_points"]),
-        "identSeconds": latex.fmt(result["seconds"], 0),
-        "identFitFacts": latex.fmt(result["n_fit_facts"]),
-        "identFittedValues": latex.fmt(result["n_fitted_values"]),
+        "physMissesN": latex.fmt(len(phys_misses)),
+        "physMissesWithinMae": latex.fmt(int(phys_misses["within_mae"].sum())),
+        "physMissMax": latex.fmt(float(phys_misses["beyond"].max()) if len(phys_misses) else 0.0, 4),
+        **model_macros("ident", result, evidence),
+        **model_macros("phys", phys, evidence),
         "identScreenNPar": latex.fmt(candidates_settings["screen_n_par"]),
         "identHoldoutNSets": latex.fmt(candidates_settings["holdout_n_sets"]),
-        "identNotPredictive": ", ".join(names.INDEX_TEX[n] for n in cv_not) if cv_not else "none",
-        "identNNotPredictive": latex.fmt(len(cv_not)),
         "identCvRatioMax": latex.fmt(accepted["cv_ratio_max"], 1),
-        "identBYd": latex.fmt(result["chosen"]["b_yd"], 3),
-        "identBYdPrior": latex.fmt(result["prior"]["b_yd"], 2),
-        "identCreep": latex.fmt(result["chosen"]["creep_factor"], 3),
-        "identShare": latex.fmt(result["chosen"]["min_wheelset_share"], 2),
-        "identSharePrior": latex.fmt(result["prior"]["min_wheelset_share"], 2),
-        "identNConicities": latex.fmt(result["chosen"]["std_lambda.n_conicities"]),
-        "identInertias": "exchanged" if result["chosen"]["carbody_inertias_exchanged"] else "as printed",
-        "identSetsPassing": latex.fmt(sum(result["verdicts"]["passes_table1"])),
-        "identSetsPassingPrior": latex.fmt(sum(result["prior_verdicts"]["passes_table1"])),
-        "identSetsCondition": latex.fmt(sum(result["verdicts"]["meets_condition"])),
-        "identSetsFailing": _set_list(sets, result["verdicts"]["passes_table1"]),
-        "identSetsConditionFailing": _set_list(sets, result["verdicts"]["meets_condition"]),
-        "identWithinFitTol": latex.fmt(int(np.sum(np.abs(np.array(result["predicted"]) - pub) <= tol + 1e-12))),
-        "identNFitValues": latex.fmt(int(np.isfinite(pub).sum())),
-        "identFitTol": latex.fmt(float(np.max(tol)), 3),
-        "physFramePicks": latex.fmt(pop["physical"]["frame_picks"]),
-        "physFramePicksIdentified": latex.fmt(pop["identified"]["frame_picks"]),
-        "physFramePicksHandbook": latex.fmt(pop["handbook"]["frame_picks"]),
-        "physEvaluations": latex.fmt(pop["physical"]["n_evaluations"]),
-        "physMaxChanged": latex.fmt(100 * pop["physical"]["max_changed"], 2),
-        "physSetsPassing": latex.fmt(sum(phys["verdicts"]["passes_table1"])),
-        "physSetsCondition": latex.fmt(sum(phys["verdicts"]["meets_condition"])),
-        "physConverged": "converged" if phys["refine_converged"] else "did not converge",
-        "physNotPredictive": ", ".join(names.INDEX_TEX[n] for n in INDEX_NAMES
-                                       if not phys["acceptance"][n]["predictive"]) or "none",
-        **{latex.macro_key("physMae", n): latex.fmt(phys["mae"][n], 3) for n in INDEX_NAMES},
-        **{latex.macro_key("physCvMae", n): latex.fmt(phys["cv_mae"][n], 3) for n in INDEX_NAMES},
-        **{latex.macro_key("identMae", n): latex.fmt(result["mae"][n], 3) for n in INDEX_NAMES},
-        **{latex.macro_key("identCvMae", n): latex.fmt(result["cv_mae"][n], 3) for n in INDEX_NAMES},
-        **{latex.macro_key("identPriorMae", n): latex.fmt(result["prior_mae"][n], 3) for n in INDEX_NAMES},
+        **{latex.macro_key("physFramePicks", m) if m != "physical" else "physFramePicks":
+           latex.fmt(pop[m]["frame_picks"]) for m in pop},
+        **{latex.macro_key("physEvaluations", m) if m != "physical" else "physEvaluations":
+           latex.fmt(pop[m]["n_evaluations"]) for m in pop},
+        "physNDesigns": latex.fmt(pop["physical"]["n_designs"]),
+        "physMaxChanged": latex.fmt(100 * pop["physical"]["max_changed"], 3),
+        "physMaxChangedDesigns": latex.fmt(100 * max(pop["physical"]["changed_designs"].values()), 1),
+        "physMaxFrameShare": latex.fmt(pop["physical"]["max_frame_share"], 2),
+        "physFrameModeShare": latex.fmt(pop["physical"]["criteria"]["frame_mode_share"], 1),
         **{latex.macro_key("identAccMae", n): latex.fmt(accepted["table3_mae_max"][n], 3) for n in INDEX_NAMES},
-        **{latex.macro_key("identCvRatio", n): latex.fmt(result["cv_ratio"][n], 2) for n in INDEX_NAMES},
         **{latex.macro_key("identHoldPrior", k): latex.fmt(v, 0) for k, v in
            zip(("passed", "one", "two", "three"), hold["handbook"])},
         **{latex.macro_key("identHold", k): latex.fmt(v, 0) for k, v in
@@ -235,8 +332,22 @@ def population(reports: Mapping[str, Mapping]) -> pd.DataFrame:
 
 
 def predictive(result: Mapping) -> pd.DataFrame:
-    """The per-index predictive verdict of an identification (:func:`robusthunt.acceptance.per_index_verdicts`)."""
-    return (pd.DataFrame(result["acceptance"]).T[["in_sample", "left_out", "unfitted", "ratio", "predictive"]]
+    """The per-index predictive verdict of an identification (:func:`robusthunt.acceptance.per_index_verdicts`).
+
+    Parameters
+    ----------
+    result : Mapping
+        An identification result; its ``acceptance`` where recorded, else the verdicts are
+        computed from its in-sample, left-out and unfitted MAE.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Per index: the three MAE [-], their ratio and the verdict.
+    """
+    verdicts = result.get("acceptance") or acceptance.per_index_verdicts(result["mae"], result["cv_mae"],
+                                                                         result["prior_mae"])
+    return (pd.DataFrame(verdicts).T[["in_sample", "left_out", "unfitted", "ratio", "predictive"]]
             .rename(columns={"in_sample": "MAE in sample", "left_out": "MAE left out",
                              "unfitted": "MAE unfitted", "ratio": "left out / in sample"}))
 
