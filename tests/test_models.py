@@ -40,11 +40,13 @@ def _cli(*args: str, env: dict | None = None) -> subprocess.CompletedProcess:
 def reference() -> dict[str, dict[str, float]]:
     """Model name -> the Table 3 indices of s1, each from a fresh process computing with that model only.
 
-    The handbook model is chosen there by ``$ROBUSTHUNT_MODEL``, the identified one by ``--model``.
+    The handbook model is chosen there by ``$ROBUSTHUNT_MODEL``, the identified one by ``--model``,
+    the physical one as the default (neither).
     """
     out = {}
     for name, args, env in (("handbook", (), {models.ENVIRONMENT: "handbook"}),
-                            ("identified", ("--model", "identified"), None)):
+                            ("identified", ("--model", "identified"), None),
+                            ("physical", (), None)):
         res = _cli(*args, "evaluate", "--set", SET, "--json", env=env)
         assert res.returncode == 0, res.stderr
         out[name] = json.loads(res.stdout)["indices"]
@@ -117,8 +119,8 @@ def test_environment_variable_is_read_only_by_the_command_line(reference, monkey
     assert json.loads(capsys.readouterr().out)["indices"] == reference["handbook"]
     assert main(["--model", "identified", "evaluate", "--set", SET, "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["indices"] == reference["identified"]
-    # ... the library does not
-    assert indices.robust_indices(table3.design_of(SET)).iloc[0].to_dict() == reference["identified"]
+    # ... the library does not: without a setup it computes with the default model
+    assert indices.robust_indices(table3.design_of(SET)).iloc[0].to_dict() == reference[models.DEFAULT]
     monkeypatch.setenv(models.ENVIRONMENT, "nope")
     assert main(["evaluate", "--set", SET, "--json"]) == 2
     assert "$ROBUSTHUNT_MODEL: unknown model 'nope'" in capsys.readouterr().err

@@ -18,7 +18,7 @@ SPEC03 = parameters.PARAMETERS["03_matching_rules"]
 
 def namespace(notebook="03_matching_rules", **over):
     """A notebook namespace with every parameter at its notebook default, plus overrides."""
-    defaults = {"quick": False, "output_dir": "paper", "model_name": "identified", "force": False, "results_dir": None,
+    defaults = {"quick": False, "output_dir": "paper", "model_name": "physical", "force": False, "results_dir": None,
                 "n_sets": None, "quick_n_sets": 600,
                 "seed": 2023, "method": "random", "workers": None, "progress": True, "nominal_design": None,
                 "nominal_speed_kmh": 350.0, "nominal_conicity": 0.17, "locus_conicity": 0.17,
