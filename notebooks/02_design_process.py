@@ -23,7 +23,7 @@
 # %% tags=["remove-input"]
 from robusthunt import discrete
 from robusthunt.designspace import load_design_space
-from robusthunt.paper import cache, latex, outputs, plots, tables
+from robusthunt.paper import cache, latex, macros, outputs, plots, tables
 from robusthunt.paper import display as show
 from robusthunt.paper import params as parameters
 from robusthunt.thresholds import load_thresholds
@@ -98,26 +98,7 @@ fig = plots.search_funnel(stages, n_sets=len(df))
 _ = plots.finish(fig, out.figures, "fig02_stages")
 
 # %% tags=["remove-input"]
-elapsed = search.elapsed_s
-numbers = {
-    "nSets": latex.fmt(len(df)),
-    "searchSeed": latex.fmt(int(search.config["seed"]), thousands=False),
-    "samplingMethod": latex.tex_escape(search.config["method"]),
-    "nPassed": latex.fmt(int(df["passed"].sum())),
-    "passPercent": latex.fmt(100 * df["passed"].mean(), 1),
-    "paperNSets": latex.fmt(parameters.PAPER_N_SETS),
-    "quickRun": "yes" if len(df) < parameters.PAPER_N_SETS else "no",
-    "searchMinutes": latex.fmt(elapsed / 60, 1),
-    "searchSource": latex.tex_escape(search.source),
-    "searchKey": latex.tex_escape(search.path.stem),
-    "runNote": (rf"\textbf{{Quick build:}} this document was built from a reduced design search of {latex.fmt(len(df))} "
-                rf"designs instead of the paper's {latex.fmt(parameters.PAPER_N_SETS)}; counts are compared per design drawn."
-                if len(df) < parameters.PAPER_N_SETS else ""),
-    **{latex.macro_key("reached", s): latex.fmt(int(r)) for s, r in zip(stages["stage"], stages["reached"])},
-    **{latex.macro_key("passedAt", s): latex.fmt(int(p)) for s, p in zip(stages["stage"], stages["passed"])},
-    **latex.threshold_macros(thresholds),
-    **latex.index_settings_macros(setup.settings),
-}
+numbers = macros.search_macros(search, stages, thresholds, setup.settings, parameters.PAPER_N_SETS)
 latex.update_numbers(out.generated, "02", numbers)
 out.check(outputs.files("02_design_process"))
 show.macros_line(numbers, out.generated, "02")

@@ -29,7 +29,7 @@ from IPython.display import Markdown, display
 
 from robusthunt import discrete, forensics, models, names, table3
 from robusthunt.designspace import load_design_space
-from robusthunt.paper import cache, forensics_tex, latex, outputs, plots, tables, verdicts
+from robusthunt.paper import cache, forensics_tex, latex, macros, outputs, plots, tables, verdicts
 from robusthunt.paper import display as show
 from robusthunt.paper import params as parameters
 from robusthunt.paper import rules as rulebook
@@ -86,30 +86,23 @@ print(f"{search.source}: {search.path.name}; {len(passed)} of {len(search.result
 # %%
 poly = discrete.polylines(passed, space)
 fig = plots.design_results(space.normalise(passed[cols].to_numpy(float)), poly, colour=passed["zeta_norm"].to_numpy(),
-                           colour_label=r"$\zeta_{norm}$ (-)")
+                           colour_label=f"{names.INDEX_TEX['zeta_norm']} (-)")
 plots.finish(fig, out.figures, "fig03_design_results")
 latex.write_tex(out.tables, "polylines", tables.polylines_tex(poly, top=10))
 poly.head(10)
 
-
 # %%
-def counts3(designs, a, b, by):
-    """(5, 5, 5) counts: [by-interval, a-interval, b-interval]."""
-    t = discrete.count_table(designs, a, b, by=by, long=True, space=space)
-    return t["count"].to_numpy().reshape(5, 5, 5)
-
-
-fig = plots.bar3d_counts(counts3(passed, "kpx", "csx", "kncsx"), "kpx", "csx", "kncsx")
+fig = plots.bar3d_counts(rulebook.interval_counts(passed, "kpx", "csx", "kncsx", space), "kpx", "csx", "kncsx")
 plots.finish(fig, out.figures, "fig04_kpx_csx_kncsx")
-fig = plots.bar3d_counts(counts3(passed, "kpx", "kpy", "csy"), "kpx", "kpy", "csy")
+fig = plots.bar3d_counts(rulebook.interval_counts(passed, "kpx", "kpy", "csy", space), "kpx", "kpy", "csy")
 _ = plots.finish(fig, out.figures, "fig05_kpx_kpy_csy")
 
 # %% [markdown]
 # ## 3.2 Single-index analysis — Fig. 6
 
 # %%
-groups = {c.number: passed[c.passes(passed[c.index].to_numpy(float))] for c in conditions}
-labels = {1: "First", 2: "Second", 3: "Third"}
+groups = rulebook.condition_groups(passed, conditions)
+labels = {c.number: macros.condition_word(c) for c in conditions}
 fig = plots.index_boxplots({"Table 1": passed, **{labels[k]: g for k, g in groups.items()}},
                            thresholds={i: (thresholds[i].min, thresholds[i].max) for i in names.INDEX_NAMES})
 plots.finish(fig, out.figures, "fig06_index_boxplots")
@@ -129,7 +122,7 @@ for k, name in ((1, "fig07_first_condition"), (2, "fig08_second_condition"), (3,
                                   discrete.bins(g, space).to_numpy(), {f"{s} (paper)": pub_norm[s] for s in picked[k]},
                                   title=f"{c.name}, {plots.INDEX_SYMBOLS[c.index]}")
     plots.finish(fig, out.figures, name)
-fig = plots.bar3d_counts(counts3(groups[3], "kpx", "csy", "kncsx"), "kpx", "csy", "kncsx")
+fig = plots.bar3d_counts(rulebook.interval_counts(groups[3], "kpx", "csy", "kncsx", space), "kpx", "csy", "kncsx")
 _ = plots.finish(fig, out.figures, "fig10_third_kpx_csy_kncsx")
 
 # %% [markdown]
@@ -141,12 +134,7 @@ _ = plots.finish(fig, out.figures, "fig10_third_kpx_csy_kncsx")
 
 # %%
 paper_counts = discrete.load_paper_counts()
-count_rows = []
-for c in conditions:
-    pub = int(paper_counts.loc[paper_counts["condition"] == c.number, "paper_count"].iloc[0])
-    scaled, ratio, verdict = verdicts.count_verdict(len(groups[c.number]), len(search.results), pub)
-    count_rows.append({"name": c.name, "published": pub, "ours": len(groups[c.number]), "n_sets": len(search.results),
-                       "scaled": scaled, "ratio": ratio, "verdict": verdict})
+count_rows = verdicts.count_rows(conditions, groups, len(search.results), paper_counts)
 latex.write_tex(out.tables, "repro_counts", tables.counts_report_tex(count_rows))
 rules = rulebook.rule_checks_search(passed, conditions, space)
 latex.write_tex(out.tables, "repro_rules_search", tables.rules_report_tex(
@@ -181,34 +169,7 @@ display(fx.orders.head(), pd.Series(fx.orders_summary, name="orders"), fx.tighte
 display(Markdown("\n".join(f"- {s}" for s in fx.conclusion["sentences"])))
 
 # %% tags=["remove-input"]
-vc = verdicts.verdict_counts(r.verdict for r in rules)
-handbook = models.handbook_record()
-numbers = {
-    "nPassedThree": latex.fmt(len(passed)),
-    "nPolylines": latex.fmt(len(poly)),
-    "topPolylineCount": latex.fmt(int(poly["count"].iloc[0])) if len(poly) else "0",
-    "topPolyline": "(" + ", ".join(str(int(x)) for x in poly[cols].iloc[0]) + ")" if len(poly) else "n/a",
-    **latex.condition_macros(conditions),
-    **{latex.macro_key("count", labels[r_c.number]): latex.fmt(len(groups[r_c.number])) for r_c in conditions},
-    **{latex.macro_key("paperCount", labels[conditions[i].number]): latex.fmt(int(r["published"]))
-       for i, r in enumerate(count_rows)},
-    **{latex.macro_key("scaledCount", labels[conditions[i].number]): latex.fmt(r["scaled"], 0)
-       for i, r in enumerate(count_rows)},
-    **{latex.macro_key("countRatio", labels[conditions[i].number]): latex.fmt(r["ratio"], 1)
-       for i, r in enumerate(count_rows)},
-    **{latex.macro_key("countVerdict", labels[conditions[i].number]): r["verdict"] for i, r in enumerate(count_rows)},
-    # the handbook model's recorded paper-size search, beside ours (data/handbook/search_record.toml)
-    **{latex.macro_key("hbCount", k.capitalize()): latex.fmt(v) for k, v in handbook["counts"].items()},
-    "hbPassed": latex.fmt(handbook["stages"]["std_par"]),
-    "hbNSets": latex.fmt(handbook["run"]["n_sets"]),
-    "hbRulesSearchReproduced": latex.fmt(handbook["rules_search"]["reproduced"]),
-    "hbRulesSearchTotal": latex.fmt(handbook["rules_search"]["total"]),
-    "hbCommit": handbook["run"]["commit"],
-    "nRulesSearch": latex.fmt(len(rules)),
-    "nRulesSearchReproduced": latex.fmt(vc[verdicts.REPRODUCED]),
-    "nRulesSearchPartly": latex.fmt(vc[verdicts.PARTLY]),
-    "nRulesSearchNot": latex.fmt(vc[verdicts.NOT]),
-}
+numbers = macros.matching_macros(passed, poly, conditions, count_rows, rules, models.handbook_record())
 latex.update_numbers(out.generated, "03", numbers)
 out.check(outputs.files("03_matching_rules"))
 show.macros_line(numbers, out.generated, "03")

@@ -21,14 +21,12 @@
 # these results (`robusthunt.paper.rules`: each with the paper's statement, our evidence and the verdict).
 
 # %% tags=["remove-input"]
-import numpy as np
 import pandas as pd
 from IPython.display import Markdown, display
 
-import robusthunt as rh
-from robusthunt import models, names, sensitivity, stability, table3
+from robusthunt import models, sensitivity, table3
 from robusthunt.paper import display as show
-from robusthunt.paper import latex, outputs, plots, tables, verdicts
+from robusthunt.paper import latex, macros, outputs, plots, scorecard, tables, typical_sets
 from robusthunt.paper import params as parameters
 from robusthunt.paper import rules as rulebook
 
@@ -68,6 +66,8 @@ params = parameters.check_parameters(globals(), "04_stability_analysis", before=
 setup = parameters.model_setup(params)       # the model (vehicle, rule, settings) every call below is given
 out = parameters.OutputFolders(params["output_dir"])
 thresholds = parameters.search_thresholds(params)
+sizes = parameters.stability_sizes(params, setup.settings.n_par)   # quick mode: data/paper_search.toml
+grid = typical_sets.grids(params, sizes["map_n_speeds"], sizes["map_n_conicities"])
 parameters.parameter_table(params)
 
 # %% [markdown]
@@ -98,12 +98,7 @@ mae.round(3).rename("mean |ours - paper| (-)").to_frame()
 # fit evidence.  Quick runs use 100 perturbations for std(ζ_par).
 
 # %%
-import dataclasses
-
-sens_settings = setup.settings
-if params["quick"]:
-    sens_settings = dataclasses.replace(sens_settings, n_par=100)
-sens = sensitivity.assumption_sensitivity(setup.replace(settings=sens_settings))
+sens = sensitivity.assumption_sensitivity(typical_sets.sensitivity_setup(setup, sizes["sensitivity_n_par"]))
 latex.write_tex(out.tables, "repro_sensitivity", tables.sensitivity_tex(sens))
 sens.round(3)
 
@@ -113,12 +108,8 @@ sens.round(3)
 # scanned from 20 to 800 km/h (km/h; the paper gives no critical speeds).
 
 # %%
-crit = {}
 lam_norm = thresholds["zeta_norm"].conicity          # the critical speeds quoted in the text are at this conicity
-for lam in sorted(set(params["critical_conicities"]) | {lam_norm}):
-    crit[(lam, "hunting")] = rh.critical_speed(designs, lam, setup.vehicle, mode="hunting", rule=setup.rule)
-    crit[(lam, "any")] = rh.critical_speed(designs, lam, setup.vehicle, mode="any", rule=setup.rule)
-crit = pd.DataFrame(crit, index=sets)
+crit = typical_sets.critical_speeds(sets, designs, [*params["critical_conicities"], lam_norm], setup)
 latex.write_tex(out.tables, "critical_speeds", tables.critical_speeds_tex(crit))
 crit.round(0)
 
@@ -126,49 +117,27 @@ crit.round(0)
 # ## Fig. 11 — root loci over speed; Fig. 12 — over conicity
 
 # %%
-speeds = np.linspace(params["locus_speed_min_kmh"], params["locus_speed_max_kmh"], params["locus_n_speeds"])
-lams = np.linspace(params["locus_conicity_min"], params["locus_conicity_max"], params["locus_n_conicities"])
-
-
-def loci(m):
-    """Root loci over speed (Fig. 11) and conicity (Fig. 12) of s1-s6, with the model ``m``."""
-    return ({s: stability.root_locus_speed(d, params["locus_conicity"], speeds, m.vehicle, m.rule)
-             for s, d in zip(sets, designs)},
-            {s: stability.root_locus_conicity(d, params["locus_speed_kmh"], lams, m.vehicle, m.rule)
-             for s, d in zip(sets, designs)})
-
-
-speed_loci, conicity_loci = loci(setup)
-label = {s: f"$s_{s[1:]}$" for s in sets}
-fig = plots.root_loci({label[s]: v for s, v in speed_loci.items()}, "speed_kmh", marker="+", f_max_hz=params["f_max_hz"])
+speed_loci, conicity_loci = typical_sets.root_loci(sets, designs, grid, setup)
+fig = plots.root_loci(typical_sets.by_symbol(speed_loci), "speed_kmh", marker="+", f_max_hz=params["f_max_hz"])
 plots.finish(fig, out.figures, "fig11_root_loci_speed")
-fig = plots.root_loci({label[s]: v for s, v in conicity_loci.items()}, "conicity", marker="o", f_max_hz=params["f_max_hz"])
+fig = plots.root_loci(typical_sets.by_symbol(conicity_loci), "conicity", marker="o",
+                      f_max_hz=params["f_max_hz"])
 _ = plots.finish(fig, out.figures, "fig12_root_loci_conicity")
 
 # %% [markdown]
 # ## Fig. 13 — the hunting ζ over speed and conicity
 
 # %%
-n_v, n_l = (11, 13) if params["quick"] else (params["map_n_speeds"], params["map_n_conicities"])
-map_speeds = np.linspace(params["map_speed_min_kmh"], params["map_speed_max_kmh"], n_v)
-map_lams = np.linspace(params["map_conicity_min"], params["map_conicity_max"], n_l)
-
-
-def zeta_maps(m):
-    """Hunting ζ maps (Fig. 13) of s1-s6, with the model ``m``."""
-    return {s: stability.zeta_map(d, map_speeds, map_lams, m.vehicle, m.rule) for s, d in zip(sets, designs)}
-
-
-maps = zeta_maps(setup)
-fig = plots.zeta_contours({label[s]: z for s, z in maps.items()}, map_speeds, map_lams)
+maps = typical_sets.zeta_maps(sets, designs, grid, setup)
+fig = plots.zeta_contours(typical_sets.by_symbol(maps), grid.map_speeds_kmh, grid.map_conicities)
 _ = plots.finish(fig, out.figures, "fig13_zeta_contours")
 
 # %% [markdown]
 # ## Reproduction: the statements of Section 4 and the conclusions
 
 # %%
-rules = rulebook.rule_checks_sets(ours, published, thresholds, speed_loci, conicity_loci, maps, map_speeds, map_lams,
-                                  setup)
+rules = rulebook.rule_checks_sets(ours, published, thresholds, speed_loci, conicity_loci, maps, grid.map_speeds_kmh,
+                                  grid.map_conicities, setup)
 latex.write_tex(out.tables, "repro_rules_sets", tables.rules_report_tex(
     rules, "Statements of Section 4 and of the conclusions checked on the typical sets.", "tab:repro-rules-sets"))
 show.checks_frame(rules)
@@ -183,12 +152,11 @@ show.checks_frame(rules)
 other = models.other(setup.name)
 alt = models.load(other)
 alt_ours = table3.compute(published, alt, thresholds)
-alt_speed_loci, alt_conicity_loci = loci(alt)
-alt_maps = zeta_maps(alt)
+alt_speed_loci, alt_conicity_loci = typical_sets.root_loci(sets, designs, grid, alt)
+alt_maps = typical_sets.zeta_maps(sets, designs, grid, alt)
 alt_mae = table3.mae(table3.compare(alt_ours, published))
 alt_rules = rulebook.rule_checks_sets(alt_ours, published, thresholds, alt_speed_loci, alt_conicity_loci, alt_maps,
-                                      map_speeds, map_lams, alt)
-vc_alt = verdicts.verdict_counts(r.verdict for r in alt_rules)
+                                      grid.map_speeds_kmh, grid.map_conicities, alt)
 side = pd.DataFrame({setup.name: [r.verdict for r in rules], other: [r.verdict for r in alt_rules]},
                     index=[r.key for r in rules])
 side
@@ -199,52 +167,17 @@ side
 # its evidence (`robusthunt.paper.scorecard`; Section 3 recomputed from the stored search, else "not recorded").
 
 # %%
-from robusthunt.paper import scorecard
-
-_search = scorecard.stored_search(parameters.effective_n_sets({**params, "quick_n_sets": parameters.QUICK_N_SETS}),
-                                  parameters.DEFAULT_SEED, thresholds, setup=setup)
-card = scorecard.build(frame, ours, rules, *(scorecard.search_verdicts(_search) if _search is not None else (None, None)))
+stored = scorecard.stored_search(*parameters.stored_search_size(params), thresholds, setup=setup)
+card = scorecard.build(frame, ours, rules, *(scorecard.search_verdicts(stored) if stored is not None else (None, None)))
 scorecard.write(out.root, card)
 display(Markdown(scorecard.markdown(card)))
 
 # %% tags=["remove-input"]
-vc_rules = verdicts.verdict_counts(r.verdict for r in rules)
-vc_values = verdicts.verdict_counts(frame["verdict"])
-numbers = {
-    **{latex.macro_key("ours", i, s): latex.fmt(ours.loc[s, i], 3) for s in sets for i in names.INDEX_NAMES},
-    **{latex.macro_key("mae", i): latex.fmt(mae[i], 3) for i in names.INDEX_NAMES},
-    **{latex.macro_key("tol", i): latex.fmt(verdicts.table3_tolerance()[i], 2) for i in names.INDEX_NAMES},
-    **{latex.macro_key("crit", "hunting", s): latex.fmt(crit.loc[s, (lam_norm, "hunting")], 0) for s in sets},
-    "critConicity": latex.fmt(lam_norm, 2),
-    "fMaxHz": latex.fmt(params["f_max_hz"], 0),
-    "nValues": latex.fmt(len(frame)),
-    "nValuesReproduced": latex.fmt(vc_values[verdicts.REPRODUCED]),
-    "nValuesPartly": latex.fmt(vc_values[verdicts.PARTLY]),
-    "nValuesNot": latex.fmt(vc_values[verdicts.NOT]),
-    "nRulesSets": latex.fmt(len(rules)),
-    "nRulesSetsReproduced": latex.fmt(vc_rules[verdicts.REPRODUCED]),
-    "nRulesSetsPartly": latex.fmt(vc_rules[verdicts.PARTLY]),
-    "nRulesSetsNot": latex.fmt(vc_rules[verdicts.NOT]),
-    "nSetsPassing": latex.fmt(sum(all(thresholds[i].passes([ours.loc[s, i]])[0] for i in names.INDEX_NAMES)
-                                   for s in sets)),
-    "modelName": setup.name,
-    "otherModel": other,
-    **{latex.macro_key("altMae", i): latex.fmt(alt_mae[i], 3) for i in names.INDEX_NAMES},
-    "altNSetsPassing": latex.fmt(sum(all(thresholds[i].passes([alt_ours.loc[s, i]])[0] for i in names.INDEX_NAMES)
-                                     for s in sets)),
-    "altRulesSetsReproduced": latex.fmt(vc_alt[verdicts.REPRODUCED]),
-    "altRulesSetsPartly": latex.fmt(vc_alt[verdicts.PARTLY]),
-    "altRulesSetsNot": latex.fmt(vc_alt[verdicts.NOT]),
-    "locusConicity": latex.fmt(params["locus_conicity"], 2),
-    "locusSpeed": latex.fmt(params["locus_speed_kmh"], 0),
-    "locusNSpeeds": latex.fmt(params["locus_n_speeds"]),
-    "locusNConicities": latex.fmt(params["locus_n_conicities"]),
-    "locusSpeedRange": f"{params['locus_speed_min_kmh']:g}--{params['locus_speed_max_kmh']:g}",
-    "locusConicityRange": f"{params['locus_conicity_min']:g}--{params['locus_conicity_max']:g}",
-    "mapSpeedRange": f"{map_speeds[0]:g}--{map_speeds[-1]:g}",
-    "mapConicityRange": f"{map_lams[0]:g}--{map_lams[-1]:g}",
-    "mapGrid": rf"{n_v}\,$\times$\,{n_l}",
-}
+numbers = macros.stability_macros(ours=ours, mae=mae, frame=frame, critical=crit, critical_conicity=lam_norm,
+                                  rules=rules, n_passing=typical_sets.n_passing(ours, thresholds), model=setup.name,
+                                  other=other, alt_mae=alt_mae, alt_rules=alt_rules,
+                                  alt_n_passing=typical_sets.n_passing(alt_ours, thresholds), params=params,
+                                  map_speeds_kmh=grid.map_speeds_kmh, map_conicities=grid.map_conicities)
 latex.update_numbers(out.generated, "04", numbers)
 out.check(outputs.files("04_stability_analysis"))
 show.macros_line(numbers, out.generated, "04")

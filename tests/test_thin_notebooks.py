@@ -8,9 +8,6 @@ import pytest
 from robusthunt import paths
 
 NOTEBOOKS = sorted(p.stem for p in paths.NOTEBOOKS.glob("[0-9][0-9]_*.py"))
-#: notebooks whose logic has not yet moved into robusthunt.paper (strict: the mark must go
-#: as soon as one is thin)
-NOT_YET_THIN = {"02_design_process", "03_matching_rules", "04_stability_analysis"}
 #: LaTeX in a string of a code cell: a control word, a math-mode command or a table environment
 LATEX = re.compile(r"\\(?:[a-zA-Z]+\{|[,;!]|begin|end|toprule|midrule|bottomrule|hline|checkmark|textbf|emph)|\$\\")
 
@@ -38,7 +35,6 @@ def test_the_checker_finds_each_kind_of_offence():
     assert offences('print("ζ = 0.1", 2 * 3)\n') == []
 
 
-@pytest.mark.parametrize("name", [pytest.param(n, marks=pytest.mark.xfail(strict=True, reason="logic not moved yet"))
-                                  if n in NOT_YET_THIN else n for n in NOTEBOOKS])
+@pytest.mark.parametrize("name", NOTEBOOKS)
 def test_notebook_is_thin(name):
     assert offences(code_of(name)) == []

@@ -21,6 +21,7 @@ from ..names import PARAMETER_TEX
 from ..thresholds import SingleIndexCondition
 from . import latex
 from .beyond import etk_text
+from .macros import condition_word
 from .params import ParameterError
 
 #: the two methods compared, and their macro tags
@@ -30,8 +31,6 @@ METHODS = {"NSGA-II": "Nsga", "DOE": "Doe"}
 #: full mode runs in minutes and the quick mode in about a minute on two cores.
 SIZES = {"gsa_n": (512, 32), "gsa_std_par_samples": (100, 20), "check_n_designs": (100, 8),
          "pop_size": (60, 16), "n_gen": (50, 6), "moo_std_par_samples": (200, 20)}
-#: the first word of each Section 3.2 condition, for macro names
-_WORD = {"First Condition": "First", "Second Condition": "Second", "Third Condition": "Third"}
 
 
 def run_sizes(params: Mapping[str, Any], paper_counts: Sequence[int], n_conditions: int) -> dict[str, Any]:
@@ -200,13 +199,13 @@ def macros(*, sizes: Mapping[str, Any], gsa_seed: int, gsa_resamples: int, conf_
         "mooGaFrontSize": fmt(len(ga_front)), "mooDoeFrontSize": fmt(len(doe_front)),
     })
     for c, k in zip(conditions, sizes["ks"]):
-        numbers[key("mooK", _WORD[c.name])] = fmt(k)
+        numbers[key("mooK", condition_word(c))] = fmt(k)
         for m, tag in METHODS.items():
             s = etk_summary[c.name][m]
-            numbers[key("evalsToK", _WORD[c.name], tag)] = etk_text(s["median"])
-            numbers[key("reachedK", _WORD[c.name], tag)] = f"{s['n_reached']} of {s['n_runs']}"
+            numbers[key("evalsToK", condition_word(c), tag)] = etk_text(s["median"])
+            numbers[key("reachedK", condition_word(c), tag)] = f"{s['n_reached']} of {s['n_runs']}"
             found = [int(moo.found_curve(runs[lab], c)["n_found"].iloc[-1]) for lab in of_method(methods, m)]
-            numbers[key("found", _WORD[c.name], tag)] = fmt(int(np.median(found)))
+            numbers[key("found", condition_word(c), tag)] = fmt(int(np.median(found)))
     for m, tag in METHODS.items():
         labels = of_method(methods, m)
         final, half = hv["after the budget"][m], hv["after half the budget"][m]
@@ -237,9 +236,9 @@ def macros(*, sizes: Mapping[str, Any], gsa_seed: int, gsa_resamples: int, conf_
 def evals_to_k_tex(numbers: Mapping[str, str], conditions: Sequence[SingleIndexCondition], ks: Sequence[int]) -> str:
     """The evaluations-to-K table (median over seeds, how many seeds reached K), from :func:`macros`."""
     key = latex.macro_key
-    rows = [[c.name, latex.fmt(k), numbers[key("evalsToK", _WORD[c.name], "Nsga")],
-             numbers[key("reachedK", _WORD[c.name], "Nsga")], numbers[key("evalsToK", _WORD[c.name], "Doe")],
-             numbers[key("reachedK", _WORD[c.name], "Doe")]] for c, k in zip(conditions, ks)]
+    rows = [[c.name, latex.fmt(k), numbers[key("evalsToK", condition_word(c), "Nsga")],
+             numbers[key("reachedK", condition_word(c), "Nsga")], numbers[key("evalsToK", condition_word(c), "Doe")],
+             numbers[key("reachedK", condition_word(c), "Doe")]] for c, k in zip(conditions, ks)]
     return latex.latex_table(
         ["Condition", "K", "NSGA-II: median", "reached", "DOE: median", "reached"], rows, "lrrrrr",
         caption=f"Evaluations needed to find the first K distinct designs of each Section 3.2 condition "

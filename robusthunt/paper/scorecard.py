@@ -139,14 +139,8 @@ def search_verdicts(results: pd.DataFrame, conditions=None) -> tuple[list, list[
     """
     conditions = conditions if conditions is not None else load_conditions()
     passed = results[results["passed"].astype(bool)].reset_index(drop=True)
-    paper = discrete.load_paper_counts().set_index("condition")
-    counts = []
-    for c in conditions:
-        ours = int(c.passes(passed[c.index].to_numpy(float)).sum())
-        pub = int(paper.loc[c.number, "paper_count"])
-        scaled, ratio, verdict = verdicts.count_verdict(ours, len(results), pub)
-        counts.append({"name": c.name, "condition": c.number, "published": pub, "ours": ours,
-                       "n_sets": len(results), "scaled": scaled, "ratio": ratio, "verdict": verdict})
+    counts = verdicts.count_rows(conditions, rules.condition_groups(passed, conditions), len(results),
+                                 discrete.load_paper_counts())
     return rules.rule_checks_search(passed, conditions, load_design_space()), counts
 
 

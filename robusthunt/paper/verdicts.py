@@ -8,12 +8,15 @@ from __future__ import annotations
 import functools
 import math
 import tomllib
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping, Sequence, Sized
 from pathlib import Path
 from typing import Any
 
+import pandas as pd
+
 from .. import paths
 from ..tables import DataFileError
+from ..thresholds import SingleIndexCondition
 
 REPRODUCED, PARTLY, NOT = "reproduced", "partly", "not reproduced"
 VERDICT_CRITERIA = paths.DATA / "verdict_criteria.toml"
@@ -98,6 +101,47 @@ def count_verdict(ours: int, n_sets: int, published: int, published_n: int | Non
     (r_lo, r_hi), (p_lo, p_hi) = c["reproduced_ratio"], c["partly_ratio"]
     v = REPRODUCED if r_lo <= ratio <= r_hi else PARTLY if p_lo <= ratio <= p_hi else NOT
     return scaled, ratio, v
+
+
+def count_rows(conditions: Sequence[SingleIndexCondition], groups: Mapping[int, Sized], n_sets: int,
+               paper_counts: pd.DataFrame) -> list[dict[str, Any]]:
+    """One count verdict per single-index condition (Sections 3.3-3.5): ours beside the paper's.
+
+    Parameters
+    ----------
+    conditions : sequence of SingleIndexCondition
+        The three conditions of Section 3.2.
+    groups : mapping
+        Condition number -> the passing designs that meet it
+        (:func:`robusthunt.paper.rules.condition_groups`; only their number is used).
+    n_sets : int
+        The designs drawn in the search (the denominator of our count).
+    paper_counts : DataFrame
+        The paper's counts (:func:`robusthunt.discrete.load_paper_counts`: columns condition,
+        paper_count).
+
+    Returns
+    -------
+    list of dict
+        In the order of ``conditions``: keys name, condition (its number), published, ours,
+        n_sets, scaled (ours per the paper's number of designs), ratio (scaled / published) and
+        verdict (:func:`count_verdict`).
+
+    Raises
+    ------
+    ValueError
+        ``paper_counts`` has no row for one of the conditions.
+    """
+    published = {int(k): int(v) for k, v in zip(paper_counts["condition"], paper_counts["paper_count"])}
+    rows = []
+    for c in conditions:
+        if c.number not in published:
+            raise ValueError(f"paper counts: no row for condition {c.number} ({c.name})")
+        ours = len(groups[c.number])
+        scaled, ratio, verdict = count_verdict(ours, n_sets, published[c.number])
+        rows.append({"name": c.name, "condition": c.number, "published": published[c.number], "ours": ours,
+                     "n_sets": int(n_sets), "scaled": scaled, "ratio": ratio, "verdict": verdict})
+    return rows
 
 
 def grade(k: int, n: int) -> str:

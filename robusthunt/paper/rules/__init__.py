@@ -8,9 +8,9 @@ checks the rules of Section 3 on our passing designs (:mod:`.search`);
 statement, our evidence and the verdict.
 """
 from .registry import REGISTRY, Finding, Rule, RuleCheck, rule, run_group
-from .search import SearchEvidence, rule_checks_search
+from .search import SearchEvidence, condition_groups, interval_counts, rule_checks_search
 from .sets import SetsEvidence, hunting_curve, rule_checks_sets
 
 __all__ = ["REGISTRY", "Finding", "Rule", "RuleCheck", "rule", "run_group", "SearchEvidence",
            "SetsEvidence",
-           "rule_checks_search", "rule_checks_sets", "hunting_curve"]
+           "rule_checks_search", "rule_checks_sets", "hunting_curve", "condition_groups", "interval_counts"]

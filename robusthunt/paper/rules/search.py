@@ -15,6 +15,7 @@ from collections.abc import Sequence
 import numpy as np
 import pandas as pd
 
+from ... import discrete
 from ...names import INDEX_NAMES, INDEX_TEX, LEVELS, PARAMETER_NAMES
 from ...thresholds import SingleIndexCondition
 from ..latex import fmt
@@ -38,6 +39,47 @@ GROUP = "search"
 COLUMN = {name: j for j, name in enumerate(PARAMETER_NAMES)}
 #: interval numbers (1-5) of the named intervals of Table 2
 MIN, SMALL, MEDIUM, LARGE, MAX = (LEVELS.index(level) + 1 for level in LEVELS)
+
+
+def condition_groups(passed: pd.DataFrame, conditions: Sequence[SingleIndexCondition]) -> dict[int, pd.DataFrame]:
+    """The designs that meet each single-index condition of Section 3.2.
+
+    Parameters
+    ----------
+    passed : DataFrame
+        The designs that passed Table 1 (a column per index [-]).
+    conditions : sequence of SingleIndexCondition
+        The conditions (each an index and its range [-]).
+
+    Returns
+    -------
+    dict
+        Condition number -> the rows of ``passed`` whose index lies in the condition's range
+        (original index kept).
+    """
+    return {c.number: passed[c.passes(passed[c.index].to_numpy(float))] for c in conditions}
+
+
+def interval_counts(designs: pd.DataFrame, a: str, b: str, by: str, space) -> np.ndarray:
+    """Designs per interval of three parameters, as Figs. 4, 5 and 10 draw them.
+
+    Parameters
+    ----------
+    designs : DataFrame
+        Designs (kpx ... kncsy in the paper's units, kN/mm and kN s/m).
+    a, b, by : str
+        Three different design parameters (:data:`robusthunt.names.PARAMETER_NAMES`).
+    space : DesignSpace
+        Table 2, whose five intervals per parameter are counted in.
+
+    Returns
+    -------
+    ndarray of int, shape (5, 5, 5)
+        ``[k, i, j]``: designs in interval ``k + 1`` of ``by``, ``i + 1`` of ``a`` and
+        ``j + 1`` of ``b`` (zeros included).
+    """
+    t = discrete.count_table(designs, a, b, by=by, long=True, space=space)
+    return t["count"].to_numpy().reshape(5, 5, 5)
 
 
 @dataclasses.dataclass
@@ -80,8 +122,8 @@ class SearchEvidence:
 
     @functools.cached_property
     def groups(self) -> dict[int, pd.DataFrame]:
-        """Condition number -> the passing designs that meet it."""
-        return {c.number: self.passed[c.passes(self.passed[c.index].to_numpy(float))] for c in self.conditions}
+        """Condition number -> the passing designs that meet it (:func:`condition_groups`)."""
+        return condition_groups(self.passed, self.conditions)
 
     def group(self, number: int) -> tuple[pd.DataFrame, np.ndarray]:
         """The designs of one condition and their interval numbers."""

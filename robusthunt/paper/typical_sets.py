@@ -1,0 +1,196 @@
+"""Notebook 04's computations on the typical sets s1-s6 (Section 4): the grids of Figs. 11-13,
+the root loci, the hunting ζ maps, the critical speeds and how many sets pass Table 1.
+
+Computes only; the figures are drawn by :mod:`robusthunt.paper.plots`, the Section 4
+statements checked by :mod:`robusthunt.paper.rules.sets`, the macros formatted by
+:func:`robusthunt.paper.macros.stability_macros`.  Speeds are in km/h, conicities and ζ
+are dimensionless.
+"""
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Iterable, Mapping, Sequence
+from typing import Any, TypeVar
+
+import numpy as np
+import pandas as pd
+
+from .. import stability
+from ..models import Setup
+from ..names import INDEX_NAMES
+from ..thresholds import Thresholds
+from .rules.registry import set_symbol
+
+T = TypeVar("T")
+
+
+@dataclasses.dataclass(frozen=True)
+class Grids:
+    """The grids of Figs. 11-13.
+
+    Attributes
+    ----------
+    locus_conicity : float
+        Conicity [-] of the root loci over speed (Fig. 11).
+    locus_speeds_kmh : ndarray
+        Their speeds [km/h].
+    locus_speed_kmh : float
+        Speed [km/h] of the root loci over conicity (Fig. 12).
+    locus_conicities : ndarray
+        Their conicities [-].
+    map_speeds_kmh, map_conicities : ndarray
+        The axes of the hunting ζ maps (Fig. 13) [km/h], [-].
+    """
+
+    locus_conicity: float
+    locus_speeds_kmh: np.ndarray
+    locus_speed_kmh: float
+    locus_conicities: np.ndarray
+    map_speeds_kmh: np.ndarray
+    map_conicities: np.ndarray
+
+
+def grids(params: Mapping[str, Any], map_n_speeds: int, map_n_conicities: int) -> Grids:
+    """The grids of Figs. 11-13 from notebook 04's parameters, evenly spaced, ends included.
+
+    Parameters
+    ----------
+    params : mapping
+        The checked parameters of notebook 04 (``locus_*``, ``map_*_min``/``_max``).
+    map_n_speeds, map_n_conicities : int
+        Points per axis of Fig. 13 (:func:`robusthunt.paper.params.stability_sizes`: the
+        parameters, or the quick mode's).
+
+    Returns
+    -------
+    Grids
+    """
+    return Grids(
+        locus_conicity=float(params["locus_conicity"]),
+        locus_speeds_kmh=np.linspace(params["locus_speed_min_kmh"], params["locus_speed_max_kmh"],
+                                     params["locus_n_speeds"]),
+        locus_speed_kmh=float(params["locus_speed_kmh"]),
+        locus_conicities=np.linspace(params["locus_conicity_min"], params["locus_conicity_max"],
+                                     params["locus_n_conicities"]),
+        map_speeds_kmh=np.linspace(params["map_speed_min_kmh"], params["map_speed_max_kmh"], map_n_speeds),
+        map_conicities=np.linspace(params["map_conicity_min"], params["map_conicity_max"], map_n_conicities))
+
+
+def root_loci(sets: Sequence[str], designs: np.ndarray, grid: Grids,
+              setup: Setup) -> tuple[dict[str, pd.DataFrame], dict[str, pd.DataFrame]]:
+    """Root loci of each set over speed (Fig. 11) and over conicity (Fig. 12).
+
+    Parameters
+    ----------
+    sets : sequence of str
+        The sets' names (``s1`` ... ``s6``), one per row of ``designs``.
+    designs : ndarray, shape (n, 6)
+        Their parameters (the paper's units, kN/mm and kN s/m).
+    grid : Grids
+        The speeds [km/h] and conicities [-] of the loci.
+    setup : robusthunt.models.Setup
+        The model (its vehicle and hunting rule).
+
+    Returns
+    -------
+    (dict, dict)
+        Set -> :func:`robusthunt.stability.root_locus_speed` and set ->
+        :func:`robusthunt.stability.root_locus_conicity`.
+    """
+    over_speed = {s: stability.root_locus_speed(d, grid.locus_conicity, grid.locus_speeds_kmh, setup.vehicle,
+                                                setup.rule) for s, d in zip(sets, designs)}
+    over_conicity = {s: stability.root_locus_conicity(d, grid.locus_speed_kmh, grid.locus_conicities,
+                                                      setup.vehicle, setup.rule) for s, d in zip(sets, designs)}
+    return over_speed, over_conicity
+
+
+def zeta_maps(sets: Sequence[str], designs: np.ndarray, grid: Grids, setup: Setup) -> dict[str, np.ndarray]:
+    """The hunting ζ [-] of each set over speed × conicity (Fig. 13).
+
+    Parameters
+    ----------
+    sets, designs
+        As :func:`root_loci`.
+    grid : Grids
+        The map's axes (``map_speeds_kmh`` [km/h], ``map_conicities`` [-]).
+    setup : robusthunt.models.Setup
+        The model.
+
+    Returns
+    -------
+    dict
+        Set -> array (len(map_speeds_kmh), len(map_conicities)) (:func:`robusthunt.stability.zeta_map`).
+    """
+    return {s: stability.zeta_map(d, grid.map_speeds_kmh, grid.map_conicities, setup.vehicle, setup.rule)
+            for s, d in zip(sets, designs)}
+
+
+def critical_speeds(sets: Sequence[str], designs: np.ndarray, conicities: Iterable[float],
+                    setup: Setup) -> pd.DataFrame:
+    """Linear critical speeds [km/h] of each set, of the hunting mode and of any mode.
+
+    Parameters
+    ----------
+    sets, designs
+        As :func:`root_loci`.
+    conicities : iterable of float
+        The conicities [-]; duplicates are dropped and the rest sorted.
+    setup : robusthunt.models.Setup
+        The model.
+
+    Returns
+    -------
+    DataFrame
+        Rows: ``sets``; columns: (conicity, "hunting" | "any"), conicity ascending
+        (:func:`robusthunt.stability.critical_speed`: inf = stable to 800 km/h).
+    """
+    crit = {}
+    for lam in sorted(set(conicities)):
+        for mode in ("hunting", "any"):
+            crit[(lam, mode)] = stability.critical_speed(designs, lam, setup.vehicle, mode=mode, rule=setup.rule)
+    return pd.DataFrame(crit, index=list(sets))
+
+
+def n_passing(ours: pd.DataFrame, thresholds: Thresholds) -> int:
+    """How many sets pass every threshold of Table 1.
+
+    Parameters
+    ----------
+    ours : DataFrame
+        Indices [-] of the sets (rows), one column per :data:`robusthunt.names.INDEX_NAMES`.
+    thresholds : Thresholds
+        Table 1.
+
+    Returns
+    -------
+    int
+    """
+    ok = np.ones(len(ours), bool)
+    for i in INDEX_NAMES:
+        ok &= np.asarray(thresholds[i].passes(ours[i].to_numpy(float)), bool)
+    return int(ok.sum())
+
+
+def sensitivity_setup(setup: Setup, n_par: int) -> Setup:
+    """The model of the sensitivity table: ``setup`` with ``n_par`` perturbations of std(ζ_par).
+
+    Parameters
+    ----------
+    setup : robusthunt.models.Setup
+        The model in use.
+    n_par : int
+        Perturbations per design (:func:`robusthunt.paper.params.stability_sizes`).
+
+    Returns
+    -------
+    robusthunt.models.Setup
+        ``setup`` itself when its settings already use ``n_par``, else a copy.
+    """
+    if setup.settings.n_par == n_par:
+        return setup
+    return setup.replace(settings=dataclasses.replace(setup.settings, n_par=int(n_par)))
+
+
+def by_symbol(values: Mapping[str, T]) -> dict[str, T]:
+    """Re-key ``{set name: value}`` by the sets' symbols (``s2`` → ``$s_2$``) for the figures."""
+    return {set_symbol(s): v for s, v in values.items()}
