@@ -192,5 +192,17 @@ def sensitivity_setup(setup: Setup, n_par: int) -> Setup:
 
 
 def by_symbol(values: Mapping[str, T]) -> dict[str, T]:
-    """Re-key ``{set name: value}`` by the sets' symbols (``s2`` → ``$s_2$``) for the figures."""
+    """Re-key values of the typical sets by the sets' symbols, for the figures' legends.
+
+    Parameters
+    ----------
+    values : mapping
+        Set name (``s1`` ... ``s6``) -> anything (a root locus, a ζ map).
+
+    Returns
+    -------
+    dict
+        The same values keyed by the sets' mathtext symbols (``s2`` → ``$s_2$``,
+        :func:`robusthunt.paper.rules.registry.set_symbol`).
+    """
     return {set_symbol(s): v for s, v in values.items()}
