@@ -95,7 +95,8 @@ mae.round(3).rename("mean |ours - paper| (-)").to_frame()
 # from the model in use; the mean absolute difference from the published Table 3 is
 # recomputed for each.  This is a one-at-a-time view only: the values are chosen by the
 # identification (notebook 00), which searches every combination of its candidates on the
-# fit evidence.  Quick runs use 100 perturbations for std(ζ_par).
+# fit evidence.  Quick runs use 100 perturbations for std(ζ_par) (`[quick_stability]` of
+# `data/paper_search.toml`, which also gives their coarser grid of Fig. 13).
 
 # %%
 sens = sensitivity.assumption_sensitivity(typical_sets.sensitivity_setup(setup, sizes["sensitivity_n_par"]))
