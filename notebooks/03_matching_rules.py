@@ -29,7 +29,7 @@ from IPython.display import Markdown, display
 
 from robusthunt import discrete, forensics, models, names, table3
 from robusthunt.designspace import load_design_space
-from robusthunt.paper import cache, forensics_tex, latex, macros, outputs, plots, tables, verdicts
+from robusthunt.paper import cache, forensics_tex, latex, macros, outputs, plots, tables, typical_sets, verdicts
 from robusthunt.paper import display as show
 from robusthunt.paper import params as parameters
 from robusthunt.paper import rules as rulebook
@@ -114,7 +114,7 @@ pd.DataFrame({labels[k]: g[list(names.INDEX_NAMES)].median() for k, g in groups.
 # s1, s2 from the First, s3, s4 from the Second, s5, s6 from the Third).
 
 # %%
-picked = {1: ("s1", "s2"), 2: ("s3", "s4"), 3: ("s5", "s6")}
+picked = typical_sets.sets_by_condition(forensics.set_conditions())   # data/evidence.toml
 for k, name in ((1, "fig07_first_condition"), (2, "fig08_second_condition"), (3, "fig09_third_condition")):
     g = groups[k]
     c = conditions[k - 1]

@@ -135,3 +135,10 @@ def test_stability_macros():
     assert (m["locusSpeedRange"], m["locusConicityRange"], m["locusNSpeeds"], m["fMaxHz"]) == (
         "20--800", "0.02--0.5", "40", "15")
     assert (m["modelName"], m["otherModel"]) == ("identified", "handbook")
+
+
+def test_sets_by_condition():
+    assert typical_sets.sets_by_condition({"s2": 1, "s5": 3, "s1": 1}) == {1: ("s2", "s1"), 3: ("s5",)}
+    # Table 3 of the paper: s1, s2 from the First Condition, s3, s4 from the Second, s5, s6 from the Third
+    from robusthunt.forensics import set_conditions
+    assert typical_sets.sets_by_condition(set_conditions()) == {1: ("s1", "s2"), 2: ("s3", "s4"), 3: ("s5", "s6")}

@@ -206,3 +206,23 @@ def by_symbol(values: Mapping[str, T]) -> dict[str, T]:
         :func:`robusthunt.paper.rules.registry.set_symbol`).
     """
     return {set_symbol(s): v for s, v in values.items()}
+
+
+def sets_by_condition(set_conditions: Mapping[str, int]) -> dict[int, tuple[str, ...]]:
+    """The typical sets picked from each Section 3.2 condition (Figs. 7-9 draw them).
+
+    Parameters
+    ----------
+    set_conditions : mapping
+        Set name -> the number of the condition it was picked from
+        (:func:`robusthunt.forensics.set_conditions`, ``data/evidence.toml``).
+
+    Returns
+    -------
+    dict
+        Condition number (ascending) -> its sets, in the order of ``set_conditions``.
+    """
+    out: dict[int, list[str]] = {}
+    for s, k in set_conditions.items():
+        out.setdefault(int(k), []).append(str(s))
+    return {k: tuple(out[k]) for k in sorted(out)}
