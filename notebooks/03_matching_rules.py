@@ -29,7 +29,18 @@ from IPython.display import Markdown, display
 
 from robusthunt import discrete, forensics, models, names, table3
 from robusthunt.designspace import load_design_space
-from robusthunt.paper import cache, forensics_tex, latex, macros, outputs, plots, tables, typical_sets, verdicts
+from robusthunt.paper import (
+    cache,
+    forensics_tex,
+    latex,
+    macros,
+    outputs,
+    plots,
+    side_by_side,
+    tables,
+    typical_sets,
+    verdicts,
+)
 from robusthunt.paper import display as show
 from robusthunt.paper import params as parameters
 from robusthunt.paper import rules as rulebook
@@ -42,7 +53,7 @@ _before = set(globals())
 # Parameters (papermill).  None = the value of data/ (thresholds.csv, single_index_conditions.csv).
 quick = False            # True: a small search of quick_n_sets designs (unless n_sets is given)
 output_dir = "paper"     # figures/, tables/, generated/ below this folder
-model_name = "identified"      # "identified" (data/vehicle.toml, the default) or "handbook" (data/handbook/)
+model_name = "physical"        # "physical" (data/physical/, the default), "identified" (data/vehicle.toml) or "handbook"
 results_dir = None       # cache of design searches; None: data/results
 n_sets = None            # designs drawn; None: 50,000 as in the paper (quick_n_sets when quick)
 quick_n_sets = 600
@@ -169,7 +180,8 @@ display(fx.orders.head(), pd.Series(fx.orders_summary, name="orders"), fx.tighte
 display(Markdown("\n".join(f"- {s}" for s in fx.conclusion["sentences"])))
 
 # %% tags=["remove-input"]
-numbers = macros.matching_macros(passed, poly, conditions, count_rows, rules, models.handbook_record())
+numbers = {**macros.matching_macros(passed, poly, conditions, count_rows, rules, models.handbook_record()),
+           **side_by_side.compared_macros(thresholds, conditions, space)}
 latex.update_numbers(out.generated, "03", numbers)
 out.check(outputs.files("03_matching_rules"))
 show.macros_line(numbers, out.generated, "03")

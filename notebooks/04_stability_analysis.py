@@ -37,7 +37,7 @@ _before = set(globals())
 # Parameters (papermill).  None = the value of data/thresholds.csv (Table 1).
 quick = False                  # True: coarser grid for the contour maps
 output_dir = "paper"           # figures/, tables/, generated/ below this folder
-model_name = "identified"      # "identified" (data/vehicle.toml, the default) or "handbook" (data/handbook/)
+model_name = "physical"        # "physical" (data/physical/, the default), "identified" (data/vehicle.toml) or "handbook"
 zeta_low_min = None            # Table 1 thresholds [-] (to mark which sets pass)
 zeta_low_max = None
 zeta_norm_min = None
@@ -146,7 +146,7 @@ show.checks_frame(rules)
 # %% [markdown]
 # ## The other model beside it
 # The same indices and statements with the other named model (`robusthunt.models`: the
-# handbook model of `data/handbook/` beside the identified one), on the same grids; the
+# handbook model of `data/handbook/` beside the default, physical one), on the same grids; the
 # reproduction report sets the two side by side.
 
 # %%

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 
-from .. import doe, shipped
+from .. import doe, models, shipped
 from ..designspace import PAPER_N_SETS, PAPER_SEED, DesignSpace
 from ..models import Setup
 from ..thresholds import SingleIndexCondition, Thresholds
@@ -57,6 +57,41 @@ def search_summary(setup: Setup, thresholds: Thresholds, conditions: Sequence[Si
     return {"model": setup.name, "key": key, "n_sets": len(search.results), "passed": len(passed),
             "counts": counts, "rules_total": len(checks),
             "rules": dict(verdicts.verdict_counts(r.verdict for r in checks))}
+
+
+#: the model whose shipped search the manuscript's three-model table sets beside the default's
+#: (the first identification; the handbook model's search is recorded, not shipped)
+COMPARED = "identified"
+#: macro prefix of :data:`COMPARED`
+COMPARED_PREFIX = "id"
+_FIELDS = ("NSets", "Passed", "CountFirst", "CountSecond", "CountThird", "RulesSearchReproduced",
+           "RulesSearchTotal")
+
+
+def compared_macros(thresholds: Thresholds, conditions: Sequence[SingleIndexCondition],
+                    space: DesignSpace) -> dict[str, str]:
+    """The macros of :data:`COMPARED`'s shipped paper-size search (notebook 03).
+
+    Parameters
+    ----------
+    thresholds : Thresholds
+        Table 1 ranges of the notebook's run.
+    conditions : sequence of SingleIndexCondition
+        The notebook's single-index conditions.
+    space : DesignSpace
+        Table 2.
+
+    Returns
+    -------
+    dict of str to str
+        :func:`summary_macros` with prefix :data:`COMPARED_PREFIX`; every value ``n/a`` when
+        no search of that model with these thresholds is shipped (e.g. a run with other
+        thresholds).
+    """
+    summary = search_summary(models.load(COMPARED), thresholds, conditions, space)
+    if summary is None:
+        return {latex.macro_key(COMPARED_PREFIX, f): "n/a" for f in _FIELDS}
+    return summary_macros(COMPARED_PREFIX, summary)
 
 
 def summary_macros(prefix: str, summary: Mapping) -> dict[str, str]:
