@@ -26,7 +26,31 @@ import numpy as np
 
 def wheelset_creep(f11: float, f22: float, l0: float, r0: float, speed: float, conicity: float
                    ) -> tuple[np.ndarray, np.ndarray]:
-    """(K, C) 2×2 creep matrices of one wheelset in coordinates (y, ψ); speed in m/s."""
+    """(K, C) 2×2 creep matrices of one wheelset in coordinates (y, ψ); speed in m/s.
+
+    Parameters
+    ----------
+    f11 : float
+        Longitudinal creep coefficient per wheel, N.
+    f22 : float
+        Lateral creep coefficient per wheel, N.
+    l0 : float
+        Lateral semi-distance of the contact points, m.
+    r0 : float
+        Rolling radius, m.
+    speed : float
+        Running speed v, m/s (must be positive).
+    conicity : float
+        Equivalent conicity λ, dimensionless.
+
+    Returns
+    -------
+    K : np.ndarray
+        Creep stiffness, shape (2, 2), in (y, ψ): ``K[y, ψ] = -2 f22`` [N/rad], ``K[ψ, y] = 2 f11 l0 λ /
+        r0`` [N m/m]; not symmetric (module docstring).
+    C : np.ndarray
+        Creep damping, shape (2, 2), diagonal: ``2 f22 / v`` [N s/m] and ``2 f11 l0² / v`` [N m s/rad].
+    """
     if not speed > 0:
         raise ValueError(f"speed must be positive, got {speed} m/s")
     k = np.array([[0.0, -2.0 * f22], [2.0 * f11 * l0 * conicity / r0, 0.0]])
@@ -36,7 +60,34 @@ def wheelset_creep(f11: float, f22: float, l0: float, r0: float, speed: float, c
 
 def creep_matrices(ndof: int, wheelsets: Sequence[tuple[int, int]], f11: float, f22: float,
                    l0: float, r0: float, speed: float, conicity: float) -> tuple[np.ndarray, np.ndarray]:
-    """(K, C) creep matrices of all wheelsets, scattered into an ndof system."""
+    """(K, C) creep matrices of all wheelsets, scattered into an ndof system.
+
+    Parameters
+    ----------
+    ndof : int
+        Number of body coordinates of the system.
+    wheelsets : Sequence[tuple[int, int]]
+        ``(y_index, psi_index)`` of each wheelset in the coordinates.
+    f11 : float
+        Longitudinal creep coefficient per wheel, N.
+    f22 : float
+        Lateral creep coefficient per wheel, N.
+    l0 : float
+        Lateral semi-distance of the contact points, m.
+    r0 : float
+        Rolling radius, m.
+    speed : float
+        Running speed v, m/s.
+    conicity : float
+        Equivalent conicity λ, dimensionless.
+
+    Returns
+    -------
+    K : np.ndarray
+        Creep stiffness of all wheelsets, shape (ndof, ndof), SI.
+    C : np.ndarray
+        Creep damping of all wheelsets, shape (ndof, ndof), SI.
+    """
     kw, cw = wheelset_creep(f11, f22, l0, r0, speed, conicity)
     K = np.zeros((ndof, ndof))
     C = np.zeros((ndof, ndof))

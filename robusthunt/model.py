@@ -46,7 +46,25 @@ GROUPS = ("wheelset", "frame", "carbody")
 
 @dataclasses.dataclass(frozen=True)
 class Body:
-    """A rigid body: its coordinates' indices and centre of gravity."""
+    """A rigid body: its coordinates' indices and centre of gravity.
+
+    Parameters
+    ----------
+    name : str
+        Body name, e.g. ``"wheelset1"``, ``"frame2"``, ``"carbody"``.
+    group : str
+        Body group: ``"wheelset"``, ``"frame"`` or ``"carbody"``.
+    x : float
+        Longitudinal position of the centre of gravity in car axes, m (x forward from the car centre).
+    z : float
+        Height of the centre of gravity above rail level, m.
+    y_index : int
+        Index of the lateral coordinate ``y`` [m] in the coordinate vector.
+    psi_index : int
+        Index of the yaw coordinate ``psi`` [rad].
+    phi_index : int | None
+        Index of the roll coordinate ``phi`` [rad]; ``None`` for a wheelset (no roll).
+    """
 
     name: str
     group: str
@@ -57,7 +75,23 @@ class Body:
     phi_index: int | None
 
     def displacement(self, point: tuple[float, float, float], direction: str, ndof: int) -> np.ndarray:
-        """Row ``g`` with ``u_direction(P) = g · q`` for the body point ``P = (x, y, z)``."""
+        """Row ``g`` with ``u_direction(P) = g · q`` for the body point ``P = (x, y, z)``.
+
+        Parameters
+        ----------
+        point : tuple[float, float, float]
+            Body point ``P = (x, y, z)`` in car axes, m.
+        direction : str
+            ``"x"``, ``"y"`` or ``"z"``: the component of the displacement of P.
+        ndof : int
+            Number of body coordinates.
+
+        Returns
+        -------
+        np.ndarray
+            Row ``g``, shape (ndof,), with ``u_direction(P) = g · q`` (small rotations, module docstring) [m
+            per coordinate unit].
+        """
         px, py, pz = point
         g = np.zeros(ndof)
         if direction == "x":
@@ -79,13 +113,20 @@ class Body:
 class Model:
     """The car as data: coordinate names, masses, bodies and elements.
 
-    Attributes:
-        dof_names: names of the 17 body coordinates, in matrix order.
-        mass: diagonal of the mass matrix [kg or kg m²], shape (ndof,).
-        group: body group of each coordinate (``"wheelset"``, ``"frame"``, ``"carbody"``).
-        bodies: the seven bodies.
-        elements: every suspension element (see module docstring).
-        wheelsets: ``(y_index, psi_index)`` of each wheelset, for the creep forces.
+    Parameters
+    ----------
+    dof_names : tuple[str, ...]
+        Names of the 17 body coordinates, in matrix order.
+    mass : np.ndarray
+        Diagonal of the mass matrix [kg or kg m²], shape (ndof,).
+    group : tuple[str, ...]
+        Body group of each coordinate (``"wheelset"``, ``"frame"``, ``"carbody"``).
+    bodies : tuple[Body, ...]
+        The seven bodies.
+    elements : tuple[Element, ...]
+        Every suspension element (see module docstring).
+    wheelsets : tuple[tuple[int, int], ...]
+        ``(y_index, psi_index)`` of each wheelset, for the creep forces.
     """
 
     dof_names: tuple[str, ...]
@@ -97,6 +138,7 @@ class Model:
 
     @property
     def ndof(self) -> int:
+        """Number of body coordinates (17)."""
         return len(self.dof_names)
 
     @property
@@ -106,7 +148,18 @@ class Model:
 
 
 def dof_layout(order: list[str] | None = None) -> list[str]:
-    """The 17 body coordinate names, in the default order or a permutation of it."""
+    """The 17 body coordinate names, in the default order or a permutation of it.
+
+    Parameters
+    ----------
+    order : list[str] | None, default None
+        A permutation of the default names; ``None`` for the default order (wheelsets, frames, carbody).
+
+    Returns
+    -------
+    list[str]
+        The 17 coordinate names, e.g. ``"y_w1"``, ``"psi_f2"``, ``"phi_c"``.
+    """
     names = [f"{q}_w{i}" for i in range(1, 5) for q in ("y", "psi")]
     names += [f"{q}_f{j}" for j in (1, 2) for q in ("y", "psi", "phi")]
     names += ["y_c", "psi_c", "phi_c"]
@@ -122,6 +175,18 @@ def build_model(v: Vehicle, order: list[str] | None = None) -> Model:
 
     ``order`` optionally permutes the coordinates (used to test that results do not
     depend on it).
+
+    Parameters
+    ----------
+    v : Vehicle
+        The vehicle's parameters, SI (Appendix Table 1 and the assumptions of the vehicle file).
+    order : list[str] | None, default None
+        Coordinate order, a permutation of :func:`dof_layout` (``None`` for the default).
+
+    Returns
+    -------
+    Model
+        The car: masses [kg, kg m²], bodies and suspension elements.
     """
     names = dof_layout(order)
     idx = {n: i for i, n in enumerate(names)}
@@ -204,5 +269,17 @@ def build_model(v: Vehicle, order: list[str] | None = None) -> Model:
 
 
 def vehicle_values(v: Vehicle) -> dict[str, float]:
-    """The element parameter values that come from the vehicle (SI)."""
+    """The element parameter values that come from the vehicle (SI).
+
+    Parameters
+    ----------
+    v : Vehicle
+        The vehicle's parameters, SI.
+
+    Returns
+    -------
+    dict[str, float]
+        Element parameter values by key (``k_pz``, ``c_pz``, ``k_sx``, ``k_sy``, ``k_sz``, ``c_sz``,
+        ``k_phi``), SI; the six design parameters come from the design.
+    """
     return {k: getattr(v, k) for k in ("k_pz", "c_pz", "k_sx", "k_sy", "k_sz", "c_sz", "k_phi")}

@@ -51,13 +51,15 @@ class HuntingRuleError(RobusthuntError):
 class HuntingRule:
     """Which eigenvalue is the hunting mode (see module docstring).
 
-    Attributes
+    Parameters
     ----------
-    f_min_hz, f_max_hz : float
-        Frequency band [Hz].
-    min_wheelset_share : float
+    f_min_hz : float, default 0.5
+        Lower end of the frequency band, Hz.
+    f_max_hz : float, default 12.0
+        Upper end of the frequency band, Hz.
+    min_wheelset_share : float, default 0.05
         Minimum kinetic-energy share of the four wheelsets (0–1).
-    max_frame_share : float
+    max_frame_share : float, default 1.0
         Maximum kinetic-energy share of the two bogie frames (0–1]; 1 = no frame criterion.
     """
 
@@ -83,6 +85,11 @@ class HuntingRule:
 
         ``max_frame_share`` is left out at its neutral value 1 (no frame criterion), so the
         rules written before the criterion existed keep their keys (and shipped results).
+
+        Returns
+        -------
+        dict
+            The fields by name, without ``max_frame_share`` when it is 1.
         """
         d = dataclasses.asdict(self)
         if d["max_frame_share"] == 1.0:
@@ -90,7 +97,13 @@ class HuntingRule:
         return d
 
     def as_row(self) -> tuple[float, float, float, float]:
-        """(f_min_hz, f_max_hz, min_wheelset_share, max_frame_share), the kernels' rule row."""
+        """(f_min_hz, f_max_hz, min_wheelset_share, max_frame_share), the kernels' rule row.
+
+        Returns
+        -------
+        tuple[float, float, float, float]
+            ``(f_min_hz, f_max_hz, min_wheelset_share, max_frame_share)`` as floats [Hz, Hz, -, -].
+        """
         return (float(self.f_min_hz), float(self.f_max_hz), float(self.min_wheelset_share),
                 float(self.max_frame_share))
 
@@ -104,6 +117,16 @@ def load_hunting_rule(path: str | Path | None = None) -> HuntingRule:
 
     Every key of :class:`HuntingRule` is required except those of :data:`OPTIONAL_KEYS`
     (``max_frame_share``: a file written before the frame criterion has none, i.e. 1).
+
+    Parameters
+    ----------
+    path : str | Path | None, default None
+        The rule file; ``None`` for the current model's ``data/hunting_rule.toml``.
+
+    Returns
+    -------
+    HuntingRule
+        The validated rule; :class:`HuntingRuleError` naming the file and field otherwise.
     """
     path = Path(path) if path is not None else paths.HUNTING_RULE
     try:
@@ -127,23 +150,72 @@ def load_hunting_rule(path: str | Path | None = None) -> HuntingRule:
 
 
 def frequency_hz(s) -> np.ndarray:
-    """Damped frequency Im(s)/2π [Hz]."""
+    """Damped frequency Im(s)/2π [Hz].
+
+    Parameters
+    ----------
+    s : complex or array_like
+        Eigenvalue(s) of A, 1/s.
+
+    Returns
+    -------
+    np.ndarray
+        Damped frequency ``Im(s) / 2π``, Hz, same shape.
+    """
     return np.imag(s) / (2 * np.pi)
 
 
 def zeta(s) -> np.ndarray:
-    """Stability index ζ = ``Re(s)/|s|`` (negative = stable)."""
+    """Stability index ζ = ``Re(s)/|s|`` (negative = stable).
+
+    Parameters
+    ----------
+    s : complex or array_like
+        Eigenvalue(s) of A, 1/s.
+
+    Returns
+    -------
+    np.ndarray
+        Stability index ζ = ``Re(s)/|s|`` (Section 2.2), dimensionless, same shape.
+    """
     s = np.asarray(s)
     return np.real(s) / np.abs(s)
 
 
 def group_index(model: Model) -> np.ndarray:
-    """Index into :data:`~robusthunt.model.GROUPS` of each body coordinate."""
+    """Index into :data:`~robusthunt.model.GROUPS` of each body coordinate.
+
+    Parameters
+    ----------
+    model : Model
+        The car.
+
+    Returns
+    -------
+    np.ndarray
+        Shape (ndof,): for each body coordinate its group's index in :data:`~robusthunt.model.GROUPS`.
+    """
     return np.array([GROUPS.index(g) for g in model.group])
 
 
 def energy_shares(phi: np.ndarray, mass: np.ndarray, groups: np.ndarray) -> np.ndarray:
-    """Kinetic-energy share of each body group; phi (ndof, k) → (k, len(GROUPS))."""
+    """Kinetic-energy share of each body group; phi (ndof, k) → (k, len(GROUPS)).
+
+    Parameters
+    ----------
+    phi : np.ndarray
+        Displacement shapes (the first ndof entries of the eigenvectors), shape (ndof, k), complex.
+    mass : np.ndarray
+        Mass matrix diagonal, shape (ndof,) [kg, kg m²].
+    groups : np.ndarray
+        Group index of each coordinate, shape (ndof,) (:func:`group_index`).
+
+    Returns
+    -------
+    np.ndarray
+        Shares, shape (k, len(GROUPS)), each row summing to 1 (0 for a zero shape): wheelset, frame,
+        carbody.
+    """
     e = mass[:, None] * np.abs(phi) ** 2
     total = e.sum(axis=0)
     out = np.stack([e[groups == g].sum(axis=0) for g in range(len(GROUPS))], axis=1)
@@ -152,7 +224,23 @@ def energy_shares(phi: np.ndarray, mass: np.ndarray, groups: np.ndarray) -> np.n
 
 @dataclasses.dataclass(frozen=True)
 class Modes:
-    """The modes of one state matrix (by default the oscillatory ones, Im s > 0), least damped first."""
+    """The modes of one state matrix (by default the oscillatory ones, Im s > 0), least damped first.
+
+    Parameters
+    ----------
+    s : np.ndarray
+        Eigenvalues, 1/s, least damped first.
+    freq_hz : np.ndarray
+        Damped frequencies, Hz.
+    zeta : np.ndarray
+        Stability indices ζ = ``Re(s)/|s|``.
+    shares : np.ndarray
+        Kinetic-energy shares, shape (k, 3): wheelset, frame, carbody.
+    vectors : np.ndarray
+        Eigenvectors as columns, shape (nstate, k).
+    hunting : int
+        Index of the hunting mode (-1 if none).
+    """
 
     s: np.ndarray            # eigenvalues [1/s]
     freq_hz: np.ndarray
@@ -167,6 +255,22 @@ def modes(A: np.ndarray, model: Model, rule: HuntingRule, oscillatory_only: bool
 
     With ``oscillatory_only=False`` every eigenvalue is kept (for mode tracking, where
     the number of oscillatory modes changes as pairs of real roots meet).
+
+    Parameters
+    ----------
+    A : np.ndarray
+        State matrix (Eq. 3), shape (nstate, nstate), 1/s.
+    model : Model
+        The car (masses and groups of the coordinates).
+    rule : HuntingRule
+        The hunting-mode rule.
+    oscillatory_only : bool, default True
+        Keep only the roots with ``Im s > 0``.
+
+    Returns
+    -------
+    Modes
+        The modes, sorted by ζ (largest first), with the hunting mode selected.
     """
     s, X = scipy.linalg.eig(A)
     if oscillatory_only:
@@ -179,7 +283,22 @@ def modes(A: np.ndarray, model: Model, rule: HuntingRule, oscillatory_only: bool
 
 
 def select_hunting(s: np.ndarray, shares: np.ndarray, rule: HuntingRule) -> int:
-    """Index of the hunting mode among eigenvalues ``s`` (-1 if none), by the rule."""
+    """Index of the hunting mode among eigenvalues ``s`` (-1 if none), by the rule.
+
+    Parameters
+    ----------
+    s : np.ndarray
+        Eigenvalues, 1/s.
+    shares : np.ndarray
+        Kinetic-energy shares, shape (len(s), 3).
+    rule : HuntingRule
+        The hunting-mode rule.
+
+    Returns
+    -------
+    int
+        Index into ``s`` of the hunting mode: the largest ζ among the modes the rule admits; -1 if none.
+    """
     f = frequency_hz(s)
     ok = ((f >= rule.f_min_hz) & (f <= rule.f_max_hz) & (shares[:, 0] >= rule.min_wheelset_share)
           & (shares[:, 1] <= rule.max_frame_share))

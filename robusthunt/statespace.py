@@ -40,7 +40,25 @@ COEFFICIENTS = ("kpx", "kpy", "kncsx", "kncsy", "rate_x", "rate_y")
 
 @dataclasses.dataclass(frozen=True, eq=False)
 class SystemParts:
-    """Everything about a vehicle's matrices that does not depend on design, v or λ."""
+    """Everything about a vehicle's matrices that does not depend on design, v or λ.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle, SI.
+    model : Model
+        The car built from it (:func:`robusthunt.model.build_model`).
+    K_parts : dict
+        Per stiffness key, the unit matrix ``Σ count · g gᵀ`` (:func:`robusthunt.elements.parts_by_key`).
+    C_parts : dict
+        Per damping key, the unit matrix.
+    G : np.ndarray
+        Elongation forms of the Maxwell elements as columns, shape (ndof, m).
+    node_k : tuple
+        Stiffness key of each node's element (``"kncsx"`` or ``"kncsy"``).
+    node_c : tuple
+        Damping key of each node's element (``"csx"`` or ``"csy"``).
+    """
 
     vehicle: Vehicle
     model: Model
@@ -52,16 +70,31 @@ class SystemParts:
 
     @property
     def ndof(self) -> int:
+        """Number of body coordinates (17)."""
         return self.model.ndof
 
     @property
     def nstate(self) -> int:
+        """Number of states, ``2 ndof + m`` (42 with 8 damper nodes)."""
         return 2 * self.model.ndof + self.G.shape[1]
 
 
 @functools.lru_cache(maxsize=32)
 def system_parts(vehicle: Vehicle, order: tuple[str, ...] | None = None) -> SystemParts:
-    """Assemble the per-key parts of K and C and the node forms for ``vehicle``."""
+    """Assemble the per-key parts of K and C and the node forms for ``vehicle``.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle, SI (hashable: the result is cached).
+    order : tuple[str, ...] | None, default None
+        Coordinate order, a permutation of :func:`robusthunt.model.dof_layout`; ``None`` for the default.
+
+    Returns
+    -------
+    SystemParts
+        The design-independent parts.
+    """
     model = build_model(vehicle, list(order) if order is not None else None)
     mx = elements.maxwell_elements(model.elements)
     G = np.column_stack([e.g for e in mx]) if mx else np.zeros((model.ndof, 0))
@@ -72,7 +105,18 @@ def system_parts(vehicle: Vehicle, order: tuple[str, ...] | None = None) -> Syst
 
 
 def design_values(design_si) -> dict[str, float]:
-    """Map a (6,) SI design vector onto the element parameter keys."""
+    """Map a (6,) SI design vector onto the element parameter keys.
+
+    Parameters
+    ----------
+    design_si : array_like, shape (6,)
+        Design in SI (N/m, N s/m), columns :data:`robusthunt.units.DESIGN_COLUMNS`.
+
+    Returns
+    -------
+    dict[str, float]
+        Element parameter values by key (``kpx``, ``kpy``, ``csx``, ``csy``, ``kncsx``, ``kncsy``), SI.
+    """
     d = np.asarray(design_si, float)
     return dict(zip(DESIGN_COLUMNS, d))
 
@@ -81,6 +125,32 @@ def second_order(parts: SystemParts, design_si, speed: float, conicity: float):
     """(M, K, C, G, kn, rate) for one design; speed in m/s, design in SI.
 
     ``M`` is returned as the (ndof,) diagonal; ``kn`` and ``rate = kn / c`` per node.
+
+    Parameters
+    ----------
+    parts : SystemParts
+        The design-independent parts of the vehicle.
+    design_si : array_like, shape (6,)
+        Design in SI (N/m, N s/m).
+    speed : float
+        Running speed v, m/s.
+    conicity : float
+        Equivalent conicity λ.
+
+    Returns
+    -------
+    M : np.ndarray
+        Mass matrix diagonal, shape (ndof,) [kg, kg m²].
+    K : np.ndarray
+        Stiffness with creep, shape (ndof, ndof), SI (Eq. 1).
+    C : np.ndarray
+        Damping with creep, shape (ndof, ndof), SI (Eq. 1).
+    G : np.ndarray
+        Node elongation forms, shape (ndof, m).
+    kn : np.ndarray
+        Series stiffness per node, shape (m,), N/m.
+    rate : np.ndarray
+        ``kn / c`` per node, shape (m,), 1/s.
     """
     v = parts.vehicle
     values = {**vehicle_values(v), **design_values(design_si)}
@@ -98,6 +168,29 @@ def state_matrix(M, K, C, G, kn, rate, identity: bool = True) -> np.ndarray:
 
     ``identity=False`` leaves out the kinematic identity block (used for the
     design-dependent terms of :func:`affine_basis`).
+
+    Parameters
+    ----------
+    M : array_like, shape (ndof,)
+        Mass matrix diagonal, kg or kg m².
+    K : np.ndarray, shape (ndof, ndof)
+        Stiffness, SI.
+    C : np.ndarray, shape (ndof, ndof)
+        Damping, SI.
+    G : np.ndarray, shape (ndof, m)
+        Node elongation forms.
+    kn : np.ndarray, shape (m,)
+        Series stiffness per node, N/m.
+    rate : np.ndarray, shape (m,)
+        ``kn / c`` per node, 1/s.
+    identity : bool, default True
+        Include the kinematic identity block ``q̇ = q̇``.
+
+    Returns
+    -------
+    np.ndarray
+        A, shape (2 ndof + m, 2 ndof + m), for the state ``[q, q̇, z]`` (Eq. 3 with the nodes first order,
+        module docstring).
     """
     n = K.shape[0]
     m = G.shape[1]
@@ -114,12 +207,40 @@ def state_matrix(M, K, C, G, kn, rate, identity: bool = True) -> np.ndarray:
 
 
 def state_matrix_for(parts: SystemParts, design_si, speed: float, conicity: float) -> np.ndarray:
-    """A for one SI design at speed [m/s] and conicity, assembled directly (reference path)."""
+    """A for one SI design at speed [m/s] and conicity, assembled directly (reference path).
+
+    Parameters
+    ----------
+    parts : SystemParts
+        The design-independent parts of the vehicle.
+    design_si : array_like, shape (6,)
+        Design in SI (N/m, N s/m).
+    speed : float
+        Running speed v, m/s.
+    conicity : float
+        Equivalent conicity λ.
+
+    Returns
+    -------
+    np.ndarray
+        A (Eq. 3, module docstring), shape (nstate, nstate), 1/s.
+    """
     return state_matrix(*second_order(parts, design_si, speed, conicity))
 
 
 def design_coefficients(designs_si) -> np.ndarray:
-    """θ for each design: (n, 7) = (1, kpx, kpy, kncsx, kncsy, kncsx/csx, kncsy/csy)."""
+    """θ for each design: (n, 7) = (1, kpx, kpy, kncsx, kncsy, kncsx/csx, kncsy/csy).
+
+    Parameters
+    ----------
+    designs_si : array_like, shape (n, 6) or (6,)
+        Designs in SI (N/m, N s/m).
+
+    Returns
+    -------
+    np.ndarray
+        θ, shape (n, 7): ``(1, kpx, kpy, kncsx, kncsy, kncsx/csx, kncsy/csy)``, SI (N/m, 1/s).
+    """
     d = np.atleast_2d(np.asarray(designs_si, float))
     kpx, kpy, csx, csy, kncsx, kncsy = d.T
     return np.column_stack([np.ones(len(d)), kpx, kpy, kncsx, kncsy, kncsx / csx, kncsy / csy])
@@ -131,6 +252,20 @@ def affine_basis(parts: SystemParts, speed: float, conicity: float) -> np.ndarra
     B_0 holds everything that no design parameter scales (vehicle springs and dashpots,
     creep, the identity block); each other B_j is the exact unit contribution of one
     coefficient of :data:`COEFFICIENTS`, built from the same element parts.
+
+    Parameters
+    ----------
+    parts : SystemParts
+        The design-independent parts of the vehicle.
+    speed : float
+        Running speed v, m/s.
+    conicity : float
+        Equivalent conicity λ.
+
+    Returns
+    -------
+    np.ndarray
+        B, shape (7, nstate, nstate): ``A(θ) = Σ_j θ_j B_j`` with θ of :func:`design_coefficients`.
     """
     v = parts.vehicle
     n, m = parts.ndof, parts.G.shape[1]

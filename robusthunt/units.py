@@ -48,23 +48,69 @@ DESIGN_UNITS: tuple[str, ...] = PARAMETER_UNITS
 
 
 def normalise_unit(unit: str) -> str:
-    """Canonical spelling of a unit string ('kN·s/m' -> 'kN s/m', 'kg·m²' -> 'kg m2')."""
+    """Canonical spelling of a unit string ('kN·s/m' -> 'kN s/m', 'kg·m²' -> 'kg m2').
+
+    Parameters
+    ----------
+    unit : str
+        A unit string as written in a data file, e.g. ``"kN·s/m"``.
+
+    Returns
+    -------
+    str
+        The spelling used as key of :data:`UNITS`, e.g. ``"kN s/m"``.
+    """
     u = " ".join(unit.replace("·", " ").replace("²", "2").replace("*", " ").split())
     return u.replace("kg m^2", "kg m2").replace("t m^2", "t m2")
 
 
 def factor(unit: str) -> float:
-    """Factor that converts a value in ``unit`` to SI.  Raises KeyError for unknown units."""
+    """Factor that converts a value in ``unit`` to SI.  Raises KeyError for unknown units.
+
+    Parameters
+    ----------
+    unit : str
+        A unit of :data:`UNITS`, any spelling :func:`normalise_unit` accepts.
+
+    Returns
+    -------
+    float
+        The factor: value in ``unit`` times it is the value in SI.
+    """
     return UNITS[normalise_unit(unit)][1]
 
 
 def dimension(unit: str) -> str:
-    """Physical dimension of ``unit`` (e.g. 'stiffness').  Raises KeyError if unknown."""
+    """Physical dimension of ``unit`` (e.g. 'stiffness').  Raises KeyError if unknown.
+
+    Parameters
+    ----------
+    unit : str
+        A unit of :data:`UNITS`, any spelling :func:`normalise_unit` accepts.
+
+    Returns
+    -------
+    str
+        The dimension's name, e.g. ``"stiffness"`` or ``"damping"``.
+    """
     return UNITS[normalise_unit(unit)][0]
 
 
 def to_si(value, unit: str):
-    """Convert ``value`` given in ``unit`` to SI."""
+    """Convert ``value`` given in ``unit`` to SI.
+
+    Parameters
+    ----------
+    value : float or array_like
+        Value(s) in ``unit``.
+    unit : str
+        The unit of ``value``.
+
+    Returns
+    -------
+    float or np.ndarray
+        The value(s) in SI: a float for a scalar, an array otherwise.
+    """
     return np.asarray(value, dtype=float) * factor(unit) if np.ndim(value) else float(value) * factor(unit)
 
 
@@ -72,7 +118,18 @@ DESIGN_FACTORS = np.array([factor(u) for u in DESIGN_UNITS])
 
 
 def kmh_to_ms(speed_kmh):
-    """km/h -> m/s."""
+    """km/h -> m/s.
+
+    Parameters
+    ----------
+    speed_kmh : float or array_like
+        Speed, km/h.
+
+    Returns
+    -------
+    float or np.ndarray
+        Speed, m/s.
+    """
     return to_si(speed_kmh, "km/h")
 
 
@@ -81,6 +138,16 @@ def design_to_si(designs) -> np.ndarray:
 
     Columns are :data:`DESIGN_COLUMNS`: kpx, kpy [kN/mm], csx, csy [kN·s/m],
     kncsx, kncsy [kN/mm].
+
+    Parameters
+    ----------
+    designs : array_like, shape (n, 6) or (6,)
+        Designs in the paper's units (Table 2), columns :data:`DESIGN_COLUMNS`.
+
+    Returns
+    -------
+    np.ndarray
+        The designs in SI (N/m, N s/m), same shape.
     """
     d = np.asarray(designs, dtype=float)
     if d.shape[-1] != 6:

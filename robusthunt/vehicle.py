@@ -19,7 +19,17 @@ from .errors import RobusthuntError
 
 
 class VehicleFileError(RobusthuntError):
-    """A vehicle file is missing a field, has a bad value, an unknown key or unit."""
+    """A vehicle file is missing a field, has a bad value, an unknown key or unit.
+
+    Parameters
+    ----------
+    path : str or Path
+        The vehicle file.
+    field : str | None
+        The offending field (``"section.name"``), or ``None`` for the file as a whole.
+    message : str
+        What is wrong with it.
+    """
 
     def __init__(self, path, field: str | None, message: str):
         self.path = str(path)
@@ -86,6 +96,89 @@ class Vehicle:
 
     Field names follow Appendix Table 1; ``l_1_2`` is the printed 2·l1 and so on,
     with the half-values available as properties (:attr:`l1`, :attr:`b`, ...).
+
+    Parameters
+    ----------
+    m_w : float
+        Mass of the wheelset, kg (Appendix Table 1).
+    I_wz : float
+        Yaw inertia of the wheelset, kg m².
+    m_f : float
+        Mass of the bogie frame, kg.
+    I_fx : float
+        Roll inertia of the bogie frame, kg m².
+    I_fz : float
+        Yaw inertia of the bogie frame (printed I_fy), kg m².
+    m_c : float
+        Mass of the carbody, kg.
+    I_cx : float
+        Roll inertia of the carbody as printed, kg m² (see :attr:`I_c_roll`).
+    I_cz : float
+        Yaw inertia of the carbody as printed (I_cy), kg m² (see :attr:`I_c_yaw`).
+    k_pz : float
+        Primary vertical stiffness per axle box, N/m.
+    k_sx : float
+        Secondary longitudinal stiffness per air spring, N/m.
+    k_sy : float
+        Secondary lateral stiffness per air spring, N/m.
+    k_sz : float
+        Secondary vertical stiffness per air spring, N/m.
+    c_sz : float
+        Secondary vertical damping per damper, N s/m.
+    c_pz : float
+        Primary vertical damping per damper, N s/m.
+    k_phi : float
+        Anti-roll bar stiffness per bogie, N m/rad.
+    l_1_2 : float
+        Lateral spacing of the primary suspension, 2·l1, m.
+    l_b : float
+        Length of the axle box arm, m.
+    b_2 : float
+        Wheel base, 2·b, m.
+    L_2 : float
+        Distance between the bogie centres, 2·L, m.
+    l_0_2 : float
+        Distance of the contact spots, 2·l0, m.
+    l_2_2 : float
+        Lateral spacing of the secondary suspension, 2·l2, m.
+    r_0 : float
+        Wheel rolling radius, m.
+    f_11 : float
+        Longitudinal creep coefficient f_ξ as printed, N.
+    f_22 : float
+        Lateral creep coefficient f_η as printed, N.
+    k_r : float
+        Wheel–rail contact stiffness, N/m (loaded and validated; enters no matrix).
+    h_c : float
+        Carbody centre of gravity above rail, m (assumed).
+    h_f : float
+        Bogie frame centre of gravity above rail, m (assumed).
+    h_s : float
+        Height of the secondary suspension forces above rail, m (assumed).
+    h_ld : float
+        Height of the secondary lateral dampers above rail, m (assumed).
+    b_yd : float
+        Lateral semi-spacing of the yaw dampers, m (assumed or identified).
+    n_yd : int
+        Yaw dampers per bogie side.
+    n_ld : int
+        Secondary lateral dampers per bogie.
+    x_joint_inboard : int
+        ``1`` if the rotating-arm joint lies towards the bogie centre, ``-1`` if outboard.
+    n_primary : int
+        Primary spring sets per wheelset (``kpx``, ``kpy``, ``k_pz`` are per set).
+    n_secondary : int
+        Air springs (and secondary vertical dampers) per bogie.
+    creep_factor : float
+        Factor on the printed creep coefficients, in (0, 1].
+    carbody_inertias_exchanged : int
+        ``1`` if the printed carbody roll and yaw inertias are taken as exchanged, else ``0``.
+    carbody_roll_inertia : float | None, default None
+        Carbody roll inertia overriding the printed one, kg m²; ``None`` to use the printed value.
+    source : str, optional
+        The file the values were read from (not compared).
+    sha256 : str, optional
+        SHA-256 of that file's bytes, hex (not compared).
     """
 
     m_w: float
@@ -181,7 +274,18 @@ class Vehicle:
         return self.I_cx if self.carbody_inertias_exchanged else self.I_cz
 
     def replace(self, **changes) -> Vehicle:
-        """A copy with some fields changed (SI values)."""
+        """A copy with some fields changed (SI values).
+
+        Parameters
+        ----------
+        **changes
+            Field names and their new values, SI.
+
+        Returns
+        -------
+        Vehicle
+            A new vehicle; this one is unchanged.
+        """
         return dataclasses.replace(self, **changes)
 
 
@@ -224,7 +328,21 @@ def _check_value(path, name: str, entry, expected_dim: str, rule: str):
 
 
 def parse_vehicle(data: dict, path="<dict>") -> Vehicle:
-    """Validate a parsed vehicle TOML document and build a :class:`Vehicle` (SI)."""
+    """Validate a parsed vehicle TOML document and build a :class:`Vehicle` (SI).
+
+    Parameters
+    ----------
+    data : dict
+        The parsed TOML document: sections ``[paper]``, ``[assumed]``, ``[identified]``, ``[notes]``,
+        entries ``{ value, unit }`` in any unit of :data:`robusthunt.units.UNITS`.
+    path : str or Path, optional
+        File name used in the error messages.
+
+    Returns
+    -------
+    Vehicle
+        The validated parameters, SI; :class:`VehicleFileError` naming the file and field otherwise.
+    """
     for section in data:
         if section not in SECTIONS:
             raise VehicleFileError(path, section, f"unknown section (expected {', '.join(SECTIONS)})")
@@ -250,7 +368,18 @@ def parse_vehicle(data: dict, path="<dict>") -> Vehicle:
 
 
 def load_vehicle(path: str | Path | None = None) -> Vehicle:
-    """Load and validate a vehicle file (default ``data/vehicle.toml``); values in SI."""
+    """Load and validate a vehicle file (default ``data/vehicle.toml``); values in SI.
+
+    Parameters
+    ----------
+    path : str | Path | None, default None
+        The vehicle TOML file; ``None`` for the current model's file (``data/vehicle.toml`` by default).
+
+    Returns
+    -------
+    Vehicle
+        The validated parameters, SI, with the file's name and SHA-256.
+    """
     path = Path(path) if path is not None else paths.VEHICLE
     try:
         raw = path.read_bytes()
@@ -265,22 +394,68 @@ def load_vehicle(path: str | Path | None = None) -> Vehicle:
 
 
 def section_table(section: str, path: str | Path | None = None) -> list[dict]:
-    """The entries of one section of a vehicle file as rows (name, then the entry's keys)."""
+    """The entries of one section of a vehicle file as rows (name, then the entry's keys).
+
+    Parameters
+    ----------
+    section : str
+        ``"paper"``, ``"assumed"``, ``"identified"`` or ``"notes"``.
+    path : str | Path | None, default None
+        The vehicle TOML file; ``None`` for the current model's file.
+
+    Returns
+    -------
+    list[dict]
+        One row per entry: ``{"name": ..., **entry}`` with the values as written (paper units).
+    """
     path = Path(path) if path is not None else paths.VEHICLE
     data = tomllib.loads(path.read_text(encoding="utf-8"))
     return [{"name": k, **v} for k, v in data.get(section, {}).items()]
 
 
 def assumed_table(path: str | Path | None = None) -> list[dict]:
-    """The ``[assumed]`` entries (name, value, unit, reason, source)."""
+    """The ``[assumed]`` entries (name, value, unit, reason, source).
+
+    Parameters
+    ----------
+    path : str | Path | None, default None
+        The vehicle TOML file; ``None`` for the current model's file.
+
+    Returns
+    -------
+    list[dict]
+        One row per ``[assumed]`` entry, values as written.
+    """
     return section_table("assumed", path)
 
 
 def identified_table(path: str | Path | None = None) -> list[dict]:
-    """The ``[identified]`` entries (name, value, unit, prior, range, source, ...)."""
+    """The ``[identified]`` entries (name, value, unit, prior, range, source, ...).
+
+    Parameters
+    ----------
+    path : str | Path | None, default None
+        The vehicle TOML file; ``None`` for the current model's file.
+
+    Returns
+    -------
+    list[dict]
+        One row per ``[identified]`` entry, values as written.
+    """
     return section_table("identified", path)
 
 
 def paper_table(path: str | Path | None = None) -> list[dict]:
-    """The ``[paper]`` entries (name, value, unit, definition)."""
+    """The ``[paper]`` entries (name, value, unit, definition).
+
+    Parameters
+    ----------
+    path : str | Path | None, default None
+        The vehicle TOML file; ``None`` for the current model's file.
+
+    Returns
+    -------
+    list[dict]
+        One row per ``[paper]`` entry (Appendix Table 1), values as printed.
+    """
     return section_table("paper", path)
