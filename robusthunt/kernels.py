@@ -36,7 +36,18 @@ _dgeev = types.ExternalFunction("robusthunt_dgeev", types.void(*([types.voidptr]
 
 @nb.njit(cache=True, nogil=True)
 def eigvals(A):
-    """Eigenvalues of a real square matrix (copied; LAPACK dgeev, no vectors) → complex (n,)."""
+    """Eigenvalues of a real square matrix (copied; LAPACK dgeev, no vectors) → complex (n,).
+
+    Parameters
+    ----------
+    A : np.ndarray, shape (n, n)
+        Real square matrix (not modified), e.g. the state matrix A [1/s].
+
+    Returns
+    -------
+    np.ndarray of complex, shape (n,)
+        Its eigenvalues.
+    """
     n = A.shape[0]
     a = np.ascontiguousarray(A).copy()  # row-major A is column-major Aᵀ: same eigenvalues
     wr = np.empty(n)
@@ -64,6 +75,18 @@ def solve_eigvals(A, solver):
 
     ``eigen.LAPACK``: :func:`eigvals`; ``eigen.HQR``: :func:`robusthunt.eigen.eigvals_hqr`,
     falling back to :func:`eigvals` for a matrix where its QR iteration does not converge.
+
+    Parameters
+    ----------
+    A : np.ndarray, shape (n, n)
+        Real square matrix, e.g. the state matrix A [1/s].
+    solver : int
+        Solver code, ``eigen.LAPACK`` or ``eigen.HQR``.
+
+    Returns
+    -------
+    np.ndarray of complex, shape (n,)
+        The eigenvalues of A.
     """
     if solver == eigen.HQR:
         s, ok = eigen.eigvals_hqr(A)
@@ -74,7 +97,20 @@ def solve_eigvals(A, solver):
 
 @nb.njit(cache=True, nogil=True)
 def assemble(basis, theta):
-    """A = Σ_j θ_j B_j for one coefficient vector θ (basis shape (p, N, N))."""
+    """A = Σ_j θ_j B_j for one coefficient vector θ (basis shape (p, N, N)).
+
+    Parameters
+    ----------
+    basis : np.ndarray, shape (p, N, N)
+        Affine basis B_j (:func:`robusthunt.statespace.affine_basis`).
+    theta : np.ndarray, shape (p,)
+        Coefficient vector θ (:func:`robusthunt.statespace.design_coefficients`).
+
+    Returns
+    -------
+    np.ndarray, shape (N, N)
+        The state matrix A(θ), 1/s.
+    """
     p, n, _ = basis.shape
     A = np.zeros((n, n))
     for j in range(p):
@@ -94,6 +130,20 @@ def dynamic_matrix(A, s, ndof):
     A11 = A13 = A32 = 0) an eigenvector x of A with eigenvalue s has x1 = q-part with
     T(s) x1 = 0, x2 = s x1 and x3 = (sI − A33)⁻¹ A31 x1.  T is ndof × ndof (17) instead
     of 42 × 42.
+
+    Parameters
+    ----------
+    A : np.ndarray, shape (2 ndof + m, 2 ndof + m)
+        State matrix in the layout of :mod:`robusthunt.statespace`.
+    s : complex
+        Eigenvalue (or a shift near one), 1/s.
+    ndof : int
+        Number of body coordinates.
+
+    Returns
+    -------
+    np.ndarray of complex, shape (ndof, ndof)
+        T(s).
     """
     n = ndof
     m = A.shape[0] - 2 * n
@@ -119,6 +169,24 @@ def mode_shares(A, s, mass, groups):
     17 × 17 :func:`dynamic_matrix`, found by two steps of inverse iteration with the
     shift ``s (1 + 1e-10)`` (shifted so the factorised matrix is not exactly singular).
     Group 0 is the wheelsets, group 1 the frames (:data:`robusthunt.model.GROUPS`).
+
+    Parameters
+    ----------
+    A : np.ndarray, shape (nstate, nstate)
+        State matrix, 1/s.
+    s : complex
+        Eigenvalue of A whose mode is wanted, 1/s.
+    mass : np.ndarray, shape (ndof,)
+        Mass matrix diagonal, kg or kg m².
+    groups : np.ndarray of int, shape (ndof,)
+        Group of each coordinate (0 wheelset, 1 frame, 2 carbody).
+
+    Returns
+    -------
+    wheelset : float
+        Kinetic-energy share of the wheelsets (0–1).
+    frame : float
+        Kinetic-energy share of the frames (0–1).
     """
     ndof = mass.shape[0]
     T = dynamic_matrix(A, s * (1.0 + 1e-10) + 1e-12, ndof)
@@ -143,7 +211,24 @@ def mode_shares(A, s, mass, groups):
 
 @nb.njit(cache=True, nogil=True)
 def wheelset_share(A, s, mass, groups):
-    """Kinetic-energy share of the wheelsets (group 0) in the mode of eigenvalue ``s``."""
+    """Kinetic-energy share of the wheelsets (group 0) in the mode of eigenvalue ``s``.
+
+    Parameters
+    ----------
+    A : np.ndarray, shape (nstate, nstate)
+        State matrix, 1/s.
+    s : complex
+        Eigenvalue of A whose mode is wanted, 1/s.
+    mass : np.ndarray, shape (ndof,)
+        Mass matrix diagonal, kg or kg m².
+    groups : np.ndarray of int, shape (ndof,)
+        Group of each coordinate (0 wheelset).
+
+    Returns
+    -------
+    float
+        Kinetic-energy share of the wheelsets (0–1).
+    """
     return mode_shares(A, s, mass, groups)[0]
 
 
@@ -154,6 +239,28 @@ def hunting_pick_from_matrix(A, mass, groups, f_min, f_max, min_share, max_frame
     Candidates in the band are taken by decreasing ζ; the first whose wheelset share is
     >= ``min_share`` and whose frame share is <= ``max_frame`` is the hunting mode
     (:func:`robusthunt.modes.select_hunting` is the reference).
+
+    Parameters
+    ----------
+    A : np.ndarray, shape (nstate, nstate)
+        State matrix, 1/s.
+    mass : np.ndarray, shape (ndof,)
+        Mass matrix diagonal, kg or kg m².
+    groups : np.ndarray of int, shape (ndof,)
+        Group of each coordinate (0 wheelset, 1 frame, 2 carbody).
+    f_min, f_max : float
+        Frequency band of the hunting rule, Hz.
+    min_share : float
+        Minimum wheelset kinetic-energy share.
+    max_frame : float
+        Maximum frame kinetic-energy share.
+    solver : int, optional
+        Solver code (:func:`robusthunt.eigen.solver_code`), LAPACK by default.
+
+    Returns
+    -------
+    tuple of float
+        ``(ζ, f [Hz], wheelset share, frame share)`` of the hunting mode; all NaN if none.
     """
     s = solve_eigvals(A, solver)
     n = s.shape[0]
@@ -178,14 +285,46 @@ def hunting_pick_from_matrix(A, mass, groups, f_min, f_max, min_share, max_frame
 
 @nb.njit(cache=True, nogil=True)
 def hunting_from_matrix(A, mass, groups, f_min, f_max, min_share, max_frame, solver=eigen.DEFAULT_CODE):
-    """(ζ, frequency [Hz]) of the hunting mode of A by the rule; (NaN, NaN) if none."""
+    """(ζ, frequency [Hz]) of the hunting mode of A by the rule; (NaN, NaN) if none.
+
+    Parameters
+    ----------
+    A : np.ndarray, shape (nstate, nstate)
+        State matrix, 1/s.
+    mass, groups, f_min, f_max, min_share, max_frame : see hunting_pick_from_matrix
+        The masses and groups of the coordinates and the hunting rule.
+    solver : int, optional
+        Solver code, LAPACK by default.
+
+    Returns
+    -------
+    tuple of float
+        ``(ζ, f [Hz])`` of the hunting mode; ``(NaN, NaN)`` if none.
+    """
     z, f, _, _ = hunting_pick_from_matrix(A, mass, groups, f_min, f_max, min_share, max_frame, solver)
     return z, f
 
 
 @nb.njit(cache=True, parallel=True)
 def hunting_pick_batch(bases, theta, mass, groups, f_min, f_max, min_share, max_frame, solver=eigen.DEFAULT_CODE):
-    """(ζ, f [Hz], wheelset share, frame share) of the hunting mode of each design at each basis → (n, nb, 4)."""
+    """(ζ, f [Hz], wheelset share, frame share) of the hunting mode of each design at each basis → (n, nb, 4).
+
+    Parameters
+    ----------
+    bases : np.ndarray, shape (nb, p, N, N)
+        One affine basis per (speed, conicity) condition.
+    theta : np.ndarray, shape (n, p)
+        θ of each design.
+    mass, groups, f_min, f_max, min_share, max_frame : see hunting_pick_from_matrix
+        The masses and groups of the coordinates and the hunting rule.
+    solver : int, optional
+        Solver code, LAPACK by default.
+
+    Returns
+    -------
+    np.ndarray, shape (n, nb, 4)
+        ``(ζ, f [Hz], wheelset share, frame share)``; NaN where no hunting mode.
+    """
     n = theta.shape[0]
     m = bases.shape[0]
     out = np.empty((n, m, 4))
@@ -205,6 +344,22 @@ def hunting_rules_from_matrix(A, mass, groups, rules, solver=eigen.DEFAULT_CODE)
     serves every rule; a candidate's wheelset share is computed once, when first
     needed.  For one rule the result equals :func:`hunting_from_matrix` bit for bit
     (same ζ arithmetic, same candidate order).
+
+    Parameters
+    ----------
+    A : np.ndarray, shape (nstate, nstate)
+        State matrix, 1/s.
+    mass, groups : see hunting_pick_from_matrix
+        Mass matrix diagonal [kg, kg m²] and group of each coordinate.
+    rules : np.ndarray, shape (r, 4)
+        Rows ``(f_min [Hz], f_max [Hz], min_share, max_frame)``.
+    solver : int, optional
+        Solver code, LAPACK by default.
+
+    Returns
+    -------
+    np.ndarray, shape (r,)
+        Hunting ζ under each rule; NaN where none.
     """
     s = solve_eigvals(A, solver)
     n = s.shape[0]
@@ -244,7 +399,26 @@ def hunting_rules_from_matrix(A, mass, groups, rules, solver=eigen.DEFAULT_CODE)
 
 @nb.njit(cache=True, parallel=True)
 def hunting_zeta_rules(bases, theta, mass, groups, rules, solver=eigen.DEFAULT_CODE):
-    """Hunting ζ of each design (rows of θ) at each basis under each rule → (n, nb, r)."""
+    """Hunting ζ of each design (rows of θ) at each basis under each rule → (n, nb, r).
+
+    Parameters
+    ----------
+    bases : np.ndarray, shape (nb, p, N, N)
+        One affine basis per condition.
+    theta : np.ndarray, shape (n, p)
+        θ of each design.
+    mass, groups : see hunting_pick_from_matrix
+        Mass matrix diagonal [kg, kg m²] and group of each coordinate.
+    rules : np.ndarray, shape (r, 4)
+        Rows ``(f_min [Hz], f_max [Hz], min_share, max_frame)``.
+    solver : int, optional
+        Solver code, LAPACK by default.
+
+    Returns
+    -------
+    np.ndarray, shape (n, nb, r)
+        Hunting ζ; NaN where none.
+    """
     n = theta.shape[0]
     m = bases.shape[0]
     out = np.empty((n, m, rules.shape[0]))
@@ -257,7 +431,20 @@ def hunting_zeta_rules(bases, theta, mass, groups, rules, solver=eigen.DEFAULT_C
 
 @nb.njit(cache=True, nogil=True)
 def max_zeta_from_matrix(A, solver=eigen.DEFAULT_CODE):
-    """Largest ζ = ``Re(s)/|s|`` over all eigenvalues of A (any mode)."""
+    """Largest ζ = ``Re(s)/|s|`` over all eigenvalues of A (any mode).
+
+    Parameters
+    ----------
+    A : np.ndarray, shape (n, n)
+        State matrix, 1/s.
+    solver : int, optional
+        Solver code, LAPACK by default.
+
+    Returns
+    -------
+    float
+        The largest ζ over all eigenvalues (0 for a zero eigenvalue).
+    """
     s = solve_eigvals(A, solver)
     best = -np.inf
     for i in range(s.shape[0]):
@@ -270,7 +457,26 @@ def max_zeta_from_matrix(A, solver=eigen.DEFAULT_CODE):
 
 @nb.njit(cache=True, parallel=True)
 def hunting_zeta_batch(basis, theta, mass, groups, f_min, f_max, min_share, max_frame, solver=eigen.DEFAULT_CODE):
-    """Hunting ζ and frequency for each row of θ (n, p) at one speed/conicity basis."""
+    """Hunting ζ and frequency for each row of θ (n, p) at one speed/conicity basis.
+
+    Parameters
+    ----------
+    basis : np.ndarray, shape (p, N, N)
+        Affine basis at one speed and conicity.
+    theta : np.ndarray, shape (n, p)
+        θ of each design.
+    mass, groups, f_min, f_max, min_share, max_frame : see hunting_pick_from_matrix
+        The masses and groups of the coordinates and the hunting rule.
+    solver : int, optional
+        Solver code, LAPACK by default.
+
+    Returns
+    -------
+    zeta : np.ndarray
+        Hunting ζ, shape (n,); NaN where none.
+    freq : np.ndarray
+        Hunting frequency, Hz, shape (n,).
+    """
     n = theta.shape[0]
     z = np.empty(n)
     f = np.empty(n)
@@ -282,7 +488,24 @@ def hunting_zeta_batch(basis, theta, mass, groups, f_min, f_max, min_share, max_
 
 @nb.njit(cache=True, parallel=True)
 def hunting_zeta_multi(bases, theta, mass, groups, f_min, f_max, min_share, max_frame, solver=eigen.DEFAULT_CODE):
-    """Hunting ζ for each design (rows of θ) at each of several bases → (n, nb)."""
+    """Hunting ζ for each design (rows of θ) at each of several bases → (n, nb).
+
+    Parameters
+    ----------
+    bases : np.ndarray, shape (nb, p, N, N)
+        One affine basis per condition.
+    theta : np.ndarray, shape (n, p)
+        θ of each design.
+    mass, groups, f_min, f_max, min_share, max_frame : see hunting_pick_from_matrix
+        The masses and groups of the coordinates and the hunting rule.
+    solver : int, optional
+        Solver code, LAPACK by default.
+
+    Returns
+    -------
+    np.ndarray, shape (n, nb)
+        Hunting ζ; NaN where none.
+    """
     n = theta.shape[0]
     m = bases.shape[0]
     out = np.empty((n, m))
@@ -296,7 +519,18 @@ def hunting_zeta_multi(bases, theta, mass, groups, f_min, f_max, min_share, max_
 
 @nb.njit(cache=True, nogil=True)
 def theta_of(d):
-    """θ = (1, kpx, kpy, kncsx, kncsy, kncsx/csx, kncsy/csy) of one SI design (6,)."""
+    """θ = (1, kpx, kpy, kncsx, kncsy, kncsx/csx, kncsy/csy) of one SI design (6,).
+
+    Parameters
+    ----------
+    d : np.ndarray, shape (6,)
+        Design in SI (N/m, N s/m), columns of :data:`robusthunt.units.DESIGN_COLUMNS`.
+
+    Returns
+    -------
+    np.ndarray, shape (7,)
+        θ, as :func:`robusthunt.statespace.design_coefficients`.
+    """
     t = np.empty(7)
     t[0] = 1.0
     t[1] = d[0]
@@ -318,6 +552,30 @@ def std_par_batch(basis, designs_si, factors, mass, groups, f_min, f_max, min_sh
     the full SS_N about the full mean is >= SS_k about the partial mean, so
     ``sqrt(SS_k / (N - ddof))`` is a lower bound of the final std.  Then the bound is
     returned with ``n_used < N``.  A NaN ζ makes the std NaN.
+
+    Parameters
+    ----------
+    basis : np.ndarray, shape (p, N, N)
+        Affine basis at the condition of std(ζ_par) (Table 1).
+    designs_si : np.ndarray, shape (n, 6)
+        Designs in SI (N/m, N s/m).
+    factors : np.ndarray, shape (N, 6)
+        Perturbation factors, e.g. uniform in [0.8, 1.2] (Section 2.2).
+    mass, groups, f_min, f_max, min_share, max_frame : see hunting_pick_from_matrix
+        The masses and groups of the coordinates and the hunting rule.
+    ddof : int
+        Delta degrees of freedom of the std (divisor ``N - ddof``).
+    reject_above : float
+        Stop a design once its std provably exceeds this; ``inf`` to compute all.
+    solver : int, optional
+        Solver code, LAPACK by default.
+
+    Returns
+    -------
+    std : np.ndarray
+        std(ζ_par) per design, shape (n,) (a lower bound where stopped early; NaN if a ζ is NaN).
+    n_used : np.ndarray of int
+        Perturbed designs evaluated per design, shape (n,).
     """
     n = designs_si.shape[0]
     N = factors.shape[0]
