@@ -25,6 +25,20 @@ def resolve(vehicle: Vehicle | None, rule: modes.HuntingRule | None) -> tuple[Ve
 
     There is no model "in use": a caller with another model passes its ``setup.vehicle``
     and ``setup.rule`` (:class:`robusthunt.models.Setup`).
+
+    Parameters
+    ----------
+    vehicle : Vehicle | None
+        A vehicle, SI, or ``None`` for the default model's.
+    rule : modes.HuntingRule | None
+        A hunting-mode rule, or ``None`` for the default model's.
+
+    Returns
+    -------
+    vehicle : Vehicle
+        The vehicle.
+    rule : HuntingRule
+        The rule.
     """
     if vehicle is None or rule is None:
         v, r, _ = paths.model_files(paths.DEFAULT_MODEL)
@@ -34,7 +48,20 @@ def resolve(vehicle: Vehicle | None, rule: modes.HuntingRule | None) -> tuple[Ve
 
 
 def as_designs(designs) -> tuple[np.ndarray, bool]:
-    """Designs as an (n, 6) float array in the paper's units, and whether one was given."""
+    """Designs as an (n, 6) float array in the paper's units, and whether one was given.
+
+    Parameters
+    ----------
+    designs : array_like, shape (n, 6) or (6,)
+        Designs in the paper's units (module docstring); every value positive and finite.
+
+    Returns
+    -------
+    designs : np.ndarray
+        Shape (n, 6), float, paper units.
+    single : bool
+        Whether one design (shape (6,)) was given.
+    """
     d = np.asarray(designs, dtype=float)
     single = d.ndim == 1
     d = np.atleast_2d(d)
@@ -47,7 +74,21 @@ def as_designs(designs) -> tuple[np.ndarray, bool]:
 
 
 def kernel_inputs(parts: statespace.SystemParts, rule: modes.HuntingRule):
-    """(mass, groups, f_min, f_max, min_share, max_frame) as the kernels take them."""
+    """(mass, groups, f_min, f_max, min_share, max_frame) as the kernels take them.
+
+    Parameters
+    ----------
+    parts : statespace.SystemParts
+        The design-independent parts of the vehicle.
+    rule : modes.HuntingRule
+        The hunting-mode rule.
+
+    Returns
+    -------
+    tuple
+        ``(mass [kg, kg m²], groups (int64), f_min [Hz], f_max [Hz], min_share, max_frame)``, the shared
+        arguments of :mod:`robusthunt.kernels`.
+    """
     return (parts.model.mass, modes.group_index(parts.model).astype(np.int64), *rule.as_row())
 
 
@@ -58,26 +99,28 @@ def hunting_zeta(designs, speed_kmh: float, conicity: float, vehicle: Vehicle | 
 
     Parameters
     ----------
-    designs
-        (n, 6) or (6,) in the paper's units (see module docstring).
-    speed_kmh
-        running speed [km/h].
-    conicity
-        equivalent conicity λ [-].
-    vehicle
-        defaults to ``data/vehicle.toml``.
-    rule
-        hunting-mode rule, defaults to ``data/hunting_rule.toml``.
-    return_frequency
-        also return the hunting frequency [Hz].
-    solver
-        eigenvalue solver, one of :data:`robusthunt.eigen.SOLVERS`.
+    designs : array_like, shape (n, 6) or (6,)
+        Designs in the paper's units (see module docstring).
+    speed_kmh : float
+        Running speed, km/h.
+    conicity : float
+        Equivalent conicity λ, dimensionless.
+    vehicle : Vehicle | None, default None
+        Defaults to the default model's ``data/vehicle.toml``.
+    rule : modes.HuntingRule | None, default None
+        Hunting-mode rule, defaults to ``data/hunting_rule.toml``.
+    return_frequency : bool, default False
+        Also return the hunting frequency, Hz.
+    solver : str, default eigen.DEFAULT_SOLVER
+        Eigenvalue solver, one of :data:`robusthunt.eigen.SOLVERS`.
 
     Returns
     -------
     zeta : float or numpy.ndarray
-        ζ, shape (n,) (a float for a single design); NaN where no mode fits the rule.
-        Computed by the numba kernel (:func:`hunting_zeta_reference` is the plain path).
+        ζ, shape (n,) (a float for a single design); NaN where no mode fits the rule. Computed by the numba
+        kernel (:func:`hunting_zeta_reference` is the plain path).
+    freq_hz : float or numpy.ndarray
+        Only with ``return_frequency``: the hunting frequency, Hz, same shape.
     """
     vehicle, rule = resolve(vehicle, rule)
     d, single = as_designs(designs)
@@ -93,7 +136,26 @@ def hunting_zeta(designs, speed_kmh: float, conicity: float, vehicle: Vehicle | 
 def hunting_zeta_reference(designs, speed_kmh: float, conicity: float, vehicle: Vehicle | None = None,
                            rule: modes.HuntingRule | None = None) -> np.ndarray:
     """Plain numpy/scipy path of :func:`hunting_zeta`: assemble A directly, ``scipy.linalg.eig``
-    with eigenvectors, energy shares of every mode, the rule.  Used to test the kernel."""
+    with eigenvectors, energy shares of every mode, the rule.  Used to test the kernel.
+
+    Parameters
+    ----------
+    designs : array_like, shape (n, 6) or (6,)
+        Designs in the paper's units.
+    speed_kmh : float
+        Running speed, km/h.
+    conicity : float
+        Equivalent conicity λ.
+    vehicle : Vehicle | None, default None
+        Defaults to the default model's vehicle.
+    rule : modes.HuntingRule | None, default None
+        Defaults to the default model's hunting rule.
+
+    Returns
+    -------
+    np.ndarray
+        ζ of the hunting mode, shape (n,); NaN where no mode fits the rule.
+    """
     vehicle, rule = resolve(vehicle, rule)
     d, _ = as_designs(designs)
     parts = statespace.system_parts(vehicle)
@@ -106,7 +168,24 @@ def hunting_zeta_reference(designs, speed_kmh: float, conicity: float, vehicle: 
 
 
 def max_zeta(design, speed_kmh: float, conicity: float, vehicle: Vehicle | None = None) -> float:
-    """Largest ζ over all modes (any mode, not only hunting) of one design."""
+    """Largest ζ over all modes (any mode, not only hunting) of one design.
+
+    Parameters
+    ----------
+    design : array_like, shape (6,)
+        One design in the paper's units.
+    speed_kmh : float
+        Running speed, km/h.
+    conicity : float
+        Equivalent conicity λ.
+    vehicle : Vehicle | None, default None
+        Defaults to the default model's vehicle.
+
+    Returns
+    -------
+    float
+        The largest ζ = ``Re(s)/|s|`` over all eigenvalues of A.
+    """
     vehicle, _ = resolve(vehicle, None)
     d, _ = as_designs(design)
     parts = statespace.system_parts(vehicle)
@@ -120,6 +199,21 @@ def first_crossing(fun: Callable[[float], float], grid: np.ndarray, xtol: float)
     A NaN value (no mode fits the hunting rule, e.g. at very low speed where the
     wheelset motion is not oscillatory) counts as stable.  Returns ``inf`` if ``fun``
     stays negative on the whole grid and NaN if it is already >= 0 at the first point.
+
+    Parameters
+    ----------
+    fun : Callable[[float], float]
+        Function of x (e.g. ζ as a function of speed), negative where stable.
+    grid : np.ndarray
+        Increasing points of x that bracket the crossing.
+    xtol : float
+        Absolute tolerance of Brent's method, units of x.
+
+    Returns
+    -------
+    float
+        The crossing, units of x; ``inf`` if none on the grid, NaN if ``fun`` is not negative at
+        ``grid[0]``.
     """
     def f(x):
         val = fun(x)
@@ -146,6 +240,33 @@ def critical_speed(designs, conicity: float, vehicle: Vehicle | None = None, mod
     ``xtol_kmh``.  Returns ``inf`` when stable up to ``v_max_kmh`` and NaN when already
     unstable at ``v_min_kmh``.  An instability confined between two scan points closer
     than ``step_kmh`` can be missed: lower ``step_kmh`` to be sure.
+
+    Parameters
+    ----------
+    designs : array_like, shape (n, 6) or (6,)
+        Designs in the paper's units.
+    conicity : float
+        Equivalent conicity λ.
+    vehicle : Vehicle | None, default None
+        Defaults to the default model's vehicle.
+    mode : str, default 'hunting'
+        ``"hunting"`` (the rule's hunting mode) or ``"any"`` (largest ζ over all modes).
+    v_min_kmh : float, default 20.0
+        Lowest speed of the scan, km/h.
+    v_max_kmh : float, default 800.0
+        Highest speed of the scan, km/h.
+    step_kmh : float, default 10.0
+        Step of the bracketing scan, km/h.
+    rule : modes.HuntingRule | None, default None
+        Defaults to the default model's hunting rule.
+    xtol_kmh : float, default 0.01
+        Tolerance of the located speed, km/h.
+
+    Returns
+    -------
+    float or np.ndarray
+        Critical speed, km/h, shape (n,) (a float for one design); ``inf`` if stable up to ``v_max_kmh``,
+        NaN if unstable at ``v_min_kmh``.
     """
     if mode not in ("hunting", "any"):
         raise ValueError(f"mode must be 'hunting' or 'any', got {mode!r}")
@@ -171,6 +292,16 @@ def track_modes(s_steps: list[np.ndarray]) -> np.ndarray:
     Eigenvalues come back unordered; between consecutive steps they are matched by the
     assignment that minimises the total distance ``|s_i - s_j|`` (Hungarian algorithm).
     Returns indices (n_steps, k) into each step's array.
+
+    Parameters
+    ----------
+    s_steps : list[np.ndarray]
+        Eigenvalues at each step, each an array of the same length k, 1/s.
+
+    Returns
+    -------
+    np.ndarray
+        Shape (n_steps, k): indices into each step's array, column k following one mode.
     """
     order = [np.arange(len(s_steps[0]))]
     for prev, cur in zip(s_steps[:-1], s_steps[1:]):
@@ -210,19 +341,75 @@ def root_locus_speed(design, conicity: float, speeds_kmh, vehicle: Vehicle | Non
     freq_hz, zeta, share_wheelset/frame/carbody, hunting (the rule's pick at that step).
     All 42 eigenvalues are tracked (so a pair that turns into two real roots keeps its
     ids); rows are kept for the oscillatory ones (imag > 0) only.
+
+    Parameters
+    ----------
+    design : array_like, shape (6,)
+        One design in the paper's units.
+    conicity : float
+        Equivalent conicity λ.
+    speeds_kmh : sequence of float
+        Speeds of the locus, km/h.
+    vehicle : Vehicle | None, default None
+        Defaults to the default model's vehicle.
+    rule : modes.HuntingRule | None, default None
+        Defaults to the default model's hunting rule.
+
+    Returns
+    -------
+    pd.DataFrame
+        The long table described above, one row per oscillatory eigenvalue and speed.
     """
     return _locus(design, [(float(v), float(conicity)) for v in speeds_kmh], vehicle, rule)
 
 
 def root_locus_conicity(design, speed_kmh: float, conicities, vehicle: Vehicle | None = None,
                         rule: modes.HuntingRule | None = None) -> pd.DataFrame:
-    """As :func:`root_locus_speed`, over equivalent conicity at one speed (Fig. 12)."""
+    """As :func:`root_locus_speed`, over equivalent conicity at one speed (Fig. 12).
+
+    Parameters
+    ----------
+    design : array_like, shape (6,)
+        One design in the paper's units.
+    speed_kmh : float
+        Running speed, km/h.
+    conicities : sequence of float
+        Equivalent conicities of the locus.
+    vehicle : Vehicle | None, default None
+        Defaults to the default model's vehicle.
+    rule : modes.HuntingRule | None, default None
+        Defaults to the default model's hunting rule.
+
+    Returns
+    -------
+    pd.DataFrame
+        The long table of :func:`root_locus_speed`, one row per oscillatory eigenvalue and conicity.
+    """
     return _locus(design, [(float(speed_kmh), float(c)) for c in conicities], vehicle, rule)
 
 
 def zeta_map(design, speeds_kmh, conicities, vehicle: Vehicle | None = None,
              rule: modes.HuntingRule | None = None) -> np.ndarray:
-    """Hunting ζ over a speed × conicity grid (Fig. 13) → (len(speeds), len(conicities))."""
+    """Hunting ζ over a speed × conicity grid (Fig. 13) → (len(speeds), len(conicities)).
+
+    Parameters
+    ----------
+    design : array_like, shape (6,)
+        One design in the paper's units.
+    speeds_kmh : sequence of float
+        Speeds, km/h.
+    conicities : sequence of float
+        Equivalent conicities.
+    vehicle : Vehicle | None, default None
+        Defaults to the default model's vehicle.
+    rule : modes.HuntingRule | None, default None
+        Defaults to the default model's hunting rule.
+
+    Returns
+    -------
+    np.ndarray
+        Hunting ζ, shape (len(speeds_kmh), len(conicities)); NaN where no mode fits the rule.
+    """
     vehicle, rule = resolve(vehicle, rule)
     d, _ = as_designs(design)
     parts = statespace.system_parts(vehicle)
@@ -245,6 +432,34 @@ def wheelset_critical_speed(mass: float, yaw_inertia: float, lateral_stiffness: 
     contact semi-distance ``half_gauge`` — and its critical speed is the first zero of
     the largest ζ of the eigenvalues of A, bracketed on a logarithmic grid up to
     ``v_max`` and refined by Brent's method.  ``inf`` if stable up to ``v_max``.
+
+    Parameters
+    ----------
+    mass : float
+        Wheelset mass, kg.
+    yaw_inertia : float
+        Wheelset yaw inertia, kg m².
+    lateral_stiffness : float
+        Lateral restraint stiffness, N/m.
+    yaw_stiffness : float
+        Yaw restraint stiffness, N m/rad.
+    creep_coefficient : float
+        Creep coefficient f11 = f22, N.
+    half_gauge : float
+        Contact semi-distance l0, m.
+    rolling_radius : float
+        Rolling radius r0, m.
+    conicity : float
+        Equivalent conicity λ.
+    v_max : float, default 2000.0
+        Highest speed searched, m/s.
+    n_grid : int, default 400
+        Points of the logarithmic bracketing grid from 0.1 m/s to ``v_max``.
+
+    Returns
+    -------
+    float
+        Critical speed, m/s; ``inf`` if stable up to ``v_max``.
     """
     ey, epsi = np.eye(2)
     elems = [spring("lateral", ey, "ky"), spring("yaw", epsi, "kpsi")]
