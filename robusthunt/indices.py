@@ -35,7 +35,27 @@ class IndexSettingsError(RobusthuntError):
 
 @dataclasses.dataclass(frozen=True)
 class IndexSettings:
-    """Sampling choices of the two robustness indices (see ``data/index_settings.toml``)."""
+    """Sampling choices of the two robustness indices (see ``data/index_settings.toml``).
+
+    Parameters
+    ----------
+    n_par : int, default 1000
+        Number of perturbed designs of std(ζ_par) (Section 2.2: 1000).
+    relative_range : float, default 0.2
+        Half-width r of the uniform perturbation factor U(1 - r, 1 + r) (Section 2.2: ±20 %).
+    seed : int, default 20230101
+        Seed of the perturbation factors.
+    ddof_par : int, default 1
+        Delta degrees of freedom of std(ζ_par), 0 or 1.
+    conicity_min : float, default 0.05
+        Lowest conicity of std(ζ_λ) (Section 2.2: 0.05).
+    conicity_max : float, default 0.3
+        Highest conicity of std(ζ_λ) (Section 2.2: 0.30).
+    n_conicities : int, default 26
+        Number of evenly spaced conicities of std(ζ_λ).
+    ddof_lambda : int, default 1
+        Delta degrees of freedom of std(ζ_λ), 0 or 1.
+    """
 
     n_par: int = 1000
     relative_range: float = 0.20
@@ -61,18 +81,41 @@ class IndexSettings:
                 raise IndexSettingsError(f"index settings: {name} must be 0 or 1")
 
     def factors(self) -> np.ndarray:
-        """The (n_par, 6) perturbation factors, U(1 - r, 1 + r), the same for every design."""
+        """The (n_par, 6) perturbation factors, U(1 - r, 1 + r), the same for every design.
+
+        Returns
+        -------
+        np.ndarray
+            Shape (n_par, 6), dimensionless, drawn from ``seed``.
+        """
         rng = np.random.default_rng(self.seed)
         r = self.relative_range
         return rng.uniform(1.0 - r, 1.0 + r, size=(self.n_par, 6))
 
     def conicities(self) -> np.ndarray:
-        """The conicity grid of ``std_lambda``."""
+        """The conicity grid of ``std_lambda``.
+
+        Returns
+        -------
+        np.ndarray
+            Shape (n_conicities,), from ``conicity_min`` to ``conicity_max``.
+        """
         return np.linspace(self.conicity_min, self.conicity_max, self.n_conicities)
 
 
 def load_index_settings(path: str | Path | None = None) -> IndexSettings:
-    """Read ``data/index_settings.toml`` (or ``path``)."""
+    """Read ``data/index_settings.toml`` (or ``path``).
+
+    Parameters
+    ----------
+    path : str | Path | None, default None
+        The settings file; ``None`` for the default model's ``data/index_settings.toml``.
+
+    Returns
+    -------
+    IndexSettings
+        The settings; :class:`IndexSettingsError` naming the file and field otherwise.
+    """
     path = Path(path) if path is not None else paths.INDEX_SETTINGS
     try:
         data = tomllib.loads(path.read_text(encoding="utf-8"))
@@ -92,13 +135,16 @@ class ModelParts(Protocol):
     :mod:`robusthunt.models` builds on this module)."""
 
     @property
-    def vehicle(self) -> Vehicle: ...
+    def vehicle(self) -> Vehicle:
+        """The vehicle, SI."""
 
     @property
-    def rule(self) -> modes.HuntingRule: ...
+    def rule(self) -> modes.HuntingRule:
+        """The hunting-mode rule."""
 
     @property
-    def settings(self) -> IndexSettings: ...
+    def settings(self) -> IndexSettings:
+        """The sampling choices of the robustness indices."""
 
 
 @dataclasses.dataclass
@@ -107,6 +153,19 @@ class Evaluator:
 
     Build with :func:`evaluator`; each method takes (n, 6) designs in the paper's units.
     ``solver`` names the eigenvalue solver of the kernels (:data:`robusthunt.eigen.SOLVERS`).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle, SI.
+    rule : modes.HuntingRule
+        The hunting-mode rule.
+    settings : IndexSettings
+        Sampling choices of std(ζ_par) and std(ζ_λ).
+    thresholds : Thresholds
+        Table 1: the speed and conicity of each index.
+    solver : str, default eigen.DEFAULT_SOLVER
+        Eigenvalue solver of the kernels (:data:`robusthunt.eigen.SOLVERS`).
     """
 
     vehicle: Vehicle
@@ -123,6 +182,20 @@ class Evaluator:
         self._factors = self.settings.factors()
 
     def basis(self, speed_kmh: float, conicity: float) -> np.ndarray:
+        """The affine basis of A at one condition, built once and kept.
+
+        Parameters
+        ----------
+        speed_kmh : float
+            Running speed, km/h.
+        conicity : float
+            Equivalent conicity λ.
+
+        Returns
+        -------
+        np.ndarray
+            Shape (7, nstate, nstate) (:func:`robusthunt.statespace.affine_basis`).
+        """
         key = (float(speed_kmh), float(conicity))
         if key not in self._basis:
             self._basis[key] = statespace.affine_basis(self.parts, float(units.kmh_to_ms(speed_kmh)), float(conicity))
@@ -132,20 +205,67 @@ class Evaluator:
         return statespace.design_coefficients(units.design_to_si(designs))
 
     def zeta_at(self, designs, index: str) -> np.ndarray:
+        """Hunting ζ of each design at the speed and conicity of one index of Table 1.
+
+        Parameters
+        ----------
+        designs : array_like, shape (n, 6)
+            Designs in the paper's units.
+        index : str
+            ``"zeta_low"`` or ``"zeta_norm"`` (any index of the thresholds).
+
+        Returns
+        -------
+        np.ndarray
+            ζ, shape (n,); NaN where no mode fits the rule.
+        """
         cond = self.thresholds[index]
         return kernels.hunting_zeta_batch(self.basis(cond.speed_kmh, cond.conicity), self._theta(designs), *self.kin,
                                           self._solver)[0]
 
     def zeta_low(self, designs) -> np.ndarray:
-        """ζ_low for each design."""
+        """ζ_low for each design.
+
+        Parameters
+        ----------
+        designs : array_like, shape (n, 6)
+            Designs in the paper's units.
+
+        Returns
+        -------
+        np.ndarray
+            ζ_low (200 km/h, λ = 0.05, Table 1), shape (n,).
+        """
         return self.zeta_at(designs, "zeta_low")
 
     def zeta_norm(self, designs) -> np.ndarray:
-        """ζ_norm for each design."""
+        """ζ_norm for each design.
+
+        Parameters
+        ----------
+        designs : array_like, shape (n, 6)
+            Designs in the paper's units.
+
+        Returns
+        -------
+        np.ndarray
+            ζ_norm (350 km/h, λ = 0.17, Table 1), shape (n,).
+        """
         return self.zeta_at(designs, "zeta_norm")
 
     def std_lambda(self, designs) -> np.ndarray:
-        """std(ζ_λ) for each design (NaN if ζ is NaN at any conicity)."""
+        """std(ζ_λ) for each design (NaN if ζ is NaN at any conicity).
+
+        Parameters
+        ----------
+        designs : array_like, shape (n, 6)
+            Designs in the paper's units.
+
+        Returns
+        -------
+        np.ndarray
+            std(ζ_λ) over :meth:`IndexSettings.conicities` at the speed of Table 1, shape (n,).
+        """
         cond = self.thresholds["std_lambda"]
         bases = np.array([self.basis(cond.speed_kmh, c) for c in self.settings.conicities()])
         z = kernels.hunting_zeta_multi(bases, self._theta(designs), *self.kin, self._solver)
@@ -157,6 +277,20 @@ class Evaluator:
         With a finite ``reject_above`` a design stops once a proven lower bound of its std
         exceeds it (see :func:`robusthunt.kernels.std_par_batch`); its value is then that
         bound and its count is below ``n_par``.  The pass/fail verdict is unchanged.
+
+        Parameters
+        ----------
+        designs : array_like, shape (n, 6)
+            Designs in the paper's units.
+        reject_above : float, default math.inf
+            Early-stop bound on the std; ``inf`` to evaluate every perturbed design.
+
+        Returns
+        -------
+        std : np.ndarray
+            std(ζ_par), shape (n,) (a lower bound where stopped early).
+        n_used : np.ndarray
+            Perturbed designs evaluated, shape (n,).
         """
         cond = self.thresholds["std_par"]
         d = units.design_to_si(np.atleast_2d(designs))
@@ -164,7 +298,22 @@ class Evaluator:
                                      self.settings.ddof_par, float(reject_above), self._solver)
 
     def compute(self, index: str, designs, reject_above: float = math.inf) -> np.ndarray:
-        """One index by name, for each design."""
+        """One index by name, for each design.
+
+        Parameters
+        ----------
+        index : str
+            One of :data:`robusthunt.names.INDEX_NAMES`.
+        designs : array_like, shape (n, 6)
+            Designs in the paper's units.
+        reject_above : float, default math.inf
+            For ``std_par``: the early-stop bound (:meth:`std_par`).
+
+        Returns
+        -------
+        np.ndarray
+            The index, shape (n,), dimensionless.
+        """
         if index == "std_par":
             return self.std_par(designs, reject_above)[0]
         if index not in INDEX_NAMES:
@@ -178,19 +327,20 @@ def evaluator(setup: ModelParts | None = None, thresholds: Thresholds | None = N
 
     Parameters
     ----------
-    setup : robusthunt.models.Setup, optional
-        The model (vehicle, hunting rule, index settings); default the default model read
-        from its files at call time (:func:`robusthunt.models.load`).
-    thresholds : Thresholds, optional
+    setup : ModelParts | None, default None
+        The model (vehicle, hunting rule, index settings); default the default model read from its files at
+        call time (:func:`robusthunt.models.load`).
+    thresholds : Thresholds | None, default None
         Table 1 (speeds and conicities of the indices); default ``data/thresholds.csv``.
-    solver : str
+    solver : str, default eigen.DEFAULT_SOLVER
         Eigenvalue solver of the kernels (:data:`robusthunt.eigen.SOLVERS`).
-    settings : IndexSettings, optional
+    settings : IndexSettings | None, default None
         Replaces ``setup.settings`` (e.g. fewer std(ζ_par) samples).
 
     Returns
     -------
     Evaluator
+        The evaluator, with the set-up done once.
     """
     if setup is not None:
         vehicle, rule, base = setup.vehicle, setup.rule, setup.settings
