@@ -20,7 +20,23 @@ from .tables import DataFileError, number, read_csv
 
 @dataclasses.dataclass(frozen=True)
 class Condition:
-    """One row of Table 1: an index, where it is computed, and its accepted range."""
+    """One row of Table 1: an index, where it is computed, and its accepted range.
+
+    Parameters
+    ----------
+    index : str
+        Index name, one of :data:`robusthunt.names.INDEX_NAMES`.
+    speed_kmh : float
+        Running speed at which the index is computed, km/h.
+    conicity : float
+        Equivalent conicity at which it is computed (for ``std_lambda`` the nominal one).
+    min : float, default -math.inf
+        Lower bound of the accepted range (``-inf``: unbounded).
+    max : float, default math.inf
+        Upper bound of the accepted range (``inf``: unbounded).
+    description : str, default ''
+        The row's description in Table 1.
+    """
 
     index: str
     speed_kmh: float
@@ -30,19 +46,48 @@ class Condition:
     description: str = ""
 
     def passes(self, values) -> np.ndarray:
-        """Boolean mask: ``min <= value <= max`` (NaN fails)."""
+        """Boolean mask: ``min <= value <= max`` (NaN fails).
+
+        Parameters
+        ----------
+        values : array_like
+            Values of the index, dimensionless.
+
+        Returns
+        -------
+        np.ndarray
+            Boolean mask, same shape: ``min <= value <= max`` (NaN fails).
+        """
         return in_range(values, self.min, self.max)
 
 
 def check_range(lo: float, hi: float, where: str) -> None:
-    """Raise ValueError naming ``where`` if a range is upside down."""
+    """Raise ValueError naming ``where`` if a range is upside down.
+
+    Parameters
+    ----------
+    lo : float
+        Lower bound.
+    hi : float
+        Upper bound.
+    where : str
+        What the range belongs to, for the error message.
+    """
     if lo > hi:
         raise ValueError(f"{where}: threshold range upside down (min {lo} > max {hi})")
 
 
 @dataclasses.dataclass(frozen=True)
 class Thresholds(Mapping):
-    """The Table 1 conditions by index name (a read-only mapping)."""
+    """The Table 1 conditions by index name (a read-only mapping).
+
+    Parameters
+    ----------
+    conditions : tuple[Condition, ...]
+        One condition per index, in the file's order.
+    source : str, default ''
+        Where they were read from (a path, with `` (overridden)`` after :meth:`override`).
+    """
 
     conditions: tuple[Condition, ...]
     source: str = ""
@@ -60,7 +105,19 @@ class Thresholds(Mapping):
         return len(self.conditions)
 
     def override(self, ranges: Mapping[str, tuple[float, float]]) -> Thresholds:
-        """A copy with some ranges replaced: ``{"zeta_norm": (-0.25, -0.15)}``."""
+        """A copy with some ranges replaced: ``{"zeta_norm": (-0.25, -0.15)}``.
+
+        Parameters
+        ----------
+        ranges : Mapping[str, tuple[float, float]]
+            New ``(min, max)`` by index name.
+
+        Returns
+        -------
+        Thresholds
+            A copy with those ranges; ``KeyError`` for an unknown index, ``ValueError`` for an upside-down
+            range.
+        """
         for key, (lo, hi) in ranges.items():
             self[key]
             check_range(lo, hi, f"threshold override '{key}'")
@@ -69,19 +126,48 @@ class Thresholds(Mapping):
         return Thresholds(new, self.source + " (overridden)" if ranges else self.source)
 
     def as_dict(self) -> dict:
-        """Plain data for metadata: {index: [speed_kmh, conicity, min, max]} (inf as None)."""
+        """Plain data for metadata: {index: [speed_kmh, conicity, min, max]} (inf as None).
+
+        Returns
+        -------
+        dict
+            ``{index: [speed_kmh, conicity, min, max]}`` with infinite bounds as ``None``.
+        """
         def f(x):
             return None if math.isinf(x) else x
 
         return {c.index: [c.speed_kmh, c.conicity, f(c.min), f(c.max)] for c in self.conditions}
 
     def table(self) -> pd.DataFrame:
-        """Table 1 as a DataFrame."""
+        """Table 1 as a DataFrame.
+
+        Returns
+        -------
+        pd.DataFrame
+            One row per condition: index, speed_kmh, conicity, min, max, description.
+        """
         return pd.DataFrame([dataclasses.asdict(c) for c in self.conditions])
 
 
 def read_range(path, where: str, row) -> tuple[float, float]:
-    """The (min, max) cells of a CSV row; empty = unbounded; min > max is an error."""
+    """The (min, max) cells of a CSV row; empty = unbounded; min > max is an error.
+
+    Parameters
+    ----------
+    path : str or Path
+        The CSV file, for error messages.
+    where : str
+        Row label for error messages.
+    row : pandas.Series
+        The CSV row, with cells ``min`` and ``max``.
+
+    Returns
+    -------
+    lo : float
+        Lower bound, ``-inf`` when empty.
+    hi : float
+        Upper bound, ``inf`` when empty.
+    """
     lo = number(path, f"{where}.min", row["min"], allow_empty=True)
     hi = number(path, f"{where}.max", row["max"], allow_empty=True)
     lo = -math.inf if math.isnan(lo) else lo
@@ -92,13 +178,39 @@ def read_range(path, where: str, row) -> tuple[float, float]:
 
 
 def in_range(values, lo: float, hi: float) -> np.ndarray:
-    """Boolean mask ``lo <= value <= hi`` (NaN fails)."""
+    """Boolean mask ``lo <= value <= hi`` (NaN fails).
+
+    Parameters
+    ----------
+    values : array_like
+        Values of an index.
+    lo : float
+        Lower bound.
+    hi : float
+        Upper bound.
+
+    Returns
+    -------
+    np.ndarray
+        Boolean mask, same shape (NaN fails).
+    """
     v = np.asarray(values, float)
     return (v >= lo) & (v <= hi)
 
 
 def load_thresholds(path: str | Path | None = None) -> Thresholds:
-    """Read and validate Table 1 (``data/thresholds.csv``)."""
+    """Read and validate Table 1 (``data/thresholds.csv``).
+
+    Parameters
+    ----------
+    path : str | Path | None, default None
+        The CSV file; ``None`` for ``data/thresholds.csv``.
+
+    Returns
+    -------
+    Thresholds
+        Table 1; :class:`robusthunt.tables.DataFileError` naming the file and field otherwise.
+    """
     path = Path(path) if path is not None else paths.THRESHOLDS
     df = read_csv(path, ["index", "speed_kmh", "conicity", "min", "max", "description"])
     conds = []
@@ -124,7 +236,21 @@ def load_thresholds(path: str | Path | None = None) -> Thresholds:
 
 @dataclasses.dataclass(frozen=True)
 class SingleIndexCondition:
-    """A Section 3.2 condition: a narrower range on one index, applied to passing designs."""
+    """A Section 3.2 condition: a narrower range on one index, applied to passing designs.
+
+    Parameters
+    ----------
+    number : int
+        Condition number of Section 3.2 (1, 2, 3).
+    name : str
+        Its name.
+    index : str
+        The index it narrows, one of :data:`robusthunt.names.INDEX_NAMES`.
+    min : float
+        Lower bound (``-inf``: unbounded).
+    max : float
+        Upper bound (``inf``: unbounded).
+    """
 
     number: int
     name: str
@@ -133,12 +259,35 @@ class SingleIndexCondition:
     max: float
 
     def passes(self, values) -> np.ndarray:
-        """Boolean mask: ``min <= value <= max`` (NaN fails)."""
+        """Boolean mask: ``min <= value <= max`` (NaN fails).
+
+        Parameters
+        ----------
+        values : array_like
+            Values of the index.
+
+        Returns
+        -------
+        np.ndarray
+            Boolean mask, same shape: ``min <= value <= max`` (NaN fails).
+        """
         return in_range(values, self.min, self.max)
 
 
 def load_conditions(path: str | Path | None = None) -> list[SingleIndexCondition]:
-    """Read ``data/single_index_conditions.csv``."""
+    """Read ``data/single_index_conditions.csv``.
+
+    Parameters
+    ----------
+    path : str | Path | None, default None
+        The CSV file; ``None`` for ``data/single_index_conditions.csv``.
+
+    Returns
+    -------
+    list[SingleIndexCondition]
+        The conditions in file order; :class:`robusthunt.tables.DataFileError` naming the file and field
+        otherwise.
+    """
     path = Path(path) if path is not None else paths.CONDITIONS
     df = read_csv(path, ["condition", "name", "index", "min", "max"])
     out = []
