@@ -20,10 +20,16 @@ from .tables import DataFileError, number, read_csv
 class DesignSpace:
     """Interval edges of each design parameter, in the paper's units.
 
-    Attributes:
-        names: the six parameter names (the order of :data:`robusthunt.units.DESIGN_COLUMNS`).
-        units: the unit of each.
-        edges: (6, 6) array; row p holds e0 < e1 < ... < e5 of parameter p.
+    Parameters
+    ----------
+    names : tuple[str, ...]
+        The six parameter names (the order of :data:`robusthunt.units.DESIGN_COLUMNS`).
+    units : tuple[str, ...]
+        The unit of each (kN/mm or kN s/m, Table 2).
+    edges : np.ndarray
+        Shape (6, 6); row p holds e0 < e1 < ... < e5 of parameter p, paper units.
+    source : str, default ''
+        The file it was read from.
     """
 
     names: tuple[str, ...]
@@ -33,23 +39,60 @@ class DesignSpace:
 
     @property
     def lower(self) -> np.ndarray:
+        """Lower end e0 of each parameter's range, shape (6,), paper units.
+        """
         return self.edges[:, 0]
 
     @property
     def upper(self) -> np.ndarray:
+        """Upper end e5 of each parameter's range, shape (6,), paper units.
+        """
         return self.edges[:, -1]
 
     def scale(self, unit_sample: np.ndarray) -> np.ndarray:
-        """Map an (n, 6) sample in [0, 1) onto the ranges (as scipy.stats.qmc.scale)."""
+        """Map an (n, 6) sample in [0, 1) onto the ranges (as scipy.stats.qmc.scale).
+
+        Parameters
+        ----------
+        unit_sample : np.ndarray
+            Sample in the unit cube, shape (n, 6).
+
+        Returns
+        -------
+        np.ndarray
+            Designs in the paper's units, shape (n, 6).
+        """
         u = np.asarray(unit_sample, float)
         return self.lower + u * (self.upper - self.lower)
 
     def normalise(self, designs: np.ndarray) -> np.ndarray:
-        """Designs → [0, 1] per parameter (Fig. 3a)."""
+        """Designs → [0, 1] per parameter (Fig. 3a).
+
+        Parameters
+        ----------
+        designs : np.ndarray
+            Designs in the paper's units, shape (n, 6).
+
+        Returns
+        -------
+        np.ndarray
+            Normalised designs (0 at e0, 1 at e5), same shape.
+        """
         return (np.asarray(designs, float) - self.lower) / (self.upper - self.lower)
 
     def bins(self, designs: np.ndarray) -> np.ndarray:
-        """Interval number 1–5 of each value (edges belong to the lower interval; ends clipped)."""
+        """Interval number 1–5 of each value (edges belong to the lower interval; ends clipped).
+
+        Parameters
+        ----------
+        designs : np.ndarray
+            Designs in the paper's units, shape (n, 6) or (6,).
+
+        Returns
+        -------
+        np.ndarray
+            Interval numbers 1–5 (Section 3.1), shape (n, 6), int64.
+        """
         d = np.atleast_2d(np.asarray(designs, float))
         out = np.empty(d.shape, dtype=np.int64)
         for p in range(d.shape[1]):
@@ -58,14 +101,31 @@ class DesignSpace:
         return out
 
     def table(self) -> pd.DataFrame:
-        """Table 2 as a DataFrame: one row per interval N, one column per parameter."""
+        """Table 2 as a DataFrame: one row per interval N, one column per parameter.
+
+        Returns
+        -------
+        pd.DataFrame
+            Table 2: index N = 1..5, columns ``"kpx (kN/mm)"`` ..., cells ``"lo~hi"``.
+        """
         rows = {f"{n} ({u})": [f"{self.edges[p, k]:g}~{self.edges[p, k + 1]:g}" for k in range(5)]
                 for p, (n, u) in enumerate(zip(self.names, self.units))}
         return pd.DataFrame(rows, index=pd.Index(range(1, 6), name="N"))
 
 
 def load_design_space(path: str | Path | None = None) -> DesignSpace:
-    """Read and validate Table 2."""
+    """Read and validate Table 2.
+
+    Parameters
+    ----------
+    path : str | Path | None, default None
+        The CSV file; ``None`` for ``data/design_space.csv``.
+
+    Returns
+    -------
+    DesignSpace
+        The design space; :class:`robusthunt.tables.DataFileError` naming the file and field otherwise.
+    """
     path = Path(path) if path is not None else paths.DESIGN_SPACE
     cols = ["parameter", "unit"] + [f"e{k}" for k in range(6)]
     df = read_csv(path, cols)
@@ -91,6 +151,16 @@ def load_paper_search(path: str | Path | None = None) -> dict[str, int]:
 
     Read from ``data/paper_search.toml`` (the one definition; each value's source is
     written there).  A missing or bad value raises :class:`DataFileError` naming it.
+
+    Parameters
+    ----------
+    path : str | Path | None, default None
+        The TOML file; ``None`` for ``data/paper_search.toml``.
+
+    Returns
+    -------
+    dict[str, int]
+        ``{"n_sets": ..., "seed": ..., "quick_n_sets": ...}``.
     """
     path = Path(path) if path is not None else paths.DATA / "paper_search.toml"
     try:

@@ -25,7 +25,18 @@ class DoeError(RobusthuntError):
 
 
 def describe_os_error(exc: OSError) -> str:
-    """``strerror [ERRNO-NAME]`` of an OS-level error, e.g. ``No space left on device [ENOSPC]``."""
+    """``strerror [ERRNO-NAME]`` of an OS-level error, e.g. ``No space left on device [ENOSPC]``.
+
+    Parameters
+    ----------
+    exc : OSError
+        The error.
+
+    Returns
+    -------
+    str
+        ``strerror [ERRNO-NAME]``, or the error's text where it has no errno.
+    """
     name = _errno.errorcode.get(exc.errno, "") if exc.errno is not None else ""
     reason = exc.strerror or str(exc) or type(exc).__name__
     return f"{reason} [{name}]" if name else reason

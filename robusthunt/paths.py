@@ -47,7 +47,22 @@ MODELS = {
 
 
 def model_files(name: str) -> tuple[Path, Path, Path]:
-    """(vehicle, hunting rule, index settings) files of a named model (see :data:`MODELS`)."""
+    """(vehicle, hunting rule, index settings) files of a named model (see :data:`MODELS`).
+
+    Parameters
+    ----------
+    name : str
+        Model name, a key of :data:`MODELS` (``"identified"``, ``"handbook"``, ``"physical"``).
+
+    Returns
+    -------
+    vehicle : Path
+        Its vehicle file.
+    rule : Path
+        Its hunting-rule file.
+    settings : Path
+        Its index-settings file.
+    """
     try:
         return MODELS[name]
     except KeyError:

@@ -19,7 +19,18 @@ from .vehicle import FIELDS, Vehicle
 
 
 def load_variants(path: str | Path | None = None) -> list[dict]:
-    """The variants: name, {field: SI value}, reason."""
+    """The variants: name, {field: SI value}, reason.
+
+    Parameters
+    ----------
+    path : str | Path | None, default None
+        The TOML file; ``None`` for ``data/sensitivity.toml``.
+
+    Returns
+    -------
+    list[dict]
+        One dict per variant: ``name``, ``changes`` (``{vehicle field: SI value}``) and ``reason``.
+    """
     path = Path(path) if path is not None else paths.DATA / "sensitivity.toml"
     data = tomllib.loads(path.read_text(encoding="utf-8"))
     out = []
@@ -39,7 +50,18 @@ def load_variants(path: str | Path | None = None) -> list[dict]:
 
 
 def table3_mae(setup: Setup) -> pd.Series:
-    """Mean ``|ours − published|`` [-] per index over s1–s6 for one model (:mod:`robusthunt.table3`)."""
+    """Mean ``|ours − published|`` [-] per index over s1–s6 for one model (:mod:`robusthunt.table3`).
+
+    Parameters
+    ----------
+    setup : Setup
+        The model.
+
+    Returns
+    -------
+    pd.Series
+        Mean absolute difference from the published Table 3 by index, dimensionless.
+    """
     return table3.comparison(setup)[1]
 
 

@@ -10,7 +10,17 @@ from .errors import RobusthuntError
 
 
 class DataFileError(RobusthuntError):
-    """A data file is missing, malformed, or has a bad value."""
+    """A data file is missing, malformed, or has a bad value.
+
+    Parameters
+    ----------
+    path : str or Path
+        The data file.
+    field : str | None
+        The offending field or column, or ``None`` for the file as a whole.
+    message : str
+        What is wrong.
+    """
 
     def __init__(self, path, field: str | None, message: str):
         self.path, self.field = str(path), field
@@ -19,7 +29,20 @@ class DataFileError(RobusthuntError):
 
 
 def read_csv(path: str | Path, columns: list[str]) -> pd.DataFrame:
-    """A comment-annotated CSV (``#`` lines) that must have exactly ``columns``."""
+    """A comment-annotated CSV (``#`` lines) that must have exactly ``columns``.
+
+    Parameters
+    ----------
+    path : str | Path
+        The CSV file.
+    columns : list[str]
+        The exact column names it must have.
+
+    Returns
+    -------
+    pd.DataFrame
+        The table as read (``#`` comment lines skipped).
+    """
     path = Path(path)
     try:
         df = pd.read_csv(path, comment="#", skipinitialspace=True)
@@ -37,7 +60,24 @@ def read_csv(path: str | Path, columns: list[str]) -> pd.DataFrame:
 
 
 def number(path, field: str, value, allow_empty: bool = False) -> float:
-    """A finite float from a CSV cell; empty cells become NaN when allowed."""
+    """A finite float from a CSV cell; empty cells become NaN when allowed.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file, for error messages.
+    field : str
+        The field, for error messages.
+    value : object
+        The cell's value.
+    allow_empty : bool, default False
+        Return NaN for an empty cell instead of raising.
+
+    Returns
+    -------
+    float
+        The finite value (NaN for an allowed empty cell).
+    """
     if (value is None or (isinstance(value, float) and math.isnan(value))
             or (isinstance(value, str) and not value.strip())):
         if allow_empty:
