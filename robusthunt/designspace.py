@@ -39,14 +39,12 @@ class DesignSpace:
 
     @property
     def lower(self) -> np.ndarray:
-        """Lower end e0 of each parameter's range, shape (6,), paper units.
-        """
+        """Lower end e0 of each parameter's range, shape (6,), paper units."""
         return self.edges[:, 0]
 
     @property
     def upper(self) -> np.ndarray:
-        """Upper end e5 of each parameter's range, shape (6,), paper units.
-        """
+        """Upper end e5 of each parameter's range, shape (6,), paper units."""
         return self.edges[:, -1]
 
     def scale(self, unit_sample: np.ndarray) -> np.ndarray:
