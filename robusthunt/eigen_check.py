@@ -32,7 +32,33 @@ from .indices import evaluator
 
 @dataclasses.dataclass
 class CheckResult:
-    """Outcome of :func:`check` (errors relative, ζ differences absolute)."""
+    """Outcome of :func:`check` (errors relative, ζ differences absolute).
+
+    Parameters
+    ----------
+    n_designs : int
+        Designs checked (box and perturbed).
+    n_matrices : int
+        State matrices solved (designs × conditions).
+    conditions : list[tuple[float, float]]
+        The ``(speed [km/h], conicity)`` conditions (:func:`conditions`).
+    max_rel_error : float
+        Largest relative eigenvalue error of the QR solver against the reference.
+    worst : tuple[int, float, float]
+        ``(design row, speed [km/h], conicity)`` of that largest error.
+    n_zeta : int
+        Hunting ζ values compared.
+    n_zeta_identical : int
+        Of them, bit-for-bit identical between LAPACK and the QR solver.
+    zeta_differences : list[tuple[int, float, float, float, float]]
+        ``(row, speed [km/h], λ, ζ_lapack, ζ_hqr)`` of each differing ζ.
+    pick_differences : int
+        Cases where the frequency of the picked mode differs by more than 1e-9 relative.
+    n_fallback : int
+        Matrices where the QR iteration did not converge (LAPACK fallback).
+    reference : str, default 'scipy.linalg.eigvals'
+        The reference eigenvalue solver's name.
+    """
 
     n_designs: int
     n_matrices: int
@@ -48,11 +74,18 @@ class CheckResult:
 
     @property
     def max_zeta_difference(self) -> float:
+        """Largest absolute ζ difference, LAPACK against the QR solver (0 if none)."""
         return max((abs(d[4] - d[3]) for d in self.zeta_differences), default=0.0)
 
 
 def conditions() -> list[tuple[float, float]]:
-    """Every (speed [km/h], conicity) at which an index of Table 1 computes ζ, without repeats."""
+    """Every (speed [km/h], conicity) at which an index of Table 1 computes ζ, without repeats.
+
+    Returns
+    -------
+    list[tuple[float, float]]
+        The distinct ``(speed [km/h], conicity)`` pairs, in Table 1 order.
+    """
     ev = evaluator()
     th = ev.thresholds
     out = [(th[i].speed_kmh, th[i].conicity) for i in ("zeta_low", "zeta_norm", "std_par")]
@@ -66,6 +99,20 @@ def designs(n: int, n_perturbed: int, seed: int) -> np.ndarray:
     A perturbed design is a box design times one row of the ``std_par`` factors (drawn at
     random), as ``std_par`` evaluates it: up to 20 % outside the box.  Returns
     (n + n_perturbed, 6) in the paper's units.
+
+    Parameters
+    ----------
+    n : int
+        Box designs, uniform in the Table 2 ranges.
+    n_perturbed : int
+        Of them, how many also enter perturbed.
+    seed : int
+        Random seed.
+
+    Returns
+    -------
+    np.ndarray
+        Shape (n + n_perturbed, 6), paper units.
     """
     rng = np.random.default_rng(seed)
     box = load_design_space().scale(rng.random((n, 6)))
@@ -74,7 +121,20 @@ def designs(n: int, n_perturbed: int, seed: int) -> np.ndarray:
 
 
 def rel_error(s: np.ndarray, ref: np.ndarray) -> float:
-    """Largest ``|s_i - ref_j| / |ref_j|`` over the pairing of least total distance (Hungarian)."""
+    """Largest ``|s_i - ref_j| / |ref_j|`` over the pairing of least total distance (Hungarian).
+
+    Parameters
+    ----------
+    s : np.ndarray
+        Eigenvalues to check, shape (k,), 1/s.
+    ref : np.ndarray
+        Reference eigenvalues, shape (k,), 1/s.
+
+    Returns
+    -------
+    float
+        The largest relative error over the pairing.
+    """
     r, c = scipy.optimize.linear_sum_assignment(np.abs(s[:, None] - ref[None, :]))
     return float(np.max(np.abs(s[r] - ref[c]) / np.abs(ref[c])))
 
@@ -161,7 +221,18 @@ def check(n_designs: int = 20, n_perturbed: int | None = None, seed: int = 16,
 
 
 def report(res: CheckResult) -> str:
-    """A few lines for the terminal."""
+    """A few lines for the terminal.
+
+    Parameters
+    ----------
+    res : CheckResult
+        The outcome of :func:`check`.
+
+    Returns
+    -------
+    str
+        The report, lines joined by newlines.
+    """
     lines = [f"{res.n_designs} designs (box + perturbed) x {len(res.conditions)} conditions "
              f"= {res.n_matrices} matrices",
              f"max relative eigenvalue error hqr vs {res.reference}: {res.max_rel_error:.2e} "
@@ -178,6 +249,18 @@ def report(res: CheckResult) -> str:
 
 
 def main(argv=None) -> int:
+    """Command line: run :func:`check` and print :func:`report` (``--help`` for the options).
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        Arguments; ``None`` for ``sys.argv[1:]``.
+
+    Returns
+    -------
+    int
+        Exit status: 0 on PASS (errors within 1e-10 relative, ``|Δζ|`` within 1e-12, same picks), 1 otherwise.
+    """
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n-designs", type=int, default=10_000, help="box designs (default 10000)")
     ap.add_argument("--n-perturbed", type=int, default=None, help="of them also perturbed (default a quarter)")

@@ -390,6 +390,16 @@ def self_check(m: int = 3) -> int:
     """Solve m state matrices (random designs, ζ_norm condition) and compare with scipy.
 
     Returns 0 when every eigenvalue agrees to 1e-10 relative (printed), 1 otherwise.
+
+    Parameters
+    ----------
+    m : int, default 3
+        Number of state matrices.
+
+    Returns
+    -------
+    int
+        Exit status: 0 when all agree, 1 otherwise.
     """
     from . import doe, eigen, eigen_check, kernels
     from .indices import evaluator

@@ -49,11 +49,11 @@ class Setup:
     Frozen and compared by value (the vehicle by its values, not its file), so a ``Setup``
     is a dictionary key: caches of results computed with it are keyed by it.
 
-    Attributes
+    Parameters
     ----------
     name : str
-        The model's name (a key of :data:`robusthunt.paths.MODELS`; a derived setup, e.g.
-        with fewer ``std_par`` samples, keeps its name but is a different key).
+        The model's name (a key of :data:`robusthunt.paths.MODELS`; a derived setup, e.g. with fewer
+        ``std_par`` samples, keeps its name but is a different key).
     vehicle : Vehicle
         The vehicle parameters, SI units (:mod:`robusthunt.vehicle`).
     rule : HuntingRule
@@ -68,12 +68,29 @@ class Setup:
     settings: IndexSettings
 
     def replace(self, **changes) -> Setup:
-        """A copy with some of ``vehicle``, ``rule``, ``settings`` (or ``name``) replaced."""
+        """A copy with some of ``vehicle``, ``rule``, ``settings`` (or ``name``) replaced.
+
+        Parameters
+        ----------
+        **changes
+            New values of ``vehicle``, ``rule``, ``settings`` or ``name``.
+
+        Returns
+        -------
+        Setup
+            The new setup; this one is unchanged.
+        """
         return dataclasses.replace(self, **changes)
 
 
 def names() -> tuple[str, ...]:
-    """The names of the models (:data:`robusthunt.paths.MODELS`)."""
+    """The names of the models (:data:`robusthunt.paths.MODELS`).
+
+    Returns
+    -------
+    tuple[str, ...]
+        The model names, e.g. ``("identified", "handbook", "physical")``.
+    """
     return tuple(paths.MODELS)
 
 
@@ -103,17 +120,45 @@ def load(name: str = DEFAULT) -> Setup:
 
 
 def resolve(setup: Setup | None) -> Setup:
-    """``setup``, or when it is None the default model read from its files now (:func:`load`)."""
+    """``setup``, or when it is None the default model read from its files now (:func:`load`).
+
+    Parameters
+    ----------
+    setup : Setup | None
+        A model, or ``None``.
+
+    Returns
+    -------
+    Setup
+        The model.
+    """
     return setup if setup is not None else load()
 
 
 def other(name: str) -> str:
-    """The model to set beside the model ``name`` in side-by-side reports."""
+    """The model to set beside the model ``name`` in side-by-side reports.
+
+    Parameters
+    ----------
+    name : str
+        A model name.
+
+    Returns
+    -------
+    str
+        ``"handbook"``, or the default model beside the handbook one.
+    """
     return "handbook" if name != "handbook" else DEFAULT
 
 
 def handbook_record() -> dict:
-    """The recorded paper-size search of the handbook model (``data/handbook/search_record.toml``)."""
+    """The recorded paper-size search of the handbook model (``data/handbook/search_record.toml``).
+
+    Returns
+    -------
+    dict
+        The record as parsed TOML; :class:`ModelError` naming the file if it cannot be read.
+    """
     path = paths.HANDBOOK / "search_record.toml"
     try:
         return tomllib.loads(path.read_text(encoding="utf-8"))
