@@ -58,6 +58,18 @@ def bins(designs, space: DesignSpace | None = None) -> pd.DataFrame:
     """Interval number 1–5 of each parameter of each design (Table 2) → int DataFrame.
 
     Values outside the Table 2 range are refused (they would have no interval).
+
+    Parameters
+    ----------
+    designs : array_like or pandas.DataFrame
+        Designs, shape (n, 6), paper units (module docstring).
+    space : DesignSpace | None, default None
+        The design space; ``None`` for Table 2 (``data/design_space.csv``).
+
+    Returns
+    -------
+    pd.DataFrame
+        Interval numbers 1–5, columns kpx … kncsy (the DataFrame's index kept).
     """
     space = space if space is not None else load_design_space()
     d = _designs(designs)
@@ -77,6 +89,18 @@ def polylines(designs, space: DesignSpace | None = None) -> pd.DataFrame:
 
     Columns kpx … kncsy (1–5), ``count`` and ``share`` (count / number of designs); most
     frequent first, ties in ascending order of the tuple.
+
+    Parameters
+    ----------
+    designs : array_like or pandas.DataFrame
+        Designs, shape (n, 6), paper units.
+    space : DesignSpace | None, default None
+        The design space; ``None`` for Table 2.
+
+    Returns
+    -------
+    pd.DataFrame
+        One row per distinct polyline: kpx … kncsy (1–5), ``count``, ``share``.
     """
     b = bins(designs, space)
     cols = list(PARAMETERS)
@@ -97,6 +121,26 @@ def count_table(designs, a: str, b: str, by: str | None = None, long: bool = Fal
     appears, zeros included.  Wide form (default): rows = a-interval 1–5 (with a ``by``
     level first when given), columns = b-interval 1–5.  ``long=True``: one row per cell,
     columns [by,] a, b, count.
+
+    Parameters
+    ----------
+    designs : array_like or pandas.DataFrame
+        Designs, shape (n, 6), paper units.
+    a : str
+        Parameter of the rows, one of :data:`PARAMETERS`.
+    b : str
+        Parameter of the columns.
+    by : str | None, default None
+        Parameter of the panels (a first index level), or ``None``.
+    long : bool, default False
+        Return the long form instead of the wide one.
+    space : DesignSpace | None, default None
+        The design space; ``None`` for Table 2.
+
+    Returns
+    -------
+    pd.DataFrame
+        The counts, wide or long as described above.
     """
     names = [a, b] if by is None else [by, a, b]
     for n, what in zip(names, (["a", "b"] if by is None else ["by", "a", "b"])):
@@ -114,7 +158,18 @@ def count_table(designs, a: str, b: str, by: str | None = None, long: bool = Fal
 
 
 def load_paper_counts(path: str | Path | None = None) -> pd.DataFrame:
-    """The paper's counts of designs per single-index condition (``data/paper_counts.csv``)."""
+    """The paper's counts of designs per single-index condition (``data/paper_counts.csv``).
+
+    Parameters
+    ----------
+    path : str | Path | None, default None
+        The CSV file; ``None`` for ``data/paper_counts.csv``.
+
+    Returns
+    -------
+    pd.DataFrame
+        Columns condition, paper_count, figure.
+    """
     path = Path(path) if path is not None else paths.PAPER_COUNTS
     df = read_csv(path, ["condition", "count", "figure"])
     rows = [{"condition": int(number(path, f"condition (row {i + 1})", r["condition"])),
@@ -129,6 +184,18 @@ def compare_counts(ours, paper: pd.DataFrame | None = None) -> pd.DataFrame:
     ``ours`` is the output of :func:`robusthunt.doe.condition_results` (columns condition,
     count, ...) or a mapping {condition number: count}.  Equality is not expected (the
     vehicle data the paper does not give are assumed); the ratio says how far off we are.
+
+    Parameters
+    ----------
+    ours : pandas.DataFrame or Mapping
+        Our counts: a frame with columns condition and count, or ``{condition: count}``.
+    paper : pd.DataFrame | None, default None
+        The paper's counts (:func:`load_paper_counts`); ``None`` to read them.
+
+    Returns
+    -------
+    pd.DataFrame
+        Columns condition, our_count, paper_count, figure, ratio.
     """
     if isinstance(ours, Mapping):
         ours = pd.DataFrame({"condition": list(ours), "count": list(ours.values())})
@@ -141,7 +208,18 @@ def compare_counts(ours, paper: pd.DataFrame | None = None) -> pd.DataFrame:
 
 # --------------------------------------------------------------------------- stages and conditions
 def check_order(order: Sequence[str] | None) -> tuple[str, ...]:
-    """The evaluation order: a permutation of the four Table 1 indices (default :data:`INDEX_ORDER`)."""
+    """The evaluation order: a permutation of the four Table 1 indices (default :data:`INDEX_ORDER`).
+
+    Parameters
+    ----------
+    order : Sequence[str] | None
+        Index names, or a comma-separated string of them; ``None`` for the default.
+
+    Returns
+    -------
+    tuple[str, ...]
+        The order; :class:`robusthunt.errors.DoeError` unless it is a permutation of the four indices.
+    """
     if order is None:
         return INDEX_ORDER
     if isinstance(order, str):
@@ -156,7 +234,20 @@ def check_order(order: Sequence[str] | None) -> tuple[str, ...]:
 
 
 def stage_counts(df: pd.DataFrame, order: Sequence[str] | None = None) -> pd.DataFrame:
-    """How many designs reached and passed each stage of the filter (in evaluation order)."""
+    """How many designs reached and passed each stage of the filter (in evaluation order).
+
+    Parameters
+    ----------
+    df : pd.DataFrame
+        Search results with a ``failed_at`` column (the index a design failed at, or empty).
+    order : Sequence[str] | None, default None
+        The evaluation order (:func:`check_order`).
+
+    Returns
+    -------
+    pd.DataFrame
+        One row per stage: stage, reached, passed, pass_fraction.
+    """
     order = check_order(order)
     fails = df["failed_at"].astype(str)
     reached = len(df)
@@ -170,7 +261,20 @@ def stage_counts(df: pd.DataFrame, order: Sequence[str] | None = None) -> pd.Dat
 
 
 def condition_designs(df: pd.DataFrame, condition) -> pd.DataFrame:
-    """The passing designs that also meet one single-index condition of Section 3.2."""
+    """The passing designs that also meet one single-index condition of Section 3.2.
+
+    Parameters
+    ----------
+    df : pd.DataFrame
+        Search results with ``passed`` and the index columns.
+    condition : SingleIndexCondition
+        One condition (:func:`robusthunt.thresholds.load_conditions`).
+
+    Returns
+    -------
+    pd.DataFrame
+        The rows of ``df`` that passed and meet the condition.
+    """
     passed = df[df["passed"].astype(bool)]
     return passed[condition.passes(passed[condition.index].to_numpy(float))]
 
@@ -182,6 +286,18 @@ def condition_results(df: pd.DataFrame, conditions=None) -> pd.DataFrame:
     Second std_par ≤ 0.035, Third std_lambda ≤ 0.055) narrows one index among the designs
     that passed all of Table 1.  The values involved are exact: a passing design never
     stops early at ``std_par``.  Columns: condition, name, index, min, max, count.
+
+    Parameters
+    ----------
+    df : pd.DataFrame
+        Search results with ``passed`` and the index columns.
+    conditions : list of SingleIndexCondition, optional
+        ``None`` for ``data/single_index_conditions.csv``.
+
+    Returns
+    -------
+    pd.DataFrame
+        One row per condition: condition, name, index, min, max, count.
     """
     conditions = conditions if conditions is not None else load_conditions()
     rows = []
