@@ -80,6 +80,22 @@ def sample(n: int, seed: int, method: str = "random", space: DesignSpace | None 
     :class:`scipy.stats.qmc.LatinHypercube` / scrambled :class:`scipy.stats.qmc.Sobol`
     with ``rng=seed`` (space-filling alternatives).  The first k rows do not depend on n
     for ``random`` and ``sobol``; for ``lhs`` they do.
+
+    Parameters
+    ----------
+    n : int
+        Number of designs.
+    seed : int
+        Seed of the sample (non-negative).
+    method : str, default 'random'
+        ``"random"``, ``"lhs"`` or ``"sobol"``.
+    space : DesignSpace | None, default None
+        The design space; ``None`` for Table 2.
+
+    Returns
+    -------
+    np.ndarray
+        Designs, shape (n, 6), paper units (kN/mm, kN s/m).
     """
     n = _positive_int(n, "n_sets")
     seed = _seed(seed)
@@ -112,7 +128,18 @@ def _seed(value) -> int:
 
 
 def resolve_thresholds(thresholds: Thresholds | Mapping[str, tuple[float, float]] | None) -> Thresholds:
-    """Table 1, or Table 1 with some ranges overridden (``{"zeta_norm": (-0.25, -0.15)}``)."""
+    """Table 1, or Table 1 with some ranges overridden (``{"zeta_norm": (-0.25, -0.15)}``).
+
+    Parameters
+    ----------
+    thresholds : Thresholds | Mapping[str, tuple[float, float]] | None
+        Thresholds, overrides ``{index: (min, max)}`` of Table 1, or ``None`` for Table 1.
+
+    Returns
+    -------
+    Thresholds
+        The thresholds; :class:`robusthunt.errors.DoeError` for an unknown index or a bad range.
+    """
     if isinstance(thresholds, Thresholds):
         return thresholds
     base = load_thresholds()
@@ -128,7 +155,35 @@ def resolve_thresholds(thresholds: Thresholds | Mapping[str, tuple[float, float]
 
 @dataclasses.dataclass(frozen=True)
 class SearchSetup:
-    """Everything that determines the results of a search (and is shipped to workers)."""
+    """Everything that determines the results of a search (and is shipped to workers).
+
+    Parameters
+    ----------
+    n_sets : int
+        Number of designs drawn.
+    seed : int
+        Seed of the design sample.
+    method : str
+        Sampling method (:data:`METHODS`).
+    order : tuple[str, ...]
+        Evaluation order of the four indices.
+    thresholds : Thresholds
+        Table 1 (possibly overridden).
+    early_reject : bool
+        The exact early rejection of ``std_par`` (module docstring).
+    chunk_size : int
+        Designs per chunk.
+    vehicle : Vehicle
+        The vehicle, SI.
+    rule : modes.HuntingRule
+        The hunting-mode rule.
+    settings : IndexSettings
+        The index sampling settings.
+    space : DesignSpace
+        The design space (Table 2).
+    solver : str, default 'lapack'
+        Eigenvalue solver of the kernels (:data:`robusthunt.eigen.SOLVERS`).
+    """
 
     n_sets: int
     seed: int
@@ -148,6 +203,13 @@ class SearchSetup:
 
         The eigenvalue solver is recorded only when it is not LAPACK (the solver of every
         earlier run), so earlier results keep their configuration key.
+
+        Returns
+        -------
+        dict
+            JSON-ready configuration: sizes, seed, method, order, thresholds, the vehicle's SHA-256 and
+            file, the rule, the settings, the design space, the package version (and the solver when not
+            LAPACK).
         """
         solver = {} if self.solver == "lapack" else {"eigen_solver": self.solver}
         return {
@@ -168,14 +230,33 @@ class SearchSetup:
         }
 
     def key(self) -> str:
-        """A short hash of :meth:`config` (written into every chunk)."""
+        """A short hash of :meth:`config` (written into every chunk).
+
+        Returns
+        -------
+        str
+            16 hexadecimal digits.
+        """
         return config_hash(self.config())
 
     def designs(self) -> np.ndarray:
+        """The search's designs, shape (n_sets, 6), paper units (:func:`sample`).
+
+        Returns
+        -------
+        np.ndarray
+            Shape (n_sets, 6), paper units.
+        """
         return sample(self.n_sets, self.seed, self.method, self.space)
 
     def chunks(self) -> list[tuple[int, int]]:
-        """(start, stop) design-id ranges of the chunks."""
+        """(start, stop) design-id ranges of the chunks.
+
+        Returns
+        -------
+        list[tuple[int, int]]
+            ``[(0, chunk_size), (chunk_size, 2 chunk_size), ...]``, the last one ending at ``n_sets``.
+        """
         return [(s, min(s + self.chunk_size, self.n_sets)) for s in range(0, self.n_sets, self.chunk_size)]
 
 
@@ -195,6 +276,36 @@ def make_setup(n_sets: int = PAPER_N_SETS, seed: int = PAPER_SEED, thresholds=No
     ``setup`` is the model (:class:`robusthunt.models.Setup`: vehicle, hunting rule, index
     settings), default the default model read from its files at call time; ``settings``
     replaces ``setup.settings``.  Thresholds and the design space default to ``data/``.
+
+    Parameters
+    ----------
+    n_sets : int, default PAPER_N_SETS
+        Number of designs (the paper: :data:`robusthunt.designspace.PAPER_N_SETS`).
+    seed : int, default PAPER_SEED
+        Seed of the design sample.
+    thresholds : Thresholds, Mapping or None
+        Table 1, or overrides of its ranges (:func:`resolve_thresholds`).
+    order : sequence of str, str or None
+        Evaluation order (:func:`robusthunt.discrete.check_order`).
+    method : str, default 'random'
+        ``"random"``, ``"lhs"`` or ``"sobol"``.
+    early_reject : bool, default True
+        The exact early rejection of ``std_par``.
+    chunk_size : int, default DEFAULT_CHUNK
+        Designs per chunk.
+    setup : Setup | None, default None
+        The model; ``None`` for the default model read from its files.
+    space : DesignSpace | None, default None
+        The design space; ``None`` for Table 2.
+    solver : str, default eigen.DEFAULT_SOLVER
+        Eigenvalue solver (:data:`robusthunt.eigen.SOLVERS`).
+    settings : IndexSettings | None, default None
+        Replaces ``setup.settings``.
+
+    Returns
+    -------
+    SearchSetup
+        The validated configuration; :class:`robusthunt.errors.DoeError` naming the bad argument otherwise.
     """
     n_sets = _positive_int(n_sets, "n_sets")
     seed = _seed(seed)
@@ -234,6 +345,22 @@ def evaluate_chunk(setup: SearchSetup, start: int, stop: int, numba_threads: int
     Each index is computed, in ``setup.order``, for the designs that passed all earlier
     ones.  The arithmetic of each design does not depend on the chunk, the thread count or
     the machine, so any split of the designs gives the same rows bit for bit.
+
+    Parameters
+    ----------
+    setup : SearchSetup
+        The search's configuration.
+    start : int
+        First design id of the chunk.
+    stop : int
+        One past the last design id.
+    numba_threads : int | None, default None
+        Numba threads to use; ``None`` leaves the setting alone.
+
+    Returns
+    -------
+    pd.DataFrame
+        The results rows of the chunk (module docstring).
     """
     designs = setup.designs()[start:stop]
     with _KERNEL_LOCK:
@@ -244,7 +371,22 @@ def evaluate_chunk(setup: SearchSetup, start: int, stop: int, numba_threads: int
 
 
 def filter_designs(designs: np.ndarray, setup: SearchSetup, design_ids: Iterable[int] | None = None) -> pd.DataFrame:
-    """Sequential filtering (Fig. 2) of given (n, 6) designs (paper units) → results table."""
+    """Sequential filtering (Fig. 2) of given (n, 6) designs (paper units) → results table.
+
+    Parameters
+    ----------
+    designs : np.ndarray
+        Designs, shape (n, 6), paper units.
+    setup : SearchSetup
+        The search's configuration (thresholds, order, model).
+    design_ids : Iterable[int] | None, default None
+        Ids of the designs; ``None`` for ``0 .. n-1``.
+
+    Returns
+    -------
+    pd.DataFrame
+        The results table (module docstring), one row per design.
+    """
     d = np.asarray(designs, float)
     n = len(d)
     ev = _evaluator(setup)
@@ -333,44 +475,47 @@ def run(n_sets: int = PAPER_N_SETS, seed: int = PAPER_SEED, out: str | Path | No
 
     Parameters
     ----------
-    n_sets
-        number of random designs (the paper: 50,000).
-    seed
-        seed of the design sample (:func:`sample`).
-    out
-        results parquet file; chunks go to ``<out>.run/`` and are deleted once the
-        file is written (unless ``keep_chunks``).  ``None``: keep everything in memory.
-    resume
-        continue an interrupted run with the same configuration (finished chunks
-        are checked and reused; a different configuration is refused with
-        :class:`ConfigMismatchError`, a corrupt file with :class:`CorruptFileError`).
-        Without ``resume``, an existing run directory is refused.
-    workers
-        numba threads (``numba.set_num_threads``); with ``dask_local`` the number
-        of worker processes.  Default: all cores.
-    thresholds
-        :class:`~robusthunt.thresholds.Thresholds`, or overrides of Table 1
-        ranges ``{"zeta_norm": (-0.25, -0.15)}``.
-    order
-        evaluation order of the four indices (default :data:`INDEX_ORDER`).
-    method
+    n_sets : int, default PAPER_N_SETS
+        Number of random designs (the paper: 50,000).
+    seed : int, default PAPER_SEED
+        Seed of the design sample (:func:`sample`).
+    out : str | Path | None, default None
+        Results parquet file; chunks go to ``<out>.run/`` and are deleted once the file is written (unless
+        ``keep_chunks``).  ``None``: keep everything in memory.
+    resume : bool, default False
+        Continue an interrupted run with the same configuration (finished chunks are checked and reused; a
+        different configuration is refused with :class:`ConfigMismatchError`, a corrupt file with
+        :class:`CorruptFileError`). Without ``resume``, an existing run directory is refused.
+    workers : int | None, default None
+        Numba threads (``numba.set_num_threads``); with ``dask_local`` the number of worker processes.
+        Default: all cores.
+    thresholds : Thresholds, Mapping or None
+        :class:`~robusthunt.thresholds.Thresholds`, or overrides of Table 1 ranges
+        ``{"zeta_norm": (-0.25, -0.15)}``.
+    order : Sequence[str] | None, default None
+        Evaluation order of the four indices (default :data:`INDEX_ORDER`).
+    method : str, default 'random'
         ``random`` (the paper's), ``lhs`` or ``sobol``.
-    scheduler
-        address of a running dask.distributed scheduler (or a ``Client``): chunks
-        of designs are evaluated there.  ``dask_local``: start a ``LocalCluster``.
-    chunk_size
-        designs per chunk (the unit of checkpointing and of Dask tasks).
-    progress
-        show a tqdm bar.
-    early_reject
-        the exact early rejection of ``std_par`` (module docstring).
-    setup
-        the model (:class:`robusthunt.models.Setup`: vehicle, hunting rule, index
-        settings); default the default model read from its files at call time.
-    solver
-        eigenvalue solver of the kernels (:data:`robusthunt.eigen.SOLVERS`).
-    settings
-        index sampling settings replacing ``setup.settings`` (e.g. fewer std_par samples).
+    scheduler : str, distributed.Client or None
+        Address of a running dask.distributed scheduler (or a ``Client``): chunks of designs are evaluated
+        there.
+    dask_local : bool, default False
+        Start a dask ``LocalCluster`` of ``workers`` single-threaded processes.
+    chunk_size : int, default DEFAULT_CHUNK
+        Designs per chunk (the unit of checkpointing and of Dask tasks).
+    progress : bool, default True
+        Show a tqdm bar.
+    early_reject : bool, default True
+        The exact early rejection of ``std_par`` (module docstring).
+    keep_chunks : bool, default False
+        Keep the chunk files of ``<out>.run/`` after the results file is written.
+    setup : Setup | None, default None
+        The model (:class:`robusthunt.models.Setup`: vehicle, hunting rule, index settings); default the
+        default model read from its files at call time.
+    solver : str, default eigen.DEFAULT_SOLVER
+        Eigenvalue solver of the kernels (:data:`robusthunt.eigen.SOLVERS`).
+    settings : IndexSettings | None, default None
+        Index sampling settings replacing ``setup.settings`` (e.g. fewer std_par samples).
 
     Returns
     -------
