@@ -32,7 +32,15 @@ class ConfigMismatchError(DoeError):
 
 
 class CorruptFileError(DoeError):
-    """A results chunk or results file that cannot be read or does not fit the run."""
+    """A results chunk or results file that cannot be read or does not fit the run.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file.
+    message : str
+        What is wrong with it.
+    """
 
     def __init__(self, path, message: str):
         self.path = str(path)
@@ -44,7 +52,21 @@ _IGNORED_FIELDS = ("vehicle_source",)
 
 
 def config_differences(stored: Mapping, current: Mapping) -> list[str]:
-    """Human-readable list of the fields in which two configurations differ."""
+    """Human-readable list of the fields in which two configurations differ.
+
+    Parameters
+    ----------
+    stored : Mapping
+        The configuration the files were written with.
+    current : Mapping
+        The configuration of this run.
+
+    Returns
+    -------
+    list[str]
+        One line per differing field (``vehicle_source`` and ``run`` ignored), e.g.
+        ``"thresholds.zeta_norm: stored ... vs now ..."``.
+    """
     out = []
     for k in sorted(set(stored) | set(current)):
         if k in _IGNORED_FIELDS or k == "run":
@@ -100,6 +122,18 @@ def load_results(path: str | Path | None = None) -> tuple[pd.DataFrame, dict]:
     The configuration is the JSON stored under the ``robusthunt`` metadata key; its
     ``run`` entry (if present) has the elapsed time and per-stage counts of the run.
     A missing or corrupt file raises :class:`CorruptFileError` naming it.
+
+    Parameters
+    ----------
+    path : str | Path | None, default None
+        The results parquet; ``None`` for the default results file.
+
+    Returns
+    -------
+    results : pandas.DataFrame
+        The results table, columns :data:`COLUMNS`.
+    config : dict
+        The search's configuration.
     """
     path = Path(path) if path is not None else paths.DOE_RESULTS
     df, info = _read_parquet(path, "results file")
@@ -109,7 +143,18 @@ def load_results(path: str | Path | None = None) -> tuple[pd.DataFrame, dict]:
 
 
 def run_dir_for(out: str | Path) -> Path:
-    """Where the chunks of a run writing ``out`` live: ``<out>.run/``."""
+    """Where the chunks of a run writing ``out`` live: ``<out>.run/``.
+
+    Parameters
+    ----------
+    out : str | Path
+        The results file.
+
+    Returns
+    -------
+    Path
+        ``<out>.run/``.
+    """
     out = Path(out)
     return out.with_name(out.name + ".run")
 
@@ -168,7 +213,19 @@ class RunDirectory:
 
     def completed(self, resume: bool) -> pd.DataFrame | None:
         """With ``resume``, the results file ``out`` if it is already complete (no chunks
-        left), after checking its configuration; else None."""
+        left), after checking its configuration; else None.
+
+        Parameters
+        ----------
+        resume : bool
+            Whether the run was asked to resume.
+
+        Returns
+        -------
+        pd.DataFrame | None
+            The complete results (``attrs["robusthunt"]`` the configuration), or ``None`` when there is
+            something to compute; :class:`ConfigMismatchError` if the file has another configuration.
+        """
         if self.out is None or not resume or not self.out.exists() or self._chunk_files():
             return None
         df, stored = load_results(self.out)
@@ -185,7 +242,19 @@ class RunDirectory:
         return sorted(self.path.glob("chunk-*.parquet")) if self.path is not None and self.path.is_dir() else []
 
     def open(self, resume: bool) -> dict[int, pd.DataFrame]:
-        """Validate the directory and return the finished chunks {chunk number: rows}."""
+        """Validate the directory and return the finished chunks {chunk number: rows}.
+
+        Parameters
+        ----------
+        resume : bool
+            Continue an unfinished run (only with the same configuration); without it an unfinished run is
+            refused.
+
+        Returns
+        -------
+        dict[int, pd.DataFrame]
+            The finished chunks by chunk number (empty for a fresh run or one kept in memory).
+        """
         done: dict[int, pd.DataFrame] = {}
         if self.path is None:
             return done
@@ -222,14 +291,32 @@ class RunDirectory:
                 + (f"; the earlier {self.out}" if self.out is not None and self.out.exists() else ""))
 
     def write_chunk(self, i: int, df: pd.DataFrame) -> None:
-        """Store chunk ``i`` (atomically); nothing for a run kept in memory."""
+        """Store chunk ``i`` (atomically); nothing for a run kept in memory.
+
+        Parameters
+        ----------
+        i : int
+            Chunk number (:meth:`robusthunt.doe.SearchSetup.chunks`).
+        df : pd.DataFrame
+            The chunk's result rows.
+        """
         if self.path is not None:
             _write_parquet(df, _chunk_path(self.path, i),
                            {METADATA_KEY: json.dumps({"key": self.setup.key(), "chunk": i}).encode()}, self._kept())
 
     def finalise(self, df: pd.DataFrame, run_info: Mapping, keep_chunks: bool = False) -> None:
         """Write the results file ``out`` with the configuration and ``run_info``; remove
-        the chunks and the directory unless ``keep_chunks``."""
+        the chunks and the directory unless ``keep_chunks``.
+
+        Parameters
+        ----------
+        df : pd.DataFrame
+            The whole results table.
+        run_info : Mapping
+            The run's bookkeeping (elapsed time, chunk and stage counts), stored under :data:`RUN_KEY`.
+        keep_chunks : bool, default False
+            Keep the chunk files and the directory.
+        """
         if self.out is None:
             return
         make_dir(self.out.parent, kept=self._kept())

@@ -84,12 +84,40 @@ def atomic_write(path: str | Path, write: Callable[[Path], Any], fsync: bool = F
 
 
 def write_text_atomic(path: str | Path, text: str, kept: str | None = None) -> Path:
-    """Write ``text`` (UTF-8) to ``path`` atomically (:func:`atomic_write`) and return the path."""
+    """Write ``text`` (UTF-8) to ``path`` atomically (:func:`atomic_write`) and return the path.
+
+    Parameters
+    ----------
+    path : str | Path
+        The target file.
+    text : str
+        The whole content.
+    kept : str | None, default None
+        What survives a failure, for the error message.
+
+    Returns
+    -------
+    Path
+        ``path``.
+    """
     return atomic_write(path, lambda tmp: tmp.write_text(text, encoding="utf-8"), kept=kept)
 
 
 def make_dir(path: str | Path, kept: str | None = None) -> Path:
-    """``mkdir -p path``; an OS-level failure raises :class:`~robusthunt.errors.OutputError`."""
+    """``mkdir -p path``; an OS-level failure raises :class:`~robusthunt.errors.OutputError`.
+
+    Parameters
+    ----------
+    path : str | Path
+        The folder, created with its parents.
+    kept : str | None, default None
+        What survives a failure, for the error message (default ``"nothing was written"``).
+
+    Returns
+    -------
+    Path
+        ``path``.
+    """
     path = Path(path)
     try:
         path.mkdir(parents=True, exist_ok=True)
@@ -99,7 +127,18 @@ def make_dir(path: str | Path, kept: str | None = None) -> Path:
 
 
 def sha256_file(path: str | Path) -> str:
-    """sha256 hex digest (64 digits) of a file's bytes, read in 1 MiB blocks."""
+    """sha256 hex digest (64 digits) of a file's bytes, read in 1 MiB blocks.
+
+    Parameters
+    ----------
+    path : str | Path
+        The file.
+
+    Returns
+    -------
+    str
+        The digest, 64 hexadecimal digits.
+    """
     h = hashlib.sha256()
     with open(path, "rb") as f:
         for block in iter(lambda: f.read(1 << 20), b""):
@@ -108,7 +147,18 @@ def sha256_file(path: str | Path) -> str:
 
 
 def short_hash(*parts: bytes | str) -> str:
-    """The first 16 hex digits of the sha256 of ``parts`` (str as UTF-8), concatenated."""
+    """The first 16 hex digits of the sha256 of ``parts`` (str as UTF-8), concatenated.
+
+    Parameters
+    ----------
+    *parts : str or bytes
+        The pieces hashed in order (str as UTF-8).
+
+    Returns
+    -------
+    str
+        16 hexadecimal digits (:data:`KEY_LENGTH`).
+    """
     h = hashlib.sha256()
     for p in parts:
         h.update(p.encode() if isinstance(p, str) else p)
@@ -119,6 +169,18 @@ def config_hash(data: Any, default: Callable[[Any], Any] | None = None) -> str:
     """Configuration key of JSON-able ``data``: :func:`short_hash` of ``json.dumps(data, sort_keys=True)``.
 
     ``default`` is passed to :func:`json.dumps` (``str``: the computed tables' keys).
+
+    Parameters
+    ----------
+    data : Any
+        JSON-able configuration.
+    default : Callable[[Any], Any] | None, default None
+        Passed to :func:`json.dumps` for values it cannot encode.
+
+    Returns
+    -------
+    str
+        16 hexadecimal digits.
     """
     return short_hash(json.dumps(data, sort_keys=True, default=default))
 
@@ -127,6 +189,18 @@ def jsonable(x: Any, nonfinite_as_none: bool = False) -> Any:
     """Plain JSON data: dict keys as str, tuples as lists, numpy integers and floats as Python's.
 
     ``nonfinite_as_none``: infinite and NaN floats become ``None`` (JSON ``null``).
+
+    Parameters
+    ----------
+    x : Any
+        A value: dicts, lists and tuples are converted recursively.
+    nonfinite_as_none : bool, default False
+        Turn infinite and NaN floats into ``None``.
+
+    Returns
+    -------
+    Any
+        The plain JSON value.
     """
     if isinstance(x, dict):
         return {str(k): jsonable(v, nonfinite_as_none) for k, v in x.items()}
@@ -141,7 +215,18 @@ def jsonable(x: Any, nonfinite_as_none: bool = False) -> Any:
 
 
 def toml_value(v: Any) -> str:
-    """A TOML value: booleans, integers, floats (shortest repr), strings, arrays of those."""
+    """A TOML value: booleans, integers, floats (shortest repr), strings, arrays of those.
+
+    Parameters
+    ----------
+    v : Any
+        A bool, int, float, string (anything else as its ``str``), or a list or tuple of those.
+
+    Returns
+    -------
+    str
+        The value in TOML syntax.
+    """
     if isinstance(v, bool):
         return "true" if v else "false"
     if isinstance(v, int):
