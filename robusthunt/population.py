@@ -47,7 +47,25 @@ class PopulationError(RobusthuntError):
 
 @dataclasses.dataclass(frozen=True)
 class Population:
-    """The designs, conditions and criteria of ``data/population.toml``."""
+    """The designs, conditions and criteria of ``data/population.toml``.
+
+    Parameters
+    ----------
+    designs : np.ndarray
+        The population's designs, shape (n, 6), paper units.
+    n_perturbations : int
+        How many rows of the std(ζ_par) factors are applied to every design.
+    frame_mode_share : float
+        Frame kinetic-energy share from which a reported mode counts as a frame mode.
+    max_frame_picks : int
+        Most frame modes the rule may report.
+    move : float
+        Relative move of each rule threshold (e.g. 0.1 for ±10 %).
+    max_changed : float
+        Largest fraction of evaluations whose ζ may change under a move.
+    seed : int
+        Seed the designs were drawn with (:func:`write_designs`).
+    """
 
     designs: np.ndarray          # (n, 6), paper units
     n_perturbations: int
@@ -59,7 +77,18 @@ class Population:
 
 
 def load_population(path: str | Path | None = None) -> Population:
-    """Read ``data/population.toml`` and its designs file (errors name file and field)."""
+    """Read ``data/population.toml`` and its designs file (errors name file and field).
+
+    Parameters
+    ----------
+    path : str | Path | None, default None
+        The TOML file; ``None`` for ``data/population.toml``.
+
+    Returns
+    -------
+    Population
+        The population; :class:`PopulationError` naming the file and field otherwise.
+    """
     path = Path(path) if path is not None else SPEC
     try:
         data = tomllib.loads(path.read_text(encoding="utf-8"))
@@ -81,7 +110,18 @@ def load_population(path: str | Path | None = None) -> Population:
 
 
 def conditions(settings: IndexSettings) -> list[tuple[str, float, float]]:
-    """(index, speed [km/h], conicity) of every condition the indices use (Table 1 + settings)."""
+    """(index, speed [km/h], conicity) of every condition the indices use (Table 1 + settings).
+
+    Parameters
+    ----------
+    settings : IndexSettings
+        The index settings (the conicities of std(ζ_λ)).
+
+    Returns
+    -------
+    list[tuple[str, float, float]]
+        ``(index, speed [km/h], conicity)`` of every condition, zeta_low, zeta_norm, std_lambda's, std_par.
+    """
     th = load_thresholds()
     out = [("zeta_low", th["zeta_low"].speed_kmh, th["zeta_low"].conicity),
            ("zeta_norm", th["zeta_norm"].speed_kmh, th["zeta_norm"].conicity)]
@@ -112,11 +152,18 @@ def picks(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, designs:
 
     Parameters
     ----------
-    vehicle, rule, settings : the model.
-    designs : (n, 6) designs in the paper's units.
-    n_perturbations : the first rows of ``settings.factors()`` applied to every design for
-        the std(ζ_par) condition.
-    others : further rules whose ζ is computed from the same eigen-solves
+    vehicle : Vehicle
+        The vehicle, SI.
+    rule : HuntingRule
+        The hunting-mode rule.
+    settings : IndexSettings
+        The index settings.
+    designs : np.ndarray
+        Designs, shape (n, 6), paper units.
+    n_perturbations : int
+        The first rows of ``settings.factors()`` applied to every design for the std(ζ_par) condition.
+    others : tuple[HuntingRule, ...], default ()
+        Further rules whose ζ is computed from the same eigen-solves
         (:func:`robusthunt.kernels.hunting_zeta_rules`), as columns ``zeta_1``, ``zeta_2``, ...
 
     Returns
@@ -143,7 +190,20 @@ def picks(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, designs:
 
 
 def moved_rules(rule: HuntingRule, move: float) -> dict[str, HuntingRule]:
-    """The rule with each threshold moved by ±``move`` (module docstring), by name."""
+    """The rule with each threshold moved by ±``move`` (module docstring), by name.
+
+    Parameters
+    ----------
+    rule : HuntingRule
+        The hunting-mode rule.
+    move : float
+        Relative move, in (0, 1).
+
+    Returns
+    -------
+    dict[str, HuntingRule]
+        The moved rules, by a name such as ``"f_min_hz x0.9"``.
+    """
     out = {}
     for sign, _tag in ((-1, "toward"), (1, "away")):
         k = 1 + sign * move
@@ -158,6 +218,17 @@ def moved_rules(rule: HuntingRule, move: float) -> dict[str, HuntingRule]:
 
 def check(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, pop: Population | None = None) -> dict:
     """Frame modes reported and picks changed under each threshold move (module docstring).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle, SI.
+    rule : HuntingRule
+        The hunting-mode rule.
+    settings : IndexSettings
+        The index settings.
+    pop : Population | None, default None
+        The population; ``None`` for ``data/population.toml``.
 
     Returns
     -------
@@ -190,7 +261,24 @@ def check(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, pop: Pop
 
 
 def report_key(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, spec: str | Path | None = None) -> str:
-    """Key of a population check: the model, the population file and its designs."""
+    """Key of a population check: the model, the population file and its designs.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle, SI (its file's SHA-256 enters the key).
+    rule : HuntingRule
+        The hunting-mode rule.
+    settings : IndexSettings
+        The index settings.
+    spec : str | Path | None, default None
+        The population file; ``None`` for ``data/population.toml``.
+
+    Returns
+    -------
+    str
+        16 hexadecimal digits.
+    """
     spec = Path(spec) if spec is not None else SPEC
     model = {"vehicle": vehicle.sha256, "rule": dataclasses.asdict(rule), "settings": dataclasses.asdict(settings)}
     designs = spec.parent / tomllib.loads(spec.read_text(encoding="utf-8"))["population"]["designs"]
@@ -199,7 +287,26 @@ def report_key(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, spe
 
 def cached_check(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, path: str | Path,
                  force: bool = False) -> dict:
-    """:func:`check`, from the JSON file ``path`` when its key matches, else computed and stored."""
+    """:func:`check`, from the JSON file ``path`` when its key matches, else computed and stored.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle, SI.
+    rule : HuntingRule
+        The hunting-mode rule.
+    settings : IndexSettings
+        The index settings.
+    path : str | Path
+        The JSON report file.
+    force : bool, default False
+        Recompute even when the stored key matches.
+
+    Returns
+    -------
+    dict
+        The report of :func:`check` with its ``key``.
+    """
     path = Path(path)
     key = report_key(vehicle, rule, settings)
     if not force and path.exists():
@@ -215,7 +322,18 @@ def cached_check(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, p
 
 
 def report_path(model: str) -> Path:
-    """Where the population report of a named model is cached (beside its rule file)."""
+    """Where the population report of a named model is cached (beside its rule file).
+
+    Parameters
+    ----------
+    model : str
+        A model name (:data:`robusthunt.paths.MODELS`).
+
+    Returns
+    -------
+    Path
+        The JSON report file.
+    """
     return paths.model_files(model)[1].parent / ("population_report.json" if model != "identified"
                                                  else "population_report_identified.json")
 
@@ -230,6 +348,11 @@ def model_report(setup: Setup | str, force: bool = False) -> dict:
         :func:`report_path` of its name.
     force : bool
         Recompute even when the cached report's key matches.
+
+    Returns
+    -------
+    dict
+        The report of :func:`check` with its ``key``.
     """
     from . import models
     setup = models.load(setup) if isinstance(setup, str) else setup
@@ -237,7 +360,22 @@ def model_report(setup: Setup | str, force: bool = False) -> dict:
 
 
 def write_designs(path: str | Path | None = None, n: int = 2000, seed: int = 777) -> Path:
-    """Draw the population's designs (uniform over Table 2, ``robusthunt.doe.sample``) and write them."""
+    """Draw the population's designs (uniform over Table 2, ``robusthunt.doe.sample``) and write them.
+
+    Parameters
+    ----------
+    path : str | Path | None, default None
+        The CSV file; ``None`` for ``data/population_designs.csv``.
+    n : int, default 2000
+        Number of designs.
+    seed : int, default 777
+        Seed of the sample.
+
+    Returns
+    -------
+    Path
+        ``path``.
+    """
     from .designspace import load_design_space
     from .doe import sample  # the search module pulls in pyarrow
     path = Path(path) if path is not None else paths.DATA / "population_designs.csv"
@@ -250,7 +388,18 @@ def write_designs(path: str | Path | None = None, n: int = 2000, seed: int = 777
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m robusthunt.population designs|check [MODEL]``."""
+    """``python -m robusthunt.population designs|check [MODEL]``.
+
+    Parameters
+    ----------
+    argv : list[str] | None, default None
+        Command-line arguments; ``None`` for ``sys.argv[1:]``.
+
+    Returns
+    -------
+    int
+        Exit status: 0, or 2 for a usage error.
+    """
     argv = list(sys.argv[1:] if argv is None else argv)
     if argv[:1] == ["designs"]:
         print(write_designs())
