@@ -49,7 +49,29 @@ class IdentificationError(RobusthuntError):
 
 @dataclasses.dataclass(frozen=True)
 class Continuous:
-    """A continuous candidate: a value in [min, max] (SI), searched on ``grid`` points."""
+    """A continuous candidate: a value in [min, max] (SI), searched on ``grid`` points.
+
+    Parameters
+    ----------
+    field : str
+        The field it sets (a vehicle field, a rule field or an index setting).
+    target : str
+        ``"vehicle"``, ``"rule"`` or ``"settings"``.
+    unit : str
+        The unit the file gives it in.
+    min : float
+        Lower end of the physical range, SI.
+    max : float
+        Upper end of the physical range, SI.
+    grid : int
+        Number of grid points of the screen (1: the prior alone).
+    prior : float
+        The handbook value, SI.
+    reason : str, default ''
+        Why it is a candidate.
+    source : str, default ''
+        Where the range comes from.
+    """
 
     field: str
     target: str
@@ -62,7 +84,13 @@ class Continuous:
     source: str = ""
 
     def values(self) -> np.ndarray:
-        """The grid points; ``grid = 1``: the prior alone (the value is refined, not gridded)."""
+        """The grid points; ``grid = 1``: the prior alone (the value is refined, not gridded).
+
+        Returns
+        -------
+        np.ndarray
+            The grid points, SI, shape (grid,).
+        """
         if self.grid == 1:
             return np.array([self.prior])
         return np.linspace(self.min, self.max, self.grid)
@@ -70,7 +98,23 @@ class Continuous:
 
 @dataclasses.dataclass(frozen=True)
 class Discrete:
-    """A discrete candidate: one of ``values``; ``prior`` is the handbook reading."""
+    """A discrete candidate: one of ``values``; ``prior`` is the handbook reading.
+
+    Parameters
+    ----------
+    field : str
+        The field it sets.
+    target : str
+        ``"vehicle"``, ``"rule"`` or ``"settings"``.
+    values : tuple
+        The readings it may take.
+    prior : Any
+        The handbook reading, one of ``values``.
+    reason : str, default ''
+        Why it is a candidate.
+    source : str, default ''
+        Where the readings come from.
+    """
 
     field: str
     target: str
@@ -82,7 +126,25 @@ class Discrete:
 
 @dataclasses.dataclass(frozen=True)
 class Candidates:
-    """The contents of ``data/model_candidates.toml``."""
+    """The contents of ``data/model_candidates.toml``.
+
+    Parameters
+    ----------
+    continuous : tuple[Continuous, ...]
+        The continuous candidates.
+    discrete : tuple[Discrete, ...]
+        The discrete candidates.
+    held : tuple[dict, ...]
+        Choices held at their handbook value, as written.
+    not_identifiable : tuple[dict, ...]
+        Choices the evidence cannot tell, as written.
+    settings : dict
+        The ``[settings]`` table (base files, screen and refine settings, ``loss_scale``, ...).
+    path : str
+        The file read.
+    sha256 : str
+        SHA-256 of its bytes, hex.
+    """
 
     continuous: tuple[Continuous, ...]
     discrete: tuple[Discrete, ...]
@@ -93,6 +155,17 @@ class Candidates:
     sha256: str
 
     def base_files(self) -> tuple[Path, Path, Path]:
+        """The base model's files named in ``[settings]``, relative to the candidates file.
+
+        Returns
+        -------
+        vehicle : Path
+            The base vehicle file.
+        rule : Path
+            The base hunting-rule file.
+        settings : Path
+            The base index-settings file.
+        """
         root = Path(self.path).parent
         return tuple(root / self.settings[k] for k in ("base_vehicle", "base_rule", "base_settings"))
 
@@ -118,7 +191,18 @@ def _check_target(target: str, field: str, path, where: str) -> None:
 
 
 def load_candidates(path: str | Path | None = None) -> Candidates:
-    """Read and validate the candidates file (values converted to SI)."""
+    """Read and validate the candidates file (values converted to SI).
+
+    Parameters
+    ----------
+    path : str | Path | None, default None
+        The TOML file; ``None`` for ``data/model_candidates.toml``.
+
+    Returns
+    -------
+    Candidates
+        The candidates, SI; :class:`IdentificationError` naming the file and field otherwise.
+    """
     path = Path(path) if path is not None else paths.MODEL_CANDIDATES
     try:
         raw = path.read_bytes()
@@ -166,7 +250,18 @@ def load_candidates(path: str | Path | None = None) -> Candidates:
 
 
 def load_evidence(path: str | Path | None = None) -> pd.DataFrame:
-    """The evidence catalogue as a table (one row per fact), validated."""
+    """The evidence catalogue as a table (one row per fact), validated.
+
+    Parameters
+    ----------
+    path : str | Path | None, default None
+        The TOML file; ``None`` for ``data/evidence.toml``.
+
+    Returns
+    -------
+    pd.DataFrame
+        One row per fact: key, kind, where, computed, reference, role and the fact's own fields.
+    """
     path = Path(path) if path is not None else paths.EVIDENCE
     try:
         facts = tomllib.loads(path.read_text(encoding="utf-8")).get("fact", [])
@@ -197,6 +292,23 @@ class FitTargets:
     ``values``/``tol`` are (n_sets, 4) in the order of INDEX_NAMES, NaN where a value is
     not a fit fact; ``passes`` marks sets said to pass Table 1; ``condition`` is the
     number of the Section 3.2 condition a set is said to meet (0: none).
+
+    Parameters
+    ----------
+    sets : tuple[str, ...]
+        Names of the Table 3 sets.
+    designs : np.ndarray
+        Their designs, shape (n_sets, 6), paper units.
+    values : np.ndarray
+        Published index values of the fit facts, shape (n_sets, 4), NaN elsewhere.
+    tol : np.ndarray
+        Tolerances of those facts, shape (n_sets, 4), dimensionless.
+    passes : np.ndarray
+        Shape (n_sets,): the set is said to pass Table 1.
+    condition : np.ndarray
+        Shape (n_sets,): number of the Section 3.2 condition the set is said to meet, 0 for none.
+    n_facts : int
+        Number of fit facts.
     """
 
     sets: tuple[str, ...]
@@ -209,7 +321,20 @@ class FitTargets:
 
 
 def fit_targets(evidence: pd.DataFrame, table3_path: str | Path | None = None) -> FitTargets:
-    """Collect the ``fit`` facts; published values are read for those facts only."""
+    """Collect the ``fit`` facts; published values are read for those facts only.
+
+    Parameters
+    ----------
+    evidence : pd.DataFrame
+        The evidence (:func:`load_evidence`).
+    table3_path : str | Path | None, default None
+        The published Table 3; ``None`` for ``data/paper_table3.csv``.
+
+    Returns
+    -------
+    FitTargets
+        The fit evidence.
+    """
     table3_path = Path(table3_path) if table3_path is not None else paths.PAPER_TABLE3
     paper = read_csv(table3_path, ["set", *units.DESIGN_COLUMNS, *INDEX_NAMES])
     fit = evidence[evidence["role"] == "fit"]
@@ -242,7 +367,26 @@ def _violation(x: np.ndarray, lo: float, hi: float) -> np.ndarray:
 
 
 def set_losses(pred: np.ndarray, targets: FitTargets, thresholds: Thresholds, conditions, scale: float) -> np.ndarray:
-    """Loss of each set on the fit evidence (module docstring); pred (..., n_sets, 4) → (..., n_sets)."""
+    """Loss of each set on the fit evidence (module docstring); pred (..., n_sets, 4) → (..., n_sets).
+
+    Parameters
+    ----------
+    pred : np.ndarray
+        Our indices, shape (..., n_sets, 4) in the order of INDEX_NAMES.
+    targets : FitTargets
+        The fit evidence.
+    thresholds : Thresholds
+        Table 1.
+    conditions : list of SingleIndexCondition
+        The Section 3.2 conditions.
+    scale : float
+        The loss unit ``loss_scale``, dimensionless.
+
+    Returns
+    -------
+    np.ndarray
+        Loss of each set, shape (..., n_sets), dimensionless.
+    """
     dev = np.where(np.isfinite(pred), pred - np.nan_to_num(targets.values), 1.0)
     excess = np.maximum(np.abs(dev) - targets.tol, 0.0) / scale
     loss = np.where(np.isnan(targets.values), 0.0, excess ** 2).sum(axis=-1)
@@ -258,7 +402,18 @@ def set_losses(pred: np.ndarray, targets: FitTargets, thresholds: Thresholds, co
 
 
 def acceptance(path: str | Path | None = None) -> dict:
-    """The acceptance criteria of the identified model (``[acceptance]`` of data/evidence.toml)."""
+    """The acceptance criteria of the identified model (``[acceptance]`` of data/evidence.toml).
+
+    Parameters
+    ----------
+    path : str | Path | None, default None
+        The TOML file; ``None`` for ``data/evidence.toml``.
+
+    Returns
+    -------
+    dict
+        The ``[acceptance]`` table.
+    """
     path = Path(path) if path is not None else paths.EVIDENCE
     try:
         return dict(tomllib.loads(path.read_text(encoding="utf-8"))["acceptance"])
