@@ -67,27 +67,27 @@ def sobol_indices(fun: Callable[[np.ndarray], np.ndarray], problem_bounds: Seque
 
     Parameters
     ----------
-    fun
+    fun : Callable[[np.ndarray], np.ndarray]
         Vectorised model: (m, d) points → (m,) or (m, k) outputs.
-    problem_bounds
+    problem_bounds : Sequence[Sequence[float]]
         (d, 2) array-like, ``[low, high]`` of each input (uniform inputs), in the model's units.
-    names
+    names : Sequence[str]
         The d input names.
-    n
+    n : int
         SALib's base sample size N (a power of two); the model is run on ``N (d + 2)``
         points (``N (2 d + 2)`` with ``calc_second_order``).
-    seed
+    seed : int
         Seed of the scrambled Sobol' sequence and of the bootstrap.
-    calc_second_order
+    calc_second_order : bool, default False
         Also sample for second-order indices (not returned; costs more runs).
-    conf_level
+    conf_level : float, default 0.95
         Confidence level of the bootstrap intervals (``S1_conf`` and ``ST_conf`` are the
         half-widths: the interval is ``S ± conf``).
-    num_resamples
+    num_resamples : int, default 200
         Bootstrap resamples.
-    output_names
+    output_names : Sequence[str] | None, default None
         Names of the k outputs (default ``y0, y1, ...`` or the DataFrame columns).
-    nan_policy
+    nan_policy : str, default 'raise'
         ``"raise"`` (default) if an output is NaN; ``"median"`` replaces NaN by the median
         of that output (the count is returned in column ``n_nan``).
 
@@ -146,14 +146,14 @@ def index_outputs(designs: np.ndarray, evaluator: Evaluator | None = None,
 
     Parameters
     ----------
-    designs
+    designs : np.ndarray
         (n, 6) designs in the paper's units (kN/mm, kN s/m; columns
         :data:`robusthunt.units.DESIGN_COLUMNS`).
-    evaluator
+    evaluator : Evaluator | None, default None
         The batched kernels (:func:`robusthunt.indices.evaluator`; default from ``data/``).
-    indices
+    indices : Sequence[str], default INDEX_NAMES
         Which of ``zeta_low, zeta_norm, std_par, std_lambda`` (Table 1) to compute.
-    std_par_samples
+    std_par_samples : int | None, default None
         Perturbed designs per std(ζ_par) (``n_par``); ``None`` keeps the evaluator's
         (1000 by default, the paper's).  A reduced value uses the first ``n_par`` of the
         1000 perturbation rows.
@@ -179,6 +179,33 @@ def vehicle_sobol(n: int, seed: int, evaluator: Evaluator | None = None, indices
     Runs :func:`sobol_indices` with :func:`index_outputs` as the model: ``8 n`` designs
     (d = 6, first and total order).  See :func:`sobol_indices` for the columns; the
     frame's ``attrs`` hold ``std_par_samples`` (the ``n_par`` used) and ``n_designs``.
+
+    Parameters
+    ----------
+    n : int
+        SALib's base sample size N (a power of two); ``8 n`` designs are evaluated.
+    seed : int
+        Seed of the Sobol' sequence and of the bootstrap.
+    evaluator : Evaluator | None, default None
+        The batched kernels; ``None`` for the default model's.
+    indices : Sequence[str], default INDEX_NAMES
+        Which Table 1 indices are the outputs.
+    std_par_samples : int | None, default None
+        Perturbed designs per std(ζ_par); ``None`` keeps the evaluator's.
+    space : DesignSpace | None, default None
+        The design space; ``None`` for Table 2.
+    conf_level : float, default 0.95
+        Confidence level of the bootstrap intervals.
+    num_resamples : int, default 200
+        Bootstrap resamples.
+    nan_policy : str, default 'median'
+        ``"median"`` (default here) or ``"raise"`` for NaN outputs (:func:`sobol_indices`).
+
+    Returns
+    -------
+    pd.DataFrame
+        One row per (output, parameter): output, parameter, S1, S1_conf, ST, ST_conf, n_runs, n_nan
+        (dimensionless).
     """
     space = space if space is not None else load_design_space()
     ev = _with_n_par(evaluator, std_par_samples)
@@ -193,7 +220,20 @@ def vehicle_sobol(n: int, seed: int, evaluator: Evaluator | None = None, indices
 
 def dominant_parameters(sobol: pd.DataFrame, by: str = "ST") -> pd.DataFrame:
     """For each output: the parameter with the largest ``by`` index, and whether its interval
-    ``by ± conf`` lies wholly above that of every other parameter ("clearly" dominant)."""
+    ``by ± conf`` lies wholly above that of every other parameter ("clearly" dominant).
+
+    Parameters
+    ----------
+    sobol : pd.DataFrame
+        A frame of :func:`sobol_indices`.
+    by : str, default 'ST'
+        ``"ST"`` (total order) or ``"S1"`` (first order).
+
+    Returns
+    -------
+    pd.DataFrame
+        One row per output: output, parameter, the index, second, its index, clear.
+    """
     rows = []
     for out, g in sobol.groupby("output", sort=False):
         g = g.sort_values(by, ascending=False)
@@ -211,12 +251,16 @@ def compare_std_par_samples(designs: np.ndarray, reduced: int, full: int | None 
 
     Parameters
     ----------
-    designs
+    designs : np.ndarray
         (n, 6) designs, paper units (a subset: the full computation costs ``full`` eigen-
         solves per design).
-    reduced, full
-        Perturbed designs per std; ``full`` default: the evaluator's (1000, Table 1).
-    thresholds
+    reduced : int
+        Perturbed designs per std in the reduced computation.
+    full : int | None, default None
+        Perturbed designs per std in the full one; ``None``: the evaluator's (1000, Table 1).
+    evaluator : Evaluator | None, default None
+        The batched kernels; ``None`` for the default model's.
+    thresholds : Sequence[float], default (0.045, 0.035)
         Cut-offs at which the pass/fail verdicts are compared (default: Table 1's 0.045
         and the Second Condition's 0.035, Section 3.2).
 
