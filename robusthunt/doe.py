@@ -476,24 +476,25 @@ def run(n_sets: int = PAPER_N_SETS, seed: int = PAPER_SEED, out: str | Path | No
     Parameters
     ----------
     n_sets : int, default PAPER_N_SETS
-        Number of random designs (the paper: 50,000).
+        number of random designs (the paper: 50,000).
     seed : int, default PAPER_SEED
-        Seed of the design sample (:func:`sample`).
+        seed of the design sample (:func:`sample`).
     out : str | Path | None, default None
-        Results parquet file; chunks go to ``<out>.run/`` and are deleted once the file is written (unless
-        ``keep_chunks``).  ``None``: keep everything in memory.
+        results parquet file; chunks go to ``<out>.run/`` and are deleted once the
+        file is written (unless ``keep_chunks``).  ``None``: keep everything in memory.
     resume : bool, default False
-        Continue an interrupted run with the same configuration (finished chunks are checked and reused; a
-        different configuration is refused with :class:`ConfigMismatchError`, a corrupt file with
-        :class:`CorruptFileError`). Without ``resume``, an existing run directory is refused.
+        continue an interrupted run with the same configuration (finished chunks
+        are checked and reused; a different configuration is refused with
+        :class:`ConfigMismatchError`, a corrupt file with :class:`CorruptFileError`).
+        Without ``resume``, an existing run directory is refused.
     workers : int | None, default None
-        Numba threads (``numba.set_num_threads``); with ``dask_local`` the number of worker processes.
-        Default: all cores.
+        numba threads (``numba.set_num_threads``); with ``dask_local`` the number
+        of worker processes.  Default: all cores.
     thresholds : Thresholds, Mapping or None
         :class:`~robusthunt.thresholds.Thresholds`, or overrides of Table 1 ranges
         ``{"zeta_norm": (-0.25, -0.15)}``.
     order : Sequence[str] | None, default None
-        Evaluation order of the four indices (default :data:`INDEX_ORDER`).
+        evaluation order of the four indices (default :data:`INDEX_ORDER`).
     method : str, default 'random'
         ``random`` (the paper's), ``lhs`` or ``sobol``.
     scheduler : str, distributed.Client or None
@@ -502,20 +503,20 @@ def run(n_sets: int = PAPER_N_SETS, seed: int = PAPER_SEED, out: str | Path | No
     dask_local : bool, default False
         Start a dask ``LocalCluster`` of ``workers`` single-threaded processes.
     chunk_size : int, default DEFAULT_CHUNK
-        Designs per chunk (the unit of checkpointing and of Dask tasks).
+        designs per chunk (the unit of checkpointing and of Dask tasks).
     progress : bool, default True
-        Show a tqdm bar.
+        show a tqdm bar.
     early_reject : bool, default True
-        The exact early rejection of ``std_par`` (module docstring).
+        the exact early rejection of ``std_par`` (module docstring).
     keep_chunks : bool, default False
         Keep the chunk files of ``<out>.run/`` after the results file is written.
     setup : Setup | None, default None
-        The model (:class:`robusthunt.models.Setup`: vehicle, hunting rule, index settings); default the
-        default model read from its files at call time.
+        the model (:class:`robusthunt.models.Setup`: vehicle, hunting rule, index
+        settings); default the default model read from its files at call time.
     solver : str, default eigen.DEFAULT_SOLVER
-        Eigenvalue solver of the kernels (:data:`robusthunt.eigen.SOLVERS`).
+        eigenvalue solver of the kernels (:data:`robusthunt.eigen.SOLVERS`).
     settings : IndexSettings | None, default None
-        Index sampling settings replacing ``setup.settings`` (e.g. fewer std_par samples).
+        index sampling settings replacing ``setup.settings`` (e.g. fewer std_par samples).
 
     Returns
     -------
