@@ -67,7 +67,22 @@ from .vehicle_file import identified_section  # noqa: F401  (part of this module
 # ----------------------------------------------------------------------------- the model of a choice
 
 def apply_choice(base: Setup, choice: Mapping[str, Any], candidates: Candidates) -> Setup:
-    """``base`` with the candidate values of ``choice`` (field → SI value) applied."""
+    """``base`` with the candidate values of ``choice`` (field → SI value) applied.
+
+    Parameters
+    ----------
+    base : Setup
+        The base model.
+    choice : Mapping[str, Any]
+        Candidate field → value, SI (vehicle fields, rule fields or index-setting keys).
+    candidates : Candidates
+        The candidates (which target each field belongs to).
+
+    Returns
+    -------
+    Setup
+        A model named ``"identified"`` with the values applied.
+    """
     target = {c.field: c.target for c in (*candidates.continuous, *candidates.discrete)}
     veh, rule, sett = {}, {}, {}
     for field, value in choice.items():
@@ -93,6 +108,26 @@ def predict(vehicle: Vehicle, rules: Sequence[modes.HuntingRule], settings: Sequ
     eigen-solve per matrix serves every rule (:func:`robusthunt.kernels.hunting_zeta_rules`).
     ``n_par`` limits std(ζ_par) to the first perturbation rows (screening).  The settings
     variants must share the perturbation seed and range.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle, SI.
+    rules : Sequence[modes.HuntingRule]
+        The hunting-mode rules to evaluate.
+    settings : Sequence[IndexSettings]
+        The index-settings variants (same seed and range).
+    designs : np.ndarray
+        Designs, shape (n_designs, 6), paper units.
+    thresholds : Thresholds
+        Table 1 (speeds and conicities).
+    n_par : int | None, default None
+        Perturbation rows of std(ζ_par); ``None`` for each variant's ``n_par``.
+
+    Returns
+    -------
+    np.ndarray
+        Shape (n_rules, n_settings, n_designs, 4), dimensionless.
     """
     parts = statespace.system_parts(vehicle)
     mass, groups = kernel_inputs(parts, rules[0])[:2]
@@ -137,6 +172,21 @@ class Grid:
     ``loss`` has shape (n_struct, n_grid, n_rules, n_settings, n_sets); the choice
     behind each axis is in ``structs``, ``points``, ``rules``, ``settings`` (dicts of
     field → SI value).
+
+    Parameters
+    ----------
+    structs : list[dict]
+        The discrete vehicle choices (field → value).
+    points : list[dict]
+        The continuous grid points (field → SI value).
+    rules : list[dict]
+        The discrete rule choices.
+    settings : list[dict]
+        The discrete index-setting choices.
+    loss : np.ndarray
+        Set losses, shape (n_struct, n_grid, n_rules, n_settings, n_sets), dimensionless.
+    seconds : float
+        Wall time of the screen, s.
     """
 
     structs: list[dict]
@@ -147,16 +197,57 @@ class Grid:
     seconds: float
 
     def choice(self, idx) -> dict:
+        """The candidate values behind one grid index ``(struct, point, rule, settings)``.
+
+        Parameters
+        ----------
+        idx : tuple of int
+            ``(struct, point, rule, settings)`` indices.
+
+        Returns
+        -------
+        dict
+            Field → value, SI.
+        """
         s, g, r, k = idx
         return {**self.structs[s], **self.points[g], **self.rules[r], **self.settings[k]}
 
     def best(self, sets: np.ndarray) -> tuple[tuple[int, int, int, int], float]:
+        """The grid index of least total loss over the sets ``sets``, and that loss.
+
+        Parameters
+        ----------
+        sets : np.ndarray
+            Boolean mask (or indices) of the sets counted.
+
+        Returns
+        -------
+        idx : tuple of int
+            ``(struct, point, rule, settings)``.
+        loss : float
+            The total loss there.
+        """
         total = self.loss[..., sets].sum(axis=-1)
         i = np.unravel_index(int(np.argmin(total)), total.shape)
         return tuple(int(x) for x in i), float(total[i])
 
     def best_with(self, d: Discrete, value) -> tuple[tuple[int, int, int, int], float]:
-        """The least total loss (all sets) with the discrete candidate ``d`` fixed at ``value``."""
+        """The least total loss (all sets) with the discrete candidate ``d`` fixed at ``value``.
+
+        Parameters
+        ----------
+        d : Discrete
+            The discrete candidate.
+        value : object
+            The value it is fixed at, one of ``d.values``.
+
+        Returns
+        -------
+        idx : tuple of int
+            ``(struct, point, rule, settings)``.
+        loss : float
+            The total loss there.
+        """
         axis, choices = {"vehicle": (0, self.structs), "rule": (2, self.rules),
                          "settings": (3, self.settings)}[d.target]
         total = self.loss.sum(axis=-1)
@@ -172,7 +263,15 @@ def _product(cands: Sequence[Discrete]) -> list[dict]:
 
 
 class Context:
-    """Everything the search needs, loaded once."""
+    """Everything the search needs, loaded once.
+
+    Parameters
+    ----------
+    candidates : Candidates
+        The candidates.
+    evidence : pd.DataFrame
+        The evidence (:func:`robusthunt.evidence.load_evidence`).
+    """
 
     def __init__(self, candidates: Candidates, evidence: pd.DataFrame):
         self.candidates = candidates
@@ -186,6 +285,24 @@ class Context:
         self.n_screen = int(st["screen_n_par"])
 
     def losses(self, model_vehicle: Vehicle, rules: list[dict], settings: list[dict], n_par: int | None) -> np.ndarray:
+        """Set losses of one vehicle under each rule and settings choice.
+
+        Parameters
+        ----------
+        model_vehicle : Vehicle
+            The vehicle, SI.
+        rules : list[dict]
+            Rule field changes, one dict per rule.
+        settings : list[dict]
+            Index-setting changes, one dict per variant.
+        n_par : int | None
+            Perturbation rows of std(ζ_par) (``None``: the settings').
+
+        Returns
+        -------
+        np.ndarray
+            Shape (n_rules, n_settings, n_sets), dimensionless.
+        """
         rr = [dataclasses.replace(self.base.rule, **{k: float(x) for k, x in r.items()}) for r in rules]
         ss = [dataclasses.replace(self.base.settings,
                                   **{SETTINGS_FIELDS[k]: int(x) for k, x in s.items()}) for s in settings]
@@ -194,7 +311,20 @@ class Context:
 
 
 def search_grid(ctx: Context, progress: bool = True) -> Grid:
-    """Loss of every discrete combination at every continuous grid point (screening std_par)."""
+    """Loss of every discrete combination at every continuous grid point (screening std_par).
+
+    Parameters
+    ----------
+    ctx : Context
+        The search's context.
+    progress : bool, default True
+        Print progress to stderr.
+
+    Returns
+    -------
+    Grid
+        The grid of losses.
+    """
     c = ctx.candidates
     t0 = time.perf_counter()
     structs = _product([d for d in c.discrete if d.target == "vehicle"])
@@ -222,6 +352,28 @@ def refine(ctx: Context, grid: Grid, idx, sets: np.ndarray) -> tuple[dict, float
 
     Starts from the grid point of ``idx``; returns (choice, loss, evaluations, converged).  The grid
     point is kept if the optimiser finds nothing better.
+
+    Parameters
+    ----------
+    ctx : Context
+        The search's context.
+    grid : Grid
+        The grid of losses.
+    idx : tuple of int
+        Grid index whose discrete values are fixed and whose point starts the search.
+    sets : np.ndarray
+        Mask of the sets whose loss is minimised.
+
+    Returns
+    -------
+    choice : dict
+        All candidate values, SI.
+    loss : float
+        Its loss.
+    evaluations : int
+        Loss evaluations made.
+    converged : bool
+        The optimiser's success flag.
     """
     c = ctx.candidates
     s, g, r, k = idx
@@ -257,7 +409,20 @@ def _mae(pred: np.ndarray, targets: FitTargets) -> dict[str, float]:
 
 
 def full_indices(model: Setup, designs: np.ndarray) -> np.ndarray:
-    """The four indices with the model's full settings (the production path) → (n, 4)."""
+    """The four indices with the model's full settings (the production path) → (n, 4).
+
+    Parameters
+    ----------
+    model : Setup
+        The model.
+    designs : np.ndarray
+        Designs, shape (n, 6), paper units.
+
+    Returns
+    -------
+    np.ndarray
+        Shape (n, 4), dimensionless, columns in the order of INDEX_NAMES.
+    """
     df = robust_indices(designs, model)
     return df[list(INDEX_NAMES)].to_numpy(float)
 
@@ -284,6 +449,26 @@ def profiles(ctx: Context, grid: Grid, idx, chosen: dict, s2: float, n_points: i
     other continuous values are optimised again (bounded, discrete values as chosen);
     the interval is where this profile loss stays within ``profile_delta · s2`` of its
     minimum.  Discrete: the least grid loss with each alternative fixed (all else free).
+
+    Parameters
+    ----------
+    ctx : Context
+        The search's context.
+    grid : Grid
+        The grid of losses.
+    idx : tuple of int
+        The chosen grid index.
+    chosen : dict
+        The chosen values, SI.
+    s2 : float
+        Loss scale of the interval (:func:`_s2`).
+    n_points : int | None, default None
+        Profile points per value; ``None``: ``profile_points`` of the settings (21).
+
+    Returns
+    -------
+    dict
+        ``{"continuous": {field: {...}}, "discrete": {field: {...}}, "delta": ...}``.
     """
     c = ctx.candidates
     n_points = int(n_points if n_points is not None else c.settings.get("profile_points", 21))
@@ -337,6 +522,22 @@ def holdout_screen(model: Setup, n_sets: int, seed: int, n_par: int) -> dict:
     ``n_sets`` designs of the Table 2 box (seed ``seed``), the Fig. 2 filter with
     std(ζ_par) from ``n_par`` perturbations; the designs passing Table 1 and the counts of
     the three Section 3.2 conditions, scaled to 50,000 designs.
+
+    Parameters
+    ----------
+    model : Setup
+        The model.
+    n_sets : int
+        Designs drawn.
+    seed : int
+        Seed of the designs.
+    n_par : int
+        Perturbations per std(ζ_par).
+
+    Returns
+    -------
+    dict
+        n_sets, seed, n_par, passed, passed_per_50000, counts_per_50000.
     """
     from . import doe  # the search pulls in pyarrow
     settings = dataclasses.replace(model.settings, n_par=n_par)
@@ -349,7 +550,20 @@ def holdout_screen(model: Setup, n_sets: int, seed: int, n_par: int) -> dict:
 
 
 def config_key(candidates: Candidates, evidence: pd.DataFrame) -> str:
-    """Key of an identification: candidates, fit evidence, base model files, thresholds, version."""
+    """Key of an identification: candidates, fit evidence, base model files, thresholds, version.
+
+    Parameters
+    ----------
+    candidates : Candidates
+        The candidates.
+    evidence : pd.DataFrame
+        The evidence.
+
+    Returns
+    -------
+    str
+        16 hexadecimal digits.
+    """
     fit = [{k: v for k, v in rec.items() if not (isinstance(v, float) and math.isnan(v))}
            for rec in evidence[evidence["role"] == "fit"].to_dict("records")]
     files = (*candidates.base_files(), paths.PAPER_TABLE3, paths.THRESHOLDS, paths.CONDITIONS)
@@ -359,7 +573,24 @@ def config_key(candidates: Candidates, evidence: pd.DataFrame) -> str:
 
 def identify(candidates_path: str | Path | None = None, evidence_path: str | Path | None = None,
              progress: bool = True, holdout: bool = True) -> dict:
-    """Run the whole identification (module docstring) → a JSON-able result."""
+    """Run the whole identification (module docstring) → a JSON-able result.
+
+    Parameters
+    ----------
+    candidates_path : str | Path | None, default None
+        The candidates file; ``None`` for ``data/model_candidates.toml``.
+    evidence_path : str | Path | None, default None
+        The evidence file; ``None`` for ``data/evidence.toml``.
+    progress : bool, default True
+        Print progress to stderr.
+    holdout : bool, default True
+        Also run the hold-out screens.
+
+    Returns
+    -------
+    dict
+        The result (chosen values, losses, predictions, cross-validation, profiles, ...), JSON-able.
+    """
     t0 = time.perf_counter()
     cands = load_candidates(candidates_path)
     evidence = load_evidence(evidence_path)
@@ -436,7 +667,18 @@ def identify(candidates_path: str | Path | None = None, evidence_path: str | Pat
 
 
 def load_result(path: str | Path | None = None) -> dict | None:
-    """A stored identification result, or None if there is none."""
+    """A stored identification result, or None if there is none.
+
+    Parameters
+    ----------
+    path : str | Path | None, default None
+        The JSON file; ``None`` for ``data/identification.json``.
+
+    Returns
+    -------
+    dict | None
+        The result, or ``None`` if there is no file.
+    """
     path = Path(path) if path is not None else paths.IDENTIFICATION
     if not path.exists():
         return None
@@ -452,6 +694,24 @@ def cached_identification(path: str | Path | None = None, force: bool = False, p
 
     ``candidates_path`` selects another candidates file (e.g. ``data/physical/model_candidates.toml``,
     whose result is ``data/physical/identification.json``).
+
+    Parameters
+    ----------
+    path : str | Path | None, default None
+        The JSON file; ``None`` for ``data/identification.json``.
+    force : bool, default False
+        Run even when the stored key matches.
+    progress : bool, default True
+        Print progress to stderr.
+    candidates_path : str | Path | None, default None
+        The candidates file; ``None`` for the default.
+    holdout : bool, default True
+        Also run the hold-out screens.
+
+    Returns
+    -------
+    dict
+        The result of :func:`identify`.
     """
     path = Path(path) if path is not None else paths.IDENTIFICATION
     key = config_key(load_candidates(candidates_path), load_evidence())
