@@ -73,7 +73,18 @@ def _pymoo():
 
 # =============================================================================== the vehicle model
 def constraint_rows(thresholds: Thresholds) -> list[tuple[str, str, float]]:
-    """The inequality constraints of Table 1 as ``(index, "min"|"max", bound)`` (finite bounds only)."""
+    """The inequality constraints of Table 1 as ``(index, "min"|"max", bound)`` (finite bounds only).
+
+    Parameters
+    ----------
+    thresholds : Thresholds
+        Table 1.
+
+    Returns
+    -------
+    list[tuple[str, str, float]]
+        ``(index, "min" or "max", bound)`` per finite bound, in Table 1 order.
+    """
     out = []
     for idx in INDEX_NAMES:
         c = thresholds[idx]
@@ -90,15 +101,15 @@ def evaluate_vehicle(designs: np.ndarray, evaluator: Evaluator, thresholds: Thre
 
     Parameters
     ----------
-    designs
+    designs : np.ndarray
         (n, 6) designs, paper units (kN/mm, kN s/m).
-    evaluator
+    evaluator : Evaluator
         Batched kernels (:func:`robusthunt.indices.evaluator`).
-    thresholds
+    thresholds : Thresholds | None, default None
         Table 1 ranges (default: the evaluator's).
-    sequential
+    sequential : bool, default True
         Compute std(ζ_par) only for designs that pass the other three ranges.
-    early_reject
+    early_reject : bool, default True
         Stop std(ζ_par) once it provably exceeds the Table 1 maximum (exact verdict).
 
     Returns
@@ -153,15 +164,17 @@ def _constraints(df: pd.DataFrame, thresholds: Thresholds, skipped: np.ndarray |
 class MooResult:
     """An NSGA-II run: every evaluated design in evaluation order, and its setup.
 
-    Attributes
+    Parameters
     ----------
-    history
-        One row per evaluated design: ``evaluation`` (1, 2, …: the count of evaluations
-        so far), ``generation`` (1 = initial population), the parameters, the objectives,
-        constraint columns or the vehicle's indices, ``cv`` and ``feasible``.
-    parameters, objectives
-        Column names of the decision variables and of the minimised objectives.
-    config
+    history : pd.DataFrame
+        One row per evaluated design: ``evaluation`` (1, 2, …: the count of evaluations so far),
+        ``generation`` (1 = initial population), the parameters, the objectives, constraint columns or the
+        vehicle's indices, ``cv`` and ``feasible``.
+    parameters : tuple[str, ...]
+        Column names of the decision variables.
+    objectives : tuple[str, ...]
+        Column names of the minimised objectives.
+    config : dict
         Seed, population size, generations, offspring per generation, and more.
     """
 
@@ -181,7 +194,13 @@ class MooResult:
         return int(self.history["n_solves"].sum()) if "n_solves" in self.history else None
 
     def pareto(self) -> pd.DataFrame:
-        """The feasible, non-dominated, distinct designs of the whole history."""
+        """The feasible, non-dominated, distinct designs of the whole history.
+
+        Returns
+        -------
+        pd.DataFrame
+            Rows of :attr:`history` (:func:`pareto_front`).
+        """
         return pareto_front(self.history, self.objectives, self.parameters)
 
 
@@ -206,13 +225,38 @@ def run_nsga2(n_gen: int, pop_size: int, seed: int, evaluator: Evaluator | None 
 
     Parameters
     ----------
-    n_gen, pop_size, seed
-        Generations (the initial population counts as generation 1), population size,
-        and pymoo's seed (sampling, selection, SBX crossover, polynomial mutation).
-    n_offsprings
+    n_gen, pop_size, seed : int
+        Generations (the initial population counts as generation 1), population size, and pymoo's seed
+        (sampling, selection, SBX crossover, polynomial mutation).
+    evaluator : Evaluator | None, default None
+        Vehicle problem: the batched kernels; ``None`` for :func:`robusthunt.indices.evaluator`.
+    fun : Callable[[np.ndarray], Mapping[str, np.ndarray] | tuple] | None, default None
+        Plain-function problem: ``fun(X)`` → ``(F, G)`` or ``{"F": F, "G": G}``; ``None`` for the vehicle
+        problem.
+    bounds : Sequence[Sequence[float]] | None, default None
+        Plain function: ``(d, 2)`` lower and upper bounds of the variables (required).
+    names : Sequence[str] | None, default None
+        Plain function: names of the d variables (default ``x0, x1, ...``).
+    objective_names : Sequence[str] | None, default None
+        Plain function: names of the objectives (default ``f0, f1, ...``).
+    n_ieq_constr : int, default 0
+        Plain function: number of inequality constraints ``G <= 0``.
+    thresholds : Thresholds | None, default None
+        Vehicle problem: Table 1 (default: the evaluator's).
+    space : DesignSpace | None, default None
+        Vehicle problem: the design space (default Table 2).
+    sequential : bool, default True
+        Vehicle problem: compute std(ζ_par) only for designs passing the other three ranges.
+    early_reject : bool, default True
+        Vehicle problem: stop std(ζ_par) once it provably exceeds the Table 1 maximum.
+    n_offsprings : int | None, default None
         Offspring per generation (default ``pop_size``).  The number of evaluations is
         ``pop_size + (n_gen − 1) · n_offsprings`` (fewer only when pymoo cannot find
         enough non-duplicate offspring).
+    eliminate_duplicates : bool, default True
+        pymoo's duplicate elimination of offspring.
+    verbose : bool, default False
+        pymoo's progress output.
 
     Returns
     -------
@@ -316,6 +360,23 @@ def doe_history(results: pd.DataFrame, n_conicities: int | None = None, order: S
     (order default :data:`robusthunt.doe.INDEX_ORDER`: ζ_low 1, ζ_norm 1, std(ζ_λ)
     ``n_conicities`` (default from ``data/index_settings.toml``), std(ζ_par) ``std_par_n``).
     ``feasible`` = the DOE's ``passed``.  ``budget``: keep the first ``budget`` evaluations.
+
+    Parameters
+    ----------
+    results : pd.DataFrame
+        Results of :func:`robusthunt.doe.run`.
+    n_conicities : int | None, default None
+        Conicities of std(ζ_λ); ``None``: the default model's settings.
+    order : Sequence[str] | None, default None
+        The DOE's evaluation order (:func:`robusthunt.discrete.check_order`).
+    budget : int | None, default None
+        Keep the first ``budget`` evaluations; ``None`` for all.
+
+    Returns
+    -------
+    pd.DataFrame
+        Columns evaluation, generation (NA), the parameters, the indices, std_par_n, n_solves, cv (NaN),
+        feasible.
     """
     from . import doe, models
 
@@ -344,7 +405,26 @@ def doe_history(results: pd.DataFrame, n_conicities: int | None = None, order: S
 
 def run_doe(n_sets: int, seed: int, settings=None, method: str = "random", thresholds=None) -> pd.DataFrame:
     """A DOE of ``n_sets`` designs (:func:`robusthunt.doe.run`, in memory, no progress bar)
-    as a history (:func:`doe_history`)."""
+    as a history (:func:`doe_history`).
+
+    Parameters
+    ----------
+    n_sets : int
+        Designs.
+    seed : int
+        Seed of the designs.
+    settings : IndexSettings or None
+        Index settings replacing the model's (e.g. fewer std(ζ_par) samples).
+    method : str, default 'random'
+        ``"random"``, ``"lhs"`` or ``"sobol"``.
+    thresholds : Thresholds, Mapping or None
+        Table 1 or overrides of its ranges.
+
+    Returns
+    -------
+    pd.DataFrame
+        The history (:func:`doe_history`).
+    """
     from . import doe
 
     res = doe.run(n_sets=int(n_sets), seed=int(seed), settings=settings, method=method, progress=False,
@@ -354,7 +434,18 @@ def run_doe(n_sets: int, seed: int, settings=None, method: str = "random", thres
 
 # =============================================================================== conditions, K
 def resolve_condition(condition: SingleIndexCondition | int | str) -> SingleIndexCondition:
-    """A Section 3.2 condition by object, number (1, 2, 3) or name ("First Condition" or "First")."""
+    """A Section 3.2 condition by object, number (1, 2, 3) or name ("First Condition" or "First").
+
+    Parameters
+    ----------
+    condition : SingleIndexCondition | int | str
+        A condition, its number or its name.
+
+    Returns
+    -------
+    SingleIndexCondition
+        The condition; ``KeyError`` if unknown.
+    """
     if isinstance(condition, SingleIndexCondition):
         return condition
     for c in load_conditions():
@@ -367,7 +458,22 @@ def resolve_condition(condition: SingleIndexCondition | int | str) -> SingleInde
 def satisfies(history: pd.DataFrame, condition: SingleIndexCondition | int | str | None,
               thresholds: Thresholds | None = None) -> np.ndarray:
     """Mask: all Table 1 ranges pass, and (unless ``condition`` is None) the narrower range
-    of the single-index condition (Section 3.2).  NaN never passes."""
+    of the single-index condition (Section 3.2).  NaN never passes.
+
+    Parameters
+    ----------
+    history : pd.DataFrame
+        A history with the index columns.
+    condition : SingleIndexCondition | int | str | None
+        A Section 3.2 condition (object, number or name), or ``None`` for Table 1 alone.
+    thresholds : Thresholds | None, default None
+        Table 1; ``None`` for ``data/thresholds.csv``.
+
+    Returns
+    -------
+    np.ndarray
+        Boolean mask, one entry per row.
+    """
     th = thresholds if thresholds is not None else load_thresholds()
     ok = np.all([th[i].passes(history[i]) for i in INDEX_NAMES], axis=0)
     if condition is not None:
@@ -382,6 +488,22 @@ def found_curve(history: pd.DataFrame, condition: SingleIndexCondition | int | s
 
     Returns ``evaluation, n_found`` (one row per evaluation; distinct = a different
     parameter vector, exact equality).
+
+    Parameters
+    ----------
+    history : pd.DataFrame
+        A history with ``evaluation``, the parameters and the indices.
+    condition : SingleIndexCondition | int | str | None
+        A Section 3.2 condition, or ``None`` for Table 1 alone.
+    thresholds : Thresholds | None, default None
+        Table 1; ``None`` for ``data/thresholds.csv``.
+    parameters : Sequence[str], default PARAMETERS
+        Columns that identify a design.
+
+    Returns
+    -------
+    pd.DataFrame
+        Columns evaluation, n_found.
     """
     h = history.sort_values("evaluation")
     ok = satisfies(h, condition, thresholds)
@@ -394,7 +516,24 @@ def found_curve(history: pd.DataFrame, condition: SingleIndexCondition | int | s
 def evaluations_to_k(history: pd.DataFrame, condition: SingleIndexCondition | int | str | None, k: int,
                      thresholds: Thresholds | None = None) -> int | None:
     """Evaluations needed to find the first ``k`` distinct designs meeting ``condition``
-    (Table 1 + the Section 3.2 range); ``None`` if the history never gets there."""
+    (Table 1 + the Section 3.2 range); ``None`` if the history never gets there.
+
+    Parameters
+    ----------
+    history : pd.DataFrame
+        A history.
+    condition : SingleIndexCondition | int | str | None
+        A Section 3.2 condition, or ``None`` for Table 1 alone.
+    k : int
+        Number of distinct designs wanted.
+    thresholds : Thresholds | None, default None
+        Table 1; ``None`` for ``data/thresholds.csv``.
+
+    Returns
+    -------
+    int | None
+        The evaluation count, or ``None``.
+    """
     c = found_curve(history, condition, thresholds)
     hit = np.flatnonzero(c["n_found"].to_numpy() >= int(k))
     return int(c["evaluation"].iloc[hit[0]]) if len(hit) else None
@@ -402,7 +541,18 @@ def evaluations_to_k(history: pd.DataFrame, condition: SingleIndexCondition | in
 
 def summarise_runs(values: Mapping[Any, int | None]) -> dict[str, float]:
     """Median / min / max of evaluations-to-k over seeds; ``n_reached`` counts the seeds
-    that reached k (a seed that did not counts as +∞ in the median)."""
+    that reached k (a seed that did not counts as +∞ in the median).
+
+    Parameters
+    ----------
+    values : Mapping[Any, int | None]
+        Evaluations-to-k by seed (``None``: k not reached).
+
+    Returns
+    -------
+    dict[str, float]
+        median, min, max (inf where not reached), n_reached, n_runs.
+    """
     v = np.array([np.inf if x is None else float(x) for x in values.values()])
     return {"median": float(np.median(v)) if len(v) else math.nan, "min": float(v.min()) if len(v) else math.nan,
             "max": float(v.max()) if len(v) else math.nan, "n_reached": int(np.isfinite(v).sum()), "n_runs": len(v)}
@@ -416,6 +566,20 @@ def default_reference(thresholds: Thresholds | None = None, objectives: Sequence
     Reference = the Table 1 maxima (ζ_norm −0.15, std(ζ_par) 0.045, std(ζ_λ) 0.15): every
     feasible design dominates it.  Ideal = the Table 1 minima, 0 where unbounded (a std
     cannot be negative): ζ_norm −0.25, 0, 0.
+
+    Parameters
+    ----------
+    thresholds : Thresholds | None, default None
+        Table 1; ``None`` for ``data/thresholds.csv``.
+    objectives : Sequence[str], default OBJECTIVES
+        The objective columns.
+
+    Returns
+    -------
+    ideal : np.ndarray
+        The ideal corner, one value per objective.
+    reference : np.ndarray
+        The reference corner, one value per objective.
     """
     th = thresholds if thresholds is not None else load_thresholds()
     ref = np.array([th[o].max for o in objectives], float)
@@ -431,9 +595,19 @@ def hypervolume_curve(history: pd.DataFrame, ref_point: Sequence[float] | None =
 
     Parameters
     ----------
-    ref_point
+    history : pd.DataFrame
+        A history with ``evaluation``, ``feasible`` and the objectives.
+    ref_point : Sequence[float] | None, default None
         Reference point (default :func:`default_reference`: the Table 1 maxima).
-    normalise
+    objectives : Sequence[str], default OBJECTIVES
+        The minimised objective columns.
+    thresholds : Thresholds | None, default None
+        Table 1 for the default corners; ``None`` for ``data/thresholds.csv``.
+    ideal : Sequence[float] | None, default None
+        Ideal corner of the normalising box (default :func:`default_reference`).
+    n_points : int, default 40
+        Number of evaluation counts at which the hypervolume is given.
+    normalise : bool, default True
         Divide by the volume of the box ``[ideal, ref_point]`` (default: the Table 1
         objective box), so that 1 would be a design at the ideal corner.
 
@@ -467,7 +641,22 @@ def hypervolume_curve(history: pd.DataFrame, ref_point: Sequence[float] | None =
 
 def pareto_front(history: pd.DataFrame, objectives: Sequence[str] = OBJECTIVES,
                  parameters: Sequence[str] = PARAMETERS) -> pd.DataFrame:
-    """Feasible, distinct, non-dominated rows of a history (minimising ``objectives``)."""
+    """Feasible, distinct, non-dominated rows of a history (minimising ``objectives``).
+
+    Parameters
+    ----------
+    history : pd.DataFrame
+        A history with the objectives (and ``feasible``).
+    objectives : Sequence[str], default OBJECTIVES
+        The minimised objective columns.
+    parameters : Sequence[str], default PARAMETERS
+        Columns that identify a design (duplicates dropped).
+
+    Returns
+    -------
+    pd.DataFrame
+        The front's rows, in history order.
+    """
     from pymoo.util.nds.non_dominated_sorting import NonDominatedSorting
 
     h = history[history["feasible"].to_numpy(bool)] if "feasible" in history else history
