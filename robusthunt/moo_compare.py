@@ -30,6 +30,17 @@ def matching_rules_compare(doe_passed: pd.DataFrame, ga_designs: pd.DataFrame, s
     designs are a uniform sample of the feasible region, the GA's concentrate near its
     Pareto front — the comparison shows *where* the GA looks, not an error.
 
+    Parameters
+    ----------
+    doe_passed : pd.DataFrame
+        The DOE's passing designs (columns kpx … kncsy, paper units).
+    ga_designs : pd.DataFrame
+        The GA's feasible designs (same columns).
+    space : DesignSpace | None, default None
+        The design space; ``None`` for Table 2.
+    alpha : float, default 0.05
+        Significance level of the DOE's Spearman ρ.
+
     Returns
     -------
     dict of DataFrames

@@ -35,6 +35,20 @@ def identified_section(result: Mapping, candidates: Candidates | None = None,
     range, a flag for a value at a bound (continuous) or the alternatives the evidence
     cannot tell apart (discrete), and where it came from.  Profile intervals and the
     cross-validation are in the result file (they do not change the model).
+
+    Parameters
+    ----------
+    result : Mapping
+        An identification result (:func:`robusthunt.identify.identify`).
+    candidates : Candidates | None, default None
+        The candidates; ``None`` for ``data/model_candidates.toml``.
+    result_file : str, optional
+        The result's file as named in the comments and sources.
+
+    Returns
+    -------
+    str
+        The section's TOML text, values in the candidates' units.
     """
     c = candidates if candidates is not None else load_candidates()
     mae = ", ".join(f"{k} {result['mae'][k]:.4f}" for k in INDEX_NAMES)
@@ -67,7 +81,26 @@ def identified_section(result: Mapping, candidates: Candidates | None = None,
 
 def vehicle_text(base: str, result: Mapping, candidates: Candidates, result_file: str, header: str = "") -> str:
     """A whole vehicle file: ``base`` without the ``[assumed]`` lines of the identified vehicle
-    fields, followed by their generated ``[identified]`` section (``header``: comment lines first)."""
+    fields, followed by their generated ``[identified]`` section (``header``: comment lines first).
+
+    Parameters
+    ----------
+    base : str
+        Text of the base vehicle file.
+    result : Mapping
+        An identification result.
+    candidates : Candidates
+        The candidates.
+    result_file : str
+        The result's file as named in the comments and sources.
+    header : str, default ''
+        Comment lines put first (``#`` added).
+
+    Returns
+    -------
+    str
+        The vehicle file's TOML text.
+    """
     fields = {c.field for c in (*candidates.continuous, *candidates.discrete) if c.target == "vehicle"}
     kept = [line for line in base.splitlines()
             if not any(re.match(rf"{re.escape(f)}\s*=", line) for f in fields)]
