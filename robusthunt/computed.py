@@ -37,7 +37,20 @@ METADATA_KEY = b"robusthunt_table"
 
 
 def table_key(name: str, spec: Mapping[str, Any]) -> str:
-    """The key of a table: its name, its specification and the model (16 hex digits)."""
+    """The key of a table: its name, its specification and the model (16 hex digits).
+
+    Parameters
+    ----------
+    name : str
+        The table's name.
+    spec : Mapping[str, Any]
+        Its specification (JSON-able; other values by their ``str``).
+
+    Returns
+    -------
+    str
+        16 hexadecimal digits.
+    """
     data = {"name": name, "spec": spec, "model": shipped.paper_key()}
     return config_hash(data, default=str)
 
@@ -57,6 +70,24 @@ def cached_table(name: str, spec: Mapping[str, Any], compute: Callable[[], pd.Da
 
     Returns ``(table, info)``; ``info`` has ``source`` ("shipped", "cache" or "computed"),
     ``seconds`` (the time it took when it was computed), ``key`` and ``path``.
+
+    Parameters
+    ----------
+    name : str
+        The table's name (the cache file is ``<name>-<key>.parquet``).
+    spec : Mapping[str, Any]
+        Its specification, part of the key.
+    compute : Callable[[], pd.DataFrame]
+        Computes the table when it is neither shipped nor cached.
+    results_dir : str | Path | None, default None
+        The cache folder; ``None`` for ``data/results/``.
+
+    Returns
+    -------
+    table : pandas.DataFrame
+        The table.
+    info : dict
+        ``source``, ``seconds``, ``key``, ``path`` (and ``name``, ``spec``).
     """
     key = table_key(name, spec)
     found = shipped.lookup(key)
@@ -81,7 +112,20 @@ def cached_table(name: str, spec: Mapping[str, Any], compute: Callable[[], pd.Da
 
 
 def ship(results_dir: str | Path | None = None, directory: str | Path | None = None) -> list[dict]:
-    """Copy every cached table of ``results_dir`` whose key is current into ``data/shipped/``."""
+    """Copy every cached table of ``results_dir`` whose key is current into ``data/shipped/``.
+
+    Parameters
+    ----------
+    results_dir : str | Path | None, default None
+        The cache folder; ``None`` for ``data/results/``.
+    directory : str | Path | None, default None
+        The shipped folder; ``None`` for ``data/shipped/``.
+
+    Returns
+    -------
+    list[dict]
+        The manifest entries added.
+    """
     results_dir = Path(results_dir) if results_dir is not None else paths.RESULTS
     directory = Path(directory) if directory is not None else shipped.SHIPPED
     make_dir(directory, kept=f"the tables in {results_dir}")
@@ -105,7 +149,18 @@ def ship(results_dir: str | Path | None = None, directory: str | Path | None = N
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m robusthunt.computed ship``: ship the current cached tables."""
+    """``python -m robusthunt.computed ship``: ship the current cached tables.
+
+    Parameters
+    ----------
+    argv : list[str] | None, default None
+        Command-line arguments; ``None`` for ``sys.argv[1:]``.
+
+    Returns
+    -------
+    int
+        Exit status (0, or 2 with a one-line error).
+    """
     parser = argparse.ArgumentParser(prog="python -m robusthunt.computed", description=__doc__.split("\n")[0])
     parser.add_argument("command", choices=("ship",))
     argv = list(sys.argv[1:] if argv is None else argv)

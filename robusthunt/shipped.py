@@ -72,7 +72,15 @@ class ShippedError(RobusthuntError):
 
 
 class ShippedFileError(ShippedError):
-    """A shipped file that does not verify (names the file)."""
+    """A shipped file that does not verify (names the file).
+
+    Parameters
+    ----------
+    path : str or Path
+        The file.
+    message : str
+        What is wrong with it.
+    """
 
     def __init__(self, path, message: str):
         self.path = Path(path)
@@ -94,6 +102,16 @@ def config_key(config: Any) -> str:
     ``config`` is a :class:`robusthunt.doe.SearchSetup` or its :meth:`~robusthunt.doe.SearchSetup.config`
     dictionary (as stored in a results file; a ``run`` entry is ignored).  The same hash as
     :meth:`robusthunt.doe.SearchSetup.key`.
+
+    Parameters
+    ----------
+    config : SearchSetup or dict
+        A search configuration.
+
+    Returns
+    -------
+    str
+        16 hexadecimal digits.
     """
     if hasattr(config, "key") and callable(config.key):
         return config.key()
@@ -107,6 +125,16 @@ def paper_key(setup=None) -> str:
     """The key of the paper-size search, ``doe.make_setup(n_sets=50000, seed=2023).key()``.
 
     ``setup`` (:class:`robusthunt.models.Setup`) is the model, default the default model.
+
+    Parameters
+    ----------
+    setup : Setup or None
+        The model; ``None`` for the default model.
+
+    Returns
+    -------
+    str
+        16 hexadecimal digits.
     """
     from . import doe
     return doe.make_setup(n_sets=PAPER_N_SETS, seed=PAPER_SEED, setup=setup).key()
@@ -130,7 +158,18 @@ def _file_metadata(path: Path) -> tuple[dict, dict]:
 # --------------------------------------------------------------------------- manifest
 
 def read_manifest(directory: str | Path | None = None) -> list[dict]:
-    """The entries of ``<directory>/manifest.toml`` (``[]`` when there is no manifest)."""
+    """The entries of ``<directory>/manifest.toml`` (``[]`` when there is no manifest).
+
+    Parameters
+    ----------
+    directory : str | Path | None, default None
+        The shipped folder; ``None`` for ``data/shipped/``.
+
+    Returns
+    -------
+    list[dict]
+        One dict per ``[[results]]`` entry.
+    """
     path = Path(directory if directory is not None else SHIPPED) / MANIFEST_NAME
     if not path.exists():
         return []
@@ -162,7 +201,13 @@ def _write_entries(path: Path, entries: list[dict]) -> None:
 
 
 def machine_description() -> str:
-    """A one-line description of this machine (architecture, OS, cores, Python)."""
+    """A one-line description of this machine (architecture, OS, cores, Python).
+
+    Returns
+    -------
+    str
+        E.g. ``"x86_64 Linux, 16 cores, Python 3.11.9"``.
+    """
     return (f"{platform.machine()} {platform.system()}, {os.cpu_count()} cores, "
             f"Python {platform.python_version()}")
 
@@ -178,14 +223,14 @@ def write_manifest(parquet_path: str | Path, config: Any = None, *, wall_time_s:
 
     Parameters
     ----------
-    parquet_path
+    parquet_path : str | Path
         A finished results file of :func:`robusthunt.doe.run`.
-    config
+    config : Any, default None
         Its configuration: a :class:`~robusthunt.doe.SearchSetup` or configuration dict.
         It must be the configuration stored in the file (checked).  ``None``: take it
         from the file.
-    wall_time_s, machine, date
-        Default: the file's recorded run time (of its last session), this machine, today.
+    wall_time_s, machine, date : float, str, str, optional
+        Default: the file's recorded run time (of its last session, s), this machine, today.
     """
     path = Path(parquet_path)
     if not path.is_file():
@@ -212,7 +257,15 @@ def write_manifest(parquet_path: str | Path, config: Any = None, *, wall_time_s:
 
 
 def add_entries(directory: str | Path, new: list[dict]) -> None:
-    """Add (or replace: same key or file name) entries of ``<directory>/manifest.toml``."""
+    """Add (or replace: same key or file name) entries of ``<directory>/manifest.toml``.
+
+    Parameters
+    ----------
+    directory : str | Path
+        The folder of ``manifest.toml``.
+    new : list[dict]
+        The entries to add.
+    """
     directory = Path(directory)
     entries = read_manifest(directory)
     for entry in new:
@@ -227,6 +280,18 @@ def lookup(key: str, directory: str | Path | None = None) -> Path | None:
     ``None`` when there is no manifest or no entry with this key.  A matching entry whose
     file is missing, or whose sha256 does not verify, raises :class:`ShippedFileError`
     naming the file (a shipped file is never used unverified).
+
+    Parameters
+    ----------
+    key : str
+        A search's configuration key.
+    directory : str | Path | None, default None
+        The shipped folder; ``None`` for ``data/shipped/``.
+
+    Returns
+    -------
+    Path | None
+        The verified file, or ``None``.
     """
     directory = Path(directory if directory is not None else SHIPPED)
     for e in read_manifest(directory):
@@ -247,7 +312,18 @@ def lookup(key: str, directory: str | Path | None = None) -> Path | None:
 # --------------------------------------------------------------------------- comparison
 
 def verified_files(directory: str | Path | None = None) -> list[Path]:
-    """Every shipped results file, each verified against its sha256 (see :func:`lookup`)."""
+    """Every shipped results file, each verified against its sha256 (see :func:`lookup`).
+
+    Parameters
+    ----------
+    directory : str | Path | None, default None
+        The shipped folder; ``None`` for ``data/shipped/``.
+
+    Returns
+    -------
+    list[Path]
+        The verified files, in manifest order.
+    """
     return [p for e in read_manifest(directory) if (p := lookup(e["config_key"], directory)) is not None]
 
 
@@ -265,6 +341,20 @@ def compare(a: pd.DataFrame, b: pd.DataFrame, max_rows: int = 3) -> list[str]:
     Checks column names (and order), row count, dtypes, and values by position: floats bit
     for bit (NaN equals NaN; 0.0 and -0.0 differ), missing values (<NA>/NaN/None) equal
     only to missing values.  Each message names the column and the first differing rows.
+
+    Parameters
+    ----------
+    a : pd.DataFrame
+        A results table.
+    b : pd.DataFrame
+        Another results table.
+    max_rows : int, default 3
+        Differing rows named per column.
+
+    Returns
+    -------
+    list[str]
+        One message per difference.
     """
     out: list[str] = []
     ca, cb = list(a.columns), list(b.columns)
@@ -314,6 +404,26 @@ def reproduce(out: str | Path | None = None, n_sets: int = PAPER_N_SETS, seed: i
     configuration is reused) and compares the result with the shipped file of the same key.
     Raises :class:`ShippedError` when nothing is shipped for this configuration (before
     running anything).
+
+    Parameters
+    ----------
+    out : str | Path | None, default None
+        The results file of the rerun; ``None`` keeps it in memory.
+    n_sets : int, default PAPER_N_SETS
+        Designs (the paper's 50,000).
+    seed : int, default PAPER_SEED
+        Seed of the designs.
+    directory : str | Path | None, default None
+        The shipped folder; ``None`` for ``data/shipped/``.
+    progress : bool, default True
+        Show a progress bar.
+    **run_kwargs
+        Further arguments of :func:`robusthunt.doe.run` (e.g. ``setup``).
+
+    Returns
+    -------
+    list[str]
+        The differences (:func:`compare`); ``[]`` when identical.
     """
     from . import doe
     setup = doe.make_setup(n_sets=n_sets, seed=seed, **{k: v for k, v in run_kwargs.items()
@@ -337,7 +447,22 @@ def reproduce(out: str | Path | None = None, n_sets: int = PAPER_N_SETS, seed: i
 
 def ship(results: str | Path, directory: str | Path | None = None, **manifest_kwargs) -> dict:
     """Copy a finished results file into ``data/shipped/`` (as ``doe-<key>.parquet``) and
-    write its manifest entry (:func:`write_manifest`); returns the entry."""
+    write its manifest entry (:func:`write_manifest`); returns the entry.
+
+    Parameters
+    ----------
+    results : str | Path
+        A finished results file.
+    directory : str | Path | None, default None
+        The shipped folder; ``None`` for ``data/shipped/``.
+    **manifest_kwargs
+        ``wall_time_s``, ``machine``, ``date`` of :func:`write_manifest`.
+
+    Returns
+    -------
+    dict
+        The manifest entry.
+    """
     src = Path(results)
     config, _ = _file_metadata(src) if src.is_file() else (None, None)
     if config is None:
@@ -353,7 +478,18 @@ def ship(results: str | Path, directory: str | Path | None = None, **manifest_kw
 
 def main(argv: list[str] | None = None) -> int:
     """The command line (module docstring) → exit code: 0, 1 (differences; ``current``: not
-    shipped), 2 (an error, one line: :func:`robusthunt.errors.run_command`), 130."""
+    shipped), 2 (an error, one line: :func:`robusthunt.errors.run_command`), 130.
+
+    Parameters
+    ----------
+    argv : list[str] | None, default None
+        Command-line arguments; ``None`` for ``sys.argv[1:]``.
+
+    Returns
+    -------
+    int
+        Exit status.
+    """
     parser = argparse.ArgumentParser(prog="python -m robusthunt.shipped", description=__doc__.split("\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
     p = sub.add_parser("reproduce", help="rerun the paper-size search (resumable) and compare with the shipped file")
