@@ -231,6 +231,11 @@ def write_manifest(parquet_path: str | Path, config: Any = None, *, wall_time_s:
         from the file.
     wall_time_s, machine, date : float, str, str, optional
         Default: the file's recorded run time (of its last session, s), this machine, today.
+
+    Returns
+    -------
+    dict
+        The entry (file, config_key, sha256, n_sets, seed, date, wall_time_s, machine).
     """
     path = Path(parquet_path)
     if not path.is_file():
