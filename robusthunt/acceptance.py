@@ -28,9 +28,14 @@ def per_index_verdicts(in_sample: Mapping[str, float], left_out: Mapping[str, fl
 
     Parameters
     ----------
-    in_sample, left_out, unfitted : index → Table 3 MAE [-] of the identified model in
-        sample, left out (leave one set out) and of the unfitted model.
-    ratio_max : the cross-validation bound (default ``cv_ratio_max`` of data/evidence.toml).
+    in_sample : Mapping[str, float]
+        Index → Table 3 MAE, dimensionless, of the identified model in sample.
+    left_out : Mapping[str, float]
+        Index → Table 3 MAE of the identified model with each set left out (leave one set out).
+    unfitted : Mapping[str, float]
+        Index → Table 3 MAE of the unfitted model.
+    ratio_max : float | None, default None
+        The cross-validation bound (default ``cv_ratio_max`` of data/evidence.toml).
 
     Returns
     -------
@@ -55,13 +60,20 @@ def misses(pred, sets: Sequence[str], thresholds, conditions: Sequence, set_cond
 
     Parameters
     ----------
-    pred : (n_sets, 4) predicted indices [-], columns in :data:`robusthunt.names.INDEX_NAMES`.
-    sets : the set names (``"s1"`` …).
-    thresholds : :class:`robusthunt.thresholds.Thresholds` (Table 1).
-    conditions : the Section 3.2 single-index conditions (:func:`robusthunt.thresholds.load_conditions`).
-    set_conditions : per set, the number of the condition it was chosen for (Table 3), or None.
-    mae : index → the model's Table 3 MAE [-].
-    n_par : perturbations of std(ζ_par), for its sampling standard error.
+    pred : array_like, shape (n_sets, 4)
+        Predicted indices, dimensionless, columns in :data:`robusthunt.names.INDEX_NAMES`.
+    sets : Sequence[str]
+        The set names (``"s1"`` …).
+    thresholds : Thresholds
+        :class:`robusthunt.thresholds.Thresholds` (Table 1).
+    conditions : Sequence
+        The Section 3.2 single-index conditions (:func:`robusthunt.thresholds.load_conditions`).
+    set_conditions : Sequence[int | None]
+        Per set, the number of the condition it was chosen for (Table 3), or None.
+    mae : Mapping[str, float]
+        Index → the model's Table 3 MAE, dimensionless.
+    n_par : int
+        Perturbations of std(ζ_par), for its sampling standard error.
 
     Returns
     -------
@@ -102,9 +114,11 @@ def held_verdicts(held: Mapping[str, Mapping], delta: float) -> dict[str, dict]:
 
     Parameters
     ----------
-    held : field → ``values`` (SI), ``loss`` (the fit loss at each, the other values as
-        identified) and ``kept`` (the held value), as in an identification result's ``held``.
-    delta : the indistinguishability threshold of the loss (``profile_delta · s²``).
+    held : Mapping[str, Mapping]
+        Field → ``values`` (SI), ``loss`` (the fit loss at each, the other values as identified) and
+        ``kept`` (the held value), as in an identification result's ``held``.
+    delta : float
+        The indistinguishability threshold of the loss (``profile_delta · s²``).
 
     Returns
     -------

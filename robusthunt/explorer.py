@@ -139,7 +139,20 @@ def _bound(v: float) -> str:
 
 
 def count(shown: pd.DataFrame, ranges: dict[str, list[float]]) -> int:
-    """Number of designs inside every range (closed intervals), as the page counts them."""
+    """Number of designs inside every range (closed intervals), as the page counts them.
+
+    Parameters
+    ----------
+    shown : pd.DataFrame
+        The designs (:func:`designs`).
+    ranges : dict[str, list[float]]
+        ``{column: [min, max]}``.
+
+    Returns
+    -------
+    int
+        The number of designs.
+    """
     ok = np.ones(len(shown), dtype=bool)
     for col, (lo, hi) in ranges.items():
         ok &= (shown[col].to_numpy() >= lo) & (shown[col].to_numpy() <= hi)

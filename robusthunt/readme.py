@@ -29,7 +29,20 @@ def _pattern(name: str) -> re.Pattern:
 
 
 def block(text: str, name: str) -> str:
-    """The generated block ``name`` of a README text (stripped)."""
+    """The generated block ``name`` of a README text (stripped).
+
+    Parameters
+    ----------
+    text : str
+        The README's text.
+    name : str
+        The block's marker name (``"timings"``, ``"scorecard"``).
+
+    Returns
+    -------
+    str
+        The block's content; :class:`ReadmeError` if its markers are missing.
+    """
     m = _pattern(name).search(text)
     if m is None:
         raise ReadmeError(f"README: the markers <!-- {name}:start --> / <!-- {name}:end --> are missing")
@@ -37,13 +50,41 @@ def block(text: str, name: str) -> str:
 
 
 def splice(text: str, name: str, content: str) -> str:
-    """``text`` with the block ``name`` replaced by ``content``."""
+    """``text`` with the block ``name`` replaced by ``content``.
+
+    Parameters
+    ----------
+    text : str
+        The README's text.
+    name : str
+        The block's marker name.
+    content : str
+        The new content.
+
+    Returns
+    -------
+    str
+        The new text.
+    """
     block(text, name)
     return _pattern(name).sub(lambda m: m.group(1) + content.strip() + "\n" + m.group(3), text)
 
 
 def update(path: str | Path | None = None, scorecard_md: str | Path | None = None) -> Path:
-    """Rewrite the generated blocks of the README (the scorecard only if its Markdown exists)."""
+    """Rewrite the generated blocks of the README (the scorecard only if its Markdown exists).
+
+    Parameters
+    ----------
+    path : str | Path | None, default None
+        The README; ``None`` for the repository's.
+    scorecard_md : str | Path | None, default None
+        The scorecard's Markdown; ``None`` for the default file.
+
+    Returns
+    -------
+    Path
+        ``path``.
+    """
     path = Path(path) if path is not None else README
     text = splice(path.read_text(encoding="utf-8"), "timings", measurements.markdown_table())
     md = Path(scorecard_md) if scorecard_md is not None else SCORECARD_MD

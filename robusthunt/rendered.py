@@ -61,7 +61,13 @@ class RenderedError(RobusthuntError):
 
 
 def paper_key() -> str:
-    """The configuration key of the paper-size search (50,000 designs, seed 2023)."""
+    """The configuration key of the paper-size search (50,000 designs, seed 2023).
+
+    Returns
+    -------
+    str
+        16 hexadecimal digits.
+    """
     from .shipped import paper_key as key
     return key()
 
@@ -234,6 +240,22 @@ def check(ipynb_path: str | Path, source_py_path: str | Path, config_key: str,
     Missing stamp, source hash differs from ``source_py_path``, configuration key differs
     from ``config_key`` (``"paper"``: the paper-size key), ``quick`` not false, an exception
     recorded by papermill, and (``max_bytes``) a file larger than 2 MB.
+
+    Parameters
+    ----------
+    ipynb_path : str | Path
+        The rendered notebook.
+    source_py_path : str | Path
+        Its jupytext source.
+    config_key : str
+        The configuration key it must carry, or ``"paper"``.
+    max_bytes : int | None, default MAX_BYTES
+        Largest file size allowed, bytes; ``None`` for no limit.
+
+    Returns
+    -------
+    list[str]
+        The problems, one line each.
     """
     path, source = Path(ipynb_path), Path(source_py_path)
     try:
@@ -263,6 +285,18 @@ def check(ipynb_path: str | Path, source_py_path: str | Path, config_key: str,
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Command line: ``stamp`` or ``check`` a rendered notebook (``--help`` for the arguments).
+
+    Parameters
+    ----------
+    argv : list[str] | None, default None
+        Command-line arguments; ``None`` for ``sys.argv[1:]``.
+
+    Returns
+    -------
+    int
+        Exit status: 0, 1 for problems found by ``check``, 2 for an error.
+    """
     parser = argparse.ArgumentParser(prog="python -m robusthunt.rendered", description=__doc__.split("\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
     for name, what in (("stamp", "write the stamp into an executed notebook"),
