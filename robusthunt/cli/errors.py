@@ -14,4 +14,11 @@ class Parser(argparse.ArgumentParser):
     """argparse with one-line errors (no usage dump) raised as :class:`UsageError`."""
 
     def error(self, message):
+        """Raise :class:`UsageError` with argparse's message (instead of printing usage and exiting).
+
+        Parameters
+        ----------
+        message : str
+            argparse's message.
+        """
         raise UsageError(message)

@@ -17,7 +17,20 @@ CONICITIES = (0.05, 0.17, 0.30)  # Appendix Table 1: the conicities of the model
 
 
 def evaluate_design(design, setup: Setup) -> dict:
-    """Indices [-] and critical speeds [km/h] of one design (paper units) with the model ``setup``, as plain data."""
+    """Indices [-] and critical speeds [km/h] of one design (paper units) with the model ``setup``, as plain data.
+
+    Parameters
+    ----------
+    design : array_like, shape (6,)
+        The design, paper units (kN/mm, kN s/m).
+    setup : Setup
+        The model.
+
+    Returns
+    -------
+    dict
+        The four indices and, per conicity, the critical speeds (hunting and any mode), km/h.
+    """
     from .. import critical_speed, robust_indices
     idx = robust_indices(design, setup).iloc[0].to_dict()
     crit = {}
@@ -34,12 +47,31 @@ def evaluate_design(design, setup: Setup) -> dict:
 
 def clean(obj):
     """Plain JSON data: non-finite floats (an infinite critical speed: stable up to the
-    scanned maximum; NaN: undefined) become null (:func:`robusthunt.store.jsonable`)."""
+    scanned maximum; NaN: undefined) become null (:func:`robusthunt.store.jsonable`).
+
+    Parameters
+    ----------
+    obj : object
+        Nested dicts, lists and numbers.
+
+    Returns
+    -------
+    object
+        The plain JSON data.
+    """
     return jsonable(obj, nonfinite_as_none=True)
 
 
 def print_table3(setup: Setup, as_json: bool) -> None:
-    """The Table 3 comparison with the model ``setup``: published (paper) vs ours, difference, MAE per index."""
+    """The Table 3 comparison with the model ``setup``: published (paper) vs ours, difference, MAE per index.
+
+    Parameters
+    ----------
+    setup : Setup
+        The model.
+    as_json : bool
+        Print JSON instead of a table.
+    """
     frame, mae = table3.comparison(setup)
     if as_json:
         rows = frame.rename(columns={"published": "paper"})[["set", "index", "paper", "ours", "difference"]]
@@ -55,7 +87,18 @@ def print_table3(setup: Setup, as_json: bool) -> None:
 
 
 def design_from_args(args) -> np.ndarray:
-    """The design of ``--set`` or of the six parameter options (paper units)."""
+    """The design of ``--set`` or of the six parameter options (paper units).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed ``evaluate`` options.
+
+    Returns
+    -------
+    np.ndarray
+        Shape (6,), paper units; :class:`UsageError` for a bad combination.
+    """
     given = [getattr(args, c) for c in PARAMETER_NAMES]
     if args.set:
         if any(g is not None for g in given):
@@ -75,7 +118,18 @@ def design_from_args(args) -> np.ndarray:
 
 
 def cmd_evaluate(args) -> int:
-    """Run ``evaluate``."""
+    """Run ``evaluate``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed ``evaluate`` options (with ``setup``).
+
+    Returns
+    -------
+    int
+        Exit status (0).
+    """
     from ..vehicle import load_vehicle
     setup = args.setup.replace(vehicle=load_vehicle(args.vehicle)) if args.vehicle else args.setup
     if args.table3:
@@ -95,7 +149,13 @@ def cmd_evaluate(args) -> int:
 
 
 def add_commands(subparsers) -> None:
-    """Add ``evaluate`` to the ``python -m robusthunt`` subparsers."""
+    """Add ``evaluate`` to the ``python -m robusthunt`` subparsers.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        The subparsers of the main parser.
+    """
     ev = subparsers.add_parser("evaluate", help="indices and critical speeds of one design, or the Table 3 comparison")
     ev.add_argument("--set", help="a typical set of Table 3 (s1..s6)")
     for c, u in zip(PARAMETER_NAMES, PARAMETER_UNITS):

@@ -5,7 +5,13 @@ import json
 
 
 def add_commands(subparsers) -> None:
-    """Register the ``identify`` command."""
+    """Register the ``identify`` command.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        The subparsers of the main parser.
+    """
     p = subparsers.add_parser("identify", help="identify the values the paper leaves out (cached in "
                                                "data/identification.json; about 5-10 min on 2 cores when recomputed)")
     p.add_argument("--force", action="store_true", help="recompute even if the stored result is current")
@@ -14,7 +20,18 @@ def add_commands(subparsers) -> None:
 
 
 def cmd_identify(args) -> int:
-    """Print the identified values, the Table 3 MAE in sample / left out / handbook."""
+    """Print the identified values, the Table 3 MAE in sample / left out / handbook.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed ``identify`` options.
+
+    Returns
+    -------
+    int
+        Exit status (0).
+    """
     from .. import identify
     res = identify.cached_identification(force=args.force)
     if args.json:

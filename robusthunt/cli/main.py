@@ -20,7 +20,13 @@ from .errors import Parser, UsageError
 
 
 def build_parser() -> Parser:
-    """The parser of every command: evaluate, doe, stats."""
+    """The parser of every command: evaluate, doe, stats.
+
+    Returns
+    -------
+    Parser
+        The parser.
+    """
     parser = Parser(prog="python -m robusthunt", description="Robust hunting stability of high-speed trains.")
     parser.add_argument("--debug", action="store_true", help="show the traceback of an error")
     parser.add_argument("--model", choices=models.names(), default=None,
@@ -39,6 +45,16 @@ def model_name(option: str | None) -> str:
 
     The one place the environment variable is read; an unknown name in it is refused with
     :class:`robusthunt.models.ModelError` naming the variable.
+
+    Parameters
+    ----------
+    option : str | None
+        The ``--model`` option, or ``None``.
+
+    Returns
+    -------
+    str
+        The model's name.
     """
     if option is not None:
         return option
@@ -49,7 +65,18 @@ def model_name(option: str | None) -> str:
 
 
 def resume_command(argv: list[str]) -> str:
-    """The command line that resumes ``argv`` after a failure (``doe``: with ``--resume``)."""
+    """The command line that resumes ``argv`` after a failure (``doe``: with ``--resume``).
+
+    Parameters
+    ----------
+    argv : list[str]
+        The failed command's arguments.
+
+    Returns
+    -------
+    str
+        The command line to run again.
+    """
     words = ["python -m robusthunt", *argv]
     if "doe" in argv and "--resume" not in argv:
         words.append("--resume")
@@ -57,7 +84,18 @@ def resume_command(argv: list[str]) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Run one command → exit code (0 success, 2 error, 130 interrupted)."""
+    """Run one command → exit code (0 success, 2 error, 130 interrupted).
+
+    Parameters
+    ----------
+    argv : list[str] | None, default None
+        Command-line arguments; ``None`` for ``sys.argv[1:]``.
+
+    Returns
+    -------
+    int
+        Exit status.
+    """
     argv = list(sys.argv[1:] if argv is None else argv)
 
     def body() -> int:

@@ -24,7 +24,20 @@ from .errors import UsageError
 
 
 def parse_threshold(text: str) -> tuple[str, tuple[float, float]]:
-    """``name=lo,hi`` (either bound may be empty = unbounded) → (name, (lo, hi))."""
+    """``name=lo,hi`` (either bound may be empty = unbounded) → (name, (lo, hi)).
+
+    Parameters
+    ----------
+    text : str
+        ``INDEX=MIN,MAX``, e.g. ``zeta_norm=-0.25,-0.15``.
+
+    Returns
+    -------
+    name : str
+        The index.
+    range : tuple of float
+        ``(lo, hi)``, infinite where empty.
+    """
     if "=" not in text:
         raise UsageError(f"--threshold {text!r}: expected INDEX=MIN,MAX (e.g. zeta_norm=-0.25,-0.15)")
     name, rng = (s.strip() for s in text.split("=", 1))
@@ -71,7 +84,13 @@ def _nonneg(text: str) -> int:
 
 
 def add_commands(subparsers) -> None:
-    """Add ``doe`` and ``stats`` to the ``python -m robusthunt`` subparsers."""
+    """Add ``doe`` and ``stats`` to the ``python -m robusthunt`` subparsers.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        The subparsers of the main parser.
+    """
 
     p = subparsers.add_parser("doe", help="the design search of Section 2.3 (Fig. 2)")
     p.add_argument("--n-sets", type=_positive, default=PAPER_N_SETS,
@@ -107,7 +126,18 @@ def add_commands(subparsers) -> None:
 
 
 def cmd_doe(args) -> int:
-    """Run the search and print the stage and condition counts."""
+    """Run the search and print the stage and condition counts.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed ``doe`` options (with ``setup``).
+
+    Returns
+    -------
+    int
+        Exit status (0).
+    """
     overrides = dict(parse_threshold(t) for t in args.threshold)
     try:
         order = doe.check_order(args.order) if args.order is not None else None
@@ -152,7 +182,18 @@ def _print_summary(df, cfg, top: int) -> None:
 
 
 def cmd_stats(args) -> int:
-    """Print the statistics of a results file (no computation)."""
+    """Print the statistics of a results file (no computation).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed ``stats`` options.
+
+    Returns
+    -------
+    int
+        Exit status (0).
+    """
     df, cfg = doe.load_results(args.results)
     run = cfg.get("run", {})
     print(f"{args.results}: {len(df)} designs (seed {cfg.get('seed')}, method {cfg.get('method')}, "
