@@ -67,7 +67,42 @@ __all__ = ["QUANTILES", "Forensics", "analyse", "conclusion", "condition_polylin
 # --------------------------------------------------------------------------- 8. all and conclusion
 @dataclasses.dataclass
 class Forensics:
-    """Every table of the count forensics of one search (see :func:`analyse`)."""
+    """Every table of the count forensics of one search (see :func:`analyse`).
+
+    Parameters
+    ----------
+    n_sets : int
+        Designs drawn by the search.
+    funnel : pd.DataFrame
+        Stage-by-stage funnel (:func:`funnel`).
+    funnel_quantiles : pd.DataFrame
+        Quantiles of each index among the designs reaching its stage (:func:`funnel_quantiles`).
+    thresholds : pd.DataFrame
+        Thresholds that would give each published count (:func:`count_thresholds`).
+    offsets : pd.DataFrame
+        Index offsets that would give each published count, and their effect on Table 3
+        (:func:`count_offsets`).
+    polylines : pd.DataFrame
+        Distinct discrete polylines per condition (:func:`condition_polylines`).
+    implied : pd.DataFrame
+        Sample sizes the counts imply (:func:`implied_sample_sizes`).
+    spread : dict
+        Spread of the implied sample sizes (:func:`implied_spread`).
+    positions : pd.DataFrame
+        Where the typical sets sit among the passing designs (:func:`typical_positions`).
+    membership : pd.DataFrame
+        Which conditions the typical sets meet (:func:`typical_membership`).
+    orders : pd.DataFrame
+        Passing sets under every order of the stages (:func:`order_check`).
+    orders_summary : dict
+        Summary of :attr:`orders`.
+    tightening : pd.DataFrame
+        Counts under a shared tightening of the other thresholds (:func:`tightening`).
+    tightening_scan : pd.DataFrame
+        The scan behind :attr:`tightening`.
+    conclusion : dict
+        What the numbers support (:func:`conclusion`).
+    """
 
     n_sets: int
     funnel: pd.DataFrame
@@ -94,17 +129,29 @@ def analyse(results: pd.DataFrame, ours: pd.DataFrame, published: pd.DataFrame,
 
     Parameters
     ----------
-    results : DataFrame
+    results : pd.DataFrame
         Search results (all drawn designs).
-    ours, published : DataFrame
-        Our four indices of s1–s6 (:func:`robusthunt.table3.compute`) and the published
-        Table 3 (:func:`robusthunt.table3.load_published`), rows in the same order.
-    thresholds, conditions, paper_counts
-        Table 1, the Section 3.2 conditions and the published counts (defaults: ``data/``).
-    order, n_par : sequence of str, int
-        The search's evaluation order and ``std_par`` perturbations (its configuration).
+    ours : pandas.DataFrame
+        Our four indices of s1–s6 (:func:`robusthunt.table3.compute`), rows in the order of ``published``.
+    published : pandas.DataFrame
+        The published Table 3 (:func:`robusthunt.table3.load_published`).
+    thresholds : Thresholds | None, default None
+        Table 1 (default ``data/thresholds.csv``).
+    conditions : Sequence[SingleIndexCondition] | None, default None
+        The Section 3.2 conditions (default ``data/single_index_conditions.csv``).
+    paper_counts : pd.DataFrame | None, default None
+        The published counts (default ``data/paper_counts.csv``).
+    order : Sequence[str] | None, default None
+        The search's evaluation order (its configuration).
+    n_par : int | None, default None
+        The search's ``std_par`` perturbations (its configuration).
     space : DesignSpace, optional
         Table 2 (for the polylines).
+
+    Returns
+    -------
+    Forensics
+        Every table of the forensics, with the conclusion.
     """
     thresholds = thresholds if thresholds is not None else load_thresholds()
     conditions = list(conditions if conditions is not None else load_conditions())
@@ -156,6 +203,11 @@ def conclusion(f: Forensics) -> dict:
     sample size* (the implied sizes within the ratio of that band's limits); the *order*
     (every order gives the stored passing set).  The smallest count of any separate
     tightening that keeps the sets (``count_envelope``) is judged too.
+
+    Parameters
+    ----------
+    f : Forensics
+        The forensics tables.
 
     Returns
     -------
