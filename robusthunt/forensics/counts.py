@@ -31,6 +31,13 @@ def _order(order) -> tuple[str, ...]:
 def reached(results: pd.DataFrame, order: Sequence[str] | None = None) -> dict[str, np.ndarray]:
     """Which designs reached (had computed) each stage, from ``failed_at`` (evaluation order).
 
+    Parameters
+    ----------
+    results : pd.DataFrame
+        Search results (:data:`robusthunt.doe.COLUMNS`).
+    order : Sequence[str] | None, default None
+        The search's evaluation order; ``None`` for the default.
+
     Returns
     -------
     dict
@@ -47,7 +54,22 @@ def reached(results: pd.DataFrame, order: Sequence[str] | None = None) -> dict[s
 
 def exact(results: pd.DataFrame, index: str, n_par: int | None = None) -> np.ndarray:
     """Mask of the stored values of ``index`` that are exact (finite, and for ``std_par``
-    computed over all ``n_par`` perturbations, not an early-rejection lower bound)."""
+    computed over all ``n_par`` perturbations, not an early-rejection lower bound).
+
+    Parameters
+    ----------
+    results : pd.DataFrame
+        Search results.
+    index : str
+        The index name.
+    n_par : int | None, default None
+        Perturbations of ``std_par`` of the search; ``None`` for the default model's.
+
+    Returns
+    -------
+    np.ndarray
+        Boolean mask over the rows of ``results``.
+    """
     v = np.isfinite(results[index].to_numpy(float))
     if index != "std_par":
         return v
@@ -126,6 +148,22 @@ def funnel_quantiles(results: pd.DataFrame, order: Sequence[str] | None = None,
     At a stage, the indices of that stage and of the earlier ones are stored for every
     design that reached it (the later ones only for those that went on): the table shows
     those.  Columns: stage, index, n (finite values), the quantiles, ``exact_up_to``.
+
+    Parameters
+    ----------
+    results : pd.DataFrame
+        Search results.
+    order : Sequence[str] | None, default None
+        The search's evaluation order; ``None`` for the default.
+    quantiles : Sequence[float], default QUANTILES
+        Quantile levels in [0, 1].
+    n_par : int | None, default None
+        Perturbations of ``std_par`` of the search.
+
+    Returns
+    -------
+    pd.DataFrame
+        One row per (stage, index): stage, index, n, the quantiles, exact_up_to.
     """
     order = _order(order)
     masks = reached(results, order)
@@ -188,7 +226,13 @@ def threshold_for_count(values, count: int, lo: float, hi: float, bound: str) ->
 
 
 def set_conditions() -> dict[str, int]:
-    """The Section 3.2 condition each typical set was picked from (``data/evidence.toml``)."""
+    """The Section 3.2 condition each typical set was picked from (``data/evidence.toml``).
+
+    Returns
+    -------
+    dict[str, int]
+        Set name → condition number.
+    """
     ev = load_evidence()
     rows = ev[ev["kind"] == "condition"]
     return {str(r["set"]): int(r["condition"]) for _, r in rows.iterrows()}
@@ -203,6 +247,18 @@ def target_count(paper_count: int, n_sets: int) -> int:
 
     The paper's counts are among ``published_n_sets`` designs (``[counts]`` of
     ``data/verdict_criteria.toml``); for a paper-size search the target is the count itself.
+
+    Parameters
+    ----------
+    paper_count : int
+        The published count.
+    n_sets : int
+        Designs drawn by our search.
+
+    Returns
+    -------
+    int
+        The scaled count.
     """
     from ..paper.verdicts import criteria
     return int(round(paper_count * n_sets / criteria()["counts"]["published_n_sets"]))
@@ -230,6 +286,27 @@ def count_thresholds(results: pd.DataFrame, ours: pd.DataFrame, published: pd.Da
     (:func:`set_conditions`) would still meet it, by our indices (and Table 1) / by the
     published Table 3 values.  ``ours`` and ``published`` are tables of the four indices
     of s1–s6 (index = set or a ``set`` column, rows in the same order).
+
+    Parameters
+    ----------
+    results : pd.DataFrame
+        Search results.
+    ours : pd.DataFrame
+        Our four indices of s1–s6.
+    published : pd.DataFrame
+        The published Table 3.
+    thresholds : Thresholds | None, default None
+        Table 1; ``None`` for ``data/thresholds.csv``.
+    conditions : Sequence[SingleIndexCondition] | None, default None
+        The Section 3.2 conditions; ``None`` for ``data/single_index_conditions.csv``.
+    paper_counts : pd.DataFrame | None, default None
+        The published counts; ``None`` for ``data/paper_counts.csv``.
+
+    Returns
+    -------
+    pd.DataFrame
+        One row per condition and bound: the threshold (:func:`threshold_for_count`), its interval,
+        target_count, own_sets_ours, own_sets_published, n_own_sets.
     """
     thresholds = thresholds if thresholds is not None else load_thresholds()
     conditions = conditions if conditions is not None else load_conditions()
@@ -280,9 +357,11 @@ def offset_counts(results: pd.DataFrame, index: str, delta, lo: float, hi: float
         Search results.
     index : str
         The index shifted by ``delta`` [-] (scalar or array of shifts).
+    delta : float or array_like
+        The shift(s) added to ``index``, dimensionless.
     lo, hi : float
         The range applied to the shifted index (condition ∩ Table 1).
-    thresholds, order, n_par
+    thresholds, order, n_par : Thresholds, sequence of str, int, optional
         Table 1, the search's evaluation order and ``std_par`` perturbations.
 
     Returns
@@ -314,6 +393,25 @@ def offset_for_count(results: pd.DataFrame, index: str, count: int, lo: float, h
                      thresholds: Thresholds | None = None, order: Sequence[str] | None = None,
                      n_par: int | None = None) -> dict:
     """The shift δ of ``index`` closest to 0 at which the certain count equals ``count``.
+
+    Parameters
+    ----------
+    results : pd.DataFrame
+        Search results.
+    index : str
+        The shifted index.
+    count : int
+        The count wanted.
+    lo : float
+        Lower end of the range applied to the shifted index.
+    hi : float
+        Upper end of that range.
+    thresholds : Thresholds | None, default None
+        Table 1; ``None`` for ``data/thresholds.csv``.
+    order : Sequence[str] | None, default None
+        The search's evaluation order.
+    n_par : int | None, default None
+        Perturbations of ``std_par``.
 
     Returns
     -------
@@ -356,6 +454,31 @@ def count_offsets(results: pd.DataFrame, ours: pd.DataFrame, published: pd.DataF
     over the six sets, δ added to ours), ``tolerance`` (``data/verdict_criteria.toml``),
     ``n_table1_*`` (sets passing Table 1) and ``n_own_*`` (sets passing Table 1 and their
     own condition, :func:`set_conditions`), before and after.
+
+    Parameters
+    ----------
+    results : pd.DataFrame
+        Search results.
+    ours : pd.DataFrame
+        Our four indices of s1–s6.
+    published : pd.DataFrame
+        The published Table 3.
+    thresholds : Thresholds | None, default None
+        Table 1; ``None`` for ``data/thresholds.csv``.
+    conditions : Sequence[SingleIndexCondition] | None, default None
+        The Section 3.2 conditions; ``None`` for the data file's.
+    paper_counts : pd.DataFrame | None, default None
+        The published counts; ``None`` for the data file's.
+    order : Sequence[str] | None, default None
+        The search's evaluation order.
+    n_par : int | None, default None
+        Perturbations of ``std_par``.
+
+    Returns
+    -------
+    pd.DataFrame
+        One row per condition: the offset (:func:`offset_for_count`) and the Table 3 columns described
+        above.
     """
     from ..paper.verdicts import table3_tolerance
     thresholds = thresholds if thresholds is not None else load_thresholds()

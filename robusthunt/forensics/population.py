@@ -23,6 +23,17 @@ def condition_polylines(results: pd.DataFrame, conditions: Sequence[SingleIndexC
                         paper_counts: pd.DataFrame | None = None, space: DesignSpace | None = None) -> pd.DataFrame:
     """Distinct discrete polylines (Table 2 interval 6-tuples) among each condition's designs.
 
+    Parameters
+    ----------
+    results : pd.DataFrame
+        Search results.
+    conditions : Sequence[SingleIndexCondition] | None, default None
+        The Section 3.2 conditions; ``None`` for the data file's.
+    paper_counts : pd.DataFrame | None, default None
+        The published counts; ``None`` for the data file's.
+    space : DesignSpace | None, default None
+        The design space; ``None`` for Table 2.
+
     Returns
     -------
     DataFrame
@@ -49,6 +60,20 @@ def implied_sample_sizes(our_counts: Sequence[int], paper_counts: Sequence[int],
 
     ``implied_n = n_sets * paper_count / our_count`` (our count among ``n_sets`` designs
     scales with the designs drawn); NaN for a zero count of ours.
+
+    Parameters
+    ----------
+    our_counts : Sequence[int]
+        Our count per condition.
+    paper_counts : Sequence[int]
+        The published count per condition.
+    n_sets : int
+        Designs drawn by our search.
+
+    Returns
+    -------
+    pd.DataFrame
+        Columns our_count, paper_count, implied_n.
     """
     rows = [{"our_count": int(o), "paper_count": int(p),
              "implied_n": n_sets * p / o if o else math.nan} for o, p in zip(our_counts, paper_counts)]
@@ -56,7 +81,18 @@ def implied_sample_sizes(our_counts: Sequence[int], paper_counts: Sequence[int],
 
 
 def implied_spread(implied: pd.DataFrame) -> dict:
-    """Spread of the implied sample sizes: min, max, ratio max / min, geometric mean."""
+    """Spread of the implied sample sizes: min, max, ratio max / min, geometric mean.
+
+    Parameters
+    ----------
+    implied : pd.DataFrame
+        The frame of :func:`implied_sample_sizes`.
+
+    Returns
+    -------
+    dict
+        ``min``, ``max``, ``ratio`` (max / min) and ``geomean`` of ``implied_n``.
+    """
     n = implied["implied_n"].to_numpy(float)
     n = n[np.isfinite(n) & (n > 0)]
     if not n.size:
@@ -68,7 +104,22 @@ def implied_spread(implied: pd.DataFrame) -> dict:
 # --------------------------------------------------------------------------- 6. s1-s6
 def typical_positions(results: pd.DataFrame, ours: pd.DataFrame, published: pd.DataFrame) -> pd.DataFrame:
     """Percentile [%] of each typical set's index among the passing designs (share ≤ value),
-    for our value and for the published one: set, index, ours, published, pct_ours, pct_published."""
+    for our value and for the published one: set, index, ours, published, pct_ours, pct_published.
+
+    Parameters
+    ----------
+    results : pd.DataFrame
+        Search results.
+    ours : pd.DataFrame
+        Our four indices of s1–s6.
+    published : pd.DataFrame
+        The published Table 3.
+
+    Returns
+    -------
+    pd.DataFrame
+        One row per (set, index) with the columns described above.
+    """
     passed = results[results["passed"].astype(bool)]
     rows = []
     for j, s in enumerate(published["set"]):
@@ -89,6 +140,22 @@ def typical_membership(ours: pd.DataFrame, published: pd.DataFrame, thresholds: 
     """Whether each typical set (our indices) passes Table 1 and would be in each condition.
 
     Columns: set, own_condition, table1, ``condition_<k>`` (Table 1 and condition k), own.
+
+    Parameters
+    ----------
+    ours : pd.DataFrame
+        Our four indices of s1–s6.
+    published : pd.DataFrame
+        The published Table 3 (the sets' names).
+    thresholds : Thresholds | None, default None
+        Table 1; ``None`` for ``data/thresholds.csv``.
+    conditions : Sequence[SingleIndexCondition] | None, default None
+        The Section 3.2 conditions; ``None`` for the data file's.
+
+    Returns
+    -------
+    pd.DataFrame
+        One row per set with the columns described above.
     """
     thresholds = thresholds if thresholds is not None else load_thresholds()
     conditions = conditions if conditions is not None else load_conditions()
@@ -113,6 +180,17 @@ def order_check(results: pd.DataFrame, thresholds: Thresholds | None = None, ord
     a failure.  A design lacking an index always has another, stored index that fails
     (the one it stopped at; an early-rejection bound of ``std_par`` already exceeds the
     threshold), so it fails in every order: the passing set cannot depend on the order.
+
+    Parameters
+    ----------
+    results : pd.DataFrame
+        Search results.
+    thresholds : Thresholds | None, default None
+        Table 1; ``None`` for ``data/thresholds.csv``.
+    order : Sequence[str] | None, default None
+        The search's evaluation order (the stored one).
+    n_par : int | None, default None
+        Perturbations of ``std_par``.
 
     Returns
     -------
@@ -175,6 +253,23 @@ def tightening(results: pd.DataFrame, ours: pd.DataFrame, published: pd.DataFram
     fewest any separate tightening of those ranges that keeps every set can reach.
     Tightening only removes passing designs, so the stored passing designs decide every
     count exactly.
+
+    Parameters
+    ----------
+    results : pd.DataFrame
+        Search results.
+    ours : pd.DataFrame
+        Our four indices of s1–s6.
+    published : pd.DataFrame
+        The published Table 3.
+    thresholds : Thresholds | None, default None
+        Table 1; ``None`` for ``data/thresholds.csv``.
+    conditions : Sequence[SingleIndexCondition] | None, default None
+        The Section 3.2 conditions; ``None`` for the data file's.
+    paper_counts : pd.DataFrame | None, default None
+        The published counts; ``None`` for the data file's.
+    factors : Sequence[float] | None, default None
+        Tightening factors of the scan; ``None`` for the default grid.
 
     Returns
     -------
