@@ -44,11 +44,11 @@ MIN, SMALL, MEDIUM, LARGE, MAX = (LEVELS.index(level) + 1 for level in LEVELS)
 class SearchEvidence:
     """What the Section 3 rules are checked on.
 
-    Attributes
+    Parameters
     ----------
-    passed : DataFrame
+    passed : pd.DataFrame
         The designs that passed Table 1 (kpx ... kncsy in the paper's units, the indices).
-    conditions : sequence of SingleIndexCondition
+    conditions : Sequence[SingleIndexCondition]
         The three single-index conditions of Section 3.2.
     space : DesignSpace
         Table 2, whose intervals define Min ... Max.
@@ -59,7 +59,18 @@ class SearchEvidence:
     space: object
 
     def interval_numbers(self, designs: pd.DataFrame) -> np.ndarray:
-        """(n, 6) interval numbers 1-5 of ``designs``."""
+        """(n, 6) interval numbers 1-5 of ``designs``.
+
+        Parameters
+        ----------
+        designs : pd.DataFrame
+            Designs with the columns kpx ... kncsy, paper units.
+
+        Returns
+        -------
+        np.ndarray
+            Shape (n, 6), interval numbers 1-5.
+        """
         if not len(designs):
             return np.zeros((0, 6), int)
         return self.space.bins(designs[list(PARAMETER_NAMES)].to_numpy(float))
@@ -70,11 +81,35 @@ class SearchEvidence:
         return self.interval_numbers(self.passed)
 
     def interval_of(self, name: str, intervals: np.ndarray | None = None) -> np.ndarray:
-        """The interval numbers of one parameter (of the passing designs by default)."""
+        """The interval numbers of one parameter (of the passing designs by default).
+
+        Parameters
+        ----------
+        name : str
+            The parameter.
+        intervals : np.ndarray | None, default None
+            Interval numbers, shape (n, 6); ``None`` for those of the passing designs.
+
+        Returns
+        -------
+        np.ndarray
+            Shape (n,).
+        """
         return (self.intervals if intervals is None else intervals)[:, COLUMN[name]]
 
     def designs_per_interval(self, name: str) -> np.ndarray:
-        """Number of passing designs in each interval 1-5 of ``name``."""
+        """Number of passing designs in each interval 1-5 of ``name``.
+
+        Parameters
+        ----------
+        name : str
+            The parameter.
+
+        Returns
+        -------
+        np.ndarray
+            Shape (5,), counts of intervals 1-5.
+        """
         col = self.interval_of(name)
         return np.array([(col == k).sum() for k in range(1, 6)])
 
@@ -84,7 +119,20 @@ class SearchEvidence:
         return {c.number: self.passed[c.passes(self.passed[c.index].to_numpy(float))] for c in self.conditions}
 
     def group(self, number: int) -> tuple[pd.DataFrame, np.ndarray]:
-        """The designs of one condition and their interval numbers."""
+        """The designs of one condition and their interval numbers.
+
+        Parameters
+        ----------
+        number : int
+            The condition's number (1, 2, 3).
+
+        Returns
+        -------
+        designs : pd.DataFrame
+            The passing designs that meet it.
+        intervals : np.ndarray
+            Their interval numbers, shape (n, 6).
+        """
         designs = self.groups.get(number, self.passed.iloc[:0])
         return designs, self.interval_numbers(designs)
 
@@ -95,30 +143,94 @@ class SearchEvidence:
                 for k, g in self.groups.items()}
 
     def medians_text(self, index: str) -> str:
-        """The medians of one index, First, Second, Third."""
+        """The medians of one index, First, Second, Third.
+
+        Parameters
+        ----------
+        index : str
+            The index name.
+
+        Returns
+        -------
+        str
+            E.g. ``"-0.312, -0.281, -0.276"``.
+        """
         return ", ".join(f"{fmt(self.medians[k][index], 3)}" for k in sorted(self.medians))
 
     @property
     def every_condition_has_designs(self) -> bool:
+        """Whether each of the three conditions has at least one passing design."""
         return all(len(self.groups.get(k, ())) for k in (1, 2, 3))
 
 
 def share(mask: np.ndarray) -> float:
-    """The fraction of True in ``mask`` (NaN when empty)."""
+    """The fraction of True in ``mask`` (NaN when empty).
+
+    Parameters
+    ----------
+    mask : np.ndarray
+        Boolean array.
+
+    Returns
+    -------
+    float
+        The fraction.
+    """
     return float(np.mean(mask)) if len(mask) else math.nan
 
 
 def small(intervals: np.ndarray) -> np.ndarray:
+    """Mask of interval numbers up to the criteria's ``small_max`` (``data/verdict_criteria.toml``).
+
+    Parameters
+    ----------
+    intervals : np.ndarray
+        Interval numbers 1-5.
+
+    Returns
+    -------
+    np.ndarray
+        Boolean mask, same shape.
+    """
     return intervals <= criteria()["bins"]["small_max"]
 
 
 def large(intervals: np.ndarray) -> np.ndarray:
+    """Mask of interval numbers from the criteria's ``large_min`` (``data/verdict_criteria.toml``).
+
+    Parameters
+    ----------
+    intervals : np.ndarray
+        Interval numbers 1-5.
+
+    Returns
+    -------
+    np.ndarray
+        Boolean mask, same shape.
+    """
     return intervals >= criteria()["bins"]["large_min"]
 
 
 def both_decrease(designs: pd.DataFrame, x: str, ys: Sequence[str], suffix: str) -> Finding:
     """"As x increases, both ys decrease": Spearman ρ of x with each y, graded on how many
-    are significantly negative."""
+    are significantly negative.
+
+    Parameters
+    ----------
+    designs : pd.DataFrame
+        The designs (parameter columns).
+    x : str
+        The parameter that increases.
+    ys : Sequence[str]
+        The parameters expected to decrease.
+    suffix : str
+        Text appended to the finding.
+
+    Returns
+    -------
+    Finding
+        The rank correlations (LaTeX text) and the verdict.
+    """
     correlations = [spearman(designs[x], designs[y]) if len(designs) else (math.nan, math.nan) for y in ys]
     evidence = "; ".join(rho_text(S[x], S[y], rho, p, len(designs)) for y, (rho, p) in zip(ys, correlations))
     return Finding(evidence + suffix, grade(sum(significantly_negative(rho, p) for rho, p in correlations), len(ys)))
@@ -126,7 +238,24 @@ def both_decrease(designs: pd.DataFrame, x: str, ys: Sequence[str], suffix: str)
 
 def interval_trend(ev: SearchEvidence, name: str, peak: int, rising: bool) -> Finding:
     """Designs per interval of ``name``: the most in interval ``peak``, and the count never
-    decreasing (``rising``) or never increasing with the interval; graded on the two."""
+    decreasing (``rising``) or never increasing with the interval; graded on the two.
+
+    Parameters
+    ----------
+    ev : SearchEvidence
+        The evidence.
+    name : str
+        The parameter.
+    peak : int
+        The interval expected to hold the most designs (1-5).
+    rising : bool
+        Whether the count is expected never to decrease with the interval (else never to increase).
+
+    Returns
+    -------
+    Finding
+        The counts per interval (LaTeX text) and the verdict.
+    """
     counts = ev.designs_per_interval(name)
     largest_at_peak = int(np.argmax(counts)) == peak - 1 if counts.sum() else False
     steps = np.diff(counts)
@@ -137,7 +266,26 @@ def interval_trend(ev: SearchEvidence, name: str, peak: int, rising: bool) -> Fi
 
 
 def correlation_within(designs: pd.DataFrame, mask: np.ndarray, a: str, b: str, where: str) -> Finding:
-    """Spearman ρ of a and b among the ``mask`` designs, expected negative."""
+    """Spearman ρ of a and b among the ``mask`` designs, expected negative.
+
+    Parameters
+    ----------
+    designs : pd.DataFrame
+        The designs (parameter columns).
+    mask : np.ndarray
+        Which of them are counted.
+    a : str
+        First parameter.
+    b : str
+        Second parameter.
+    where : str
+        Text describing the subset, appended to the finding.
+
+    Returns
+    -------
+    Finding
+        Spearman ρ and its p-value (LaTeX text) and the verdict.
+    """
     n = int(mask.sum())
     rho, p = spearman(designs[a][mask], designs[b][mask]) if n else (math.nan, math.nan)
     return Finding(rho_text(S[a], S[b], rho, p, n) + where, negative_verdict(rho, p))
@@ -148,6 +296,18 @@ def correlation_within(designs: pd.DataFrame, mask: np.ndarray, a: str, b: str, 
       rf"Most passing designs have {S['kncsx']} in Min; the larger {S['kncsx']}, the fewer.",
       "the Min interval holds the most designs, and the count never increases with the interval")
 def kncsx_fewer(ev: SearchEvidence) -> Finding:
+    """Section 3.1, Fig. 4: the fewer designs the larger kncsx (most in Min).
+
+    Parameters
+    ----------
+    ev : SearchEvidence
+        The passing designs, the conditions and Table 2.
+
+    Returns
+    -------
+    Finding
+        What was found (LaTeX text) and the verdict.
+    """
     return interval_trend(ev, "kncsx", MIN, rising=False)
 
 
@@ -155,6 +315,18 @@ def kncsx_fewer(ev: SearchEvidence) -> Finding:
       rf"With {S['kncsx']} in Min, passing designs appear whatever {S['kpx']} and {S['csx']}.",
       "the number of (kpx, csx) interval pairs holding a design with kncsx in Min")
 def kncsx_min_everywhere(ev: SearchEvidence) -> Finding:
+    """Section 3.1, Fig. 4: with kncsx in Min, passing designs in every (kpx, csx) interval pair.
+
+    Parameters
+    ----------
+    ev : SearchEvidence
+        The passing designs, the conditions and Table 2.
+
+    Returns
+    -------
+    Finding
+        What was found (LaTeX text) and the verdict.
+    """
     c = rule_criteria("kncsxMinEverywhere")
     in_min = ev.interval_of("kncsx") == MIN
     pairs = set(zip(ev.interval_of("kpx")[in_min], ev.interval_of("csx")[in_min]))
@@ -168,6 +340,18 @@ def kncsx_min_everywhere(ev: SearchEvidence) -> Finding:
       rf"As {S['kncsx']} increases, {S['kpx']} and {S['csx']} must decrease.",
       "both rank correlations with kncsx significantly negative")
 def kncsx_longitudinal(ev: SearchEvidence) -> Finding:
+    """Section 3.1, Fig. 4: as kncsx increases, kpx and csx decrease.
+
+    Parameters
+    ----------
+    ev : SearchEvidence
+        The passing designs, the conditions and Table 2.
+
+    Returns
+    -------
+    Finding
+        What was found (LaTeX text) and the verdict.
+    """
     return both_decrease(ev.passed, "kncsx", ("kpx", "csx"), " (both negative: reproduced).")
 
 
@@ -175,6 +359,18 @@ def kncsx_longitudinal(ev: SearchEvidence) -> Finding:
       rf"With {S['kncsx']} in Medium, a larger {S['csx']} needs a smaller {S['kpx']}, and vice versa.",
       "rank correlation of kpx and csx significantly negative (negative: partly)")
 def kncsx_medium(ev: SearchEvidence) -> Finding:
+    """Section 3.1, Fig. 4: with kncsx in Medium, kpx and csx negatively correlated.
+
+    Parameters
+    ----------
+    ev : SearchEvidence
+        The passing designs, the conditions and Table 2.
+
+    Returns
+    -------
+    Finding
+        What was found (LaTeX text) and the verdict.
+    """
     return correlation_within(ev.passed, ev.interval_of("kncsx") == MEDIUM, "kpx", "csx",
                               rf" among designs with {S['kncsx']} in Medium.")
 
@@ -183,6 +379,18 @@ def kncsx_medium(ev: SearchEvidence) -> Finding:
 @rule("csyMore", GROUP, "3.1, Fig. 5", rf"The larger {S['csy']}, the more passing designs.",
       "the Max interval holds the most designs, and the count never decreases with the interval")
 def csy_more(ev: SearchEvidence) -> Finding:
+    """Section 3.1, Fig. 5: the larger csy, the more passing designs.
+
+    Parameters
+    ----------
+    ev : SearchEvidence
+        The passing designs, the conditions and Table 2.
+
+    Returns
+    -------
+    Finding
+        What was found (LaTeX text) and the verdict.
+    """
     return interval_trend(ev, "csy", MAX, rising=True)
 
 
@@ -190,6 +398,18 @@ def csy_more(ev: SearchEvidence) -> Finding:
       rf"With {S['csy']} in Small, {S['kpx']} and {S['kpy']} are negatively correlated.",
       "rank correlation of kpx and kpy significantly negative (negative: partly)")
 def csy_small(ev: SearchEvidence) -> Finding:
+    """Section 3.1, Fig. 5: with csy in Small, kpx and kpy negatively correlated.
+
+    Parameters
+    ----------
+    ev : SearchEvidence
+        The passing designs, the conditions and Table 2.
+
+    Returns
+    -------
+    Finding
+        What was found (LaTeX text) and the verdict.
+    """
     return correlation_within(ev.passed, ev.interval_of("csy") == SMALL, "kpx", "kpy",
                               rf" among designs with {S['csy']} in Small.")
 
@@ -198,6 +418,18 @@ def csy_small(ev: SearchEvidence) -> Finding:
       r"more stable at low conicity are more sensitive to conicity.",
       "rank correlation of zeta_low and std_lambda significantly negative (negative: partly)")
 def low_vs_lambda(ev: SearchEvidence) -> Finding:
+    """Section 3.2: ζ_low and std(ζ_λ) conflict (negative rank correlation).
+
+    Parameters
+    ----------
+    ev : SearchEvidence
+        The passing designs, the conditions and Table 2.
+
+    Returns
+    -------
+    Finding
+        What was found (LaTeX text) and the verdict.
+    """
     p = ev.passed
     rho, pval = spearman(p["zeta_low"], p["std_lambda"]) if len(p) else (math.nan, math.nan)
     return Finding(rho_text(INDEX_TEX["zeta_low"], INDEX_TEX["std_lambda"], rho, pval, len(p))
@@ -209,6 +441,18 @@ def low_vs_lambda(ev: SearchEvidence) -> Finding:
       r"The First Condition has the smallest $\zeta_{low}$ and $\zeta_{norm}$.",
       "the First Condition's medians of zeta_low and zeta_norm below the other two")
 def first_most_stable(ev: SearchEvidence) -> Finding | None:
+    """Section 3.2, Fig. 6: the First Condition has the smallest ζ_low and ζ_norm (medians).
+
+    Parameters
+    ----------
+    ev : SearchEvidence
+        The passing designs, the conditions and Table 2.
+
+    Returns
+    -------
+    Finding | None
+        What was found and the verdict; ``None`` where the rule does not apply to this run.
+    """
     if not ev.every_condition_has_designs:
         return None
     m = ev.medians
@@ -222,6 +466,18 @@ def first_most_stable(ev: SearchEvidence) -> Finding | None:
       "than the other two.",
       "the First Condition's median std_par above one other, its median std_lambda above both")
 def first_least_robust(ev: SearchEvidence) -> Finding | None:
+    """Section 3.2, Fig. 6: the First Condition has the larger std(ζ_par) and std(ζ_λ) (medians).
+
+    Parameters
+    ----------
+    ev : SearchEvidence
+        The passing designs, the conditions and Table 2.
+
+    Returns
+    -------
+    Finding | None
+        What was found and the verdict; ``None`` where the rule does not apply to this run.
+    """
     if not ev.every_condition_has_designs:
         return None
     m = ev.medians
@@ -234,6 +490,18 @@ def first_least_robust(ev: SearchEvidence) -> Finding | None:
 @rule("thirdMostRobust", GROUP, "3.2, Fig. 6", r"The Third Condition has the smallest $\mathrm{std}(\zeta_\lambda)$.",
       "the Third Condition's median std_lambda below the other two")
 def third_most_robust(ev: SearchEvidence) -> Finding | None:
+    """Section 3.2, Fig. 6: the Third Condition has the smallest std(ζ_λ) (medians).
+
+    Parameters
+    ----------
+    ev : SearchEvidence
+        The passing designs, the conditions and Table 2.
+
+    Returns
+    -------
+    Finding | None
+        What was found and the verdict; ``None`` where the rule does not apply to this run.
+    """
     if not ev.every_condition_has_designs:
         return None
     m = ev.medians
@@ -247,6 +515,18 @@ def third_most_robust(ev: SearchEvidence) -> Finding | None:
       r"Second has the better $\zeta_{norm}$.",
       "medians of zeta_low and std_lambda within the criteria's 'similar' distance; Second's zeta_norm lower")
 def second_vs_third(ev: SearchEvidence) -> Finding | None:
+    """Section 3.2, Fig. 6: Second and Third similar in ζ_low and std(ζ_λ), Second better in ζ_norm.
+
+    Parameters
+    ----------
+    ev : SearchEvidence
+        The passing designs, the conditions and Table 2.
+
+    Returns
+    -------
+    Finding | None
+        What was found and the verdict; ``None`` where the rule does not apply to this run.
+    """
     if not ev.every_condition_has_designs:
         return None
     c = rule_criteria("secondVsThird")
@@ -263,6 +543,18 @@ def second_vs_third(ev: SearchEvidence) -> Finding | None:
 @rule("conditionsCompared", GROUP, "3.2, Fig. 6", "Comparisons of the three conditions (Fig. 6).",
       "stands for the four rules above when a condition has no designs (not reproduced)")
 def conditions_compared(ev: SearchEvidence) -> Finding | None:
+    """Section 3.2, Fig. 6: stands for the four comparisons when a condition has no designs.
+
+    Parameters
+    ----------
+    ev : SearchEvidence
+        The passing designs, the conditions and Table 2.
+
+    Returns
+    -------
+    Finding | None
+        What was found and the verdict; ``None`` where the rule does not apply to this run.
+    """
     if ev.every_condition_has_designs:
         return None
     return Finding("a condition has no designs in this run: "
@@ -274,6 +566,18 @@ def conditions_compared(ev: SearchEvidence) -> Finding | None:
       rf"Low-conicity stability needs a larger {S['csy']} (p4) and a smaller {S['kncsx']} (p5).",
       "shares of the First Condition's designs with csy large and kncsx small both at least the criterion")
 def first_csy_kncsx(ev: SearchEvidence) -> Finding:
+    """Section 3.3, Fig. 7: low-conicity stability needs a large csy and a small kncsx.
+
+    Parameters
+    ----------
+    ev : SearchEvidence
+        The passing designs, the conditions and Table 2.
+
+    Returns
+    -------
+    Finding
+        What was found (LaTeX text) and the verdict.
+    """
     c = rule_criteria("firstCsyKncsx")
     designs, intervals = ev.group(1)
     csy_large = share(large(ev.interval_of("csy", intervals)))
@@ -290,6 +594,18 @@ def first_csy_kncsx(ev: SearchEvidence) -> Finding:
       rf"In the First Condition {S['kpx']} and {S['kpy']} are negatively correlated.",
       "rank correlation of kpx and kpy significantly negative (negative: partly)")
 def first_kpx_kpy(ev: SearchEvidence) -> Finding:
+    """Section 3.3, Fig. 7: in the First Condition kpx and kpy are negatively correlated.
+
+    Parameters
+    ----------
+    ev : SearchEvidence
+        The passing designs, the conditions and Table 2.
+
+    Returns
+    -------
+    Finding
+        What was found (LaTeX text) and the verdict.
+    """
     designs, _ = ev.group(1)
     return correlation_within(designs, np.ones(len(designs), bool), "kpx", "kpy", ".")
 
@@ -300,6 +616,18 @@ def first_kpx_kpy(ev: SearchEvidence) -> Finding:
       rf"{S['kpx']}; or large {S['csy']} with small {S['csx']} and {S['kncsx']}.",
       "both types present and together at least the criterion's share of the Second Condition's designs")
 def second_two_types(ev: SearchEvidence) -> Finding:
+    """Section 3.4, Fig. 8: the two matching types of parameter robustness.
+
+    Parameters
+    ----------
+    ev : SearchEvidence
+        The passing designs, the conditions and Table 2.
+
+    Returns
+    -------
+    Finding
+        What was found (LaTeX text) and the verdict.
+    """
     c = rule_criteria("secondTwoTypes")
     designs, intervals = ev.group(2)
     kpx, csx, csy, kncsx = (ev.interval_of(n, intervals) for n in ("kpx", "csx", "csy", "kncsx"))
@@ -319,6 +647,18 @@ def second_two_types(ev: SearchEvidence) -> Finding:
       "(its distribution is roughly symmetric).",
       "a chi-square test does not reject a uniform spread over the intervals (mean interval near the middle: partly)")
 def second_kncsy(ev: SearchEvidence) -> Finding:
+    """Section 3.4, Fig. 8: kncsy has no obvious effect on parameter robustness.
+
+    Parameters
+    ----------
+    ev : SearchEvidence
+        The passing designs, the conditions and Table 2.
+
+    Returns
+    -------
+    Finding
+        What was found (LaTeX text) and the verdict.
+    """
     c = rule_criteria("secondKncsy")
     _, intervals = ev.group(2)
     column = ev.interval_of("kncsy", intervals)
@@ -338,6 +678,18 @@ def second_kncsy(ev: SearchEvidence) -> Finding:
 @rule("thirdCsxMin", GROUP, "3.5, Fig. 9", rf"Conicity robustness needs {S['csx']} in Min.",
       "share of the Third Condition's designs with csx in Min")
 def third_csx_min(ev: SearchEvidence) -> Finding:
+    """Section 3.5, Fig. 9: conicity robustness needs csx in Min.
+
+    Parameters
+    ----------
+    ev : SearchEvidence
+        The passing designs, the conditions and Table 2.
+
+    Returns
+    -------
+    Finding
+        What was found (LaTeX text) and the verdict.
+    """
     c = rule_criteria("thirdCsxMin")
     designs, intervals = ev.group(3)
     in_min = share(ev.interval_of("csx", intervals) == MIN)
@@ -351,6 +703,18 @@ def third_csx_min(ev: SearchEvidence) -> Finding:
       rf"With {S['csx']} in Min the other five parameters may lie in any of the five intervals.",
       "how many of the other five parameters occupy all five intervals among those designs")
 def third_others_free(ev: SearchEvidence) -> Finding:
+    """Section 3.5, Fig. 9: with csx in Min the other five parameters may lie in any interval.
+
+    Parameters
+    ----------
+    ev : SearchEvidence
+        The passing designs, the conditions and Table 2.
+
+    Returns
+    -------
+    Finding
+        What was found (LaTeX text) and the verdict.
+    """
     c = rule_criteria("thirdOthersFree")
     _, intervals = ev.group(3)
     csx_min = intervals[ev.interval_of("csx", intervals) == MIN] if len(intervals) else intervals
@@ -366,6 +730,18 @@ def third_others_free(ev: SearchEvidence) -> Finding:
       rf"For conicity robustness, as {S['kncsx']} increases {S['kpx']} and {S['csy']} must decrease.",
       "both rank correlations with kncsx significantly negative among the Third Condition's designs")
 def third_kncsx(ev: SearchEvidence) -> Finding:
+    """Section 3.5, Fig. 10: for conicity robustness, as kncsx increases kpx and csy decrease.
+
+    Parameters
+    ----------
+    ev : SearchEvidence
+        The passing designs, the conditions and Table 2.
+
+    Returns
+    -------
+    Finding
+        What was found (LaTeX text) and the verdict.
+    """
     designs, _ = ev.group(3)
     return both_decrease(designs, "kncsx", ("kpx", "csy"), ".")
 
