@@ -29,14 +29,48 @@ GROUP = "sets"
 
 
 def hunting_curve(locus: pd.DataFrame, by: str) -> pd.Series:
-    """The hunting ζ [-] at each step of a root locus (index: speed [km/h] or conicity [-])."""
+    """The hunting ζ [-] at each step of a root locus (index: speed [km/h] or conicity [-]).
+
+    Parameters
+    ----------
+    locus : pd.DataFrame
+        A root-locus table (:func:`robusthunt.stability.root_locus_speed` or ``root_locus_conicity``).
+    by : str
+        ``"speed_kmh"`` or ``"conicity"``.
+
+    Returns
+    -------
+    pd.Series
+        The rule's hunting ζ at each step, indexed by ``by``, sorted.
+    """
     h = locus[locus["hunting"]]
     return pd.Series(h["zeta"].to_numpy(float), index=h[by].to_numpy(float)).sort_index()
 
 
 def hunting_slope(locus: pd.DataFrame, by: str, band_hz, min_by: float, min_points: int) -> tuple[float, int]:
     """Least-squares slope of the hunting ζ against ``by`` over the steps where the rule's
-    hunting mode lies in the frequency band [Hz] (and ``by`` >= ``min_by``) → (slope, points)."""
+    hunting mode lies in the frequency band [Hz] (and ``by`` >= ``min_by``) → (slope, points).
+
+    Parameters
+    ----------
+    locus : pd.DataFrame
+        A root-locus table.
+    by : str
+        ``"speed_kmh"`` or ``"conicity"``.
+    band_hz : tuple of float
+        ``(f_lo, f_hi)``, Hz.
+    min_by : float
+        Lowest value of ``by`` counted.
+    min_points : int
+        Fewest steps for a slope (NaN below).
+
+    Returns
+    -------
+    slope : float
+        dζ/d(by), per km/h or per unit conicity; NaN with too few steps.
+    points : int
+        Steps used.
+    """
     f_lo, f_hi = band_hz
     h = locus[locus["hunting"] & (locus["freq_hz"] >= f_lo) & (locus["freq_hz"] <= f_hi) & (locus[by] >= min_by)]
     if len(h) < min_points:
@@ -48,19 +82,27 @@ def hunting_slope(locus: pd.DataFrame, by: str, band_hz, min_by: float, min_poin
 class SetsEvidence:
     """What the Section 4 rules are checked on.
 
-    Attributes
+    Parameters
     ----------
-    ours, published : DataFrame
-        Indices [-] of s1-s6 (rows in the order of ``published["set"]``).
+    ours : pd.DataFrame
+        Our indices, dimensionless, of s1-s6 (rows in the order of ``published["set"]``).
+    published : pd.DataFrame
+        The published Table 3.
     thresholds : Thresholds
         Table 1 (the sets were chosen among passing designs; its conicities and speeds).
-    speed_loci, conicity_loci : mapping
-        Set -> root-locus table (Figs. 11, 12).
-    maps : mapping
-        Set -> hunting-ζ map (Fig. 13) over ``map_speeds`` [km/h] × ``map_conicities`` [-].
-    setup : robusthunt.models.Setup, optional
-        The model the evidence was computed with (its std(ζ_λ) range gives the high
-        conicity); default the default model read from its files.
+    speed_loci : Mapping[str, pd.DataFrame]
+        Set -> root-locus table over speed (Fig. 11).
+    conicity_loci : Mapping[str, pd.DataFrame]
+        Set -> root-locus table over conicity (Fig. 12).
+    maps : Mapping[str, np.ndarray]
+        Set -> hunting-ζ map (Fig. 13) over ``map_speeds`` × ``map_conicities``.
+    map_speeds : np.ndarray
+        Speeds of the maps, km/h.
+    map_conicities : np.ndarray
+        Conicities of the maps.
+    setup : Setup | None, default None
+        The model the evidence was computed with (its std(ζ_λ) range gives the high conicity); default the
+        default model read from its files.
     """
 
     ours: pd.DataFrame
@@ -84,24 +126,41 @@ class SetsEvidence:
                 {s: self.published.iloc[i] for i, s in enumerate(self.sets)})
 
     def both(self, claim: Callable) -> tuple:
-        """``claim`` evaluated on our indices and on the published ones."""
+        """``claim`` evaluated on our indices and on the published ones.
+
+        Parameters
+        ----------
+        claim : callable
+            Function of a set -> row mapping.
+
+        Returns
+        -------
+        ours : object
+            ``claim`` on our indices.
+        published : object
+            ``claim`` on the published ones.
+        """
         ours, published = self.by_set
         return claim(ours), claim(published)
 
     @property
     def low_conicity(self) -> float:
+        """The low conicity of Table 1 (of ζ_low)."""
         return self.thresholds["zeta_low"].conicity
 
     @property
     def normal_conicity(self) -> float:
+        """The normal conicity of Table 1 (of ζ_norm)."""
         return self.thresholds["zeta_norm"].conicity
 
     @property
     def normal_speed_kmh(self) -> float:
+        """The speed of ζ_norm in Table 1, km/h."""
         return self.thresholds["zeta_norm"].speed_kmh
 
     @property
     def high_conicity(self) -> float:
+        """The highest conicity of std(ζ_λ) of the model's index settings."""
         return models.resolve(self.setup).settings.conicity_max
 
     @functools.cached_property
@@ -114,21 +173,73 @@ class SetsEvidence:
         return out
 
     def zeta_at(self, name: str, conicity: float) -> float:
-        """Hunting ζ [-] of one set at ``conicity`` on its conicity locus (interpolated)."""
+        """Hunting ζ [-] of one set at ``conicity`` on its conicity locus (interpolated).
+
+        Parameters
+        ----------
+        name : str
+            The set.
+        conicity : float
+            Equivalent conicity.
+
+        Returns
+        -------
+        float
+            ζ (outside the locus, its end value); NaN for a locus without a hunting mode.
+        """
         curve = hunting_curve(self.conicity_loci[name], "conicity")
         return float(np.interp(conicity, curve.index.to_numpy(), curve.to_numpy())) if len(curve) else math.nan
 
 
 def group(name: str) -> tuple[str, ...]:
-    """A group of typical sets of ``[sets]`` in the criteria (type1, type2, ...)."""
+    """A group of typical sets of ``[sets]`` in the criteria (type1, type2, ...).
+
+    Parameters
+    ----------
+    name : str
+        The group's key, e.g. ``"type1"``.
+
+    Returns
+    -------
+    tuple[str, ...]
+        The set names.
+    """
     return tuple(criteria()["sets"][name])
 
 
 def mean(table: Mapping, sets, index: str) -> float:
+    """Mean of one index over some sets.
+
+    Parameters
+    ----------
+    table : Mapping
+        Set -> row of indices (:attr:`SetsEvidence.by_set`).
+    sets : sequence of str
+        The sets.
+    index : str
+        The index name.
+
+    Returns
+    -------
+    float
+        The mean, dimensionless.
+    """
     return float(np.mean([table[s][index] for s in sets]))
 
 
 def both_hold_text(flags) -> str:
+    """Whether a claim holds with our indices and with the paper's, as text.
+
+    Parameters
+    ----------
+    flags : tuple of bool
+        ``(ours, published)``.
+
+    Returns
+    -------
+    str
+        E.g. ``"ours yes, paper's Table 3 no"``.
+    """
     return f"ours {fmt(flags[0])}, paper's Table 3 {fmt(flags[1])}"
 
 
@@ -136,6 +247,18 @@ def both_hold_text(flags) -> str:
 @rule("setsPass", GROUP, "4, Table 3", "The six typical sets satisfy all thresholds of Table 1 "
       "(they were picked among passing designs).", "how many sets pass every Table 1 range with our indices")
 def sets_pass(ev: SetsEvidence) -> Finding:
+    """Section 4, Table 3: the six typical sets satisfy every Table 1 threshold.
+
+    Parameters
+    ----------
+    ev : SetsEvidence
+        The typical sets' indices, loci and maps.
+
+    Returns
+    -------
+    Finding
+        What was found (LaTeX text) and the verdict.
+    """
     ours, _ = ev.by_set
     failing = {s: [INDEX_TEX[i] for i in INDEX_NAMES if not ev.thresholds[i].passes([ours[s][i]])[0]] for s in ev.sets}
     n_pass = sum(not f for f in failing.values())
@@ -147,6 +270,18 @@ def sets_pass(ev: SetsEvidence) -> Finding:
 @rule("sTwoVsThree", GROUP, "4, Table 3", r"Compared with $s_3$, $s_2$ has the better low-conicity "
       r"stability but the worse conicity robustness.", "both comparisons hold with our indices")
 def s_two_vs_three(ev: SetsEvidence) -> Finding:
+    """Section 4, Table 3: s2 has better low-conicity stability but worse conicity robustness than s3.
+
+    Parameters
+    ----------
+    ev : SetsEvidence
+        The typical sets' indices, loci and maps.
+
+    Returns
+    -------
+    Finding
+        What was found (LaTeX text) and the verdict.
+    """
     ours, _ = ev.by_set
     flags = ev.both(lambda T: (T["s2"]["zeta_low"] < T["s3"]["zeta_low"],
                                T["s2"]["std_lambda"] > T["s3"]["std_lambda"]))
@@ -160,6 +295,18 @@ def s_two_vs_three(ev: SetsEvidence) -> Finding:
 @rule("sSixVsFive", GROUP, "4, Table 3", r"$s_6$ (smaller $k_{px}$) has better low- and normal-conicity "
       r"stability than $s_5$.", "both comparisons hold with our indices")
 def s_six_vs_five(ev: SetsEvidence) -> Finding:
+    """Section 4, Table 3: s6 (smaller kpx) is more stable at low and normal conicity than s5.
+
+    Parameters
+    ----------
+    ev : SetsEvidence
+        The typical sets' indices, loci and maps.
+
+    Returns
+    -------
+    Finding
+        What was found (LaTeX text) and the verdict.
+    """
     ours, _ = ev.by_set
     flags = ev.both(lambda T: (T["s6"]["zeta_low"] < T["s5"]["zeta_low"], T["s6"]["zeta_norm"] < T["s5"]["zeta_norm"]))
     return Finding(rf"$\zeta_{{low}}$ {fmt(ours['s6']['zeta_low'], 3)} vs {fmt(ours['s5']['zeta_low'], 3)}; "
@@ -171,6 +318,18 @@ def s_six_vs_five(ev: SetsEvidence) -> Finding:
       r"Type 2 ($s_5$, $s_6$) a better conicity robustness.",
       "Type 1's mean zeta_norm below Type 2's, Type 2's mean std_lambda below Type 1's")
 def types_trade_off(ev: SetsEvidence) -> Finding:
+    """Section 4, Table 3: Type 1 buys stability margin, Type 2 conicity robustness.
+
+    Parameters
+    ----------
+    ev : SetsEvidence
+        The typical sets' indices, loci and maps.
+
+    Returns
+    -------
+    Finding
+        What was found (LaTeX text) and the verdict.
+    """
     ours, _ = ev.by_set
     t1, t2 = group("type1"), group("type2")
     flags = ev.both(lambda T: (mean(T, t1, "zeta_norm") < mean(T, t2, "zeta_norm"),
@@ -184,6 +343,18 @@ def types_trade_off(ev: SetsEvidence) -> Finding:
 @rule("typeOneLowConicity", GROUP, "5", r"Type 1 has the better low-conicity stability.",
       "Type 1's mean zeta_low below Type 2's")
 def type_one_low_conicity(ev: SetsEvidence) -> Finding:
+    """Section 5: Type 1 has the better low-conicity stability.
+
+    Parameters
+    ----------
+    ev : SetsEvidence
+        The typical sets' indices, loci and maps.
+
+    Returns
+    -------
+    Finding
+        What was found (LaTeX text) and the verdict.
+    """
     ours, _ = ev.by_set
     t1, t2 = group("type1"), group("type2")
     flags = ev.both(lambda T: (mean(T, t1, "zeta_low") < mean(T, t2, "zeta_low"),))
@@ -195,6 +366,18 @@ def type_one_low_conicity(ev: SetsEvidence) -> Finding:
 @rule("bothTypesRobust", GROUP, "5", r"Both types achieve a good suspension-parameter robustness.",
       "how many of the four sets of both types have std_par within Table 1")
 def both_types_robust(ev: SetsEvidence) -> Finding:
+    """Section 5: both types achieve a good suspension-parameter robustness.
+
+    Parameters
+    ----------
+    ev : SetsEvidence
+        The typical sets' indices, loci and maps.
+
+    Returns
+    -------
+    Finding
+        What was found (LaTeX text) and the verdict.
+    """
     ours, published = ev.by_set
     typed = group("type1") + group("type2")
     limit = ev.thresholds["std_par"].max
@@ -209,6 +392,18 @@ def both_types_robust(ev: SetsEvidence) -> Finding:
 @rule("setsFourToSix", GROUP, "4, Fig. 12", r"$s_4$, $s_5$ and $s_6$ are the least affected by conicity.",
       "the largest std_lambda of s4-s6 below the smallest of s1-s3 (lower mean: partly)")
 def sets_four_to_six(ev: SetsEvidence) -> Finding:
+    """Section 4, Fig. 12: s4, s5 and s6 are the least affected by conicity.
+
+    Parameters
+    ----------
+    ev : SetsEvidence
+        The typical sets' indices, loci and maps.
+
+    Returns
+    -------
+    Finding
+        What was found (LaTeX text) and the verdict.
+    """
     ours, _ = ev.by_set
     robust, others = group("conicity_robust"), group("others")
     flags = ev.both(lambda T: (max(T[s]["std_lambda"] for s in robust) < min(T[s]["std_lambda"] for s in others),))
@@ -227,6 +422,18 @@ def sets_four_to_six(ev: SetsEvidence) -> Finding:
       r"hunting modes of 1--4\,Hz become less stable with speed.",
       "slope of the hunting zeta over speed in each type's frequency band: negative (Type 1), positive (Type 2)")
 def speed_loci(ev: SetsEvidence) -> Finding:
+    """Section 4, Fig. 11: the speed loci of the hunting modes of Type 1 and Type 2.
+
+    Parameters
+    ----------
+    ev : SetsEvidence
+        The typical sets' indices, loci and maps.
+
+    Returns
+    -------
+    Finding
+        What was found (LaTeX text) and the verdict.
+    """
     c = rule_criteria("speedLoci")
 
     def slopes(sets, band):
@@ -251,6 +458,18 @@ def speed_loci(ev: SetsEvidence) -> Finding:
 @rule("speedReducesDamping", GROUP, "4, Fig. 11", r"As speed increases, the damping of the hunting mode "
       r"decreases.", "hunting zeta at the highest speed above that at the low-conicity speed of Table 1, per set")
 def speed_reduces_damping(ev: SetsEvidence) -> Finding:
+    """Section 4, Fig. 11: the hunting mode's damping decreases as speed increases.
+
+    Parameters
+    ----------
+    ev : SetsEvidence
+        The typical sets' indices, loci and maps.
+
+    Returns
+    -------
+    Finding
+        What was found (LaTeX text) and the verdict.
+    """
     start_kmh = ev.thresholds["zeta_low"].speed_kmh
     ends = {}
     for s, locus in ev.speed_loci.items():
@@ -266,6 +485,18 @@ def speed_reduces_damping(ev: SetsEvidence) -> Finding:
 @rule("criticalFrequency", GROUP, "4, Fig. 11", r"Mostly the low-frequency hunting mode (1--5\,Hz) "
       r"determines the critical speed.", "frequency of the hunting mode where it first becomes unstable, in the band")
 def critical_frequency(ev: SetsEvidence) -> Finding:
+    """Section 4, Fig. 11: mostly the low-frequency hunting mode (1-5 Hz) sets the critical speed.
+
+    Parameters
+    ----------
+    ev : SetsEvidence
+        The typical sets' indices, loci and maps.
+
+    Returns
+    -------
+    Finding
+        What was found (LaTeX text) and the verdict.
+    """
     lo, hi = rule_criteria("criticalFrequency")["band_hz"]
     f_crit = {}
     for s, locus in ev.speed_loci.items():
@@ -282,6 +513,18 @@ def critical_frequency(ev: SetsEvidence) -> Finding:
 @rule("conicityTurning", GROUP, "4, Fig. 12", r"As conicity grows, the hunting mode's damping first "
       r"increases, then decreases.", "the most stable hunting zeta lies at an interior conicity of the locus")
 def conicity_turning(ev: SetsEvidence) -> Finding:
+    """Section 4, Fig. 12: as conicity grows the hunting damping first increases, then decreases.
+
+    Parameters
+    ----------
+    ev : SetsEvidence
+        The typical sets' indices, loci and maps.
+
+    Returns
+    -------
+    Finding
+        What was found (LaTeX text) and the verdict.
+    """
     turn = ev.turning_points
     steps = {s: list(hunting_curve(locus, "conicity").index) for s, locus in ev.conicity_loci.items()}
     interior = [s for s in turn if steps[s] and steps[s][0] < turn[s] < steps[s][-1]]
@@ -295,6 +538,18 @@ def conicity_turning(ev: SetsEvidence) -> Finding:
                  rf"of the hunting locus lying at the normal conicity ({fmt(ev.normal_conicity, 2)}).",
       "the turning points of s4-s6 lie nearer the normal conicity of Table 1, on average, than those of s1-s3")
 def turning_at_normal(ev: SetsEvidence) -> Finding:
+    """Section 4, Fig. 12: a small std(ζ_λ) goes with the locus' turning point at the normal conicity.
+
+    Parameters
+    ----------
+    ev : SetsEvidence
+        The typical sets' indices, loci and maps.
+
+    Returns
+    -------
+    Finding
+        What was found (LaTeX text) and the verdict.
+    """
     turn, normal = ev.turning_points, ev.normal_conicity
     distance = {g: [abs(turn[s] - normal) for s in group(g) if s in turn] for g in ("conicity_robust", "others")}
     robust, others = distance["conicity_robust"], distance["others"]
@@ -306,6 +561,20 @@ def turning_at_normal(ev: SetsEvidence) -> Finding:
 
 # ------------------------------------------------------------------------ Fig. 13: ζ maps
 def high_conicity_text(ev: SetsEvidence, sets) -> str:
+    """Hunting ζ of some sets at the normal speed, normal and high conicity, as LaTeX text.
+
+    Parameters
+    ----------
+    ev : SetsEvidence
+        The evidence.
+    sets : sequence of str
+        The sets.
+
+    Returns
+    -------
+    str
+        The LaTeX text.
+    """
     lo, hi = ev.normal_conicity, ev.high_conicity
     return (rf"hunting $\zeta$ at {fmt(ev.normal_speed_kmh, 0)}\,km/h, $\lambda_e$ {fmt(lo, 2)} $\to$ {fmt(hi, 2)}: "
             + ", ".join(rf"{set_symbol(s)} {fmt(ev.zeta_at(s, lo), 3)} $\to$ "
@@ -317,6 +586,18 @@ def high_conicity_text(ev: SetsEvidence, sets) -> str:
                  r"decreases as conicity grows beyond normal; it needs a small conicity.",
       "hunting zeta larger (less stable) at the high than at the normal conicity, per set")
 def type_one_high_conicity(ev: SetsEvidence) -> Finding:
+    """Section 4, Fig. 13: Type 1 loses stability as conicity grows beyond normal.
+
+    Parameters
+    ----------
+    ev : SetsEvidence
+        The typical sets' indices, loci and maps.
+
+    Returns
+    -------
+    Finding
+        What was found (LaTeX text) and the verdict.
+    """
     sets = [s for s in group("type1_maps") if s in ev.conicity_loci]
     worse = [s for s in sets if ev.zeta_at(s, ev.high_conicity) > ev.zeta_at(s, ev.normal_conicity)]
     return Finding(high_conicity_text(ev, sets) + ".", grade(len(worse), len(sets)))
@@ -326,6 +607,18 @@ def type_one_high_conicity(ev: SetsEvidence) -> Finding:
       r"conicity at larger conicity; it needs a larger conicity.",
       "hunting zeta smaller (more stable) at the high than at the normal conicity, per set")
 def type_two_high_conicity(ev: SetsEvidence) -> Finding:
+    """Section 4, Fig. 13: Type 2 gains stability with conicity at larger conicity.
+
+    Parameters
+    ----------
+    ev : SetsEvidence
+        The typical sets' indices, loci and maps.
+
+    Returns
+    -------
+    Finding
+        What was found (LaTeX text) and the verdict.
+    """
     sets = [s for s in group("type2") if s in ev.conicity_loci]
     better = [s for s in sets if ev.zeta_at(s, ev.high_conicity) < ev.zeta_at(s, ev.normal_conicity)]
     turn = ev.turning_points
@@ -346,6 +639,18 @@ def _map_columns(ev: SetsEvidence) -> tuple[np.ndarray, np.ndarray, int, int]:
       r"is too small.",
       "zeta at the smallest mapped conicity above zeta at the low conicity of Table 1, per (set, speed)")
 def too_small_conicity(ev: SetsEvidence) -> Finding:
+    """Section 4, Fig. 13: whatever the set, stability worsens when the conicity is too small.
+
+    Parameters
+    ----------
+    ev : SetsEvidence
+        The typical sets' indices, loci and maps.
+
+    Returns
+    -------
+    Finding
+        What was found (LaTeX text) and the verdict.
+    """
     speeds, lams, i_low, _ = _map_columns(ev)
     worse = sum(int(np.sum(np.asarray(z, float)[:, 0] > np.asarray(z, float)[:, i_low])) for z in ev.maps.values())
     total = len(speeds) * len(ev.maps)
@@ -359,6 +664,18 @@ def too_small_conicity(ev: SetsEvidence) -> Finding:
       r"than at high conicity.",
       "range of zeta over the mapped speeds smaller at the low than at the high conicity, per set")
 def speed_effect_low_conicity(ev: SetsEvidence) -> Finding:
+    """Section 4, Fig. 13: speed affects the stability less at low than at high conicity.
+
+    Parameters
+    ----------
+    ev : SetsEvidence
+        The typical sets' indices, loci and maps.
+
+    Returns
+    -------
+    Finding
+        What was found (LaTeX text) and the verdict.
+    """
     speeds, lams, i_low, i_high = _map_columns(ev)
     narrower = sum(int(np.ptp(np.asarray(z, float)[:, i_low]) < np.ptp(np.asarray(z, float)[:, i_high]))
                    for z in ev.maps.values())
@@ -375,6 +692,32 @@ def rule_checks_sets(ours: pd.DataFrame, published: pd.DataFrame, thresholds: Th
     Parameters are the attributes of :class:`SetsEvidence` (``setup``: the model of ``ours``
     and the loci, default the default model; its std(ζ_λ) range gives the high conicity); returns one
     :class:`~robusthunt.paper.rules.registry.RuleCheck` per registered Section 4 rule.
+
+    Parameters
+    ----------
+    ours : pd.DataFrame
+        Our indices of s1-s6.
+    published : pd.DataFrame
+        The published Table 3.
+    thresholds : Thresholds
+        Table 1.
+    speed_loci : Mapping[str, pd.DataFrame]
+        Set -> root-locus table over speed (Fig. 11).
+    conicity_loci : Mapping[str, pd.DataFrame]
+        Set -> root-locus table over conicity (Fig. 12).
+    maps : Mapping[str, np.ndarray]
+        Set -> hunting-ζ map (Fig. 13).
+    map_speeds : array_like
+        Speeds of the maps, km/h.
+    map_conicities : array_like
+        Conicities of the maps.
+    setup : Setup | None, default None
+        The model; ``None`` for the default model.
+
+    Returns
+    -------
+    list of RuleCheck
+        One per registered Section 4 rule, in the paper's order.
     """
     from .registry import run_group
     return run_group(GROUP, SetsEvidence(ours, published, thresholds, speed_loci, conicity_loci, maps,
