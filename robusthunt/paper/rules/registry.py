@@ -25,7 +25,15 @@ SYMBOL = PARAMETER_TEX
 
 @dataclasses.dataclass(frozen=True)
 class Finding:
-    """What a rule check found: our evidence (LaTeX text) and the verdict."""
+    """What a rule check found: our evidence (LaTeX text) and the verdict.
+
+    Parameters
+    ----------
+    evidence : str
+        What our data show, LaTeX text.
+    verdict : str
+        ``REPRODUCED``, ``PARTLY`` or ``NOT``.
+    """
 
     evidence: str
     verdict: str
@@ -33,7 +41,21 @@ class Finding:
 
 @dataclasses.dataclass(frozen=True)
 class RuleCheck:
-    """One matching rule of the paper checked against our data (LaTeX text fields)."""
+    """One matching rule of the paper checked against our data (LaTeX text fields).
+
+    Parameters
+    ----------
+    key : str
+        The rule's key, e.g. ``"csyMore"``.
+    where : str
+        Where the paper states it, e.g. ``"3.1, Fig. 5"``.
+    statement : str
+        The paper's statement, LaTeX text.
+    evidence : str
+        What our data show, LaTeX text.
+    verdict : str
+        ``REPRODUCED``, ``PARTLY`` or ``NOT``.
+    """
 
     key: str
     where: str
@@ -48,6 +70,21 @@ class Rule:
 
     ``statement`` is LaTeX text, or a function of the evidence giving it (when the
     statement quotes a value of ``data/``, e.g. the normal conicity).
+
+    Parameters
+    ----------
+    key : str
+        The rule's key.
+    group : str
+        ``"search"`` (Section 3) or ``"sets"`` (Section 4).
+    where : str
+        Section and figure or table of the paper.
+    statement : str | Callable
+        LaTeX text, or a function of the evidence giving it.
+    criterion : str
+        How the verdict is decided, in words.
+    check : Callable
+        Function of the evidence returning a :class:`Finding` (or ``None``).
     """
 
     key: str
@@ -58,11 +95,33 @@ class Rule:
     check: Callable
 
     def statement_text(self, evidence) -> str:
-        """The paper's statement as LaTeX text."""
+        """The paper's statement as LaTeX text.
+
+        Parameters
+        ----------
+        evidence : object
+            The evidence of the rule's group.
+
+        Returns
+        -------
+        str
+            The LaTeX text.
+        """
         return self.statement(evidence) if callable(self.statement) else self.statement
 
     def run(self, evidence) -> RuleCheck | None:
-        """Check the rule on ``evidence`` → :class:`RuleCheck` (None: does not apply)."""
+        """Check the rule on ``evidence`` → :class:`RuleCheck` (None: does not apply).
+
+        Parameters
+        ----------
+        evidence : object
+            The evidence of the rule's group.
+
+        Returns
+        -------
+        RuleCheck | None
+            The check, or ``None`` when the rule does not apply to this evidence.
+        """
         found = self.check(evidence)
         if found is None:
             return None
@@ -74,7 +133,26 @@ REGISTRY: dict[str, Rule] = {}
 
 
 def rule(key: str, group: str, where: str, statement: str | Callable, criterion: str):
-    """Register the decorated check function as the published rule ``key``."""
+    """Register the decorated check function as the published rule ``key``.
+
+    Parameters
+    ----------
+    key : str
+        The rule's key (unique).
+    group : str
+        ``"search"`` or ``"sets"``.
+    where : str
+        Section and figure or table of the paper.
+    statement : str | Callable
+        The paper's statement, LaTeX text or a function of the evidence.
+    criterion : str
+        How the verdict is decided, in words.
+
+    Returns
+    -------
+    callable
+        The decorator; it registers the check and returns it unchanged.
+    """
     def register(check: Callable) -> Callable:
         if key in REGISTRY:
             raise ValueError(f"rule {key!r} registered twice")
@@ -84,14 +162,42 @@ def rule(key: str, group: str, where: str, statement: str | Callable, criterion:
 
 
 def run_group(group: str, evidence) -> list[RuleCheck]:
-    """Every registered rule of ``group`` checked on ``evidence``, in registry order."""
+    """Every registered rule of ``group`` checked on ``evidence``, in registry order.
+
+    Parameters
+    ----------
+    group : str
+        ``"search"`` or ``"sets"``.
+    evidence : object
+        The group's evidence.
+
+    Returns
+    -------
+    list[RuleCheck]
+        One per rule that applies.
+    """
     found = (r.run(evidence) for r in REGISTRY.values() if r.group == group)
     return [f for f in found if f is not None]
 
 
 # ------------------------------------------------------------------- shared statistics
 def spearman(x, y) -> tuple[float, float]:
-    """Spearman rank correlation and its two-sided p-value (NaN for too few points or constant data)."""
+    """Spearman rank correlation and its two-sided p-value (NaN for too few points or constant data).
+
+    Parameters
+    ----------
+    x : array_like
+        First sample.
+    y : array_like
+        Second sample, same length.
+
+    Returns
+    -------
+    rho : float
+        Spearman's ρ.
+    p : float
+        Its two-sided p-value.
+    """
     from scipy import stats
     x, y = np.asarray(x, float), np.asarray(y, float)
     if len(x) < criteria()["significance"]["min_points"] or np.ptp(x) == 0 or np.ptp(y) == 0:
@@ -101,29 +207,96 @@ def spearman(x, y) -> tuple[float, float]:
 
 
 def rho_text(name_a: str, name_b: str, rho: float, p: float, n: int) -> str:
-    """A rank correlation as evidence text: ρ(a, b) = ... (p = ..., n = ...)."""
+    """A rank correlation as evidence text: ρ(a, b) = ... (p = ..., n = ...).
+
+    Parameters
+    ----------
+    name_a : str
+        LaTeX name of a.
+    name_b : str
+        LaTeX name of b.
+    rho : float
+        Spearman's ρ.
+    p : float
+        Its p-value.
+    n : int
+        Number of points.
+
+    Returns
+    -------
+    str
+        The LaTeX text.
+    """
     if not math.isfinite(rho):
         return rf"$\rho$({name_a}, {name_b}) undefined ($n$ = {n})"
     return rf"$\rho$({name_a}, {name_b}) = {fmt(rho, 2)} ($p$ = {fmt(p, 3)}, $n$ = {n})"
 
 
 def significantly_negative(rho: float, p: float) -> bool:
-    """ρ < 0 with p below the criteria's significance level."""
+    """ρ < 0 with p below the criteria's significance level.
+
+    Parameters
+    ----------
+    rho : float
+        Spearman's ρ.
+    p : float
+        Its p-value.
+
+    Returns
+    -------
+    bool
+        Whether ρ < 0 with p below ``[significance] p_value`` of ``data/verdict_criteria.toml``.
+    """
     return math.isfinite(rho) and rho < 0 and p < criteria()["significance"]["p_value"]
 
 
 def negative_verdict(rho: float, p: float) -> str:
-    """Significantly negative: reproduced; negative: partly; else not reproduced."""
+    """Significantly negative: reproduced; negative: partly; else not reproduced.
+
+    Parameters
+    ----------
+    rho : float
+        Spearman's ρ.
+    p : float
+        Its p-value.
+
+    Returns
+    -------
+    str
+        ``REPRODUCED``, ``PARTLY`` or ``NOT``.
+    """
     return REPRODUCED if significantly_negative(rho, p) else PARTLY if math.isfinite(rho) and rho < 0 else NOT
 
 
 def counts_text(counts: Sequence[int]) -> str:
-    """Counts as evidence text: ``3, 1, 0, 0, 2``."""
+    """Counts as evidence text: ``3, 1, 0, 0, 2``.
+
+    Parameters
+    ----------
+    counts : Sequence[int]
+        The counts.
+
+    Returns
+    -------
+    str
+        The text.
+    """
     return ", ".join(str(int(c)) for c in counts)
 
 
 def set_symbol(name: str) -> str:
-    """A typical set as LaTeX: ``s2`` → ``$s_2$``."""
+    """A typical set as LaTeX: ``s2`` → ``$s_2$``.
+
+    Parameters
+    ----------
+    name : str
+        A set name, e.g. ``"s2"``.
+
+    Returns
+    -------
+    str
+        E.g. ``"$s_2$"``.
+    """
     return f"$s_{name[1:]}$"
 
 
