@@ -22,7 +22,20 @@ from .verdicts import verdict_tex
 
 
 def stages_tex(stages: pd.DataFrame, thresholds: Thresholds) -> str:
-    """The sequential filter of Fig. 2: designs reaching and passing each stage."""
+    """The sequential filter of Fig. 2: designs reaching and passing each stage.
+
+    Parameters
+    ----------
+    stages : pd.DataFrame
+        Stage counts (:func:`robusthunt.discrete.stage_counts`).
+    thresholds : Thresholds
+        Table 1 (the range of each stage).
+
+    Returns
+    -------
+    str
+        The LaTeX table.
+    """
     rows = [[INDEX_TEX[r["stage"]], threshold_text(thresholds[r["stage"]].min, thresholds[r["stage"]].max),
              fmt(int(r["reached"])), fmt(int(r["passed"])), fmt(100 * r["pass_fraction"], 1)]
             for _, r in stages.iterrows()]
@@ -35,6 +48,18 @@ def table1_tex(thresholds: Thresholds, paper: Thresholds | None = None) -> str:
     """Table 1: the indices, their speed and conicity, and the thresholds used.
 
     If ``paper`` (the thresholds of ``data/``) is given and differs, it is shown beside.
+
+    Parameters
+    ----------
+    thresholds : Thresholds
+        The thresholds used.
+    paper : Thresholds | None, default None
+        The thresholds of ``data/``; ``None`` when they are the ones used.
+
+    Returns
+    -------
+    str
+        The LaTeX table.
     """
     rows = []
     differs = paper is not None and any((thresholds[i].min, thresholds[i].max) != (paper[i].min, paper[i].max)
@@ -53,7 +78,18 @@ def table1_tex(thresholds: Thresholds, paper: Thresholds | None = None) -> str:
 
 
 def table2_tex(space) -> str:
-    """Table 2: the five intervals of each design parameter."""
+    """Table 2: the five intervals of each design parameter.
+
+    Parameters
+    ----------
+    space : DesignSpace
+        Table 2.
+
+    Returns
+    -------
+    str
+        The LaTeX table.
+    """
     head = ["$N$"] + [f"{PARAMETER_TEX[n]} ({UNIT_TEX.get(u, u)})" for n, u in zip(space.names, space.units)]
     rows = []
     for k in range(5):
@@ -65,7 +101,22 @@ def table2_tex(space) -> str:
 
 def appendix_table_tex(paper_rows: Sequence[Mapping], assumed_rows: Sequence[Mapping],
                        identified_rows: Sequence[Mapping] = ()) -> str:
-    """Appendix Table 1 (the printed vehicle values), every assumed value, every identified value."""
+    """Appendix Table 1 (the printed vehicle values), every assumed value, every identified value.
+
+    Parameters
+    ----------
+    paper_rows : Sequence[Mapping]
+        Rows of :func:`robusthunt.vehicle.paper_table`.
+    assumed_rows : Sequence[Mapping]
+        Rows of :func:`robusthunt.vehicle.assumed_table`.
+    identified_rows : Sequence[Mapping], default ()
+        Rows of :func:`robusthunt.vehicle.identified_table`.
+
+    Returns
+    -------
+    str
+        The LaTeX (long)table.
+    """
     rows = []
     for r in paper_rows:
         rows.append([tex_escape(r["name"]), f"{r['value']:g}", tex_escape(r["unit"]),
@@ -91,7 +142,20 @@ def appendix_table_tex(paper_rows: Sequence[Mapping], assumed_rows: Sequence[Map
 
 
 def table3_tex(published: pd.DataFrame, ours: pd.DataFrame) -> str:
-    """Table 3: the six typical sets, the published indices and ours (same parameters)."""
+    """Table 3: the six typical sets, the published indices and ours (same parameters).
+
+    Parameters
+    ----------
+    published : pd.DataFrame
+        The published Table 3.
+    ours : pd.DataFrame
+        Our four indices of the same sets, same row order.
+
+    Returns
+    -------
+    str
+        The LaTeX table.
+    """
     head1 = [r"\multicolumn{7}{c}{Parameters (kN/mm, kN\,s/m)}"] + [
         rf"\multicolumn{{2}}{{c}}{{{INDEX_TEX[i]}}}" for i in INDEX_NAMES]
     head2 = ["Set"] + [PARAMETER_TEX[c] for c in PARAMETER_NAMES] + ["paper", "ours"] * 4
@@ -108,7 +172,18 @@ def table3_tex(published: pd.DataFrame, ours: pd.DataFrame) -> str:
 
 
 def table3_report_tex(frame: pd.DataFrame) -> str:
-    """Reproduction report, part 1: the 24 values of Table 3 with difference and verdict."""
+    """Reproduction report, part 1: the 24 values of Table 3 with difference and verdict.
+
+    Parameters
+    ----------
+    frame : pd.DataFrame
+        A :func:`robusthunt.table3.compare` frame.
+
+    Returns
+    -------
+    str
+        The LaTeX table.
+    """
     rows = []
     for _, r in frame.iterrows():
         rows.append([rf"$s_{{{str(r['set']).lstrip('s')}}}$", INDEX_TEX[r["index"]], fmt(r["published"], 2),
@@ -121,7 +196,18 @@ def table3_report_tex(frame: pd.DataFrame) -> str:
 
 def counts_report_tex(rows: Sequence[Mapping]) -> str:
     """Reproduction report, part 2: condition counts (keys: name, published, ours, n_sets,
-    scaled, ratio, verdict)."""
+    scaled, ratio, verdict).
+
+    Parameters
+    ----------
+    rows : Sequence[Mapping]
+        One mapping per condition with the keys above.
+
+    Returns
+    -------
+    str
+        The LaTeX table.
+    """
     body = []
     for r in rows:
         body.append([tex_escape(r["name"]), fmt(int(r["published"])),
@@ -133,7 +219,22 @@ def counts_report_tex(rows: Sequence[Mapping]) -> str:
 
 
 def rules_report_tex(rules: Sequence, caption: str, label: str) -> str:
-    """Reproduction report, part 3: matching rules, paper's statement vs our evidence."""
+    """Reproduction report, part 3: matching rules, paper's statement vs our evidence.
+
+    Parameters
+    ----------
+    rules : sequence of RuleCheck
+        The rule checks.
+    caption : str
+        The table's caption (LaTeX).
+    label : str
+        Its ``\\label``.
+
+    Returns
+    -------
+    str
+        The LaTeX longtable.
+    """
     body = [[r.where, r.statement, r.evidence, verdict_tex(r.verdict)] for r in rules]
     return latex_table(["Where", "Paper states", "Our data", "Verdict"], body,
                        r"p{0.09\linewidth} p{0.33\linewidth} p{0.37\linewidth} l", caption=caption, label=label,
@@ -141,7 +242,18 @@ def rules_report_tex(rules: Sequence, caption: str, label: str) -> str:
 
 # =============================================================================== model tables
 def modes_frame(m) -> pd.DataFrame:
-    """A :class:`robusthunt.modes.Modes` as a table: freq_hz, zeta, real, imag, shares, hunting."""
+    """A :class:`robusthunt.modes.Modes` as a table: freq_hz, zeta, real, imag, shares, hunting.
+
+    Parameters
+    ----------
+    m : Modes
+        The modes of one state matrix.
+
+    Returns
+    -------
+    pd.DataFrame
+        One row per mode.
+    """
     from ..model import GROUPS
     df = pd.DataFrame({"freq_hz": m.freq_hz, "zeta": m.zeta, "real": m.s.real, "imag": m.s.imag})
     for j, g in enumerate(GROUPS):
@@ -151,7 +263,24 @@ def modes_frame(m) -> pd.DataFrame:
 
 
 def modes_tex(table: pd.DataFrame, design, speed_kmh: float, conicity: float) -> str:
-    """The modes of one design with their kinetic-energy shares (notebook 01)."""
+    """The modes of one design with their kinetic-energy shares (notebook 01).
+
+    Parameters
+    ----------
+    table : pd.DataFrame
+        A :func:`modes_frame` table.
+    design : array_like, shape (6,)
+        The design, paper units.
+    speed_kmh : float
+        Running speed, km/h.
+    conicity : float
+        Equivalent conicity.
+
+    Returns
+    -------
+    str
+        The LaTeX table.
+    """
     rows = []
     for _, r in table.iterrows():
         rows.append([fmt(r["freq_hz"], 2), fmt(r["zeta"], 3), fmt(r["share_wheelset"], 2), fmt(r["share_frame"], 2),
@@ -166,7 +295,18 @@ def modes_tex(table: pd.DataFrame, design, speed_kmh: float, conicity: float) ->
 def model_assumptions_tex(setup: Setup) -> str:
     """Every modelling choice of the model ``setup`` that is not in the paper, besides the
     vehicle's [assumed] values: how printed values are used (the ``[notes]`` of its vehicle
-    file), the hunting-mode rule, the index settings."""
+    file), the hunting-mode rule, the index settings.
+
+    Parameters
+    ----------
+    setup : Setup
+        The model.
+
+    Returns
+    -------
+    str
+        The LaTeX table.
+    """
     import tomllib
     from pathlib import Path
 
@@ -199,7 +339,20 @@ def model_assumptions_tex(setup: Setup) -> str:
 
 
 def polylines_tex(poly: pd.DataFrame, top: int = 10) -> str:
-    """The most frequent discrete polylines of the passing designs (Fig. 3b)."""
+    """The most frequent discrete polylines of the passing designs (Fig. 3b).
+
+    Parameters
+    ----------
+    poly : pd.DataFrame
+        Polylines with counts (:func:`robusthunt.discrete.polylines`).
+    top : int, default 10
+        How many rows.
+
+    Returns
+    -------
+    str
+        The LaTeX table.
+    """
     head = ["Rank"] + [PARAMETER_TEX[c] for c in PARAMETER_NAMES] + ["Count", r"Share (\%)"]
     rows = [[str(i + 1)] + [str(int(r[c])) for c in PARAMETER_NAMES] + [fmt(int(r["count"])), fmt(100 * r["share"], 1)]
             for i, (_, r) in enumerate(poly.head(top).iterrows())]
@@ -212,7 +365,18 @@ def polylines_tex(poly: pd.DataFrame, top: int = 10) -> str:
 
 
 def critical_speeds_tex(crit: pd.DataFrame) -> str:
-    """Critical speeds [km/h] of the typical sets: columns (conicity, 'hunting'|'any')."""
+    """Critical speeds [km/h] of the typical sets: columns (conicity, 'hunting'|'any').
+
+    Parameters
+    ----------
+    crit : pd.DataFrame
+        Critical speeds by set, columns (conicity, kind).
+
+    Returns
+    -------
+    str
+        The LaTeX table.
+    """
     lams = sorted({c[0] for c in crit.columns})
     head1 = [""] + [rf"\multicolumn{{2}}{{c}}{{$\lambda_e$ = {fmt(l, 2)}}}" for l in lams]
     head2 = ["Set"] + ["hunting", "any mode"] * len(lams)
@@ -230,7 +394,18 @@ def critical_speeds_tex(crit: pd.DataFrame) -> str:
 
 def sensitivity_tex(sens: pd.DataFrame) -> str:
     """Reproduction report, part 4: MAE [-] against Table 3 per assumption variant
-    (:func:`robusthunt.sensitivity.assumption_sensitivity`)."""
+    (:func:`robusthunt.sensitivity.assumption_sensitivity`).
+
+    Parameters
+    ----------
+    sens : pd.DataFrame
+        MAE per variant and index.
+
+    Returns
+    -------
+    str
+        The LaTeX table.
+    """
     return latex_table(
         ["Variant (one unstated value changed)", *[INDEX_TEX[i] for i in INDEX_NAMES]],
         [[tex_escape(r["variant"]), *[fmt(r[i], 3) for i in INDEX_NAMES]] for _, r in sens.iterrows()],
