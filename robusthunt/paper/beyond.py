@@ -39,7 +39,18 @@ def _above(g: pd.DataFrame, a: Sequence[str], b: Sequence[str]) -> bool:
 
 
 def gsa_checks(sobol: pd.DataFrame) -> list[RuleCheck]:
-    """The Third Condition (c_sx drives std ζ_λ) and the First (c_sy, k_ncsx drive ζ_low)."""
+    """The Third Condition (c_sx drives std ζ_λ) and the First (c_sy, k_ncsx drive ζ_low).
+
+    Parameters
+    ----------
+    sobol : pd.DataFrame
+        Sobol' indices (:func:`robusthunt.gsa.vehicle_sobol`).
+
+    Returns
+    -------
+    list[RuleCheck]
+        The two checks.
+    """
     out = []
     g = _ranked(sobol, "std_lambda")
     order = list(g.index)
@@ -75,6 +86,20 @@ def ga_checks(etk: Mapping[str, Mapping[str, Mapping[str, float]]], correlations
 
     ``etk``: {condition name: {"NSGA-II"/"DOE": :func:`robusthunt.moo.summarise_runs`}};
     ``correlations``: of :func:`robusthunt.moo.matching_rules_compare`.
+
+    Parameters
+    ----------
+    etk : Mapping[str, Mapping[str, Mapping[str, float]]]
+        Condition name → ``"NSGA-II"``/``"DOE"`` → :func:`robusthunt.moo.summarise_runs`.
+    correlations : pd.DataFrame
+        The ``correlations`` of :func:`robusthunt.moo_compare.matching_rules_compare`.
+    budget : int
+        Evaluations per run.
+
+    Returns
+    -------
+    list[RuleCheck]
+        The checks.
     """
     c = criteria()["beyond"]
     faster = [bool(s["NSGA-II"]["max"] < s["DOE"]["min"]) for s in etk.values()]
@@ -103,7 +128,20 @@ def ga_checks(etk: Mapping[str, Mapping[str, Mapping[str, float]]], correlations
 
 
 def sobol_tex(sobol: pd.DataFrame, conf_level: float) -> str:
-    """S1 and ST with their bootstrap half-widths, one row per parameter, a column pair per index."""
+    """S1 and ST with their bootstrap half-widths, one row per parameter, a column pair per index.
+
+    Parameters
+    ----------
+    sobol : pd.DataFrame
+        Sobol' indices.
+    conf_level : float
+        Confidence level of the half-widths.
+
+    Returns
+    -------
+    str
+        The LaTeX table.
+    """
     outs = list(dict.fromkeys(sobol["output"]))
     g = sobol.set_index(["output", "parameter"])
     head = [["", *[rf"\multicolumn{{2}}{{c}}{{{INDEX_TEX[o]}}}" for o in outs]],
@@ -120,7 +158,22 @@ def sobol_tex(sobol: pd.DataFrame, conf_level: float) -> str:
 
 
 def std_par_check_tex(summaries: Mapping[int, Mapping[str, float]], cuts: Sequence[float], n_designs: int) -> str:
-    """The reduced-vs-full std(ζ_par) check, one row per reduced sample size."""
+    """The reduced-vs-full std(ζ_par) check, one row per reduced sample size.
+
+    Parameters
+    ----------
+    summaries : Mapping[int, Mapping[str, float]]
+        Reduced sample size → summary of :func:`robusthunt.gsa.compare_std_par_samples`.
+    cuts : Sequence[float]
+        The std(ζ_par) cut-offs.
+    n_designs : int
+        Designs of the check.
+
+    Returns
+    -------
+    str
+        The LaTeX table.
+    """
     rows = [[fmt(n), fmt(s["full"]), fmt(s["spearman"], 3), fmt(s["max_abs_diff"], 4), fmt(100 * s["rel_rmse"], 1),
              *[fmt(100 * s[f"agreement_{t:g}"], 0) for t in cuts]] for n, s in summaries.items()]
     return latex_table(["Reduced", "Full", "Spearman", "max $|\\Delta|$", r"rel.\ RMS (\%)",
@@ -131,7 +184,20 @@ def std_par_check_tex(summaries: Mapping[int, Mapping[str, float]], cuts: Sequen
 
 
 def runs_tex(run_table: pd.DataFrame, conditions: Sequence[str]) -> str:
-    """One row per run: evaluations, eigen-solves, distinct feasible designs and per condition."""
+    """One row per run: evaluations, eigen-solves, distinct feasible designs and per condition.
+
+    Parameters
+    ----------
+    run_table : pd.DataFrame
+        The table of :func:`robusthunt.paper.beyond_report.run_table`.
+    conditions : Sequence[str]
+        The condition names.
+
+    Returns
+    -------
+    str
+        The LaTeX table.
+    """
     rows = [[r["run"], fmt(int(r["evaluations"])), fmt(int(r["eigen_solves"])), fmt(int(r["distinct_feasible"])),
              *[fmt(int(r[c])) for c in conditions], fmt(float(r["seconds"]), 0)] for _, r in run_table.iterrows()]
     return latex_table(["Run", "Evaluations", "Eigen-solves", "Feasible", *[c.split()[0] for c in conditions],
@@ -141,5 +207,16 @@ def runs_tex(run_table: pd.DataFrame, conditions: Sequence[str]) -> str:
 
 
 def etk_text(v: float) -> str:
-    """Evaluations to K as text: an integer, or "not reached" (a median over seeds that did not)."""
+    """Evaluations to K as text: an integer, or "not reached" (a median over seeds that did not).
+
+    Parameters
+    ----------
+    v : float
+        A median of evaluations to K (inf: not reached).
+
+    Returns
+    -------
+    str
+        The text.
+    """
     return "not reached" if not np.isfinite(v) else fmt(int(v))

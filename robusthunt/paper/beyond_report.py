@@ -39,10 +39,13 @@ def run_sizes(params: Mapping[str, Any], paper_counts: Sequence[int], n_conditio
 
     Parameters
     ----------
-    params : the checked notebook parameters (``quick``, the keys of :data:`SIZES`, ``moo_seeds``,
-        ``doe_seeds``, ``ks``).
-    paper_counts : the paper's counts of the three conditions (the default K).
-    n_conditions : how many Section 3.2 conditions there are (one K each).
+    params : Mapping[str, Any]
+        The checked notebook parameters (``quick``, the keys of :data:`SIZES`, ``moo_seeds``, ``doe_seeds``,
+        ``ks``).
+    paper_counts : Sequence[int]
+        The paper's counts of the three conditions (the default K).
+    n_conditions : int
+        How many Section 3.2 conditions there are (one K each).
 
     Returns
     -------
@@ -65,7 +68,18 @@ def run_sizes(params: Mapping[str, Any], paper_counts: Sequence[int], n_conditio
 
 
 def sizes_frame(sizes: Mapping[str, Any]) -> pd.DataFrame:
-    """The run sizes as a two-column table for display."""
+    """The run sizes as a two-column table for display.
+
+    Parameters
+    ----------
+    sizes : Mapping[str, Any]
+        The run sizes (:func:`run_sizes`).
+
+    Returns
+    -------
+    pd.DataFrame
+        Columns setting, value.
+    """
     return pd.DataFrame({"setting": ["gsa N", "gsa designs", "gsa std_par samples", "check designs", "NSGA-II seeds",
                                      "DOE seeds", "pop size", "generations", "budget per run", "moo std_par samples",
                                      "K"],
@@ -75,18 +89,59 @@ def sizes_frame(sizes: Mapping[str, Any]) -> pd.DataFrame:
 
 
 def run_labels(moo_seeds: Sequence[int], doe_seeds: Sequence[int]) -> dict[str, str]:
-    """``{label: method}`` of every run, NSGA-II first, in seed order."""
+    """``{label: method}`` of every run, NSGA-II first, in seed order.
+
+    Parameters
+    ----------
+    moo_seeds : Sequence[int]
+        Seeds of the NSGA-II runs.
+    doe_seeds : Sequence[int]
+        Seeds of the DOE runs.
+
+    Returns
+    -------
+    dict[str, str]
+        Label → ``"NSGA-II"`` or ``"DOE"``.
+    """
     return {**{f"NSGA-II seed {s}": "NSGA-II" for s in moo_seeds}, **{f"DOE seed {s}": "DOE" for s in doe_seeds}}
 
 
 def of_method(methods: Mapping[str, str], method: str) -> list[str]:
-    """The labels of the runs of one method."""
+    """The labels of the runs of one method.
+
+    Parameters
+    ----------
+    methods : Mapping[str, str]
+        Label → method (:func:`run_labels`).
+    method : str
+        ``"NSGA-II"`` or ``"DOE"``.
+
+    Returns
+    -------
+    list[str]
+        The labels, in order.
+    """
     return [lab for lab, m in methods.items() if m == method]
 
 
 def run_table(runs: Mapping[str, pd.DataFrame], seconds: Mapping[str, float],
               conditions: Sequence[SingleIndexCondition]) -> pd.DataFrame:
-    """One row per run: evaluations, eigen-solves, distinct feasible designs, per condition, seconds."""
+    """One row per run: evaluations, eigen-solves, distinct feasible designs, per condition, seconds.
+
+    Parameters
+    ----------
+    runs : Mapping[str, pd.DataFrame]
+        Label → evaluation history.
+    seconds : Mapping[str, float]
+        Label → wall time, s.
+    conditions : Sequence[SingleIndexCondition]
+        The Section 3.2 conditions.
+
+    Returns
+    -------
+    pd.DataFrame
+        One row per run.
+    """
     return pd.DataFrame([{"run": label, "evaluations": len(h), "eigen_solves": int(h["n_solves"].sum()),
                           "distinct_feasible": int(moo.found_curve(h, None)["n_found"].iloc[-1]),
                           **{c.name: int(moo.found_curve(h, c)["n_found"].iloc[-1]) for c in conditions},
@@ -96,6 +151,17 @@ def run_table(runs: Mapping[str, pd.DataFrame], seconds: Mapping[str, float],
 def evaluations_to_k(runs: Mapping[str, pd.DataFrame], methods: Mapping[str, str],
                      conditions: Sequence[SingleIndexCondition], ks: Sequence[int]) -> tuple[dict, dict]:
     """Found-designs curves and the per-method summary of evaluations to the first K designs.
+
+    Parameters
+    ----------
+    runs : Mapping[str, pd.DataFrame]
+        Label → evaluation history.
+    methods : Mapping[str, str]
+        Label → method.
+    conditions : Sequence[SingleIndexCondition]
+        The Section 3.2 conditions.
+    ks : Sequence[int]
+        K per condition.
 
     Returns
     -------
@@ -113,25 +179,85 @@ def evaluations_to_k(runs: Mapping[str, pd.DataFrame], methods: Mapping[str, str
 
 
 def hv_at(curve: pd.DataFrame, n: int) -> float:
-    """Hypervolume [-] after the first ``n`` evaluations (0 before the first feasible design)."""
+    """Hypervolume [-] after the first ``n`` evaluations (0 before the first feasible design).
+
+    Parameters
+    ----------
+    curve : pd.DataFrame
+        A hypervolume curve (:func:`robusthunt.moo.hypervolume_curve`).
+    n : int
+        Evaluations.
+
+    Returns
+    -------
+    float
+        The normalised hypervolume, dimensionless.
+    """
     c = curve[curve["evaluation"] <= n]
     return float(c["hypervolume"].iloc[-1]) if len(c) else 0.0
 
 
 def hypervolumes(hv: Mapping[str, pd.DataFrame], methods: Mapping[str, str], budget: int) -> dict[str, dict]:
-    """Per method the hypervolumes of its runs after half the budget and after the budget."""
+    """Per method the hypervolumes of its runs after half the budget and after the budget.
+
+    Parameters
+    ----------
+    hv : Mapping[str, pd.DataFrame]
+        Label → hypervolume curve.
+    methods : Mapping[str, str]
+        Label → method.
+    budget : int
+        Evaluations per run.
+
+    Returns
+    -------
+    dict[str, dict]
+        ``{"after half the budget": {method: [hv, ...]}, "after the budget": {...}}``.
+    """
     def at(n: int) -> dict[str, list[float]]:
         return {m: [hv_at(hv[lab], n) for lab in of_method(methods, m)] for m in METHODS}
     return {"after half the budget": at(budget // 2), "after the budget": at(budget)}
 
 
 def feasible(runs: Mapping[str, pd.DataFrame], methods: Mapping[str, str], method: str) -> pd.DataFrame:
-    """The feasible designs of every run of one method, concatenated."""
+    """The feasible designs of every run of one method, concatenated.
+
+    Parameters
+    ----------
+    runs : Mapping[str, pd.DataFrame]
+        Label → evaluation history.
+    methods : Mapping[str, str]
+        Label → method.
+    method : str
+        ``"NSGA-II"`` or ``"DOE"``.
+
+    Returns
+    -------
+    pd.DataFrame
+        The feasible rows of its histories.
+    """
     return pd.concat([runs[lab][runs[lab]["feasible"]] for lab in of_method(methods, method)], ignore_index=True)
 
 
 def csx_min_share(history: pd.DataFrame, third: SingleIndexCondition, space: DesignSpace) -> tuple[float, int]:
-    """Share of the distinct Third-Condition designs with c_sx in its Min interval (Section 3.5), and their number."""
+    """Share of the distinct Third-Condition designs with c_sx in its Min interval (Section 3.5), and their number.
+
+    Parameters
+    ----------
+    history : pd.DataFrame
+        An evaluation history.
+    third : SingleIndexCondition
+        The Third Condition.
+    space : DesignSpace
+        Table 2.
+
+    Returns
+    -------
+    share : float
+        Share with csx in Min (NaN without designs).
+    n : int
+        Distinct Third-Condition designs.
+    """
     cols = list(units.DESIGN_COLUMNS)
     sel = history[moo.satisfies(history, third)].drop_duplicates(subset=cols)
     if not len(sel):
@@ -154,6 +280,57 @@ def macros(*, sizes: Mapping[str, Any], gsa_seed: int, gsa_resamples: int, conf_
 
     ``third`` maps ``"DOE"`` / ``"NSGA-II"`` to :func:`csx_min_share`; ``hv`` is :func:`hypervolumes`;
     ``checks`` maps a reduced sample size to (frame, summary) of the reduced-vs-full std(ζ_par) check.
+
+    Parameters
+    ----------
+    sizes : Mapping[str, Any]
+        The run sizes (:func:`run_sizes`).
+    gsa_seed : int
+        Seed of the Sobol' analysis.
+    gsa_resamples : int
+        Its bootstrap resamples.
+    conf_level : float
+        Its confidence level.
+    sobol : pd.DataFrame
+        Its indices (:func:`robusthunt.gsa.vehicle_sobol`).
+    gsa_seconds : float
+        Its wall time, s.
+    top : pd.DataFrame
+        Dominant parameters (:func:`robusthunt.gsa.dominant_parameters`).
+    statements : Sequence
+        Rule checks of the Sobol' and GA statements (:func:`robusthunt.paper.beyond.gsa_checks`,
+        ``ga_checks``).
+    checks : Mapping[int, tuple]
+        Reduced sample size → (frame, summary) of :func:`robusthunt.gsa.compare_std_par_samples`.
+    cut : Sequence[float]
+        The two std(ζ_par) cut-offs of the check (Table 1 maximum, Second Condition).
+    full_n_par : int
+        The full std(ζ_par) sample size.
+    thresholds : Thresholds
+        Table 1 (the hypervolume reference point).
+    runs : Mapping[str, pd.DataFrame]
+        Label → evaluation history.
+    methods : Mapping[str, str]
+        Label → method.
+    conditions : Sequence[SingleIndexCondition]
+        The Section 3.2 conditions.
+    etk_summary : Mapping
+        Condition → method → evaluations-to-K summary (:func:`evaluations_to_k`).
+    hv : Mapping[str, dict]
+        The hypervolumes (:func:`hypervolumes`).
+    ga_front : pd.DataFrame
+        The GA's Pareto front.
+    doe_front : pd.DataFrame
+        The DOE's Pareto front.
+    match : Mapping
+        The matching-rules comparison (:func:`robusthunt.moo_compare.matching_rules_compare`, with ``n``).
+    third : Mapping[str, tuple]
+        ``"DOE"`` / ``"NSGA-II"`` → :func:`csx_min_share`.
+
+    Returns
+    -------
+    dict[str, str]
+        Macro name → LaTeX text.
     """
     fmt, key = latex.fmt, latex.macro_key
     n_nan = sobol.groupby("output")["n_nan"].first()
@@ -235,7 +412,22 @@ def macros(*, sizes: Mapping[str, Any], gsa_seed: int, gsa_resamples: int, conf_
 
 
 def evals_to_k_tex(numbers: Mapping[str, str], conditions: Sequence[SingleIndexCondition], ks: Sequence[int]) -> str:
-    """The evaluations-to-K table (median over seeds, how many seeds reached K), from :func:`macros`."""
+    """The evaluations-to-K table (median over seeds, how many seeds reached K), from :func:`macros`.
+
+    Parameters
+    ----------
+    numbers : Mapping[str, str]
+        The macros (:func:`macros`).
+    conditions : Sequence[SingleIndexCondition]
+        The Section 3.2 conditions.
+    ks : Sequence[int]
+        K per condition.
+
+    Returns
+    -------
+    str
+        The LaTeX table.
+    """
     key = latex.macro_key
     rows = [[c.name, latex.fmt(k), numbers[key("evalsToK", _WORD[c.name], "Nsga")],
              numbers[key("reachedK", _WORD[c.name], "Nsga")], numbers[key("evalsToK", _WORD[c.name], "Doe")],
@@ -249,5 +441,22 @@ def evals_to_k_tex(numbers: Mapping[str, str], conditions: Sequence[SingleIndexC
 
 
 def nsga2_history(n_gen: int, pop_size: int, seed: int, evaluator) -> pd.DataFrame:
-    """The evaluation history of one NSGA-II run (:func:`robusthunt.moo.run_nsga2`), for the run cache."""
+    """The evaluation history of one NSGA-II run (:func:`robusthunt.moo.run_nsga2`), for the run cache.
+
+    Parameters
+    ----------
+    n_gen : int
+        Generations.
+    pop_size : int
+        Population size.
+    seed : int
+        pymoo's seed.
+    evaluator : Evaluator
+        The batched kernels.
+
+    Returns
+    -------
+    pd.DataFrame
+        The run's history (:attr:`robusthunt.moo.MooResult.history`).
+    """
     return moo.run_nsga2(n_gen, pop_size, seed, evaluator=evaluator).history
