@@ -33,7 +33,20 @@ SAME, CHANGED = "as in the paper", "changed"
 
 def plain(x, digits: int | None = None) -> str:
     """A number as plain text: integers with thousands separators, else ``digits`` decimals
-    (None: four significant digits, never in exponent notation for ``abs(x)`` in [1e-4, 1e9))."""
+    (None: four significant digits, never in exponent notation for ``abs(x)`` in [1e-4, 1e9)).
+
+    Parameters
+    ----------
+    x : float, int or None
+        The value.
+    digits : int | None, default None
+        Decimals; ``None`` for four significant digits.
+
+    Returns
+    -------
+    str
+        The text.
+    """
     if x is None or (isinstance(x, float) and math.isnan(x)):
         return "n/a"
     xf = float(x)
@@ -93,7 +106,18 @@ def vehicle_frame(paper_rows: Sequence[Mapping], vehicle) -> pd.DataFrame:
 
 def identified_frame(rows: Sequence[Mapping]) -> pd.DataFrame:
     """The ``[identified]`` entries (``vehicle.identified_table()``) with readable values:
-    name, value (4 significant digits, integers as such), unit, prior, candidates, at bound, source."""
+    name, value (4 significant digits, integers as such), unit, prior, candidates, at bound, source.
+
+    Parameters
+    ----------
+    rows : Sequence[Mapping]
+        Rows of :func:`robusthunt.vehicle.identified_table`.
+
+    Returns
+    -------
+    pd.DataFrame
+        One row per entry, formatted text.
+    """
     out = []
     for r in rows:
         cands = r.get("range", r.get("values"))
@@ -109,7 +133,18 @@ ROUNDING = (("freq", 2), ("zeta", 3), ("std", 3), ("share", 3), ("speed", 0), ("
 
 
 def rounded(frame: pd.DataFrame) -> pd.DataFrame:
-    """A copy with sensible decimals per column: frequencies 2, ζ and std 3, shares 3, speeds 0."""
+    """A copy with sensible decimals per column: frequencies 2, ζ and std 3, shares 3, speeds 0.
+
+    Parameters
+    ----------
+    frame : pd.DataFrame
+        A table with some of those columns.
+
+    Returns
+    -------
+    pd.DataFrame
+        The rounded copy.
+    """
     dec = {c: d for c in frame.columns for p, d in ROUNDING if isinstance(c, str) and c.startswith(p)}
     return frame.round(dec)
 
@@ -165,7 +200,22 @@ def conditions_frame(ours, paper) -> pd.DataFrame:
 
 
 def search_size_frame(n_ours: int, n_paper: int, n_passed: int) -> pd.DataFrame:
-    """Designs drawn by the paper and by us, and how many of ours pass Table 1 (integers)."""
+    """Designs drawn by the paper and by us, and how many of ours pass Table 1 (integers).
+
+    Parameters
+    ----------
+    n_ours : int
+        Designs we drew.
+    n_paper : int
+        Designs the paper drew.
+    n_passed : int
+        Of ours, those passing Table 1.
+
+    Returns
+    -------
+    pd.DataFrame
+        Columns quantity, paper, ours, difference (designs).
+    """
     return pd.DataFrame([{"quantity": "designs drawn", "paper (designs)": int(n_paper), "ours (designs)": int(n_ours),
                           "difference (designs)": int(n_ours) - int(n_paper)},
                          {"quantity": "designs passing Table 1", "paper (designs)": pd.NA,
@@ -199,6 +249,11 @@ def counts_frame(count_rows: Sequence[Mapping], n_paper: int) -> pd.DataFrame:
 def table3_frame(frame: pd.DataFrame) -> pd.DataFrame:
     """Table 3 (a ``table3.compare`` frame) as one row per set: paper / ours / difference per index.
 
+    Parameters
+    ----------
+    frame : pd.DataFrame
+        A :func:`robusthunt.table3.compare` frame.
+
     Returns
     -------
     DataFrame
@@ -211,18 +266,51 @@ def table3_frame(frame: pd.DataFrame) -> pd.DataFrame:
 
 
 def table3_verdicts(frame: pd.DataFrame) -> pd.DataFrame:
-    """Verdict of each Table 3 value: one row per set, one column per index."""
+    """Verdict of each Table 3 value: one row per set, one column per index.
+
+    Parameters
+    ----------
+    frame : pd.DataFrame
+        A :func:`robusthunt.table3.compare` frame.
+
+    Returns
+    -------
+    pd.DataFrame
+        One row per set, one column per index.
+    """
     return frame.pivot(index="set", columns="index", values="verdict")[list(INDEX_NAMES)]
 
 
 def checks_frame(checks: Sequence[RuleCheck]) -> pd.DataFrame:
-    """Rule checks as a table: rule, where, the paper states, our evidence, verdict."""
+    """Rule checks as a table: rule, where, the paper states, our evidence, verdict.
+
+    Parameters
+    ----------
+    checks : Sequence[RuleCheck]
+        The rule checks.
+
+    Returns
+    -------
+    pd.DataFrame
+        One row per check.
+    """
     return pd.DataFrame([{"rule": c.key, "where": c.where, "the paper states": _markdown_text(c.statement),
                           "our evidence": _markdown_text(c.evidence), "verdict": c.verdict} for c in checks])
 
 
 def verdicts_of(items) -> dict[str, str]:
-    """{name: verdict} of rule checks, a ``table3.compare`` frame or count rows."""
+    """{name: verdict} of rule checks, a ``table3.compare`` frame or count rows.
+
+    Parameters
+    ----------
+    items : sequence of RuleCheck, pandas.DataFrame or sequence of dict
+        Rule checks, a :func:`robusthunt.table3.compare` frame or count rows.
+
+    Returns
+    -------
+    dict[str, str]
+        Name → verdict.
+    """
     if isinstance(items, pd.DataFrame):
         if {"set", "index"} <= set(items.columns):
             return {f"{s} {i}": v for s, i, v in zip(items["set"], items["index"], items["verdict"])}
@@ -249,6 +337,11 @@ def summary_markdown(groups: Mapping[str, Mapping[str, str]], notes: Iterable[st
         Group label → {item name: verdict}.
     notes : iterable of str
         Further computed sentences (e.g. from :func:`difference_note`), one bullet each.
+
+    Returns
+    -------
+    IPython.display.Markdown
+        The summary, for display (the return annotation says None).
     """
     from IPython.display import Markdown
 
@@ -269,7 +362,24 @@ def summary_markdown(groups: Mapping[str, Mapping[str, str]], notes: Iterable[st
 def vehicle_summary(vehicle_table: pd.DataFrame, n_assumed: int, n_identified: int, hunt=None):
     """Notebook 01's summary: Appendix Table 1 values used as printed or changed, the values
     the paper does not give, and the hunting mode of the nominal design (a row of
-    ``tables.modes_frame`` or None)."""
+    ``tables.modes_frame`` or None).
+
+    Parameters
+    ----------
+    vehicle_table : pd.DataFrame
+        A :func:`vehicle_frame` table.
+    n_assumed : int
+        Number of ``[assumed]`` values.
+    n_identified : int
+        Number of ``[identified]`` values.
+    hunt : pandas.Series or None
+        The nominal design's hunting mode (a row of ``tables.modes_frame``), or ``None``.
+
+    Returns
+    -------
+    IPython.display.Markdown
+        The summary (:func:`summary_markdown`).
+    """
     notes = [f"{n_assumed} values the paper does not give are taken from handbooks and {n_identified} are "
              f"identified from its evidence (notebook 00)."]
     notes.append(f"Hunting mode of the nominal design: {hunt['freq_hz']:.2f} Hz, ζ = {hunt['zeta']:.3f}, wheelset "
@@ -281,7 +391,24 @@ def vehicle_summary(vehicle_table: pd.DataFrame, n_assumed: int, n_identified: i
 
 def search_summary(threshold_table: pd.DataFrame, n_sets: int, n_paper: int, n_passed: int):
     """Notebook 02's summary: Table 1 bounds as published or changed (a :func:`thresholds_frame`),
-    the sample size against the paper's, and how many designs pass."""
+    the sample size against the paper's, and how many designs pass.
+
+    Parameters
+    ----------
+    threshold_table : pd.DataFrame
+        A :func:`thresholds_frame` table.
+    n_sets : int
+        Designs we drew.
+    n_paper : int
+        Designs the paper drew.
+    n_passed : int
+        Of ours, those passing Table 1.
+
+    Returns
+    -------
+    IPython.display.Markdown
+        The summary (:func:`summary_markdown`).
+    """
     items = {f"{r['index']} {r['bound']}": SAME if r["difference (-)"] == 0 else CHANGED
              for _, r in threshold_table.iterrows()}
     notes = [f"{n_sets:,} designs drawn ({'as in the paper' if n_sets == n_paper else f'the paper drew {n_paper:,}'});"
@@ -291,13 +418,43 @@ def search_summary(threshold_table: pd.DataFrame, n_sets: int, n_paper: int, n_p
 
 
 def difference_note(label: str, values: Mapping[str, float], digits: int = 3) -> str:
-    """One sentence: mean absolute difference per item, e.g. Table 3's per index."""
+    """One sentence: mean absolute difference per item, e.g. Table 3's per index.
+
+    Parameters
+    ----------
+    label : str
+        What is compared, e.g. ``"Table 3"``.
+    values : Mapping[str, float]
+        Item → mean absolute difference.
+    digits : int, default 3
+        Decimals.
+
+    Returns
+    -------
+    str
+        The sentence.
+    """
     return f"{label}: " + ", ".join(f"{k} {v:.{digits}f}" for k, v in values.items()) + "."
 
 
 def macros_line(numbers: Mapping[str, str], generated: str | Path, section: str):
     """One line (Markdown) saying how many macros were written to which file (path relative
-    to the repository root when inside it, else to the current directory)."""
+    to the repository root when inside it, else to the current directory).
+
+    Parameters
+    ----------
+    numbers : Mapping[str, str]
+        The macros written.
+    generated : str | Path
+        The ``generated`` folder.
+    section : str
+        The fragment's name (e.g. ``"03"``).
+
+    Returns
+    -------
+    IPython.display.Markdown
+        The line.
+    """
     from IPython.display import Markdown
 
     path = Path(generated).resolve() / f"numbers-{section}.json"

@@ -33,8 +33,17 @@ def candidates(result: Mapping, paper_counts: Sequence[int]) -> tuple[pd.DataFra
 
     Parameters
     ----------
-    result : an identification result with its hold-out screening (``candidates_table``).
-    paper_counts : the paper's three single-index condition counts (``data/paper_counts.csv``).
+    result : Mapping
+        An identification result with its hold-out screening (``candidates_table``).
+    paper_counts : Sequence[int]
+        The paper's three single-index condition counts (``data/paper_counts.csv``).
+
+    Returns
+    -------
+    frame : pd.DataFrame
+        One row per discrete candidate value.
+    latex : str
+        The booktabs table.
     """
     rows = []
     for r in result["candidates_table"]:
@@ -58,7 +67,20 @@ def candidates(result: Mapping, paper_counts: Sequence[int]) -> tuple[pd.DataFra
 
 
 def chosen(result: Mapping) -> tuple[pd.DataFrame, str]:
-    """The identified values beside the handbook values, with profile intervals and look-alikes."""
+    """The identified values beside the handbook values, with profile intervals and look-alikes.
+
+    Parameters
+    ----------
+    result : Mapping
+        An identification result.
+
+    Returns
+    -------
+    frame : pd.DataFrame
+        One row per identified value.
+    latex : str
+        The booktabs table.
+    """
     frame = pd.DataFrame([{"candidate": k, "identified": v, "prior": result["prior"][k]}
                           for k, v in result["chosen"].items()], dtype=object)
     cont = result["profiles"]["continuous"]
@@ -88,8 +110,17 @@ def table3(result: Mapping, accepted_mae: Mapping[str, float]) -> tuple[pd.DataF
 
     Parameters
     ----------
-    result : an identification result.
-    accepted_mae : index → the accepted Table 3 MAE (``[acceptance]`` of ``data/evidence.toml``).
+    result : Mapping
+        An identification result.
+    accepted_mae : Mapping[str, float]
+        Index → the accepted Table 3 MAE (``[acceptance]`` of ``data/evidence.toml``).
+
+    Returns
+    -------
+    mae : pd.DataFrame
+        The MAE per index and model.
+    latex : str
+        The booktabs table of Table 3.
     """
     sets = result["sets"]
     pub = np.array(result["published"])
@@ -112,7 +143,20 @@ def table3(result: Mapping, accepted_mae: Mapping[str, float]) -> tuple[pd.DataF
 
 
 def holdout(result: Mapping, paper_counts: Sequence[int]) -> pd.DataFrame:
-    """The hold-out screening of the handbook and the identified model beside the paper's counts."""
+    """The hold-out screening of the handbook and the identified model beside the paper's counts.
+
+    Parameters
+    ----------
+    result : Mapping
+        An identification result with its hold-out screening.
+    paper_counts : Sequence[int]
+        The paper's three condition counts.
+
+    Returns
+    -------
+    pd.DataFrame
+        Passing designs and condition counts per 50,000 designs: handbook, identified, paper.
+    """
     return pd.DataFrame({"handbook": [result["holdout_prior"]["passed_per_50000"],
                                       *result["holdout_prior"]["counts_per_50000"]],
                          "identified": [result["holdout_chosen"]["passed_per_50000"],
@@ -130,13 +174,25 @@ def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidate
 
     Parameters
     ----------
-    result : the identification result of the identified model (``data/identification.json``).
-    phys : the identification result of the physical model (``data/physical/identification.json``).
-    pop : model name → its population report (:func:`robusthunt.population.model_report`).
-    candidates_settings : the ``[settings]`` of the candidates file.
-    evidence : the evidence catalogue (:func:`robusthunt.identify.load_evidence`).
-    accepted : the ``[acceptance]`` table (:func:`robusthunt.identify.acceptance`).
-    hold : :func:`holdout` of ``result``.
+    result : Mapping
+        The identification result of the identified model (``data/identification.json``).
+    phys : Mapping
+        The identification result of the physical model (``data/physical/identification.json``).
+    pop : Mapping[str, Mapping]
+        Model name → its population report (:func:`robusthunt.population.model_report`).
+    candidates_settings : Mapping
+        The ``[settings]`` of the candidates file.
+    evidence : pd.DataFrame
+        The evidence catalogue (:func:`robusthunt.identify.load_evidence`).
+    accepted : Mapping
+        The ``[acceptance]`` table (:func:`robusthunt.identify.acceptance`).
+    hold : pd.DataFrame
+        :func:`holdout` of ``result``.
+
+    Returns
+    -------
+    dict[str, str]
+        Macro name → LaTeX text.
     """
     sets = result["sets"]
     pub = np.array(result["published"])
@@ -196,7 +252,18 @@ def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidate
 
 
 def set_verdicts(result: Mapping) -> pd.DataFrame:
-    """Per set: passes Table 1 and meets its own condition, handbook and identified."""
+    """Per set: passes Table 1 and meets its own condition, handbook and identified.
+
+    Parameters
+    ----------
+    result : Mapping
+        An identification result.
+
+    Returns
+    -------
+    pd.DataFrame
+        One row per set.
+    """
     return pd.DataFrame({"passes Table 1 (handbook)": result["prior_verdicts"]["passes_table1"],
                          "passes Table 1 (identified)": result["verdicts"]["passes_table1"],
                          "meets own condition (handbook)": result["prior_verdicts"]["meets_condition"],
@@ -205,13 +272,35 @@ def set_verdicts(result: Mapping) -> pd.DataFrame:
 
 
 def held(result: Mapping) -> pd.DataFrame:
-    """The held values' one-at-a-time profiles (fit loss), one column per value."""
+    """The held values' one-at-a-time profiles (fit loss), one column per value.
+
+    Parameters
+    ----------
+    result : Mapping
+        An identification result.
+
+    Returns
+    -------
+    pd.DataFrame
+        Index: the values tried; one column per held value.
+    """
     return pd.DataFrame({k: pd.Series(v["loss"], index=[f"{x:.3f}" for x in v["values"]])
                          for k, v in result["held"].items()})
 
 
 def held_verdicts(result: Mapping) -> pd.DataFrame:
-    """Per held value: kept, best over its range, the loss gained by fitting it, and the verdict."""
+    """Per held value: kept, best over its range, the loss gained by fitting it, and the verdict.
+
+    Parameters
+    ----------
+    result : Mapping
+        An identification result.
+
+    Returns
+    -------
+    pd.DataFrame
+        Columns kept, best, gain, threshold, spread, justified.
+    """
     v = acceptance.held_verdicts(result["held"], result["profiles"]["delta"])
     frame = pd.DataFrame(v).T
     frame["threshold"] = result["profiles"]["delta"]
@@ -219,13 +308,35 @@ def held_verdicts(result: Mapping) -> pd.DataFrame:
 
 
 def folds(result: Mapping) -> pd.DataFrame:
-    """The choice of each leave-one-set-out fold."""
+    """The choice of each leave-one-set-out fold.
+
+    Parameters
+    ----------
+    result : Mapping
+        An identification result.
+
+    Returns
+    -------
+    pd.DataFrame
+        One row per fold: the set left out and the choice.
+    """
     return pd.DataFrame([{"left out": f["left_out"], **{k: f["choice"][k] for k in result["chosen"]}}
                          for f in result["folds"]])
 
 
 def population(reports: Mapping[str, Mapping]) -> pd.DataFrame:
-    """The population check of each model's hunting rule (:mod:`robusthunt.population`), side by side."""
+    """The population check of each model's hunting rule (:mod:`robusthunt.population`), side by side.
+
+    Parameters
+    ----------
+    reports : Mapping[str, Mapping]
+        Model name → population report.
+
+    Returns
+    -------
+    pd.DataFrame
+        One column per model.
+    """
     return pd.DataFrame({m: {"evaluations": r["n_evaluations"], "frame modes reported as hunting": r["frame_picks"],
                              "largest frame share of a reported mode": round(r["max_frame_share"], 3),
                              "picks changed by the worst 10 % move [%]": round(100 * r["max_changed"], 3),
@@ -235,21 +346,66 @@ def population(reports: Mapping[str, Mapping]) -> pd.DataFrame:
 
 
 def predictive(result: Mapping) -> pd.DataFrame:
-    """The per-index predictive verdict of an identification (:func:`robusthunt.acceptance.per_index_verdicts`)."""
+    """The per-index predictive verdict of an identification (:func:`robusthunt.acceptance.per_index_verdicts`).
+
+    Parameters
+    ----------
+    result : Mapping
+        An identification result.
+
+    Returns
+    -------
+    pd.DataFrame
+        One row per index: in_sample, left_out, unfitted, ratio, predictive.
+    """
     return (pd.DataFrame(result["acceptance"]).T[["in_sample", "left_out", "unfitted", "ratio", "predictive"]]
             .rename(columns={"in_sample": "MAE in sample", "left_out": "MAE left out",
                              "unfitted": "MAE unfitted", "ratio": "left out / in sample"}))
 
 
 def three_models(result: Mapping, phys: Mapping, accepted_mae: Mapping[str, float]) -> pd.DataFrame:
-    """Table 3 MAE of the handbook, identified and physical models, in sample and left out."""
+    """Table 3 MAE of the handbook, identified and physical models, in sample and left out.
+
+    Parameters
+    ----------
+    result : Mapping
+        The identified model's result.
+    phys : Mapping
+        The physical model's result.
+    accepted_mae : Mapping[str, float]
+        Index → the accepted Table 3 MAE.
+
+    Returns
+    -------
+    pd.DataFrame
+        One row per index.
+    """
     return pd.DataFrame({"handbook": result["prior_mae"], "identified": result["mae"],
                          "identified, left out": result["cv_mae"], "physical": phys["mae"],
                          "physical, left out": phys["cv_mae"], "accepted MAE": accepted_mae}).loc[list(INDEX_NAMES)]
 
 
 def misses(result: Mapping, evidence: pd.DataFrame, thresholds, conditions, n_par: int) -> pd.DataFrame:
-    """Where the typical sets miss Table 1 or their own condition (:func:`robusthunt.acceptance.misses`)."""
+    """Where the typical sets miss Table 1 or their own condition (:func:`robusthunt.acceptance.misses`).
+
+    Parameters
+    ----------
+    result : Mapping
+        An identification result.
+    evidence : pd.DataFrame
+        The evidence catalogue.
+    thresholds : Thresholds
+        Table 1.
+    conditions : sequence of SingleIndexCondition
+        The Section 3.2 conditions.
+    n_par : int
+        Perturbations of std(ζ_par).
+
+    Returns
+    -------
+    pd.DataFrame
+        One row per miss (:func:`robusthunt.acceptance.misses`).
+    """
     rows = acceptance.misses(result["predicted"], result["sets"], thresholds, conditions,
                              list(identify.fit_targets(evidence).condition), result["mae"], n_par)
     cols = ["set", "check", "index", "value", "bound", "beyond", "mae", "within_mae", "sampling_se"]
