@@ -60,6 +60,20 @@ def refilter(df: pd.DataFrame, thresholds: Thresholds, order: Sequence[str] | No
     a design that now fails at ``std_par`` keeps the value computed under the wider limit
     (a fresh run with early rejection may stop sooner, see :mod:`robusthunt.doe`); both
     exceed the narrower limit.
+
+    Parameters
+    ----------
+    df : pd.DataFrame
+        Stored search results.
+    thresholds : Thresholds
+        The narrower thresholds.
+    order : Sequence[str] | None, default None
+        The search's evaluation order.
+
+    Returns
+    -------
+    pd.DataFrame
+        The refiltered results.
     """
     order = doe.check_order(order)
     out = df.copy()
@@ -83,19 +97,18 @@ def refilter(df: pd.DataFrame, thresholds: Thresholds, order: Sequence[str] | No
 class SearchResult:
     """A design search (all drawn designs) and where it came from.
 
-    Attributes
+    Parameters
     ----------
-    results : DataFrame
+    results : pd.DataFrame
         One row per drawn design (:data:`robusthunt.doe.COLUMNS`).
     config : dict
-        The configuration; for a refiltered run, its thresholds and stage counts are those
-        asked for.
+        The configuration; for a refiltered run, its thresholds and stage counts are those asked for.
     path : Path
         The parquet file the results came from.
     source : str
         ``"cache"``, ``"cache (refiltered from a run with wider thresholds)"`` or ``"computed"``.
     elapsed_s : float
-        Wall time of the search when it was computed [s].
+        Wall time of the search when it was computed, s.
     """
 
     results: pd.DataFrame
@@ -142,13 +155,19 @@ def cached_search(n_sets: int, seed: int, thresholds: Thresholds, results_dir: s
 
     Parameters
     ----------
-    n_sets, seed, method : int, int, str
-        The designs drawn (:func:`robusthunt.doe.sample`).
+    n_sets : int
+        Designs drawn (:func:`robusthunt.doe.sample`).
+    seed : int
+        Seed of the designs.
     thresholds : Thresholds
         Table 1 ranges of the search.
     results_dir : path, optional
         The cache folder (default ``data/results``).
-    workers, progress : int or None, bool
+    method : str, default 'random'
+        Sampling method.
+    workers : int | None, default None
+        Passed to :func:`robusthunt.doe.run` when the search has to be run.
+    progress : bool, default True
         Passed to :func:`robusthunt.doe.run` when the search has to be run.
     setup : robusthunt.models.Setup, optional
         The model searched with; default the default model read from its files now.

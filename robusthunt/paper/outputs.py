@@ -28,7 +28,21 @@ NUMBERS = "generated/numbers.tex"
 @dataclasses.dataclass(frozen=True)
 class NotebookOutputs:
     """What one notebook writes: figure names, table names, its macro fragment's section
-    (and any further fragments, e.g. notebook 03's ``forensics``)."""
+    (and any further fragments, e.g. notebook 03's ``forensics``).
+
+    Parameters
+    ----------
+    notebook : str
+        The notebook's name, e.g. ``"03_matching_rules"``.
+    figures : tuple[str, ...]
+        Its figure names.
+    tables : tuple[str, ...]
+        Its table names.
+    section : str
+        Its macro fragment's section, e.g. ``"03"``.
+    extra_sections : tuple[str, ...], default ()
+        Further fragments it writes.
+    """
 
     notebook: str
     figures: tuple[str, ...]
@@ -37,7 +51,13 @@ class NotebookOutputs:
     extra_sections: tuple[str, ...] = ()
 
     def files(self) -> list[str]:
-        """Its files, relative to the output folder."""
+        """Its files, relative to the output folder.
+
+        Returns
+        -------
+        list[str]
+            Figures, tables and macro fragments.
+        """
         return ([f"figures/{f}.{e}" for f in self.figures for e in FIGURE_FORMATS]
                 + [f"tables/{t}.tex" for t in self.tables]
                 + [f"generated/numbers-{s}.json" for s in (self.section, *self.extra_sections)] + [NUMBERS])
@@ -110,19 +130,54 @@ TABLES: tuple[str, ...] = tuple(t for o in REGISTRY.values() for t in o.tables)
 
 
 def files(notebook: str | None = None) -> list[str]:
-    """The output files of one notebook, or of all (each once), relative to the output folder."""
+    """The output files of one notebook, or of all (each once), relative to the output folder.
+
+    Parameters
+    ----------
+    notebook : str | None, default None
+        A notebook's name; ``None`` for all.
+
+    Returns
+    -------
+    list[str]
+        The files.
+    """
     chosen = [REGISTRY[notebook]] if notebook is not None else REGISTRY.values()
     return list(dict.fromkeys(f for o in chosen for f in o.files()))
 
 
 def missing(root: str | Path, notebook: str | None = None) -> list[str]:
-    """The registered files that are missing or empty under ``root``."""
+    """The registered files that are missing or empty under ``root``.
+
+    Parameters
+    ----------
+    root : str | Path
+        The output folder.
+    notebook : str | None, default None
+        A notebook's name; ``None`` for all.
+
+    Returns
+    -------
+    list[str]
+        The missing or empty files.
+    """
     root = Path(root)
     return [f for f in files(notebook) if not (root / f).is_file() or (root / f).stat().st_size == 0]
 
 
 def main(argv: list[str] | None = None) -> int:
-    """List the outputs (one path a line), or ``--check ROOT`` them (exit 1 if any is missing)."""
+    """List the outputs (one path a line), or ``--check ROOT`` them (exit 1 if any is missing).
+
+    Parameters
+    ----------
+    argv : list[str] | None, default None
+        Command-line arguments; ``None`` for ``sys.argv[1:]``.
+
+    Returns
+    -------
+    int
+        Exit status: 0, or 1 if a file is missing.
+    """
     parser = argparse.ArgumentParser(prog="python -m robusthunt.paper.outputs", description=__doc__.split("\n\n")[0])
     parser.add_argument("--notebook", choices=NOTEBOOKS, help="only this notebook's outputs")
     parser.add_argument("--check", metavar="ROOT", help="check that every output exists under ROOT and is not empty")

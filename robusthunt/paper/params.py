@@ -186,16 +186,21 @@ def check_parameters(namespace: Mapping[str, Any], notebook: str, before: Iterab
 
     Parameters
     ----------
-    namespace
+    namespace : Mapping[str, Any]
         the notebook's ``globals()`` after the parameters (and papermill's
         injected parameters) ran.
-    notebook
+    notebook : str
         notebook name (a key of :data:`PARAMETERS`).
-    before
+    before : Iterable[str], default ()
         names defined before the parameters cell; any other new name that is not
         a parameter of this notebook was injected by mistake (a typo, or a parameter of
         another notebook) and is rejected.  Names starting with ``_`` are ignored
         (IPython's own).
+
+    Returns
+    -------
+    dict[str, Any]
+        Parameter name → converted value.
     """
     spec = PARAMETERS[notebook]
     before = set(before)
@@ -250,6 +255,18 @@ def search_thresholds(params: Mapping[str, Any], base: Thresholds | None = None)
     A parameter left ``None`` keeps the value of ``data/``.  Raises
     :class:`ParameterError` if a bound lies outside the index's meaningful range
     (:data:`MEANINGFUL_RANGE`) or a resulting range has min > max.
+
+    Parameters
+    ----------
+    params : Mapping[str, Any]
+        The checked parameters.
+    base : Thresholds | None, default None
+        Table 1 to start from; ``None`` for ``data/thresholds.csv``.
+
+    Returns
+    -------
+    Thresholds
+        The thresholds.
     """
     base = base if base is not None else load_thresholds()
     ranges = {}
@@ -270,7 +287,20 @@ def condition_list(params: Mapping[str, Any],
     """The Section 3.2 conditions (``data/single_index_conditions.csv``) with the
     notebook's ``cond*`` parameters applied (``None`` keeps the value of ``data/``).
 
-    Raises :class:`ParameterError` as :func:`search_thresholds` does."""
+    Raises :class:`ParameterError` as :func:`search_thresholds` does.
+
+    Parameters
+    ----------
+    params : Mapping[str, Any]
+        The checked parameters.
+    base : Sequence[SingleIndexCondition] | None, default None
+        The conditions to start from; ``None`` for ``data/single_index_conditions.csv``.
+
+    Returns
+    -------
+    list[SingleIndexCondition]
+        The conditions.
+    """
     base = list(base) if base is not None else load_conditions()
     out = []
     for c in base:
@@ -284,7 +314,18 @@ def condition_list(params: Mapping[str, Any],
 
 
 def effective_n_sets(params: Mapping[str, Any]) -> int:
-    """``n_sets``, or when it is None: :data:`PAPER_N_SETS` (or ``quick_n_sets`` if quick)."""
+    """``n_sets``, or when it is None: :data:`PAPER_N_SETS` (or ``quick_n_sets`` if quick).
+
+    Parameters
+    ----------
+    params : Mapping[str, Any]
+        The checked parameters.
+
+    Returns
+    -------
+    int
+        The number of designs.
+    """
     if params.get("n_sets") is not None:
         return int(params["n_sets"])
     return int(params["quick_n_sets"]) if params.get("quick") else PAPER_N_SETS
@@ -309,7 +350,18 @@ def model_setup(params: Mapping[str, Any]) -> Setup:
 
 
 def parameter_table(params: Mapping[str, Any]) -> pd.DataFrame:
-    """The validated parameters as a two-column table (for the notebooks)."""
+    """The validated parameters as a two-column table (for the notebooks).
+
+    Parameters
+    ----------
+    params : Mapping[str, Any]
+        The checked parameters.
+
+    Returns
+    -------
+    pd.DataFrame
+        Columns parameter, value.
+    """
     return pd.DataFrame({"parameter": list(params), "value": [str(v) for v in params.values()]})
 
 
@@ -318,6 +370,11 @@ class OutputFolders:
     """Where a notebook writes: ``<root>/figures``, ``<root>/tables``, ``<root>/generated``.
 
     ``root`` None means ``paper/``; a relative path is taken from the current directory.
+
+    Parameters
+    ----------
+    root : str | Path | None, default None
+        The output folder (created with its three subfolders); ``None`` for ``paper/``.
     """
 
     root: Path
@@ -329,18 +386,32 @@ class OutputFolders:
 
     @property
     def figures(self) -> Path:
+        """``<root>/figures``."""
         return self.root / "figures"
 
     @property
     def tables(self) -> Path:
+        """``<root>/tables``."""
         return self.root / "tables"
 
     @property
     def generated(self) -> Path:
+        """``<root>/generated`` (macro fragments and ``numbers.tex``)."""
         return self.root / "generated"
 
     def check(self, files: Iterable[str]) -> list[Path]:
-        """Raise if any expected output file (relative to ``root``) is missing or empty."""
+        """Raise if any expected output file (relative to ``root``) is missing or empty.
+
+        Parameters
+        ----------
+        files : Iterable[str]
+            Expected files, relative to ``root``.
+
+        Returns
+        -------
+        list[Path]
+            Their paths; ``RuntimeError`` naming those missing or empty.
+        """
         bad = [f for f in files if not (self.root / f).is_file() or (self.root / f).stat().st_size == 0]
         if bad:
             raise RuntimeError(f"outputs missing or empty under {self.root}: {', '.join(bad)}")

@@ -25,6 +25,16 @@ def criteria(path: str | Path | None = None) -> dict[str, Any]:
 
     Raises :class:`robusthunt.tables.DataFileError` when the file is missing or a table
     has no ``reason``.
+
+    Parameters
+    ----------
+    path : str | Path | None, default None
+        The TOML file; ``None`` for ``data/verdict_criteria.toml``.
+
+    Returns
+    -------
+    dict[str, Any]
+        The criteria.
     """
     path = Path(path) if path is not None else VERDICT_CRITERIA
     try:
@@ -42,12 +52,29 @@ def criteria(path: str | Path | None = None) -> dict[str, Any]:
 
 
 def rule_criteria(key: str) -> dict[str, Any]:
-    """The criteria of one matching rule (``[rules.<key>]``; empty if it has none)."""
+    """The criteria of one matching rule (``[rules.<key>]``; empty if it has none).
+
+    Parameters
+    ----------
+    key : str
+        The rule's key.
+
+    Returns
+    -------
+    dict[str, Any]
+        The rule's criteria.
+    """
     return criteria().get("rules", {}).get(key, {})
 
 
 def table3_tolerance() -> dict[str, float]:
-    """Tolerance of each Table 3 index (``[table3]`` of the criteria)."""
+    """Tolerance of each Table 3 index (``[table3]`` of the criteria).
+
+    Returns
+    -------
+    dict[str, float]
+        Index → tolerance, dimensionless.
+    """
     return dict(criteria()["table3"]["tolerance"])
 
 
@@ -101,17 +128,52 @@ def count_verdict(ours: int, n_sets: int, published: int, published_n: int | Non
 
 
 def grade(k: int, n: int) -> str:
-    """All of ``n`` criteria met: reproduced; some: partly; none: not reproduced."""
+    """All of ``n`` criteria met: reproduced; some: partly; none: not reproduced.
+
+    Parameters
+    ----------
+    k : int
+        Criteria met.
+    n : int
+        Criteria checked.
+
+    Returns
+    -------
+    str
+        ``REPRODUCED``, ``PARTLY`` or ``NOT``.
+    """
     return REPRODUCED if k == n else PARTLY if k > 0 else NOT
 
 
 def verdict_tex(v: str) -> str:
-    """A verdict as coloured LaTeX text."""
+    """A verdict as coloured LaTeX text.
+
+    Parameters
+    ----------
+    v : str
+        A verdict.
+
+    Returns
+    -------
+    str
+        The LaTeX text.
+    """
     colour = {REPRODUCED: "ForestGreen", PARTLY: "Orange", NOT: "BrickRed"}.get(v, "black")
     return rf"\textcolor{{{colour}}}{{{v}}}"
 
 
 def verdict_counts(verdicts: Iterable[str]) -> dict[str, int]:
-    """Number of reproduced / partly / not reproduced verdicts."""
+    """Number of reproduced / partly / not reproduced verdicts.
+
+    Parameters
+    ----------
+    verdicts : Iterable[str]
+        Verdicts.
+
+    Returns
+    -------
+    dict[str, int]
+        Verdict → count (each of the three verdicts present, zero included).
+    """
     v = list(verdicts)
     return {REPRODUCED: v.count(REPRODUCED), PARTLY: v.count(PARTLY), NOT: v.count(NOT)}
