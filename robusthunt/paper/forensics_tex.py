@@ -19,7 +19,18 @@ _DIGITS = 4  # index values and thresholds: the shifts and cuts are finer than t
 
 
 def label(name: str) -> str:
-    """The short name of a condition ("First Condition" → "First")."""
+    """The short name of a condition ("First Condition" → "First").
+
+    Parameters
+    ----------
+    name : str
+        A condition's name.
+
+    Returns
+    -------
+    str
+        Its first word.
+    """
     return str(name).split()[0]
 
 
@@ -32,7 +43,18 @@ def _pct(x: float, digits: int = 1) -> str:
 
 
 def macros(f: Forensics) -> dict[str, str]:
-    """Every number of the forensics as a macro (name → LaTeX text), prefix ``fx``."""
+    """Every number of the forensics as a macro (name → LaTeX text), prefix ``fx``.
+
+    Parameters
+    ----------
+    f : Forensics
+        The forensics (:func:`robusthunt.forensics.analyse`).
+
+    Returns
+    -------
+    dict[str, str]
+        Macro name → LaTeX text.
+    """
     m: dict[str, str] = {macro_key(PREFIX, "nDrawn"): fmt(int(f.n_sets))}
     for _, r in f.funnel.iterrows():
         s = r["stage"]
@@ -105,7 +127,20 @@ def _tuple(t) -> str:
 
 
 def funnel_tex(f: Forensics, thresholds: Thresholds) -> str:
-    """The funnel: reached, passed and the quantiles of each stage's index (lower bounds marked)."""
+    """The funnel: reached, passed and the quantiles of each stage's index (lower bounds marked).
+
+    Parameters
+    ----------
+    f : Forensics
+        The forensics.
+    thresholds : Thresholds
+        Table 1.
+
+    Returns
+    -------
+    str
+        The LaTeX table.
+    """
     rows = []
     for _, r in f.funnel.iterrows():
         cells = []
@@ -125,7 +160,18 @@ def funnel_tex(f: Forensics, thresholds: Thresholds) -> str:
 
 def counts_tex(f: Forensics) -> str:
     """Per condition (columns): counts, polylines, implied sample size, the threshold and the
-    offset that give the paper's count and what they do, and the shared tightening."""
+    offset that give the paper's count and what they do, and the shared tightening.
+
+    Parameters
+    ----------
+    f : Forensics
+        The forensics.
+
+    Returns
+    -------
+    str
+        The LaTeX table.
+    """
     conds = list(f.polylines.itertuples(index=False))
     poly = f.polylines.set_index("condition")
     imp = f.implied.set_index("condition")
@@ -188,6 +234,19 @@ def counts_tex(f: Forensics) -> str:
 
 
 def tables(f: Forensics, thresholds: Thresholds) -> dict[str, str]:
-    """Both tables by file name (``forensics_funnel``, ``forensics_counts``)."""
+    """Both tables by file name (``forensics_funnel``, ``forensics_counts``).
+
+    Parameters
+    ----------
+    f : Forensics
+        The forensics.
+    thresholds : Thresholds
+        Table 1.
+
+    Returns
+    -------
+    dict[str, str]
+        File name → LaTeX table.
+    """
     return {"forensics_funnel": funnel_tex(f, thresholds), "forensics_counts": counts_tex(f)}
 

@@ -21,6 +21,16 @@ def identification_profiles(result: Mapping) -> Figure:
     optimised again) with the interval of values the fit evidence cannot tell apart
     shaded and the identified value marked.  Bottom row: the least loss with each
     discrete alternative fixed (log scale; the identified one filled).
+
+    Parameters
+    ----------
+    result : Mapping
+        An identification result (:func:`robusthunt.identify.identify`).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
     """
     cont = result["profiles"]["continuous"]
     disc = result["profiles"]["discrete"]

@@ -291,7 +291,18 @@ def latex_tex(card: pd.DataFrame) -> str:
 
 
 def markdown(card: pd.DataFrame) -> str:
-    """The scorecard as a Markdown table (for the README): item, where, ours, verdict, role."""
+    """The scorecard as a Markdown table (for the README): item, where, ours, verdict, role.
+
+    Parameters
+    ----------
+    card : pd.DataFrame
+        The scorecard (one row per item).
+
+    Returns
+    -------
+    str
+        The Markdown table.
+    """
     def text(s: str) -> str:
         for a, b in ((r"\,\%", " %"), (r"\%", "%"), (r"\,", " "), ("--", "–"), ("|", r"\|")):
             s = s.replace(a, b)
@@ -305,7 +316,20 @@ def markdown(card: pd.DataFrame) -> str:
 
 
 def write(folder: str | Path, card: pd.DataFrame) -> list[Path]:
-    """Write ``<folder>/tables/scorecard.tex`` and ``<folder>/generated/scorecard.md``; returns the paths."""
+    """Write ``<folder>/tables/scorecard.tex`` and ``<folder>/generated/scorecard.md``; returns the paths.
+
+    Parameters
+    ----------
+    folder : str | Path
+        The output folder.
+    card : pd.DataFrame
+        The scorecard.
+
+    Returns
+    -------
+    list[Path]
+        The two paths.
+    """
     folder = Path(folder)
     out = []
     for sub, name, text in (("tables", f"{SCORECARD}.tex", latex_tex(card)), ("generated", f"{SCORECARD}.md",
