@@ -34,7 +34,22 @@ OTHER_COLOUR = "#0072B2"
 
 
 def param_label(name: str, unit: bool = True, p_number: bool = False) -> str:
-    """Axis label of a design parameter, e.g. ``$k_{px}$ (kN/mm)`` or ``p1 $k_{px}$``."""
+    """Axis label of a design parameter, e.g. ``$k_{px}$ (kN/mm)`` or ``p1 $k_{px}$``.
+
+    Parameters
+    ----------
+    name : str
+        The parameter (``PARAMS``).
+    unit : bool, default True
+        Append the unit.
+    p_number : bool, default False
+        Prefix p1 ... p6 (Fig. 3).
+
+    Returns
+    -------
+    str
+        The label (LaTeX).
+    """
     lab = SYMBOLS[name]
     if p_number:
         lab = f"p{PARAMS.index(name) + 1}\n{lab}"
@@ -43,7 +58,13 @@ def param_label(name: str, unit: bool = True, p_number: bool = False) -> str:
 
 @contextlib.contextmanager
 def style():
-    """Context in which figures use ``robusthunt.mplstyle``."""
+    """Context in which figures use ``robusthunt.mplstyle``.
+
+    Yields
+    ------
+    None
+        Nothing; the style holds inside the ``with`` block.
+    """
     with plt.style.context(str(paths.STYLE)):
         yield
 
@@ -54,7 +75,24 @@ def use_style() -> None:
 
 
 def save(fig: Figure, folder: str | Path, name: str, formats: Sequence[str] = ("pdf", "png")) -> list[Path]:
-    """Write ``fig`` as ``folder/name.pdf`` and ``folder/name.png``; returns the paths."""
+    """Write ``fig`` as ``folder/name.pdf`` and ``folder/name.png``; returns the paths.
+
+    Parameters
+    ----------
+    fig : Figure
+        The figure.
+    folder : str | Path
+        The output folder.
+    name : str
+        The file name without extension.
+    formats : Sequence[str], default ('pdf', 'png')
+        File formats.
+
+    Returns
+    -------
+    list[Path]
+        The paths written.
+    """
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     out = []
@@ -72,6 +110,22 @@ def finish(fig: Figure, folder: str | Path, name: str, display_dpi: int = 110) -
 
     The notebook shows a PNG at ``display_dpi`` (smaller than the saved one, so that the
     rendered notebooks stay light).
+
+    Parameters
+    ----------
+    fig : Figure
+        The figure.
+    folder : str | Path
+        The output folder.
+    name : str
+        The file name without extension.
+    display_dpi : int, default 110
+        Resolution of the shown PNG.
+
+    Returns
+    -------
+    list[Path]
+        The paths written.
     """
     out = save(fig, folder, name)
     try:
@@ -133,14 +187,25 @@ def design_results(normalised, polylines: pd.DataFrame, title_a: str | None = No
                    colour_label: str = "") -> Figure:
     """Fig. 3: (a) normalised parameters of the passing designs, (b) their discrete polylines.
 
-    Args:
-        normalised: (n, 6) designs mapped to [0, 1] per parameter (0 = lower end of the
-            Table 2 range, 1 = upper end).
-        polylines: one row per distinct 6-tuple of intervals, columns ``PARAMS`` (1-5)
-            and ``count`` (number of passing designs with that tuple).
-        colour: optional value per design (e.g. its ζ_norm) that colours the polylines of
-            (a), with a colour bar labelled ``colour_label``; the lowest values are drawn on
-            top.  Default: one colour per design.
+    Parameters
+    ----------
+    normalised : array_like
+        (n, 6) designs mapped to [0, 1] per parameter (0 = lower end of the Table 2 range, 1 = upper end).
+    polylines : pd.DataFrame
+        one row per distinct 6-tuple of intervals, columns ``PARAMS`` (1-5)
+        and ``count`` (number of passing designs with that tuple).
+    title_a : str | None, default None
+        Title of panel (a); default the number of designs.
+    colour : array_like or None
+        Optional value per design (e.g. its ζ_norm) that colours the polylines of (a), with a colour bar
+        labelled ``colour_label``; the lowest values are drawn on top.  Default: one colour per design.
+    colour_label : str, default ''
+        Label of that colour bar.
+
+    Returns
+    -------
+    Figure
+        The figure.
     """
     values = _check_rows(normalised, 6, "normalised")
     with style():
@@ -194,13 +259,24 @@ def design_results(normalised, polylines: pd.DataFrame, title_a: str | None = No
 def bar3d_counts(counts, x_param: str, y_param: str, outer_param: str, title: str | None = None) -> Figure:
     """Figs. 4, 5, 10: 3-D bar histograms of passing designs per interval pair.
 
-    Args:
-        counts: (5, 5, 5) integer array; ``counts[k, i, j]`` = designs with ``outer_param``
-            in interval k+1, ``x_param`` in interval i+1 and ``y_param`` in interval j+1.
-        x_param, y_param, outer_param: parameter names (``PARAMS``).
 
     One 3-D panel per interval of ``outer_param`` (same vertical scale), and a sixth panel
     with the total count per interval of ``outer_param``.
+
+    Parameters
+    ----------
+    counts : array_like
+        (5, 5, 5) integer array; ``counts[k, i, j]`` = designs with ``outer_param`` in interval k+1,
+        ``x_param`` in interval i+1 and ``y_param`` in interval j+1.
+    x_param, y_param, outer_param : str
+        Parameter names (``PARAMS``).
+    title : str | None, default None
+        Figure title.
+
+    Returns
+    -------
+    Figure
+        The figure.
     """
     c = np.asarray(counts)
     if c.shape != (5, 5, 5):
@@ -245,10 +321,18 @@ def index_boxplots(groups: Mapping[str, pd.DataFrame],
                    thresholds: Mapping[str, tuple[float, float]] | None = None) -> Figure:
     """Fig. 6: box plots of the four indices, one box per single-index condition.
 
-    Args:
-        groups: ordered mapping label -> DataFrame with columns zeta_low, zeta_norm,
-            std_par, std_lambda (the designs of that condition).
-        thresholds: optional index -> (min, max) of Table 1, drawn as dotted lines.
+    Parameters
+    ----------
+    groups : Mapping[str, pd.DataFrame]
+        ordered mapping label -> DataFrame with columns zeta_low, zeta_norm,
+        std_par, std_lambda (the designs of that condition).
+    thresholds : Mapping[str, tuple[float, float]] | None, default None
+        optional index -> (min, max) of Table 1, drawn as dotted lines.
+
+    Returns
+    -------
+    Figure
+        The figure.
     """
     names = list(INDEX_SYMBOLS)
     labels = list(groups)
@@ -287,11 +371,23 @@ def condition_designs(normalised, bins, highlight: Mapping[str, Sequence[float]]
                       title: str = "") -> Figure:
     """Figs. 7-9: the passing designs of one single-index condition and their distribution.
 
-    Args:
-        normalised: (n, 6) designs of the condition, normalised to [0, 1] per parameter.
-        bins: (n, 6) their interval numbers 1-5.
-        highlight: name -> normalised 6-vector drawn in black (the paper's typical sets).
     (a) polylines; (b) number of designs per interval of each parameter (a 5 × 6 grid).
+
+    Parameters
+    ----------
+    normalised : array_like
+        (n, 6) designs of the condition, normalised to [0, 1] per parameter.
+    bins : array_like
+        (n, 6) their interval numbers 1-5.
+    highlight : Mapping[str, Sequence[float]] | None, default None
+        name -> normalised 6-vector drawn in black (the paper's typical sets).
+    title : str, default ''
+        Figure title.
+
+    Returns
+    -------
+    Figure
+        The figure.
     """
     values = _check_rows(normalised, 6, "normalised")
     b = np.asarray(bins, int).reshape(-1, 6)
@@ -337,16 +433,30 @@ def root_loci(loci: Mapping[str, pd.DataFrame], by: str, *, marker: str = "+", f
               zeta_range: tuple[float, float] = (-0.7, 0.15), ncols: int = 3) -> Figure:
     """Figs. 11 and 12: root loci of each design, ζ on x, damped frequency on y.
 
-    Args:
-        loci: set name -> long DataFrame from :func:`robusthunt.stability.root_locus_speed`
-            or :func:`~robusthunt.stability.root_locus_conicity` (columns ``by``, zeta,
-            freq_hz, hunting).
-        by: ``"speed_kmh"`` (Fig. 11) or ``"conicity"`` (Fig. 12); the marker size grows
-            with it, as in the paper.
-        marker: ``"+"`` (Fig. 11) or ``"o"`` (Fig. 12).
-        f_max_hz: modes above this frequency are not drawn.
-        zeta_range: x-axis limits.
     The rule's hunting mode at each step is drawn in orange, the other modes in blue.
+
+    Parameters
+    ----------
+    loci : Mapping[str, pd.DataFrame]
+        set name -> long DataFrame from :func:`robusthunt.stability.root_locus_speed`
+        or :func:`~robusthunt.stability.root_locus_conicity` (columns ``by``, zeta,
+        freq_hz, hunting).
+    by : str
+        ``"speed_kmh"`` (Fig. 11) or ``"conicity"`` (Fig. 12); the marker size grows
+        with it, as in the paper.
+    marker : str, default '+'
+        ``"+"`` (Fig. 11) or ``"o"`` (Fig. 12).
+    f_max_hz : float, default 15.0
+        modes above this frequency are not drawn.
+    zeta_range : tuple[float, float], default (-0.7, 0.15)
+        x-axis limits.
+    ncols : int, default 3
+        Panels per row.
+
+    Returns
+    -------
+    Figure
+        The figure.
     """
     if by not in ("speed_kmh", "conicity"):
         raise ValueError(f"by must be 'speed_kmh' or 'conicity', got {by!r}")
@@ -386,15 +496,30 @@ def zeta_contours(maps: Mapping[str, np.ndarray], speeds_kmh, conicities, *, nco
                   marks: Sequence[tuple[float, float]] = ((200.0, 0.05), (350.0, 0.17))) -> Figure:
     """Fig. 13: contours of the hunting ζ over equivalent conicity (x) and speed (y).
 
-    Args:
-        maps: set name -> (len(speeds_kmh), len(conicities)) array from
-            :func:`robusthunt.stability.zeta_map`.
-        speeds_kmh: speeds [km/h]; conicities: equivalent conicities [-].
-        levels: contour levels of ζ (a common colour scale for every panel); the ζ = 0
-            line (stability boundary) is drawn in black; thin lines every 0.1.
-        marks: (speed [km/h], conicity) points marked with a cross (default: the
-            conditions of ζ_low and ζ_norm in Table 1).
     White areas: no mode fits the hunting rule (ζ undefined).
+
+    Parameters
+    ----------
+    maps : Mapping[str, np.ndarray]
+        set name -> (len(speeds_kmh), len(conicities)) array from
+        :func:`robusthunt.stability.zeta_map`.
+    speeds_kmh : array_like
+        Speeds of the maps, km/h.
+    conicities : array_like
+        Equivalent conicities of the maps.
+    ncols : int, default 3
+        Panels per row.
+    levels : Sequence[float] | None, default None
+        contour levels of ζ (a common colour scale for every panel); the ζ = 0
+        line (stability boundary) is drawn in black; thin lines every 0.1.
+    marks : Sequence[tuple[float, float]], optional
+        (speed [km/h], conicity) points marked with a cross (default: the
+        conditions of ζ_low and ζ_norm in Table 1).
+
+    Returns
+    -------
+    Figure
+        The figure.
     """
     v = np.asarray(speeds_kmh, float)
     lam = np.asarray(conicities, float)
@@ -436,9 +561,18 @@ def zeta_contours(maps: Mapping[str, np.ndarray], speeds_kmh, conicities, *, nco
 def mode_shares(table: pd.DataFrame, title: str = "") -> Figure:
     """Kinetic-energy shares (wheelsets, frames, carbody) of each mode, with f and ζ.
 
-    Args:
-        table: one row per mode, columns freq_hz, zeta, share_wheelset, share_frame,
-            share_carbody and hunting (bool), ordered as they should appear.
+    Parameters
+    ----------
+    table : pd.DataFrame
+        one row per mode, columns freq_hz, zeta, share_wheelset, share_frame,
+        share_carbody and hunting (bool), ordered as they should appear.
+    title : str, default ''
+        Figure title.
+
+    Returns
+    -------
+    Figure
+        The figure.
     """
     groups = ("wheelset", "frame", "carbody")
     with style():
@@ -466,10 +600,18 @@ def mode_shares(table: pd.DataFrame, title: str = "") -> Figure:
 def search_funnel(stages: pd.DataFrame, n_sets: int) -> Figure:
     """The sequential filter of Fig. 2 as numbers: designs reaching and passing each index.
 
-    Args:
-        stages: one row per stage in evaluation order, columns stage (index name),
-            reached, passed (:func:`robusthunt.doe.stage_counts`).
-        n_sets: designs drawn.
+    Parameters
+    ----------
+    stages : pd.DataFrame
+        one row per stage in evaluation order, columns stage (index name),
+        reached, passed (:func:`robusthunt.doe.stage_counts`).
+    n_sets : int
+        designs drawn.
+
+    Returns
+    -------
+    Figure
+        The figure.
     """
     with style():
         fig, ax = plt.subplots(figsize=(6.5, 1.9))
