@@ -33,6 +33,18 @@ def sobol_bars(sobol: pd.DataFrame, outputs: Sequence[str] | None = None) -> Fig
     """One panel per output: S1 and ST of each parameter as bars with their ± conf intervals.
 
     ``sobol``: the frame of :func:`robusthunt.gsa.sobol_indices` / ``vehicle_sobol``.
+
+    Parameters
+    ----------
+    sobol : pd.DataFrame
+        The frame of :func:`robusthunt.gsa.sobol_indices` / ``vehicle_sobol``.
+    outputs : Sequence[str] | None, default None
+        The outputs to draw; ``None`` for all, in the frame's order.
+
+    Returns
+    -------
+    Figure
+        The figure.
     """
     outputs = list(outputs) if outputs is not None else list(dict.fromkeys(sobol["output"]))
     with style():
@@ -57,7 +69,22 @@ def std_par_check(frames: Mapping[int, pd.DataFrame], full: int, thresholds: Seq
     """std(ζ_par) with reduced vs ``full`` samples, one panel per reduced sample size.
 
     ``frames``: {reduced sample size: frame of :func:`robusthunt.gsa.compare_std_par_samples`};
-    the diagonal and the thresholds (dashed) are drawn."""
+    the diagonal and the thresholds (dashed) are drawn.
+
+    Parameters
+    ----------
+    frames : Mapping[int, pd.DataFrame]
+        Reduced sample size → frame of :func:`robusthunt.gsa.compare_std_par_samples`.
+    full : int
+        The full sample size.
+    thresholds : Sequence[float], default (0.045, 0.035)
+        The std(ζ_par) cut-offs drawn (dashed).
+
+    Returns
+    -------
+    Figure
+        The figure.
+    """
     with style():
         fig, axes = plt.subplots(1, len(frames), figsize=(3.2 * len(frames), 3.1), squeeze=False)
         for ax, (reduced, frame) in zip(axes[0], frames.items()):
@@ -78,6 +105,18 @@ def found_curves(curves: Mapping[str, Mapping[str, pd.DataFrame]], ks: Mapping[s
 
     ``curves``: {condition label: {run label ("DOE seed 1", "NSGA-II seed 2"…): frame of
     :func:`robusthunt.moo.found_curve`}}; ``ks``: {condition label: K} drawn as a line.
+
+    Parameters
+    ----------
+    curves : Mapping[str, Mapping[str, pd.DataFrame]]
+        Condition label → run label → frame of :func:`robusthunt.moo.found_curve`.
+    ks : Mapping[str, int] | None, default None
+        Condition label → K, drawn as a line; ``None`` for none.
+
+    Returns
+    -------
+    Figure
+        The figure.
     """
     with style():
         fig, axes = plt.subplots(1, len(curves), figsize=(3.2 * len(curves), 2.9), squeeze=False)
@@ -98,7 +137,18 @@ def found_curves(curves: Mapping[str, Mapping[str, pd.DataFrame]], ks: Mapping[s
 
 def hypervolume_curves(curves: Mapping[str, pd.DataFrame]) -> Figure:
     """Normalised hypervolume vs evaluations ({run label: frame of
-    :func:`robusthunt.moo.hypervolume_curve`})."""
+    :func:`robusthunt.moo.hypervolume_curve`}).
+
+    Parameters
+    ----------
+    curves : Mapping[str, pd.DataFrame]
+        Run label → frame of :func:`robusthunt.moo.hypervolume_curve`.
+
+    Returns
+    -------
+    Figure
+        The figure.
+    """
     with style():
         fig, ax = plt.subplots(figsize=(4.0, 2.9))
         for label, c in curves.items():
@@ -113,7 +163,20 @@ def hypervolume_curves(curves: Mapping[str, pd.DataFrame]) -> Figure:
 
 def pareto_front(sets: Mapping[str, pd.DataFrame], objectives: Sequence[str] = ("zeta_norm", "std_par", "std_lambda")
                  ) -> Figure:
-    """Pairwise projections of feasible designs / fronts ({label: frame with the objective columns})."""
+    """Pairwise projections of feasible designs / fronts ({label: frame with the objective columns}).
+
+    Parameters
+    ----------
+    sets : Mapping[str, pd.DataFrame]
+        Label → frame with the objective columns.
+    objectives : Sequence[str], optional
+        The three objective columns.
+
+    Returns
+    -------
+    Figure
+        The figure.
+    """
     pairs = [(objectives[i], objectives[j]) for i in range(len(objectives)) for j in range(i + 1, len(objectives))]
     with style():
         fig, axes = plt.subplots(1, len(pairs), figsize=(3.2 * len(pairs), 3.0), squeeze=False)
@@ -128,7 +191,18 @@ def pareto_front(sets: Mapping[str, pd.DataFrame], objectives: Sequence[str] = (
 
 def interval_shares(bins: pd.DataFrame) -> Figure:
     """Share of designs in each Table 2 interval, DOE vs NSGA-II, one panel per parameter
-    (``bins`` of :func:`robusthunt.moo.matching_rules_compare`)."""
+    (``bins`` of :func:`robusthunt.moo.matching_rules_compare`).
+
+    Parameters
+    ----------
+    bins : pd.DataFrame
+        The ``bins`` frame of :func:`robusthunt.moo_compare.matching_rules_compare`.
+
+    Returns
+    -------
+    Figure
+        The figure.
+    """
     params = [p for p in PARAMS if p in set(bins["parameter"])]
     with style():
         fig, axes = plt.subplots(1, len(params), figsize=(2.0 * len(params), 2.6), sharey=True, squeeze=False)

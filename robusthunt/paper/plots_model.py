@@ -49,7 +49,19 @@ DIRECTIONS = ("x", "y", "z")
 
 @dataclasses.dataclass(frozen=True)
 class BodyPlacement:
-    """One rigid body: name, group and centre of gravity ``(x, z)`` [m] (all bodies at y = 0)."""
+    """One rigid body: name, group and centre of gravity ``(x, z)`` [m] (all bodies at y = 0).
+
+    Parameters
+    ----------
+    name : str
+        The body's name.
+    group : str
+        ``"wheelset"``, ``"frame"`` or ``"carbody"``.
+    x : float
+        Longitudinal position of the centre of gravity, m.
+    z : float
+        Height of the centre of gravity above rail level, m.
+    """
 
     name: str
     group: str
@@ -61,16 +73,24 @@ class BodyPlacement:
 class ElementPlacement:
     """One suspension element as drawn.
 
-    Attributes:
-        name: the element's name in the model (e.g. ``"primary_x_w1_left"``).
-        kind: ``"spring"``, ``"dashpot"`` or ``"maxwell"``.
-        direction: ``"x"``, ``"y"``, ``"z"`` (the direction of its elongation) or ``"roll"``
-            (a relative roll, the anti-roll bar).
-        bodies: the two bodies it connects.
-        point: where it acts, ``(x, y, z)`` [m]; for a roll element the frame's x, y = 0 and
-            midway between the two bodies' centres of gravity.
-        label: its LaTeX label (``$k_{px}$``; a Maxwell element ``$c_{sx}$, $k_{ncsx}$``).
-        slot: index of this element among identical elements at the same point (drawn side by side).
+    Parameters
+    ----------
+    name : str
+        The element's name in the model (e.g. ``"primary_x_w1_left"``).
+    kind : str
+        ``"spring"``, ``"dashpot"`` or ``"maxwell"``.
+    direction : str
+        ``"x"``, ``"y"``, ``"z"`` (the direction of its elongation) or ``"roll"`` (a relative roll, the
+        anti-roll bar).
+    bodies : tuple[str, str]
+        The two bodies it connects.
+    point : tuple[float, float, float]
+        Where it acts, ``(x, y, z)`` [m]; for a roll element the frame's x, y = 0 and midway between the two
+        bodies' centres of gravity.
+    label : str
+        Its LaTeX label (``$k_{px}$``; a Maxwell element ``$c_{sx}$, $k_{ncsx}$``).
+    slot : int, default 0
+        Index of this element among identical elements at the same point (drawn side by side).
     """
 
     name: str
@@ -84,7 +104,27 @@ class ElementPlacement:
 
 @dataclasses.dataclass(frozen=True)
 class ModelLayout:
-    """Everything :func:`model_figure` draws: bodies, elements and the spacings used for the boxes [m]."""
+    """Everything :func:`model_figure` draws: bodies, elements and the spacings used for the boxes [m].
+
+    Parameters
+    ----------
+    bodies : tuple[BodyPlacement, ...]
+        The seven bodies.
+    elements : tuple[ElementPlacement, ...]
+        Every suspension element as drawn.
+    l0 : float
+        Half distance of the contact spots, m.
+    l1 : float
+        Primary lateral semi-spacing, m.
+    l2 : float
+        Secondary lateral semi-spacing, m.
+    r0 : float
+        Wheel rolling radius, m.
+    b : float
+        Half wheelbase, m.
+    h_s : float
+        Height of the secondary suspension, m.
+    """
 
     bodies: tuple[BodyPlacement, ...]
     elements: tuple[ElementPlacement, ...]
