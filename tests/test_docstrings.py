@@ -19,7 +19,6 @@ defined). For each object :func:`problems` asks for
 
 Methods are checked like functions; a property needs its summary only.
 """
-import dataclasses
 import importlib
 import importlib.util
 import inspect
@@ -132,7 +131,7 @@ def test_public_objects_are_found():
     names = {q for m in public_modules() for q, _ in members(importlib.import_module(m))}
     assert len(names) > 400
     for expected in ("robusthunt.vehicle.load_vehicle", "robusthunt.rundir.RunDirectory",
-                     "robusthunt.kernels.lateral_eigs", "robusthunt.errors.RobusthuntError"):
+                     "robusthunt.kernels.hunting_zeta_batch", "robusthunt.errors.RobusthuntError"):
         assert expected in names or any(n.startswith(expected) for n in names), expected
     assert "robusthunt.shipped.RobusthuntError" not in names    # a re-import
 
