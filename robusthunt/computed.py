@@ -159,7 +159,7 @@ def main(argv: list[str] | None = None) -> int:
     Returns
     -------
     int
-        Exit status (0, or 2 with a one-line error).
+        Exit status of :func:`robusthunt.errors.run_command` (0; 2 with a one-line error).
     """
     parser = argparse.ArgumentParser(prog="python -m robusthunt.computed", description=__doc__.split("\n")[0])
     parser.add_argument("command", choices=("ship",))

@@ -223,8 +223,9 @@ class RunDirectory:
         Returns
         -------
         pd.DataFrame | None
-            The complete results (``attrs["robusthunt"]`` the configuration), or ``None`` when there is
-            something to compute; :class:`ConfigMismatchError` if the file has another configuration.
+            The complete results (``attrs["robusthunt"]`` the configuration), or ``None`` (no ``out``, no
+            ``resume``, no results file, or chunks left); :class:`ConfigMismatchError` if the file has
+            another configuration.
         """
         if self.out is None or not resume or not self.out.exists() or self._chunk_files():
             return None

@@ -116,7 +116,7 @@ class Vehicle:
     I_cz : float
         Yaw inertia of the carbody as printed (I_cy), kg m² (see :attr:`I_c_yaw`).
     k_pz : float
-        Primary vertical stiffness per axle box, N/m.
+        Primary vertical stiffness per axle box (the paper's "per axle", see ``n_primary``), N/m.
     k_sx : float
         Secondary longitudinal stiffness per air spring, N/m.
     k_sy : float
@@ -126,7 +126,7 @@ class Vehicle:
     c_sz : float
         Secondary vertical damping per damper, N s/m.
     c_pz : float
-        Primary vertical damping per damper, N s/m.
+        Primary vertical damping per axle box, N s/m.
     k_phi : float
         Anti-roll bar stiffness per bogie, N m/rad.
     l_1_2 : float
@@ -166,7 +166,8 @@ class Vehicle:
     x_joint_inboard : int
         ``1`` if the rotating-arm joint lies towards the bogie centre, ``-1`` if outboard.
     n_primary : int
-        Primary spring sets per wheelset (``kpx``, ``kpy``, ``k_pz`` are per set).
+        Axle boxes per wheelset; ``kpx``, ``kpy``, ``k_pz``, ``c_pz`` are per axle box (the paper's "per
+        axle" read as per axle box).
     n_secondary : int
         Air springs (and secondary vertical dampers) per bogie.
     creep_factor : float

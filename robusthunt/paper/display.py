@@ -214,7 +214,7 @@ def search_size_frame(n_ours: int, n_paper: int, n_passed: int) -> pd.DataFrame:
     Returns
     -------
     pd.DataFrame
-        Columns quantity, paper, ours, difference (designs).
+        Columns quantity, "paper (designs)", "ours (designs)", "difference (designs)".
     """
     return pd.DataFrame([{"quantity": "designs drawn", "paper (designs)": int(n_paper), "ours (designs)": int(n_ours),
                           "difference (designs)": int(n_ours) - int(n_paper)},
