@@ -189,8 +189,12 @@ def stability_macros(*, ours: pd.DataFrame, mae: Mapping[str, float], frame: pd.
         How many of s1-s6 pass all of Table 1 with the model in use.
     model, other : str
         The model in use and the other named model.
-    alt_mae, alt_rules, alt_n_passing
-        The same as ``mae``, ``rules``, ``n_passing`` with the other model.
+    alt_mae : mapping
+        The same as ``mae`` with the other model.
+    alt_rules : sequence of RuleCheck
+        The same as ``rules`` with the other model.
+    alt_n_passing : int
+        The same as ``n_passing`` with the other model.
     params : mapping
         Notebook 04's checked parameters (``f_max_hz``, the ``locus_*`` grid).
     map_speeds_kmh, map_conicities : sequence of float

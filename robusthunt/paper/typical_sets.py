@@ -28,7 +28,7 @@ T = TypeVar("T")
 class Grids:
     """The grids of Figs. 11-13.
 
-    Attributes
+    Parameters
     ----------
     locus_conicity : float
         Conicity [-] of the root loci over speed (Fig. 11).
@@ -38,8 +38,10 @@ class Grids:
         Speed [km/h] of the root loci over conicity (Fig. 12).
     locus_conicities : ndarray
         Their conicities [-].
-    map_speeds_kmh, map_conicities : ndarray
-        The axes of the hunting ζ maps (Fig. 13) [km/h], [-].
+    map_speeds_kmh : ndarray
+        The speed axis of the hunting ζ maps (Fig. 13) [km/h].
+    map_conicities : ndarray
+        Their conicity axis [-].
     """
 
     locus_conicity: float
@@ -109,8 +111,10 @@ def zeta_maps(sets: Sequence[str], designs: np.ndarray, grid: Grids, setup: Setu
 
     Parameters
     ----------
-    sets, designs
-        As :func:`root_loci`.
+    sets : sequence of str
+        The set names, as :func:`root_loci`.
+    designs : ndarray, shape (n, 6)
+        Their designs in the paper's units, as :func:`root_loci`.
     grid : Grids
         The map's axes (``map_speeds_kmh`` [km/h], ``map_conicities`` [-]).
     setup : robusthunt.models.Setup
@@ -131,8 +135,10 @@ def critical_speeds(sets: Sequence[str], designs: np.ndarray, conicities: Iterab
 
     Parameters
     ----------
-    sets, designs
-        As :func:`root_loci`.
+    sets : sequence of str
+        The set names, as :func:`root_loci`.
+    designs : ndarray, shape (n, 6)
+        Their designs in the paper's units, as :func:`root_loci`.
     conicities : iterable of float
         The conicities [-]; duplicates are dropped and the rest sorted.
     setup : robusthunt.models.Setup
