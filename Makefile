@@ -66,17 +66,17 @@ docs: $(VENV)/.installed
 	$(VENV)/bin/sphinx-build -b html -W --keep-going -q docs $(DOCS_OUT)
 	@echo "docs: open $(DOCS_OUT)/index.html"
 
-# Recompute the shipped paper-size search (data/shipped/, see robusthunt/shipped.py) and
+# Recompute the shipped paper-size search (data/shipped/, see robusthunt/artefacts/shipped.py) and
 # compare it bit for bit: prints "identical" or the differences (exit 1).  Resumable:
 # an interrupted `make reproduce` continues where it stopped.
 reproduce: $(VENV)/.installed
-	$(VENV)/bin/python -m robusthunt.shipped reproduce $(if $(REPRODUCE_OUT),--out $(REPRODUCE_OUT)) $(if $(MODEL),--model $(MODEL))
+	$(VENV)/bin/python -m robusthunt.artefacts.shipped reproduce $(if $(REPRODUCE_OUT),--out $(REPRODUCE_OUT)) $(if $(MODEL),--model $(MODEL))
 
 bench: $(VENV)/.installed
 	$(VENV)/bin/python benchmarks/bench_doe.py
 	$(VENV)/bin/python benchmarks/bench_eigen.py
 
-# The GPU variant of the eigen-solver (robusthunt/eigen_cuda.py) timed against the CPU
+# The GPU variant of the eigen-solver (robusthunt/search/eigen_cuda.py) timed against the CPU
 # solvers; says so and stops cleanly where no GPU (or numba.cuda) is present.
 .PHONY: bench-gpu
 bench-gpu: $(VENV)/.installed
@@ -102,7 +102,7 @@ bench-gpu: $(VENV)/.installed
 # paper-size results (tests/test_rendered.py checks the dry run `make -n paper QUICK=1`).
 #
 # Renders are reproducible: the notebooks get a relative output_dir, `rendered stamp`
-# removes timestamps, absolute paths and random cell ids (robusthunt/rendered.py), and
+# removes timestamps, absolute paths and random cell ids (robusthunt/artefacts/rendered.py), and
 # latexmk runs with a fixed SOURCE_DATE_EPOCH; main.tex's preamble drops the PDF's dates and
 # trailer /ID (\pdfinfoomitdate, \pdftrailerid{}, \pdfsuppressptexinfo), so a rerun on the same
 # results gives the same bytes and a fresh clone's `make paper` leaves `git status` clean.
@@ -137,7 +137,7 @@ TEX_REQUIRED ?= 1
 paper: $(VENV)/.installed tex $(PAPER_DIR)/main.pdf $(NB_HTML)
 	@echo "paper: wrote $(PAPER_DIR)/main.pdf; figures, tables, macros in $(PAPER_DIR)/{figures,tables,generated}/; rendered notebooks in $(RENDERED)/"
 	@$(if $(ALT_RUN),echo "paper: a QUICK=1 / NB_ARGS run: the committed renderings and PDF were not touched")
-	@$(if $(ALT_RUN),,$(VENV)/bin/python -m robusthunt.readme >/dev/null && echo "paper: README.md's scorecard and times regenerated")
+	@$(if $(ALT_RUN),,$(VENV)/bin/python -m robusthunt.artefacts.readme >/dev/null && echo "paper: README.md's scorecard and times regenerated")
 
 notebooks: $(NB_SRC)
 
@@ -152,7 +152,7 @@ $(RUN_CONFIG): FORCE
 
 FORCE:
 
-# Execute one notebook, then stamp it (robusthunt.rendered): metadata.robusthunt records the
+# Execute one notebook, then stamp it (robusthunt.artefacts.rendered): metadata.robusthunt records the
 # sha256 of notebooks/<name>.py, the configuration key of the search it used and `quick`, so
 # tests/test_rendered.py can tell whether a committed rendering is current.  Only the
 # paper-size run (QUICK and NB_ARGS both empty) is stamped with the paper-size key; a QUICK=1
@@ -164,7 +164,7 @@ STAMP_KEY = $(if $(QUICK)$(NB_ARGS),none,paper)
 $(RENDERED)/%.ipynb: notebooks/%.ipynb $(PKG_SRC) $(DATA_SRC) $(RUN_CONFIG)
 	@mkdir -p $(RENDERED)
 	$(VENV)/bin/papermill --cwd $(CURDIR) $< $(RENDERED)/.$*.running.ipynb $(NB_PARAMS)
-	$(VENV)/bin/python -m robusthunt.rendered stamp $(RENDERED)/.$*.running.ipynb notebooks/$*.py $(STAMP_KEY) --output $@
+	$(VENV)/bin/python -m robusthunt.artefacts.rendered stamp $(RENDERED)/.$*.running.ipynb notebooks/$*.py $(STAMP_KEY) --output $@
 	@mv $(RENDERED)/.$*.running.ipynb $@
 
 # The paper-size design search runs first, from the terminal, so that its progress bar is
@@ -173,17 +173,17 @@ $(RENDERED)/%.ipynb: notebooks/%.ipynb $(PKG_SRC) $(DATA_SRC) $(RUN_CONFIG)
 # notebooks 02-04 find it before any shipped file.  Its size and seed are the doe command's
 # defaults, defined once in data/paper_search.toml (nothing is passed here).
 # Skipped for QUICK=1 and when NB_ARGS changes the notebooks' parameters.
-# When the shipped results (data/shipped/, robusthunt.shipped) are those of the current
+# When the shipped results (data/shipped/, robusthunt.artefacts.shipped) are those of the current
 # configuration, nothing is computed: the notebooks read them.  `shipped current` exits 1
 # when nothing is shipped for the configuration (then the search runs) and 2 when the
 # shipped file is corrupt (sha256 mismatch): `make paper` stops with the restore command,
 # unless RECOMPUTE=1 asks for the search to be computed instead.
 RECOMPUTE ?=
 search: $(VENV)/.installed
-	@rc=0; $(VENV)/bin/python -m robusthunt.shipped current || rc=$$?; \
+	@rc=0; $(VENV)/bin/python -m robusthunt.artefacts.shipped current || rc=$$?; \
 	if [ $$rc = 0 ]; then exit 0; fi; \
 	if [ $$rc != 1 ] && [ -z "$(RECOMPUTE)" ]; then exit $$rc; fi; \
-	key=$$($(VENV)/bin/python -m robusthunt.shipped key) || exit 2; \
+	key=$$($(VENV)/bin/python -m robusthunt.artefacts.shipped key) || exit 2; \
 	$(VENV)/bin/python -m robusthunt doe --out data/results/doe-$$key.parquet --resume
 $(RENDERED)/02_design_process.ipynb: | $(if $(QUICK)$(NB_ARGS),,search)
 

@@ -5,10 +5,10 @@ Prints, from one run on this machine:
 1. solves/s of the batched numba kernel (assemble A(θ), LAPACK ``dgeev`` without vectors,
    hunting rule with inverse iteration for the candidates only), all threads and 1 thread;
 2. solves/s of the plain numpy/scipy per-design loop
-   (:func:`robusthunt.stability.hunting_zeta_reference`: assemble, ``scipy.linalg.eig`` with
+   (:func:`robusthunt.model.stability.hunting_zeta_reference`: assemble, ``scipy.linalg.eig`` with
    eigenvectors, energy shares of every mode, the rule) and the ratio kernel / loop;
 3. the bare LAPACK floor on the same 42×42 matrices: ``scipy.linalg.eigvals`` and
-   :func:`robusthunt.kernels.eigvals` (``dgeev``, no vectors), one call at a time;
+   :func:`robusthunt.model.kernels.eigvals` (``dgeev``, no vectors), one call at a time;
 4. a pilot search (``--pilot`` designs): pass fraction of each stage, eigen-solves per
    design, and the projected time of a paper-size search (50,000 designs) from it;
 5. the measured time of an actual search of ``--n-sets`` designs (``--n-sets 50000`` is the
@@ -62,8 +62,9 @@ def main(argv=None) -> int:
     import numba
     import scipy.linalg
 
-    from robusthunt import doe, kernels, stability
-    from robusthunt.indices import evaluator
+    from robusthunt.analysis.indices import evaluator
+    from robusthunt.model import kernels, stability
+    from robusthunt.search import doe
 
     if args.workers:
         numba.set_num_threads(args.workers)

@@ -44,7 +44,7 @@ def interleaved(fns: dict, reps: int) -> dict:
 
 
 def timed_search(n: int, seed: int, solver: str, settings=None):
-    from robusthunt import doe
+    from robusthunt.search import doe
     t = time.perf_counter()
     df = doe.run(n_sets=n, seed=seed, progress=False, solver=solver, settings=settings)
     return time.perf_counter() - t, df
@@ -52,7 +52,7 @@ def timed_search(n: int, seed: int, solver: str, settings=None):
 
 def same_search(a, b) -> tuple[bool, float]:
     """(passing sets, failure stages, std_par counts and stage counts identical; max |Δ index|)."""
-    from robusthunt import doe
+    from robusthunt.search import doe
     same = (np.array_equal(a["passed"], b["passed"]) and np.array_equal(a["failed_at"], b["failed_at"])
             and np.array_equal(a["std_par_n"].fillna(-1).to_numpy(), b["std_par_n"].fillna(-1).to_numpy())
             and doe.stage_counts(a).equals(doe.stage_counts(b)))
@@ -72,8 +72,9 @@ def main(argv=None) -> int:
 
     import numba
 
-    from robusthunt import doe, eigen, kernels
-    from robusthunt.indices import evaluator
+    from robusthunt.analysis.indices import evaluator
+    from robusthunt.model import eigen, kernels
+    from robusthunt.search import doe
 
     threads = numba.get_num_threads()
     print(f"machine: {os.cpu_count()} CPUs, numba threads {threads}, load average {os.getloadavg()[0]:.2f} "

@@ -1,4 +1,4 @@
-"""GPU timing of the eigen-solver (robusthunt/eigen_cuda.py, one matrix per thread): ``make bench-gpu``.
+"""GPU timing of the eigen-solver (robusthunt/search/eigen_cuda.py, one matrix per thread): ``make bench-gpu``.
 
 Solves a batch of 42×42 state matrices (random designs, ζ_norm condition) on the GPU, checks
 them against LAPACK, and prints the GPU throughput beside the CPU solvers' measured in the
@@ -32,8 +32,10 @@ def main(argv=None) -> int:
         return 0
     import numba
 
-    from robusthunt import doe, eigen, eigen_check, eigen_cuda, kernels
-    from robusthunt.indices import evaluator
+    from robusthunt.analysis import eigen_check
+    from robusthunt.analysis.indices import evaluator
+    from robusthunt.model import eigen, kernels
+    from robusthunt.search import doe, eigen_cuda
 
     name = cuda.get_current_device().name
     print(f"GPU: {name.decode() if isinstance(name, bytes) else name}")

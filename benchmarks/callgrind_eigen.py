@@ -19,7 +19,7 @@ import tempfile
 
 import numba
 
-from robusthunt import kernels
+from robusthunt.model import kernels
 
 #: the AVX2 feature set of a Haswell core (valgrind knows no AVX-512)
 HASWELL_FEATURES = ("+64bit,+avx,+avx2,+bmi,+bmi2,+cmov,+cx16,+f16c,+fma,+fsgsbase,+lzcnt,+movbe,+mmx,+popcnt,"
@@ -37,8 +37,8 @@ def _loop(As, n, solver):
 def _child(n: int, solver: int) -> None:
     import numpy as np
 
-    from robusthunt import doe
-    from robusthunt.indices import evaluator
+    from robusthunt.analysis.indices import evaluator
+    from robusthunt.search import doe
 
     ev = evaluator()
     cond = ev.thresholds["zeta_norm"]
@@ -66,7 +66,7 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("-n", type=int, default=200, help="solves per counted run")
     args = ap.parse_args(argv)
-    from robusthunt import eigen
+    from robusthunt.model import eigen
     # name and features fixed, so that numba's cache (filled outside valgrind) is also valid inside it
     env = {**os.environ, "NUMBA_CPU_NAME": "haswell", "NUMBA_CPU_FEATURES": HASWELL_FEATURES,
            "NUMBA_CACHE_DIR": tempfile.mkdtemp(prefix="cg-numba-"),

@@ -3,7 +3,7 @@ how far LAPACK on A (scipy.linalg.eigvals) and LAPACK on Aᵀ (kernels.eigvals) 
 
 Usage::
 
-    python -m robusthunt.eigen_check --n-designs 10000 --out diff.csv
+    python -m robusthunt.analysis.eigen_check --n-designs 10000 --out diff.csv
     python benchmarks/eigen_lapack_transpose.py diff.csv
 """
 import sys
@@ -12,8 +12,9 @@ import numpy as np
 import pandas as pd
 import scipy.linalg
 
-from robusthunt import eigen, eigen_check, kernels, statespace, units
-from robusthunt.indices import evaluator
+from robusthunt.analysis import eigen_check
+from robusthunt.analysis.indices import evaluator
+from robusthunt.model import eigen, kernels, statespace, units
 
 ev = evaluator()
 df = pd.read_csv(sys.argv[1])

@@ -8,7 +8,7 @@ committed (myst-nb, never re-executed).  Generated at build time, never committe
   ``robusthunt`` module found by :func:`pkgutil.walk_packages` whose name has no part
   starting with ``_``), autodoc + numpydoc; :func:`public_modules` is the list;
 * ``docs/_generated/explorer.html`` and ``docs/_generated/static/plotly.min.js``: the design
-  explorer (:mod:`robusthunt.explorer`, its settings :data:`EXPLORER` below);
+  explorer (:mod:`robusthunt.artefacts.explorer`, its settings :data:`EXPLORER` below);
 * MyST substitutions (``{{ name }}``) of values read from the data files, so that
   model.md states the values in force (:func:`data_substitutions`).
 """
@@ -22,8 +22,9 @@ import warnings
 from pathlib import Path
 
 import robusthunt
-from robusthunt import explorer, paths, shipped
-from robusthunt.thresholds import load_conditions, load_thresholds
+from robusthunt import paths
+from robusthunt.analysis.thresholds import load_conditions, load_thresholds
+from robusthunt.artefacts import explorer, shipped
 
 HERE = Path(__file__).resolve().parent
 API_DIR = HERE / "api"
@@ -93,7 +94,7 @@ html_theme_options = {
 html_sidebars = {"**": ["sidebar-nav-bs"]}
 html_show_sourcelink = False
 
-# --- design explorer (robusthunt.explorer): subsample of the shipped paper-size search
+# --- design explorer (robusthunt.artefacts.explorer): subsample of the shipped paper-size search
 #: n designs drawn (seed) from those with all four indices computed: 1,500 keep the
 #: page (about 0.15 MB of data plus plotly's 4.8 MB bundle, loaded by that page only) light and its
 #: WebGL drawing quick also without a GPU (tests/test_docs_browser.py: software rendering).

@@ -27,7 +27,7 @@
 #    evidence; the three counts, the matching rules of Sections 3.1–3.5 and the statements
 #    of Sections 4–5 are **hold-out** evidence, which never chooses a value;
 # 3. every combination of the discrete candidates is searched on the grid of the continuous
-#    ones, the best is refined with bounded `scipy.optimize` (`robusthunt.identify`);
+#    ones, the best is refined with bounded `scipy.optimize` (`robusthunt.identification.identify`);
 # 4. leave-one-set-out cross-validation repeats the whole choice on five sets and predicts
 #    the sixth.
 #
@@ -37,12 +37,14 @@
 # %%
 import pandas as pd
 
-from robusthunt import identify, paths, population
-from robusthunt.indices import load_index_settings
+from robusthunt import paths
+from robusthunt.analysis.indices import load_index_settings
+from robusthunt.analysis.thresholds import load_conditions, load_thresholds
+from robusthunt.identification import identify
 from robusthunt.paper import display, latex, outputs, plots, plots_identify
 from robusthunt.paper import identification as tables
 from robusthunt.paper import params as parameters
-from robusthunt.thresholds import load_conditions, load_thresholds
+from robusthunt.search import population
 
 plots.use_style()
 _before = set(globals())

@@ -21,16 +21,16 @@
 # of one nominal design with their kinetic-energy shares — the basis of the hunting-mode
 # rule used everywhere else.
 #
-# Everything is computed by the package (`robusthunt.model`, `robusthunt.statespace`,
-# `robusthunt.modes`); this notebook only calls it and writes tables, figures and the
+# Everything is computed by the package (`robusthunt.model.car`, `robusthunt.model.statespace`,
+# `robusthunt.model.modes`); this notebook only calls it and writes tables, figures and the
 # numbers quoted in `paper/main.tex`.
 
 # %% tags=["remove-input"]
 import numpy as np
 import pandas as pd
 
-from robusthunt import model, modes, statespace, units, vehicle
-from robusthunt.designspace import load_design_space
+from robusthunt.analysis.designspace import load_design_space
+from robusthunt.model import car, modes, statespace, units, vehicle
 from robusthunt.paper import display as show
 from robusthunt.paper import latex, outputs, plots, plots_model, tables
 from robusthunt.paper import params as parameters
@@ -61,7 +61,7 @@ parameters.parameter_table(params)
 
 # %%
 veh = setup.vehicle
-mdl = model.build_model(veh)
+mdl = car.build_model(veh)
 parts = statespace.system_parts(veh)
 dofs = pd.DataFrame({"coordinate": list(mdl.dof_names) + list(mdl.node_names),
                      "kind": ["body"] * mdl.ndof + ["Maxwell damper node"] * len(mdl.node_names),

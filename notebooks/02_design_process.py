@@ -21,12 +21,12 @@
 # configuration, so it runs once per configuration (`robusthunt.paper.cache.cached_search`).
 
 # %% tags=["remove-input"]
-from robusthunt import discrete
-from robusthunt.designspace import load_design_space
+from robusthunt.analysis.designspace import load_design_space
+from robusthunt.analysis.thresholds import load_thresholds
 from robusthunt.paper import cache, latex, outputs, plots, tables
 from robusthunt.paper import display as show
 from robusthunt.paper import params as parameters
-from robusthunt.thresholds import load_thresholds
+from robusthunt.search import discrete
 
 plots.use_style()
 _before = set(globals())

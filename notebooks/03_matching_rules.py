@@ -27,13 +27,15 @@
 import pandas as pd
 from IPython.display import Markdown, display
 
-from robusthunt import discrete, forensics, models, names, table3
-from robusthunt.designspace import load_design_space
-from robusthunt.paper import cache, forensics_tex, latex, outputs, plots, tables, verdicts
+from robusthunt import forensics, names
+from robusthunt.analysis import models, table3, verdicts
+from robusthunt.analysis.designspace import load_design_space
+from robusthunt.analysis.thresholds import load_conditions
+from robusthunt.paper import cache, forensics_tex, latex, outputs, plots, tables
 from robusthunt.paper import display as show
 from robusthunt.paper import params as parameters
 from robusthunt.paper import rules as rulebook
-from robusthunt.thresholds import load_conditions
+from robusthunt.search import discrete
 
 plots.use_style()
 _before = set(globals())

@@ -26,9 +26,12 @@ import pandas as pd
 from IPython.display import Markdown, display
 
 import robusthunt as rh
-from robusthunt import models, names, sensitivity, stability, table3
+from robusthunt import names
+from robusthunt.analysis import assumptions as sensitivity
+from robusthunt.analysis import models, table3, verdicts
+from robusthunt.model import stability
 from robusthunt.paper import display as show
-from robusthunt.paper import latex, outputs, plots, tables, verdicts
+from robusthunt.paper import latex, outputs, plots, tables
 from robusthunt.paper import params as parameters
 from robusthunt.paper import rules as rulebook
 
@@ -175,7 +178,7 @@ show.checks_frame(rules)
 
 # %% [markdown]
 # ## The other model beside it
-# The same indices and statements with the other named model (`robusthunt.models`: the
+# The same indices and statements with the other named model (`robusthunt.analysis.models`: the
 # handbook model of `data/handbook/` beside the identified one), on the same grids; the
 # reproduction report sets the two side by side.
 

@@ -18,13 +18,13 @@
 #
 # 1. **Which parameters drive each robust index?**  Sections 3.3–3.5 read matching rules off
 #    the designs that pass (e.g. the Third Condition: conicity robustness needs $c_{sx}$ in
-#    Min).  Variance-based Sobol' indices over the Table 2 box (SALib, `robusthunt.gsa`)
+#    Min).  Variance-based Sobol' indices over the Table 2 box (SALib, `robusthunt.beyond.gsa`)
 #    say how much of each index's variance is due to each parameter, with bootstrap
 #    intervals.
 # 2. **Does a DOE capture parameter matching better than a genetic algorithm?**  (The
-#    Introduction's claim.)  NSGA-II (pymoo, `robusthunt.moo`) minimising $\zeta_{norm}$,
+#    Introduction's claim.)  NSGA-II (pymoo, `robusthunt.beyond.moo`) minimising $\zeta_{norm}$,
 #    std($\zeta_{par}$), std($\zeta_\lambda$) under the Table 1 ranges, against a random DOE
-#    (`robusthunt.doe.run`) **with the same number of evaluated designs**, several seeds
+#    (`robusthunt.search.doe.run`) **with the same number of evaluated designs**, several seeds
 #    each, the same kernels and the same std($\zeta_{par}$) sample size: designs found per
 #    Section 3.2 condition, evaluations needed for the first K, hypervolume, Pareto
 #    front, and the Table 2 interval shares and rank correlations of the designs found.
@@ -41,14 +41,16 @@ import functools
 import pandas as pd
 from IPython.display import display
 
-from robusthunt import computed, discrete, doe, gsa, moo
-from robusthunt.designspace import load_design_space
-from robusthunt.indices import evaluator, load_index_settings
+from robusthunt.analysis.designspace import load_design_space
+from robusthunt.analysis.indices import evaluator, load_index_settings
+from robusthunt.analysis.thresholds import load_conditions, load_thresholds
+from robusthunt.artefacts import computed
+from robusthunt.beyond import gsa, moo
 from robusthunt.paper import beyond, latex, outputs, plots, plots_beyond, tables
 from robusthunt.paper import beyond_report as report
 from robusthunt.paper import display as show
 from robusthunt.paper import params as parameters
-from robusthunt.thresholds import load_conditions, load_thresholds
+from robusthunt.search import discrete, doe
 
 plots.use_style()
 _before = set(globals())
@@ -63,7 +65,7 @@ gsa_std_par_samples = None     # perturbations per std(zeta_par) in the GSA; Non
 gsa_resamples = 200            # bootstrap resamples of the Sobol' intervals
 check_n_designs = None         # designs of the reduced-vs-full std(zeta_par) check; None: 100 (8)
 moo_seeds = [1, 2, 3]          # NSGA-II seeds (quick: the first two)
-doe_seeds = [2023, 2024, 2025]  # DOE seeds (random sampling, robusthunt.doe.run) (quick: the first two)
+doe_seeds = [2023, 2024, 2025]  # DOE seeds (random sampling, robusthunt.search.doe.run) (quick: the first two)
 pop_size = None                # NSGA-II population, also the offspring per generation; None: 60 (16)
 n_gen = None                   # generations; None: 50 (6).  Budget: pop_size times n_gen designs per run
 moo_std_par_samples = None     # perturbations per std(zeta_par) for NSGA-II and DOE; None: 200 (20)
@@ -88,7 +90,7 @@ report.sizes_frame(sizes)
 # %%
 conf_level = float(beyond.criteria()["beyond"]["conf_level"])
 ev_gsa = evaluator(settings=dataclasses.replace(base_settings, n_par=sizes["gsa_std_par_samples"]))
-# cached by its parameters and the model (robusthunt.computed): shipped, or computed once
+# cached by its parameters and the model (robusthunt.artefacts.computed): shipped, or computed once
 sobol, sobol_info = computed.cached_table(
     "beyond-sobol", {"n": sizes["gsa_n"], "seed": params["gsa_seed"], "std_par_samples": sizes["gsa_std_par_samples"],
                      "resamples": params["gsa_resamples"], "conf_level": conf_level},
@@ -145,7 +147,7 @@ moo_settings = dataclasses.replace(base_settings, n_par=sizes["moo_std_par_sampl
 ev_moo = evaluator(settings=moo_settings)
 methods = report.run_labels(sizes["moo_seeds"], sizes["doe_seeds"])
 runs, seconds = {}, {}
-# each run cached by its parameters and the model (robusthunt.computed): shipped, or computed once
+# each run cached by its parameters and the model (robusthunt.artefacts.computed): shipped, or computed once
 spec = {"n_gen": sizes["n_gen"], "pop_size": sizes["pop_size"], "std_par_samples": sizes["moo_std_par_samples"]}
 for s in sizes["moo_seeds"]:
     runs[f"NSGA-II seed {s}"], info = computed.cached_table(

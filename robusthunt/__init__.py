@@ -13,10 +13,10 @@ Public interface (designs in the paper's units, speeds in km/h)::
     critical_speed(designs, conicity)               -> km/h
     wheelset_critical_speed(...)                    -> m/s
 """
-from . import models  # noqa: F401  (rh.models.load(name) -> Setup; no model is "in use")
-from .indices import robust_indices
-from .stability import critical_speed, hunting_zeta, wheelset_critical_speed
-from .vehicle import Vehicle, VehicleFileError, load_vehicle
+from .analysis import models  # noqa: F401  (rh.models.load(name) -> Setup; no model is "in use")
+from .analysis.indices import robust_indices
+from .model.stability import critical_speed, hunting_zeta, wheelset_critical_speed
+from .model.vehicle import Vehicle, VehicleFileError, load_vehicle
 
 __version__ = "0.1.0"
 __all__ = ["load_vehicle", "hunting_zeta", "robust_indices", "critical_speed", "wheelset_critical_speed",

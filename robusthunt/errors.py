@@ -1,7 +1,7 @@
 """The package's own error classes share one base, :class:`RobusthuntError`, and every
 command line reports errors through one path, :func:`run_command`.
 
-The command lines (:mod:`robusthunt.cli` and the side CLIs ``python -m robusthunt.shipped``,
+The command lines (:mod:`robusthunt.cli` and the side CLIs ``python -m robusthunt.artefacts.shipped``,
 ``.computed``, ``.rendered``, ``.paper.outputs``) turn exactly these, and OS-level
 failures (no space, read-only folder, no permission, missing file), into a one-line
 message and exit code 2; any other exception is a bug and shows its traceback.  Every

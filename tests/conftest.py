@@ -4,7 +4,8 @@ import pandas as pd
 import pytest
 
 import robusthunt
-from robusthunt import modes, paths, units
+from robusthunt import paths
+from robusthunt.model import modes, units
 
 
 @pytest.fixture(scope="session")
@@ -29,7 +30,7 @@ def table3_designs(table3):
 
 @pytest.fixture(scope="session")
 def random_designs():
-    """Twelve designs drawn uniformly over Table 2 (independent of robusthunt.doe)."""
+    """Twelve designs drawn uniformly over Table 2 (independent of robusthunt.search.doe)."""
     lo = np.array([10, 3, 300, 10, 5, 5], float)
     hi = np.array([100, 15, 5000, 50, 25, 25], float)
     return lo + np.random.default_rng(7).random((12, 6)) * (hi - lo)

@@ -1,11 +1,11 @@
-"""robusthunt.acceptance: where typical sets miss Table 1, and whether held values are justified."""
+"""robusthunt.identification.acceptance: where typical sets miss Table 1, and whether held values are justified."""
 import math
 
 import numpy as np
 
-from robusthunt import acceptance
+from robusthunt.analysis.thresholds import Condition, SingleIndexCondition, Thresholds
+from robusthunt.identification import acceptance
 from robusthunt.names import INDEX_NAMES
-from robusthunt.thresholds import Condition, SingleIndexCondition, Thresholds
 
 # hand-made Table 1 and one single-index condition (independent of data/)
 TH = Thresholds((Condition("zeta_low", 200, 0.05, -0.40, 0.05), Condition("zeta_norm", 350, 0.17, -0.25, -0.15),

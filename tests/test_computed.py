@@ -1,10 +1,10 @@
-"""Cached computed tables (robusthunt.computed)."""
+"""Cached computed tables (robusthunt.artefacts.computed)."""
 from __future__ import annotations
 
 import pandas as pd
 import pytest
 
-from robusthunt import computed, shipped
+from robusthunt.artefacts import computed, shipped
 
 
 def test_computed_once_then_cached_and_keyed_by_spec(tmp_path):

@@ -19,14 +19,14 @@ PACKAGE = ROOT / "robusthunt"
 #: names used from outside the checked files by design, each with its reason
 ALLOWED = {
     "main": "the entry point of each `python -m robusthunt.<module>` command line",
-    "GSA_COLUMNS": "the documented column schema of robusthunt.gsa's result table (tests check it)",
-    "HISTORY_COLUMNS": "the documented column schema of robusthunt.moo's histories (tests check it)",
+    "GSA_COLUMNS": "the documented column schema of robusthunt.beyond.gsa's result table (tests check it)",
+    "HISTORY_COLUMNS": "the documented column schema of robusthunt.beyond.moo's histories (tests check it)",
     "PAPER_NUMBERS": "the manuscript's macro registry (robusthunt.paper.outputs), read by the manuscript test",
     "DRAWN_BY": "which notebook draws each figure (robusthunt.paper.outputs), read by the manuscript test",
     "parse_numbers": "reads generated/numbers.tex back (the tests; a user checking a macro)",
-    "self_check": "robusthunt.eigen_cuda's check, run by hand on a machine with a GPU",
+    "self_check": "robusthunt.search.eigen_cuda's check, run by hand on a machine with a GPU",
     "wheelset_share": "the single-matrix reference of the batched wheelset energy share (tested against it)",
-    "COEFFICIENTS": "documents the order of robusthunt.statespace's affine coefficients (its docstrings cite it)",
+    "COEFFICIENTS": "documents the order of robusthunt.model.statespace's affine coefficients (its docstrings cite it)",
 }
 
 

@@ -1,4 +1,4 @@
-"""Discrete statistics (robusthunt.discrete, Section 3.1) on hand-made designs.
+"""Discrete statistics (robusthunt.search.discrete, Section 3.1) on hand-made designs.
 
 The expected counts are worked out by hand from Table 2 (typed in below), not from the code.
 """
@@ -6,7 +6,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from robusthunt import discrete
+from robusthunt.search import discrete
 
 # Table 2 (paper): interval edges of each parameter
 #   kpx 10 28 46 64 82 100 | kpy 3 5.4 7.8 10.2 12.6 15 | csx 300 1240 2180 3120 4060 5000

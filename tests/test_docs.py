@@ -76,9 +76,9 @@ def test_every_public_module_has_an_api_page(site):
 
 
 def test_api_pages_show_numpydoc_sections(site):
-    doe = (site / "api" / "robusthunt.doe.html").read_text(encoding="utf-8")
-    assert 'id="robusthunt.doe.run"' in doe
-    run = doe[doe.index('id="robusthunt.doe.run"'):]
+    doe = (site / "api" / "robusthunt.search.doe.html").read_text(encoding="utf-8")
+    assert 'id="robusthunt.search.doe.run"' in doe
+    run = doe[doe.index('id="robusthunt.search.doe.run"'):]
     assert re.search(r"<dt[^>]*>Parameters", run) and re.search(r"<dt[^>]*>Returns", run)
     top = (site / "api" / "robusthunt.html").read_text(encoding="utf-8")
     for name in ("load_vehicle", "hunting_zeta", "robust_indices", "critical_speed"):

@@ -19,8 +19,8 @@ import numpy as np
 import pytest
 
 from docs_site import built_site
+from robusthunt.analysis.thresholds import load_conditions, load_thresholds
 from robusthunt.names import INDEX_NAMES, PARAMETER_NAMES
-from robusthunt.thresholds import load_conditions, load_thresholds
 
 pytestmark = pytest.mark.slow
 

@@ -1,4 +1,4 @@
-"""The design search (robusthunt.doe, Section 2.3 / Fig. 2) on small N.
+"""The design search (robusthunt.search.doe, Section 2.3 / Fig. 2) on small N.
 
 The robustness indices use few samples here (``SMALL``: 24 perturbations, 6 conicities)
 so that the whole file runs in well under a minute of compute; the logic is the same.
@@ -14,10 +14,12 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from robusthunt import cli, doe, paths, units
-from robusthunt.indices import IndexSettings, robust_indices
-from robusthunt.thresholds import load_thresholds
-from robusthunt.vehicle import load_vehicle
+from robusthunt import cli, paths
+from robusthunt.analysis.indices import IndexSettings, robust_indices
+from robusthunt.analysis.thresholds import load_thresholds
+from robusthunt.model import units
+from robusthunt.model.vehicle import load_vehicle
+from robusthunt.search import doe
 
 SMALL = IndexSettings(n_par=24, n_conicities=6)
 SMALL_TOML = """
@@ -310,7 +312,7 @@ def test_bad_doe_arguments_exit_2_with_one_line(argv, word, capsys):
 
 
 def test_solver_option_is_recorded_and_gives_the_lapack_verdicts(tmp_path, capsys):
-    from robusthunt.rundir import load_results
+    from robusthunt.search.rundir import load_results
     runs = {}
     for solver in ("lapack", "hqr"):
         out = tmp_path / f"{solver}.parquet"

@@ -1,6 +1,6 @@
-"""The numba Francis-QR eigen-solver (robusthunt.eigen) against LAPACK through scipy (issue 16).
+"""The numba Francis-QR eigen-solver (robusthunt.model.eigen) against LAPACK through scipy (issue 16).
 
-Sample sizes are small here; ``python -m robusthunt.eigen_check --n-designs 10000`` runs the
+Sample sizes are small here; ``python -m robusthunt.analysis.eigen_check --n-designs 10000`` runs the
 issue's 10,000-design check (result recorded in the README)."""
 import os
 import subprocess
@@ -11,7 +11,9 @@ import numpy as np
 import pytest
 import scipy.linalg
 
-from robusthunt import doe, eigen, eigen_check, indices, kernels, statespace, units
+from robusthunt.analysis import eigen_check, indices
+from robusthunt.model import eigen, kernels, statespace, units
+from robusthunt.search import doe
 
 ROOT = Path(__file__).resolve().parent.parent
 N_DESIGNS = int(os.environ.get("ROBUSTHUNT_EIGEN_TEST_DESIGNS", "16"))
@@ -123,7 +125,7 @@ def test_small_search_same_with_both_solvers():
 
 
 def test_cuda_variant_in_the_simulator():
-    """robusthunt.eigen_cuda under NUMBA_ENABLE_CUDASIM=1 (a subprocess: the flag must be set
+    """robusthunt.search.eigen_cuda under NUMBA_ENABLE_CUDASIM=1 (a subprocess: the flag must be set
     before numba.cuda is imported), a few matrices against scipy.linalg.eigvals."""
     code = "import sys; from robusthunt import eigen_cuda; sys.exit(eigen_cuda.self_check(2))"
     env = {**os.environ, "NUMBA_ENABLE_CUDASIM": "1"}

@@ -1,4 +1,4 @@
-"""robusthunt.explorer (the docs' design explorer) against the shipped search's own verdicts."""
+"""robusthunt.artefacts.explorer (the docs' design explorer) against the shipped search's own verdicts."""
 import json
 import math
 
@@ -6,9 +6,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from robusthunt import explorer
+from robusthunt.analysis.thresholds import load_conditions, load_thresholds
+from robusthunt.artefacts import explorer
 from robusthunt.names import INDEX_NAMES, PARAMETER_NAMES
-from robusthunt.thresholds import load_conditions, load_thresholds
 
 
 @pytest.fixture(scope="module")

@@ -10,10 +10,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from robusthunt import discrete, doe, forensics, paths
-from robusthunt.indices import IndexSettings
+from robusthunt import forensics, paths
+from robusthunt.analysis.indices import IndexSettings
+from robusthunt.analysis.thresholds import load_conditions, load_thresholds
 from robusthunt.names import INDEX_NAMES
-from robusthunt.thresholds import load_conditions, load_thresholds
+from robusthunt.search import discrete, doe
 
 SMALL = IndexSettings(n_par=24, n_conicities=6)
 ORDER = ("zeta_low", "zeta_norm", "std_lambda", "std_par")  # the search's default order, typed in
@@ -26,7 +27,7 @@ def search():
 
 @pytest.fixture(scope="module")
 def table1():
-    """Table 1 read with plain pandas (independent of robusthunt.thresholds)."""
+    """Table 1 read with plain pandas (independent of robusthunt.analysis.thresholds)."""
     t = pd.read_csv(paths.THRESHOLDS, comment="#").set_index("index")
     return {i: (t.loc[i, "min"] if pd.notna(t.loc[i, "min"]) else -np.inf,
                 t.loc[i, "max"] if pd.notna(t.loc[i, "max"]) else np.inf) for i in ORDER}

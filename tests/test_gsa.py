@@ -1,4 +1,4 @@
-"""robusthunt.gsa: the SALib wrapper against the closed-form Sobol' indices of the Ishigami
+"""robusthunt.beyond.gsa: the SALib wrapper against the closed-form Sobol' indices of the Ishigami
 function, and the vehicle outputs on a tiny sample."""
 import math
 
@@ -7,7 +7,8 @@ import pytest
 
 pytest.importorskip("SALib")
 
-from robusthunt import gsa, units  # noqa: E402
+from robusthunt.beyond import gsa
+from robusthunt.model import units  # noqa: E402
 
 
 def ishigami(x, a=7.0, b=0.1):
@@ -58,7 +59,7 @@ def test_several_outputs_and_nan_policy():
 
 
 def test_vehicle_outputs_and_reduced_std_par():
-    from robusthunt import doe
+    from robusthunt.search import doe
     d = doe.sample(6, 5)
     out = gsa.index_outputs(d, std_par_samples=20)
     assert list(out.columns) == ["zeta_low", "zeta_norm", "std_par", "std_lambda"] and out.shape == (6, 4)

@@ -2,7 +2,9 @@
 import numpy as np
 import pytest
 
-from robusthunt import models, modes, population, stability, statespace, units
+from robusthunt.analysis import models
+from robusthunt.model import modes, stability, statespace, units
+from robusthunt.search import population
 
 
 @pytest.fixture(scope="module")

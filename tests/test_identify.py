@@ -1,4 +1,4 @@
-"""The identification of the unstated model values (robusthunt.identify, issue #7)."""
+"""The identification of the unstated model values (robusthunt.identification.identify, issue #7)."""
 from __future__ import annotations
 
 import dataclasses
@@ -9,8 +9,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from robusthunt import identify, indices, kernels, models, modes, paths, stability, statespace, units, vehicle
-from robusthunt.thresholds import load_conditions, load_thresholds
+from robusthunt import paths
+from robusthunt.analysis import indices, models
+from robusthunt.analysis.thresholds import load_conditions, load_thresholds
+from robusthunt.identification import identify
+from robusthunt.model import kernels, modes, stability, statespace, units, vehicle
 
 DATA = Path(__file__).parent / "data"
 
@@ -267,7 +270,7 @@ def test_identify_end_to_end_small(tmp_path):
 
 @pytest.fixture(scope="module")
 def physical_result():
-    from robusthunt import evidence
+    from robusthunt.identification import evidence
     res = identify.load_result(paths.PHYSICAL / "identification.json")
     cands = evidence.load_candidates(paths.PHYSICAL / "model_candidates.toml")
     assert res["key"] == identify.config_key(cands, identify.load_evidence()), "physical identification stale"
@@ -276,7 +279,7 @@ def physical_result():
 
 def test_physical_rule_and_settings_are_not_fitted():
     """The physical candidates hold no rule and no settings value: both are fixed before the fit."""
-    from robusthunt import evidence
+    from robusthunt.identification import evidence
     cands = evidence.load_candidates(paths.PHYSICAL / "model_candidates.toml")
     assert all(c.target == "vehicle" for c in (*cands.continuous, *cands.discrete))
     m = models.load("physical")

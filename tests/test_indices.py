@@ -4,8 +4,9 @@ import pandas as pd
 import pytest
 
 import robusthunt
-from robusthunt import indices, stability, table3
-from robusthunt.thresholds import load_thresholds
+from robusthunt.analysis import indices, table3
+from robusthunt.analysis.thresholds import load_thresholds
+from robusthunt.model import stability
 
 
 def test_std_lambda_is_std_over_the_conicity_grid(table3_designs):
@@ -53,7 +54,7 @@ def test_table3_against_published_values():
 
 
 def test_bad_threshold_file(tmp_path):
-    from robusthunt.tables import DataFileError
+    from robusthunt.datafiles import DataFileError
     p = tmp_path / "thresholds.csv"
     p.write_text("index,speed_kmh,conicity,min,max,description\n"
                  "zeta_low,200,0.05,0.05,-0.40,x\nzeta_norm,350,0.17,-0.25,-0.15,x\n"
@@ -69,8 +70,8 @@ def test_bad_threshold_file(tmp_path):
 
 def test_bad_design_space_file(tmp_path):
     from robusthunt import paths
-    from robusthunt.designspace import load_design_space
-    from robusthunt.tables import DataFileError
+    from robusthunt.analysis.designspace import load_design_space
+    from robusthunt.datafiles import DataFileError
     text = paths.DESIGN_SPACE.read_text().replace("csy,kN s/m,10,18", "csy,kN s/m,10,8")
     p = tmp_path / "design_space.csv"
     p.write_text(text)
@@ -79,7 +80,7 @@ def test_bad_design_space_file(tmp_path):
 
 
 def test_design_space_bins():
-    from robusthunt.designspace import load_design_space
+    from robusthunt.analysis.designspace import load_design_space
     ds = load_design_space()
     d = np.array([[10, 3, 300, 10, 5, 5], [27.9, 5.5, 2200, 49, 13.0, 25]])
     np.testing.assert_array_equal(ds.bins(d), [[1, 1, 1, 1, 1, 1], [1, 2, 3, 5, 2, 5]])

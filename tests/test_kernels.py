@@ -5,7 +5,8 @@ import pytest
 import scipy.linalg
 
 import robusthunt
-from robusthunt import indices, kernels, modes, stability, statespace, units
+from robusthunt.analysis import indices
+from robusthunt.model import kernels, modes, stability, statespace, units
 
 
 def test_eigvals_equal_scipy():

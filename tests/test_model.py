@@ -2,8 +2,8 @@
 import numpy as np
 import pytest
 
-from robusthunt import elements, modes, statespace, units
-from robusthunt.model import build_model, dof_layout, vehicle_values
+from robusthunt.model import elements, modes, statespace, units
+from robusthunt.model.car import build_model, dof_layout, vehicle_values
 
 
 def test_the_paper_has_25_coordinates(vehicle):
@@ -94,7 +94,7 @@ def test_maxwell_node_tends_to_plain_dashpot(vehicle, table3_designs):
     swapped = [elements.dashpot(e.name, e.g, e.c) if e.kind == "maxwell" else e for e in m.elements]
     values = {**vehicle_values(vehicle), **statespace.design_values(d)}
     K, C = elements.assemble(swapped, values, m.ndof)
-    from robusthunt.creep import creep_matrices
+    from robusthunt.model.creep import creep_matrices
     Kc, Cc = creep_matrices(m.ndof, m.wheelsets, vehicle.f11, vehicle.f22, vehicle.l0, vehicle.r_0, 300 / 3.6, 0.17)
     A2 = statespace.state_matrix(m.mass, K + Kc, C + Cc, np.zeros((m.ndof, 0)), np.zeros(0), np.zeros(0))
     s2 = np.linalg.eigvals(A2)

@@ -1,4 +1,4 @@
-"""The named models as explicit objects (robusthunt.models.Setup): two models in one process.
+"""The named models as explicit objects (robusthunt.analysis.models.Setup): two models in one process.
 
 There is no "model in use": each computation is given its model.  The handbook and the
 identified models are evaluated alternately in one process (so that any cache or module
@@ -20,10 +20,13 @@ import pandas as pd
 import pytest
 
 import robusthunt as rh
-from robusthunt import doe, indices, models, paths, stability, table3
+from robusthunt import paths
+from robusthunt.analysis import indices, models, table3
+from robusthunt.analysis.thresholds import load_thresholds
 from robusthunt.cli import main
+from robusthunt.model import stability
 from robusthunt.names import INDEX_NAMES
-from robusthunt.thresholds import load_thresholds
+from robusthunt.search import doe
 
 PACKAGE = Path(rh.__file__).resolve().parent
 DATA = Path(__file__).parent / "data"

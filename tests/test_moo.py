@@ -1,4 +1,4 @@
-"""robusthunt.moo: NSGA-II on problems with an analytic front, then a tiny vehicle run and the
+"""robusthunt.beyond.moo: NSGA-II on problems with an analytic front, then a tiny vehicle run and the
 DOE side (evaluations-to-k, hypervolume, matching rules)."""
 import dataclasses
 
@@ -8,8 +8,10 @@ import pytest
 
 pytest.importorskip("pymoo")
 
-from robusthunt import doe, moo, units  # noqa: E402
-from robusthunt.indices import evaluator, load_index_settings  # noqa: E402
+from robusthunt.analysis.indices import evaluator, load_index_settings  # noqa: E402
+from robusthunt.beyond import moo
+from robusthunt.model import units  # noqa: E402
+from robusthunt.search import doe
 
 
 def schaffer(x):
@@ -71,7 +73,7 @@ def test_vehicle_nsga2_tiny_budget(tiny_ev):
     assert np.allclose(h.loc[ran, "std_par"].to_numpy()[ok], full[ok])
     assert np.array_equal(h["feasible"], moo.satisfies(h, None))
     # box bounds respected
-    from robusthunt.designspace import load_design_space
+    from robusthunt.analysis.designspace import load_design_space
     sp = load_design_space()
     assert np.all(d >= sp.lower - 1e-12) and np.all(d <= sp.upper + 1e-12)
 

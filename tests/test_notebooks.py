@@ -16,9 +16,11 @@ import pytest
 
 import robusthunt as rh
 import test_manuscript
-from robusthunt import doe, paths, statespace, units
+from robusthunt import paths
+from robusthunt.model import statespace, units
 from robusthunt.paper import latex, outputs
 from robusthunt.paper import params as parameters
+from robusthunt.search import doe
 
 NOTEBOOKS = outputs.NOTEBOOKS
 QUICK_N = 150

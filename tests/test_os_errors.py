@@ -14,8 +14,10 @@ import pandas as pd
 import pyarrow.parquet as pq
 import pytest
 
-from robusthunt import doe, errors, shipped, store
+from robusthunt import errors, store
+from robusthunt.artefacts import shipped
 from robusthunt.cli import main as cli_main
+from robusthunt.search import doe
 from test_doe import SMALL_TOML  # the small index settings of the search tests, one copy
 
 FAILURES = {errno.ENOSPC: "No space left on device", errno.EROFS: "Read-only file system",
@@ -138,7 +140,8 @@ def test_ship_failure_keeps_the_results_and_the_manifest(tmp_path, monkeypatch, 
     line = _one_line(capsys.readouterr().err)
     key = shipped.config_key(doe.load_results(out)[1])
     assert str(ship_dir / f"doe-{key}.parquet") in line and f"[{errno.errorcode[code]}]" in line
-    assert f"kept: the results file {out}" in line and line.endswith(f"python -m robusthunt.shipped ship {out}")
+    assert f"kept: the results file {out}" in line
+    assert line.endswith(f"python -m robusthunt.artefacts.shipped ship {out}")
     assert out.read_bytes() == before and (ship_dir / "manifest.toml").read_text() == "# earlier manifest\n"
     assert sorted(p.name for p in ship_dir.iterdir()) == ["manifest.toml"]
 
@@ -182,8 +185,8 @@ def test_corrupt_shipped_search_stops_with_the_restore_command(tmp_path, monkeyp
 FAKE_PYTHON = """#!/bin/sh
 echo "$@" >> "{log}"
 case "$*" in
-  *"robusthunt.shipped current"*) exit {rc} ;;
-  *"robusthunt.shipped key"*) echo 0123456789abcdef ;;
+  *"robusthunt.artefacts.shipped current"*) exit {rc} ;;
+  *"robusthunt.artefacts.shipped key"*) echo 0123456789abcdef ;;
 esac
 exit 0
 """
@@ -213,7 +216,7 @@ def test_make_search_stops_on_a_corrupt_shipped_file_unless_recompute(tmp_path, 
                        cwd=paths.ROOT, capture_output=True, text=True, timeout=60)
     assert (r.returncode == 0) == make_ok, r.stderr
     calls = log.read_text().splitlines()
-    assert calls[0] == "-m robusthunt.shipped current"
+    assert calls[0] == "-m robusthunt.artefacts.shipped current"
     doe_calls = [c for c in calls if c.startswith("-m robusthunt doe")]
     assert doe_calls == (["-m robusthunt doe --out data/results/doe-0123456789abcdef.parquet --resume"]
                          if searched else [])

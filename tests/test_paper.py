@@ -5,13 +5,16 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from robusthunt import discrete, doe, names, table3, units
-from robusthunt.designspace import load_design_space
-from robusthunt.indices import IndexSettings
-from robusthunt.paper import cache, latex, tables, verdicts
+from robusthunt import names
+from robusthunt.analysis import table3, verdicts
+from robusthunt.analysis.designspace import load_design_space
+from robusthunt.analysis.indices import IndexSettings
+from robusthunt.analysis.thresholds import load_conditions, load_thresholds
+from robusthunt.model import units
+from robusthunt.paper import cache, latex, tables
 from robusthunt.paper import params as parameters
 from robusthunt.paper import rules as rulebook
-from robusthunt.thresholds import load_conditions, load_thresholds
+from robusthunt.search import discrete, doe
 
 SPEC03 = parameters.PARAMETERS["03_matching_rules"]
 

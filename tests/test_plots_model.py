@@ -10,7 +10,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
-from robusthunt import model
+from robusthunt.model import car
 from robusthunt.paper import plots_model
 
 
@@ -20,7 +20,7 @@ def layout(vehicle):
 
 
 def test_every_element_is_placed_once(vehicle, layout):
-    m = model.build_model(vehicle)
+    m = car.build_model(vehicle)
     assert [e.name for e in layout.elements] == [e.name for e in m.elements]
     # counted from the vehicle: per axle box (4 wheelsets x 2 sides) kpx, kpy, k_pz, c_pz; per air spring
     # (2 bogies x 2 sides) k_sx, k_sy, k_sz, c_sz; one anti-roll bar per bogie; the Maxwell dampers
@@ -56,7 +56,7 @@ def test_positions_follow_the_printed_geometry(layout):
 
 
 def test_a_point_that_is_not_the_matrices_one_is_refused(vehicle):
-    m = model.build_model(vehicle)
+    m = car.build_model(vehicle)
     e = m.elements[0]
     moved = dataclasses.replace(e, point=(e.point[0], e.point[1] + 0.1, e.point[2]))
     bad = dataclasses.replace(m, elements=(moved, *m.elements[1:]))

@@ -7,7 +7,8 @@ import subprocess
 
 import pytest
 
-from robusthunt import measurements, paths, readme
+from robusthunt import paths
+from robusthunt.artefacts import measurements, readme
 
 README = (paths.ROOT / "README.md").read_text(encoding="utf-8")
 
@@ -22,7 +23,7 @@ def test_readme_times_are_the_newest_measurements():
 
 def test_readme_scorecard_has_a_row_per_item():
     """The README's scorecard block has one row per item the registries know (as the PDF's)."""
-    from robusthunt import table3
+    from robusthunt.analysis import table3
     from robusthunt.paper import rules, scorecard
     pub = table3.load_published()
     ours = pub.set_index("set")[list(table3.INDEX_NAMES)]

@@ -1,4 +1,4 @@
-"""Rendered-notebook currency (robusthunt.rendered): stamp/check, and the committed renderings."""
+"""Rendered-notebook currency (robusthunt.artefacts.rendered): stamp/check, and the committed renderings."""
 import hashlib
 import json
 import re
@@ -9,7 +9,9 @@ import uuid
 
 import pytest
 
-from robusthunt import doe, paths, rendered
+from robusthunt import paths
+from robusthunt.artefacts import rendered
+from robusthunt.search import doe
 
 
 def tiny_notebook(path, quick=None):
@@ -84,7 +86,7 @@ def test_cli_stamp_and_check(pair):
     nb, src = pair
 
     def run(*args):
-        return subprocess.run([sys.executable, "-m", "robusthunt.rendered", *map(str, args)],
+        return subprocess.run([sys.executable, "-m", "robusthunt.artefacts.rendered", *map(str, args)],
                               capture_output=True, text=True, timeout=300)
 
     assert run("check", nb, src, "abc").returncode == 1

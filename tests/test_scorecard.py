@@ -12,9 +12,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from robusthunt import paths, table3
+from robusthunt import paths
+from robusthunt.analysis import table3, verdicts
 from robusthunt.names import INDEX_NAMES
-from robusthunt.paper import outputs, rules, scorecard, verdicts
+from robusthunt.paper import outputs, rules, scorecard
 from robusthunt.paper.rules import RuleCheck
 
 FACTS = tomllib.loads(paths.EVIDENCE.read_text(encoding="utf-8"))["fact"]

@@ -1,12 +1,12 @@
 """The assumption-sensitivity table."""
 import pytest
 
-from robusthunt import models, sensitivity
-from robusthunt.table3 import comparison as table3_comparison
+from robusthunt.analysis import assumptions, models
+from robusthunt.analysis.table3 import comparison as table3_comparison
 
 
 def test_variants_load_and_change_one_assumption(vehicle):
-    variants = sensitivity.load_variants()
+    variants = assumptions.load_variants()
     assert len(variants) >= 5
     for v in variants:
         changed = vehicle.replace(**v["changes"])
@@ -15,8 +15,8 @@ def test_variants_load_and_change_one_assumption(vehicle):
 
 def test_adopted_row_equals_table3_comparison():
     _, mae = table3_comparison()
-    small = [sensitivity.load_variants()[0]]
-    df = sensitivity.assumption_sensitivity(models.load(), small)
+    small = [assumptions.load_variants()[0]]
+    df = assumptions.assumption_sensitivity(models.load(), small)
     assert df.iloc[0]["zeta_low"] == pytest.approx(mae["zeta_low"])
     assert df.iloc[0]["std_par"] == pytest.approx(mae["std_par"])
     assert df.iloc[1]["zeta_norm"] != pytest.approx(df.iloc[0]["zeta_norm"])

@@ -1,4 +1,4 @@
-"""Shipped results (robusthunt.shipped): manifest, lookup by key with sha256, comparison, reproduce."""
+"""Shipped results (robusthunt.artefacts.shipped): manifest, lookup by key with sha256, comparison, reproduce."""
 import hashlib
 import shutil
 import subprocess
@@ -10,8 +10,9 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 import pytest
 
-from robusthunt import doe, shipped
-from robusthunt.indices import IndexSettings
+from robusthunt.analysis.indices import IndexSettings
+from robusthunt.artefacts import shipped
+from robusthunt.search import doe
 
 SMALL = IndexSettings(n_par=12, n_conicities=4)  # cheap std_par / std_lambda: the logic is the same
 N, SEED = 60, 1
@@ -135,6 +136,6 @@ def test_reproduce_tiny_identical_then_different(tiny, tmp_path):
 
 def test_paper_key_and_cli_check():
     assert shipped.paper_key() == doe.make_setup(n_sets=50_000, seed=2023).key()
-    r = subprocess.run([sys.executable, "-m", "robusthunt.shipped", "--help"], capture_output=True, text=True,
+    r = subprocess.run([sys.executable, "-m", "robusthunt.artefacts.shipped", "--help"], capture_output=True, text=True,
                        timeout=300)
     assert r.returncode == 0 and "reproduce" in r.stdout and "ship" in r.stdout

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import robusthunt
-from robusthunt import modes, stability, statespace, units
+from robusthunt.model import modes, stability, statespace, units
 
 # --- single wheelset: closed-form Routh–Hurwitz critical speed -------------------------
 #

@@ -1,5 +1,6 @@
 """The package's shape: no module over about 500 lines, no import cycle inside the package,
-every public name of before the restructuring still importable."""
+imports only downward through the layers of subpackages, every public name of before the
+restructuring still importable."""
 import ast
 import importlib
 from pathlib import Path
@@ -68,11 +69,62 @@ def test_no_import_cycle_inside_the_package():
             visit(n)
 
 
+#: the layers, bottom up: a module may import its own subpackage and the layers below it only
+#: ("top": the shared top-level modules paths, errors, names, store, datafiles); two
+#: subpackages of one rank (identification and beyond; artefacts and forensics) do not import
+#: each other.  The root package (the public facade) and ``__main__`` import anything.
+LAYERS = {"top": 0, "model": 1, "analysis": 2, "search": 3, "identification": 4, "beyond": 4,
+          "artefacts": 5, "forensics": 5, "paper": 6, "cli": 7}
+FACADE = {"robusthunt", "robusthunt.__main__"}
+
+
+def _layer(name: str, mods: dict[str, Path]) -> str:
+    parts = name.split(".")
+    if len(parts) == 2 and mods[name].name != "__init__.py":
+        return "top"
+    return parts[1]
+
+
+def _upward_imports(mods: dict[str, Path]) -> list[str]:
+    bad = []
+    for n, p in mods.items():
+        if n in FACADE:
+            continue
+        mine = _layer(n, mods)
+        for m in _imports(n, p, set(mods)):
+            if m in FACADE or n.startswith(m + "."):
+                continue  # the root (only for robusthunt.__version__, see below) or a parent package
+            theirs = _layer(m, mods)
+            if theirs != mine and LAYERS[theirs] >= LAYERS[mine]:
+                bad.append(f"{n} ({mine}) imports {m} ({theirs})")
+        # from the root package only the version: everything else has a module of its own
+        for node in ast.walk(ast.parse(p.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.ImportFrom) and node.module is None and node.level == n.count(".") + (
+                    p.name == "__init__.py"):
+                bad += [f"{n} imports robusthunt.{a.name}" for a in node.names
+                        if a.name != "__version__" and f"robusthunt.{a.name}" not in mods]
+    return bad
+
+
+def test_every_subpackage_has_a_layer_and_says_it():
+    mods = _modules()
+    for n, p in mods.items():
+        if n not in FACADE:
+            assert _layer(n, mods) in LAYERS, f"{n}: a subpackage without a layer in LAYERS"
+        if p.name == "__init__.py" and n.count(".") == 1:
+            doc = " ".join((ast.get_docstring(ast.parse(p.read_text(encoding="utf-8"))) or "").split())
+            assert "Layer" in doc and "may import" in doc, f"{n}: the docstring names no layer"
+
+
+def test_imports_go_only_down_the_layers():
+    assert not _upward_imports(_modules())
+
+
 @pytest.mark.parametrize("module,names", [
     ("robusthunt", ["load_vehicle", "hunting_zeta", "robust_indices", "critical_speed", "wheelset_critical_speed"]),
     ("robusthunt.cli", ["main", "build_parser", "UsageError"]),
-    ("robusthunt.doe", ["run", "stage_counts", "condition_results", "condition_designs", "check_order", "DoeError",
-                        "load_results", "COLUMNS"]),
+    ("robusthunt.search.doe", ["run", "stage_counts", "condition_results", "condition_designs", "check_order",
+                               "DoeError", "load_results", "COLUMNS"]),
 ])
 def test_public_names_keep_working(module, names):
     mod = importlib.import_module(module)
@@ -80,9 +132,12 @@ def test_public_names_keep_working(module, names):
 
 
 def test_package_errors_share_one_base_and_stay_value_errors():
-    from robusthunt import doe, errors, indices, modes, tables, vehicle
+    from robusthunt import datafiles, errors
+    from robusthunt.analysis import indices
+    from robusthunt.model import modes, vehicle
     from robusthunt.paper import params
-    for cls in (vehicle.VehicleFileError, tables.DataFileError, indices.IndexSettingsError, modes.HuntingRuleError,
+    from robusthunt.search import doe
+    for cls in (vehicle.VehicleFileError, datafiles.DataFileError, indices.IndexSettingsError, modes.HuntingRuleError,
                 doe.DoeError, doe.ConfigMismatchError, doe.CorruptFileError, params.ParameterError):
         assert issubclass(cls, errors.RobusthuntError) and issubclass(cls, ValueError), cls
 
@@ -106,6 +161,6 @@ def test_every_package_exception_derives_from_robusthunt_error():
 
 def test_side_command_lines_share_the_error_path():
     """shipped, computed, rendered and paper.outputs report through robusthunt.errors.run_command."""
-    for module in ("shipped", "computed", "rendered", "paper/outputs", "cli/main"):
+    for module in ("artefacts/shipped", "artefacts/computed", "artefacts/rendered", "paper/outputs", "cli/main"):
         text = (PACKAGE / f"{module}.py").read_text(encoding="utf-8")
         assert "run_command(" in text and "except (ValueError, OSError)" not in text, module

@@ -6,8 +6,9 @@ import numpy as np
 import pytest
 
 import robusthunt
-from robusthunt import paths, units
-from robusthunt.vehicle import VehicleFileError, load_vehicle
+from robusthunt import paths
+from robusthunt.model import units
+from robusthunt.model.vehicle import VehicleFileError, load_vehicle
 
 
 def _write(tmp_path, text):

@@ -9,6 +9,10 @@ Commands::
 
 The parser and the error handling are in :mod:`.main`: the package's own errors give a
 one-line message and exit code 2 (``--debug``: the traceback).
+
+Layer 7, the top of ``model ← analysis ← search ← identification, beyond ← artefacts,
+forensics ← paper ← cli``: may import every layer; nothing of the package imports it (but
+``robusthunt/__main__.py``).
 """
 from .errors import Parser, UsageError
 from .main import build_parser, main

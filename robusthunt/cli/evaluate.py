@@ -7,8 +7,8 @@ import math
 
 import numpy as np
 
-from .. import table3
-from ..models import Setup
+from ..analysis import table3
+from ..analysis.models import Setup
 from ..names import PARAMETER_NAMES, PARAMETER_UNITS
 from ..store import jsonable
 from .errors import UsageError
@@ -18,7 +18,8 @@ CONICITIES = (0.05, 0.17, 0.30)  # Appendix Table 1: the conicities of the model
 
 def evaluate_design(design, setup: Setup) -> dict:
     """Indices [-] and critical speeds [km/h] of one design (paper units) with the model ``setup``, as plain data."""
-    from .. import critical_speed, robust_indices
+    from ..analysis.indices import robust_indices
+    from ..model.stability import critical_speed
     idx = robust_indices(design, setup).iloc[0].to_dict()
     crit = {}
     for lam in CONICITIES:
@@ -76,7 +77,7 @@ def design_from_args(args) -> np.ndarray:
 
 def cmd_evaluate(args) -> int:
     """Run ``evaluate``."""
-    from ..vehicle import load_vehicle
+    from ..model.vehicle import load_vehicle
     setup = args.setup.replace(vehicle=load_vehicle(args.vehicle)) if args.vehicle else args.setup
     if args.table3:
         print_table3(setup, args.json)

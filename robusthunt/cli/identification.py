@@ -15,7 +15,7 @@ def add_commands(subparsers) -> None:
 
 def cmd_identify(args) -> int:
     """Print the identified values, the Table 3 MAE in sample / left out / handbook."""
-    from .. import identify
+    from ..identification import identify
     res = identify.cached_identification(force=args.force)
     if args.json:
         print(json.dumps(res, indent=1, sort_keys=True))

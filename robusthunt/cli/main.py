@@ -13,7 +13,7 @@ from __future__ import annotations
 import os
 import sys
 
-from .. import models
+from ..analysis import models
 from ..errors import run_command
 from . import evaluate, identification, search
 from .errors import Parser, UsageError

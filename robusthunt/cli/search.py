@@ -15,11 +15,13 @@ import argparse
 import math
 import sys
 
-from .. import discrete, doe, eigen, paths
-from ..designspace import PAPER_N_SETS, PAPER_SEED
-from ..indices import load_index_settings
+from .. import paths
+from ..analysis.designspace import PAPER_N_SETS, PAPER_SEED
+from ..analysis.indices import load_index_settings
+from ..model import eigen
+from ..model.vehicle import load_vehicle
 from ..names import INDEX_ORDER
-from ..vehicle import load_vehicle
+from ..search import discrete, doe
 from .errors import UsageError
 
 

@@ -21,6 +21,10 @@ stage: those are NaN.  With exact early rejection (:mod:`robusthunt.doe`) a desi
 fails at ``std_par`` may store a *lower bound* of its std (``std_par_n < n_par``); the
 bound already exceeds the threshold, so the verdict is known.  Functions that need exact
 values (quantiles, offsets) say where a value is a bound.
+
+Layer 5 (beside :mod:`robusthunt.artefacts`, which it does not import) of ``model ←
+analysis ← search ← identification, beyond ← artefacts, forensics ← paper ← cli``: may
+import every layer below it and itself, never :mod:`robusthunt.paper` or :mod:`robusthunt.cli`.
 """
 from __future__ import annotations
 
@@ -29,9 +33,9 @@ from collections.abc import Sequence
 
 import pandas as pd
 
-from .. import discrete
-from ..designspace import DesignSpace
-from ..thresholds import SingleIndexCondition, Thresholds, load_conditions, load_thresholds
+from ..analysis.designspace import DesignSpace
+from ..analysis.thresholds import SingleIndexCondition, Thresholds, load_conditions, load_thresholds
+from ..search import discrete
 from .counts import (
     QUANTILES,
     count_offsets,
@@ -163,7 +167,7 @@ def conclusion(f: Forensics) -> dict:
         Booleans per mechanism (dicts by condition name), ``any_single_explanation``
         (one mechanism explains all three counts and keeps Table 3) and ``sentences``.
     """
-    from ..paper.verdicts import REPRODUCED, count_verdict, criteria
+    from ..analysis.verdicts import REPRODUCED, count_verdict, criteria
     band = criteria()["counts"]["reproduced_ratio"]
     names = dict(zip(f.polylines["condition"], f.polylines["name"]))
     thr = {names[k]: bool(((g["own_sets_published"] == g["n_own_sets"]) & g["threshold"].notna()).any())

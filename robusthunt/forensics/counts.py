@@ -12,10 +12,11 @@ from collections.abc import Sequence
 import numpy as np
 import pandas as pd
 
-from .. import discrete, models
-from ..evidence import load_evidence
+from ..analysis import models
+from ..analysis.thresholds import SingleIndexCondition, Thresholds, in_range, load_conditions, load_thresholds
+from ..identification.evidence import load_evidence
 from ..names import INDEX_NAMES
-from ..thresholds import SingleIndexCondition, Thresholds, in_range, load_conditions, load_thresholds
+from ..search import discrete
 
 QUANTILES: tuple[float, ...] = (0.05, 0.25, 0.50, 0.75, 0.95)
 
@@ -204,7 +205,7 @@ def target_count(paper_count: int, n_sets: int) -> int:
     The paper's counts are among ``published_n_sets`` designs (``[counts]`` of
     ``data/verdict_criteria.toml``); for a paper-size search the target is the count itself.
     """
-    from ..paper.verdicts import criteria
+    from ..analysis.verdicts import criteria
     return int(round(paper_count * n_sets / criteria()["counts"]["published_n_sets"]))
 
 
@@ -357,7 +358,7 @@ def count_offsets(results: pd.DataFrame, ours: pd.DataFrame, published: pd.DataF
     ``n_table1_*`` (sets passing Table 1) and ``n_own_*`` (sets passing Table 1 and their
     own condition, :func:`set_conditions`), before and after.
     """
-    from ..paper.verdicts import table3_tolerance
+    from ..analysis.verdicts import table3_tolerance
     thresholds = thresholds if thresholds is not None else load_thresholds()
     conditions = conditions if conditions is not None else load_conditions()
     paper_counts = paper_counts if paper_counts is not None else discrete.load_paper_counts()

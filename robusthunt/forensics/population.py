@@ -11,10 +11,10 @@ from collections.abc import Sequence
 import numpy as np
 import pandas as pd
 
-from .. import discrete
-from ..designspace import DesignSpace
+from ..analysis.designspace import DesignSpace
+from ..analysis.thresholds import SingleIndexCondition, Thresholds, load_conditions, load_thresholds
 from ..names import INDEX_NAMES
-from ..thresholds import SingleIndexCondition, Thresholds, load_conditions, load_thresholds
+from ..search import discrete
 from .counts import _known, _paper_count, _sets_in, set_conditions
 
 

@@ -14,4 +14,7 @@ One module per job:
 
 Import the submodules (``from robusthunt.paper import latex``); this package itself
 imports nothing, so that light users (the Makefile's output list) stay fast.
+
+Layer 6 of ``model ← analysis ← search ← identification, beyond ← artefacts, forensics ←
+paper ← cli``: may import every layer below it and itself, never :mod:`robusthunt.cli`.
 """

@@ -14,10 +14,10 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import pandas as pd
 
+from ..analysis.verdicts import criteria
 from ..names import INDEX_TEX, PARAMETER_TEX
 from .latex import fmt, latex_table
 from .rules import RuleCheck
-from .verdicts import criteria
 
 CONSISTENT, NOT_CONSISTENT, INCONCLUSIVE = "consistent", "not consistent", "inconclusive"
 

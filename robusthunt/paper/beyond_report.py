@@ -15,10 +15,11 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from .. import moo, units
-from ..designspace import DesignSpace
+from ..analysis.designspace import DesignSpace
+from ..analysis.thresholds import SingleIndexCondition
+from ..beyond import moo
+from ..model import units
 from ..names import PARAMETER_TEX
-from ..thresholds import SingleIndexCondition
 from . import latex
 from .beyond import etk_text
 from .params import ParameterError

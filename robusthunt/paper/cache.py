@@ -18,12 +18,14 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .. import doe, paths, shipped
-from ..discrete import stage_counts
-from ..models import Setup
+from .. import paths
+from ..analysis.models import Setup
+from ..analysis.thresholds import Thresholds
+from ..artefacts import shipped
 from ..names import INDEX_NAMES
+from ..search import doe
+from ..search.discrete import stage_counts
 from ..store import METADATA_KEY
-from ..thresholds import Thresholds
 
 #: configuration fields that may differ between a stored run and the one asked for
 #: (thresholds: refiltered; the rest: bookkeeping that does not change any row).  The

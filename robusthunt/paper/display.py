@@ -18,7 +18,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .. import paths, units
+from .. import paths
+from ..model import units
 from ..names import INDEX_NAMES
 from .rules.registry import RuleCheck, _markdown_text
 

@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import math
 
+from ..analysis.thresholds import Thresholds
 from ..forensics import QUANTILES, Forensics
 from ..names import INDEX_TEX
-from ..thresholds import Thresholds
 from .latex import fmt, latex_table, macro_key, tex_escape, threshold_text
 
 PREFIX = "fx"

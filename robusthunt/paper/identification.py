@@ -20,7 +20,8 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from .. import acceptance, identify, names
+from .. import names
+from ..identification import acceptance, identify
 from ..names import INDEX_NAMES
 from . import latex
 

@@ -16,10 +16,10 @@ from pathlib import Path
 
 import numpy as np
 
-from ..indices import IndexSettings
+from ..analysis.indices import IndexSettings
+from ..analysis.thresholds import SingleIndexCondition, Thresholds
 from ..names import INDEX_NAMES
 from ..store import write_text_atomic
-from ..thresholds import SingleIndexCondition, Thresholds
 
 _MACRO = re.compile(r"^[A-Za-z]+$")
 

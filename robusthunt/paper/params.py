@@ -19,13 +19,14 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from .. import models, paths
-from ..designspace import PAPER_N_SETS, QUICK_N_SETS  # noqa: F401 (QUICK_N_SETS: read by notebook 04)
-from ..designspace import PAPER_SEED as DEFAULT_SEED  # noqa: F401 (read by notebook 04)
+from .. import paths
+from ..analysis import models
+from ..analysis.designspace import PAPER_N_SETS, QUICK_N_SETS  # noqa: F401 (QUICK_N_SETS: read by notebook 04)
+from ..analysis.designspace import PAPER_SEED as DEFAULT_SEED  # noqa: F401 (read by notebook 04)
+from ..analysis.models import Setup
+from ..analysis.thresholds import SingleIndexCondition, Thresholds, load_conditions, load_thresholds
 from ..errors import RobusthuntError
-from ..models import Setup
 from ..names import INDEX_NAMES, PARAMETER_NAMES, PARAMETER_UNITS
-from ..thresholds import SingleIndexCondition, Thresholds, load_conditions, load_thresholds
 
 #: the range in which a bound of each index means something: ζ = ``Re(s)/|s|`` lies in
 #: [-1, 1]; a standard deviation is >= 0 (and a std of values in [-1, 1] is <= 1)

@@ -21,8 +21,8 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.patches import Circle, Rectangle
 
-from ..model import Body, Model, build_model
-from ..vehicle import Vehicle
+from ..model.car import Body, Model, build_model
+from ..model.vehicle import Vehicle
 from .plots import style
 
 #: drawing margins and symbol sizes [m]: schematic only, not model values

@@ -28,11 +28,15 @@ from pathlib import Path
 
 import pandas as pd
 
-from .. import discrete, doe, evidence, paths, shipped
-from ..designspace import load_design_space
-from ..models import Setup
-from ..thresholds import Thresholds, load_conditions
-from . import outputs, rules, verdicts
+from .. import paths
+from ..analysis import verdicts
+from ..analysis.designspace import load_design_space
+from ..analysis.models import Setup
+from ..analysis.thresholds import Thresholds, load_conditions
+from ..artefacts import shipped
+from ..identification import evidence
+from ..search import discrete, doe
+from . import outputs, rules
 from .latex import latex_table, tex_escape
 
 NOT_DRAWN = "not drawn"

@@ -14,11 +14,11 @@ import numpy as np
 import pandas as pd
 
 from .. import paths
-from ..models import Setup
+from ..analysis.models import Setup
+from ..analysis.thresholds import Thresholds
+from ..analysis.verdicts import verdict_tex
 from ..names import INDEX_NAMES, INDEX_TEX, LEVELS, PARAMETER_NAMES, PARAMETER_TEX, UNIT_TEX
-from ..thresholds import Thresholds
 from .latex import fmt, latex_table, tex_escape, threshold_text
-from .verdicts import verdict_tex
 
 
 def stages_tex(stages: pd.DataFrame, thresholds: Thresholds) -> str:
@@ -142,7 +142,7 @@ def rules_report_tex(rules: Sequence, caption: str, label: str) -> str:
 # =============================================================================== model tables
 def modes_frame(m) -> pd.DataFrame:
     """A :class:`robusthunt.modes.Modes` as a table: freq_hz, zeta, real, imag, shares, hunting."""
-    from ..model import GROUPS
+    from ..model.car import GROUPS
     df = pd.DataFrame({"freq_hz": m.freq_hz, "zeta": m.zeta, "real": m.s.real, "imag": m.s.imag})
     for j, g in enumerate(GROUPS):
         df[f"share_{g}"] = m.shares[:, j]

@@ -15,9 +15,9 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
+from ...analysis.verdicts import NOT, PARTLY, REPRODUCED, criteria, grade
 from ...names import PARAMETER_TEX
 from ..latex import fmt
-from ..verdicts import NOT, PARTLY, REPRODUCED, criteria, grade
 
 #: parameter name -> LaTeX symbol, the short name the rule texts use
 SYMBOL = PARAMETER_TEX

@@ -15,10 +15,10 @@ from collections.abc import Sequence
 import numpy as np
 import pandas as pd
 
+from ...analysis.thresholds import SingleIndexCondition
+from ...analysis.verdicts import criteria, rule_criteria
 from ...names import INDEX_NAMES, INDEX_TEX, LEVELS, PARAMETER_NAMES
-from ...thresholds import SingleIndexCondition
 from ..latex import fmt
-from ..verdicts import criteria, rule_criteria
 from .registry import (
     NOT,
     PARTLY,

@@ -17,12 +17,12 @@ from collections.abc import Callable, Mapping
 import numpy as np
 import pandas as pd
 
-from ... import models
-from ...models import Setup
+from ...analysis import models
+from ...analysis.models import Setup
+from ...analysis.thresholds import Thresholds
+from ...analysis.verdicts import criteria, rule_criteria
 from ...names import INDEX_NAMES, INDEX_TEX
-from ...thresholds import Thresholds
 from ..latex import fmt
-from ..verdicts import criteria, rule_criteria
 from .registry import NOT, PARTLY, REPRODUCED, Finding, grade, rule, set_symbol
 
 GROUP = "sets"

@@ -1,0 +1,98 @@
+"""The published Table 3 (typical sets s1-s6): load it, compute ours, compare, MAE.
+
+The one place the Table 3 comparison lives; the command line (``evaluate --table3``),
+:mod:`robusthunt.sensitivity`, notebook 04 and the tests all use it.  The published
+values (``data/paper_table3.csv``) are reference data: compared against, never returned
+as results.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .. import paths
+from ..datafiles import read_csv
+from ..names import INDEX_NAMES, PARAMETER_NAMES
+from .indices import robust_indices
+from .models import Setup
+from .thresholds import Thresholds
+
+COLUMNS: tuple[str, ...] = ("set", *PARAMETER_NAMES, *INDEX_NAMES)
+
+
+def load_published(path: str | Path | None = None) -> pd.DataFrame:
+    """The published Table 3: columns set, kpx ... kncsy (kN/mm, kN s/m), the four indices [-]."""
+    return read_csv(Path(path) if path is not None else paths.PAPER_TABLE3, list(COLUMNS))
+
+
+def designs(published: pd.DataFrame) -> np.ndarray:
+    """The (6, 6) designs of the typical sets in the paper's units (kN/mm, kN s/m)."""
+    return published[list(PARAMETER_NAMES)].to_numpy(float)
+
+
+def design_of(name: str, published: pd.DataFrame | None = None) -> np.ndarray | None:
+    """The design (6,) of one typical set (``"s1"`` ... ``"s6"``); None if unknown."""
+    published = published if published is not None else load_published()
+    row = published[published["set"] == name]
+    return None if row.empty else designs(row)[0]
+
+
+def compute(published: pd.DataFrame | None = None, setup: Setup | None = None,
+            thresholds: Thresholds | None = None) -> pd.DataFrame:
+    """Our four indices [-] of the typical sets, computed for the published parameters (index: set).
+
+    Parameters
+    ----------
+    published : DataFrame, optional
+        The published Table 3 (:func:`load_published`, the default).
+    setup : robusthunt.models.Setup, optional
+        The model; default the default model read from its files at call time.
+    thresholds : Thresholds, optional
+        Table 1; default ``data/thresholds.csv``.
+    """
+    published = published if published is not None else load_published()
+    return robust_indices(designs(published), setup, thresholds, index=[str(s) for s in published["set"]])
+
+
+def compare(ours: pd.DataFrame, published: pd.DataFrame, tolerance: dict[str, float] | None = None) -> pd.DataFrame:
+    """Long comparison: set, index, published, ours, difference (ours - published), tolerance, verdict.
+
+    Parameters
+    ----------
+    ours : DataFrame
+        Our indices, rows in the order of ``published["set"]``.
+    published : DataFrame
+        The published Table 3 (:func:`load_published`).
+    tolerance : dict, optional
+        Tolerance per index [-]; default the verdict criteria's (``data/verdict_criteria.toml``).
+    """
+    from .verdicts import table3_tolerance, value_verdict
+    tolerance = tolerance if tolerance is not None else table3_tolerance()
+    rows = []
+    for i, s in enumerate(published["set"]):
+        for idx in INDEX_NAMES:
+            p, o = float(published[idx].iloc[i]), float(ours[idx].iloc[i])
+            rows.append({"set": s, "index": idx, "published": p, "ours": o, "difference": o - p,
+                         "tolerance": tolerance[idx], "verdict": value_verdict(o, p, tolerance[idx])})
+    return pd.DataFrame(rows)
+
+
+def mae(frame: pd.DataFrame) -> pd.Series:
+    """Mean absolute difference per index [-] of a :func:`compare` frame (Table 1 order)."""
+    return frame.assign(abs_diff=frame["difference"].abs()).groupby("index", sort=False)["abs_diff"].mean()
+
+
+def comparison(setup: Setup | None = None) -> tuple[pd.DataFrame, pd.Series]:
+    """Our indices of s1-s6 (model ``setup``, default the default model) beside the published
+    Table 3 → (:func:`compare` frame, :func:`mae`)."""
+    published = load_published()
+    frame = compare(compute(published, setup), published)
+    return frame, mae(frame)
+
+
+def wide(frame: pd.DataFrame) -> pd.DataFrame:
+    """A :func:`compare` frame as one row per set, columns (index, published/ours/difference)."""
+    w = frame.pivot(index="set", columns="index", values=["published", "ours", "difference"]).swaplevel(axis=1)
+    return w[[(i, k) for i in INDEX_NAMES for k in ("published", "ours", "difference")]]

@@ -1,0 +1,151 @@
+"""Table 1 thresholds (``data/thresholds.csv``) and the Section 3.2 single-index conditions.
+
+A threshold is a closed range ``[min, max]`` on one index; an empty bound is unbounded.
+A value passes when ``min <= value <= max``; NaN never passes.
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Iterator, Mapping
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .. import paths
+from ..datafiles import DataFileError, number, read_csv
+from ..names import INDEX_NAMES
+
+
+@dataclasses.dataclass(frozen=True)
+class Condition:
+    """One row of Table 1: an index, where it is computed, and its accepted range."""
+
+    index: str
+    speed_kmh: float
+    conicity: float
+    min: float = -math.inf
+    max: float = math.inf
+    description: str = ""
+
+    def passes(self, values) -> np.ndarray:
+        """Boolean mask: ``min <= value <= max`` (NaN fails)."""
+        return in_range(values, self.min, self.max)
+
+
+def check_range(lo: float, hi: float, where: str) -> None:
+    """Raise ValueError naming ``where`` if a range is upside down."""
+    if lo > hi:
+        raise ValueError(f"{where}: threshold range upside down (min {lo} > max {hi})")
+
+
+@dataclasses.dataclass(frozen=True)
+class Thresholds(Mapping):
+    """The Table 1 conditions by index name (a read-only mapping)."""
+
+    conditions: tuple[Condition, ...]
+    source: str = ""
+
+    def __getitem__(self, key: str) -> Condition:
+        for c in self.conditions:
+            if c.index == key:
+                return c
+        raise KeyError(f"unknown index {key!r}; known: {[c.index for c in self.conditions]}")
+
+    def __iter__(self) -> Iterator[str]:
+        return (c.index for c in self.conditions)
+
+    def __len__(self) -> int:
+        return len(self.conditions)
+
+    def override(self, ranges: Mapping[str, tuple[float, float]]) -> Thresholds:
+        """A copy with some ranges replaced: ``{"zeta_norm": (-0.25, -0.15)}``."""
+        for key, (lo, hi) in ranges.items():
+            self[key]
+            check_range(lo, hi, f"threshold override '{key}'")
+        new = tuple(dataclasses.replace(c, min=ranges[c.index][0], max=ranges[c.index][1])
+                    if c.index in ranges else c for c in self.conditions)
+        return Thresholds(new, self.source + " (overridden)" if ranges else self.source)
+
+    def as_dict(self) -> dict:
+        """Plain data for metadata: {index: [speed_kmh, conicity, min, max]} (inf as None)."""
+        def f(x):
+            return None if math.isinf(x) else x
+
+        return {c.index: [c.speed_kmh, c.conicity, f(c.min), f(c.max)] for c in self.conditions}
+
+    def table(self) -> pd.DataFrame:
+        """Table 1 as a DataFrame."""
+        return pd.DataFrame([dataclasses.asdict(c) for c in self.conditions])
+
+
+def read_range(path, where: str, row) -> tuple[float, float]:
+    """The (min, max) cells of a CSV row; empty = unbounded; min > max is an error."""
+    lo = number(path, f"{where}.min", row["min"], allow_empty=True)
+    hi = number(path, f"{where}.max", row["max"], allow_empty=True)
+    lo = -math.inf if math.isnan(lo) else lo
+    hi = math.inf if math.isnan(hi) else hi
+    if lo > hi:
+        raise DataFileError(path, f"{where}.min/max", f"threshold range upside down (min {lo} > max {hi})")
+    return lo, hi
+
+
+def in_range(values, lo: float, hi: float) -> np.ndarray:
+    """Boolean mask ``lo <= value <= hi`` (NaN fails)."""
+    v = np.asarray(values, float)
+    return (v >= lo) & (v <= hi)
+
+
+def load_thresholds(path: str | Path | None = None) -> Thresholds:
+    """Read and validate Table 1 (``data/thresholds.csv``)."""
+    path = Path(path) if path is not None else paths.THRESHOLDS
+    df = read_csv(path, ["index", "speed_kmh", "conicity", "min", "max", "description"])
+    conds = []
+    for i, row in df.iterrows():
+        name = str(row["index"]).strip()
+        if name not in INDEX_NAMES:
+            raise DataFileError(path, f"index (row {i + 1})", f"unknown index {name!r}; known: {INDEX_NAMES}")
+        speed = number(path, f"{name}.speed_kmh", row["speed_kmh"])
+        lam = number(path, f"{name}.conicity", row["conicity"])
+        if speed <= 0:
+            raise DataFileError(path, f"{name}.speed_kmh", f"must be positive, got {speed}")
+        if lam <= 0:
+            raise DataFileError(path, f"{name}.conicity", f"must be positive, got {lam}")
+        lo, hi = read_range(path, name, row)
+        conds.append(Condition(name, speed, lam, lo, hi, str(row["description"])))
+    missing = [n for n in INDEX_NAMES if n not in {c.index for c in conds}]
+    if missing:
+        raise DataFileError(path, missing[0], "index row missing")
+    if len(conds) != len({c.index for c in conds}):
+        raise DataFileError(path, "index", "an index appears twice")
+    return Thresholds(tuple(conds), str(path))
+
+
+@dataclasses.dataclass(frozen=True)
+class SingleIndexCondition:
+    """A Section 3.2 condition: a narrower range on one index, applied to passing designs."""
+
+    number: int
+    name: str
+    index: str
+    min: float
+    max: float
+
+    def passes(self, values) -> np.ndarray:
+        """Boolean mask: ``min <= value <= max`` (NaN fails)."""
+        return in_range(values, self.min, self.max)
+
+
+def load_conditions(path: str | Path | None = None) -> list[SingleIndexCondition]:
+    """Read ``data/single_index_conditions.csv``."""
+    path = Path(path) if path is not None else paths.CONDITIONS
+    df = read_csv(path, ["condition", "name", "index", "min", "max"])
+    out = []
+    for i, row in df.iterrows():
+        idx = str(row["index"]).strip()
+        if idx not in INDEX_NAMES:
+            raise DataFileError(path, f"index (row {i + 1})", f"unknown index {idx!r}")
+        lo, hi = read_range(path, f"condition {row['condition']}", row)
+        out.append(SingleIndexCondition(int(row["condition"]), str(row["name"]), idx, lo, hi))
+    return out

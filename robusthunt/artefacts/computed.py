@@ -1,0 +1,124 @@
+"""Expensive computed tables (besides the design search) cached by a configuration key.
+
+Notebook 05 (Sobol' indices, NSGA-II and DOE runs) computes tables that take minutes.  Each
+is identified by a name, a specification (every parameter it depends on) and the model
+(:func:`robusthunt.shipped.paper_key`: vehicle, rule, index settings, thresholds, design
+space, version); :func:`cached_table` finds it, in this order,
+
+1. in ``data/shipped/`` (committed; used only when listed in the manifest with this key and
+   its sha256 verifies, :func:`robusthunt.shipped.lookup`);
+2. in ``data/results/`` (an earlier run on this machine);
+3. otherwise it computes it and stores it in ``data/results/`` (atomically).
+
+``python -m robusthunt.artefacts.computed ship`` copies the tables of ``data/results/`` into
+``data/shipped/`` and lists them in the manifest, so that a fresh clone reads them.
+"""
+from __future__ import annotations
+
+import argparse
+import datetime
+import json
+import shutil
+import sys
+import time
+from collections.abc import Callable, Mapping
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+import pyarrow as pa
+import pyarrow.parquet as pq
+
+from .. import paths
+from ..errors import run_command
+from ..store import atomic_write, config_hash, make_dir, sha256_file
+from . import shipped
+
+METADATA_KEY = b"robusthunt_table"
+
+
+def table_key(name: str, spec: Mapping[str, Any]) -> str:
+    """The key of a table: its name, its specification and the model (16 hex digits)."""
+    data = {"name": name, "spec": spec, "model": shipped.paper_key()}
+    return config_hash(data, default=str)
+
+
+def _read(path: Path) -> tuple[pd.DataFrame, dict]:
+    try:
+        table = pq.read_table(path)
+    except (OSError, pa.ArrowInvalid) as exc:
+        raise shipped.ShippedFileError(path, f"corrupt table file ({exc})") from None
+    meta = json.loads((table.schema.metadata or {}).get(METADATA_KEY, b"{}"))
+    return table.to_pandas(), meta
+
+
+def cached_table(name: str, spec: Mapping[str, Any], compute: Callable[[], pd.DataFrame],
+                 results_dir: str | Path | None = None) -> tuple[pd.DataFrame, dict]:
+    """The table ``name`` for ``spec``: shipped, cached or computed (module docstring).
+
+    Returns ``(table, info)``; ``info`` has ``source`` ("shipped", "cache" or "computed"),
+    ``seconds`` (the time it took when it was computed), ``key`` and ``path``.
+    """
+    key = table_key(name, spec)
+    found = shipped.lookup(key)
+    if found is not None:
+        df, meta = _read(found)
+        return df, {**meta, "source": "shipped", "path": str(found)}
+    results_dir = Path(results_dir) if results_dir is not None else paths.RESULTS
+    path = results_dir / f"{name}-{key}.parquet"
+    if path.exists():
+        df, meta = _read(path)
+        return df, {**meta, "source": "cache", "path": str(path)}
+    t0 = time.perf_counter()
+    df = compute()
+    meta = {"name": name, "spec": spec, "key": key, "seconds": time.perf_counter() - t0}
+    table = pa.Table.from_pandas(df, preserve_index=False)
+    table = table.replace_schema_metadata({**(table.schema.metadata or {}),
+                                           METADATA_KEY: json.dumps(meta, default=str).encode()})
+    kept = f"the tables already in {results_dir} (this one is computed again on the next run)"
+    make_dir(results_dir, kept=kept)
+    atomic_write(path, lambda tmp: pq.write_table(table, tmp), kept=kept)
+    return df, {**meta, "source": "computed", "path": str(path)}
+
+
+def ship(results_dir: str | Path | None = None, directory: str | Path | None = None) -> list[dict]:
+    """Copy every cached table of ``results_dir`` whose key is current into ``data/shipped/``."""
+    results_dir = Path(results_dir) if results_dir is not None else paths.RESULTS
+    directory = Path(directory) if directory is not None else shipped.SHIPPED
+    make_dir(directory, kept=f"the tables in {results_dir}")
+    added = []
+    for src in sorted(results_dir.glob("*.parquet")):
+        try:
+            meta = json.loads((pq.read_schema(src).metadata or {}).get(METADATA_KEY, b"null"))
+        except (OSError, pa.ArrowInvalid):
+            continue
+        if not meta or table_key(meta["name"], meta["spec"]) != meta["key"]:
+            continue                                    # not a table, or computed with another model
+        dst = directory / src.name
+        atomic_write(dst, lambda tmp, src=src: shutil.copyfile(src, tmp),
+                     kept=f"the tables in {results_dir}; the manifest is unchanged (run the same command again)")
+        entry = {"file": dst.name, "config_key": meta["key"], "sha256": sha256_file(dst),
+                 "date": datetime.date.today().isoformat(), "wall_time_s": round(float(meta["seconds"]), 1),
+                 "machine": shipped.machine_description(), "note": f"computed table '{meta['name']}'"}
+        added.append(entry)
+    shipped.add_entries(directory, added)
+    return added
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m robusthunt.artefacts.computed ship``: ship the current cached tables."""
+    parser = argparse.ArgumentParser(prog="python -m robusthunt.artefacts.computed", description=__doc__.split("\n")[0])
+    parser.add_argument("command", choices=("ship",))
+    argv = list(sys.argv[1:] if argv is None else argv)
+    parser.parse_args(argv)
+
+    def body() -> int:
+        for e in ship():
+            print(f"shipped {e['file']} ({e['note']}, key {e['config_key']})")
+        return 0
+
+    return run_command("python -m robusthunt.artefacts.computed", body, argv)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

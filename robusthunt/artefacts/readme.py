@@ -1,0 +1,60 @@
+"""The README's generated blocks: text between ``<!-- NAME:start -->`` and ``<!-- NAME:end -->``.
+
+* ``timings`` — the newest measured wall times (:func:`robusthunt.measurements.markdown_table`);
+* ``scorecard`` — the scorecard of the paper-size run (``paper/generated/scorecard.md``,
+  written by notebook 04 through :func:`robusthunt.paper.scorecard.write`).
+
+``python -m robusthunt.artefacts.readme`` rewrites both (``make paper`` runs it after the notebooks).
+"""
+from __future__ import annotations
+
+import re
+import sys
+from pathlib import Path
+
+from .. import paths
+from ..errors import RobusthuntError
+from ..store import write_text_atomic
+from . import measurements
+
+README = paths.ROOT / "README.md"
+SCORECARD_MD = paths.GENERATED / "scorecard.md"
+
+
+class ReadmeError(RobusthuntError):
+    """A README without the markers of a block."""
+
+
+def _pattern(name: str) -> re.Pattern:
+    return re.compile(rf"(<!-- {name}:start -->\n)(.*?)(<!-- {name}:end -->)", re.S)
+
+
+def block(text: str, name: str) -> str:
+    """The generated block ``name`` of a README text (stripped)."""
+    m = _pattern(name).search(text)
+    if m is None:
+        raise ReadmeError(f"README: the markers <!-- {name}:start --> / <!-- {name}:end --> are missing")
+    return m.group(2).strip()
+
+
+def splice(text: str, name: str, content: str) -> str:
+    """``text`` with the block ``name`` replaced by ``content``."""
+    block(text, name)
+    return _pattern(name).sub(lambda m: m.group(1) + content.strip() + "\n" + m.group(3), text)
+
+
+def update(path: str | Path | None = None, scorecard_md: str | Path | None = None) -> Path:
+    """Rewrite the generated blocks of the README (the scorecard only if its Markdown exists)."""
+    path = Path(path) if path is not None else README
+    text = splice(path.read_text(encoding="utf-8"), "timings", measurements.markdown_table())
+    md = Path(scorecard_md) if scorecard_md is not None else SCORECARD_MD
+    if md.exists():
+        text = splice(text, "scorecard", md.read_text(encoding="utf-8"))
+    return write_text_atomic(path, text)
+
+
+if __name__ == "__main__":
+    if sys.argv[1:]:
+        print("usage: python -m robusthunt.artefacts.readme", file=sys.stderr)
+        raise SystemExit(2)
+    print(update())

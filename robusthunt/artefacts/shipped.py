@@ -1,0 +1,417 @@
+"""Shipped results: expensive search results committed with their configuration key.
+
+The paper-size design search (50,000 designs, about an hour on 2 cores) is committed under
+``data/shipped/`` as a parquet file, with a small manifest ``data/shipped/manifest.toml``
+(one ``[[results]]`` table per file)::
+
+    [[results]]
+    file = "doe-0123456789abcdef.parquet"
+    config_key = "0123456789abcdef"    # robusthunt.doe.make_setup(n_sets=..., seed=...).key()
+    sha256 = "..."                     # of the parquet file's bytes
+    n_sets = 50000
+    seed = 2023
+    date = "2026-12-14"
+    wall_time_s = 4402.0
+    machine = "x86_64 Linux, 2 cores, Python 3.11.7"
+
+The configuration key covers everything that determines the results (model file sha256,
+hunting rule, index settings, thresholds, design space, sample, package version; see
+:meth:`robusthunt.doe.SearchSetup.config`).  :func:`lookup` hands out a shipped file only
+when its key matches and its sha256 verifies, so a changed model never silently reuses old
+results; :func:`compare` checks two results tables column by column, bit for bit.
+
+Command line (no dependency on :mod:`robusthunt.cli`)::
+
+    python -m robusthunt.artefacts.shipped reproduce [--out PATH]   # rerun the paper-size search, compare
+    python -m robusthunt.artefacts.shipped ship PATH                # copy a finished results file in
+    python -m robusthunt.artefacts.shipped check                    # verify every file of the manifest
+"""
+from __future__ import annotations
+
+import argparse
+import datetime
+import json
+import os
+import platform
+import shutil
+import sys
+import tomllib
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+import pyarrow.parquet as pq
+
+from .. import paths
+from ..analysis import models
+from ..analysis.designspace import PAPER_N_SETS, PAPER_SEED
+from ..errors import RobusthuntError, run_command
+from ..store import (
+    METADATA_KEY,
+    RUN_KEY,
+    atomic_write,
+    config_hash,
+    make_dir,
+    sha256_file,
+    toml_value,
+    write_text_atomic,
+)
+
+SHIPPED = paths.DATA / "shipped"
+"""Folder of the shipped results and their manifest."""
+MANIFEST_NAME = "manifest.toml"
+REPRODUCE_OUT = paths.RESULTS / "reproduce.parquet"  # the default model's; another's: reproduce-<name>.parquet
+#: the `make paper` variable that recomputes the paper-size search when its shipped file is corrupt
+RECOMPUTE_VARIABLE = "RECOMPUTE"
+_FIELDS = ("file", "config_key", "sha256", "n_sets", "seed", "date", "wall_time_s", "machine")
+
+
+class ShippedError(RobusthuntError):
+    """A shipped results file or its manifest is missing, corrupt or does not verify."""
+
+
+class ShippedFileError(ShippedError):
+    """A shipped file that does not verify (names the file)."""
+
+    def __init__(self, path, message: str):
+        self.path = Path(path)
+        super().__init__(f"{self.path}: {message}")
+
+
+# --------------------------------------------------------------------------- keys and hashes
+
+def _rel(path: Path) -> str:
+    try:
+        return str(Path(path).resolve().relative_to(paths.ROOT))
+    except ValueError:
+        return str(path)
+
+
+def config_key(config: Any) -> str:
+    """The configuration key of a search.
+
+    ``config`` is a :class:`robusthunt.doe.SearchSetup` or its :meth:`~robusthunt.doe.SearchSetup.config`
+    dictionary (as stored in a results file; a ``run`` entry is ignored).  The same hash as
+    :meth:`robusthunt.doe.SearchSetup.key`.
+    """
+    if hasattr(config, "key") and callable(config.key):
+        return config.key()
+    if not isinstance(config, Mapping):
+        raise TypeError(f"config: expected a SearchSetup or a configuration dict, got {type(config).__name__}")
+    data = {k: v for k, v in config.items() if k != "run"}
+    return config_hash(data)
+
+
+def paper_key(setup=None) -> str:
+    """The key of the paper-size search, ``doe.make_setup(n_sets=50000, seed=2023).key()``.
+
+    ``setup`` (:class:`robusthunt.models.Setup`) is the model, default the default model.
+    """
+    from ..search import doe
+    return doe.make_setup(n_sets=PAPER_N_SETS, seed=PAPER_SEED, setup=setup).key()
+
+
+def _file_metadata(path: Path) -> tuple[dict, dict]:
+    """(configuration, run information) stored in a results parquet's schema metadata."""
+    try:
+        meta = pq.read_schema(path).metadata or {}
+        config = json.loads(meta[METADATA_KEY])
+        run = json.loads(meta[RUN_KEY]) if RUN_KEY in meta else {}
+    except KeyError:
+        raise ShippedFileError(path, "not a robusthunt results file (no 'robusthunt' metadata)") from None
+    except Exception as exc:  # pyarrow raises several types for a damaged file
+        raise ShippedFileError(path, f"cannot read the parquet metadata ({exc})") from None
+    if not isinstance(config, dict):
+        raise ShippedFileError(path, "metadata 'robusthunt' holds no search configuration")
+    return config, run
+
+
+# --------------------------------------------------------------------------- manifest
+
+def read_manifest(directory: str | Path | None = None) -> list[dict]:
+    """The entries of ``<directory>/manifest.toml`` (``[]`` when there is no manifest)."""
+    path = Path(directory if directory is not None else SHIPPED) / MANIFEST_NAME
+    if not path.exists():
+        return []
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
+        raise ShippedFileError(path, f"corrupt manifest ({exc})") from None
+    entries = data.get("results", [])
+    if not isinstance(entries, list) or not all(isinstance(e, dict) for e in entries):
+        raise ShippedFileError(path, "'results' must be an array of tables ([[results]])")
+    for i, e in enumerate(entries):
+        missing = [f for f in ("file", "config_key", "sha256") if f not in e]
+        if missing:
+            raise ShippedFileError(path, f"entry {i + 1} lacks {', '.join(missing)}")
+    return entries
+
+
+def _write_entries(path: Path, entries: list[dict]) -> None:
+    lines = ["# Shipped results (robusthunt.shipped): written by `python -m robusthunt.artefacts.shipped ship`.",
+             "# A file is used only when config_key matches the search's configuration and sha256 verifies.",
+             ""]
+    for e in entries:
+        lines.append("[[results]]")
+        for k in [*_FIELDS, *sorted(set(e) - set(_FIELDS))]:
+            if k in e and e[k] is not None:
+                lines.append(f"{k} = {toml_value(e[k])}")
+        lines.append("")
+    write_text_atomic(path, "\n".join(lines), kept=f"the earlier manifest {path}")
+
+
+def machine_description() -> str:
+    """A one-line description of this machine (architecture, OS, cores, Python)."""
+    return (f"{platform.machine()} {platform.system()}, {os.cpu_count()} cores, "
+            f"Python {platform.python_version()}")
+
+
+def write_manifest(parquet_path: str | Path, config: Any = None, *, wall_time_s: float | None = None,
+                   machine: str | None = None, date: str | None = None) -> dict:
+    """Add (or replace) the manifest entry of a results file; returns the entry.
+
+    The manifest is ``manifest.toml`` in the parquet file's folder (``data/shipped/`` for
+    the shipped results); the entry records the file name, configuration key, sha256,
+    ``n_sets``, ``seed``, date, wall time and machine.  An entry with the same key or
+    file name is replaced.
+
+    Parameters
+    ----------
+    parquet_path
+        A finished results file of :func:`robusthunt.doe.run`.
+    config
+        Its configuration: a :class:`~robusthunt.doe.SearchSetup` or configuration dict.
+        It must be the configuration stored in the file (checked).  ``None``: take it
+        from the file.
+    wall_time_s, machine, date
+        Default: the file's recorded run time (of its last session), this machine, today.
+    """
+    path = Path(parquet_path)
+    if not path.is_file():
+        raise ShippedFileError(path, "no such results file")
+    stored, run = _file_metadata(path)
+    key = config_key(stored)
+    if config is not None and config_key(config) != key:
+        from ..search import doe
+        given = config.config() if hasattr(config, "config") else dict(config)
+        diffs = doe.config_differences(stored, given) or ["(key differs)"]
+        raise ShippedFileError(path, f"the file was computed with another configuration (key {key}, "
+                                     f"given {config_key(config)}): " + "; ".join(diffs))
+    if wall_time_s is None and "elapsed_s_this_session" in run:
+        wall_time_s = float(run["elapsed_s_this_session"])
+    entry = {"file": path.name, "config_key": key, "sha256": sha256_file(path),
+             "n_sets": int(stored.get("n_sets", -1)), "seed": int(stored.get("seed", -1)),
+             "date": date or datetime.date.today().isoformat(),
+             "wall_time_s": wall_time_s, "machine": machine or machine_description()}
+    if run.get("chunks_resumed"):
+        entry["note"] = (f"resumed run: {run['chunks_resumed']} chunks from earlier sessions; "
+                         "wall_time_s is the last session's")
+    add_entries(path.parent, [entry])
+    return entry
+
+
+def add_entries(directory: str | Path, new: list[dict]) -> None:
+    """Add (or replace: same key or file name) entries of ``<directory>/manifest.toml``."""
+    directory = Path(directory)
+    entries = read_manifest(directory)
+    for entry in new:
+        entries = [e for e in entries if e["config_key"] != entry["config_key"] and e["file"] != entry["file"]]
+        entries.append(entry)
+    _write_entries(directory / MANIFEST_NAME, entries)
+
+
+def lookup(key: str, directory: str | Path | None = None) -> Path | None:
+    """The shipped results file of configuration ``key``, or ``None``.
+
+    ``None`` when there is no manifest or no entry with this key.  A matching entry whose
+    file is missing, or whose sha256 does not verify, raises :class:`ShippedFileError`
+    naming the file (a shipped file is never used unverified).
+    """
+    directory = Path(directory if directory is not None else SHIPPED)
+    for e in read_manifest(directory):
+        if e["config_key"] != key:
+            continue
+        path = directory / e["file"]
+        if not path.is_file():
+            raise ShippedFileError(path, f"listed in {directory / MANIFEST_NAME} (key {key}) but missing")
+        digest = sha256_file(path)
+        if digest != e["sha256"]:
+            raise ShippedFileError(path, f"sha256 mismatch: the file has {digest}, the manifest says {e['sha256']} "
+                                         f"(corrupt or changed); restore it with `git checkout -- {_rel(path)}`, "
+                                         f"or recompute it instead: `make paper {RECOMPUTE_VARIABLE}=1`")
+        return path
+    return None
+
+
+# --------------------------------------------------------------------------- comparison
+
+def verified_files(directory: str | Path | None = None) -> list[Path]:
+    """Every shipped results file, each verified against its sha256 (see :func:`lookup`)."""
+    return [p for e in read_manifest(directory) if (p := lookup(e["config_key"], directory)) is not None]
+
+
+def _bits(values: np.ndarray) -> np.ndarray:
+    return np.ascontiguousarray(values).view(f"u{values.dtype.itemsize}")
+
+
+def _show(v) -> str:
+    return repr(v.item() if hasattr(v, "item") else v)
+
+
+def compare(a: pd.DataFrame, b: pd.DataFrame, max_rows: int = 3) -> list[str]:
+    """Differences between two results tables, column by column; ``[]`` when identical.
+
+    Checks column names (and order), row count, dtypes, and values by position: floats bit
+    for bit (NaN equals NaN; 0.0 and -0.0 differ), missing values (<NA>/NaN/None) equal
+    only to missing values.  Each message names the column and the first differing rows.
+    """
+    out: list[str] = []
+    ca, cb = list(a.columns), list(b.columns)
+    if ca != cb:
+        only_a, only_b = [c for c in ca if c not in cb], [c for c in cb if c not in ca]
+        if only_a:
+            out.append(f"columns only in the first table: {only_a}")
+        if only_b:
+            out.append(f"columns only in the second table: {only_b}")
+        if not only_a and not only_b:
+            out.append(f"column order differs: {ca} vs {cb}")
+    if len(a) != len(b):
+        out.append(f"row count differs: {len(a)} vs {len(b)}")
+        return out
+    for c in [c for c in ca if c in cb]:
+        sa, sb = a[c], b[c]
+        if sa.dtype != sb.dtype:
+            out.append(f"column {c!r}: dtype {sa.dtype} vs {sb.dtype}")
+            continue
+        na_a, na_b = sa.isna().to_numpy(), sb.isna().to_numpy()
+        if isinstance(sa.dtype, np.dtype) and sa.dtype.kind in "fc":
+            va, vb = sa.to_numpy(), sb.to_numpy()
+            differ = ~(na_a & na_b) & (_bits(va) != _bits(vb)) if va.dtype.kind == "f" else \
+                ~(na_a & na_b) & ((_bits(va.real) != _bits(vb.real)) | (_bits(va.imag) != _bits(vb.imag)))
+        else:
+            both = ~na_a & ~na_b
+            eq = np.zeros(len(sa), dtype=bool)
+            if both.any():
+                eq[both] = (sa[both].to_numpy(dtype=object) == sb[both].to_numpy(dtype=object)).astype(bool)
+            differ = (na_a != na_b) | (both & ~eq)
+        if differ.any():
+            rows = np.flatnonzero(differ)
+            shown = ", ".join(f"row {i}: {_show(sa.iloc[i])} vs {_show(sb.iloc[i])}" for i in rows[:max_rows])
+            out.append(f"column {c!r}: {len(rows)} of {len(sa)} values differ ({shown}"
+                       + (", ..." if len(rows) > max_rows else "") + ")")
+    return out
+
+
+# --------------------------------------------------------------------------- reproduce / ship
+
+def reproduce(out: str | Path | None = None, n_sets: int = PAPER_N_SETS, seed: int = PAPER_SEED,
+              directory: str | Path | None = None, progress: bool = True, **run_kwargs) -> list[str]:
+    """Rerun the shipped search and compare; returns :func:`compare`'s differences.
+
+    Runs ``robusthunt.doe.run(n_sets, seed, out=out, resume=True, **run_kwargs)`` (resumable:
+    an interrupted call continues on the next one; a finished ``out`` of the same
+    configuration is reused) and compares the result with the shipped file of the same key.
+    Raises :class:`ShippedError` when nothing is shipped for this configuration (before
+    running anything).
+    """
+    from ..search import doe
+    setup = doe.make_setup(n_sets=n_sets, seed=seed, **{k: v for k, v in run_kwargs.items()
+                                                         if k in ("thresholds", "order", "method", "early_reject",
+                                                                  "chunk_size", "setup", "settings")})
+    key = setup.key()
+    directory = Path(directory if directory is not None else SHIPPED)
+    shipped = lookup(key, directory)
+    if shipped is None:
+        raise ShippedError(f"nothing shipped for this configuration (key {key}) in {directory / MANIFEST_NAME}; "
+                           "ship a finished run first: python -m robusthunt.artefacts.shipped ship PATH")
+    if out is None:
+        name = getattr(run_kwargs.get("setup"), "name", None)
+        out = REPRODUCE_OUT if name in (None, models.DEFAULT) else paths.RESULTS / f"reproduce-{name}.parquet"
+    out = Path(out)
+    doe.run(n_sets=n_sets, seed=seed, out=out, resume=True, progress=progress, **run_kwargs)
+    new, _ = doe.load_results(out)
+    old, _ = doe.load_results(shipped)
+    return compare(old, new)
+
+
+def ship(results: str | Path, directory: str | Path | None = None, **manifest_kwargs) -> dict:
+    """Copy a finished results file into ``data/shipped/`` (as ``doe-<key>.parquet``) and
+    write its manifest entry (:func:`write_manifest`); returns the entry."""
+    src = Path(results)
+    config, _ = _file_metadata(src) if src.is_file() else (None, None)
+    if config is None:
+        raise ShippedFileError(src, "no such results file")
+    key = config_key(config)
+    directory = Path(directory if directory is not None else SHIPPED)
+    make_dir(directory, kept=f"the results file {src}")
+    dst = directory / f"doe-{key}.parquet"
+    if src.resolve() != dst.resolve():
+        atomic_write(dst, lambda tmp: shutil.copyfile(src, tmp), kept=f"the results file {src} and {directory}")
+    return write_manifest(dst, config, **manifest_kwargs)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """The command line (module docstring) → exit code: 0, 1 (differences; ``current``: not
+    shipped), 2 (an error, one line: :func:`robusthunt.errors.run_command`), 130."""
+    parser = argparse.ArgumentParser(prog="python -m robusthunt.artefacts.shipped", description=__doc__.split("\n")[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    p = sub.add_parser("reproduce", help="rerun the paper-size search (resumable) and compare with the shipped file")
+    p.add_argument("--out", type=Path, default=None,
+                   help=f"results file (default {REPRODUCE_OUT}; another model's: reproduce-<model>.parquet)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p = sub.add_parser("ship", help="copy a finished results parquet into data/shipped/ and write the manifest")
+    p.add_argument("path", type=Path)
+    p.add_argument("--wall-time", type=float, default=None, help="wall time in s (default: the file's last session)")
+    p.add_argument("--machine", default=None, help="machine description (default: this machine)")
+    sub.add_parser("check", help="verify the sha256 of every shipped file")
+    sub.add_parser("current", help="exit 0 if the paper-size search of the current configuration is shipped "
+                                   "(and verifies), 1 if not, 2 if its file is corrupt")
+    sub.add_parser("key", help="print the configuration key of the paper-size search")
+    for name in ("reproduce", "current", "key"):
+        sub.choices[name].add_argument("--model", choices=models.names(), default=None,
+                                       help=f"the model (default {models.DEFAULT})")
+    argv = list(sys.argv[1:] if argv is None else argv)
+    args = parser.parse_args(argv)
+
+    def body() -> int:
+        setup = models.load(args.model) if getattr(args, "model", None) else None
+        if args.command == "reproduce":
+            diffs = reproduce(args.out, progress=not args.no_progress, setup=setup)
+            if diffs:
+                print(f"{len(diffs)} difference(s) from the shipped results:")
+                for d in diffs:
+                    print("  " + d)
+                return 1
+            print("identical")
+            return 0
+        if args.command == "ship":
+            entry = ship(args.path, wall_time_s=args.wall_time, machine=args.machine)
+            print(f"shipped {SHIPPED / entry['file']} (key {entry['config_key']}); manifest {SHIPPED / MANIFEST_NAME}")
+            return 0
+        if args.command == "key":
+            print(paper_key(setup))
+            return 0
+        if args.command == "current":
+            key = paper_key(setup)
+            found = lookup(key)
+            print(f"shipped: {found}" if found else f"no shipped results for the current configuration (key {key})")
+            return 0 if found else 1
+        entries = read_manifest()
+        for e in entries:
+            lookup(e["config_key"])
+            print(f"ok {e['file']} (key {e['config_key']})")
+        if not entries:
+            print(f"nothing shipped ({SHIPPED / MANIFEST_NAME} has no entries)")
+        return 0
+
+    return run_command("python -m robusthunt.artefacts.shipped", body, argv)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
+
+
+__all__ = ["SHIPPED", "ShippedError", "ShippedFileError", "compare", "config_key", "lookup", "paper_key",
+           "read_manifest", "reproduce", "ship", "write_manifest", "machine_description"]

@@ -1,0 +1,464 @@
+"""Identify the values the paper leaves out, from the paper's own evidence (issue #7).
+
+The paper prints the vehicle (Appendix Table 1) but not everything a 25-DOF model needs.
+The unstated choices and the values each may take are written down first, in
+``data/model_candidates.toml``; the published facts and their roles in
+``data/evidence.toml``.  This module
+
+1. evaluates every combination of the discrete candidates on the grid of the continuous
+   ones (:func:`search_grid`) and records, per Table 3 set, the loss on the **fit**
+   evidence only (the 24 Table 3 values, each standing for ±0.005, and the statements
+   that s1–s6 pass Table 1 and their own Section 3.2 condition);
+2. picks the combination with the least loss and refines its continuous values with a
+   bounded :func:`scipy.optimize.minimize` (:func:`refine`);
+3. cross-validates by leaving one set out: the whole choice (discrete and continuous) is
+   made again on five sets and the sixth is predicted (:func:`identify`);
+4. gives a profile of each fitted value and says which alternatives the evidence cannot
+   tell apart.
+
+Hold-out evidence is never read here to choose anything: :func:`holdout_screen` only
+reports, for the notebook's table, what a small search says of each candidate.
+
+The loss of one set is ``Σ (max(|ours − published| − tol, 0) / s)²`` over its Table 3
+values plus ``Σ (violation / s)²`` of the Table 1 ranges and of its own condition, with
+``s = loss_scale`` (0.005).  During the search and the refinement std(ζ_par) uses the
+first ``screen_n_par`` perturbation rows; every number reported for a chosen model is
+recomputed with the full index settings (:func:`robusthunt.indices.robust_indices`).
+"""
+from __future__ import annotations
+
+import dataclasses
+import itertools
+import json
+import math
+import sys
+import time
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+import scipy.optimize
+
+from .. import __version__, paths
+from ..analysis.indices import INDEX_NAMES, IndexSettings, load_index_settings, robust_indices
+from ..analysis.models import Setup
+from ..analysis.thresholds import Thresholds, load_conditions, load_thresholds
+from ..model import kernels, modes, statespace, units
+from ..model.stability import kernel_inputs
+from ..model.vehicle import FIELDS, Vehicle, load_vehicle
+from ..store import jsonable, short_hash, write_text_atomic
+from .acceptance import per_index_verdicts
+from .evidence import (  # noqa: F401 (re-exported)
+    SETTINGS_FIELDS,
+    Candidates,
+    Continuous,
+    Discrete,
+    FitTargets,
+    IdentificationError,
+    acceptance,
+    fit_targets,
+    load_candidates,
+    load_evidence,
+    set_losses,
+)
+from .vehicle_file import identified_section  # noqa: F401  (part of this module's interface)
+
+# ----------------------------------------------------------------------------- the model of a choice
+
+def apply_choice(base: Setup, choice: Mapping[str, Any], candidates: Candidates) -> Setup:
+    """``base`` with the candidate values of ``choice`` (field → SI value) applied."""
+    target = {c.field: c.target for c in (*candidates.continuous, *candidates.discrete)}
+    veh, rule, sett = {}, {}, {}
+    for field, value in choice.items():
+        t = target[field]
+        if t == "vehicle":
+            kind = FIELDS[field][2]
+            veh[field] = int(value) if kind in ("count", "sign", "flag") else float(value)
+        elif t == "rule":
+            rule[field] = float(value)
+        else:
+            sett[SETTINGS_FIELDS[field]] = int(value)
+    return Setup("identified", base.vehicle.replace(**veh), dataclasses.replace(base.rule, **rule),
+                 dataclasses.replace(base.settings, **sett))
+
+
+# ----------------------------------------------------------------------------- predictions and loss
+
+def predict(vehicle: Vehicle, rules: Sequence[modes.HuntingRule], settings: Sequence[IndexSettings],
+            designs: np.ndarray, thresholds: Thresholds, n_par: int | None = None) -> np.ndarray:
+    """The four indices of each design under each rule and each settings variant.
+
+    Returns (n_rules, n_settings, n_designs, 4), columns in the order of INDEX_NAMES.  One
+    eigen-solve per matrix serves every rule (:func:`robusthunt.kernels.hunting_zeta_rules`).
+    ``n_par`` limits std(ζ_par) to the first perturbation rows (screening).  The settings
+    variants must share the perturbation seed and range.
+    """
+    parts = statespace.system_parts(vehicle)
+    mass, groups = kernel_inputs(parts, rules[0])[:2]
+    R = np.array([r.as_row() for r in rules])
+    si = units.design_to_si(designs)
+    theta = statespace.design_coefficients(si)
+
+    def zetas(speed_kmh, conicities, th):
+        bases = np.array([statespace.affine_basis(parts, float(units.kmh_to_ms(speed_kmh)),
+                                                  float(c)) for c in conicities])
+        return kernels.hunting_zeta_rules(bases, th, mass, groups, R)        # (n, nb, r)
+
+    low, norm, lam, par = (thresholds[k] for k in INDEX_NAMES[:2] + ("std_lambda", "std_par"))
+    z_low = zetas(low.speed_kmh, [low.conicity], theta)[:, 0]
+    z_norm = zetas(norm.speed_kmh, [norm.conicity], theta)[:, 0]
+    grids = [np.round(s.conicities(), 12) for s in settings]
+    lam_all = np.unique(np.concatenate(grids))
+    z_lam = zetas(lam.speed_kmh, lam_all, theta)
+    keys = {(s.seed, s.relative_range) for s in settings}
+    if len(keys) != 1:
+        raise ValueError("predict: the settings variants must share std_par's seed and range")
+    f = settings[0].factors()[: (n_par or settings[0].n_par)]
+    pert = (si[:, None, :] * f[None]).reshape(-1, 6)
+    z_par = zetas(par.speed_kmh, [par.conicity], statespace.design_coefficients(pert))[:, 0]
+    z_par = z_par.reshape(len(si), len(f), len(rules))
+    out = np.empty((len(rules), len(settings), len(si), 4))
+    for k, s in enumerate(settings):
+        sel = np.searchsorted(lam_all, grids[k])
+        out[:, k, :, 0] = z_low.T
+        out[:, k, :, 1] = z_norm.T
+        out[:, k, :, 2] = np.std(z_par, axis=1, ddof=s.ddof_par).T
+        out[:, k, :, 3] = np.std(z_lam[:, sel, :], axis=1, ddof=s.ddof_lambda).T
+    return out
+
+
+# ----------------------------------------------------------------------------- search
+
+@dataclasses.dataclass
+class Grid:
+    """Set losses of every candidate combination on the continuous grid.
+
+    ``loss`` has shape (n_struct, n_grid, n_rules, n_settings, n_sets); the choice
+    behind each axis is in ``structs``, ``points``, ``rules``, ``settings`` (dicts of
+    field → SI value).
+    """
+
+    structs: list[dict]
+    points: list[dict]
+    rules: list[dict]
+    settings: list[dict]
+    loss: np.ndarray
+    seconds: float
+
+    def choice(self, idx) -> dict:
+        s, g, r, k = idx
+        return {**self.structs[s], **self.points[g], **self.rules[r], **self.settings[k]}
+
+    def best(self, sets: np.ndarray) -> tuple[tuple[int, int, int, int], float]:
+        total = self.loss[..., sets].sum(axis=-1)
+        i = np.unravel_index(int(np.argmin(total)), total.shape)
+        return tuple(int(x) for x in i), float(total[i])
+
+    def best_with(self, d: Discrete, value) -> tuple[tuple[int, int, int, int], float]:
+        """The least total loss (all sets) with the discrete candidate ``d`` fixed at ``value``."""
+        axis, choices = {"vehicle": (0, self.structs), "rule": (2, self.rules),
+                         "settings": (3, self.settings)}[d.target]
+        total = self.loss.sum(axis=-1)
+        sl = [slice(None)] * 4
+        sl[axis] = [i for i, ch in enumerate(choices) if ch[d.field] != value]
+        total[tuple(sl)] = np.inf
+        i = np.unravel_index(int(np.argmin(total)), total.shape)
+        return tuple(int(x) for x in i), float(total[i])
+
+
+def _product(cands: Sequence[Discrete]) -> list[dict]:
+    return [dict(zip([c.field for c in cands], vals)) for vals in itertools.product(*[c.values for c in cands])]
+
+
+class Context:
+    """Everything the search needs, loaded once."""
+
+    def __init__(self, candidates: Candidates, evidence: pd.DataFrame):
+        self.candidates = candidates
+        self.targets = fit_targets(evidence)
+        v, r, s = candidates.base_files()
+        self.base = Setup("base", load_vehicle(v), modes.load_hunting_rule(r), load_index_settings(s))
+        self.thresholds = load_thresholds()
+        self.conditions = load_conditions()
+        st = candidates.settings
+        self.scale = float(st["loss_scale"])
+        self.n_screen = int(st["screen_n_par"])
+
+    def losses(self, model_vehicle: Vehicle, rules: list[dict], settings: list[dict], n_par: int | None) -> np.ndarray:
+        rr = [dataclasses.replace(self.base.rule, **{k: float(x) for k, x in r.items()}) for r in rules]
+        ss = [dataclasses.replace(self.base.settings,
+                                  **{SETTINGS_FIELDS[k]: int(x) for k, x in s.items()}) for s in settings]
+        pred = predict(model_vehicle, rr, ss, self.targets.designs, self.thresholds, n_par)
+        return set_losses(pred, self.targets, self.thresholds, self.conditions, self.scale)
+
+
+def search_grid(ctx: Context, progress: bool = True) -> Grid:
+    """Loss of every discrete combination at every continuous grid point (screening std_par)."""
+    c = ctx.candidates
+    t0 = time.perf_counter()
+    structs = _product([d for d in c.discrete if d.target == "vehicle"])
+    rules = _product([d for d in c.discrete if d.target == "rule"])
+    settings = _product([d for d in c.discrete if d.target == "settings"])
+    points = [dict(zip([x.field for x in c.continuous], vals))
+              for vals in itertools.product(*[x.values() for x in c.continuous])]
+    loss = np.empty((len(structs), len(points), len(rules), len(settings), len(ctx.targets.sets)))
+    total = len(structs) * len(points)
+    for a, st in enumerate(structs):
+        for g, pt in enumerate(points):
+            veh = apply_choice(ctx.base, {**st, **pt}, c).vehicle
+            loss[a, g] = ctx.losses(veh, rules, settings, ctx.n_screen)
+            if progress:
+                k = a * len(points) + g + 1
+                print(f"\ridentify: grid {k}/{total} ({time.perf_counter() - t0:.0f} s)", end="", file=sys.stderr,
+                      flush=True)
+    if progress:
+        print(file=sys.stderr)
+    return Grid(structs, points, rules, settings, loss, time.perf_counter() - t0)
+
+
+def refine(ctx: Context, grid: Grid, idx, sets: np.ndarray) -> tuple[dict, float, int]:
+    """Bounded scipy.optimize over the continuous values, discrete values of ``idx`` fixed.
+
+    Starts from the grid point of ``idx``; returns (choice, loss, evaluations, converged).  The grid
+    point is kept if the optimiser finds nothing better.
+    """
+    c = ctx.candidates
+    s, g, r, k = idx
+    fields = [x.field for x in c.continuous]
+    x0 = np.array([grid.points[g][f] for f in fields])
+    count = [0]
+
+    def fun(x):
+        count[0] += 1
+        veh = apply_choice(ctx.base, {**grid.structs[s], **dict(zip(fields, x))}, c).vehicle
+        return float(ctx.losses(veh, [grid.rules[r]], [grid.settings[k]], ctx.n_screen)[0, 0, sets].sum())
+
+    f0 = float(grid.loss[idx][sets].sum())
+    # Powell on values scaled to [0, 1] of their ranges, so one tolerance fits all of them
+    lo = np.array([x.min for x in c.continuous])
+    span = np.array([x.max - x.min for x in c.continuous])
+    st = c.settings
+    res = scipy.optimize.minimize(lambda u: fun(lo + u * span), (x0 - lo) / span, method=str(st["refine_method"]),
+                                  bounds=[(0.0, 1.0)] * len(fields),
+                                  options={"maxfev": int(st["refine_maxfev"]),
+                                           "xtol": float(st.get("refine_xtol", 1e-3)),
+                                           "ftol": float(st.get("refine_ftol", 1e-4))})
+    x, fx = (lo + np.asarray(res.x, float) * span, float(res.fun)) if res.fun < f0 else (x0, f0)
+    return ({**grid.structs[s], **dict(zip(fields, (float(v) for v in x))), **grid.rules[r], **grid.settings[k]},
+            fx, count[0], bool(res.success))
+
+
+# ----------------------------------------------------------------------------- the identification
+
+def _mae(pred: np.ndarray, targets: FitTargets) -> dict[str, float]:
+    d = np.abs(pred - targets.values)
+    return {name: float(np.nanmean(d[:, j])) for j, name in enumerate(INDEX_NAMES)}
+
+
+def full_indices(model: Setup, designs: np.ndarray) -> np.ndarray:
+    """The four indices with the model's full settings (the production path) → (n, 4)."""
+    df = robust_indices(designs, model)
+    return df[list(INDEX_NAMES)].to_numpy(float)
+
+
+def _verdicts(pred: np.ndarray, ctx: Context) -> dict[str, list[bool]]:
+    th = ctx.thresholds
+    passes = [bool(all(th[n].passes(np.array([pred[i, j]]))[0] for j, n in enumerate(INDEX_NAMES)))
+              for i in range(len(pred))]
+    cond = []
+    for i, number in enumerate(ctx.targets.condition):
+        c = next((c for c in ctx.conditions if c.number == number), None)
+        cond.append(bool(c is None or c.passes(np.array([pred[i, INDEX_NAMES.index(c.index)]]))[0]))
+    return {"passes_table1": passes, "meets_condition": cond}
+
+
+def _s2(loss_min: float, n: int, p: int) -> float:
+    return max(loss_min / max(n - p, 1), 1.0)
+
+
+def profiles(ctx: Context, grid: Grid, idx, chosen: dict, s2: float, n_points: int | None = None) -> dict:
+    """Profiles of the fitted values and of the discrete alternatives.
+
+    Continuous: for each value on ``n_points`` across its range (and the fitted value) the
+    other continuous values are optimised again (bounded, discrete values as chosen);
+    the interval is where this profile loss stays within ``profile_delta · s2`` of its
+    minimum.  Discrete: the least grid loss with each alternative fixed (all else free).
+    """
+    c = ctx.candidates
+    n_points = int(n_points if n_points is not None else c.settings.get("profile_points", 21))
+    delta = float(c.settings["profile_delta"]) * s2
+    s, _, r, k = idx
+    out: dict[str, Any] = {"continuous": {}, "discrete": {}, "delta": delta}
+
+    def loss_at(values: dict) -> float:
+        veh = apply_choice(ctx.base, {**grid.structs[s], **values}, c).vehicle
+        return float(ctx.losses(veh, [grid.rules[r]], [grid.settings[k]], ctx.n_screen)[0, 0].sum())
+
+    for x in c.continuous:
+        others = [y for y in c.continuous if y.field != x.field]
+        vals = np.union1d(np.linspace(x.min, x.max, n_points), [chosen[x.field]])
+        prof = []
+        reopt = bool(c.settings.get("profile_reoptimize", True))
+        for v in vals:
+            if not others or not reopt:
+                prof.append(loss_at({**{y.field: chosen[y.field] for y in others}, x.field: v}))
+                continue
+            x0 = np.array([chosen[y.field] for y in others])
+            res = scipy.optimize.minimize(lambda z, x=x, v=v, others=others:
+                                          loss_at({x.field: v, **dict(zip([y.field for y in others], z))}), x0,
+                                          method=str(c.settings["refine_method"]),
+                                          bounds=[(y.min, y.max) for y in others],
+                                          options={"maxfev": 20, "xtol": 1e-3, "ftol": 1e-4})
+            prof.append(min(float(res.fun), loss_at({x.field: v, **dict(zip([y.field for y in others], x0))})))
+        prof = np.array(prof)
+        ok = vals[prof <= prof.min() + delta]
+        flag = float(c.settings["bound_flag_fraction"]) * (x.max - x.min)
+        value = chosen[x.field]
+        out["continuous"][x.field] = {
+            "grid": vals.tolist(), "profile": prof.tolist(), "value": value, "unit": x.unit,
+            "interval": [float(ok.min()), float(ok.max())], "range": [x.min, x.max],
+            "at_bound": bool(value - x.min <= flag or x.max - value <= flag)}
+    grid_min = float(grid.loss.sum(axis=-1).min())
+    for d in c.discrete:
+        rows = {}
+        for v in d.values:
+            best = grid.best_with(d, v)[1]
+            rows[str(v)] = {"loss": best, "told_apart": bool(best > grid_min + delta) or v == chosen[d.field]}
+        out["discrete"][d.field] = {"value": chosen[d.field], "alternatives": rows,
+                                    "cannot_tell_apart": [k for k, r in rows.items()
+                                                          if not r["told_apart"] and k != str(chosen[d.field])]}
+    return out
+
+
+def holdout_screen(model: Setup, n_sets: int, seed: int, n_par: int) -> dict:
+    """Hold-out screening of one model (never used to choose): a small random search.
+
+    ``n_sets`` designs of the Table 2 box (seed ``seed``), the Fig. 2 filter with
+    std(ζ_par) from ``n_par`` perturbations; the designs passing Table 1 and the counts of
+    the three Section 3.2 conditions, scaled to 50,000 designs.
+    """
+    from ..search import doe  # the search pulls in pyarrow
+    settings = dataclasses.replace(model.settings, n_par=n_par)
+    setup = doe.make_setup(n_sets=n_sets, seed=seed, setup=model, settings=settings)
+    df = doe.filter_designs(setup.designs(), setup)
+    counts = doe.condition_results(df)
+    return {"n_sets": n_sets, "seed": seed, "n_par": n_par, "passed": int(df["passed"].sum()),
+            "passed_per_50000": float(df["passed"].sum() * 50_000 / n_sets),
+            "counts_per_50000": [float(x * 50_000 / n_sets) for x in counts["count"]]}
+
+
+def config_key(candidates: Candidates, evidence: pd.DataFrame) -> str:
+    """Key of an identification: candidates, fit evidence, base model files, thresholds, version."""
+    fit = [{k: v for k, v in rec.items() if not (isinstance(v, float) and math.isnan(v))}
+           for rec in evidence[evidence["role"] == "fit"].to_dict("records")]
+    files = (*candidates.base_files(), paths.PAPER_TABLE3, paths.THRESHOLDS, paths.CONDITIONS)
+    return short_hash(candidates.sha256, json.dumps(jsonable(fit), sort_keys=True, default=str),
+                      *(Path(p).read_bytes() for p in files), __version__)
+
+
+def identify(candidates_path: str | Path | None = None, evidence_path: str | Path | None = None,
+             progress: bool = True, holdout: bool = True) -> dict:
+    """Run the whole identification (module docstring) → a JSON-able result."""
+    t0 = time.perf_counter()
+    cands = load_candidates(candidates_path)
+    evidence = load_evidence(evidence_path)
+    ctx = Context(cands, evidence)
+    n = len(ctx.targets.sets)
+    everything = np.ones(n, bool)
+    grid = search_grid(ctx, progress)
+    idx, grid_loss = grid.best(everything)
+    chosen, loss, nfev, converged = refine(ctx, grid, idx, everything)
+    model = apply_choice(ctx.base, chosen, cands)
+    pred = full_indices(model, ctx.targets.designs)
+    prior_choice = {**{x.field: x.prior for x in cands.continuous}, **{d.field: d.prior for d in cands.discrete}}
+    prior_pred = full_indices(ctx.base, ctx.targets.designs)
+    # leave one set out: the whole choice is made again on five sets
+    cv_pred = np.empty_like(pred)
+    folds = []
+    for k in range(n):
+        train = everything.copy()
+        train[k] = False
+        fidx, _ = grid.best(train)
+        fchoice, floss, _, _ = refine(ctx, grid, fidx, train)
+        cv_pred[k] = full_indices(apply_choice(ctx.base, fchoice, cands), ctx.targets.designs[k:k + 1])[0]
+        folds.append({"left_out": ctx.targets.sets[k], "choice": fchoice, "train_loss": floss})
+        if progress:
+            print(f"identify: fold {k + 1}/{n} done ({time.perf_counter() - t0:.0f} s)", file=sys.stderr, flush=True)
+    p = len(cands.continuous) + len(cands.discrete)
+    s2 = _s2(loss, ctx.targets.n_facts, p)
+    mae_in, mae_cv = _mae(pred, ctx.targets), _mae(cv_pred, ctx.targets)
+    ratio = {k: (mae_cv[k] / mae_in[k] if mae_in[k] > 0 else math.inf) for k in INDEX_NAMES}
+    prof = profiles(ctx, grid, idx, chosen, s2)
+    # held values: one at a time over their range at the chosen model (screening loss)
+    held = {}
+    for h in cands.held:
+        vals = np.linspace(float(h["min"]), float(h["max"]), 5) * units.factor(h["unit"])
+        losses = [float(ctx.losses(model.vehicle.replace(**{h["field"]: float(v)}), [grid.rules[idx[2]]],
+                                   [grid.settings[idx[3]]], ctx.n_screen)[0, 0].sum()) for v in vals]
+        held[h["field"]] = {"values": vals.tolist(), "loss": losses, "kept": getattr(model.vehicle, h["field"])}
+    # per-candidate table: the best combination with each discrete value fixed
+    table = []
+    for d in cands.discrete:
+        for v in d.values:
+            j, best = grid.best_with(d, v)
+            table.append({"field": d.field, "value": v, "prior": v == d.prior, "chosen": v == chosen[d.field],
+                          "grid_loss": best, "choice": grid.choice(j)})
+    result = {
+        "key": config_key(cands, evidence), "version": __version__,
+        "sets": list(ctx.targets.sets), "index_names": list(INDEX_NAMES),
+        "n_fit_facts": ctx.targets.n_facts, "n_fitted_values": p, "s2": s2,
+        "chosen": chosen, "prior": prior_choice, "grid_loss": grid_loss, "loss": loss, "refine_evaluations": nfev,
+        "refine_converged": converged,
+        "acceptance": per_index_verdicts(mae_in, mae_cv, _mae(prior_pred, ctx.targets)),
+        "n_combinations": int(np.prod(grid.loss.shape[:1] + grid.loss.shape[2:4])), "n_grid_points": len(grid.points),
+        "predicted": pred.tolist(), "prior_predicted": prior_pred.tolist(), "cv_predicted": cv_pred.tolist(),
+        "published": ctx.targets.values.tolist(),
+        "mae": mae_in, "prior_mae": _mae(prior_pred, ctx.targets), "cv_mae": mae_cv, "cv_ratio": ratio,
+        "predictive": bool(all(r <= float(acceptance()["cv_ratio_max"]) for r in ratio.values())),
+        "verdicts": _verdicts(pred, ctx), "prior_verdicts": _verdicts(prior_pred, ctx),
+        "folds": folds, "profiles": prof, "held": held, "candidates_table": table,
+        "grid_seconds": grid.seconds,
+    }
+    if holdout:
+        st = cands.settings
+        args = (int(st["holdout_n_sets"]), int(st["holdout_seed"]), int(st["screen_n_par"]))
+        seen: dict[str, dict] = {}
+        for row in table:
+            k = json.dumps(jsonable(row["choice"]), sort_keys=True)
+            if k not in seen:
+                seen[k] = holdout_screen(apply_choice(ctx.base, row["choice"], cands), *args)
+            row["holdout"] = seen[k]
+        result["holdout_chosen"] = holdout_screen(model, *args)
+        result["holdout_prior"] = holdout_screen(ctx.base, *args)
+    result["seconds"] = time.perf_counter() - t0
+    return jsonable(result)
+
+
+def load_result(path: str | Path | None = None) -> dict | None:
+    """A stored identification result, or None if there is none."""
+    path = Path(path) if path is not None else paths.IDENTIFICATION
+    if not path.exists():
+        return None
+    try:
+        return json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, json.JSONDecodeError) as exc:
+        raise IdentificationError(f"{path}: corrupt identification result: {exc}") from None
+
+
+def cached_identification(path: str | Path | None = None, force: bool = False, progress: bool = True,
+                          candidates_path: str | Path | None = None, holdout: bool = True) -> dict:
+    """The identification, from ``data/identification.json`` when its key matches, else run and store.
+
+    ``candidates_path`` selects another candidates file (e.g. ``data/physical/model_candidates.toml``,
+    whose result is ``data/physical/identification.json``).
+    """
+    path = Path(path) if path is not None else paths.IDENTIFICATION
+    key = config_key(load_candidates(candidates_path), load_evidence())
+    stored = None if force else load_result(path)
+    if stored is not None and stored.get("key") == key:
+        return stored
+    result = identify(candidates_path, progress=progress, holdout=holdout)
+    write_text_atomic(path, json.dumps(result, indent=1, sort_keys=True))
+    return result

@@ -1,0 +1,189 @@
+"""Eigen-analysis of A: frequencies, ζ, kinetic-energy shares, the hunting-mode rule.
+
+For an eigenvalue s = σ + iω of A (Section 2.2):
+
+* damped frequency f = ω / 2π [Hz];
+* stability index ζ = ``σ / |s|`` (the paper's "ratio of the real part to the modulus";
+  negative = stable);
+* kinetic-energy share of a body group g in the mode with displacement shape φ
+  (the first ndof entries of the eigenvector): ``Σ_{i∈g} m_i |φ_i|² / Σ_i m_i |φ_i|²``
+  (M is diagonal; the massless damper nodes carry no kinetic energy).
+
+The hunting mode is **not** simply the least-damped mode: with the printed carbody
+inertias there is a very slow, lightly damped carbody roll/sway mode, and the frames
+have lightly damped modes near 15–20 Hz and frame roll modes near 9 Hz.  The rule
+(:class:`HuntingRule`, values in ``data/hunting_rule.toml``) classifies each mode by where
+its kinetic energy is (:func:`energy_shares`: wheelsets, frames, carbody): among
+oscillatory modes (ω > 0) whose frequency lies in ``[f_min_hz, f_max_hz]``, whose
+kinetic-energy share in the wheelsets is at least ``min_wheelset_share`` (the wheelsets
+take part: bogie hunting, or carbody hunting where the heavy carbody carries most of the
+energy) and whose share in the bogie frames is at most ``max_frame_share`` (never a
+frame mode: in rigid-bogie kinematic motion the frame carries about 0.4 of the bogie's
+kinetic energy, a frame share near 1 means the frame moves on its primary suspension
+alone), the hunting mode is the one with the largest ζ.  A design with no such mode gets
+ζ = NaN.  ``max_frame_share = 1`` switches the frame criterion off (the rule of the
+handbook model and of the first identification).
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+import tomllib
+from pathlib import Path
+
+import numpy as np
+import scipy.linalg
+
+from .. import paths
+from ..errors import RobusthuntError
+from .car import GROUPS, Model
+
+#: a root counts as oscillatory when ``Im s > OSCILLATORY_TOL·|s|`` (a real pair that LAPACK
+#: returns with a round-off imaginary part is not a mode with a frequency)
+OSCILLATORY_TOL = 1e-8
+
+
+class HuntingRuleError(RobusthuntError):
+    """A hunting-rule file has a missing or bad value."""
+
+
+@dataclasses.dataclass(frozen=True)
+class HuntingRule:
+    """Which eigenvalue is the hunting mode (see module docstring).
+
+    Attributes
+    ----------
+    f_min_hz, f_max_hz : float
+        Frequency band [Hz].
+    min_wheelset_share : float
+        Minimum kinetic-energy share of the four wheelsets (0–1).
+    max_frame_share : float
+        Maximum kinetic-energy share of the two bogie frames (0–1]; 1 = no frame criterion.
+    """
+
+    f_min_hz: float = 0.5
+    f_max_hz: float = 12.0
+    min_wheelset_share: float = 0.05
+    max_frame_share: float = 1.0
+
+    def __post_init__(self):
+        for name in ("f_min_hz", "f_max_hz", "min_wheelset_share", "max_frame_share"):
+            val = getattr(self, name)
+            if not isinstance(val, (int, float)) or not math.isfinite(val) or val < 0:
+                raise HuntingRuleError(f"hunting rule: '{name}' must be a finite number >= 0, got {val!r}")
+        if self.f_min_hz >= self.f_max_hz:
+            raise HuntingRuleError(f"hunting rule: f_min_hz ({self.f_min_hz}) must be below f_max_hz ({self.f_max_hz})")
+        if self.min_wheelset_share > 1:
+            raise HuntingRuleError(f"hunting rule: 'min_wheelset_share' must be <= 1, got {self.min_wheelset_share}")
+        if not 0 < self.max_frame_share <= 1:
+            raise HuntingRuleError(f"hunting rule: 'max_frame_share' must be in (0, 1], got {self.max_frame_share}")
+
+    def key_dict(self) -> dict:
+        """The rule as data for configuration keys.
+
+        ``max_frame_share`` is left out at its neutral value 1 (no frame criterion), so the
+        rules written before the criterion existed keep their keys (and shipped results).
+        """
+        d = dataclasses.asdict(self)
+        if d["max_frame_share"] == 1.0:
+            del d["max_frame_share"]
+        return d
+
+    def as_row(self) -> tuple[float, float, float, float]:
+        """(f_min_hz, f_max_hz, min_wheelset_share, max_frame_share), the kernels' rule row."""
+        return (float(self.f_min_hz), float(self.f_max_hz), float(self.min_wheelset_share),
+                float(self.max_frame_share))
+
+
+#: keys a rule file may leave out: the frame criterion came later; a file without it has none
+OPTIONAL_KEYS = ("max_frame_share",)
+
+
+def load_hunting_rule(path: str | Path | None = None) -> HuntingRule:
+    """Read the ``[rule]`` table of ``data/hunting_rule.toml`` (or ``path``).
+
+    Every key of :class:`HuntingRule` is required except those of :data:`OPTIONAL_KEYS`
+    (``max_frame_share``: a file written before the frame criterion has none, i.e. 1).
+    """
+    path = Path(path) if path is not None else paths.HUNTING_RULE
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except (OSError, tomllib.TOMLDecodeError) as exc:
+        raise HuntingRuleError(f"{path}: cannot read hunting rule: {exc}") from None
+    table = data.get("rule")
+    if not isinstance(table, dict):
+        raise HuntingRuleError(f"{path}: no [rule] table")
+    known = {f.name for f in dataclasses.fields(HuntingRule)}
+    for key in table:
+        if key not in known:
+            raise HuntingRuleError(f"{path}: field 'rule.{key}': unknown key")
+    for key in known:
+        if key not in table and key not in OPTIONAL_KEYS:
+            raise HuntingRuleError(f"{path}: field 'rule.{key}': missing")
+    try:
+        return HuntingRule(**{k: table[k] for k in known if k in table})
+    except HuntingRuleError as exc:
+        raise HuntingRuleError(f"{path}: {exc}") from None
+
+
+def frequency_hz(s) -> np.ndarray:
+    """Damped frequency Im(s)/2π [Hz]."""
+    return np.imag(s) / (2 * np.pi)
+
+
+def zeta(s) -> np.ndarray:
+    """Stability index ζ = ``Re(s)/|s|`` (negative = stable)."""
+    s = np.asarray(s)
+    return np.real(s) / np.abs(s)
+
+
+def group_index(model: Model) -> np.ndarray:
+    """Index into :data:`~robusthunt.model.GROUPS` of each body coordinate."""
+    return np.array([GROUPS.index(g) for g in model.group])
+
+
+def energy_shares(phi: np.ndarray, mass: np.ndarray, groups: np.ndarray) -> np.ndarray:
+    """Kinetic-energy share of each body group; phi (ndof, k) → (k, len(GROUPS))."""
+    e = mass[:, None] * np.abs(phi) ** 2
+    total = e.sum(axis=0)
+    out = np.stack([e[groups == g].sum(axis=0) for g in range(len(GROUPS))], axis=1)
+    return out / np.where(total > 0, total, 1.0)[:, None]
+
+
+@dataclasses.dataclass(frozen=True)
+class Modes:
+    """The modes of one state matrix (by default the oscillatory ones, Im s > 0), least damped first."""
+
+    s: np.ndarray            # eigenvalues [1/s]
+    freq_hz: np.ndarray
+    zeta: np.ndarray
+    shares: np.ndarray       # (k, 3): wheelset, frame, carbody kinetic-energy shares
+    vectors: np.ndarray      # (nstate, k) eigenvectors
+    hunting: int             # index of the hunting mode (-1 if none)
+
+
+def modes(A: np.ndarray, model: Model, rule: HuntingRule, oscillatory_only: bool = True) -> Modes:
+    """Eigen-analysis of A with scipy (the reference path) and the hunting rule.
+
+    With ``oscillatory_only=False`` every eigenvalue is kept (for mode tracking, where
+    the number of oscillatory modes changes as pairs of real roots meet).
+    """
+    s, X = scipy.linalg.eig(A)
+    if oscillatory_only:
+        keep = np.imag(s) > OSCILLATORY_TOL * np.abs(s)
+        s, X = s[keep], X[:, keep]
+    order = np.argsort(-zeta(s))
+    s, X = s[order], X[:, order]
+    shares = energy_shares(X[:model.ndof], model.mass, group_index(model))
+    return Modes(s, frequency_hz(s), zeta(s), shares, X, select_hunting(s, shares, rule))
+
+
+def select_hunting(s: np.ndarray, shares: np.ndarray, rule: HuntingRule) -> int:
+    """Index of the hunting mode among eigenvalues ``s`` (-1 if none), by the rule."""
+    f = frequency_hz(s)
+    ok = ((f >= rule.f_min_hz) & (f <= rule.f_max_hz) & (shares[:, 0] >= rule.min_wheelset_share)
+          & (shares[:, 1] <= rule.max_frame_share))
+    if not ok.any():
+        return -1
+    z = np.where(ok, zeta(s), -np.inf)
+    return int(np.argmax(z))

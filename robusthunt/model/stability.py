@@ -1,0 +1,262 @@
+"""Hunting ζ, critical speeds, root loci over speed and conicity, ζ maps (Sections 2.2, 4).
+
+Public functions take speeds in km/h and designs in the paper's units (an (n, 6) or (6,)
+array, columns kpx, kpy [kN/mm], csx, csy [kN·s/m], kncsx, kncsy [kN/mm]); everything is
+converted to SI once, here, through :mod:`robusthunt.units`.
+"""
+from __future__ import annotations
+
+import math
+from typing import Callable
+
+import numpy as np
+import pandas as pd
+import scipy.optimize
+
+from .. import paths
+from . import eigen, elements, kernels, modes, statespace, units
+from .car import GROUPS
+from .creep import creep_matrices
+from .elements import spring
+from .vehicle import Vehicle, load_vehicle
+
+
+def resolve(vehicle: Vehicle | None, rule: modes.HuntingRule | None) -> tuple[Vehicle, modes.HuntingRule]:
+    """The given vehicle and rule; either one None: the default model's, read from its files now.
+
+    There is no model "in use": a caller with another model passes its ``setup.vehicle``
+    and ``setup.rule`` (:class:`robusthunt.models.Setup`).
+    """
+    if vehicle is None or rule is None:
+        v, r, _ = paths.model_files(paths.DEFAULT_MODEL)
+        vehicle = vehicle if vehicle is not None else load_vehicle(v)
+        rule = rule if rule is not None else modes.load_hunting_rule(r)
+    return vehicle, rule
+
+
+def as_designs(designs) -> tuple[np.ndarray, bool]:
+    """Designs as an (n, 6) float array in the paper's units, and whether one was given."""
+    d = np.asarray(designs, dtype=float)
+    single = d.ndim == 1
+    d = np.atleast_2d(d)
+    if d.ndim != 2 or d.shape[1] != 6:
+        raise ValueError(f"designs must have shape (n, 6) or (6,) with columns {units.DESIGN_COLUMNS}, got {np.shape(designs)}")
+    if not np.all(np.isfinite(d)) or np.any(d <= 0):
+        bad = np.argwhere(~(np.isfinite(d) & (d > 0)))[0]
+        raise ValueError(f"design row {bad[0]}: '{units.DESIGN_COLUMNS[bad[1]]}' must be positive and finite, got {d[tuple(bad)]}")
+    return d, single
+
+
+def kernel_inputs(parts: statespace.SystemParts, rule: modes.HuntingRule):
+    """(mass, groups, f_min, f_max, min_share, max_frame) as the kernels take them."""
+    return (parts.model.mass, modes.group_index(parts.model).astype(np.int64), *rule.as_row())
+
+
+def hunting_zeta(designs, speed_kmh: float, conicity: float, vehicle: Vehicle | None = None,
+                 rule: modes.HuntingRule | None = None, return_frequency: bool = False,
+                 solver: str = eigen.DEFAULT_SOLVER):
+    """Stability index ζ of the hunting mode (Section 2.2) for each design.
+
+    Parameters
+    ----------
+    designs
+        (n, 6) or (6,) in the paper's units (see module docstring).
+    speed_kmh
+        running speed [km/h].
+    conicity
+        equivalent conicity λ [-].
+    vehicle
+        defaults to ``data/vehicle.toml``.
+    rule
+        hunting-mode rule, defaults to ``data/hunting_rule.toml``.
+    return_frequency
+        also return the hunting frequency [Hz].
+    solver
+        eigenvalue solver, one of :data:`robusthunt.eigen.SOLVERS`.
+
+    Returns
+    -------
+    zeta : float or numpy.ndarray
+        ζ, shape (n,) (a float for a single design); NaN where no mode fits the rule.
+        Computed by the numba kernel (:func:`hunting_zeta_reference` is the plain path).
+    """
+    vehicle, rule = resolve(vehicle, rule)
+    d, single = as_designs(designs)
+    parts = statespace.system_parts(vehicle)
+    basis = statespace.affine_basis(parts, float(units.kmh_to_ms(speed_kmh)), float(conicity))
+    theta = statespace.design_coefficients(units.design_to_si(d))
+    z, f = kernels.hunting_zeta_batch(basis, theta, *kernel_inputs(parts, rule), eigen.solver_code(solver))
+    if single:
+        z, f = float(z[0]), float(f[0])
+    return (z, f) if return_frequency else z
+
+
+def hunting_zeta_reference(designs, speed_kmh: float, conicity: float, vehicle: Vehicle | None = None,
+                           rule: modes.HuntingRule | None = None) -> np.ndarray:
+    """Plain numpy/scipy path of :func:`hunting_zeta`: assemble A directly, ``scipy.linalg.eig``
+    with eigenvectors, energy shares of every mode, the rule.  Used to test the kernel."""
+    vehicle, rule = resolve(vehicle, rule)
+    d, _ = as_designs(designs)
+    parts = statespace.system_parts(vehicle)
+    out = np.empty(len(d))
+    for i, row in enumerate(units.design_to_si(d)):
+        A = statespace.state_matrix_for(parts, row, float(units.kmh_to_ms(speed_kmh)), float(conicity))
+        m = modes.modes(A, parts.model, rule)
+        out[i] = m.zeta[m.hunting] if m.hunting >= 0 else np.nan
+    return out
+
+
+def max_zeta(design, speed_kmh: float, conicity: float, vehicle: Vehicle | None = None) -> float:
+    """Largest ζ over all modes (any mode, not only hunting) of one design."""
+    vehicle, _ = resolve(vehicle, None)
+    d, _ = as_designs(design)
+    parts = statespace.system_parts(vehicle)
+    A = statespace.state_matrix_for(parts, units.design_to_si(d[0]), float(units.kmh_to_ms(speed_kmh)), float(conicity))
+    return float(kernels.max_zeta_from_matrix(A))
+
+
+def first_crossing(fun: Callable[[float], float], grid: np.ndarray, xtol: float) -> float:
+    """Lowest x in ``grid`` range where ``fun`` goes from < 0 to >= 0 (bracket + Brent).
+
+    A NaN value (no mode fits the hunting rule, e.g. at very low speed where the
+    wheelset motion is not oscillatory) counts as stable.  Returns ``inf`` if ``fun``
+    stays negative on the whole grid and NaN if it is already >= 0 at the first point.
+    """
+    def f(x):
+        val = fun(x)
+        return -1.0 if math.isnan(val) else val
+
+    prev_x = grid[0]
+    if not f(prev_x) < 0:
+        return math.nan
+    for x in grid[1:]:
+        if not f(x) < 0:
+            return float(scipy.optimize.brentq(f, prev_x, x, xtol=xtol))
+        prev_x = x
+    return math.inf
+
+
+def critical_speed(designs, conicity: float, vehicle: Vehicle | None = None, mode: str = "hunting",
+                   v_min_kmh: float = 20.0, v_max_kmh: float = 800.0, step_kmh: float = 10.0,
+                   rule: modes.HuntingRule | None = None, xtol_kmh: float = 0.01):
+    """Linear critical speed [km/h]: the lowest speed at which ζ becomes >= 0.
+
+    ``mode="hunting"`` follows the hunting mode of the rule; ``mode="any"`` the largest ζ
+    over all modes.  Speeds are scanned from ``v_min_kmh`` to ``v_max_kmh`` in steps of
+    ``step_kmh`` to bracket the first crossing, which Brent's method then locates to
+    ``xtol_kmh``.  Returns ``inf`` when stable up to ``v_max_kmh`` and NaN when already
+    unstable at ``v_min_kmh``.  An instability confined between two scan points closer
+    than ``step_kmh`` can be missed: lower ``step_kmh`` to be sure.
+    """
+    if mode not in ("hunting", "any"):
+        raise ValueError(f"mode must be 'hunting' or 'any', got {mode!r}")
+    if not 0 < v_min_kmh < v_max_kmh:
+        raise ValueError(f"need 0 < v_min_kmh < v_max_kmh, got {v_min_kmh}, {v_max_kmh}")
+    vehicle, rule = resolve(vehicle, rule)
+    d, single = as_designs(designs)
+    grid = np.arange(v_min_kmh, v_max_kmh + 0.5 * step_kmh, step_kmh)
+    grid[-1] = min(grid[-1], v_max_kmh)
+    out = np.empty(len(d))
+    for i, row in enumerate(d):
+        if mode == "hunting":
+            fun = lambda v, row=row: float(hunting_zeta(row, v, conicity, vehicle, rule))
+        else:
+            fun = lambda v, row=row: max_zeta(row, v, conicity, vehicle)
+        out[i] = first_crossing(fun, grid, xtol_kmh)
+    return float(out[0]) if single else out
+
+
+def track_modes(s_steps: list[np.ndarray]) -> np.ndarray:
+    """Order eigenvalues step by step so that column k follows one mode.
+
+    Eigenvalues come back unordered; between consecutive steps they are matched by the
+    assignment that minimises the total distance ``|s_i - s_j|`` (Hungarian algorithm).
+    Returns indices (n_steps, k) into each step's array.
+    """
+    order = [np.arange(len(s_steps[0]))]
+    for prev, cur in zip(s_steps[:-1], s_steps[1:]):
+        p = prev[order[-1]]
+        cost = np.abs(p[:, None] - cur[None, :])
+        _, col = scipy.optimize.linear_sum_assignment(cost)
+        order.append(col)
+    return np.array(order)
+
+
+def _locus(design, points: list[tuple[float, float]], vehicle, rule) -> pd.DataFrame:
+    vehicle, rule = resolve(vehicle, rule)
+    d, _ = as_designs(design)
+    parts = statespace.system_parts(vehicle)
+    results = []
+    for kmh, lam in points:
+        A = statespace.state_matrix_for(parts, units.design_to_si(d[0]), float(units.kmh_to_ms(kmh)), float(lam))
+        results.append(modes.modes(A, parts.model, rule, oscillatory_only=False))
+    order = track_modes([r.s for r in results])
+    rows = []
+    for (kmh, lam), r, idx in zip(points, results, order):
+        for track, i in enumerate(idx):
+            if not r.s[i].imag > modes.OSCILLATORY_TOL * abs(r.s[i]):
+                continue
+            rows.append({"speed_kmh": kmh, "conicity": lam, "mode": track,
+                         "real": r.s[i].real, "imag": r.s[i].imag, "freq_hz": r.freq_hz[i],
+                         "zeta": r.zeta[i], **{f"share_{g}": r.shares[i, j] for j, g in enumerate(GROUPS)},
+                         "hunting": bool(i == r.hunting)})
+    return pd.DataFrame(rows)
+
+
+def root_locus_speed(design, conicity: float, speeds_kmh, vehicle: Vehicle | None = None,
+                     rule: modes.HuntingRule | None = None) -> pd.DataFrame:
+    """Oscillatory eigenvalues of one design over speed (Fig. 11), tracked across steps.
+
+    Returns a long table: speed_kmh, conicity, mode (track id), real, imag [1/s],
+    freq_hz, zeta, share_wheelset/frame/carbody, hunting (the rule's pick at that step).
+    All 42 eigenvalues are tracked (so a pair that turns into two real roots keeps its
+    ids); rows are kept for the oscillatory ones (imag > 0) only.
+    """
+    return _locus(design, [(float(v), float(conicity)) for v in speeds_kmh], vehicle, rule)
+
+
+def root_locus_conicity(design, speed_kmh: float, conicities, vehicle: Vehicle | None = None,
+                        rule: modes.HuntingRule | None = None) -> pd.DataFrame:
+    """As :func:`root_locus_speed`, over equivalent conicity at one speed (Fig. 12)."""
+    return _locus(design, [(float(speed_kmh), float(c)) for c in conicities], vehicle, rule)
+
+
+def zeta_map(design, speeds_kmh, conicities, vehicle: Vehicle | None = None,
+             rule: modes.HuntingRule | None = None) -> np.ndarray:
+    """Hunting ζ over a speed × conicity grid (Fig. 13) → (len(speeds), len(conicities))."""
+    vehicle, rule = resolve(vehicle, rule)
+    d, _ = as_designs(design)
+    parts = statespace.system_parts(vehicle)
+    theta = statespace.design_coefficients(units.design_to_si(d))
+    out = np.empty((len(speeds_kmh), len(conicities)))
+    for i, v in enumerate(speeds_kmh):
+        bases = np.array([statespace.affine_basis(parts, float(units.kmh_to_ms(v)), float(c)) for c in conicities])
+        out[i] = kernels.hunting_zeta_multi(bases, theta, *kernel_inputs(parts, rule))[0]
+    return out
+
+
+def wheelset_critical_speed(mass: float, yaw_inertia: float, lateral_stiffness: float, yaw_stiffness: float,
+                            creep_coefficient: float, half_gauge: float, rolling_radius: float,
+                            conicity: float, v_max: float = 2000.0, n_grid: int = 400) -> float:
+    """Critical speed [m/s] of one wheelset elastically restrained to a fixed frame.
+
+    The wheelset (lateral y, yaw ψ; SI inputs: kg, kg m², N/m, N m/rad, N, m, m) is
+    built with the same machinery as the car — springs as elongation forms, the linear
+    Kalker terms of :mod:`robusthunt.creep` with f11 = f22 = ``creep_coefficient`` and
+    contact semi-distance ``half_gauge`` — and its critical speed is the first zero of
+    the largest ζ of the eigenvalues of A, bracketed on a logarithmic grid up to
+    ``v_max`` and refined by Brent's method.  ``inf`` if stable up to ``v_max``.
+    """
+    ey, epsi = np.eye(2)
+    elems = [spring("lateral", ey, "ky"), spring("yaw", epsi, "kpsi")]
+    K_s, C_s = elements.assemble(elems, {"ky": lateral_stiffness, "kpsi": yaw_stiffness}, 2)
+    M = np.array([mass, yaw_inertia])
+
+    def fun(v: float) -> float:
+        Kc, Cc = creep_matrices(2, [(0, 1)], creep_coefficient, creep_coefficient, half_gauge,
+                                rolling_radius, v, conicity)
+        A = statespace.state_matrix(M, K_s + Kc, C_s + Cc, np.zeros((2, 0)), np.zeros(0), np.zeros(0))
+        return float(kernels.max_zeta_from_matrix(A))
+
+    grid = np.geomspace(0.1, v_max, n_grid)
+    return first_crossing(fun, grid, xtol=1e-9 * v_max)

@@ -1,0 +1,191 @@
+"""Discrete statistics of the passing designs (Section 3.1, Figs. 3–5, 7–10).
+
+Each parameter's range is split into the five intervals of Table 2, numbered 1–5 (Min,
+Small, Medium, Large, Max; :mod:`robusthunt.designspace`, an edge value belongs to the
+lower interval).  A design becomes a *discrete polyline*, the 6-tuple of its interval
+numbers (Fig. 3b); the more often a polyline occurs among the passing designs, the more
+marked the matching rule.  Figs. 4, 5 and 10 are counts over the (a-bin, b-bin) grid of
+two parameters, one panel per bin of a third.
+
+The sequential filter's bookkeeping lives here too: :func:`stage_counts` (Fig. 2) and
+the Section 3.2 conditions counted from a search's results (:func:`condition_results`).
+
+Every function takes designs as an (n, 6) array in the paper's units (kN/mm, kN s/m) or
+a DataFrame with the columns kpx, kpy, csx, csy, kncsx, kncsy (e.g. the results of
+:func:`robusthunt.doe.run`, filtered to ``passed``), and returns a DataFrame.
+"""
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .. import paths
+from ..analysis.designspace import DesignSpace, load_design_space
+from ..analysis.thresholds import load_conditions
+from ..datafiles import number, read_csv
+from ..errors import DoeError
+from ..names import INDEX_ORDER, PARAMETER_NAMES
+
+PARAMETERS = PARAMETER_NAMES
+
+
+def _designs(designs) -> np.ndarray:
+    if isinstance(designs, pd.DataFrame):
+        missing = [c for c in PARAMETERS if c not in designs.columns]
+        if missing:
+            raise ValueError(f"designs: column {missing[0]!r} missing (need {', '.join(PARAMETERS)})")
+        return designs[list(PARAMETERS)].to_numpy(float)
+    d = np.asarray(designs, float)
+    if d.ndim == 1 and d.size == 0:
+        return d.reshape(0, 6)
+    d = np.atleast_2d(d)
+    if d.ndim != 2 or d.shape[1] != 6:
+        raise ValueError(f"designs: need shape (n, 6) with columns {', '.join(PARAMETERS)}, got {np.shape(designs)}")
+    return d
+
+
+def _param(name: str, what: str) -> int:
+    if name not in PARAMETERS:
+        raise ValueError(f"{what}: unknown parameter {name!r}; known: {', '.join(PARAMETERS)}")
+    return PARAMETERS.index(name)
+
+
+def bins(designs, space: DesignSpace | None = None) -> pd.DataFrame:
+    """Interval number 1–5 of each parameter of each design (Table 2) → int DataFrame.
+
+    Values outside the Table 2 range are refused (they would have no interval).
+    """
+    space = space if space is not None else load_design_space()
+    d = _designs(designs)
+    if len(d):
+        out = (d < space.lower) | (d > space.upper) | ~np.isfinite(d)
+        if out.any():
+            r, c = np.argwhere(out)[0]
+            raise ValueError(f"designs: row {r} '{PARAMETERS[c]}' = {d[r, c]} is outside the Table 2 range "
+                             f"[{space.lower[c]:g}, {space.upper[c]:g}]")
+    b = space.bins(d) if len(d) else np.zeros((0, 6), dtype=np.int64)
+    index = designs.index if isinstance(designs, pd.DataFrame) else None
+    return pd.DataFrame(b, columns=list(PARAMETERS), index=index)
+
+
+def polylines(designs, space: DesignSpace | None = None) -> pd.DataFrame:
+    """Distinct discrete polylines (6-tuples of interval numbers) with their counts.
+
+    Columns kpx … kncsy (1–5), ``count`` and ``share`` (count / number of designs); most
+    frequent first, ties in ascending order of the tuple.
+    """
+    b = bins(designs, space)
+    cols = list(PARAMETERS)
+    if b.empty:
+        return pd.DataFrame({**{c: pd.Series(dtype=np.int64) for c in cols},
+                             "count": pd.Series(dtype=np.int64), "share": pd.Series(dtype=float)})
+    counts = b.groupby(cols, sort=True).size().reset_index(name="count")
+    counts = counts.sort_values(["count", *cols], ascending=[False] + [True] * 6, kind="mergesort")
+    counts["share"] = counts["count"] / len(b)
+    return counts.reset_index(drop=True)
+
+
+def count_table(designs, a: str, b: str, by: str | None = None, long: bool = False,
+                space: DesignSpace | None = None) -> pd.DataFrame:
+    """Counts of designs per (a-interval, b-interval), optionally per interval of ``by``.
+
+    Figs. 4, 5, 10: e.g. ``count_table(passed, "kpx", "csx", by="kncsx")``.  Every interval
+    appears, zeros included.  Wide form (default): rows = a-interval 1–5 (with a ``by``
+    level first when given), columns = b-interval 1–5.  ``long=True``: one row per cell,
+    columns [by,] a, b, count.
+    """
+    names = [a, b] if by is None else [by, a, b]
+    for n, what in zip(names, (["a", "b"] if by is None else ["by", "a", "b"])):
+        _param(n, what)
+    if len(set(names)) != len(names):
+        raise ValueError(f"count_table: parameters must be different, got {names}")
+    bb = bins(designs, space)
+    full = pd.MultiIndex.from_product([range(1, 6)] * len(names), names=names)
+    counts = bb.groupby(names).size().reindex(full, fill_value=0).astype(np.int64)
+    if long:
+        return counts.rename("count").reset_index()
+    wide = counts.unstack(b)
+    wide.columns.name = b
+    return wide
+
+
+def load_paper_counts(path: str | Path | None = None) -> pd.DataFrame:
+    """The paper's counts of designs per single-index condition (``data/paper_counts.csv``)."""
+    path = Path(path) if path is not None else paths.PAPER_COUNTS
+    df = read_csv(path, ["condition", "count", "figure"])
+    rows = [{"condition": int(number(path, f"condition (row {i + 1})", r["condition"])),
+             "paper_count": int(number(path, f"count (row {i + 1})", r["count"])),
+             "figure": str(r["figure"])} for i, r in df.iterrows()]
+    return pd.DataFrame(rows)
+
+
+def compare_counts(ours, paper: pd.DataFrame | None = None) -> pd.DataFrame:
+    """Our condition counts next to the paper's (39, 49, 137), with ratio ours / paper.
+
+    ``ours`` is the output of :func:`robusthunt.doe.condition_results` (columns condition,
+    count, ...) or a mapping {condition number: count}.  Equality is not expected (the
+    vehicle data the paper does not give are assumed); the ratio says how far off we are.
+    """
+    if isinstance(ours, Mapping):
+        ours = pd.DataFrame({"condition": list(ours), "count": list(ours.values())})
+    paper = paper if paper is not None else load_paper_counts()
+    df = ours.rename(columns={"count": "our_count"}).merge(paper, on="condition", how="left")
+    df["ratio"] = [o / p if p and not (isinstance(p, float) and math.isnan(p)) else math.nan
+                   for o, p in zip(df["our_count"], df["paper_count"])]
+    return df
+
+
+# --------------------------------------------------------------------------- stages and conditions
+def check_order(order: Sequence[str] | None) -> tuple[str, ...]:
+    """The evaluation order: a permutation of the four Table 1 indices (default :data:`INDEX_ORDER`)."""
+    if order is None:
+        return INDEX_ORDER
+    if isinstance(order, str):
+        order = [s.strip() for s in order.split(",") if s.strip()]
+    order = tuple(order)
+    unknown = [o for o in order if o not in INDEX_ORDER]
+    if unknown:
+        raise DoeError(f"order: unknown index {unknown[0]!r}; known: {', '.join(INDEX_ORDER)}")
+    if sorted(order) != sorted(INDEX_ORDER):
+        raise DoeError(f"order: must name each of {', '.join(INDEX_ORDER)} exactly once, got {', '.join(order)}")
+    return order
+
+
+def stage_counts(df: pd.DataFrame, order: Sequence[str] | None = None) -> pd.DataFrame:
+    """How many designs reached and passed each stage of the filter (in evaluation order)."""
+    order = check_order(order)
+    fails = df["failed_at"].astype(str)
+    reached = len(df)
+    rows = []
+    for name in order:
+        failed = int((fails == name).sum())
+        rows.append({"stage": name, "reached": reached, "passed": reached - failed,
+                     "pass_fraction": (reached - failed) / reached if reached else math.nan})
+        reached -= failed
+    return pd.DataFrame(rows)
+
+
+def condition_designs(df: pd.DataFrame, condition) -> pd.DataFrame:
+    """The passing designs that also meet one single-index condition of Section 3.2."""
+    passed = df[df["passed"].astype(bool)]
+    return passed[condition.passes(passed[condition.index].to_numpy(float))]
+
+
+def condition_results(df: pd.DataFrame, conditions=None) -> pd.DataFrame:
+    """Counts of the Section 3.2 single-index conditions, from the results (no rerun).
+
+    Each condition (``data/single_index_conditions.csv``: First −0.40 ≤ ζ_low ≤ −0.25,
+    Second std_par ≤ 0.035, Third std_lambda ≤ 0.055) narrows one index among the designs
+    that passed all of Table 1.  The values involved are exact: a passing design never
+    stops early at ``std_par``.  Columns: condition, name, index, min, max, count.
+    """
+    conditions = conditions if conditions is not None else load_conditions()
+    rows = []
+    for c in conditions:
+        rows.append({"condition": c.number, "name": c.name, "index": c.index, "min": c.min, "max": c.max,
+                     "count": len(condition_designs(df, c))})
+    return pd.DataFrame(rows)

@@ -1,0 +1,459 @@
+"""The design search of Section 2.3 (Fig. 2): N random designs, sequential filtering.
+
+Every design is drawn in the Table 2 box (``data/design_space.csv``); the four indices of
+Table 1 are computed one after the other, and an index is computed **only for the designs
+that passed all the previous ones** (Fig. 2).  The default order puts the cheap indices
+first — ζ_low and ζ_norm (one eigen-solve each), std(ζ_λ) (26), std(ζ_par) (1000) —
+since the set of passing designs does not depend on the order (each design passes when
+it passes all four ranges, whatever order they are checked in).
+
+Exact early rejection of std(ζ_par).  By default ``std_par`` is computed with
+``reject_above = thresholds['std_par'].max`` (:meth:`robusthunt.indices.Evaluator.std_par`):
+a design stops as soon as the sum of squared deviations of the perturbed ζ seen so far
+*proves* that its std over all 1000 perturbations exceeds the threshold (the full sum
+about the full mean can only be larger).  This cannot change any pass/fail verdict, nor
+the std of any design that passes; only for designs that fail at ``std_par`` is the stored
+value then a lower bound (and ``std_par_n < 1000`` says so).  ``early_reject=False``
+computes the full std for every design that reaches the stage.
+
+Results (one row per drawn design, in draw order): ``design_id, kpx, kpy, csx, csy,
+kncsx, kncsy`` (paper units: kN/mm, kN s/m), the four indices (NaN where skipped, or where
+no mode fits the hunting rule — NaN never passes), ``std_par_n`` (perturbed designs
+evaluated; <NA> where skipped), ``failed_at`` (the index at which the design failed, ``""``
+if it passed) and ``passed``.  The run's full configuration is stored as JSON in the
+parquet schema metadata under the key ``robusthunt``.
+
+Long runs are written in chunks of designs under ``<out>.run/`` (each chunk atomically:
+temporary file, then :func:`os.replace`), and can be resumed; see :func:`run`.
+"""
+from __future__ import annotations
+
+import dataclasses
+import functools
+import math
+import os
+import threading
+import time
+import warnings
+from collections.abc import Iterable, Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from .. import __version__, paths
+from ..analysis import models
+from ..analysis.designspace import PAPER_N_SETS, PAPER_SEED, DesignSpace, load_design_space
+from ..analysis.indices import Evaluator, IndexSettings
+from ..analysis.models import Setup
+from ..analysis.thresholds import Thresholds, load_thresholds
+from ..errors import DoeError
+from ..model import eigen, modes
+from ..model.eigen import SOLVERS, solver_code
+from ..model.vehicle import Vehicle
+from ..names import INDEX_ORDER, PARAMETER_NAMES
+from ..store import config_hash
+from .discrete import check_order, condition_designs, condition_results, stage_counts  # noqa: F401 (aliases)
+from .rundir import (  # noqa: F401 (aliases: robusthunt.doe is the search's interface)
+    COLUMNS,
+    METADATA_KEY,
+    RUN_KEY,
+    ConfigMismatchError,
+    CorruptFileError,
+    RunDirectory,
+    config_differences,
+    load_results,
+    run_dir_for,
+)
+
+INDEX_COLUMNS: tuple[str, ...] = INDEX_ORDER
+METHODS = ("random", "lhs", "sobol")
+DEFAULT_CHUNK = 250
+
+
+# --------------------------------------------------------------------------- sampling
+
+def sample(n: int, seed: int, method: str = "random", space: DesignSpace | None = None) -> np.ndarray:
+    """N designs in the Table 2 box → (n, 6) in the paper's units (kN/mm, kN s/m).
+
+    ``random`` (the paper's, Section 2.3): ``numpy.random.default_rng(seed).uniform`` on
+    [0, 1)^6, row by row, scaled by :meth:`DesignSpace.scale`.  ``lhs`` and ``sobol``:
+    :class:`scipy.stats.qmc.LatinHypercube` / scrambled :class:`scipy.stats.qmc.Sobol`
+    with ``rng=seed`` (space-filling alternatives).  The first k rows do not depend on n
+    for ``random`` and ``sobol``; for ``lhs`` they do.
+    """
+    n = _positive_int(n, "n_sets")
+    seed = _seed(seed)
+    space = space if space is not None else load_design_space()
+    if method == "random":
+        u = np.random.default_rng(seed).uniform(size=(n, 6))
+    elif method in ("lhs", "sobol"):
+        from scipy.stats import qmc
+        if method == "lhs":
+            u = qmc.LatinHypercube(d=6, rng=seed).random(n)
+        else:
+            with warnings.catch_warnings():  # "balance properties ... n not a power of 2"
+                warnings.simplefilter("ignore", UserWarning)
+                u = qmc.Sobol(d=6, scramble=True, rng=seed).random(n)
+    else:
+        raise DoeError(f"method: must be one of {METHODS}, got {method!r}")
+    return space.scale(u)
+
+
+def _positive_int(value, name: str) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
+        raise DoeError(f"{name}: must be a positive integer, got {value!r}")
+    return int(value)
+
+
+def _seed(value) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 0:
+        raise DoeError(f"seed: must be a non-negative integer, got {value!r}")
+    return int(value)
+
+
+def resolve_thresholds(thresholds: Thresholds | Mapping[str, tuple[float, float]] | None) -> Thresholds:
+    """Table 1, or Table 1 with some ranges overridden (``{"zeta_norm": (-0.25, -0.15)}``)."""
+    if isinstance(thresholds, Thresholds):
+        return thresholds
+    base = load_thresholds()
+    if not thresholds:
+        return base
+    try:
+        return base.override({k: (float(lo), float(hi)) for k, (lo, hi) in thresholds.items()})
+    except (KeyError, ValueError) as exc:
+        raise DoeError(str(exc.args[0]) if exc.args else str(exc)) from None
+
+
+# --------------------------------------------------------------------------- configuration
+
+@dataclasses.dataclass(frozen=True)
+class SearchSetup:
+    """Everything that determines the results of a search (and is shipped to workers)."""
+
+    n_sets: int
+    seed: int
+    method: str
+    order: tuple[str, ...]
+    thresholds: Thresholds
+    early_reject: bool
+    chunk_size: int
+    vehicle: Vehicle
+    rule: modes.HuntingRule
+    settings: IndexSettings
+    space: DesignSpace
+    solver: str = "lapack"
+
+    def config(self) -> dict:
+        """The configuration as plain JSON data (stored in the results' metadata).
+
+        The eigenvalue solver is recorded only when it is not LAPACK (the solver of every
+        earlier run), so earlier results keep their configuration key.
+        """
+        solver = {} if self.solver == "lapack" else {"eigen_solver": self.solver}
+        return {
+            "n_sets": self.n_sets,
+            "seed": self.seed,
+            "method": self.method,
+            "order": list(self.order),
+            "thresholds": self.thresholds.as_dict(),
+            "std_par_early_reject": self.early_reject,
+            "chunk_size": self.chunk_size,
+            "vehicle_sha256": self.vehicle.sha256,
+            "vehicle_source": _relative(self.vehicle.source),
+            "hunting_rule": self.rule.key_dict(),
+            "index_settings": dataclasses.asdict(self.settings),
+            "design_space": self.space.edges.tolist(),
+            "package_version": __version__,
+            **solver,
+        }
+
+    def key(self) -> str:
+        """A short hash of :meth:`config` (written into every chunk)."""
+        return config_hash(self.config())
+
+    def designs(self) -> np.ndarray:
+        return sample(self.n_sets, self.seed, self.method, self.space)
+
+    def chunks(self) -> list[tuple[int, int]]:
+        """(start, stop) design-id ranges of the chunks."""
+        return [(s, min(s + self.chunk_size, self.n_sets)) for s in range(0, self.n_sets, self.chunk_size)]
+
+
+def _relative(path: str) -> str:
+    try:
+        return str(Path(path).resolve().relative_to(paths.ROOT))
+    except (ValueError, OSError):
+        return str(path)
+
+
+def make_setup(n_sets: int = PAPER_N_SETS, seed: int = PAPER_SEED, thresholds=None, order=None, method: str = "random",
+               early_reject: bool = True, chunk_size: int = DEFAULT_CHUNK, setup: Setup | None = None,
+               space: DesignSpace | None = None, solver: str = eigen.DEFAULT_SOLVER, *,
+               settings: IndexSettings | None = None) -> SearchSetup:
+    """Validate the arguments of a search → its :class:`SearchSetup`.
+
+    ``setup`` is the model (:class:`robusthunt.models.Setup`: vehicle, hunting rule, index
+    settings), default the default model read from its files at call time; ``settings``
+    replaces ``setup.settings``.  Thresholds and the design space default to ``data/``.
+    """
+    n_sets = _positive_int(n_sets, "n_sets")
+    seed = _seed(seed)
+    if method not in METHODS:
+        raise DoeError(f"method: must be one of {METHODS}, got {method!r}")
+    chunk_size = _positive_int(chunk_size, "chunk_size")
+    setup = models.resolve(setup)
+    return SearchSetup(n_sets=n_sets, seed=seed, method=method, order=check_order(order),
+                       thresholds=resolve_thresholds(thresholds), early_reject=bool(early_reject),
+                       chunk_size=chunk_size, vehicle=setup.vehicle, rule=setup.rule,
+                       settings=settings if settings is not None else setup.settings,
+                       space=space if space is not None else load_design_space(),
+                       solver=SOLVERS[solver_code(solver)])
+
+
+# --------------------------------------------------------------------------- one chunk
+
+# One chunk at a time per process: the kernels already use every numba thread, and Dask
+# workers with several threads would otherwise oversubscribe the cores.
+_KERNEL_LOCK = threading.Lock()
+
+
+@functools.lru_cache(maxsize=4)
+def _evaluator_of(vehicle: Vehicle, rule: modes.HuntingRule, settings: IndexSettings, thresholds: Thresholds,
+                  solver: str):
+    """The evaluator of one model and Table 1, cached by their values (never "the current model")."""
+    return Evaluator(vehicle, rule, settings, thresholds, solver)
+
+
+def _evaluator(setup: SearchSetup):
+    return _evaluator_of(setup.vehicle, setup.rule, setup.settings, setup.thresholds, setup.solver)
+
+
+def evaluate_chunk(setup: SearchSetup, start: int, stop: int, numba_threads: int | None = None) -> pd.DataFrame:
+    """Sequential filtering (Fig. 2) of designs ``start ≤ design_id < stop`` → results rows.
+
+    Each index is computed, in ``setup.order``, for the designs that passed all earlier
+    ones.  The arithmetic of each design does not depend on the chunk, the thread count or
+    the machine, so any split of the designs gives the same rows bit for bit.
+    """
+    designs = setup.designs()[start:stop]
+    with _KERNEL_LOCK:
+        if numba_threads is not None:
+            import numba
+            numba.set_num_threads(min(int(numba_threads), numba.config.NUMBA_NUM_THREADS))
+        return filter_designs(designs, setup, design_ids=np.arange(start, stop))
+
+
+def filter_designs(designs: np.ndarray, setup: SearchSetup, design_ids: Iterable[int] | None = None) -> pd.DataFrame:
+    """Sequential filtering (Fig. 2) of given (n, 6) designs (paper units) → results table."""
+    d = np.asarray(designs, float)
+    n = len(d)
+    ev = _evaluator(setup)
+    values = {name: np.full(n, np.nan) for name in INDEX_COLUMNS}
+    n_used = np.zeros(n, dtype=np.int64)
+    reached_par = np.zeros(n, dtype=bool)
+    failed = np.full(n, "", dtype=object)
+    alive = np.arange(n)
+    import numba
+    # dynamic scheduling of the prange loops (designs differ in cost); results unchanged
+    with numba.parallel_chunksize(1):
+        for name in setup.order:
+            if len(alive) == 0:
+                break
+            sub = d[alive]
+            if name == "std_par":
+                limit = setup.thresholds["std_par"].max if setup.early_reject else math.inf
+                v, used = ev.std_par(sub, reject_above=limit)
+                n_used[alive] = used
+                reached_par[alive] = True
+            else:
+                v = ev.compute(name, sub)
+            values[name][alive] = v
+            ok = setup.thresholds[name].passes(v)
+            failed[alive[~ok]] = name
+            alive = alive[ok]
+    ids = np.arange(n) if design_ids is None else np.asarray(list(design_ids), dtype=np.int64)
+    df = pd.DataFrame({"design_id": ids.astype(np.int64)})
+    for j, col in enumerate(PARAMETER_NAMES):
+        df[col] = d[:, j]
+    for name in INDEX_COLUMNS:
+        df[name] = values[name]
+    df["std_par_n"] = pd.array(np.where(reached_par, n_used, 0), dtype="Int64")
+    df.loc[~reached_par, "std_par_n"] = pd.NA
+    df["failed_at"] = failed.astype(str)
+    passed = np.zeros(n, dtype=bool)
+    passed[alive] = True
+    df["passed"] = passed
+    return df
+
+
+# --------------------------------------------------------------------------- running
+
+class _Progress:
+    """tqdm bar: designs done, designs/s, ETA, designs that passed each stage so far."""
+
+    def __init__(self, total: int, done_df: list[pd.DataFrame], order, enabled: bool):
+        self.order = order
+        self.passed = {name: 0 for name in order}
+        self.bar = None
+        if enabled:
+            from tqdm.auto import tqdm
+            done = sum(len(d) for d in done_df)
+            self.bar = tqdm(total=total, initial=done, unit="design", desc="design search", smoothing=0.1)
+        for d in done_df:
+            self._count(d)
+        self._show()
+
+    def _count(self, df):
+        s = stage_counts(df, self.order)
+        for name, p in zip(s["stage"], s["passed"]):
+            self.passed[name] += int(p)
+
+    def _show(self):
+        if self.bar is not None:
+            self.bar.set_postfix_str(" > ".join(f"{k} {v}" for k, v in self.passed.items()), refresh=False)
+
+    def update(self, df):
+        self._count(df)
+        if self.bar is not None:
+            self._show()
+            self.bar.update(len(df))
+
+    def close(self):
+        if self.bar is not None:
+            self.bar.close()
+
+
+def run(n_sets: int = PAPER_N_SETS, seed: int = PAPER_SEED, out: str | Path | None = None, resume: bool = False,
+        workers: int | None = None, thresholds=None, order: Sequence[str] | None = None,
+        method: str = "random", scheduler: str | Any | None = None, dask_local: bool = False,
+        chunk_size: int = DEFAULT_CHUNK, progress: bool = True, early_reject: bool = True,
+        keep_chunks: bool = False, setup: Setup | None = None, solver: str = eigen.DEFAULT_SOLVER, *,
+        settings: IndexSettings | None = None) -> pd.DataFrame:
+    """Run the design search of Section 2.3 / Fig. 2 → the results table (see module docstring).
+
+    Parameters
+    ----------
+    n_sets
+        number of random designs (the paper: 50,000).
+    seed
+        seed of the design sample (:func:`sample`).
+    out
+        results parquet file; chunks go to ``<out>.run/`` and are deleted once the
+        file is written (unless ``keep_chunks``).  ``None``: keep everything in memory.
+    resume
+        continue an interrupted run with the same configuration (finished chunks
+        are checked and reused; a different configuration is refused with
+        :class:`ConfigMismatchError`, a corrupt file with :class:`CorruptFileError`).
+        Without ``resume``, an existing run directory is refused.
+    workers
+        numba threads (``numba.set_num_threads``); with ``dask_local`` the number
+        of worker processes.  Default: all cores.
+    thresholds
+        :class:`~robusthunt.thresholds.Thresholds`, or overrides of Table 1
+        ranges ``{"zeta_norm": (-0.25, -0.15)}``.
+    order
+        evaluation order of the four indices (default :data:`INDEX_ORDER`).
+    method
+        ``random`` (the paper's), ``lhs`` or ``sobol``.
+    scheduler
+        address of a running dask.distributed scheduler (or a ``Client``): chunks
+        of designs are evaluated there.  ``dask_local``: start a ``LocalCluster``.
+    chunk_size
+        designs per chunk (the unit of checkpointing and of Dask tasks).
+    progress
+        show a tqdm bar.
+    early_reject
+        the exact early rejection of ``std_par`` (module docstring).
+    setup
+        the model (:class:`robusthunt.models.Setup`: vehicle, hunting rule, index
+        settings); default the default model read from its files at call time.
+    solver
+        eigenvalue solver of the kernels (:data:`robusthunt.eigen.SOLVERS`).
+    settings
+        index sampling settings replacing ``setup.settings`` (e.g. fewer std_par samples).
+
+    Returns
+    -------
+    results : pandas.DataFrame
+        The results table, rows in ``design_id`` order; ``df.attrs["robusthunt"]`` holds the
+        configuration.  The rows are the same bit for bit whatever ``workers`` and
+        ``chunk_size``, with or without interruptions and resumes, locally or on Dask.
+        An existing results file ``out`` is replaced (atomically) by a fresh run.
+    """
+    if scheduler is not None and dask_local:
+        raise DoeError("scheduler and dask_local: give one or the other")
+    if workers is not None:
+        workers = _positive_int(workers, "workers")
+    search = make_setup(n_sets, seed, thresholds, order, method, early_reject, chunk_size, setup=setup,
+                        solver=solver, settings=settings)
+    files = RunDirectory(out, search)
+    complete = files.completed(resume)
+    if complete is not None:
+        return complete
+    done = files.open(resume)
+    chunks = search.chunks()
+    todo = [i for i in range(len(chunks)) if i not in done]
+    bar = _Progress(search.n_sets, [done[i] for i in sorted(done)], search.order, progress)
+    t0 = time.perf_counter()
+
+    def finish(i: int, df: pd.DataFrame) -> None:
+        files.write_chunk(i, df)
+        done[i] = df
+        bar.update(df)
+
+    try:
+        if todo and (scheduler is not None or dask_local):
+            _run_dask(search, chunks, todo, finish, scheduler, dask_local, workers)
+        else:
+            if workers is not None:
+                import numba
+                numba.set_num_threads(min(workers, numba.config.NUMBA_NUM_THREADS))
+            for i in todo:
+                finish(i, evaluate_chunk(search, *chunks[i]))
+    finally:
+        bar.close()
+    elapsed = time.perf_counter() - t0
+
+    df = pd.concat([done[i] for i in range(len(chunks))], ignore_index=True)
+    df["std_par_n"] = df["std_par_n"].astype("Int64")
+    run_info = {"elapsed_s_this_session": round(elapsed, 3), "chunks_computed_this_session": len(todo),
+                "chunks_resumed": len(chunks) - len(todo),
+                "stages": stage_counts(df, search.order).to_dict(orient="records")}
+    files.finalise(df, run_info, keep_chunks)
+    df.attrs["robusthunt"] = {**search.config(), "run": run_info}
+    return df
+
+
+def _run_dask(setup: SearchSetup, chunks, todo, finish, scheduler, dask_local: bool, workers: int | None) -> None:
+    """Evaluate the chunks ``todo`` as Dask tasks (one task = one chunk of designs)."""
+    from dask.distributed import Client, LocalCluster, as_completed
+
+    cluster = None
+    if dask_local:
+        n = workers if workers is not None else (os.cpu_count() or 1)
+        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None)
+        client, own_client = Client(cluster), True
+        threads = 1  # one process per core, each single-threaded
+    elif isinstance(scheduler, Client):
+        client, own_client = scheduler, False
+        threads = workers
+    else:
+        try:
+            client, own_client = Client(scheduler, timeout="20s"), True
+        except (OSError, TimeoutError, ValueError) as exc:
+            raise DoeError(f"scheduler: cannot connect to {scheduler!r} ({exc})") from None
+        threads = workers
+    try:
+        remote_setup = client.scatter(setup, broadcast=True)
+        futures = {client.submit(evaluate_chunk, remote_setup, *chunks[i], threads, pure=False,
+                                 key=f"doe-chunk-{setup.key()}-{i}"): i
+                   for i in todo}
+        for fut in as_completed(futures):
+            finish(futures[fut], fut.result())
+    finally:
+        if own_client:
+            client.close()
+        if cluster is not None:
+            cluster.close()

@@ -1,0 +1,268 @@
+"""Population checks of a hunting-mode rule: frame modes never reported, no pick decided by a hair.
+
+A rule (:class:`robusthunt.modes.HuntingRule`) is judged on many random designs of the
+Table 2 box at every condition the indices use, not on the six published sets alone
+(``data/population.toml`` lists the designs, the conditions and the criteria):
+
+* :func:`picks` — the hunting mode the rule reports for each (design, condition): ζ,
+  frequency [Hz] and the wheelset and frame kinetic-energy shares of that mode;
+* :func:`moved_rules` — the rule with each threshold moved by ±``move`` toward and away
+  from the populations it separates (a minimum s → (1 ∓ move)·s, a maximum c →
+  1 − (1 ∓ move)·(1 − c), the band's ends by the same factor);
+* :func:`check` — the frame modes reported and the fraction of picks that change under
+  each move, against the criteria.
+
+The picks use the numba kernel (:func:`robusthunt.kernels.hunting_pick_batch`), which
+:func:`robusthunt.stability.hunting_zeta_reference` checks in the tests.
+"""
+from __future__ import annotations
+
+import dataclasses
+import json
+import sys
+import tomllib
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .. import paths
+from ..analysis.indices import IndexSettings
+from ..analysis.models import Setup
+from ..analysis.thresholds import load_thresholds
+from ..datafiles import read_csv
+from ..errors import RobusthuntError
+from ..model import kernels, statespace, units
+from ..model.modes import HuntingRule
+from ..model.stability import kernel_inputs
+from ..model.vehicle import Vehicle
+from ..names import PARAMETER_NAMES
+from ..store import short_hash, write_text_atomic
+
+SPEC = paths.DATA / "population.toml"
+
+
+class PopulationError(RobusthuntError):
+    """A bad population file."""
+
+
+@dataclasses.dataclass(frozen=True)
+class Population:
+    """The designs, conditions and criteria of ``data/population.toml``."""
+
+    designs: np.ndarray          # (n, 6), paper units
+    n_perturbations: int
+    frame_mode_share: float
+    max_frame_picks: int
+    move: float
+    max_changed: float
+    seed: int
+
+
+def load_population(path: str | Path | None = None) -> Population:
+    """Read ``data/population.toml`` and its designs file (errors name file and field)."""
+    path = Path(path) if path is not None else SPEC
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+        pop, crit = data["population"], data["criteria"]
+        designs = read_csv(path.parent / pop["designs"], list(PARAMETER_NAMES))[list(PARAMETER_NAMES)].to_numpy(float)
+        out = Population(designs, int(pop["n_perturbations"]), float(crit["frame_mode_share"]),
+                         int(crit["max_frame_picks"]), float(crit["move"]), float(crit["max_changed"]),
+                         int(pop["seed"]))
+    except (OSError, tomllib.TOMLDecodeError) as exc:
+        raise PopulationError(f"{path}: cannot read: {exc}") from None
+    except KeyError as exc:
+        raise PopulationError(f"{path}: field {exc.args[0]!r}: missing") from None
+    if len(designs) != int(pop["n_designs"]):
+        raise PopulationError(f"{path}: field 'population.n_designs': {pop['n_designs']} but the designs file has "
+                              f"{len(designs)}")
+    if not 0 < out.move < 1 or not 0 <= out.max_changed < 1:
+        raise PopulationError(f"{path}: field 'criteria.move' / 'criteria.max_changed': must be in (0, 1)")
+    return out
+
+
+def conditions(settings: IndexSettings) -> list[tuple[str, float, float]]:
+    """(index, speed [km/h], conicity) of every condition the indices use (Table 1 + settings)."""
+    th = load_thresholds()
+    out = [("zeta_low", th["zeta_low"].speed_kmh, th["zeta_low"].conicity),
+           ("zeta_norm", th["zeta_norm"].speed_kmh, th["zeta_norm"].conicity)]
+    out += [("std_lambda", th["std_lambda"].speed_kmh, float(c)) for c in settings.conicities()]
+    out.append(("std_par", th["std_par"].speed_kmh, th["std_par"].conicity))
+    return out
+
+
+def _evaluations(vehicle: Vehicle, settings: IndexSettings, designs: np.ndarray, n_perturbations: int):
+    """Yield (index, speed, conicity, basis (1, N, N), θ, design ids, perturbation ids) per condition."""
+    parts = statespace.system_parts(vehicle)
+    si = units.design_to_si(designs)
+    for index, kmh, lam in conditions(settings):
+        basis = statespace.affine_basis(parts, float(units.kmh_to_ms(kmh)), float(lam))[None]
+        if index == "std_par":
+            f = settings.factors()[:n_perturbations]
+            d = (si[:, None, :] * f[None]).reshape(-1, 6)
+            pert = np.tile(np.arange(len(f)), len(si))
+            ids = np.repeat(np.arange(len(si)), len(f))
+        else:
+            d, pert, ids = si, np.full(len(si), -1), np.arange(len(si))
+        yield index, kmh, lam, basis, statespace.design_coefficients(d), ids, pert
+
+
+def picks(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, designs: np.ndarray,
+          n_perturbations: int, others: tuple[HuntingRule, ...] = ()) -> pd.DataFrame:
+    """The reported hunting mode of each design at each condition.
+
+    Parameters
+    ----------
+    vehicle, rule, settings : the model.
+    designs : (n, 6) designs in the paper's units.
+    n_perturbations : the first rows of ``settings.factors()`` applied to every design for
+        the std(ζ_par) condition.
+    others : further rules whose ζ is computed from the same eigen-solves
+        (:func:`robusthunt.kernels.hunting_zeta_rules`), as columns ``zeta_1``, ``zeta_2``, ...
+
+    Returns
+    -------
+    DataFrame
+        One row per evaluation: ``design``, ``index``, ``speed_kmh``, ``conicity``,
+        ``perturbation`` (-1 unperturbed), ``zeta``, ``freq_hz``, ``wheelset_share``,
+        ``frame_share`` (NaN where no mode fits the rule), then ``zeta_k`` of ``others``.
+    """
+    kin = kernel_inputs(statespace.system_parts(vehicle), rule)
+    R = np.array([r.as_row() for r in others]) if others else None
+    rows = []
+    for index, kmh, lam, basis, theta, ids, pert in _evaluations(vehicle, settings, designs, n_perturbations):
+        out = kernels.hunting_pick_batch(basis, theta, *kin)[:, 0, :]
+        df = pd.DataFrame({"design": ids, "index": index, "speed_kmh": float(kmh), "conicity": float(lam),
+                           "perturbation": pert, "zeta": out[:, 0], "freq_hz": out[:, 1],
+                           "wheelset_share": out[:, 2], "frame_share": out[:, 3]})
+        if R is not None:
+            z = kernels.hunting_zeta_rules(basis, theta, kin[0], kin[1], R)[:, 0, :]
+            for k in range(len(others)):
+                df[f"zeta_{k + 1}"] = z[:, k]
+        rows.append(df)
+    return pd.concat(rows, ignore_index=True)
+
+
+def moved_rules(rule: HuntingRule, move: float) -> dict[str, HuntingRule]:
+    """The rule with each threshold moved by ±``move`` (module docstring), by name."""
+    out = {}
+    for sign, _tag in ((-1, "toward"), (1, "away")):
+        k = 1 + sign * move
+        out[f"min_wheelset_share x{k:g}"] = dataclasses.replace(rule, min_wheelset_share=rule.min_wheelset_share * k)
+        if rule.max_frame_share < 1:
+            out[f"max_frame_share 1-{k:g}(1-c)"] = dataclasses.replace(
+                rule, max_frame_share=1 - k * (1 - rule.max_frame_share))
+        out[f"f_min_hz x{k:g}"] = dataclasses.replace(rule, f_min_hz=rule.f_min_hz * k)
+        out[f"f_max_hz x{k:g}"] = dataclasses.replace(rule, f_max_hz=rule.f_max_hz * k)
+    return out
+
+
+def check(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, pop: Population | None = None) -> dict:
+    """Frame modes reported and picks changed under each threshold move (module docstring).
+
+    Returns
+    -------
+    dict
+        ``n_evaluations``, ``n_designs``, ``no_mode`` (fraction without a hunting mode),
+        ``frame_picks`` (evaluations whose reported mode has frame share >= the criterion),
+        ``max_frame_share`` (largest frame share of a reported mode), ``changed`` (move →
+        fraction of evaluations whose ζ changes), ``changed_designs`` (move → fraction of
+        designs with any change), ``max_changed``, and ``passes`` against the criteria.
+    """
+    pop = pop if pop is not None else load_population()
+    moves = moved_rules(rule, pop.move)
+    base = picks(vehicle, rule, settings, pop.designs, pop.n_perturbations, tuple(moves.values()))
+    z0 = base["zeta"].to_numpy()
+    changed, changed_designs = {}, {}
+    for k, name in enumerate(moves):
+        z = base[f"zeta_{k + 1}"].to_numpy()
+        diff = ~((z == z0) | (np.isnan(z) & np.isnan(z0)))
+        changed[name] = float(diff.mean())
+        changed_designs[name] = float(pd.Series(diff).groupby(base["design"]).any().mean())
+    fs = base["frame_share"].to_numpy()
+    frame = int(np.sum(fs >= pop.frame_mode_share))
+    worst = max(changed.values())
+    return {"n_evaluations": len(base), "n_designs": len(pop.designs), "no_mode": float(np.isnan(z0).mean()),
+            "frame_picks": frame, "max_frame_share": float(np.nanmax(fs)), "changed": changed,
+            "changed_designs": changed_designs, "max_changed": worst,
+            "criteria": {"frame_mode_share": pop.frame_mode_share, "max_frame_picks": pop.max_frame_picks,
+                         "move": pop.move, "max_changed": pop.max_changed},
+            "passes": bool(frame <= pop.max_frame_picks and worst <= pop.max_changed)}
+
+
+def report_key(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, spec: str | Path | None = None) -> str:
+    """Key of a population check: the model, the population file and its designs."""
+    spec = Path(spec) if spec is not None else SPEC
+    model = {"vehicle": vehicle.sha256, "rule": dataclasses.asdict(rule), "settings": dataclasses.asdict(settings)}
+    designs = spec.parent / tomllib.loads(spec.read_text(encoding="utf-8"))["population"]["designs"]
+    return short_hash(json.dumps(model, sort_keys=True), spec.read_bytes(), designs.read_bytes())
+
+
+def cached_check(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, path: str | Path,
+                 force: bool = False) -> dict:
+    """:func:`check`, from the JSON file ``path`` when its key matches, else computed and stored."""
+    path = Path(path)
+    key = report_key(vehicle, rule, settings)
+    if not force and path.exists():
+        try:
+            stored = json.loads(path.read_text(encoding="utf-8"))
+        except (OSError, json.JSONDecodeError) as exc:
+            raise PopulationError(f"{path}: corrupt population report ({exc}); delete it to recompute") from None
+        if stored.get("key") == key:
+            return stored
+    rep = {"key": key, **check(vehicle, rule, settings)}
+    write_text_atomic(path, json.dumps(rep, indent=1, sort_keys=True) + "\n")
+    return rep
+
+
+def report_path(model: str) -> Path:
+    """Where the population report of a named model is cached (beside its rule file)."""
+    return paths.model_files(model)[1].parent / ("population_report.json" if model != "identified"
+                                                 else "population_report_identified.json")
+
+
+def model_report(setup: Setup | str, force: bool = False) -> dict:
+    """The cached population check of a model (:func:`cached_check`).
+
+    Parameters
+    ----------
+    setup : robusthunt.models.Setup or str
+        The model, or the name of one (loaded from its files); the report is cached at
+        :func:`report_path` of its name.
+    force : bool
+        Recompute even when the cached report's key matches.
+    """
+    from ..analysis import models
+    setup = models.load(setup) if isinstance(setup, str) else setup
+    return cached_check(setup.vehicle, setup.rule, setup.settings, report_path(setup.name), force=force)
+
+
+def write_designs(path: str | Path | None = None, n: int = 2000, seed: int = 777) -> Path:
+    """Draw the population's designs (uniform over Table 2, ``robusthunt.doe.sample``) and write them."""
+    from ..analysis.designspace import load_design_space
+    from .doe import sample  # the search module pulls in pyarrow
+    path = Path(path) if path is not None else paths.DATA / "population_designs.csv"
+    d = sample(n, seed, "random", load_design_space())
+    header = ("# Designs of the hunting-rule population check (data/population.toml): "
+              f"{n} designs uniform over Table 2, robusthunt.doe.sample(method='random', seed={seed}).\n")
+    body = pd.DataFrame(d, columns=list(PARAMETER_NAMES)).to_csv(index=False, float_format="%.10g")
+    path.write_text(header + body, encoding="utf-8")
+    return path
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m robusthunt.search.population designs|check [MODEL]``."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if argv[:1] == ["designs"]:
+        print(write_designs())
+        return 0
+    if argv[:1] == ["check"]:
+        from ..analysis.models import DEFAULT
+        print(json.dumps(model_report(argv[1] if len(argv) > 1 else DEFAULT), indent=1))
+        return 0
+    print("usage: python -m robusthunt.search.population designs | check [MODEL]", file=sys.stderr)
+    return 2
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
