@@ -45,7 +45,7 @@ from robusthunt.analysis.designspace import load_design_space
 from robusthunt.analysis.indices import evaluator, load_index_settings
 from robusthunt.analysis.thresholds import load_conditions, load_thresholds
 from robusthunt.artefacts import computed
-from robusthunt.beyond import gsa, moo
+from robusthunt.beyond import gsa, moo, moo_compare
 from robusthunt.paper import beyond, latex, outputs, plots, plots_beyond, tables
 from robusthunt.paper import beyond_report as report
 from robusthunt.paper import display as show
@@ -209,7 +209,7 @@ len(ga_front), len(doe_front)
 # is uniform over the feasible region, the GA's gathers near its front).
 
 # %%
-match = moo.matching_rules_compare(doe_feasible, ga_feasible)
+match = moo_compare.matching_rules_compare(doe_feasible, ga_feasible)
 fig = plots_beyond.interval_shares(match["bins"])
 plots.finish(fig, out.figures, "fig_beyond_interval_shares")
 corr = match["correlations"]

@@ -9,7 +9,7 @@ import pytest
 pytest.importorskip("pymoo")
 
 from robusthunt.analysis.indices import evaluator, load_index_settings  # noqa: E402
-from robusthunt.beyond import moo
+from robusthunt.beyond import moo, moo_compare
 from robusthunt.model import units  # noqa: E402
 from robusthunt.search import doe
 
@@ -103,7 +103,7 @@ def test_doe_history_and_evaluations_to_k(tiny_ev):
     assert hv["hypervolume"].between(0, 1).all() and hv["evaluation"].iloc[-1] == 40
     ga = moo.run_nsga2(n_gen=2, pop_size=8, seed=5, evaluator=tiny_ev).history
     # a 16-design GA may find no feasible design: compare with all it evaluated then (the shape is tested here)
-    cmp = moo.matching_rules_compare(h[h.feasible], ga[ga.feasible] if ga.feasible.any() else ga)
+    cmp = moo_compare.matching_rules_compare(h[h.feasible], ga[ga.feasible] if ga.feasible.any() else ga)
     assert set(cmp) == {"bins", "distance", "correlations", "n"} and len(cmp["correlations"]) == 15
     assert np.allclose(cmp["bins"].groupby("parameter")["doe_share"].sum(), 1.0)
     assert cmp["distance"]["tv_distance"].between(0, 1).all()

@@ -46,7 +46,6 @@ from ..analysis.indices import INDEX_NAMES, Evaluator
 from ..analysis.indices import evaluator as make_evaluator
 from ..analysis.thresholds import SingleIndexCondition, Thresholds, load_conditions, load_thresholds
 from ..model import units
-from .moo_compare import matching_rules_compare  # noqa: F401 (notebook 05 reads it as moo.matching_rules_compare)
 
 OBJECTIVES: tuple[str, ...] = ("zeta_norm", "std_par", "std_lambda")
 """The three minimised objectives (Table 1): stability at normal conicity, robustness to
