@@ -185,7 +185,7 @@ def test_model_names_are_read_only_at_the_edges():
                 where["ENVIRONMENT"].add(rel)
             if isinstance(node, ast.Constant) and node.value in ("ROBUSTHUNT_MODEL", "model_name"):
                 where["ENVIRONMENT" if node.value == "ROBUSTHUNT_MODEL" else "model_name"].add(rel)
-    assert where["ENVIRONMENT"] <= {"models.py", "cli/main.py"} and "cli/main.py" in where["ENVIRONMENT"]
+    assert where["ENVIRONMENT"] <= {"analysis/models.py", "cli/main.py"} and "cli/main.py" in where["ENVIRONMENT"]
     assert where["model_name"] == {"paper/params.py"}
 
 
