@@ -127,7 +127,7 @@ def test_small_search_same_with_both_solvers():
 def test_cuda_variant_in_the_simulator():
     """robusthunt.search.eigen_cuda under NUMBA_ENABLE_CUDASIM=1 (a subprocess: the flag must be set
     before numba.cuda is imported), a few matrices against scipy.linalg.eigvals."""
-    code = "import sys; from robusthunt import eigen_cuda; sys.exit(eigen_cuda.self_check(2))"
+    code = "import sys; from robusthunt.search import eigen_cuda; sys.exit(eigen_cuda.self_check(2))"
     env = {**os.environ, "NUMBA_ENABLE_CUDASIM": "1"}
     probe = subprocess.run([sys.executable, "-c", "import numba.cuda"], env=env, capture_output=True, text=True)
     if probe.returncode != 0:
