@@ -24,7 +24,8 @@
 import pandas as pd
 from IPython.display import Markdown, display
 
-from robusthunt import models, sensitivity, table3
+from robusthunt.analysis import assumptions as sensitivity
+from robusthunt.analysis import models, table3
 from robusthunt.paper import display as show
 from robusthunt.paper import latex, macros, outputs, plots, scorecard, tables, typical_sets
 from robusthunt.paper import params as parameters
@@ -145,7 +146,7 @@ show.checks_frame(rules)
 
 # %% [markdown]
 # ## The other model beside it
-# The same indices and statements with the other named model (`robusthunt.models`: the
+# The same indices and statements with the other named model (`robusthunt.analysis.models`: the
 # handbook model of `data/handbook/` beside the default, physical one), on the same grids; the
 # reproduction report sets the two side by side.
 

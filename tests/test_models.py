@@ -1,4 +1,4 @@
-"""The named models as explicit objects (robusthunt.models.Setup): two models in one process.
+"""The named models as explicit objects (robusthunt.analysis.models.Setup): two models in one process.
 
 There is no "model in use": each computation is given its model.  The handbook and the
 identified models are evaluated alternately in one process (so that any cache or module
@@ -20,10 +20,13 @@ import pandas as pd
 import pytest
 
 import robusthunt as rh
-from robusthunt import doe, indices, models, paths, stability, table3
+from robusthunt import paths
+from robusthunt.analysis import indices, models, table3
+from robusthunt.analysis.thresholds import load_thresholds
 from robusthunt.cli import main
+from robusthunt.model import stability
 from robusthunt.names import INDEX_NAMES
-from robusthunt.thresholds import load_thresholds
+from robusthunt.search import doe
 
 PACKAGE = Path(rh.__file__).resolve().parent
 DATA = Path(__file__).parent / "data"
@@ -184,7 +187,7 @@ def test_model_names_are_read_only_at_the_edges():
                 where["ENVIRONMENT"].add(rel)
             if isinstance(node, ast.Constant) and node.value in ("ROBUSTHUNT_MODEL", "model_name"):
                 where["ENVIRONMENT" if node.value == "ROBUSTHUNT_MODEL" else "model_name"].add(rel)
-    assert where["ENVIRONMENT"] <= {"models.py", "cli/main.py"} and "cli/main.py" in where["ENVIRONMENT"]
+    assert where["ENVIRONMENT"] <= {"analysis/models.py", "cli/main.py"} and "cli/main.py" in where["ENVIRONMENT"]
     assert where["model_name"] == {"paper/params.py"}
 
 

@@ -1,4 +1,4 @@
-"""robusthunt.moo: NSGA-II on problems with an analytic front, then a tiny vehicle run and the
+"""robusthunt.beyond.moo: NSGA-II on problems with an analytic front, then a tiny vehicle run and the
 DOE side (evaluations-to-k, hypervolume, matching rules)."""
 import dataclasses
 
@@ -8,8 +8,10 @@ import pytest
 
 pytest.importorskip("pymoo")
 
-from robusthunt import doe, moo, units  # noqa: E402
-from robusthunt.indices import evaluator, load_index_settings  # noqa: E402
+from robusthunt.analysis.indices import evaluator, load_index_settings  # noqa: E402
+from robusthunt.beyond import moo, moo_compare
+from robusthunt.model import units  # noqa: E402
+from robusthunt.search import doe
 
 
 def schaffer(x):
@@ -71,7 +73,7 @@ def test_vehicle_nsga2_tiny_budget(tiny_ev):
     assert np.allclose(h.loc[ran, "std_par"].to_numpy()[ok], full[ok])
     assert np.array_equal(h["feasible"], moo.satisfies(h, None))
     # box bounds respected
-    from robusthunt.designspace import load_design_space
+    from robusthunt.analysis.designspace import load_design_space
     sp = load_design_space()
     assert np.all(d >= sp.lower - 1e-12) and np.all(d <= sp.upper + 1e-12)
 
@@ -101,7 +103,7 @@ def test_doe_history_and_evaluations_to_k(tiny_ev):
     assert hv["hypervolume"].between(0, 1).all() and hv["evaluation"].iloc[-1] == 40
     ga = moo.run_nsga2(n_gen=2, pop_size=8, seed=5, evaluator=tiny_ev).history
     # a 16-design GA may find no feasible design: compare with all it evaluated then (the shape is tested here)
-    cmp = moo.matching_rules_compare(h[h.feasible], ga[ga.feasible] if ga.feasible.any() else ga)
+    cmp = moo_compare.matching_rules_compare(h[h.feasible], ga[ga.feasible] if ga.feasible.any() else ga)
     assert set(cmp) == {"bins", "distance", "correlations", "n"} and len(cmp["correlations"]) == 15
     assert np.allclose(cmp["bins"].groupby("parameter")["doe_share"].sum(), 1.0)
     assert cmp["distance"]["tv_distance"].between(0, 1).all()

@@ -3,10 +3,12 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from robusthunt import models, paths, shipped
-from robusthunt.designspace import load_design_space
+from robusthunt.analysis import models
+from robusthunt import paths
+from robusthunt.artefacts import shipped
+from robusthunt.analysis.designspace import load_design_space
 from robusthunt.paper import side_by_side
-from robusthunt.thresholds import load_conditions, load_thresholds
+from robusthunt.analysis.thresholds import load_conditions, load_thresholds
 
 INDICES = ("zeta_low", "zeta_norm", "std_par", "std_lambda")
 

@@ -9,13 +9,15 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from robusthunt import models, stability, table3
-from robusthunt.designspace import load_paper_search
+from robusthunt.analysis import models, table3
+from robusthunt.model import stability
+from robusthunt.analysis.designspace import load_paper_search
 from robusthunt.names import INDEX_NAMES
-from robusthunt.paper import macros, params, typical_sets, verdicts
+from robusthunt.paper import macros, params, typical_sets
+from robusthunt.analysis import verdicts
 from robusthunt.paper.rules.registry import RuleCheck
-from robusthunt.tables import DataFileError
-from robusthunt.thresholds import load_thresholds
+from robusthunt.datafiles import DataFileError
+from robusthunt.analysis.thresholds import load_thresholds
 
 SETUP = models.load("identified")
 #: notebook 04's defaults (its parameters cell)

@@ -7,8 +7,8 @@ import math
 
 import numpy as np
 
-from .. import table3
-from ..models import Setup
+from ..analysis import table3
+from ..analysis.models import Setup
 from ..names import PARAMETER_NAMES, PARAMETER_UNITS
 from ..store import jsonable
 from .errors import UsageError
@@ -31,7 +31,8 @@ def evaluate_design(design, setup: Setup) -> dict:
     dict
         The four indices and, per conicity, the critical speeds (hunting and any mode), km/h.
     """
-    from .. import critical_speed, robust_indices
+    from ..analysis.indices import robust_indices
+    from ..model.stability import critical_speed
     idx = robust_indices(design, setup).iloc[0].to_dict()
     crit = {}
     for lam in CONICITIES:
@@ -130,7 +131,7 @@ def cmd_evaluate(args) -> int:
     int
         Exit status (0).
     """
-    from ..vehicle import load_vehicle
+    from ..model.vehicle import load_vehicle
     setup = args.setup.replace(vehicle=load_vehicle(args.vehicle)) if args.vehicle else args.setup
     if args.table3:
         print_table3(setup, args.json)

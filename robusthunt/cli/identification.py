@@ -32,7 +32,7 @@ def cmd_identify(args) -> int:
     int
         Exit status (0).
     """
-    from .. import identify
+    from ..identification import identify
     res = identify.cached_identification(force=args.force)
     if args.json:
         print(json.dumps(res, indent=1, sort_keys=True))

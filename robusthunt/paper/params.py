@@ -20,13 +20,14 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from .. import models, paths
-from ..designspace import PAPER_N_SETS, PAPER_SEED, QUICK_N_SETS
+from .. import paths
+from ..analysis import models
+from ..analysis.designspace import PAPER_N_SETS, PAPER_SEED, QUICK_N_SETS
+from ..analysis.models import Setup
+from ..analysis.thresholds import SingleIndexCondition, Thresholds, load_conditions, load_thresholds
+from ..datafiles import DataFileError
 from ..errors import RobusthuntError
-from ..models import Setup
 from ..names import INDEX_NAMES, PARAMETER_NAMES, PARAMETER_UNITS
-from ..tables import DataFileError
-from ..thresholds import SingleIndexCondition, Thresholds, load_conditions, load_thresholds
 
 #: the range in which a bound of each index means something: ζ = ``Re(s)/|s|`` lies in
 #: [-1, 1]; a standard deviation is >= 0 (and a std of values in [-1, 1] is <= 1)

@@ -13,11 +13,14 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 
-from .. import doe, models, shipped
-from ..designspace import PAPER_N_SETS, PAPER_SEED, DesignSpace
-from ..models import Setup
-from ..thresholds import SingleIndexCondition, Thresholds
-from . import cache, latex, verdicts
+from ..search import doe
+from ..analysis import models
+from ..artefacts import shipped
+from ..analysis.designspace import PAPER_N_SETS, PAPER_SEED, DesignSpace
+from ..analysis.models import Setup
+from ..analysis.thresholds import SingleIndexCondition, Thresholds
+from . import cache, latex
+from ..analysis import verdicts
 from .rules import rule_checks_search
 
 #: the macro word of each single-index condition (Section 3.2)

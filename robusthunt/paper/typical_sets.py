@@ -15,10 +15,10 @@ from typing import Any, TypeVar
 import numpy as np
 import pandas as pd
 
-from .. import stability
-from ..models import Setup
+from ..model import stability
+from ..analysis.models import Setup
 from ..names import INDEX_NAMES
-from ..thresholds import Thresholds
+from ..analysis.thresholds import Thresholds
 from .rules.registry import set_symbol
 
 T = TypeVar("T")
