@@ -2,7 +2,8 @@
 the root loci, the hunting ζ maps, the critical speeds and how many sets pass Table 1.
 
 Computes only; the figures are drawn by :mod:`robusthunt.paper.plots`, the Section 4
-statements checked by :mod:`robusthunt.paper.rules.sets`, the macros formatted by
+statements checked by :mod:`robusthunt.paper.rules.sets_table` and
+:mod:`robusthunt.paper.rules.sets`, the macros formatted by
 :func:`robusthunt.paper.macros.stability_macros`.  Speeds are in km/h, conicities and ζ
 are dimensionless.
 """

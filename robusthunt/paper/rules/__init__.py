@@ -8,8 +8,10 @@ checks the rules of Section 3 on our passing designs (:mod:`.search`);
 statement, our evidence and the verdict.
 """
 from .registry import REGISTRY, Finding, Rule, RuleCheck, rule, run_group
-from .search import SearchEvidence, condition_groups, interval_counts, rule_checks_search
-from .sets import SetsEvidence, hunting_curve, rule_checks_sets
+from .search import rule_checks_search
+from .search_evidence import SearchEvidence, condition_groups, interval_counts
+from .sets import rule_checks_sets
+from .sets_evidence import SetsEvidence, hunting_curve
 
 __all__ = ["REGISTRY", "Finding", "Rule", "RuleCheck", "rule", "run_group", "SearchEvidence",
            "SetsEvidence",
