@@ -32,7 +32,7 @@ import pandas as pd
 from robusthunt.analysis.designspace import load_design_space
 from robusthunt.model import car, modes, statespace, units, vehicle
 from robusthunt.paper import display as show
-from robusthunt.paper import latex, outputs, plots, plots_model, tables
+from robusthunt.paper import latex, outputs, plots, plots_model, plots_stability, tables
 from robusthunt.paper import params as parameters
 
 plots.use_style()
@@ -122,7 +122,7 @@ table = tables.modes_frame(m)
 table_shown = table[table["freq_hz"] <= 30].sort_values("freq_hz").reset_index(drop=True)
 latex.write_tex(out.tables, "modes_nominal", tables.modes_tex(table_shown, design, params["nominal_speed_kmh"],
                                                               params["nominal_conicity"]))
-fig = plots.mode_shares(table_shown, title=f"nominal design at {params['nominal_speed_kmh']:g} km/h, "
+fig = plots_stability.mode_shares(table_shown, title=f"nominal design at {params['nominal_speed_kmh']:g} km/h, "
                         f"conicity {params['nominal_conicity']:g}")
 plots.finish(fig, out.figures, "fig_modes_nominal")
 show.rounded(table_shown)

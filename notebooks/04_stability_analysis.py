@@ -27,7 +27,7 @@ from IPython.display import Markdown, display
 from robusthunt.analysis import assumptions as sensitivity
 from robusthunt.analysis import models, table3
 from robusthunt.paper import display as show
-from robusthunt.paper import latex, macros, outputs, plots, scorecard, tables, typical_sets
+from robusthunt.paper import latex, macros, outputs, plots, plots_stability, scorecard, tables, typical_sets
 from robusthunt.paper import params as parameters
 from robusthunt.paper import rules as rulebook
 
@@ -120,9 +120,9 @@ crit.round(0)
 
 # %%
 speed_loci, conicity_loci = typical_sets.root_loci(sets, designs, grid, setup)
-fig = plots.root_loci(typical_sets.by_symbol(speed_loci), "speed_kmh", marker="+", f_max_hz=params["f_max_hz"])
+fig = plots_stability.root_loci(typical_sets.by_symbol(speed_loci), "speed_kmh", marker="+", f_max_hz=params["f_max_hz"])
 plots.finish(fig, out.figures, "fig11_root_loci_speed")
-fig = plots.root_loci(typical_sets.by_symbol(conicity_loci), "conicity", marker="o",
+fig = plots_stability.root_loci(typical_sets.by_symbol(conicity_loci), "conicity", marker="o",
                       f_max_hz=params["f_max_hz"])
 _ = plots.finish(fig, out.figures, "fig12_root_loci_conicity")
 
@@ -131,7 +131,7 @@ _ = plots.finish(fig, out.figures, "fig12_root_loci_conicity")
 
 # %%
 maps = typical_sets.zeta_maps(sets, designs, grid, setup)
-fig = plots.zeta_contours(typical_sets.by_symbol(maps), grid.map_speeds_kmh, grid.map_conicities)
+fig = plots_stability.zeta_contours(typical_sets.by_symbol(maps), grid.map_speeds_kmh, grid.map_conicities)
 _ = plots.finish(fig, out.figures, "fig13_zeta_contours")
 
 # %% [markdown]

@@ -1,4 +1,4 @@
-"""robusthunt.paper.plots: every figure function on small synthetic data (no model evaluation)."""
+"""robusthunt.paper.plots and plots_stability: every figure function on small synthetic data (no model evaluation)."""
 import matplotlib
 
 matplotlib.use("Agg")
@@ -8,7 +8,7 @@ import pandas as pd  # noqa: E402
 import pytest  # noqa: E402
 from matplotlib.collections import LineCollection, PathCollection  # noqa: E402
 
-from robusthunt.paper import plots  # noqa: E402
+from robusthunt.paper import plots, plots_stability  # noqa: E402
 
 PARAMS = list(plots.PARAMS)
 
@@ -105,7 +105,7 @@ def _locus(by, values):
 
 def test_root_loci_draw_modes_below_fmax_with_growing_symbols():
     loci = {"$s_1$": _locus("speed_kmh", np.linspace(20, 800, 5)), "$s_2$": _locus("speed_kmh", [100, 200])}
-    fig = plots.root_loci(loci, "speed_kmh", f_max_hz=15.0)
+    fig = plots_stability.root_loci(loci, "speed_kmh", f_max_hz=15.0)
     ax = fig.axes[0]
     pts = [c for c in ax.collections if isinstance(c, PathCollection)]
     assert sum(len(c.get_offsets()) for c in pts) == 10       # the 20 Hz mode is not drawn
@@ -114,27 +114,27 @@ def test_root_loci_draw_modes_below_fmax_with_growing_symbols():
     assert "Hz" in ax.get_ylabel() and "zeta" in ax.get_xlabel()
     assert not fig.axes[2].get_visible()
     with pytest.raises(ValueError):
-        plots.root_loci(loci, "time")
-    fig = plots.root_loci({"a": _locus("conicity", np.linspace(0.02, 0.5, 4))}, "conicity", marker="o")
+        plots_stability.root_loci(loci, "time")
+    fig = plots_stability.root_loci({"a": _locus("conicity", np.linspace(0.02, 0.5, 4))}, "conicity", marker="o")
     assert "conicity" in fig.legends[0].get_title().get_text()
 
 
 def test_zeta_contours_shapes_and_zero_line():
     v, lam = np.linspace(100, 600, 6), np.linspace(0.02, 0.5, 7)
     z = (v[:, None] - 400) / 1000 + 0 * lam
-    fig = plots.zeta_contours({"a": z, "b": z - 0.2}, v, lam)
+    fig = plots_stability.zeta_contours({"a": z, "b": z - 0.2}, v, lam)
     a, b = fig.axes[:2]
     assert "km/h" in a.get_ylabel() and "conicity" in a.get_xlabel()
     assert len(a.collections) == len(b.collections) + 1      # the zeta = 0 line only where zeta changes sign
     assert len(a.get_lines()) == 2                             # the two Table 1 conditions
     with pytest.raises(ValueError, match="shape"):
-        plots.zeta_contours({"a": z.T}, v, lam)
+        plots_stability.zeta_contours({"a": z.T}, v, lam)
 
 
 def test_modes_and_funnel():
     t = pd.DataFrame({"freq_hz": [1.0, 5.0], "zeta": [-0.1, -0.3], "share_wheelset": [0.2, 0.7],
                       "share_frame": [0.3, 0.3], "share_carbody": [0.5, 0.0], "hunting": [True, False]})
-    fig = plots.mode_shares(t)
+    fig = plots_stability.mode_shares(t)
     assert len(fig.axes[0].patches) == 6 and "hunting" in fig.axes[0].get_xticklabels()[0].get_text()
     st = pd.DataFrame({"stage": ["zeta_low", "zeta_norm", "std_lambda", "std_par"], "reached": [10, 9, 4, 4],
                        "passed": [9, 4, 4, 2]})

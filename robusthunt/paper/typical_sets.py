@@ -1,7 +1,7 @@
 """Notebook 04's computations on the typical sets s1-s6 (Section 4): the grids of Figs. 11-13,
 the root loci, the hunting ζ maps, the critical speeds and how many sets pass Table 1.
 
-Computes only; the figures are drawn by :mod:`robusthunt.paper.plots`, the Section 4
+Computes only; the figures are drawn by :mod:`robusthunt.paper.plots_stability`, the Section 4
 statements checked by :mod:`robusthunt.paper.rules.sets_table` and
 :mod:`robusthunt.paper.rules.sets`, the macros formatted by
 :func:`robusthunt.paper.macros.stability_macros`.  Speeds are in km/h, conicities and ζ
