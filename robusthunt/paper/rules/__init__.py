@@ -2,9 +2,10 @@
 
 :data:`REGISTRY` maps each rule's key to a :class:`Rule` (where the paper states it, the
 paper's statement, the criterion of its verdict, the check).  :func:`rule_checks_search`
-checks the rules of Section 3 on our passing designs (:mod:`.search`);
-:func:`rule_checks_sets` those of Section 4 and the conclusions on the typical sets
-(:mod:`.sets`).  Each check returns a :class:`RuleCheck`: key, where, the paper's
+checks the rules of Section 3 on our passing designs (:mod:`.search_evidence`,
+:mod:`.search_effects`, :mod:`.search`); :func:`rule_checks_sets` those of Section 4 and
+the conclusions on the typical sets (:mod:`.sets_evidence`, :mod:`.sets_table`,
+:mod:`.sets`).  Each check returns a :class:`RuleCheck`: key, where, the paper's
 statement, our evidence and the verdict.
 """
 from .registry import REGISTRY, Finding, Rule, RuleCheck, rule, run_group
