@@ -67,7 +67,7 @@ params = parameters.check_parameters(globals(), "04_stability_analysis", before=
 setup = parameters.model_setup(params)       # the model (vehicle, rule, settings) every call below is given
 out = parameters.OutputFolders(params["output_dir"])
 thresholds = parameters.search_thresholds(params)
-sizes = parameters.stability_sizes(params, setup.settings.n_par)   # quick mode: data/paper_search.toml
+sizes = typical_sets.stability_sizes(params, setup.settings.n_par)   # quick mode: data/paper_search.toml
 grid = typical_sets.grids(params, sizes["map_n_speeds"], sizes["map_n_conicities"])
 parameters.parameter_table(params)
 

@@ -9,15 +9,14 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from robusthunt.analysis import models
+from robusthunt.analysis import models, verdicts
 from robusthunt.analysis.designspace import load_design_space
+from robusthunt.analysis.thresholds import SingleIndexCondition, load_thresholds
 from robusthunt.names import PARAMETER_NAMES
 from robusthunt.paper import macros
-from robusthunt.analysis import verdicts
 from robusthunt.paper import rules as rulebook
 from robusthunt.paper.cache import SearchResult
 from robusthunt.paper.rules.registry import RuleCheck
-from robusthunt.analysis.thresholds import SingleIndexCondition, load_thresholds
 
 CONDITIONS = [SingleIndexCondition(1, "First Condition", "zeta_low", -0.40, -0.25),
               SingleIndexCondition(2, "Second Condition", "std_par", -math.inf, 0.035),

@@ -3,12 +3,12 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from robusthunt.analysis import models
 from robusthunt import paths
-from robusthunt.artefacts import shipped
+from robusthunt.analysis import models
 from robusthunt.analysis.designspace import load_design_space
-from robusthunt.paper import side_by_side
 from robusthunt.analysis.thresholds import load_conditions, load_thresholds
+from robusthunt.artefacts import shipped
+from robusthunt.paper import side_by_side
 
 INDICES = ("zeta_low", "zeta_norm", "std_par", "std_lambda")
 

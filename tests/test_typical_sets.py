@@ -9,15 +9,14 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from robusthunt.analysis import models, table3
-from robusthunt.model import stability
+from robusthunt.analysis import models, table3, verdicts
 from robusthunt.analysis.designspace import load_paper_search
+from robusthunt.analysis.thresholds import load_thresholds
+from robusthunt.datafiles import DataFileError
+from robusthunt.model import stability
 from robusthunt.names import INDEX_NAMES
 from robusthunt.paper import macros, params, typical_sets
-from robusthunt.analysis import verdicts
 from robusthunt.paper.rules.registry import RuleCheck
-from robusthunt.datafiles import DataFileError
-from robusthunt.analysis.thresholds import load_thresholds
 
 SETUP = models.load("identified")
 #: notebook 04's defaults (its parameters cell)
@@ -28,18 +27,18 @@ DEFAULTS = {"quick": False, "locus_conicity": 0.17, "locus_speed_min_kmh": 20.0,
 
 
 def test_quick_stability_sizes_come_from_the_data_file(tmp_path):
-    q = params.load_quick_stability()
+    q = typical_sets.load_quick_stability()
     assert set(q) == {"map_n_speeds", "map_n_conicities", "sensitivity_n_par"}
-    assert params.stability_sizes({**DEFAULTS, "quick": True}, 1000) == q
-    assert params.stability_sizes(DEFAULTS, 1000) == {"map_n_speeds": 26, "map_n_conicities": 25,
+    assert typical_sets.stability_sizes({**DEFAULTS, "quick": True}, 1000) == q
+    assert typical_sets.stability_sizes(DEFAULTS, 1000) == {"map_n_speeds": 26, "map_n_conicities": 25,
                                                       "sensitivity_n_par": 1000}
     f = tmp_path / "search.toml"
     f.write_text("n_sets = 10\n[quick_stability]\nmap_n_speeds = 11\nmap_n_conicities = 1\nsensitivity_n_par = 5\n")
     with pytest.raises(DataFileError, match=r"search\.toml: field 'quick_stability\.map_n_conicities'"):
-        params.load_quick_stability(f)
+        typical_sets.load_quick_stability(f)
     f.write_text("n_sets = 10\n")
     with pytest.raises(DataFileError, match="quick_stability"):
-        params.load_quick_stability(f)
+        typical_sets.load_quick_stability(f)
 
 
 def test_stored_search_size_is_the_run_of_make_paper():

@@ -14,10 +14,10 @@ from typing import Any
 
 import pandas as pd
 
-from ..analysis.indices import IndexSettings
-from ..names import INDEX_NAMES, PARAMETER_NAMES
-from ..analysis.thresholds import SingleIndexCondition, Thresholds
 from ..analysis import verdicts
+from ..analysis.indices import IndexSettings
+from ..analysis.thresholds import SingleIndexCondition, Thresholds
+from ..names import INDEX_NAMES, PARAMETER_NAMES
 from .cache import SearchResult
 from .latex import condition_macros, fmt, index_settings_macros, macro_key, tex_escape, threshold_macros
 

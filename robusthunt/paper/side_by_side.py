@@ -13,14 +13,13 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 
-from ..search import doe
-from ..analysis import models
-from ..artefacts import shipped
+from ..analysis import models, verdicts
 from ..analysis.designspace import PAPER_N_SETS, PAPER_SEED, DesignSpace
 from ..analysis.models import Setup
 from ..analysis.thresholds import SingleIndexCondition, Thresholds
+from ..artefacts import shipped
+from ..search import doe
 from . import cache, latex
-from ..analysis import verdicts
 from .rules import rule_checks_search
 
 #: the macro word of each single-index condition (Section 3.2)

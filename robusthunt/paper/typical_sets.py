@@ -10,16 +10,20 @@ are dimensionless.
 from __future__ import annotations
 
 import dataclasses
+import tomllib
 from collections.abc import Iterable, Mapping, Sequence
+from pathlib import Path
 from typing import Any, TypeVar
 
 import numpy as np
 import pandas as pd
 
-from ..model import stability
+from .. import paths
 from ..analysis.models import Setup
-from ..names import INDEX_NAMES
 from ..analysis.thresholds import Thresholds
+from ..datafiles import DataFileError
+from ..model import stability
+from ..names import INDEX_NAMES
 from .rules.registry import set_symbol
 
 T = TypeVar("T")
@@ -61,7 +65,7 @@ def grids(params: Mapping[str, Any], map_n_speeds: int, map_n_conicities: int) -
     params : mapping
         The checked parameters of notebook 04 (``locus_*``, ``map_*_min``/``_max``).
     map_n_speeds, map_n_conicities : int
-        Points per axis of Fig. 13 (:func:`robusthunt.paper.params.stability_sizes`: the
+        Points per axis of Fig. 13 (:func:`stability_sizes`: the
         parameters, or the quick mode's).
 
     Returns
@@ -186,7 +190,7 @@ def sensitivity_setup(setup: Setup, n_par: int) -> Setup:
     setup : robusthunt.models.Setup
         The model in use.
     n_par : int
-        Perturbations per design (:func:`robusthunt.paper.params.stability_sizes`).
+        Perturbations per design (:func:`stability_sizes`).
 
     Returns
     -------
@@ -233,3 +237,66 @@ def sets_by_condition(set_conditions: Mapping[str, int]) -> dict[int, tuple[str,
     for s, k in set_conditions.items():
         out.setdefault(int(k), []).append(str(s))
     return {k: tuple(out[k]) for k in sorted(out)}
+
+
+#: the run sizes of notebook 04's quick mode, in ``[quick_stability]`` of this file
+QUICK_STABILITY_FILE = paths.DATA / "paper_search.toml"
+_QUICK_STABILITY = {"map_n_speeds": 2, "map_n_conicities": 2, "sensitivity_n_par": 2}
+
+
+def load_quick_stability(path: str | Path | None = None) -> dict[str, int]:
+    """Notebook 04's quick-mode run sizes (``[quick_stability]`` of ``data/paper_search.toml``).
+
+    Parameters
+    ----------
+    path : path, optional
+        The TOML file (default :data:`QUICK_STABILITY_FILE`).
+
+    Returns
+    -------
+    dict
+        ``map_n_speeds``, ``map_n_conicities`` (the Fig. 13 grid, points per axis) and
+        ``sensitivity_n_par`` (perturbations of std(ζ_par) in the sensitivity table).
+
+    Raises
+    ------
+    robusthunt.datafiles.DataFileError
+        The file cannot be read, or a field is missing or not an integer >= 2 (named).
+    """
+    path = Path(path) if path is not None else QUICK_STABILITY_FILE
+    try:
+        table = tomllib.loads(path.read_text(encoding="utf-8")).get("quick_stability")
+    except (OSError, tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
+        raise DataFileError(path, None, f"cannot read ({exc})") from None
+    if not isinstance(table, dict):
+        raise DataFileError(path, "quick_stability", "table missing (notebook 04's quick-mode run sizes)")
+    out = {}
+    for field, lo in _QUICK_STABILITY.items():
+        v = table.get(field)
+        if not isinstance(v, int) or isinstance(v, bool) or v < lo:
+            raise DataFileError(path, f"quick_stability.{field}", f"must be an integer >= {lo}, got {v!r}")
+        out[field] = v
+    return out
+
+
+def stability_sizes(params: Mapping[str, Any], n_par: int) -> dict[str, int]:
+    """Notebook 04's grid of Fig. 13 and the perturbations of its sensitivity table.
+
+    Parameters
+    ----------
+    params : mapping
+        The checked parameters of notebook 04 (``quick``, ``map_n_speeds``, ``map_n_conicities``).
+    n_par : int
+        The perturbations of std(ζ_par) of the model's index settings (full mode).
+
+    Returns
+    -------
+    dict
+        ``map_n_speeds``, ``map_n_conicities``, ``sensitivity_n_par``: the parameters and
+        ``n_par`` in the full mode; in quick mode the values of :func:`load_quick_stability`,
+        whatever the parameters say.
+    """
+    if params.get("quick"):
+        return load_quick_stability()
+    return {"map_n_speeds": int(params["map_n_speeds"]), "map_n_conicities": int(params["map_n_conicities"]),
+            "sensitivity_n_par": int(n_par)}
