@@ -64,7 +64,7 @@ def main(argv=None) -> int:
 
     from robusthunt.analysis.indices import evaluator
     from robusthunt.model import kernels, stability
-    from robusthunt.search import doe
+    from robusthunt.search import doe, searchsetup
 
     if args.workers:
         numba.set_num_threads(args.workers)
@@ -76,7 +76,7 @@ def main(argv=None) -> int:
 
     ev = evaluator()
     cond = ev.thresholds["zeta_norm"]
-    designs = doe.sample(args.matrices, args.seed)
+    designs = searchsetup.sample(args.matrices, args.seed)
     basis = ev.basis(cond.speed_kmh, cond.conicity)
     theta = ev._theta(designs)
     As = [kernels.assemble(basis, t) for t in theta]

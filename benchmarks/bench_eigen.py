@@ -52,11 +52,12 @@ def timed_search(n: int, seed: int, solver: str, settings=None):
 
 def same_search(a, b) -> tuple[bool, float]:
     """(passing sets, failure stages, std_par counts and stage counts identical; max |Δ index|)."""
-    from robusthunt.search import doe
+    from robusthunt.search import doe, searchsetup
     same = (np.array_equal(a["passed"], b["passed"]) and np.array_equal(a["failed_at"], b["failed_at"])
             and np.array_equal(a["std_par_n"].fillna(-1).to_numpy(), b["std_par_n"].fillna(-1).to_numpy())
             and doe.stage_counts(a).equals(doe.stage_counts(b)))
-    diff = max(float(np.nanmax(np.abs(a[c].to_numpy() - b[c].to_numpy()), initial=0.0)) for c in doe.INDEX_COLUMNS)
+    diff = max(float(np.nanmax(np.abs(a[c].to_numpy() - b[c].to_numpy()), initial=0.0))
+               for c in searchsetup.INDEX_COLUMNS)
     return same, diff
 
 
@@ -74,7 +75,7 @@ def main(argv=None) -> int:
 
     from robusthunt.analysis.indices import evaluator
     from robusthunt.model import eigen, kernels
-    from robusthunt.search import doe
+    from robusthunt.search import doe, searchsetup
 
     threads = numba.get_num_threads()
     print(f"machine: {os.cpu_count()} CPUs, numba threads {threads}, load average {os.getloadavg()[0]:.2f} "
@@ -82,7 +83,7 @@ def main(argv=None) -> int:
     ev = evaluator()
     cond = ev.thresholds["zeta_norm"]
     basis = ev.basis(cond.speed_kmh, cond.conicity)
-    theta = ev._theta(doe.sample(args.matrices, args.seed))
+    theta = ev._theta(searchsetup.sample(args.matrices, args.seed))
     As = np.array([kernels.assemble(basis, t) for t in theta])
     m = len(As)
 

@@ -35,7 +35,7 @@ def main(argv=None) -> int:
     from robusthunt.analysis import eigen_check
     from robusthunt.analysis.indices import evaluator
     from robusthunt.model import eigen, kernels
-    from robusthunt.search import doe, eigen_cuda
+    from robusthunt.search import eigen_cuda, searchsetup
 
     name = cuda.get_current_device().name
     print(f"GPU: {name.decode() if isinstance(name, bytes) else name}")
@@ -51,7 +51,7 @@ def main(argv=None) -> int:
         return out
 
     for m in args.batch:
-        theta = ev._theta(doe.sample(m, 2023))
+        theta = ev._theta(searchsetup.sample(m, 2023))
         As = np.array([kernels.assemble(basis, t) for t in theta])
         eigen_cuda.eigvals_batch(As[:64], args.threads_per_block)   # compile
         gpu = []

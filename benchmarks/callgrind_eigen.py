@@ -38,12 +38,12 @@ def _child(n: int, solver: int) -> None:
     import numpy as np
 
     from robusthunt.analysis.indices import evaluator
-    from robusthunt.search import doe
+    from robusthunt.search import searchsetup
 
     ev = evaluator()
     cond = ev.thresholds["zeta_norm"]
     basis = ev.basis(cond.speed_kmh, cond.conicity)
-    theta = ev._theta(doe.sample(max(n, 1), 2023))
+    theta = ev._theta(searchsetup.sample(max(n, 1), 2023))
     As = np.array([kernels.assemble(basis, t) for t in theta])
 
     _loop(As, 0, solver)   # loaded from numba's cache, filled outside valgrind

@@ -50,7 +50,7 @@ from robusthunt.paper import beyond, latex, outputs, plots, plots_beyond, tables
 from robusthunt.paper import beyond_report as report
 from robusthunt.paper import display as show
 from robusthunt.paper import params as parameters
-from robusthunt.search import discrete, doe
+from robusthunt.search import discrete, searchsetup
 
 plots.use_style()
 _before = set(globals())
@@ -126,7 +126,7 @@ show.checks_frame(gsa_rules)
 # at the Table 1 maximum and at the Second Condition's.
 
 # %%
-check_designs = doe.sample(sizes["check_n_designs"], params["gsa_seed"])
+check_designs = searchsetup.sample(sizes["check_n_designs"], params["gsa_seed"])
 cut = (thresholds["std_par"].max, [c for c in conditions if c.index == "std_par"][0].max)
 checks = {n_red: gsa.compare_std_par_samples(check_designs, n_red, base_settings.n_par, evaluator(setup),
                                              thresholds=cut)

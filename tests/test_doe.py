@@ -19,7 +19,7 @@ from robusthunt.analysis import models
 from robusthunt.analysis.indices import IndexSettings, robust_indices
 from robusthunt.analysis.thresholds import load_thresholds
 from robusthunt.model import units
-from robusthunt.search import doe
+from robusthunt.search import doe, searchsetup
 
 SMALL = IndexSettings(n_par=24, n_conicities=6)
 SMALL_TOML = """
@@ -49,7 +49,7 @@ def small_run(**kw):
 @pytest.fixture(scope="module")
 def full_indices():
     """Every index of 24 random designs, computed without filtering (robust_indices)."""
-    designs = doe.sample(24, 11)
+    designs = searchsetup.sample(24, 11)
     return designs, robust_indices(designs, settings=SMALL)
 
 
@@ -66,19 +66,19 @@ def cutting_thresholds(full_indices):
 # ------------------------------------------------------------------ sampling
 
 def test_random_sample_is_the_seeded_uniform_draw_scaled_to_table2():
-    d = doe.sample(50, 2023)
+    d = searchsetup.sample(50, 2023)
     expected = LOWER + np.random.default_rng(2023).uniform(size=(50, 6)) * (UPPER - LOWER)
     np.testing.assert_allclose(d, expected, rtol=1e-15)
-    assert not np.array_equal(d, doe.sample(50, 2024))
+    assert not np.array_equal(d, searchsetup.sample(50, 2024))
 
 
 def test_lhs_has_one_point_per_stratum_and_sobol_stays_in_the_box():
     n = 20
-    d = doe.sample(n, 5, method="lhs")
+    d = searchsetup.sample(n, 5, method="lhs")
     u = (d - LOWER) / (UPPER - LOWER)
     for p in range(6):  # a Latin hypercube: each of the n strata of each axis holds one point
         assert sorted(np.floor(u[:, p] * n).astype(int)) == list(range(n))
-    s = doe.sample(n, 5, method="sobol")
+    s = searchsetup.sample(n, 5, method="sobol")
     assert s.shape == (n, 6) and np.all(s >= LOWER) and np.all(s <= UPPER)
     assert not np.allclose(s, d)
 
@@ -87,7 +87,7 @@ def test_lhs_has_one_point_per_stratum_and_sobol_stays_in_the_box():
 def test_bad_sampling_arguments_name_the_field(kw, field):
     args = {"n": 5, "seed": 1, "method": "random", **kw}
     with pytest.raises(doe.DoeError, match=field):
-        doe.sample(**args)
+        searchsetup.sample(**args)
 
 
 # ------------------------------------------------------------------ the filter
@@ -101,7 +101,7 @@ def first_failure(values: dict, thresholds, order):
 
 def test_sequential_filter_skips_exactly_what_fig2_skips(full_indices, cutting_thresholds):
     designs, ri = full_indices
-    setup = doe.make_setup(len(designs), 11, thresholds=cutting_thresholds, settings=SMALL)
+    setup = searchsetup.make_setup(len(designs), 11, thresholds=cutting_thresholds, settings=SMALL)
     th = setup.thresholds
     df = doe.filter_designs(designs, setup)
     stages_hit = set()
@@ -153,7 +153,7 @@ def test_results_table_columns_and_metadata(tmp_path):
     import robusthunt
     assert cfg["package_version"] == robusthunt.__version__
     assert not doe.run_dir_for(out).exists(), "chunks are removed once the results file is written"
-    np.testing.assert_array_equal(df[list(units.DESIGN_COLUMNS)].to_numpy(), doe.sample(12, 3))
+    np.testing.assert_array_equal(df[list(units.DESIGN_COLUMNS)].to_numpy(), searchsetup.sample(12, 3))
 
 
 # ------------------------------------------------------------------ same results everywhere
@@ -322,7 +322,7 @@ def test_solver_option_is_recorded_and_gives_the_lapack_verdicts(tmp_path, capsy
     (a, ca), (b, cb) = runs["lapack"], runs["hqr"]
     assert "eigen_solver" not in ca and cb["eigen_solver"] == "hqr"     # LAPACK runs keep their old keys
     assert np.array_equal(a["passed"], b["passed"]) and np.array_equal(a["failed_at"], b["failed_at"])
-    for c in doe.INDEX_COLUMNS:
+    for c in searchsetup.INDEX_COLUMNS:
         assert np.allclose(a[c], b[c], rtol=0, atol=1e-10, equal_nan=True)
 
 

@@ -13,7 +13,7 @@ import scipy.linalg
 
 from robusthunt.analysis import eigen_check, indices
 from robusthunt.model import eigen, kernels, statespace, units
-from robusthunt.search import doe
+from robusthunt.search import doe, searchsetup
 
 ROOT = Path(__file__).resolve().parent.parent
 N_DESIGNS = int(os.environ.get("ROBUSTHUNT_EIGEN_TEST_DESIGNS", "16"))
@@ -118,7 +118,7 @@ def test_small_search_same_with_both_solvers():
     np.testing.assert_array_equal(a["passed"], b["passed"])
     np.testing.assert_array_equal(a["failed_at"], b["failed_at"])
     np.testing.assert_array_equal(a["std_par_n"].to_numpy(), b["std_par_n"].to_numpy())
-    for col in doe.INDEX_COLUMNS:
+    for col in searchsetup.INDEX_COLUMNS:
         np.testing.assert_allclose(b[col], a[col], rtol=0, atol=1e-12)
     assert doe.stage_counts(a).equals(doe.stage_counts(b))
     assert "eigen_solver" not in a.attrs["robusthunt"] and b.attrs["robusthunt"]["eigen_solver"] == "hqr"

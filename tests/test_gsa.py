@@ -59,8 +59,8 @@ def test_several_outputs_and_nan_policy():
 
 
 def test_vehicle_outputs_and_reduced_std_par():
-    from robusthunt.search import doe
-    d = doe.sample(6, 5)
+    from robusthunt.search import searchsetup
+    d = searchsetup.sample(6, 5)
     out = gsa.index_outputs(d, std_par_samples=20)
     assert list(out.columns) == ["zeta_low", "zeta_norm", "std_par", "std_lambda"] and out.shape == (6, 4)
     frame, summary = gsa.compare_std_par_samples(d[:3], reduced=10, full=40)

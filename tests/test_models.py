@@ -26,7 +26,7 @@ from robusthunt.analysis.thresholds import load_thresholds
 from robusthunt.cli import main
 from robusthunt.model import stability
 from robusthunt.names import INDEX_NAMES
-from robusthunt.search import doe
+from robusthunt.search import doe, searchsetup
 
 PACKAGE = Path(rh.__file__).resolve().parent
 DATA = Path(__file__).parent / "data"
@@ -60,7 +60,8 @@ def _numbers(setup: models.Setup, design: np.ndarray) -> dict[str, float]:
     """The indices of one design with ``setup`` by three routes: the indices, Table 3, the search."""
     ind = indices.robust_indices(design, setup).iloc[0]
     tab = table3.compute(setup=setup).loc[SET]
-    search = doe.make_setup(n_sets=1, seed=0, thresholds={i: (-np.inf, np.inf) for i in INDEX_NAMES}, setup=setup)
+    search = searchsetup.make_setup(n_sets=1, seed=0, thresholds={i: (-np.inf, np.inf) for i in INDEX_NAMES},
+                                    setup=setup)
     filt = doe.filter_designs(design[None, :], search).iloc[0]
     for i in INDEX_NAMES:
         assert tab[i] == ind[i] and filt[i] == ind[i], i
@@ -96,9 +97,10 @@ def test_a_setup_is_a_value_and_a_cache_key():
     fewer = ident.replace(settings=indices.IndexSettings(n_par=20))
     assert fewer != ident and fewer.name == ident.name
     # the search key follows the model's values, not a module state
-    keys = {n: doe.make_setup(n_sets=10, seed=1, setup=models.load(n)).key() for n in ("handbook", "identified")}
+    keys = {n: searchsetup.make_setup(n_sets=10, seed=1, setup=models.load(n)).key()
+            for n in ("handbook", "identified")}
     assert keys["handbook"] != keys["identified"]
-    assert doe.make_setup(n_sets=10, seed=1).key() == keys[models.DEFAULT]
+    assert searchsetup.make_setup(n_sets=10, seed=1).key() == keys[models.DEFAULT]
 
 
 def test_the_default_is_the_physical_model_read_from_its_files():

@@ -11,7 +11,7 @@ import pytest
 
 from robusthunt import paths
 from robusthunt.artefacts import rendered
-from robusthunt.search import doe
+from robusthunt.search import searchsetup
 
 
 def tiny_notebook(path, quick=None):
@@ -116,7 +116,7 @@ def test_every_notebook_has_a_committed_rendering():
 def test_committed_renderings_are_current():
     notebooks = committed_renderings()
     assert notebooks, "no rendered notebook is committed under docs/notebooks/"
-    key = doe.make_setup(n_sets=50_000, seed=2023).key()
+    key = searchsetup.make_setup(n_sets=50_000, seed=2023).key()
     problems = [p for nb in notebooks for p in rendered.check(nb, paths.NOTEBOOKS / f"{nb.stem}.py", key)]
     assert problems == []
 

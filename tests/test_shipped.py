@@ -12,7 +12,7 @@ import pytest
 
 from robusthunt.analysis.indices import IndexSettings
 from robusthunt.artefacts import shipped
-from robusthunt.search import doe
+from robusthunt.search import doe, searchsetup
 
 SMALL = IndexSettings(n_par=12, n_conicities=4)  # cheap std_par / std_lambda: the logic is the same
 N, SEED = 60, 1
@@ -24,7 +24,7 @@ def tiny(tmp_path_factory):
     root = tmp_path_factory.mktemp("shipped")
     out = root / "run" / "doe.parquet"
     doe.run(n_sets=N, seed=SEED, out=out, settings=SMALL, progress=False, chunk_size=30)
-    setup = doe.make_setup(n_sets=N, seed=SEED, settings=SMALL, chunk_size=30)
+    setup = searchsetup.make_setup(n_sets=N, seed=SEED, settings=SMALL, chunk_size=30)
     entry = shipped.ship(out, directory=root / "shipped", machine="test machine")
     return root, out, setup, entry
 
@@ -53,14 +53,14 @@ def test_config_key_of_dict_equals_setup_key(tiny):
 
 def test_lookup_other_key_or_no_manifest_is_none(tiny, tmp_path):
     root, _, _, _ = tiny
-    other = doe.make_setup(n_sets=N, seed=SEED + 1, settings=SMALL, chunk_size=30).key()
+    other = searchsetup.make_setup(n_sets=N, seed=SEED + 1, settings=SMALL, chunk_size=30).key()
     assert shipped.lookup(other, root / "shipped") is None
     assert shipped.lookup(other, tmp_path) is None  # no manifest at all
 
 
 def test_write_manifest_refuses_another_configuration(tiny, tmp_path):
     _, out, _, _ = tiny
-    other = doe.make_setup(n_sets=N, seed=SEED + 1, settings=SMALL, chunk_size=30)
+    other = searchsetup.make_setup(n_sets=N, seed=SEED + 1, settings=SMALL, chunk_size=30)
     with pytest.raises(shipped.ShippedFileError, match="seed"):
         shipped.write_manifest(out, other)
 
@@ -121,7 +121,7 @@ def test_reproduce_tiny_identical_then_different(tiny, tmp_path):
     # a shipped file that differs in one value (re-shipped, so its sha256 verifies) is reported
     d = tmp_path / "changed"
     shutil.copytree(root / "shipped", d)
-    f = shipped.lookup(doe.make_setup(n_sets=N, seed=SEED, settings=SMALL, chunk_size=30).key(), d)
+    f = shipped.lookup(searchsetup.make_setup(n_sets=N, seed=SEED, settings=SMALL, chunk_size=30).key(), d)
     table = pq.read_table(f)
     df = table.to_pandas()
     df.loc[3, "kpx"] += 1.0
@@ -135,7 +135,7 @@ def test_reproduce_tiny_identical_then_different(tiny, tmp_path):
 
 
 def test_paper_key_and_cli_check():
-    assert shipped.paper_key() == doe.make_setup(n_sets=50_000, seed=2023).key()
+    assert shipped.paper_key() == searchsetup.make_setup(n_sets=50_000, seed=2023).key()
     r = subprocess.run([sys.executable, "-m", "robusthunt.artefacts.shipped", "--help"], capture_output=True, text=True,
                        timeout=300)
     assert r.returncode == 0 and "reproduce" in r.stdout and "ship" in r.stdout

@@ -6,7 +6,7 @@ The paper-size design search (50,000 designs, about an hour on 2 cores) is commi
 
     [[results]]
     file = "doe-0123456789abcdef.parquet"
-    config_key = "0123456789abcdef"    # robusthunt.doe.make_setup(n_sets=..., seed=...).key()
+    config_key = "0123456789abcdef"    # robusthunt.search.searchsetup.make_setup(n_sets=..., seed=...).key()
     sha256 = "..."                     # of the parquet file's bytes
     n_sets = 50000
     seed = 2023
@@ -16,7 +16,7 @@ The paper-size design search (50,000 designs, about an hour on 2 cores) is commi
 
 The configuration key covers everything that determines the results (model file sha256,
 hunting rule, index settings, thresholds, design space, sample, package version; see
-:meth:`robusthunt.doe.SearchSetup.config`).  :func:`lookup` hands out a shipped file only
+:meth:`robusthunt.search.searchsetup.SearchSetup.config`).  :func:`lookup` hands out a shipped file only
 when its key matches and its sha256 verifies, so a changed model never silently reuses old
 results; :func:`compare` checks two results tables column by column, bit for bit.
 
@@ -100,9 +100,10 @@ def _rel(path: Path) -> str:
 def config_key(config: Any) -> str:
     """The configuration key of a search.
 
-    ``config`` is a :class:`robusthunt.doe.SearchSetup` or its :meth:`~robusthunt.doe.SearchSetup.config`
-    dictionary (as stored in a results file; a ``run`` entry is ignored).  The same hash as
-    :meth:`robusthunt.doe.SearchSetup.key`.
+    ``config`` is a :class:`robusthunt.search.searchsetup.SearchSetup` or its
+    :meth:`~robusthunt.search.searchsetup.SearchSetup.config` dictionary (as stored in a results
+    file; a ``run`` entry is ignored).  The same hash as
+    :meth:`robusthunt.search.searchsetup.SearchSetup.key`.
 
     Parameters
     ----------
@@ -123,7 +124,7 @@ def config_key(config: Any) -> str:
 
 
 def paper_key(setup=None) -> str:
-    """The key of the paper-size search, ``doe.make_setup(n_sets=50000, seed=2023).key()``.
+    """The key of the paper-size search, ``searchsetup.make_setup(n_sets=50000, seed=2023).key()``.
 
     ``setup`` (:class:`robusthunt.models.Setup`) is the model, default the default model.
 
@@ -137,8 +138,8 @@ def paper_key(setup=None) -> str:
     str
         16 hexadecimal digits.
     """
-    from ..search import doe
-    return doe.make_setup(n_sets=PAPER_N_SETS, seed=PAPER_SEED, setup=setup).key()
+    from ..search import searchsetup
+    return searchsetup.make_setup(n_sets=PAPER_N_SETS, seed=PAPER_SEED, setup=setup).key()
 
 
 def _file_metadata(path: Path) -> tuple[dict, dict]:
@@ -227,7 +228,7 @@ def write_manifest(parquet_path: str | Path, config: Any = None, *, wall_time_s:
     parquet_path : str | Path
         A finished results file of :func:`robusthunt.doe.run`.
     config : Any, default None
-        Its configuration: a :class:`~robusthunt.doe.SearchSetup` or configuration dict.
+        Its configuration: a :class:`~robusthunt.search.searchsetup.SearchSetup` or configuration dict.
         It must be the configuration stored in the file (checked).  ``None``: take it
         from the file.
     wall_time_s, machine, date : float, str, str, optional
@@ -431,8 +432,8 @@ def reproduce(out: str | Path | None = None, n_sets: int = PAPER_N_SETS, seed: i
     list[str]
         The differences (:func:`compare`); ``[]`` when identical.
     """
-    from ..search import doe
-    setup = doe.make_setup(n_sets=n_sets, seed=seed, **{k: v for k, v in run_kwargs.items()
+    from ..search import doe, searchsetup
+    setup = searchsetup.make_setup(n_sets=n_sets, seed=seed, **{k: v for k, v in run_kwargs.items()
                                                          if k in ("thresholds", "order", "method", "early_reject",
                                                                   "chunk_size", "setup", "settings")})
     key = setup.key()

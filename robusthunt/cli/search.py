@@ -21,7 +21,7 @@ from ..analysis.indices import load_index_settings
 from ..model import eigen
 from ..model.vehicle import load_vehicle
 from ..names import INDEX_ORDER
-from ..search import discrete, doe
+from ..search import discrete, doe, searchsetup
 from .errors import UsageError
 
 
@@ -108,9 +108,10 @@ def add_commands(subparsers) -> None:
     p.add_argument("--threshold", action="append", default=[], metavar="INDEX=MIN,MAX",
                    help="override a Table 1 range, e.g. zeta_norm=-0.25,-0.15 (repeatable; empty bound = none)")
     p.add_argument("--order", help=f"evaluation order, comma-separated (default {','.join(INDEX_ORDER)})")
-    p.add_argument("--method", choices=doe.METHODS, default="random", help="sampling: random (paper), lhs, sobol")
-    p.add_argument("--chunk-size", type=_positive, default=doe.DEFAULT_CHUNK,
-                   help=f"designs per chunk (default {doe.DEFAULT_CHUNK})")
+    p.add_argument("--method", choices=searchsetup.METHODS, default="random",
+                   help="sampling: random (paper), lhs, sobol")
+    p.add_argument("--chunk-size", type=_positive, default=searchsetup.DEFAULT_CHUNK,
+                   help=f"designs per chunk (default {searchsetup.DEFAULT_CHUNK})")
     p.add_argument("--no-early-reject", action="store_true",
                    help="compute the full std_par of every design reaching it (default: exact early rejection)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")

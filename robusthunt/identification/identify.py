@@ -540,9 +540,9 @@ def holdout_screen(model: Setup, n_sets: int, seed: int, n_par: int) -> dict:
     dict
         n_sets, seed, n_par, passed, passed_per_50000, counts_per_50000.
     """
-    from ..search import doe  # the search pulls in pyarrow
+    from ..search import doe, searchsetup  # the search pulls in pyarrow
     settings = dataclasses.replace(model.settings, n_par=n_par)
-    setup = doe.make_setup(n_sets=n_sets, seed=seed, setup=model, settings=settings)
+    setup = searchsetup.make_setup(n_sets=n_sets, seed=seed, setup=model, settings=settings)
     df = doe.filter_designs(setup.designs(), setup)
     counts = doe.condition_results(df)
     return {"n_sets": n_sets, "seed": seed, "n_par": n_par, "passed": int(df["passed"].sum()),

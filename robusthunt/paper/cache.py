@@ -1,7 +1,7 @@
 """The design-search cache: a search of Section 2.3 is stored once and reused.
 
 The search is stored in ``data/results/doe-<key>.parquet``, ``<key>`` being the hash of
-its configuration (:meth:`robusthunt.doe.SearchSetup.key`).  A run whose thresholds are
+its configuration (:meth:`robusthunt.search.searchsetup.SearchSetup.key`).  A run whose thresholds are
 all inside those of a stored run of the same designs is answered from it by
 :func:`refilter`, which redoes the sequential filter of Fig. 2 on the stored values, so
 that the answer equals a fresh run at the narrower thresholds.
@@ -23,7 +23,7 @@ from ..analysis.models import Setup
 from ..analysis.thresholds import Thresholds
 from ..artefacts import shipped
 from ..names import INDEX_NAMES
-from ..search import doe
+from ..search import doe, searchsetup
 from ..search.discrete import stage_counts
 from ..store import METADATA_KEY
 
@@ -158,7 +158,7 @@ def cached_search(n_sets: int, seed: int, thresholds: Thresholds, results_dir: s
     Parameters
     ----------
     n_sets : int
-        Designs drawn (:func:`robusthunt.doe.sample`).
+        Designs drawn (:func:`robusthunt.search.searchsetup.sample`).
     seed : int
         Seed of the designs.
     thresholds : Thresholds
@@ -184,7 +184,7 @@ def cached_search(n_sets: int, seed: int, thresholds: Thresholds, results_dir: s
         :func:`robusthunt.doe.run` (progress shown, resumable) and stored.
     """
     results_dir = Path(results_dir) if results_dir is not None else paths.RESULTS
-    search = doe.make_setup(n_sets=n_sets, seed=seed, thresholds=thresholds, method=method, setup=setup)
+    search = searchsetup.make_setup(n_sets=n_sets, seed=seed, thresholds=thresholds, method=method, setup=setup)
     want = search.config()
     path = results_dir / f"doe-{search.key()}.parquet"
     if path.exists():

@@ -35,7 +35,7 @@ from ..analysis.models import Setup
 from ..analysis.thresholds import Thresholds, load_conditions
 from ..artefacts import shipped
 from ..identification import evidence
-from ..search import discrete, doe
+from ..search import discrete, doe, searchsetup
 from . import outputs, rules
 from .latex import latex_table, tex_escape
 
@@ -119,7 +119,7 @@ def stored_search(n_sets: int, seed: int, thresholds: Thresholds | None = None,
     DataFrame or None
         One row per design (:func:`robusthunt.doe.load_results`).
     """
-    key = doe.make_setup(n_sets=n_sets, seed=seed, thresholds=thresholds, setup=setup).key()
+    key = searchsetup.make_setup(n_sets=n_sets, seed=seed, thresholds=thresholds, setup=setup).key()
     path = Path(results_dir if results_dir is not None else paths.RESULTS) / f"doe-{key}.parquet"
     path = path if path.exists() else shipped.lookup(key)
     return None if path is None else doe.load_results(path)[0]

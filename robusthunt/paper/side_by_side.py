@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 
-from ..search import doe
+from ..search import searchsetup
 from ..analysis import models
 from ..artefacts import shipped
 from ..analysis.designspace import PAPER_N_SETS, PAPER_SEED, DesignSpace
@@ -50,7 +50,7 @@ def search_summary(setup: Setup, thresholds: Thresholds, conditions: Sequence[Si
         ``n_sets``, ``passed`` (designs passing Table 1), ``counts`` (condition number →
         designs), ``rules_total`` and ``rules`` (verdict → number of matching rules).
     """
-    key = doe.make_setup(n_sets=PAPER_N_SETS, seed=PAPER_SEED, thresholds=thresholds, setup=setup).key()
+    key = searchsetup.make_setup(n_sets=PAPER_N_SETS, seed=PAPER_SEED, thresholds=thresholds, setup=setup).key()
     if shipped.lookup(key) is None:
         return None
     search = cache.cached_search(PAPER_N_SETS, PAPER_SEED, thresholds, progress=False, setup=setup)

@@ -404,12 +404,12 @@ def self_check(m: int = 3) -> int:
     from ..analysis import eigen_check
     from ..analysis.indices import evaluator
     from ..model import eigen, kernels
-    from . import doe
+    from . import searchsetup
 
     ev = evaluator()
     cond = ev.thresholds["zeta_norm"]
     basis = ev.basis(cond.speed_kmh, cond.conicity)
-    As = np.array([kernels.assemble(basis, t) for t in ev._theta(doe.sample(m, 7))])
+    As = np.array([kernels.assemble(basis, t) for t in ev._theta(searchsetup.sample(m, 7))])
     s, ok = eigvals_batch(As)
     err = max(eigen_check.rel_error(s[k], eigen.eigvals_reference(As[k])) for k in range(m))
     print(f"eigen_cuda: {m} matrices, converged {int(ok.sum())}, max relative error vs scipy {err:.2e}")

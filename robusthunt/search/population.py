@@ -361,7 +361,7 @@ def model_report(setup: Setup | str, force: bool = False) -> dict:
 
 
 def write_designs(path: str | Path | None = None, n: int = 2000, seed: int = 777) -> Path:
-    """Draw the population's designs (uniform over Table 2, ``robusthunt.search.doe.sample``) and write them.
+    """Draw the population's designs (uniform over Table 2, ``robusthunt.search.searchsetup.sample``) and write them.
 
     Parameters
     ----------
@@ -378,7 +378,7 @@ def write_designs(path: str | Path | None = None, n: int = 2000, seed: int = 777
         ``path``.
     """
     from ..analysis.designspace import load_design_space
-    from .doe import sample  # the search module pulls in pyarrow
+    from .searchsetup import sample  # the search module pulls in pyarrow
     path = Path(path) if path is not None else paths.DATA / "population_designs.csv"
     d = sample(n, seed, "random", load_design_space())
     header = ("# Designs of the hunting-rule population check (data/population.toml): "

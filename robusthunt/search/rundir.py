@@ -202,7 +202,7 @@ class RunDirectory:
     ----------
     out : path or None
         The results parquet.
-    setup : robusthunt.doe.SearchSetup
+    setup : robusthunt.search.searchsetup.SearchSetup
         The configuration of the run (its ``key()``, ``config()``, ``chunks()``).
     """
 
@@ -297,7 +297,7 @@ class RunDirectory:
         Parameters
         ----------
         i : int
-            Chunk number (:meth:`robusthunt.doe.SearchSetup.chunks`).
+            Chunk number (:meth:`robusthunt.search.searchsetup.SearchSetup.chunks`).
         df : pd.DataFrame
             The chunk's result rows.
         """
