@@ -63,7 +63,7 @@ def main(argv=None) -> int:
     import scipy.linalg
 
     from robusthunt.analysis.indices import evaluator
-    from robusthunt.model import kernels, stability
+    from robusthunt.model import batch_kernels, kernels, stability
     from robusthunt.search import doe, searchsetup
 
     if args.workers:
@@ -84,10 +84,10 @@ def main(argv=None) -> int:
           f"{cond.conicity:g}")
 
     # 1. the batched kernel
-    kernels.hunting_zeta_batch(basis, theta[:2], *ev.kin)
-    t_all = _timeit(lambda: kernels.hunting_zeta_batch(basis, theta, *ev.kin))
+    batch_kernels.hunting_zeta_batch(basis, theta[:2], *ev.kin)
+    t_all = _timeit(lambda: batch_kernels.hunting_zeta_batch(basis, theta, *ev.kin))
     numba.set_num_threads(1)
-    t_one = _timeit(lambda: kernels.hunting_zeta_batch(basis, theta, *ev.kin))
+    t_one = _timeit(lambda: batch_kernels.hunting_zeta_batch(basis, theta, *ev.kin))
     numba.set_num_threads(threads)
     k_all, k_one = len(As) / t_all, len(As) / t_one
 
@@ -95,7 +95,7 @@ def main(argv=None) -> int:
     m = max(10, len(As) // 4)
     t_ref = _timeit(lambda: stability.hunting_zeta_reference(designs[:m], cond.speed_kmh, cond.conicity), 0.5)
     ref = m / t_ref
-    z_k = kernels.hunting_zeta_batch(basis, theta[:m], *ev.kin)[0]
+    z_k = batch_kernels.hunting_zeta_batch(basis, theta[:m], *ev.kin)[0]
     z_r = stability.hunting_zeta_reference(designs[:m], cond.speed_kmh, cond.conicity)
     agree = np.nanmax(np.abs(z_k - z_r))
 

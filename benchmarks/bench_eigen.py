@@ -74,7 +74,7 @@ def main(argv=None) -> int:
     import numba
 
     from robusthunt.analysis.indices import evaluator
-    from robusthunt.model import eigen, kernels
+    from robusthunt.model import batch_kernels, eigen, kernels
     from robusthunt.search import doe, searchsetup
 
     threads = numba.get_num_threads()
@@ -99,8 +99,8 @@ def main(argv=None) -> int:
         res = interleaved({
             "eigvals LAPACK": lambda: loop(As, eigen.LAPACK),
             "eigvals HQR": lambda: loop(As, eigen.HQR),
-            "hunting ζ LAPACK": lambda: kernels.hunting_zeta_batch(basis, theta, *ev.kin, eigen.LAPACK),
-            "hunting ζ HQR": lambda: kernels.hunting_zeta_batch(basis, theta, *ev.kin, eigen.HQR),
+            "hunting ζ LAPACK": lambda: batch_kernels.hunting_zeta_batch(basis, theta, *ev.kin, eigen.LAPACK),
+            "hunting ζ HQR": lambda: batch_kernels.hunting_zeta_batch(basis, theta, *ev.kin, eigen.HQR),
         }, args.reps)
     finally:
         numba.set_num_threads(threads)

@@ -14,7 +14,7 @@ from robusthunt.analysis import indices, models
 from robusthunt.analysis.thresholds import load_conditions, load_thresholds
 from robusthunt.identification import acceptance as acceptance_module
 from robusthunt.identification import identify
-from robusthunt.model import kernels, modes, stability, statespace, units, vehicle
+from robusthunt.model import batch_kernels, modes, stability, statespace, units, vehicle
 
 DATA = Path(__file__).parent / "data"
 
@@ -44,10 +44,10 @@ def test_multi_rule_kernel_equals_single_rule_kernel():
     bases = np.array([statespace.affine_basis(parts, 350 / 3.6, lam) for lam in (0.05, 0.3)])
     R = np.array([r.as_row() for r in rules])
     mass, groups = stability.kernel_inputs(parts, rules[0])[:2]
-    multi = kernels.hunting_zeta_rules(bases, theta, mass, groups, R)
+    multi = batch_kernels.hunting_zeta_rules(bases, theta, mass, groups, R)
     for j, r in enumerate(rules):
         for b in range(len(bases)):
-            one = kernels.hunting_zeta_batch(bases[b], theta, mass, groups, *r.as_row())[0]
+            one = batch_kernels.hunting_zeta_batch(bases[b], theta, mass, groups, *r.as_row())[0]
             np.testing.assert_array_equal(multi[:, b, j], one)
 
 

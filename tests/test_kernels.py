@@ -6,7 +6,7 @@ import scipy.linalg
 
 import robusthunt
 from robusthunt.analysis import indices
-from robusthunt.model import kernels, modes, stability, statespace, units
+from robusthunt.model import batch_kernels, kernels, modes, stability, statespace, units
 
 
 def test_eigvals_equal_scipy():
@@ -42,7 +42,7 @@ def test_zeta_multi_equals_single(random_designs):
     lams = [0.05, 0.2]
     bases = np.array([ev.basis(350, l) for l in lams])
     theta = statespace.design_coefficients(units.design_to_si(random_designs))
-    multi = kernels.hunting_zeta_multi(bases, theta, *ev.kin)
+    multi = batch_kernels.hunting_zeta_multi(bases, theta, *ev.kin)
     for j, l in enumerate(lams):
         np.testing.assert_array_equal(multi[:, j], robusthunt.hunting_zeta(random_designs, 350, l))
 

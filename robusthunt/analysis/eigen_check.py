@@ -25,7 +25,7 @@ import numpy as np
 import scipy.optimize
 from numba import prange
 
-from ..model import eigen, kernels, statespace, units
+from ..model import batch_kernels, eigen, kernels, statespace, units
 from .designspace import load_design_space
 from .indices import evaluator
 
@@ -207,8 +207,8 @@ def check(n_designs: int = 20, n_perturbed: int | None = None, seed: int = 16,
         if err.max() > worst:
             worst, where = float(err.max()), (int(err.argmax()), kmh, lam)
         n_mat += len(theta)
-        zl, fl = kernels.hunting_zeta_batch(basis, theta, *ev.kin, eigen.LAPACK)
-        zh, fh = kernels.hunting_zeta_batch(basis, theta, *ev.kin, eigen.HQR)
+        zl, fl = batch_kernels.hunting_zeta_batch(basis, theta, *ev.kin, eigen.LAPACK)
+        zh, fh = batch_kernels.hunting_zeta_batch(basis, theta, *ev.kin, eigen.HQR)
         same = (zl == zh) | (np.isnan(zl) & np.isnan(zh))
         n_same += int(same.sum())
         n_z += len(zl)

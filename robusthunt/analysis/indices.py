@@ -23,7 +23,7 @@ import pandas as pd
 
 from .. import paths
 from ..errors import RobusthuntError
-from ..model import eigen, kernels, modes, statespace, units
+from ..model import batch_kernels, eigen, modes, statespace, units
 from ..model.stability import as_designs, kernel_inputs, resolve
 from ..model.vehicle import Vehicle
 from ..names import INDEX_NAMES
@@ -221,8 +221,8 @@ class Evaluator:
             ζ, shape (n,); NaN where no mode fits the rule.
         """
         cond = self.thresholds[index]
-        return kernels.hunting_zeta_batch(self.basis(cond.speed_kmh, cond.conicity), self._theta(designs), *self.kin,
-                                          self._solver)[0]
+        return batch_kernels.hunting_zeta_batch(self.basis(cond.speed_kmh, cond.conicity), self._theta(designs),
+                                                *self.kin, self._solver)[0]
 
     def zeta_low(self, designs) -> np.ndarray:
         """ζ_low for each design.
@@ -269,14 +269,14 @@ class Evaluator:
         """
         cond = self.thresholds["std_lambda"]
         bases = np.array([self.basis(cond.speed_kmh, c) for c in self.settings.conicities()])
-        z = kernels.hunting_zeta_multi(bases, self._theta(designs), *self.kin, self._solver)
+        z = batch_kernels.hunting_zeta_multi(bases, self._theta(designs), *self.kin, self._solver)
         return np.std(z, axis=1, ddof=self.settings.ddof_lambda)
 
     def std_par(self, designs, reject_above: float = math.inf) -> tuple[np.ndarray, np.ndarray]:
         """std(ζ_par) and the number of perturbed designs evaluated, for each design.
 
         With a finite ``reject_above`` a design stops once a proven lower bound of its std
-        exceeds it (see :func:`robusthunt.kernels.std_par_batch`); its value is then that
+        exceeds it (see :func:`robusthunt.model.batch_kernels.std_par_batch`); its value is then that
         bound and its count is below ``n_par``.  The pass/fail verdict is unchanged.
 
         Parameters
@@ -295,7 +295,7 @@ class Evaluator:
         """
         cond = self.thresholds["std_par"]
         d = units.design_to_si(np.atleast_2d(designs))
-        return kernels.std_par_batch(self.basis(cond.speed_kmh, cond.conicity), d, self._factors, *self.kin,
+        return batch_kernels.std_par_batch(self.basis(cond.speed_kmh, cond.conicity), d, self._factors, *self.kin,
                                      self.settings.ddof_par, float(reject_above), self._solver)
 
     def compute(self, index: str, designs, reject_above: float = math.inf) -> np.ndarray:

@@ -45,7 +45,7 @@ from .. import __version__, paths
 from ..analysis.indices import INDEX_NAMES, IndexSettings, load_index_settings, robust_indices
 from ..analysis.models import Setup
 from ..analysis.thresholds import Thresholds, load_conditions, load_thresholds
-from ..model import kernels, modes, statespace, units
+from ..model import batch_kernels, modes, statespace, units
 from ..model.stability import kernel_inputs
 from ..model.vehicle import FIELDS, Vehicle, load_vehicle
 from ..store import jsonable, short_hash, write_text_atomic
@@ -106,7 +106,7 @@ def predict(vehicle: Vehicle, rules: Sequence[modes.HuntingRule], settings: Sequ
     """The four indices of each design under each rule and each settings variant.
 
     Returns (n_rules, n_settings, n_designs, 4), columns in the order of INDEX_NAMES.  One
-    eigen-solve per matrix serves every rule (:func:`robusthunt.kernels.hunting_zeta_rules`).
+    eigen-solve per matrix serves every rule (:func:`robusthunt.model.batch_kernels.hunting_zeta_rules`).
     ``n_par`` limits std(ζ_par) to the first perturbation rows (screening).  The settings
     variants must share the perturbation seed and range.
 
@@ -139,7 +139,7 @@ def predict(vehicle: Vehicle, rules: Sequence[modes.HuntingRule], settings: Sequ
     def zetas(speed_kmh, conicities, th):
         bases = np.array([statespace.affine_basis(parts, float(units.kmh_to_ms(speed_kmh)),
                                                   float(c)) for c in conicities])
-        return kernels.hunting_zeta_rules(bases, th, mass, groups, R)        # (n, nb, r)
+        return batch_kernels.hunting_zeta_rules(bases, th, mass, groups, R)        # (n, nb, r)
 
     low, norm, lam, par = (thresholds[k] for k in INDEX_NAMES[:2] + ("std_lambda", "std_par"))
     z_low = zetas(low.speed_kmh, [low.conicity], theta)[:, 0]

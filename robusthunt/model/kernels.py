@@ -1,4 +1,7 @@
-"""The numba batched path: assemble A(θ) → eigenvalues → hunting rule, many designs at once.
+"""The numba per-matrix kernels: assemble A(θ) → eigenvalues → hunting rule, one design.
+
+The batched kernels that run these over many designs in parallel are
+:mod:`robusthunt.model.batch_kernels`.
 
 Each kernel has a plain numpy/scipy reference it is tested against
 (:func:`robusthunt.stability.hunting_zeta_reference`):
@@ -12,9 +15,7 @@ Each kernel has a plain numpy/scipy reference it is tested against
 * the hunting rule of :mod:`robusthunt.modes`: candidates in the frequency band are taken
   by decreasing ζ, and the eigenvector — needed only for the wheelset energy share — is
   computed for a candidate alone, by two steps of inverse iteration on the 17 × 17
-  dynamic matrix T(s) (:func:`dynamic_matrix`), until one passes;
-* designs run in parallel with ``prange``; every design's arithmetic is the same
-  whatever the thread count, so results are bit-identical for 1 or many threads.
+  dynamic matrix T(s) (:func:`dynamic_matrix`), until one passes.
 
 The kernels are cached on disk by numba (``__pycache__``): the first call in a fresh
 checkout compiles them (tens of seconds), later processes load them.
@@ -24,7 +25,7 @@ from __future__ import annotations
 import llvmlite.binding as llvm
 import numba as nb
 import numpy as np
-from numba import prange, types
+from numba import types
 from numba.extending import get_cython_function_address
 
 from . import eigen
@@ -305,37 +306,6 @@ def hunting_from_matrix(A, mass, groups, f_min, f_max, min_share, max_frame, sol
     return z, f
 
 
-@nb.njit(cache=True, parallel=True)
-def hunting_pick_batch(bases, theta, mass, groups, f_min, f_max, min_share, max_frame, solver=eigen.DEFAULT_CODE):
-    """(ζ, f [Hz], wheelset share, frame share) of the hunting mode of each design at each basis → (n, nb, 4).
-
-    Parameters
-    ----------
-    bases : np.ndarray, shape (nb, p, N, N)
-        One affine basis per (speed, conicity) condition.
-    theta : np.ndarray, shape (n, p)
-        θ of each design.
-    mass, groups, f_min, f_max, min_share, max_frame : see hunting_pick_from_matrix
-        The masses and groups of the coordinates and the hunting rule.
-    solver : int, optional
-        Solver code, LAPACK by default.
-
-    Returns
-    -------
-    np.ndarray, shape (n, nb, 4)
-        ``(ζ, f [Hz], wheelset share, frame share)``; NaN where no hunting mode.
-    """
-    n = theta.shape[0]
-    m = bases.shape[0]
-    out = np.empty((n, m, 4))
-    for k in prange(n * m):
-        i = k // m
-        j = k % m
-        out[i, j, :] = np.array(hunting_pick_from_matrix(assemble(bases[j], theta[i]), mass, groups, f_min, f_max,
-                                                         min_share, max_frame, solver))
-    return out
-
-
 @nb.njit(cache=True, nogil=True)
 def hunting_rules_from_matrix(A, mass, groups, rules, solver=eigen.DEFAULT_CODE):
     """ζ of the hunting mode of A under each of several rules → (r,); NaN where none.
@@ -397,38 +367,6 @@ def hunting_rules_from_matrix(A, mass, groups, rules, solver=eigen.DEFAULT_CODE)
     return out
 
 
-@nb.njit(cache=True, parallel=True)
-def hunting_zeta_rules(bases, theta, mass, groups, rules, solver=eigen.DEFAULT_CODE):
-    """Hunting ζ of each design (rows of θ) at each basis under each rule → (n, nb, r).
-
-    Parameters
-    ----------
-    bases : np.ndarray, shape (nb, p, N, N)
-        One affine basis per condition.
-    theta : np.ndarray, shape (n, p)
-        θ of each design.
-    mass, groups : see hunting_pick_from_matrix
-        Mass matrix diagonal [kg, kg m²] and group of each coordinate.
-    rules : np.ndarray, shape (r, 4)
-        Rows ``(f_min [Hz], f_max [Hz], min_share, max_frame)``.
-    solver : int, optional
-        Solver code, LAPACK by default.
-
-    Returns
-    -------
-    np.ndarray, shape (n, nb, r)
-        Hunting ζ; NaN where none.
-    """
-    n = theta.shape[0]
-    m = bases.shape[0]
-    out = np.empty((n, m, rules.shape[0]))
-    for k in prange(n * m):
-        i = k // m
-        j = k % m
-        out[i, j, :] = hunting_rules_from_matrix(assemble(bases[j], theta[i]), mass, groups, rules, solver)
-    return out
-
-
 @nb.njit(cache=True, nogil=True)
 def max_zeta_from_matrix(A, solver=eigen.DEFAULT_CODE):
     """Largest ζ = ``Re(s)/|s|`` over all eigenvalues of A (any mode).
@@ -455,68 +393,6 @@ def max_zeta_from_matrix(A, solver=eigen.DEFAULT_CODE):
     return best
 
 
-@nb.njit(cache=True, parallel=True)
-def hunting_zeta_batch(basis, theta, mass, groups, f_min, f_max, min_share, max_frame, solver=eigen.DEFAULT_CODE):
-    """Hunting ζ and frequency for each row of θ (n, p) at one speed/conicity basis.
-
-    Parameters
-    ----------
-    basis : np.ndarray, shape (p, N, N)
-        Affine basis at one speed and conicity.
-    theta : np.ndarray, shape (n, p)
-        θ of each design.
-    mass, groups, f_min, f_max, min_share, max_frame : see hunting_pick_from_matrix
-        The masses and groups of the coordinates and the hunting rule.
-    solver : int, optional
-        Solver code, LAPACK by default.
-
-    Returns
-    -------
-    zeta : np.ndarray
-        Hunting ζ, shape (n,); NaN where none.
-    freq : np.ndarray
-        Hunting frequency, Hz, shape (n,).
-    """
-    n = theta.shape[0]
-    z = np.empty(n)
-    f = np.empty(n)
-    for i in prange(n):
-        z[i], f[i] = hunting_from_matrix(assemble(basis, theta[i]), mass, groups, f_min, f_max, min_share, max_frame,
-                                         solver)
-    return z, f
-
-
-@nb.njit(cache=True, parallel=True)
-def hunting_zeta_multi(bases, theta, mass, groups, f_min, f_max, min_share, max_frame, solver=eigen.DEFAULT_CODE):
-    """Hunting ζ for each design (rows of θ) at each of several bases → (n, nb).
-
-    Parameters
-    ----------
-    bases : np.ndarray, shape (nb, p, N, N)
-        One affine basis per condition.
-    theta : np.ndarray, shape (n, p)
-        θ of each design.
-    mass, groups, f_min, f_max, min_share, max_frame : see hunting_pick_from_matrix
-        The masses and groups of the coordinates and the hunting rule.
-    solver : int, optional
-        Solver code, LAPACK by default.
-
-    Returns
-    -------
-    np.ndarray, shape (n, nb)
-        Hunting ζ; NaN where none.
-    """
-    n = theta.shape[0]
-    m = bases.shape[0]
-    out = np.empty((n, m))
-    for k in prange(n * m):
-        i = k // m
-        j = k % m
-        out[i, j] = hunting_from_matrix(assemble(bases[j], theta[i]), mass, groups, f_min, f_max, min_share,
-                                        max_frame, solver)[0]
-    return out
-
-
 @nb.njit(cache=True, nogil=True)
 def theta_of(d):
     """θ = (1, kpx, kpy, kncsx, kncsy, kncsx/csx, kncsy/csy) of one SI design (6,).
@@ -540,66 +416,3 @@ def theta_of(d):
     t[5] = d[4] / d[2]
     t[6] = d[5] / d[3]
     return t
-
-
-@nb.njit(cache=True, parallel=True)
-def std_par_batch(basis, designs_si, factors, mass, groups, f_min, f_max, min_share, max_frame, ddof, reject_above,
-                  solver=eigen.DEFAULT_CODE):
-    """Standard deviation of hunting ζ over the perturbed designs ``design * factors[k]``.
-
-    Returns (std, n_used).  If ``reject_above`` is finite, a design stops as soon as
-    its partial sum of squared deviations ``SS_k`` proves ``std > reject_above``:
-    the full SS_N about the full mean is >= SS_k about the partial mean, so
-    ``sqrt(SS_k / (N - ddof))`` is a lower bound of the final std.  Then the bound is
-    returned with ``n_used < N``.  A NaN ζ makes the std NaN.
-
-    Parameters
-    ----------
-    basis : np.ndarray, shape (p, N, N)
-        Affine basis at the condition of std(ζ_par) (Table 1).
-    designs_si : np.ndarray, shape (n, 6)
-        Designs in SI (N/m, N s/m).
-    factors : np.ndarray, shape (N, 6)
-        Perturbation factors, e.g. uniform in [0.8, 1.2] (Section 2.2).
-    mass, groups, f_min, f_max, min_share, max_frame : see hunting_pick_from_matrix
-        The masses and groups of the coordinates and the hunting rule.
-    ddof : int
-        Delta degrees of freedom of the std (divisor ``N - ddof``).
-    reject_above : float
-        Stop a design once its std provably exceeds this; ``inf`` to compute all.
-    solver : int, optional
-        Solver code, LAPACK by default.
-
-    Returns
-    -------
-    std : np.ndarray
-        std(ζ_par) per design, shape (n,) (a lower bound where stopped early; NaN if a ζ is NaN).
-    n_used : np.ndarray of int
-        Perturbed designs evaluated per design, shape (n,).
-    """
-    n = designs_si.shape[0]
-    N = factors.shape[0]
-    out = np.empty(n)
-    used = np.empty(n, dtype=np.int64)
-    limit = reject_above * reject_above * (N - ddof)
-    for i in prange(n):
-        mean = 0.0
-        ss = 0.0
-        k = 0
-        bad = False
-        while k < N:
-            d = designs_si[i] * factors[k]
-            z = hunting_from_matrix(assemble(basis, theta_of(d)), mass, groups, f_min, f_max, min_share, max_frame,
-                                    solver)[0]
-            k += 1
-            if np.isnan(z):
-                bad = True
-                break
-            delta = z - mean          # Welford's update
-            mean += delta / k
-            ss += delta * (z - mean)
-            if ss > limit:
-                break
-        used[i] = k
-        out[i] = np.nan if bad else np.sqrt(ss / (N - ddof))
-    return out, used

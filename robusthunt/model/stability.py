@@ -14,7 +14,7 @@ import pandas as pd
 import scipy.optimize
 
 from .. import paths
-from . import eigen, elements, kernels, modes, statespace, units
+from . import batch_kernels, eigen, elements, kernels, modes, statespace, units
 from .car import GROUPS
 from .creep import creep_matrices
 from .elements import spring
@@ -128,7 +128,7 @@ def hunting_zeta(designs, speed_kmh: float, conicity: float, vehicle: Vehicle | 
     parts = statespace.system_parts(vehicle)
     basis = statespace.affine_basis(parts, float(units.kmh_to_ms(speed_kmh)), float(conicity))
     theta = statespace.design_coefficients(units.design_to_si(d))
-    z, f = kernels.hunting_zeta_batch(basis, theta, *kernel_inputs(parts, rule), eigen.solver_code(solver))
+    z, f = batch_kernels.hunting_zeta_batch(basis, theta, *kernel_inputs(parts, rule), eigen.solver_code(solver))
     if single:
         z, f = float(z[0]), float(f[0])
     return (z, f) if return_frequency else z
@@ -418,7 +418,7 @@ def zeta_map(design, speeds_kmh, conicities, vehicle: Vehicle | None = None,
     out = np.empty((len(speeds_kmh), len(conicities)))
     for i, v in enumerate(speeds_kmh):
         bases = np.array([statespace.affine_basis(parts, float(units.kmh_to_ms(v)), float(c)) for c in conicities])
-        out[i] = kernels.hunting_zeta_multi(bases, theta, *kernel_inputs(parts, rule))[0]
+        out[i] = batch_kernels.hunting_zeta_multi(bases, theta, *kernel_inputs(parts, rule))[0]
     return out
 
 

@@ -12,7 +12,7 @@ Table 2 box at every condition the indices use, not on the six published sets al
 * :func:`check` — the frame modes reported and the fraction of picks that change under
   each move, against the criteria.
 
-The picks use the numba kernel (:func:`robusthunt.kernels.hunting_pick_batch`), which
+The picks use the numba kernel (:func:`robusthunt.model.batch_kernels.hunting_pick_batch`), which
 :func:`robusthunt.stability.hunting_zeta_reference` checks in the tests.
 """
 from __future__ import annotations
@@ -32,7 +32,7 @@ from ..analysis.models import Setup
 from ..analysis.thresholds import load_thresholds
 from ..datafiles import read_csv
 from ..errors import RobusthuntError
-from ..model import kernels, statespace, units
+from ..model import batch_kernels, statespace, units
 from ..model.modes import HuntingRule
 from ..model.stability import kernel_inputs
 from ..model.vehicle import Vehicle
@@ -165,7 +165,7 @@ def picks(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, designs:
         The first rows of ``settings.factors()`` applied to every design for the std(ζ_par) condition.
     others : tuple[HuntingRule, ...], default ()
         Further rules whose ζ is computed from the same eigen-solves
-        (:func:`robusthunt.kernels.hunting_zeta_rules`), as columns ``zeta_1``, ``zeta_2``, ...
+        (:func:`robusthunt.model.batch_kernels.hunting_zeta_rules`), as columns ``zeta_1``, ``zeta_2``, ...
 
     Returns
     -------
@@ -178,12 +178,12 @@ def picks(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, designs:
     R = np.array([r.as_row() for r in others]) if others else None
     rows = []
     for index, kmh, lam, basis, theta, ids, pert in _evaluations(vehicle, settings, designs, n_perturbations):
-        out = kernels.hunting_pick_batch(basis, theta, *kin)[:, 0, :]
+        out = batch_kernels.hunting_pick_batch(basis, theta, *kin)[:, 0, :]
         df = pd.DataFrame({"design": ids, "index": index, "speed_kmh": float(kmh), "conicity": float(lam),
                            "perturbation": pert, "zeta": out[:, 0], "freq_hz": out[:, 1],
                            "wheelset_share": out[:, 2], "frame_share": out[:, 3]})
         if R is not None:
-            z = kernels.hunting_zeta_rules(basis, theta, kin[0], kin[1], R)[:, 0, :]
+            z = batch_kernels.hunting_zeta_rules(basis, theta, kin[0], kin[1], R)[:, 0, :]
             for k in range(len(others)):
                 df[f"zeta_{k + 1}"] = z[:, k]
         rows.append(df)
