@@ -130,10 +130,10 @@ def test_public_objects_are_found():
     """The walk sees the package: functions, dataclasses, numba kernels and methods."""
     names = {q for m in public_modules() for q, _ in members(importlib.import_module(m))}
     assert len(names) > 400
-    for expected in ("robusthunt.vehicle.load_vehicle", "robusthunt.rundir.RunDirectory",
-                     "robusthunt.kernels.hunting_zeta_batch", "robusthunt.errors.RobusthuntError"):
+    for expected in ("robusthunt.model.vehicle.load_vehicle", "robusthunt.search.rundir.RunDirectory",
+                     "robusthunt.model.batch_kernels.hunting_zeta_batch", "robusthunt.errors.RobusthuntError"):
         assert expected in names or any(n.startswith(expected) for n in names), expected
-    assert "robusthunt.shipped.RobusthuntError" not in names    # a re-import
+    assert "robusthunt.artefacts.shipped.RobusthuntError" not in names    # a re-import
 
 
 @pytest.mark.parametrize("name", [
