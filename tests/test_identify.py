@@ -13,7 +13,7 @@ from robusthunt import paths
 from robusthunt.analysis import indices, models
 from robusthunt.analysis.thresholds import load_conditions, load_thresholds
 from robusthunt.identification import acceptance as acceptance_module
-from robusthunt.identification import identify
+from robusthunt.identification import fit, identify
 from robusthunt.model import kernels, modes, stability, statespace, units, vehicle
 
 DATA = Path(__file__).parent / "data"
@@ -54,7 +54,7 @@ def test_multi_rule_kernel_equals_single_rule_kernel():
 def test_predict_matches_robust_indices(published):
     m = models.load("handbook")
     d = published[list(units.DESIGN_COLUMNS)].to_numpy(float)
-    pred = identify.predict(m.vehicle, [m.rule], [m.settings], d, load_thresholds())[0, 0]
+    pred = fit.predict(m.vehicle, [m.rule], [m.settings], d, load_thresholds())[0, 0]
     ref = indices.robust_indices(d, m)
     np.testing.assert_allclose(pred, ref[list(indices.INDEX_NAMES)].to_numpy(), rtol=0, atol=1e-12)
 

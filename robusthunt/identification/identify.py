@@ -6,11 +6,11 @@ The unstated choices and the values each may take are written down first, in
 ``data/evidence.toml``.  This module
 
 1. evaluates every combination of the discrete candidates on the grid of the continuous
-   ones (:func:`search_grid`) and records, per Table 3 set, the loss on the **fit**
+   ones (:func:`.fit.search_grid`) and records, per Table 3 set, the loss on the **fit**
    evidence only (the 24 Table 3 values, each standing for ±0.005, and the statements
    that s1–s6 pass Table 1 and their own Section 3.2 condition);
 2. picks the combination with the least loss and refines its continuous values with a
-   bounded :func:`scipy.optimize.minimize` (:func:`refine`);
+   bounded :func:`scipy.optimize.minimize` (:func:`.fit.refine`);
 3. cross-validates by leaving one set out: the whole choice (discrete and continuous) is
    made again on five sets and the sixth is predicted (:func:`identify`);
 4. gives a profile of each fitted value and says which alternatives the evidence cannot
@@ -28,12 +28,10 @@ recomputed with the full index settings (:func:`robusthunt.indices.robust_indice
 from __future__ import annotations
 
 import dataclasses
-import itertools
 import json
 import math
 import sys
 import time
-from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -42,12 +40,9 @@ import pandas as pd
 import scipy.optimize
 
 from .. import __version__, paths
-from ..analysis.indices import INDEX_NAMES, IndexSettings, load_index_settings, robust_indices
+from ..analysis.indices import INDEX_NAMES, robust_indices
 from ..analysis.models import Setup
-from ..analysis.thresholds import Thresholds, load_conditions, load_thresholds
-from ..model import kernels, modes, statespace, units
-from ..model.stability import kernel_inputs
-from ..model.vehicle import FIELDS, Vehicle, load_vehicle
+from ..model import units
 from ..store import jsonable, short_hash, write_text_atomic
 from .acceptance import per_index_verdicts
 from .evidence import (  # noqa: F401 (re-exported)
@@ -63,344 +58,8 @@ from .evidence import (  # noqa: F401 (re-exported)
     load_evidence,
     set_losses,
 )
+from .fit import Context, Grid, apply_choice, refine, search_grid
 from .vehicle_file import identified_section  # noqa: F401  (part of this module's interface)
-
-# ----------------------------------------------------------------------------- the model of a choice
-
-def apply_choice(base: Setup, choice: Mapping[str, Any], candidates: Candidates) -> Setup:
-    """``base`` with the candidate values of ``choice`` (field → SI value) applied.
-
-    Parameters
-    ----------
-    base : Setup
-        The base model.
-    choice : Mapping[str, Any]
-        Candidate field → value, SI (vehicle fields, rule fields or index-setting keys).
-    candidates : Candidates
-        The candidates (which target each field belongs to).
-
-    Returns
-    -------
-    Setup
-        A model named ``"identified"`` with the values applied.
-    """
-    target = {c.field: c.target for c in (*candidates.continuous, *candidates.discrete)}
-    veh, rule, sett = {}, {}, {}
-    for field, value in choice.items():
-        t = target[field]
-        if t == "vehicle":
-            kind = FIELDS[field][2]
-            veh[field] = int(value) if kind in ("count", "sign", "flag") else float(value)
-        elif t == "rule":
-            rule[field] = float(value)
-        else:
-            sett[SETTINGS_FIELDS[field]] = int(value)
-    return Setup("identified", base.vehicle.replace(**veh), dataclasses.replace(base.rule, **rule),
-                 dataclasses.replace(base.settings, **sett))
-
-
-# ----------------------------------------------------------------------------- predictions and loss
-
-def predict(vehicle: Vehicle, rules: Sequence[modes.HuntingRule], settings: Sequence[IndexSettings],
-            designs: np.ndarray, thresholds: Thresholds, n_par: int | None = None) -> np.ndarray:
-    """The four indices of each design under each rule and each settings variant.
-
-    Returns (n_rules, n_settings, n_designs, 4), columns in the order of INDEX_NAMES.  One
-    eigen-solve per matrix serves every rule (:func:`robusthunt.kernels.hunting_zeta_rules`).
-    ``n_par`` limits std(ζ_par) to the first perturbation rows (screening).  The settings
-    variants must share the perturbation seed and range.
-
-    Parameters
-    ----------
-    vehicle : Vehicle
-        The vehicle, SI.
-    rules : Sequence[modes.HuntingRule]
-        The hunting-mode rules to evaluate.
-    settings : Sequence[IndexSettings]
-        The index-settings variants (same seed and range).
-    designs : np.ndarray
-        Designs, shape (n_designs, 6), paper units.
-    thresholds : Thresholds
-        Table 1 (speeds and conicities).
-    n_par : int | None, default None
-        Perturbation rows of std(ζ_par); ``None`` for each variant's ``n_par``.
-
-    Returns
-    -------
-    np.ndarray
-        Shape (n_rules, n_settings, n_designs, 4), dimensionless.
-    """
-    parts = statespace.system_parts(vehicle)
-    mass, groups = kernel_inputs(parts, rules[0])[:2]
-    R = np.array([r.as_row() for r in rules])
-    si = units.design_to_si(designs)
-    theta = statespace.design_coefficients(si)
-
-    def zetas(speed_kmh, conicities, th):
-        bases = np.array([statespace.affine_basis(parts, float(units.kmh_to_ms(speed_kmh)),
-                                                  float(c)) for c in conicities])
-        return kernels.hunting_zeta_rules(bases, th, mass, groups, R)        # (n, nb, r)
-
-    low, norm, lam, par = (thresholds[k] for k in INDEX_NAMES[:2] + ("std_lambda", "std_par"))
-    z_low = zetas(low.speed_kmh, [low.conicity], theta)[:, 0]
-    z_norm = zetas(norm.speed_kmh, [norm.conicity], theta)[:, 0]
-    grids = [np.round(s.conicities(), 12) for s in settings]
-    lam_all = np.unique(np.concatenate(grids))
-    z_lam = zetas(lam.speed_kmh, lam_all, theta)
-    keys = {(s.seed, s.relative_range) for s in settings}
-    if len(keys) != 1:
-        raise ValueError("predict: the settings variants must share std_par's seed and range")
-    f = settings[0].factors()[: (n_par or settings[0].n_par)]
-    pert = (si[:, None, :] * f[None]).reshape(-1, 6)
-    z_par = zetas(par.speed_kmh, [par.conicity], statespace.design_coefficients(pert))[:, 0]
-    z_par = z_par.reshape(len(si), len(f), len(rules))
-    out = np.empty((len(rules), len(settings), len(si), 4))
-    for k, s in enumerate(settings):
-        sel = np.searchsorted(lam_all, grids[k])
-        out[:, k, :, 0] = z_low.T
-        out[:, k, :, 1] = z_norm.T
-        out[:, k, :, 2] = np.std(z_par, axis=1, ddof=s.ddof_par).T
-        out[:, k, :, 3] = np.std(z_lam[:, sel, :], axis=1, ddof=s.ddof_lambda).T
-    return out
-
-
-# ----------------------------------------------------------------------------- search
-
-@dataclasses.dataclass
-class Grid:
-    """Set losses of every candidate combination on the continuous grid.
-
-    ``loss`` has shape (n_struct, n_grid, n_rules, n_settings, n_sets); the choice
-    behind each axis is in ``structs``, ``points``, ``rules``, ``settings`` (dicts of
-    field → SI value).
-
-    Parameters
-    ----------
-    structs : list[dict]
-        The discrete vehicle choices (field → value).
-    points : list[dict]
-        The continuous grid points (field → SI value).
-    rules : list[dict]
-        The discrete rule choices.
-    settings : list[dict]
-        The discrete index-setting choices.
-    loss : np.ndarray
-        Set losses, shape (n_struct, n_grid, n_rules, n_settings, n_sets), dimensionless.
-    seconds : float
-        Wall time of the screen, s.
-    """
-
-    structs: list[dict]
-    points: list[dict]
-    rules: list[dict]
-    settings: list[dict]
-    loss: np.ndarray
-    seconds: float
-
-    def choice(self, idx) -> dict:
-        """The candidate values behind one grid index ``(struct, point, rule, settings)``.
-
-        Parameters
-        ----------
-        idx : tuple of int
-            ``(struct, point, rule, settings)`` indices.
-
-        Returns
-        -------
-        dict
-            Field → value, SI.
-        """
-        s, g, r, k = idx
-        return {**self.structs[s], **self.points[g], **self.rules[r], **self.settings[k]}
-
-    def best(self, sets: np.ndarray) -> tuple[tuple[int, int, int, int], float]:
-        """The grid index of least total loss over the sets ``sets``, and that loss.
-
-        Parameters
-        ----------
-        sets : np.ndarray
-            Boolean mask (or indices) of the sets counted.
-
-        Returns
-        -------
-        idx : tuple of int
-            ``(struct, point, rule, settings)``.
-        loss : float
-            The total loss there.
-        """
-        total = self.loss[..., sets].sum(axis=-1)
-        i = np.unravel_index(int(np.argmin(total)), total.shape)
-        return tuple(int(x) for x in i), float(total[i])
-
-    def best_with(self, d: Discrete, value) -> tuple[tuple[int, int, int, int], float]:
-        """The least total loss (all sets) with the discrete candidate ``d`` fixed at ``value``.
-
-        Parameters
-        ----------
-        d : Discrete
-            The discrete candidate.
-        value : object
-            The value it is fixed at, one of ``d.values``.
-
-        Returns
-        -------
-        idx : tuple of int
-            ``(struct, point, rule, settings)``.
-        loss : float
-            The total loss there.
-        """
-        axis, choices = {"vehicle": (0, self.structs), "rule": (2, self.rules),
-                         "settings": (3, self.settings)}[d.target]
-        total = self.loss.sum(axis=-1)
-        sl = [slice(None)] * 4
-        sl[axis] = [i for i, ch in enumerate(choices) if ch[d.field] != value]
-        total[tuple(sl)] = np.inf
-        i = np.unravel_index(int(np.argmin(total)), total.shape)
-        return tuple(int(x) for x in i), float(total[i])
-
-
-def _product(cands: Sequence[Discrete]) -> list[dict]:
-    return [dict(zip([c.field for c in cands], vals)) for vals in itertools.product(*[c.values for c in cands])]
-
-
-class Context:
-    """Everything the search needs, loaded once.
-
-    Parameters
-    ----------
-    candidates : Candidates
-        The candidates.
-    evidence : pd.DataFrame
-        The evidence (:func:`robusthunt.evidence.load_evidence`).
-    """
-
-    def __init__(self, candidates: Candidates, evidence: pd.DataFrame):
-        self.candidates = candidates
-        self.targets = fit_targets(evidence)
-        v, r, s = candidates.base_files()
-        self.base = Setup("base", load_vehicle(v), modes.load_hunting_rule(r), load_index_settings(s))
-        self.thresholds = load_thresholds()
-        self.conditions = load_conditions()
-        st = candidates.settings
-        self.scale = float(st["loss_scale"])
-        self.n_screen = int(st["screen_n_par"])
-
-    def losses(self, model_vehicle: Vehicle, rules: list[dict], settings: list[dict], n_par: int | None) -> np.ndarray:
-        """Set losses of one vehicle under each rule and settings choice.
-
-        Parameters
-        ----------
-        model_vehicle : Vehicle
-            The vehicle, SI.
-        rules : list[dict]
-            Rule field changes, one dict per rule.
-        settings : list[dict]
-            Index-setting changes, one dict per variant.
-        n_par : int | None
-            Perturbation rows of std(ζ_par) (``None``: the settings').
-
-        Returns
-        -------
-        np.ndarray
-            Shape (n_rules, n_settings, n_sets), dimensionless.
-        """
-        rr = [dataclasses.replace(self.base.rule, **{k: float(x) for k, x in r.items()}) for r in rules]
-        ss = [dataclasses.replace(self.base.settings,
-                                  **{SETTINGS_FIELDS[k]: int(x) for k, x in s.items()}) for s in settings]
-        pred = predict(model_vehicle, rr, ss, self.targets.designs, self.thresholds, n_par)
-        return set_losses(pred, self.targets, self.thresholds, self.conditions, self.scale)
-
-
-def search_grid(ctx: Context, progress: bool = True) -> Grid:
-    """Loss of every discrete combination at every continuous grid point (screening std_par).
-
-    Parameters
-    ----------
-    ctx : Context
-        The search's context.
-    progress : bool, default True
-        Print progress to stderr.
-
-    Returns
-    -------
-    Grid
-        The grid of losses.
-    """
-    c = ctx.candidates
-    t0 = time.perf_counter()
-    structs = _product([d for d in c.discrete if d.target == "vehicle"])
-    rules = _product([d for d in c.discrete if d.target == "rule"])
-    settings = _product([d for d in c.discrete if d.target == "settings"])
-    points = [dict(zip([x.field for x in c.continuous], vals))
-              for vals in itertools.product(*[x.values() for x in c.continuous])]
-    loss = np.empty((len(structs), len(points), len(rules), len(settings), len(ctx.targets.sets)))
-    total = len(structs) * len(points)
-    for a, st in enumerate(structs):
-        for g, pt in enumerate(points):
-            veh = apply_choice(ctx.base, {**st, **pt}, c).vehicle
-            loss[a, g] = ctx.losses(veh, rules, settings, ctx.n_screen)
-            if progress:
-                k = a * len(points) + g + 1
-                print(f"\ridentify: grid {k}/{total} ({time.perf_counter() - t0:.0f} s)", end="", file=sys.stderr,
-                      flush=True)
-    if progress:
-        print(file=sys.stderr)
-    return Grid(structs, points, rules, settings, loss, time.perf_counter() - t0)
-
-
-def refine(ctx: Context, grid: Grid, idx, sets: np.ndarray) -> tuple[dict, float, int]:
-    """Bounded scipy.optimize over the continuous values, discrete values of ``idx`` fixed.
-
-    Starts from the grid point of ``idx``; returns (choice, loss, evaluations, converged).  The grid
-    point is kept if the optimiser finds nothing better.
-
-    Parameters
-    ----------
-    ctx : Context
-        The search's context.
-    grid : Grid
-        The grid of losses.
-    idx : tuple of int
-        Grid index whose discrete values are fixed and whose point starts the search.
-    sets : np.ndarray
-        Mask of the sets whose loss is minimised.
-
-    Returns
-    -------
-    choice : dict
-        All candidate values, SI.
-    loss : float
-        Its loss.
-    evaluations : int
-        Loss evaluations made.
-    converged : bool
-        The optimiser's success flag.
-    """
-    c = ctx.candidates
-    s, g, r, k = idx
-    fields = [x.field for x in c.continuous]
-    x0 = np.array([grid.points[g][f] for f in fields])
-    count = [0]
-
-    def fun(x):
-        count[0] += 1
-        veh = apply_choice(ctx.base, {**grid.structs[s], **dict(zip(fields, x))}, c).vehicle
-        return float(ctx.losses(veh, [grid.rules[r]], [grid.settings[k]], ctx.n_screen)[0, 0, sets].sum())
-
-    f0 = float(grid.loss[idx][sets].sum())
-    # Powell on values scaled to [0, 1] of their ranges, so one tolerance fits all of them
-    lo = np.array([x.min for x in c.continuous])
-    span = np.array([x.max - x.min for x in c.continuous])
-    st = c.settings
-    res = scipy.optimize.minimize(lambda u: fun(lo + u * span), (x0 - lo) / span, method=str(st["refine_method"]),
-                                  bounds=[(0.0, 1.0)] * len(fields),
-                                  options={"maxfev": int(st["refine_maxfev"]),
-                                           "xtol": float(st.get("refine_xtol", 1e-3)),
-                                           "ftol": float(st.get("refine_ftol", 1e-4))})
-    x, fx = (lo + np.asarray(res.x, float) * span, float(res.fun)) if res.fun < f0 else (x0, f0)
-    return ({**grid.structs[s], **dict(zip(fields, (float(v) for v in x))), **grid.rules[r], **grid.settings[k]},
-            fx, count[0], bool(res.success))
-
 
 # ----------------------------------------------------------------------------- the identification
 
