@@ -159,7 +159,7 @@ for s in sizes["moo_seeds"]:
 for s in sizes["doe_seeds"]:
     runs[f"DOE seed {s}"], info = computed.cached_table(
         "beyond-doe", {"n_sets": budget, "std_par_samples": sizes["moo_std_par_samples"], "seed": s},
-        functools.partial(moo.run_doe, budget, s, settings=moo_settings, setup=setup), setup=setup)
+        functools.partial(moo_compare.run_doe, budget, s, settings=moo_settings, setup=setup), setup=setup)
     seconds[f"DOE seed {s}"] = info["seconds"]
 assert all(len(h) == budget for h in runs.values()), {k: len(h) for k, h in runs.items()}
 run_table = report.run_table(runs, seconds, conditions)
@@ -185,7 +185,7 @@ pd.DataFrame({(c, m): s for c, d in etk_summary.items() for m, s in d.items()}).
 # the evaluations spent.
 
 # %%
-hv = {label: moo.hypervolume_curve(h, thresholds=thresholds) for label, h in runs.items()}
+hv = {label: moo_compare.hypervolume_curve(h, thresholds=thresholds) for label, h in runs.items()}
 fig = plots_beyond.hypervolume_curves(hv)
 plots.finish(fig, out.figures, "fig_beyond_hypervolume")
 hv_summary = report.hypervolumes(hv, methods, budget)

@@ -30,7 +30,7 @@ def test_nsga2_finds_the_schaffer_front_and_its_hypervolume():
     assert np.allclose(front["f2"], (np.sqrt(front["f1"]) - 2) ** 2, atol=1e-6)
     assert front["f1"].min() < 0.01 and front["f1"].max() > 3.9          # the whole front is covered
     # hypervolume w.r.t. (4, 4): 16 - integral_0^4 (sqrt f - 2)^2 df = 16 - 8/3
-    hv = moo.hypervolume_curve(r.history, ref_point=[4.0, 4.0], objectives=["f1", "f2"], ideal=[0, 0],
+    hv = moo_compare.hypervolume_curve(r.history, ref_point=[4.0, 4.0], objectives=["f1", "f2"], ideal=[0, 0],
                                normalise=False)
     assert hv["hypervolume"].is_monotonic_increasing
     exact = 16 - 8 / 3
@@ -71,7 +71,7 @@ def test_vehicle_nsga2_tiny_budget(tiny_ev):
     full = tiny_ev.std_par(d[ran.to_numpy()])[0]
     ok = h.loc[ran, "feasible"].to_numpy()
     assert np.allclose(h.loc[ran, "std_par"].to_numpy()[ok], full[ok])
-    assert np.array_equal(h["feasible"], moo.satisfies(h, None))
+    assert np.array_equal(h["feasible"], moo_compare.satisfies(h, None))
     # box bounds respected
     from robusthunt.analysis.designspace import load_design_space
     sp = load_design_space()
@@ -81,7 +81,7 @@ def test_vehicle_nsga2_tiny_budget(tiny_ev):
 def test_doe_history_and_evaluations_to_k(tiny_ev):
     settings = tiny_ev.settings
     res = doe.run(n_sets=40, seed=4, settings=settings, progress=False)
-    h = moo.doe_history(res, n_conicities=settings.n_conicities)
+    h = moo_compare.doe_history(res, n_conicities=settings.n_conicities)
     assert list(h.columns) == list(moo.HISTORY_COLUMNS) and list(h["evaluation"]) == list(range(1, 41))
     # solves: 1 for everybody, +1 when zeta_norm reached, +n_conicities std_lambda reached, + std_par_n
     reached_norm = res["failed_at"] != "zeta_low"
@@ -89,17 +89,18 @@ def test_doe_history_and_evaluations_to_k(tiny_ev):
     assert (h["n_solves"] == 1 + reached_norm + settings.n_conicities * reached_lam + res["std_par_n"].fillna(0)).all()
     assert np.array_equal(h["feasible"], res["passed"])
     for cond in (None, 1, 2, 3):
-        ok = moo.satisfies(h, cond)
+        ok = moo_compare.satisfies(h, cond)
         k = int(ok.sum())
         if k:
-            assert moo.evaluations_to_k(h, cond, k) == int(np.flatnonzero(ok)[-1]) + 1
-            assert moo.evaluations_to_k(h, cond, 1) == int(np.flatnonzero(ok)[0]) + 1
-        assert moo.evaluations_to_k(h, cond, k + 1) is None
-    assert moo.resolve_condition("Third").index == "std_lambda" and moo.resolve_condition(2).max == 0.035
+            assert moo_compare.evaluations_to_k(h, cond, k) == int(np.flatnonzero(ok)[-1]) + 1
+            assert moo_compare.evaluations_to_k(h, cond, 1) == int(np.flatnonzero(ok)[0]) + 1
+        assert moo_compare.evaluations_to_k(h, cond, k + 1) is None
+    assert moo_compare.resolve_condition("Third").index == "std_lambda"
+    assert moo_compare.resolve_condition(2).max == 0.035
     # duplicates count once
     dup = pd.concat([h, h.assign(evaluation=h["evaluation"] + 40)], ignore_index=True)
-    assert moo.found_curve(dup, None)["n_found"].iloc[-1] == int(h["feasible"].sum())
-    hv = moo.hypervolume_curve(h, n_points=5)
+    assert moo_compare.found_curve(dup, None)["n_found"].iloc[-1] == int(h["feasible"].sum())
+    hv = moo_compare.hypervolume_curve(h, n_points=5)
     assert hv["hypervolume"].between(0, 1).all() and hv["evaluation"].iloc[-1] == 40
     ga = moo.run_nsga2(n_gen=2, pop_size=8, seed=5, evaluator=tiny_ev).history
     # a 16-design GA may find no feasible design: compare with all it evaluated then (the shape is tested here)

@@ -84,13 +84,13 @@ def ga_checks(etk: Mapping[str, Mapping[str, Mapping[str, float]]], correlations
               budget: int) -> list[RuleCheck]:
     """The Introduction's claim that a GA misses the matching relationships a DOE captures.
 
-    ``etk``: {condition name: {"NSGA-II"/"DOE": :func:`robusthunt.moo.summarise_runs`}};
+    ``etk``: {condition name: {"NSGA-II"/"DOE": :func:`robusthunt.moo_compare.summarise_runs`}};
     ``correlations``: of :func:`robusthunt.moo.matching_rules_compare`.
 
     Parameters
     ----------
     etk : Mapping[str, Mapping[str, Mapping[str, float]]]
-        Condition name → ``"NSGA-II"``/``"DOE"`` → :func:`robusthunt.moo.summarise_runs`.
+        Condition name → ``"NSGA-II"``/``"DOE"`` → :func:`robusthunt.moo_compare.summarise_runs`.
     correlations : pd.DataFrame
         The ``correlations`` of :func:`robusthunt.moo_compare.matching_rules_compare`.
     budget : int

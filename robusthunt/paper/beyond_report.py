@@ -17,7 +17,7 @@ import pandas as pd
 
 from ..analysis.designspace import DesignSpace
 from ..analysis.thresholds import SingleIndexCondition
-from ..beyond import moo
+from ..beyond import moo, moo_compare
 from ..model import units
 from ..names import PARAMETER_TEX
 from . import latex
@@ -143,8 +143,8 @@ def run_table(runs: Mapping[str, pd.DataFrame], seconds: Mapping[str, float],
         One row per run.
     """
     return pd.DataFrame([{"run": label, "evaluations": len(h), "eigen_solves": int(h["n_solves"].sum()),
-                          "distinct_feasible": int(moo.found_curve(h, None)["n_found"].iloc[-1]),
-                          **{c.name: int(moo.found_curve(h, c)["n_found"].iloc[-1]) for c in conditions},
+                          "distinct_feasible": int(moo_compare.found_curve(h, None)["n_found"].iloc[-1]),
+                          **{c.name: int(moo_compare.found_curve(h, c)["n_found"].iloc[-1]) for c in conditions},
                           "seconds": round(seconds[label], 1)} for label, h in runs.items()])
 
 
@@ -166,14 +166,14 @@ def evaluations_to_k(runs: Mapping[str, pd.DataFrame], methods: Mapping[str, str
     Returns
     -------
     curves : ``{"<condition> (K = k)": {label: found curve}}`` (for the figure).
-    summary : ``{condition name: {method: moo.summarise_runs(...)}}``.
+    summary : ``{condition name: {method: moo_compare.summarise_runs(...)}}``.
     """
     curves, etk = {}, {}
     for c, k in zip(conditions, ks):
-        curves[f"{c.name} (K = {k})"] = {label: moo.found_curve(h, c) for label, h in runs.items()}
+        curves[f"{c.name} (K = {k})"] = {label: moo_compare.found_curve(h, c) for label, h in runs.items()}
         for label, h in runs.items():
-            etk[(c.name, label)] = moo.evaluations_to_k(h, c, k)
-    summary = {c.name: {m: moo.summarise_runs({lab: etk[(c.name, lab)] for lab in of_method(methods, m)})
+            etk[(c.name, label)] = moo_compare.evaluations_to_k(h, c, k)
+    summary = {c.name: {m: moo_compare.summarise_runs({lab: etk[(c.name, lab)] for lab in of_method(methods, m)})
                         for m in METHODS} for c in conditions}
     return curves, summary
 
@@ -184,7 +184,7 @@ def hv_at(curve: pd.DataFrame, n: int) -> float:
     Parameters
     ----------
     curve : pd.DataFrame
-        A hypervolume curve (:func:`robusthunt.moo.hypervolume_curve`).
+        A hypervolume curve (:func:`robusthunt.moo_compare.hypervolume_curve`).
     n : int
         Evaluations.
 
@@ -259,7 +259,7 @@ def csx_min_share(history: pd.DataFrame, third: SingleIndexCondition, space: Des
         Distinct Third-Condition designs.
     """
     cols = list(units.DESIGN_COLUMNS)
-    sel = history[moo.satisfies(history, third)].drop_duplicates(subset=cols)
+    sel = history[moo_compare.satisfies(history, third)].drop_duplicates(subset=cols)
     if not len(sel):
         return float("nan"), 0
     return float(np.mean(space.bins(sel[cols].to_numpy())[:, cols.index("csx")] == 1)), len(sel)
@@ -382,13 +382,13 @@ def macros(*, sizes: Mapping[str, Any], gsa_seed: int, gsa_resamples: int, conf_
             s = etk_summary[c.name][m]
             numbers[key("evalsToK", condition_word(c), tag)] = etk_text(s["median"])
             numbers[key("reachedK", condition_word(c), tag)] = f"{s['n_reached']} of {s['n_runs']}"
-            found = [int(moo.found_curve(runs[lab], c)["n_found"].iloc[-1]) for lab in of_method(methods, m)]
+            found = [int(moo_compare.found_curve(runs[lab], c)["n_found"].iloc[-1]) for lab in of_method(methods, m)]
             numbers[key("found", condition_word(c), tag)] = fmt(int(np.median(found)))
     for m, tag in METHODS.items():
         labels = of_method(methods, m)
         final, half = hv["after the budget"][m], hv["after half the budget"][m]
         numbers[key("foundFeasible", tag)] = fmt(int(np.median(
-            [moo.found_curve(runs[lab], None)["n_found"].iloc[-1] for lab in labels])))
+            [moo_compare.found_curve(runs[lab], None)["n_found"].iloc[-1] for lab in labels])))
         numbers[key("solves", tag)] = fmt(int(np.median([runs[lab]["n_solves"].sum() for lab in labels])))
         numbers[key("hv", tag)] = fmt(float(np.median(final)), 3)
         numbers[key("hvHalf", tag)] = fmt(float(np.median(half)), 3)

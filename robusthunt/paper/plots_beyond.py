@@ -104,12 +104,12 @@ def found_curves(curves: Mapping[str, Mapping[str, pd.DataFrame]], ks: Mapping[s
     """Distinct designs found vs evaluations, one panel per condition.
 
     ``curves``: {condition label: {run label ("DOE seed 1", "NSGA-II seed 2"…): frame of
-    :func:`robusthunt.moo.found_curve`}}; ``ks``: {condition label: K} drawn as a line.
+    :func:`robusthunt.moo_compare.found_curve`}}; ``ks``: {condition label: K} drawn as a line.
 
     Parameters
     ----------
     curves : Mapping[str, Mapping[str, pd.DataFrame]]
-        Condition label → run label → frame of :func:`robusthunt.moo.found_curve`.
+        Condition label → run label → frame of :func:`robusthunt.moo_compare.found_curve`.
     ks : Mapping[str, int] | None, default None
         Condition label → K, drawn as a line; ``None`` for none.
 
@@ -137,12 +137,12 @@ def found_curves(curves: Mapping[str, Mapping[str, pd.DataFrame]], ks: Mapping[s
 
 def hypervolume_curves(curves: Mapping[str, pd.DataFrame]) -> Figure:
     """Normalised hypervolume vs evaluations ({run label: frame of
-    :func:`robusthunt.moo.hypervolume_curve`}).
+    :func:`robusthunt.moo_compare.hypervolume_curve`}).
 
     Parameters
     ----------
     curves : Mapping[str, pd.DataFrame]
-        Run label → frame of :func:`robusthunt.moo.hypervolume_curve`.
+        Run label → frame of :func:`robusthunt.moo_compare.hypervolume_curve`.
 
     Returns
     -------
