@@ -11,7 +11,7 @@ import pyarrow.parquet as pq
 import pytest
 
 from robusthunt.analysis.indices import IndexSettings
-from robusthunt.artefacts import shipped
+from robusthunt.artefacts import bitwise, shipped
 from robusthunt.search import doe
 
 SMALL = IndexSettings(n_par=12, n_conicities=4)  # cheap std_par / std_lambda: the logic is the same
@@ -39,7 +39,7 @@ def test_write_manifest_and_lookup_hit(tiny):
     assert manifest[0]["sha256"] == hashlib.sha256(out.read_bytes()).hexdigest()
     hit = shipped.lookup(setup.key(), root / "shipped")
     assert hit == root / "shipped" / f"doe-{setup.key()}.parquet"
-    assert shipped.compare(pd.read_parquet(hit), pd.read_parquet(out)) == []
+    assert bitwise.compare(pd.read_parquet(hit), pd.read_parquet(out)) == []
     # writing the same file again replaces its entry
     shipped.write_manifest(hit, setup, machine="again")
     assert [e["machine"] for e in shipped.read_manifest(root / "shipped")] == ["again"]
@@ -92,26 +92,26 @@ def test_compare_identical_and_one_changed_value(tiny):
     _, out, _, _ = tiny
     a, _ = doe.load_results(out)
     b = a.copy()
-    assert shipped.compare(a, b) == []
+    assert bitwise.compare(a, b) == []
     assert a["std_par"].isna().any()  # NaN == NaN for the comparison
     i = int(np.flatnonzero(b["zeta_norm"].notna())[0])
     b.loc[i, "zeta_norm"] = np.nextafter(b.loc[i, "zeta_norm"], 1.0)  # one ulp: bit equality
-    diffs = shipped.compare(a, b)
+    diffs = bitwise.compare(a, b)
     assert len(diffs) == 1 and "'zeta_norm'" in diffs[0] and f"row {i}" in diffs[0]
 
 
 def test_compare_names_dtypes_columns_and_missing_values(tiny):
     _, out, _, _ = tiny
     a, _ = doe.load_results(out)
-    assert any("dtype" in d and "'passed'" in d for d in shipped.compare(a, a.assign(passed=a["passed"].astype(int))))
-    assert any("only in the first" in d for d in shipped.compare(a, a.drop(columns=["failed_at"])))
-    assert any("row count" in d for d in shipped.compare(a, a.iloc[:-1]))
+    assert any("dtype" in d and "'passed'" in d for d in bitwise.compare(a, a.assign(passed=a["passed"].astype(int))))
+    assert any("only in the first" in d for d in bitwise.compare(a, a.drop(columns=["failed_at"])))
+    assert any("row count" in d for d in bitwise.compare(a, a.iloc[:-1]))
     b = a.copy()
     j = int(np.flatnonzero(b["std_par_n"].notna())[0])
     b.loc[j, "std_par_n"] = pd.NA
-    assert any("'std_par_n'" in d for d in shipped.compare(a, b))
+    assert any("'std_par_n'" in d for d in bitwise.compare(a, b))
     z = pd.DataFrame({"x": [0.0]})
-    assert shipped.compare(z, pd.DataFrame({"x": [-0.0]}))  # bit equality: 0.0 != -0.0
+    assert bitwise.compare(z, pd.DataFrame({"x": [-0.0]}))  # bit equality: 0.0 != -0.0
 
 
 def test_reproduce_tiny_identical_then_different(tiny, tmp_path):

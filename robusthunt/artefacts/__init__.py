@@ -1,6 +1,7 @@
 """The files the project ships and derives: shipped results, computed tables, renderings.
 
-Owns the shipped paper-size search results and their manifest (:mod:`.shipped`), the
+Owns the shipped paper-size search results and their manifest (:mod:`.shipped`) with the
+bit-for-bit comparison of two results tables (:mod:`.bitwise`), the
 tables computed from them (:mod:`.computed`), the stamped notebook renderings
 (:mod:`.rendered`), the documentation's design explorer (:mod:`.explorer`), the measured
 wall times (:mod:`.measurements`) and the README's generated blocks (:mod:`.readme`).

@@ -18,7 +18,7 @@ The configuration key covers everything that determines the results (model file 
 hunting rule, index settings, thresholds, design space, sample, package version; see
 :meth:`robusthunt.doe.SearchSetup.config`).  :func:`lookup` hands out a shipped file only
 when its key matches and its sha256 verifies, so a changed model never silently reuses old
-results; :func:`compare` checks two results tables column by column, bit for bit.
+results; :func:`.bitwise.compare` checks two results tables column by column, bit for bit.
 
 Command line (no dependency on :mod:`robusthunt.cli`)::
 
@@ -40,8 +40,6 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-import pandas as pd
 import pyarrow.parquet as pq
 
 from .. import paths
@@ -58,6 +56,7 @@ from ..store import (
     toml_value,
     write_text_atomic,
 )
+from .bitwise import compare
 
 SHIPPED = paths.DATA / "shipped"
 """Folder of the shipped results and their manifest."""
@@ -333,77 +332,11 @@ def verified_files(directory: str | Path | None = None) -> list[Path]:
     return [p for e in read_manifest(directory) if (p := lookup(e["config_key"], directory)) is not None]
 
 
-def _bits(values: np.ndarray) -> np.ndarray:
-    return np.ascontiguousarray(values).view(f"u{values.dtype.itemsize}")
-
-
-def _show(v) -> str:
-    return repr(v.item() if hasattr(v, "item") else v)
-
-
-def compare(a: pd.DataFrame, b: pd.DataFrame, max_rows: int = 3) -> list[str]:
-    """Differences between two results tables, column by column; ``[]`` when identical.
-
-    Checks column names (and order), row count, dtypes, and values by position: floats bit
-    for bit (NaN equals NaN; 0.0 and -0.0 differ), missing values (<NA>/NaN/None) equal
-    only to missing values.  Each message names the column and the first differing rows.
-
-    Parameters
-    ----------
-    a : pd.DataFrame
-        A results table.
-    b : pd.DataFrame
-        Another results table.
-    max_rows : int, default 3
-        Differing rows named per column.
-
-    Returns
-    -------
-    list[str]
-        One message per difference.
-    """
-    out: list[str] = []
-    ca, cb = list(a.columns), list(b.columns)
-    if ca != cb:
-        only_a, only_b = [c for c in ca if c not in cb], [c for c in cb if c not in ca]
-        if only_a:
-            out.append(f"columns only in the first table: {only_a}")
-        if only_b:
-            out.append(f"columns only in the second table: {only_b}")
-        if not only_a and not only_b:
-            out.append(f"column order differs: {ca} vs {cb}")
-    if len(a) != len(b):
-        out.append(f"row count differs: {len(a)} vs {len(b)}")
-        return out
-    for c in [c for c in ca if c in cb]:
-        sa, sb = a[c], b[c]
-        if sa.dtype != sb.dtype:
-            out.append(f"column {c!r}: dtype {sa.dtype} vs {sb.dtype}")
-            continue
-        na_a, na_b = sa.isna().to_numpy(), sb.isna().to_numpy()
-        if isinstance(sa.dtype, np.dtype) and sa.dtype.kind in "fc":
-            va, vb = sa.to_numpy(), sb.to_numpy()
-            differ = ~(na_a & na_b) & (_bits(va) != _bits(vb)) if va.dtype.kind == "f" else \
-                ~(na_a & na_b) & ((_bits(va.real) != _bits(vb.real)) | (_bits(va.imag) != _bits(vb.imag)))
-        else:
-            both = ~na_a & ~na_b
-            eq = np.zeros(len(sa), dtype=bool)
-            if both.any():
-                eq[both] = (sa[both].to_numpy(dtype=object) == sb[both].to_numpy(dtype=object)).astype(bool)
-            differ = (na_a != na_b) | (both & ~eq)
-        if differ.any():
-            rows = np.flatnonzero(differ)
-            shown = ", ".join(f"row {i}: {_show(sa.iloc[i])} vs {_show(sb.iloc[i])}" for i in rows[:max_rows])
-            out.append(f"column {c!r}: {len(rows)} of {len(sa)} values differ ({shown}"
-                       + (", ..." if len(rows) > max_rows else "") + ")")
-    return out
-
-
 # --------------------------------------------------------------------------- reproduce / ship
 
 def reproduce(out: str | Path | None = None, n_sets: int = PAPER_N_SETS, seed: int = PAPER_SEED,
               directory: str | Path | None = None, progress: bool = True, **run_kwargs) -> list[str]:
-    """Rerun the shipped search and compare; returns :func:`compare`'s differences.
+    """Rerun the shipped search and compare; returns :func:`.bitwise.compare`'s differences.
 
     Runs ``robusthunt.doe.run(n_sets, seed, out=out, resume=True, **run_kwargs)`` (resumable:
     an interrupted call continues on the next one; a finished ``out`` of the same
@@ -429,7 +362,7 @@ def reproduce(out: str | Path | None = None, n_sets: int = PAPER_N_SETS, seed: i
     Returns
     -------
     list[str]
-        The differences (:func:`compare`); ``[]`` when identical.
+        The differences (:func:`.bitwise.compare`); ``[]`` when identical.
     """
     from ..search import doe
     setup = doe.make_setup(n_sets=n_sets, seed=seed, **{k: v for k, v in run_kwargs.items()
@@ -554,5 +487,5 @@ if __name__ == "__main__":
     sys.exit(main())
 
 
-__all__ = ["SHIPPED", "ShippedError", "ShippedFileError", "compare", "config_key", "lookup", "paper_key",
+__all__ = ["SHIPPED", "ShippedError", "ShippedFileError", "config_key", "lookup", "paper_key",
            "read_manifest", "reproduce", "ship", "write_manifest", "machine_description"]
