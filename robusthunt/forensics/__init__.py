@@ -12,7 +12,7 @@ a shared tightening of the other thresholds.  :func:`conclusion` states what the
 support from computed booleans.  Every function returns DataFrames or dicts; the LaTeX
 side is :mod:`robusthunt.paper.forensics_tex`.
 
-Modules: :mod:`.counts` (funnel, thresholds, offsets), :mod:`.population` (polylines,
+Modules: :mod:`.counts` (funnel, thresholds), :mod:`.offsets` (offsets), :mod:`.population` (polylines,
 implied sample sizes, typical sets, order and tightening checks); this package bundles
 them (:func:`analyse`) and states the conclusion.
 
@@ -38,18 +38,16 @@ from ..analysis.thresholds import SingleIndexCondition, Thresholds, load_conditi
 from ..search import discrete
 from .counts import (
     QUANTILES,
-    count_offsets,
     count_thresholds,
     exact,
     funnel,
     funnel_quantiles,
-    offset_counts,
-    offset_for_count,
     reached,
     set_conditions,
     target_count,
     threshold_for_count,
 )
+from .offsets import count_offsets, offset_counts, offset_for_count
 from .population import (
     condition_polylines,
     implied_sample_sizes,
