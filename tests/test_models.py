@@ -97,8 +97,7 @@ def test_a_setup_is_a_value_and_a_cache_key():
     fewer = ident.replace(settings=indices.IndexSettings(n_par=20))
     assert fewer != ident and fewer.name == ident.name
     # the search key follows the model's values, not a module state
-    keys = {n: searchsetup.make_setup(n_sets=10, seed=1, setup=models.load(n)).key()
-            for n in ("handbook", "identified")}
+    keys = {n: searchsetup.make_setup(n_sets=10, seed=1, setup=models.load(n)).key() for n in models.names()}
     assert keys["handbook"] != keys["identified"]
     assert searchsetup.make_setup(n_sets=10, seed=1).key() == keys[models.DEFAULT]
 
