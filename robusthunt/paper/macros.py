@@ -175,7 +175,7 @@ def stability_macros(*, ours: pd.DataFrame, mae: Mapping[str, float], frame: pd.
     ours : DataFrame
         Our indices [-] of s1-s6 (rows: sets, columns: :data:`robusthunt.names.INDEX_NAMES`).
     mae : mapping
-        Mean |ours - paper| of Table 3 per index [-] (:func:`robusthunt.table3.mae`).
+        Mean absolute difference, ours against the paper, of Table 3 per index [-] (:func:`robusthunt.table3.mae`).
     frame : DataFrame
         :func:`robusthunt.table3.compare` (one row per value, column ``verdict``).
     critical : DataFrame
