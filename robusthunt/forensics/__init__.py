@@ -252,7 +252,7 @@ def conclusion(f: Forensics) -> dict:
               "For {which}, the threshold that gives the paper's count drops at least one of the typical sets picked "
               "from that condition (published Table 3 values)."),
         _said(off, "For {which}, the one offset of the condition's index that reproduces the count keeps that "
-              "index's Table 3 error within its tolerance and all six sets passing Table 1.",
+              "index's Table 3 error within its tolerance and every set that passed Table 1 still passing it.",
               "For {which}, the offset that reproduces the count breaks Table 3 (error beyond its tolerance or a "
               "set no longer passing Table 1)."),
         _said(off_own, "For {which}, no typical set leaves its own condition under that offset.",

@@ -20,7 +20,7 @@ from ..analysis.thresholds import SingleIndexCondition, Thresholds
 from ..artefacts import shipped
 from ..search import searchsetup
 from . import cache, latex
-from .rules import rule_checks_search
+from .rules import condition_groups, rule_checks_search
 
 #: the macro word of each single-index condition (Section 3.2)
 CONDITION_WORDS = {1: "First", 2: "Second", 3: "Third"}
@@ -54,7 +54,7 @@ def search_summary(setup: Setup, thresholds: Thresholds, conditions: Sequence[Si
         return None
     search = cache.cached_search(PAPER_N_SETS, PAPER_SEED, thresholds, progress=False, setup=setup)
     passed = search.passed
-    counts = {c.number: int(c.passes(passed[c.index].to_numpy(float)).sum()) for c in conditions}
+    counts = {k: len(g) for k, g in condition_groups(passed, conditions).items()}
     checks = rule_checks_search(passed, conditions, space)
     return {"model": setup.name, "key": key, "n_sets": len(search.results), "passed": len(passed),
             "counts": counts, "rules_total": len(checks),
