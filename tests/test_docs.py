@@ -12,6 +12,7 @@ import pytest
 
 from docs_site import DOCS, build, built_site
 from robusthunt import paths
+from robusthunt.artefacts import shipped
 
 pytestmark = pytest.mark.slow
 
@@ -50,7 +51,8 @@ def text_of(path) -> str:
 def shipped_search_counts() -> tuple[int, int]:
     """(designs, designs with all four indices) of the shipped paper-size search, read directly."""
     manifest = tomllib.loads((paths.DATA / "shipped" / "manifest.toml").read_text(encoding="utf-8"))
-    entry = max((e for e in manifest["results"] if e["file"].startswith("doe-")), key=lambda e: e["n_sets"])
+    # the default model's: several models' paper-size searches may be shipped
+    entry = next(e for e in manifest["results"] if e["config_key"] == shipped.paper_key())
     df = pd.read_parquet(paths.DATA / "shipped" / entry["file"])
     return len(df), int(df[["zeta_low", "zeta_norm", "std_par", "std_lambda"]].notna().all(axis=1).sum())
 
