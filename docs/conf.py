@@ -159,12 +159,14 @@ def _fmt(v) -> str:
 def data_substitutions() -> dict[str, str]:
     """MyST substitutions read from the data files (docs/model.md uses them).
 
-    ``hunting_rule``: every value of ``data/hunting_rule.toml`` as ``key = value`` (whatever
-    keys the rule has now); ``std_par_*`` / ``std_lambda_*``: data/index_settings.toml;
+    ``default_model``: its name; ``hunting_rule``: every value of its rule file as ``key = value`` (whatever
+    keys the rule has now) and ``std_par_*`` / ``std_lambda_*``: the default model's rule and index
+    settings (``paths.model_files(paths.DEFAULT_MODEL)``, ``data/physical/`` now);
     ``<index>_speed`` / ``<index>_conicity`` / ``<index>_range``: data/thresholds.csv;
     ``conditions``: data/single_index_conditions.csv.
     """
-    rule = _toml(paths.HUNTING_RULE)
+    _, rule_file, settings_file = paths.model_files(paths.DEFAULT_MODEL)
+    rule = _toml(rule_file)
     flat = []
 
     def walk(node, prefix=""):
@@ -174,12 +176,14 @@ def data_substitutions() -> dict[str, str]:
             else:
                 flat.append(f"`{prefix}{k} = {_fmt(v)}`")
     walk(rule)
-    s = {"hunting_rule": ", ".join(flat)}
-    settings = _toml(paths.INDEX_SETTINGS)
+    s = {"hunting_rule": ", ".join(flat), "default_model": paths.DEFAULT_MODEL,
+         "rule_file": f"data/{rule_file.relative_to(paths.DATA).as_posix()}",
+         "settings_file": f"data/{settings_file.relative_to(paths.DATA).as_posix()}"}
+    settings = _toml(settings_file)
     for key in ("std_par.n_samples", "std_par.relative_range", "std_par.ddof", "std_lambda.conicity_min",
                 "std_lambda.conicity_max", "std_lambda.n_conicities", "std_lambda.ddof"):
-        s[key.replace(".", "_")] = _fmt(_get(settings, paths.INDEX_SETTINGS, key))
-    rr = float(_get(settings, paths.INDEX_SETTINGS, "std_par.relative_range"))
+        s[key.replace(".", "_")] = _fmt(_get(settings, settings_file, key))
+    rr = float(_get(settings, settings_file, "std_par.relative_range"))
     s["std_par_factor"] = f"U({1 - rr:g}, {1 + rr:g})"
     for name, c in load_thresholds().items():
         s[f"{name}_speed"] = _fmt(c.speed_kmh)

@@ -99,12 +99,13 @@ def test_six_notebooks_in_order(site):
 def test_model_page_states_the_values_of_the_data_files(site):
     text = text_of(site / "model.html")
     assert "{{" not in text
-    rule = tomllib.loads(paths.HUNTING_RULE.read_text(encoding="utf-8"))
+    _, rule_file, settings_file = paths.model_files(paths.DEFAULT_MODEL)   # the page describes the default model
+    rule = tomllib.loads(rule_file.read_text(encoding="utf-8"))
     for table in rule.values():  # whatever keys the rule has (another rule may have others)
         for key, value in table.items():
             shown = f"{value:g}" if isinstance(value, float) else str(value)
             assert f"{key} = {shown}" in text, key
-    settings = tomllib.loads(paths.INDEX_SETTINGS.read_text(encoding="utf-8"))
+    settings = tomllib.loads(settings_file.read_text(encoding="utf-8"))
     lam = settings["std_lambda"]
     assert (f"over {lam['n_conicities']} evenly spaced conicities "
             f"{lam['conicity_min']:g}–{lam['conicity_max']:g}") in text

@@ -193,14 +193,14 @@ def test_adopted_values_are_the_identified_ones(result):
             assert getattr(m.rule, x.field) == pytest.approx(chosen[x.field]), x.field
         else:
             assert getattr(m.settings, identify.SETTINGS_FIELDS[x.field]) == chosen[x.field], x.field
-    ident = {r["name"] for r in vehicle.identified_table()}
+    ident = {r["name"] for r in vehicle.identified_table(paths.VEHICLE)}
     assert {x.field for x in c.continuous if x.target == "vehicle"} <= ident
 
 
 def test_identified_values_inside_their_ranges(result):
     c = identify.load_candidates()
     frac = float(c.settings["bound_flag_fraction"])
-    ident = {r["name"]: r for r in vehicle.identified_table()}
+    ident = {r["name"]: r for r in vehicle.identified_table(paths.VEHICLE)}
     for x in c.continuous:
         p = result["profiles"]["continuous"][x.field]
         lo, hi = p["interval"]

@@ -1,6 +1,7 @@
 """Loading and validating the vehicle file; unit conversion."""
 import re
 import tomllib
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -79,7 +80,7 @@ ALTERNATIVE = {"kg": ("t", 1e-3), "kg m2": ("t m2", 1e-3), "mm": ("m", 1e-3), "m
 
 def test_results_unchanged_in_other_units(tmp_path, vehicle, table3_designs):
     """The same vehicle written in other units gives the same SI values and the same ζ."""
-    data = tomllib.loads(paths.VEHICLE.read_text())
+    data = tomllib.loads(Path(vehicle.source).read_text())      # the file the fixture was read from
     lines = []
     for section in ("paper", "assumed", "identified"):
         lines.append(f"[{section}]")

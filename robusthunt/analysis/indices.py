@@ -110,14 +110,14 @@ def load_index_settings(path: str | Path | None = None) -> IndexSettings:
     Parameters
     ----------
     path : str | Path | None, default None
-        The settings file; ``None`` for the default model's ``data/index_settings.toml``.
+        The settings file; ``None`` for the default model's (:data:`robusthunt.paths.DEFAULT_MODEL`).
 
     Returns
     -------
     IndexSettings
         The settings; :class:`IndexSettingsError` naming the file and field otherwise.
     """
-    path = Path(path) if path is not None else paths.INDEX_SETTINGS
+    path = Path(path) if path is not None else paths.model_files(paths.DEFAULT_MODEL)[2]
     try:
         data = tomllib.loads(path.read_text(encoding="utf-8"))
         p, l = data["std_par"], data["std_lambda"]

@@ -37,7 +37,7 @@ from ..model.modes import HuntingRule, load_hunting_rule
 from ..model.vehicle import Vehicle, load_vehicle
 from .indices import IndexSettings, load_index_settings
 
-#: the name of the default model (its files are the constants paths.VEHICLE, ... of ``data/``)
+#: the name of the default model (its files: :func:`robusthunt.paths.model_files`)
 DEFAULT = paths.DEFAULT_MODEL
 #: the environment variable the command line reads for its ``--model`` default
 ENVIRONMENT = "ROBUSTHUNT_MODEL"

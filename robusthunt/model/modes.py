@@ -121,14 +121,14 @@ def load_hunting_rule(path: str | Path | None = None) -> HuntingRule:
     Parameters
     ----------
     path : str | Path | None, default None
-        The rule file; ``None`` for the current model's ``data/hunting_rule.toml``.
+        The rule file; ``None`` for the default model's (:data:`robusthunt.paths.DEFAULT_MODEL`).
 
     Returns
     -------
     HuntingRule
         The validated rule; :class:`HuntingRuleError` naming the file and field otherwise.
     """
-    path = Path(path) if path is not None else paths.HUNTING_RULE
+    path = Path(path) if path is not None else paths.model_files(paths.DEFAULT_MODEL)[1]
     try:
         data = tomllib.loads(path.read_text(encoding="utf-8"))
     except (OSError, tomllib.TOMLDecodeError) as exc:

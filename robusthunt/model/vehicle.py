@@ -375,14 +375,14 @@ def load_vehicle(path: str | Path | None = None) -> Vehicle:
     Parameters
     ----------
     path : str | Path | None, default None
-        The vehicle TOML file; ``None`` for the current model's file (``data/vehicle.toml`` by default).
+        The vehicle TOML file; ``None`` for the default model's (:data:`robusthunt.paths.DEFAULT_MODEL`).
 
     Returns
     -------
     Vehicle
         The validated parameters, SI, with the file's name and SHA-256.
     """
-    path = Path(path) if path is not None else paths.VEHICLE
+    path = Path(path) if path is not None else paths.model_files(paths.DEFAULT_MODEL)[0]
     try:
         raw = path.read_bytes()
     except OSError as exc:
@@ -403,14 +403,14 @@ def section_table(section: str, path: str | Path | None = None) -> list[dict]:
     section : str
         ``"paper"``, ``"assumed"``, ``"identified"`` or ``"notes"``.
     path : str | Path | None, default None
-        The vehicle TOML file; ``None`` for the current model's file.
+        The vehicle TOML file; ``None`` for the default model's.
 
     Returns
     -------
     list[dict]
         One row per entry: ``{"name": ..., **entry}`` with the values as written (paper units).
     """
-    path = Path(path) if path is not None else paths.VEHICLE
+    path = Path(path) if path is not None else paths.model_files(paths.DEFAULT_MODEL)[0]
     data = tomllib.loads(path.read_text(encoding="utf-8"))
     return [{"name": k, **v} for k, v in data.get(section, {}).items()]
 
@@ -421,7 +421,7 @@ def assumed_table(path: str | Path | None = None) -> list[dict]:
     Parameters
     ----------
     path : str | Path | None, default None
-        The vehicle TOML file; ``None`` for the current model's file.
+        The vehicle TOML file; ``None`` for the default model's.
 
     Returns
     -------
@@ -437,7 +437,7 @@ def identified_table(path: str | Path | None = None) -> list[dict]:
     Parameters
     ----------
     path : str | Path | None, default None
-        The vehicle TOML file; ``None`` for the current model's file.
+        The vehicle TOML file; ``None`` for the default model's.
 
     Returns
     -------
@@ -453,7 +453,7 @@ def paper_table(path: str | Path | None = None) -> list[dict]:
     Parameters
     ----------
     path : str | Path | None, default None
-        The vehicle TOML file; ``None`` for the current model's file.
+        The vehicle TOML file; ``None`` for the default model's.
 
     Returns
     -------
