@@ -34,7 +34,7 @@ KEY_LENGTH = 16
 
 
 def _tmp_path(path: Path) -> Path:
-    # the pattern ".<name>.tmp-<pid>" is what robusthunt.rundir removes after a killed run
+    # the pattern ".<name>.tmp-<pid>" is what robusthunt.search.rundir removes after a killed run
     return path.with_name(f".{path.name}.tmp-{os.getpid()}")
 
 

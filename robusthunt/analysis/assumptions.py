@@ -52,7 +52,7 @@ def load_variants(path: str | Path | None = None) -> list[dict]:
 
 
 def table3_mae(setup: Setup) -> pd.Series:
-    """Mean ``|ours − published|`` [-] per index over s1–s6 for one model (:mod:`robusthunt.table3`).
+    """Mean ``|ours − published|`` [-] per index over s1–s6 for one model (:mod:`robusthunt.analysis.table3`).
 
     Parameters
     ----------

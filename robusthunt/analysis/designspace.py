@@ -24,7 +24,7 @@ class DesignSpace:
     Parameters
     ----------
     names : tuple[str, ...]
-        The six parameter names (the order of :data:`robusthunt.units.DESIGN_COLUMNS`).
+        The six parameter names (the order of :data:`robusthunt.model.units.DESIGN_COLUMNS`).
     units : tuple[str, ...]
         The unit of each (kN/mm or kN s/m, Table 2).
     edges : np.ndarray
@@ -123,7 +123,7 @@ def load_design_space(path: str | Path | None = None) -> DesignSpace:
     Returns
     -------
     DesignSpace
-        The design space; :class:`robusthunt.tables.DataFileError` naming the file and field otherwise.
+        The design space; :class:`robusthunt.datafiles.DataFileError` naming the file and field otherwise.
     """
     path = Path(path) if path is not None else paths.DESIGN_SPACE
     cols = ["parameter", "unit"] + [f"e{k}" for k in range(6)]

@@ -1,11 +1,11 @@
 """Accuracy of the numba eigen-solver against LAPACK over designs and index conditions (issue 16).
 
-For random designs of the Table 2 box (:mod:`robusthunt.designspace`) and for the same
+For random designs of the Table 2 box (:mod:`robusthunt.analysis.designspace`) and for the same
 designs perturbed as ``std_par`` perturbs them, at every (speed, conicity) the four indices
 use (read from ``data/thresholds.csv`` and ``data/index_settings.toml``), this compares
 
-* the eigenvalues of :func:`robusthunt.eigen.eigvals_hqr` with ``scipy.linalg.eigvals``
-  (:func:`robusthunt.eigen.eigvals_reference`), paired by the assignment of least total
+* the eigenvalues of :func:`robusthunt.model.eigen.eigvals_hqr` with ``scipy.linalg.eigvals``
+  (:func:`robusthunt.model.eigen.eigvals_reference`), paired by the assignment of least total
   distance; the error of an eigenvalue is ``|s - s_ref| / |s_ref|``;
 * the hunting ζ and frequency of the kernels with each solver (``solver`` ``"hqr"`` against
   ``"lapack"``): equal bit for bit, or how far apart, case by case.
@@ -178,7 +178,7 @@ def check(n_designs: int = 20, n_perturbed: int | None = None, seed: int = 16,
     scipy_reference : bool
         Reference eigenvalues by ``scipy.linalg.eigvals`` paired by the Hungarian algorithm
         (one matrix at a time in Python); False: LAPACK ``dgeev`` through
-        :func:`robusthunt.kernels.eigvals` (the same LAPACK routine, on Aᵀ) inside a
+        :func:`robusthunt.model.kernels.eigvals` (the same LAPACK routine, on Aᵀ) inside a
         parallel numba loop, paired greedily (fast: for 10,000 designs).
 
     Returns

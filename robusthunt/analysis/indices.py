@@ -153,7 +153,7 @@ class Evaluator:
     """Computes each index for a batch of designs (the kernels, with all set-up done once).
 
     Build with :func:`evaluator`; each method takes (n, 6) designs in the paper's units.
-    ``solver`` names the eigenvalue solver of the kernels (:data:`robusthunt.eigen.SOLVERS`).
+    ``solver`` names the eigenvalue solver of the kernels (:data:`robusthunt.model.eigen.SOLVERS`).
 
     Parameters
     ----------
@@ -166,7 +166,7 @@ class Evaluator:
     thresholds : Thresholds
         Table 1: the speed and conicity of each index.
     solver : str, default eigen.DEFAULT_SOLVER
-        Eigenvalue solver of the kernels (:data:`robusthunt.eigen.SOLVERS`).
+        Eigenvalue solver of the kernels (:data:`robusthunt.model.eigen.SOLVERS`).
     """
 
     vehicle: Vehicle
@@ -195,7 +195,7 @@ class Evaluator:
         Returns
         -------
         np.ndarray
-            Shape (7, nstate, nstate) (:func:`robusthunt.statespace.affine_basis`).
+            Shape (7, nstate, nstate) (:func:`robusthunt.model.statespace.affine_basis`).
         """
         key = (float(speed_kmh), float(conicity))
         if key not in self._basis:
@@ -334,7 +334,7 @@ def evaluator(setup: ModelParts | None = None, thresholds: Thresholds | None = N
     thresholds : Thresholds | None, default None
         Table 1 (speeds and conicities of the indices); default ``data/thresholds.csv``.
     solver : str, default eigen.DEFAULT_SOLVER
-        Eigenvalue solver of the kernels (:data:`robusthunt.eigen.SOLVERS`).
+        Eigenvalue solver of the kernels (:data:`robusthunt.model.eigen.SOLVERS`).
     settings : IndexSettings | None, default None
         Replaces ``setup.settings`` (e.g. fewer std(ζ_par) samples).
 
@@ -372,7 +372,7 @@ def robust_indices(designs, setup: ModelParts | None = None, thresholds: Thresho
     Returns
     -------
     pandas.DataFrame
-        The four indices [-] of every design (no filtering; see :mod:`robusthunt.doe` for
+        The four indices [-] of every design (no filtering; see :mod:`robusthunt.search.doe` for
         the sequential search).
     """
     d, _ = as_designs(designs)

@@ -5,7 +5,7 @@ Three models exist (:data:`robusthunt.paths.MODELS`):
 * ``"physical"`` (the default, :data:`DEFAULT`, ``data/physical/``): the hunting-mode rule
   fixed by the physics before any fit (wheelsets take part, frames carry at most 0.8 of the
   mode's kinetic energy), the sampling conventions read from the text, and the values the
-  paper leaves out identified under these constraints (:mod:`robusthunt.identify`,
+  paper leaves out identified under these constraints (:mod:`robusthunt.identification.identify`,
   notebooks/00_identification); its fit is predictive for every index;
 * ``"identified"``: the first identification (``data/vehicle.toml`` …), whose rule (wheelset
   share alone) and std(ζ_λ) grid were fitted too; its rule reports frame modes as hunting and
@@ -22,7 +22,7 @@ variable :data:`ENVIRONMENT`, read by :mod:`robusthunt.cli.main`) and the notebo
 parameter ``model_name`` (read by :func:`robusthunt.paper.params.model_setup`).
 
 Naming decision: the class is called ``Setup``, not ``Model``, because
-:class:`robusthunt.model.Model` is the car itself (its coordinates, bodies and elements); a
+:class:`robusthunt.model.car.Model` is the car itself (its coordinates, bodies and elements); a
 ``Setup`` is what an analysis is run with: the vehicle data, the rule that picks the hunting
 mode and the sampling of the robustness indices, under one name.
 """
@@ -60,11 +60,11 @@ class Setup:
         The model's name (a key of :data:`robusthunt.paths.MODELS`; a derived setup, e.g. with fewer
         ``std_par`` samples, keeps its name but is a different key).
     vehicle : Vehicle
-        The vehicle parameters, SI units (:mod:`robusthunt.vehicle`).
+        The vehicle parameters, SI units (:mod:`robusthunt.model.vehicle`).
     rule : HuntingRule
-        Which eigenvalue is the hunting mode (:mod:`robusthunt.modes`, Section 2.2).
+        Which eigenvalue is the hunting mode (:mod:`robusthunt.model.modes`, Section 2.2).
     settings : IndexSettings
-        Sampling of std(ζ_par) and std(ζ_λ) (:mod:`robusthunt.indices`, Table 1).
+        Sampling of std(ζ_par) and std(ζ_λ) (:mod:`robusthunt.analysis.indices`, Table 1).
     """
 
     name: str

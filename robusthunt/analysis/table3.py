@@ -1,7 +1,7 @@
 """The published Table 3 (typical sets s1-s6): load it, compute ours, compare, MAE.
 
 The one place the Table 3 comparison lives; the command line (``evaluate --table3``),
-:mod:`robusthunt.sensitivity`, notebook 04 and the tests all use it.  The published
+:mod:`robusthunt.analysis.assumptions`, notebook 04 and the tests all use it.  The published
 values (``data/paper_table3.csv``) are reference data: compared against, never returned
 as results.
 """

@@ -209,7 +209,7 @@ def load_thresholds(path: str | Path | None = None) -> Thresholds:
     Returns
     -------
     Thresholds
-        Table 1; :class:`robusthunt.tables.DataFileError` naming the file and field otherwise.
+        Table 1; :class:`robusthunt.datafiles.DataFileError` naming the file and field otherwise.
     """
     path = Path(path) if path is not None else paths.THRESHOLDS
     df = read_csv(path, ["index", "speed_kmh", "conicity", "min", "max", "description"])
@@ -285,7 +285,7 @@ def load_conditions(path: str | Path | None = None) -> list[SingleIndexCondition
     Returns
     -------
     list[SingleIndexCondition]
-        The conditions in file order; :class:`robusthunt.tables.DataFileError` naming the file and field
+        The conditions in file order; :class:`robusthunt.datafiles.DataFileError` naming the file and field
         otherwise.
     """
     path = Path(path) if path is not None else paths.CONDITIONS

@@ -26,7 +26,7 @@ VERDICT_CRITERIA = paths.DATA / "verdict_criteria.toml"
 def criteria(path: str | Path | None = None) -> dict[str, Any]:
     """The verdict criteria (``data/verdict_criteria.toml``) as a nested dict.
 
-    Raises :class:`robusthunt.tables.DataFileError` when the file is missing or a table
+    Raises :class:`robusthunt.datafiles.DataFileError` when the file is missing or a table
     has no ``reason``.
 
     Parameters
@@ -144,7 +144,7 @@ def count_rows(conditions: Sequence[SingleIndexCondition], groups: Mapping[int, 
     n_sets : int
         The designs drawn in the search (the denominator of our count).
     paper_counts : DataFrame
-        The paper's counts (:func:`robusthunt.discrete.load_paper_counts`: columns condition,
+        The paper's counts (:func:`robusthunt.search.discrete.load_paper_counts`: columns condition,
         paper_count).
 
     Returns

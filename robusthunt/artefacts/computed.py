@@ -2,11 +2,11 @@
 
 Notebook 05 (Sobol' indices, NSGA-II and DOE runs) computes tables that take minutes.  Each
 is identified by a name, a specification (every parameter it depends on) and the model
-(:func:`robusthunt.shipped.paper_key`: vehicle, rule, index settings, thresholds, design
+(:func:`robusthunt.artefacts.shipped.paper_key`: vehicle, rule, index settings, thresholds, design
 space, version); :func:`cached_table` finds it, in this order,
 
 1. in ``data/shipped/`` (committed; used only when listed in the manifest with this key and
-   its sha256 verifies, :func:`robusthunt.shipped.lookup`);
+   its sha256 verifies, :func:`robusthunt.artefacts.shipped.lookup`);
 2. in ``data/results/`` (an earlier run on this machine);
 3. otherwise it computes it and stores it in ``data/results/`` (atomically).
 
@@ -50,7 +50,7 @@ def table_key(name: str, spec: Mapping[str, Any], setup: Setup | None = None) ->
         Its specification (JSON-able; other values by their ``str``).
     setup : robusthunt.models.Setup or None, default None
         The model the table is computed with (default the default model); it enters through
-        its paper-size search key (:func:`robusthunt.shipped.paper_key`).
+        its paper-size search key (:func:`robusthunt.artefacts.shipped.paper_key`).
 
     Returns
     -------

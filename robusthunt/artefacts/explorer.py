@@ -2,7 +2,7 @@
 
 ``make docs`` (``docs/conf.py``) calls :func:`write`, which draws a random subsample of the
 designs of the shipped paper-size search (``data/shipped/doe-*.parquet``, read through
-:mod:`robusthunt.shipped`), builds a plotly ``parcoords`` figure of the six design parameters
+:mod:`robusthunt.artefacts.shipped`), builds a plotly ``parcoords`` figure of the six design parameters
 (Table 2) and the four robust indices (Table 1), and writes an HTML fragment for
 ``docs/explorer.md`` plus plotly's JavaScript bundle (from the plotly package, no CDN).
 
@@ -55,7 +55,7 @@ def shipped_search(directory: str | Path | None = None) -> tuple[pd.DataFrame, d
 
     Raises
     ------
-    robusthunt.shipped.ShippedError
+    robusthunt.artefacts.shipped.ShippedError
         When no verified ``doe-*.parquet`` file is shipped (or its sha256 does not verify).
     """
     directory = Path(directory if directory is not None else shipped.SHIPPED)

@@ -1,6 +1,6 @@
 """Measured wall times (``data/measurements.toml``) and the README's table made from them.
 
-The README quotes no time by hand: its block ``timings`` (:mod:`robusthunt.readme`) is
+The README quotes no time by hand: its block ``timings`` (:mod:`robusthunt.artefacts.readme`) is
 :func:`markdown_table` of the newest measurement of each command.
 """
 from __future__ import annotations

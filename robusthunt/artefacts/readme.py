@@ -1,6 +1,6 @@
 """The README's generated blocks: text between ``<!-- NAME:start -->`` and ``<!-- NAME:end -->``.
 
-* ``timings`` — the newest measured wall times (:func:`robusthunt.measurements.markdown_table`);
+* ``timings`` — the newest measured wall times (:func:`robusthunt.artefacts.measurements.markdown_table`);
 * ``scorecard`` — the scorecard of the paper-size run (``paper/generated/scorecard.md``,
   written by notebook 04 through :func:`robusthunt.paper.scorecard.write`).
 

@@ -189,7 +189,8 @@ def read_manifest(directory: str | Path | None = None) -> list[dict]:
 
 
 def _write_entries(path: Path, entries: list[dict]) -> None:
-    lines = ["# Shipped results (robusthunt.shipped): written by `python -m robusthunt.artefacts.shipped ship`.",
+    lines = ["# Shipped results (robusthunt.artefacts.shipped):",
+             "# written by `python -m robusthunt.artefacts.shipped ship`.",
              "# A file is used only when config_key matches the search's configuration and sha256 verifies.",
              ""]
     for e in entries:
@@ -225,7 +226,7 @@ def write_manifest(parquet_path: str | Path, config: Any = None, *, wall_time_s:
     Parameters
     ----------
     parquet_path : str | Path
-        A finished results file of :func:`robusthunt.doe.run`.
+        A finished results file of :func:`robusthunt.search.doe.run`.
     config : Any, default None
         Its configuration: a :class:`~robusthunt.search.searchsetup.SearchSetup` or configuration dict.
         It must be the configuration stored in the file (checked).  ``None``: take it
@@ -339,7 +340,7 @@ def reproduce(out: str | Path | None = None, n_sets: int = PAPER_N_SETS, seed: i
               directory: str | Path | None = None, progress: bool = True, **run_kwargs) -> list[str]:
     """Rerun the shipped search and compare; returns :func:`.bitwise.compare`'s differences.
 
-    Runs ``robusthunt.doe.run(n_sets, seed, out=out, resume=True, **run_kwargs)`` (resumable:
+    Runs ``robusthunt.search.doe.run(n_sets, seed, out=out, resume=True, **run_kwargs)`` (resumable:
     an interrupted call continues on the next one; a finished ``out`` of the same
     configuration is reused) and compares the result with the shipped file of the same key.
     Raises :class:`ShippedError` when nothing is shipped for this configuration (before
@@ -358,7 +359,7 @@ def reproduce(out: str | Path | None = None, n_sets: int = PAPER_N_SETS, seed: i
     progress : bool, default True
         Show a progress bar.
     **run_kwargs
-        Further arguments of :func:`robusthunt.doe.run` (e.g. ``setup``).
+        Further arguments of :func:`robusthunt.search.doe.run` (e.g. ``setup``).
 
     Returns
     -------

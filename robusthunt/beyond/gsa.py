@@ -18,7 +18,7 @@ every index is dimensionless (ζ = ``Re s / |s|``, Section 2.2, Eq. (3)).
 
 **Reduced std(ζ_par).**  std(ζ_par) costs ``n_par`` eigen-solves per design (1000 in the
 paper, Table 1).  :func:`index_outputs` and :func:`vehicle_sobol` accept
-``std_par_samples`` (an :class:`~robusthunt.indices.IndexSettings` with a smaller
+``std_par_samples`` (an :class:`~robusthunt.analysis.indices.IndexSettings` with a smaller
 ``n_par``); the perturbation factors of a reduced run are the first ``n_par`` rows of the
 full 1000 (same seed, same generator), so the reduced std is a sub-sample estimate of the
 full one.  :func:`compare_std_par_samples` quantifies the difference on a subset.
@@ -148,9 +148,9 @@ def index_outputs(designs: np.ndarray, evaluator: Evaluator | None = None,
     ----------
     designs : np.ndarray
         (n, 6) designs in the paper's units (kN/mm, kN s/m; columns
-        :data:`robusthunt.units.DESIGN_COLUMNS`).
+        :data:`robusthunt.model.units.DESIGN_COLUMNS`).
     evaluator : Evaluator | None, default None
-        The batched kernels (:func:`robusthunt.indices.evaluator`; default from ``data/``).
+        The batched kernels (:func:`robusthunt.analysis.indices.evaluator`; default from ``data/``).
     indices : Sequence[str], default INDEX_NAMES
         Which of ``zeta_low, zeta_norm, std_par, std_lambda`` (Table 1) to compute.
     std_par_samples : int | None, default None

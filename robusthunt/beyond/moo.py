@@ -7,7 +7,7 @@ This module makes that claim testable on the same model:
 * :func:`run_nsga2` — NSGA-II (:class:`pymoo.algorithms.moo.nsga2.NSGA2`) minimising
   ζ_norm, std(ζ_par) and std(ζ_λ) (Table 1, Section 2.2) over the Table 2 box, with every
   Table 1 range as an inequality constraint ``g <= 0``; the indices come from the same
-  batched kernels as the DOE (:class:`robusthunt.indices.Evaluator`).  Every design
+  batched kernels as the DOE (:class:`robusthunt.analysis.indices.Evaluator`).  Every design
   evaluated is recorded once, in evaluation order, with its indices, eigen-solves and
   feasibility.  The wrapper also takes a plain vectorised function (tests, other models).
 
@@ -97,7 +97,7 @@ def evaluate_vehicle(designs: np.ndarray, evaluator: Evaluator, thresholds: Thre
     designs : np.ndarray
         (n, 6) designs, paper units (kN/mm, kN s/m).
     evaluator : Evaluator
-        Batched kernels (:func:`robusthunt.indices.evaluator`).
+        Batched kernels (:func:`robusthunt.analysis.indices.evaluator`).
     thresholds : Thresholds | None, default None
         Table 1 ranges (default: the evaluator's).
     sequential : bool, default True
@@ -210,7 +210,7 @@ def run_nsga2(n_gen: int, pop_size: int, seed: int, evaluator: Evaluator | None 
 
     * **vehicle** (``fun`` None): minimise ζ_norm, std(ζ_par), std(ζ_λ) over the Table 2
       box subject to every Table 1 range (see :func:`evaluate_vehicle`); ``evaluator``
-      default :func:`robusthunt.indices.evaluator` (a reduced std(ζ_par) sample is an
+      default :func:`robusthunt.analysis.indices.evaluator` (a reduced std(ζ_par) sample is an
       ``evaluator(settings=IndexSettings(n_par=...))``).
     * **plain function**: ``fun(X)`` with X (m, d) → ``(F, G)`` or ``{"F": F, "G": G}``,
       F (m, n_obj) minimised, G (m, n_ieq_constr) ≤ 0 feasible (G may be None without
@@ -222,7 +222,7 @@ def run_nsga2(n_gen: int, pop_size: int, seed: int, evaluator: Evaluator | None 
         Generations (the initial population counts as generation 1), population size, and pymoo's seed
         (sampling, selection, SBX crossover, polynomial mutation).
     evaluator : Evaluator | None, default None
-        Vehicle problem: the batched kernels; ``None`` for :func:`robusthunt.indices.evaluator`.
+        Vehicle problem: the batched kernels; ``None`` for :func:`robusthunt.analysis.indices.evaluator`.
     fun : Callable[[np.ndarray], Mapping[str, np.ndarray] | tuple] | None, default None
         Plain-function problem: ``fun(X)`` → ``(F, G)`` or ``{"F": F, "G": G}``; ``None`` for the vehicle
         problem.

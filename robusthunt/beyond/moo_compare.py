@@ -4,7 +4,7 @@ hypervolume, Pareto front and matching tendencies.
 The search itself is :func:`robusthunt.beyond.moo.run_nsga2`; this module compares its
 evaluation history with the DOE's:
 
-* :func:`doe_history` — the same history format for a DOE run of :func:`robusthunt.doe.run`
+* :func:`doe_history` — the same history format for a DOE run of :func:`robusthunt.search.doe.run`
   (the DOE evaluates its designs in ``design_id`` order); :func:`run_doe` runs one.
 * :func:`evaluations_to_k` / :func:`found_curve` — evaluations needed to find the first k
   distinct designs meeting a Section 3.2 condition (all Table 1 ranges + the narrower
@@ -97,22 +97,22 @@ def matching_rules_compare(doe_passed: pd.DataFrame, ga_designs: pd.DataFrame, s
 # =============================================================================== the DOE side
 def doe_history(results: pd.DataFrame, n_conicities: int | None = None, order: Sequence[str] | None = None,
                 budget: int | None = None) -> pd.DataFrame:
-    """A :func:`robusthunt.doe.run` results frame as a history in evaluation order.
+    """A :func:`robusthunt.search.doe.run` results frame as a history in evaluation order.
 
     The DOE evaluates its designs in ``design_id`` order, so design ``i`` is evaluation
     ``i + 1``.  ``n_solves`` counts the eigen-solves of the stages each design reached
-    (order default :data:`robusthunt.doe.INDEX_ORDER`: ζ_low 1, ζ_norm 1, std(ζ_λ)
+    (order default :data:`robusthunt.names.INDEX_ORDER`: ζ_low 1, ζ_norm 1, std(ζ_λ)
     ``n_conicities`` (default from ``data/index_settings.toml``), std(ζ_par) ``std_par_n``).
     ``feasible`` = the DOE's ``passed``.  ``budget``: keep the first ``budget`` evaluations.
 
     Parameters
     ----------
     results : pd.DataFrame
-        Results of :func:`robusthunt.doe.run`.
+        Results of :func:`robusthunt.search.doe.run`.
     n_conicities : int | None, default None
         Conicities of std(ζ_λ); ``None``: the default model's settings.
     order : Sequence[str] | None, default None
-        The DOE's evaluation order (:func:`robusthunt.discrete.check_order`).
+        The DOE's evaluation order (:func:`robusthunt.search.discrete.check_order`).
     budget : int | None, default None
         Keep the first ``budget`` evaluations; ``None`` for all.
 
@@ -150,7 +150,7 @@ def doe_history(results: pd.DataFrame, n_conicities: int | None = None, order: S
 
 def run_doe(n_sets: int, seed: int, settings=None, method: str = "random", thresholds=None,
             setup=None) -> pd.DataFrame:
-    """A DOE of ``n_sets`` designs (:func:`robusthunt.doe.run`, in memory, no progress bar)
+    """A DOE of ``n_sets`` designs (:func:`robusthunt.search.doe.run`, in memory, no progress bar)
     as a history (:func:`doe_history`).
 
     Parameters

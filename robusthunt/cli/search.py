@@ -119,7 +119,7 @@ def add_commands(subparsers) -> None:
     p.add_argument("--vehicle", metavar="TOML", help="vehicle file (default: the vehicle of --model)")
     p.add_argument("--solver", choices=eigen.SOLVERS, default=eigen.DEFAULT_SOLVER,
                    help=f"eigenvalue solver (default {eigen.DEFAULT_SOLVER}: LAPACK dgeev, the reference; hqr: "
-                        "robusthunt.eigen, recorded in the run's configuration)")
+                        "robusthunt.model.eigen, recorded in the run's configuration)")
     p.set_defaults(func=cmd_doe)
 
     s = subparsers.add_parser("stats", help="pass counts, single-index conditions and polylines of a search")

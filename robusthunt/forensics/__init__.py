@@ -3,7 +3,7 @@
 The paper draws 50,000 designs, filters them by the four Table 1 ranges (Fig. 2) and
 counts the passing designs of three single-index conditions (39 / 49 / 137,
 ``data/paper_counts.csv``).  This module takes the results of a design search
-(:func:`robusthunt.doe.run`, one row per drawn design) and computes, without rerunning
+(:func:`robusthunt.search.doe.run`, one row per drawn design) and computes, without rerunning
 anything, what the counts say about the model and the procedure: the stage-by-stage
 funnel, the thresholds and the index offsets that would give each published count (and
 what an offset does to Table 3), the distinct discrete polylines, the sample sizes the
@@ -17,7 +17,7 @@ implied sample sizes, typical sets, order and tightening checks); this package b
 them (:func:`analyse`) and states the conclusion.
 
 Stored values.  The filter stops computing the later indices of a design that fails a
-stage: those are NaN.  With exact early rejection (:mod:`robusthunt.doe`) a design that
+stage: those are NaN.  With exact early rejection (:mod:`robusthunt.search.doe`) a design that
 fails at ``std_par`` may store a *lower bound* of its std (``std_par_n < n_par``); the
 bound already exceeds the threshold, so the verdict is known.  Functions that need exact
 values (quantiles, offsets) say where a value is a bound.
@@ -134,9 +134,9 @@ def analyse(results: pd.DataFrame, ours: pd.DataFrame, published: pd.DataFrame,
     results : pd.DataFrame
         Search results (all drawn designs).
     ours : pandas.DataFrame
-        Our four indices of s1–s6 (:func:`robusthunt.table3.compute`), rows in the order of ``published``.
+        Our four indices of s1–s6 (:func:`robusthunt.analysis.table3.compute`), rows in the order of ``published``.
     published : pandas.DataFrame
-        The published Table 3 (:func:`robusthunt.table3.load_published`).
+        The published Table 3 (:func:`robusthunt.analysis.table3.load_published`).
     thresholds : Thresholds | None, default None
         Table 1 (default ``data/thresholds.csv``).
     conditions : Sequence[SingleIndexCondition] | None, default None

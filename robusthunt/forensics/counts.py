@@ -37,7 +37,7 @@ def reached(results: pd.DataFrame, order: Sequence[str] | None = None) -> dict[s
     Parameters
     ----------
     results : pd.DataFrame
-        Search results (:data:`robusthunt.doe.COLUMNS`).
+        Search results (:data:`robusthunt.search.doe.COLUMNS`).
     order : Sequence[str] | None, default None
         The search's evaluation order; ``None`` for the default.
 
@@ -104,7 +104,7 @@ def funnel(results: pd.DataFrame, thresholds: Thresholds | None = None, order: S
     Parameters
     ----------
     results : DataFrame
-        Search results (:data:`robusthunt.doe.COLUMNS`).
+        Search results (:data:`robusthunt.search.doe.COLUMNS`).
     thresholds : Thresholds, optional
         Table 1 (for the ranges shown); default ``data/thresholds.csv``.
     order : sequence of str, optional

@@ -65,9 +65,9 @@ def misses(pred, sets: Sequence[str], thresholds, conditions: Sequence, set_cond
     sets : Sequence[str]
         The set names (``"s1"`` …).
     thresholds : Thresholds
-        :class:`robusthunt.thresholds.Thresholds` (Table 1).
+        :class:`robusthunt.analysis.thresholds.Thresholds` (Table 1).
     conditions : Sequence
-        The Section 3.2 single-index conditions (:func:`robusthunt.thresholds.load_conditions`).
+        The Section 3.2 single-index conditions (:func:`robusthunt.analysis.thresholds.load_conditions`).
     set_conditions : Sequence[int | None]
         Per set, the number of the condition it was chosen for (Table 3), or None.
     mae : Mapping[str, float]

@@ -241,7 +241,7 @@ class Context:
     candidates : Candidates
         The candidates.
     evidence : pd.DataFrame
-        The evidence (:func:`robusthunt.evidence.load_evidence`).
+        The evidence (:func:`robusthunt.identification.evidence.load_evidence`).
     """
 
     def __init__(self, candidates: Candidates, evidence: pd.DataFrame):

@@ -23,7 +23,7 @@ The loss of one set is ``Σ (max(|ours − published| − tol, 0) / s)²`` over 
 values plus ``Σ (violation / s)²`` of the Table 1 ranges and of its own condition, with
 ``s = loss_scale`` (0.005).  During the search and the refinement std(ζ_par) uses the
 first ``screen_n_par`` perturbation rows; every number reported for a chosen model is
-recomputed with the full index settings (:func:`robusthunt.indices.robust_indices`).
+recomputed with the full index settings (:func:`robusthunt.analysis.indices.robust_indices`).
 """
 from __future__ import annotations
 

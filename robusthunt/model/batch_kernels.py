@@ -2,7 +2,7 @@
 
 Each kernel runs the per-matrix kernels of :mod:`robusthunt.model.kernels` (A(θ) from the
 affine basis → eigenvalues → hunting rule) over a batch of designs and is tested against
-the plain numpy/scipy reference (:func:`robusthunt.stability.hunting_zeta_reference`):
+the plain numpy/scipy reference (:func:`robusthunt.model.stability.hunting_zeta_reference`):
 hunting ζ of a batch (:func:`hunting_zeta_batch`), of several bases
 (:func:`hunting_zeta_multi`), under several rules (:func:`hunting_zeta_rules`), the picked
 mode (:func:`hunting_pick_batch`) and std(ζ_par) with exact early rejection

@@ -16,7 +16,7 @@ A point P of a body with centre of gravity G moves by (small rotations)
 
 Heights are above rail level.  Bogie 1 leads (x = +L); wheelsets w1, w2 are in bogie 1.
 
-Suspension (one :class:`~robusthunt.elements.Element` per physical element):
+Suspension (one :class:`~robusthunt.model.elements.Element` per physical element):
 
 * primary, per axle box (y = ±l1): longitudinal ``kpx`` and lateral ``kpy`` at the
   rotating-arm joint, l_b from the axle centre towards (assumed) the bogie centre and at
@@ -29,7 +29,7 @@ Suspension (one :class:`~robusthunt.elements.Element` per physical element):
 * secondary lateral dampers (at the bogie centre, height h_ld): Maxwell ``csy`` with
   ``kncsy``.
 
-Wheel–rail forces are in :mod:`robusthunt.creep`.  Masses and inertias are about each
+Wheel–rail forces are in :mod:`robusthunt.model.creep`.  Masses and inertias are about each
 body's centre of gravity, so the mass matrix is diagonal.
 """
 from __future__ import annotations

@@ -1,7 +1,7 @@
 """Eigenvalues of a small real matrix in numba: Hessenberg reduction + Francis double-shift QR.
 
-The alternative to LAPACK ``dgeev`` (:func:`robusthunt.kernels.eigvals`) of issue 16, for the
-42 × 42 state matrices of :mod:`robusthunt.statespace`, eigenvalues only.  Three steps, the
+The alternative to LAPACK ``dgeev`` (:func:`robusthunt.model.kernels.eigvals`) of issue 16, for the
+42 × 42 state matrices of :mod:`robusthunt.model.statespace`, eigenvalues only.  Three steps, the
 classic algorithm of EISPACK ``balanc``/``orthes``/``hqr`` as LAPACK refines it in ``dgebal``,
 ``dgehd2`` and ``dlahqr`` (Golub & Van Loan, *Matrix Computations*, 4th ed., §7.4–7.5):
 
@@ -16,7 +16,7 @@ the order n is fixed at compile time for n = :data:`FIXED_N` (any other n runs t
 with n at run time).
 :func:`eigvals_hqr` returns the eigenvalues and a flag; where the QR iteration does not
 converge (``30 · max(10, n)`` iterations, as ``dlahqr``) the caller falls back to LAPACK
-(:func:`robusthunt.kernels.solve_eigvals`).  :func:`eigvals_reference` is the plain
+(:func:`robusthunt.model.kernels.solve_eigvals`).  :func:`eigvals_reference` is the plain
 scipy path the tests compare against.
 
 Solvers are named in the Python API (:data:`SOLVERS`) and passed into the numba kernels as
@@ -38,7 +38,7 @@ HQR = 1
 DEFAULT_SOLVER = "lapack"
 DEFAULT_CODE = SOLVERS.index(DEFAULT_SOLVER)
 #: the matrix size the kernel is specialised for at compile time (the state size 2·17 + 8 of
-#: :mod:`robusthunt.statespace` for the default vehicle); any other size takes the general path
+#: :mod:`robusthunt.model.statespace` for the default vehicle); any other size takes the general path
 FIXED_N = 42
 
 _ULP = float(np.finfo(np.float64).eps)        # LAPACK dlamch('P'), 2**-52

@@ -13,7 +13,7 @@ contributes
   ``F = kn (g·q - z)``,  ``c ż = F``  →  ``K += kn g gᵀ``, ``K_qz = -kn g``,
   ``ż = (kn/c)(g·q - z)``.
 
-  The node is first order and massless; :mod:`robusthunt.statespace` keeps it exactly
+  The node is first order and massless; :mod:`robusthunt.model.statespace` keeps it exactly
   as a first-order state (no invented small mass).
 
 Element values are not stored: each element names the parameter keys (``k``, ``c``)

@@ -4,15 +4,15 @@ The batched kernels that run these over many designs in parallel are
 :mod:`robusthunt.model.batch_kernels`.
 
 Each kernel has a plain numpy/scipy reference it is tested against
-(:func:`robusthunt.stability.hunting_zeta_reference`):
+(:func:`robusthunt.model.stability.hunting_zeta_reference`):
 
-* A is built from the affine basis of :func:`robusthunt.statespace.affine_basis`,
+* A is built from the affine basis of :func:`robusthunt.model.statespace.affine_basis`,
   ``A = Σ_j θ_j B_j`` (no Python per design);
 * eigenvalues only, by LAPACK ``dgeev`` (called through scipy's Cython LAPACK, since
   numba's own ``eigvals`` refuses real matrices with complex eigenvalues), or by the
-  numba Francis QR of :mod:`robusthunt.eigen`: every kernel takes a ``solver`` code
-  (:func:`robusthunt.eigen.solver_code`, default LAPACK);
-* the hunting rule of :mod:`robusthunt.modes`: candidates in the frequency band are taken
+  numba Francis QR of :mod:`robusthunt.model.eigen`: every kernel takes a ``solver`` code
+  (:func:`robusthunt.model.eigen.solver_code`, default LAPACK);
+* the hunting rule of :mod:`robusthunt.model.modes`: candidates in the frequency band are taken
   by decreasing ζ, and the eigenvector — needed only for the wheelset energy share — is
   computed for a candidate alone, by two steps of inverse iteration on the 17 × 17
   dynamic matrix T(s) (:func:`dynamic_matrix`), until one passes.
@@ -72,9 +72,9 @@ def eigvals(A):
 
 @nb.njit(cache=True, nogil=True)
 def solve_eigvals(A, solver):
-    """Eigenvalues of A by solver code ``solver`` (:func:`robusthunt.eigen.solver_code`) → complex (n,).
+    """Eigenvalues of A by solver code ``solver`` (:func:`robusthunt.model.eigen.solver_code`) → complex (n,).
 
-    ``eigen.LAPACK``: :func:`eigvals`; ``eigen.HQR``: :func:`robusthunt.eigen.eigvals_hqr`,
+    ``eigen.LAPACK``: :func:`eigvals`; ``eigen.HQR``: :func:`robusthunt.model.eigen.eigvals_hqr`,
     falling back to :func:`eigvals` for a matrix where its QR iteration does not converge.
 
     Parameters
@@ -103,9 +103,9 @@ def assemble(basis, theta):
     Parameters
     ----------
     basis : np.ndarray, shape (p, N, N)
-        Affine basis B_j (:func:`robusthunt.statespace.affine_basis`).
+        Affine basis B_j (:func:`robusthunt.model.statespace.affine_basis`).
     theta : np.ndarray, shape (p,)
-        Coefficient vector θ (:func:`robusthunt.statespace.design_coefficients`).
+        Coefficient vector θ (:func:`robusthunt.model.statespace.design_coefficients`).
 
     Returns
     -------
@@ -127,7 +127,7 @@ def assemble(basis, theta):
 def dynamic_matrix(A, s, ndof):
     """T(s) = s² I − s A22 − A21 − A23 (sI − A33)⁻¹ A31, the Schur complement of A − sI.
 
-    For the state layout of :mod:`robusthunt.statespace` (y = [q, q̇, z], A12 = I,
+    For the state layout of :mod:`robusthunt.model.statespace` (y = [q, q̇, z], A12 = I,
     A11 = A13 = A32 = 0) an eigenvector x of A with eigenvalue s has x1 = q-part with
     T(s) x1 = 0, x2 = s x1 and x3 = (sI − A33)⁻¹ A31 x1.  T is ndof × ndof (17) instead
     of 42 × 42.
@@ -135,7 +135,7 @@ def dynamic_matrix(A, s, ndof):
     Parameters
     ----------
     A : np.ndarray, shape (2 ndof + m, 2 ndof + m)
-        State matrix in the layout of :mod:`robusthunt.statespace`.
+        State matrix in the layout of :mod:`robusthunt.model.statespace`.
     s : complex
         Eigenvalue (or a shift near one), 1/s.
     ndof : int
@@ -169,7 +169,7 @@ def mode_shares(A, s, mass, groups):
     The displacement shape φ (q-part of the eigenvector) is the null vector of the
     17 × 17 :func:`dynamic_matrix`, found by two steps of inverse iteration with the
     shift ``s (1 + 1e-10)`` (shifted so the factorised matrix is not exactly singular).
-    Group 0 is the wheelsets, group 1 the frames (:data:`robusthunt.model.GROUPS`).
+    Group 0 is the wheelsets, group 1 the frames (:data:`robusthunt.model.car.GROUPS`).
 
     Parameters
     ----------
@@ -239,7 +239,7 @@ def hunting_pick_from_matrix(A, mass, groups, f_min, f_max, min_share, max_frame
 
     Candidates in the band are taken by decreasing ζ; the first whose wheelset share is
     >= ``min_share`` and whose frame share is <= ``max_frame`` is the hunting mode
-    (:func:`robusthunt.modes.select_hunting` is the reference).
+    (:func:`robusthunt.model.modes.select_hunting` is the reference).
 
     Parameters
     ----------
@@ -256,7 +256,7 @@ def hunting_pick_from_matrix(A, mass, groups, f_min, f_max, min_share, max_frame
     max_frame : float
         Maximum frame kinetic-energy share.
     solver : int, optional
-        Solver code (:func:`robusthunt.eigen.solver_code`), LAPACK by default.
+        Solver code (:func:`robusthunt.model.eigen.solver_code`), LAPACK by default.
 
     Returns
     -------
@@ -400,12 +400,12 @@ def theta_of(d):
     Parameters
     ----------
     d : np.ndarray, shape (6,)
-        Design in SI (N/m, N s/m), columns of :data:`robusthunt.units.DESIGN_COLUMNS`.
+        Design in SI (N/m, N s/m), columns of :data:`robusthunt.model.units.DESIGN_COLUMNS`.
 
     Returns
     -------
     np.ndarray, shape (7,)
-        θ, as :func:`robusthunt.statespace.design_coefficients`.
+        θ, as :func:`robusthunt.model.statespace.design_coefficients`.
     """
     t = np.empty(7)
     t[0] = 1.0

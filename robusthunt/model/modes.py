@@ -183,7 +183,7 @@ def zeta(s) -> np.ndarray:
 
 
 def group_index(model: Model) -> np.ndarray:
-    """Index into :data:`~robusthunt.model.GROUPS` of each body coordinate.
+    """Index into :data:`~robusthunt.model.car.GROUPS` of each body coordinate.
 
     Parameters
     ----------
@@ -193,7 +193,7 @@ def group_index(model: Model) -> np.ndarray:
     Returns
     -------
     np.ndarray
-        Shape (ndof,): for each body coordinate its group's index in :data:`~robusthunt.model.GROUPS`.
+        Shape (ndof,): for each body coordinate its group's index in :data:`~robusthunt.model.car.GROUPS`.
     """
     return np.array([GROUPS.index(g) for g in model.group])
 

@@ -2,7 +2,7 @@
 
 Public functions take speeds in km/h and designs in the paper's units (an (n, 6) or (6,)
 array, columns kpx, kpy [kN/mm], csx, csy [kN·s/m], kncsx, kncsy [kN/mm]); everything is
-converted to SI once, here, through :mod:`robusthunt.units`.
+converted to SI once, here, through :mod:`robusthunt.model.units`.
 """
 from __future__ import annotations
 
@@ -88,7 +88,7 @@ def kernel_inputs(parts: statespace.SystemParts, rule: modes.HuntingRule):
     -------
     tuple
         ``(mass [kg, kg m²], groups (int64), f_min [Hz], f_max [Hz], min_share, max_frame)``, the shared
-        arguments of :mod:`robusthunt.kernels`.
+        arguments of :mod:`robusthunt.model.kernels`.
     """
     return (parts.model.mass, modes.group_index(parts.model).astype(np.int64), *rule.as_row())
 
@@ -113,7 +113,7 @@ def hunting_zeta(designs, speed_kmh: float, conicity: float, vehicle: Vehicle | 
     return_frequency : bool, default False
         Also return the hunting frequency, Hz.
     solver : str, default eigen.DEFAULT_SOLVER
-        Eigenvalue solver, one of :data:`robusthunt.eigen.SOLVERS`.
+        Eigenvalue solver, one of :data:`robusthunt.model.eigen.SOLVERS`.
 
     Returns
     -------
@@ -429,7 +429,7 @@ def wheelset_critical_speed(mass: float, yaw_inertia: float, lateral_stiffness: 
 
     The wheelset (lateral y, yaw ψ; SI inputs: kg, kg m², N/m, N m/rad, N, m, m) is
     built with the same machinery as the car — springs as elongation forms, the linear
-    Kalker terms of :mod:`robusthunt.creep` with f11 = f22 = ``creep_coefficient`` and
+    Kalker terms of :mod:`robusthunt.model.creep` with f11 = f22 = ``creep_coefficient`` and
     contact semi-distance ``half_gauge`` — and its critical speed is the first zero of
     the largest ζ of the eigenvalues of A, bracketed on a logarithmic grid up to
     ``v_max`` and refined by Brent's method.  ``inf`` if stable up to ``v_max``.

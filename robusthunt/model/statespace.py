@@ -15,7 +15,7 @@ and the state y = [q, q̇, z] (2·17 + 8 = 42 states) has ::
         ⎣ R Gᵀ       0          -R          ⎦ ,   R = diag(kn / c).
 
 K holds the suspension springs, the Maxwell series springs (kn g gᵀ) and the creep
-stiffness; C the dashpots and the creep damping (see :mod:`robusthunt.creep`).
+stiffness; C the dashpots and the creep damping (see :mod:`robusthunt.model.creep`).
 
 A is affine in the coefficient vector
 θ = (1, kpx, kpy, kncsx, kncsy, kncsx/csx, kncsy/csy), so for a fixed speed and
@@ -47,9 +47,9 @@ class SystemParts:
     vehicle : Vehicle
         The vehicle, SI.
     model : Model
-        The car built from it (:func:`robusthunt.model.build_model`).
+        The car built from it (:func:`robusthunt.model.car.build_model`).
     K_parts : dict
-        Per stiffness key, the unit matrix ``Σ count · g gᵀ`` (:func:`robusthunt.elements.parts_by_key`).
+        Per stiffness key, the unit matrix ``Σ count · g gᵀ`` (:func:`robusthunt.model.elements.parts_by_key`).
     C_parts : dict
         Per damping key, the unit matrix.
     G : np.ndarray
@@ -88,7 +88,7 @@ def system_parts(vehicle: Vehicle, order: tuple[str, ...] | None = None) -> Syst
     vehicle : Vehicle
         The vehicle, SI (hashable: the result is cached).
     order : tuple[str, ...] | None, default None
-        Coordinate order, a permutation of :func:`robusthunt.model.dof_layout`; ``None`` for the default.
+        Coordinate order, a permutation of :func:`robusthunt.model.car.dof_layout`; ``None`` for the default.
 
     Returns
     -------
@@ -110,7 +110,7 @@ def design_values(design_si) -> dict[str, float]:
     Parameters
     ----------
     design_si : array_like, shape (6,)
-        Design in SI (N/m, N s/m), columns :data:`robusthunt.units.DESIGN_COLUMNS`.
+        Design in SI (N/m, N s/m), columns :data:`robusthunt.model.units.DESIGN_COLUMNS`.
 
     Returns
     -------

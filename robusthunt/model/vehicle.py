@@ -2,7 +2,7 @@
 
 The file has a ``[paper]`` section (Appendix Table 1 as printed) and an ``[assumed]``
 section (values the paper does not give, each with a reason and a source).  Every
-entry is ``{ value = ..., unit = "..." }``; :mod:`robusthunt.units` converts it.
+entry is ``{ value = ..., unit = "..." }``; :mod:`robusthunt.model.units` converts it.
 
 Bad input raises :class:`VehicleFileError`, whose message names the file and the field.
 """
@@ -82,7 +82,7 @@ FIELDS: dict[str, tuple[str, str, str]] = {
 }
 #: fields a vehicle file may leave out (then None: the model uses the printed values)
 OPTIONAL = frozenset({"carbody_roll_inertia"})
-#: fields that the identification (robusthunt.identify) may set: they may sit in
+#: fields that the identification (robusthunt.identification.identify) may set: they may sit in
 #: ``[assumed]`` (a handbook value) or in ``[identified]`` (a value identified from the
 #: paper's own evidence), never in both.
 IDENTIFIABLE = frozenset({"b_yd", "n_ld", "x_joint_inboard", "n_primary", "creep_factor",
@@ -336,7 +336,7 @@ def parse_vehicle(data: dict, path="<dict>") -> Vehicle:
     ----------
     data : dict
         The parsed TOML document: sections ``[paper]``, ``[assumed]``, ``[identified]``, ``[notes]``,
-        entries ``{ value, unit }`` in any unit of :data:`robusthunt.units.UNITS`.
+        entries ``{ value, unit }`` in any unit of :data:`robusthunt.model.units.UNITS`.
     path : str or Path, optional
         File name used in the error messages.
 

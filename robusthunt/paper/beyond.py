@@ -1,7 +1,7 @@
 """Notebook 05 (beyond the paper): its statements, verdicts and LaTeX tables.
 
-The paper's statements that Sobol' indices (:mod:`robusthunt.gsa`) and NSGA-II against the
-DOE (:mod:`robusthunt.moo`) can test are checked here as :class:`~.rules.RuleCheck` rows
+The paper's statements that Sobol' indices (:mod:`robusthunt.beyond.gsa`) and NSGA-II against the
+DOE (:mod:`robusthunt.beyond.moo`) can test are checked here as :class:`~.rules.RuleCheck` rows
 (written with :func:`~.tables.rules_report_tex`).
 Verdicts: :data:`CONSISTENT`, :data:`NOT_CONSISTENT`, :data:`INCONCLUSIVE`, with the
 criteria of ``[beyond]`` in ``data/verdict_criteria.toml``.
@@ -44,7 +44,7 @@ def gsa_checks(sobol: pd.DataFrame) -> list[RuleCheck]:
     Parameters
     ----------
     sobol : pd.DataFrame
-        Sobol' indices (:func:`robusthunt.gsa.vehicle_sobol`).
+        Sobol' indices (:func:`robusthunt.beyond.gsa.vehicle_sobol`).
 
     Returns
     -------
@@ -84,15 +84,15 @@ def ga_checks(etk: Mapping[str, Mapping[str, Mapping[str, float]]], correlations
               budget: int) -> list[RuleCheck]:
     """The Introduction's claim that a GA misses the matching relationships a DOE captures.
 
-    ``etk``: {condition name: {"NSGA-II"/"DOE": :func:`robusthunt.moo_compare.summarise_runs`}};
-    ``correlations``: of :func:`robusthunt.moo.matching_rules_compare`.
+    ``etk``: {condition name: {"NSGA-II"/"DOE": :func:`robusthunt.beyond.moo_compare.summarise_runs`}};
+    ``correlations``: of :func:`robusthunt.beyond.moo_compare.matching_rules_compare`.
 
     Parameters
     ----------
     etk : Mapping[str, Mapping[str, Mapping[str, float]]]
-        Condition name → ``"NSGA-II"``/``"DOE"`` → :func:`robusthunt.moo_compare.summarise_runs`.
+        Condition name → ``"NSGA-II"``/``"DOE"`` → :func:`robusthunt.beyond.moo_compare.summarise_runs`.
     correlations : pd.DataFrame
-        The ``correlations`` of :func:`robusthunt.moo_compare.matching_rules_compare`.
+        The ``correlations`` of :func:`robusthunt.beyond.moo_compare.matching_rules_compare`.
     budget : int
         Evaluations per run.
 
@@ -163,7 +163,7 @@ def std_par_check_tex(summaries: Mapping[int, Mapping[str, float]], cuts: Sequen
     Parameters
     ----------
     summaries : Mapping[int, Mapping[str, float]]
-        Reduced sample size → summary of :func:`robusthunt.gsa.compare_std_par_samples`.
+        Reduced sample size → summary of :func:`robusthunt.beyond.gsa.compare_std_par_samples`.
     cuts : Sequence[float]
         The std(ζ_par) cut-offs.
     n_designs : int

@@ -184,7 +184,7 @@ def hv_at(curve: pd.DataFrame, n: int) -> float:
     Parameters
     ----------
     curve : pd.DataFrame
-        A hypervolume curve (:func:`robusthunt.moo_compare.hypervolume_curve`).
+        A hypervolume curve (:func:`robusthunt.beyond.moo_compare.hypervolume_curve`).
     n : int
         Evaluations.
 
@@ -292,16 +292,16 @@ def macros(*, sizes: Mapping[str, Any], gsa_seed: int, gsa_resamples: int, conf_
     conf_level : float
         Its confidence level.
     sobol : pd.DataFrame
-        Its indices (:func:`robusthunt.gsa.vehicle_sobol`).
+        Its indices (:func:`robusthunt.beyond.gsa.vehicle_sobol`).
     gsa_seconds : float
         Its wall time, s.
     top : pd.DataFrame
-        Dominant parameters (:func:`robusthunt.gsa.dominant_parameters`).
+        Dominant parameters (:func:`robusthunt.beyond.gsa.dominant_parameters`).
     statements : Sequence
         Rule checks of the Sobol' and GA statements (:func:`robusthunt.paper.beyond.gsa_checks`,
         ``ga_checks``).
     checks : Mapping[int, tuple]
-        Reduced sample size → (frame, summary) of :func:`robusthunt.gsa.compare_std_par_samples`.
+        Reduced sample size → (frame, summary) of :func:`robusthunt.beyond.gsa.compare_std_par_samples`.
     cut : Sequence[float]
         The two std(ζ_par) cut-offs of the check (Table 1 maximum, Second Condition).
     full_n_par : int
@@ -323,7 +323,7 @@ def macros(*, sizes: Mapping[str, Any], gsa_seed: int, gsa_resamples: int, conf_
     doe_front : pd.DataFrame
         The DOE's Pareto front.
     match : Mapping
-        The matching-rules comparison (:func:`robusthunt.moo_compare.matching_rules_compare`, with ``n``).
+        The matching-rules comparison (:func:`robusthunt.beyond.moo_compare.matching_rules_compare`, with ``n``).
     third : Mapping[str, tuple]
         ``"DOE"`` / ``"NSGA-II"`` → :func:`csx_min_share`.
 
@@ -441,7 +441,7 @@ def evals_to_k_tex(numbers: Mapping[str, str], conditions: Sequence[SingleIndexC
 
 
 def nsga2_history(n_gen: int, pop_size: int, seed: int, evaluator) -> pd.DataFrame:
-    """The evaluation history of one NSGA-II run (:func:`robusthunt.moo.run_nsga2`), for the run cache.
+    """The evaluation history of one NSGA-II run (:func:`robusthunt.beyond.moo.run_nsga2`), for the run cache.
 
     Parameters
     ----------
@@ -457,6 +457,6 @@ def nsga2_history(n_gen: int, pop_size: int, seed: int, evaluator) -> pd.DataFra
     Returns
     -------
     pd.DataFrame
-        The run's history (:attr:`robusthunt.moo.MooResult.history`).
+        The run's history (:attr:`robusthunt.beyond.moo.MooResult.history`).
     """
     return moo.run_nsga2(n_gen, pop_size, seed, evaluator=evaluator).history

@@ -55,12 +55,12 @@ def refilter(df: pd.DataFrame, thresholds: Thresholds, order: Sequence[str] | No
     Valid only when every range of ``thresholds`` lies inside the ranges the results were
     computed with: a design that failed a stage there fails here too (at that stage or an
     earlier one), and every index a fresh run would compute is stored.  In evaluation
-    ``order`` (default :data:`robusthunt.doe.INDEX_ORDER`) each design fails at the first
+    ``order`` (default :data:`robusthunt.names.INDEX_ORDER`) each design fails at the first
     index outside its range (``failed_at``); the indices after that stage, which a fresh
     run never computes, become NaN (``std_par_n``: <NA>).  ``passed``, ``failed_at`` and
     the stage counts then equal those of a fresh run.  One difference remains by design:
     a design that now fails at ``std_par`` keeps the value computed under the wider limit
-    (a fresh run with early rejection may stop sooner, see :mod:`robusthunt.doe`); both
+    (a fresh run with early rejection may stop sooner, see :mod:`robusthunt.search.doe`); both
     exceed the narrower limit.
 
     Parameters
@@ -102,7 +102,7 @@ class SearchResult:
     Parameters
     ----------
     results : pd.DataFrame
-        One row per drawn design (:data:`robusthunt.doe.COLUMNS`).
+        One row per drawn design (:data:`robusthunt.search.doe.COLUMNS`).
     config : dict
         The configuration; for a refiltered run, its thresholds and stage counts are those asked for.
     path : Path
@@ -168,9 +168,9 @@ def cached_search(n_sets: int, seed: int, thresholds: Thresholds, results_dir: s
     method : str, default 'random'
         Sampling method.
     workers : int | None, default None
-        Passed to :func:`robusthunt.doe.run` when the search has to be run.
+        Passed to :func:`robusthunt.search.doe.run` when the search has to be run.
     progress : bool, default True
-        Passed to :func:`robusthunt.doe.run` when the search has to be run.
+        Passed to :func:`robusthunt.search.doe.run` when the search has to be run.
     setup : robusthunt.models.Setup, optional
         The model searched with; default the default model read from its files now.
 
@@ -178,10 +178,10 @@ def cached_search(n_sets: int, seed: int, thresholds: Thresholds, results_dir: s
     -------
     SearchResult
         From ``results_dir/doe-<key>.parquet`` if present; else from the shipped results
-        of the same key (``data/shipped/``, :mod:`robusthunt.shipped`, sha256-verified);
+        of the same key (``data/shipped/``, :mod:`robusthunt.artefacts.shipped`, sha256-verified);
         else from a stored or shipped run of the same configuration but *wider*
         thresholds, refiltered (:func:`refilter`); else computed with
-        :func:`robusthunt.doe.run` (progress shown, resumable) and stored.
+        :func:`robusthunt.search.doe.run` (progress shown, resumable) and stored.
     """
     results_dir = Path(results_dir) if results_dir is not None else paths.RESULTS
     search = searchsetup.make_setup(n_sets=n_sets, seed=seed, thresholds=thresholds, method=method, setup=setup)

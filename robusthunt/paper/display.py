@@ -2,8 +2,8 @@
 
 Every function builds a :class:`pandas.DataFrame` (or an IPython Markdown object) from
 computed results and from the published values read by the package's loaders
-(``robusthunt.table3``, ``robusthunt.thresholds``, ``robusthunt.discrete``,
-``robusthunt.vehicle.paper_table``), so that the notebooks type no numbers and define no
+(``robusthunt.analysis.table3``, ``robusthunt.analysis.thresholds``, ``robusthunt.search.discrete``,
+``robusthunt.model.vehicle.paper_table``), so that the notebooks type no numbers and define no
 functions.  Nothing here is written to the paper: the LaTeX side is
 :mod:`robusthunt.paper.tables`.
 """
@@ -112,7 +112,7 @@ def identified_frame(rows: Sequence[Mapping]) -> pd.DataFrame:
     Parameters
     ----------
     rows : Sequence[Mapping]
-        Rows of :func:`robusthunt.vehicle.identified_table`.
+        Rows of :func:`robusthunt.model.vehicle.identified_table`.
 
     Returns
     -------
@@ -253,7 +253,7 @@ def table3_frame(frame: pd.DataFrame) -> pd.DataFrame:
     Parameters
     ----------
     frame : pd.DataFrame
-        A :func:`robusthunt.table3.compare` frame.
+        A :func:`robusthunt.analysis.table3.compare` frame.
 
     Returns
     -------
@@ -272,7 +272,7 @@ def table3_verdicts(frame: pd.DataFrame) -> pd.DataFrame:
     Parameters
     ----------
     frame : pd.DataFrame
-        A :func:`robusthunt.table3.compare` frame.
+        A :func:`robusthunt.analysis.table3.compare` frame.
 
     Returns
     -------
@@ -305,7 +305,7 @@ def verdicts_of(items) -> dict[str, str]:
     Parameters
     ----------
     items : sequence of RuleCheck, pandas.DataFrame or sequence of dict
-        Rule checks, a :func:`robusthunt.table3.compare` frame or count rows.
+        Rule checks, a :func:`robusthunt.analysis.table3.compare` frame or count rows.
 
     Returns
     -------

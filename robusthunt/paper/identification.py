@@ -1,7 +1,7 @@
 """The identification's tables, frames and macros (notebook 00, Section 2.1 of the manuscript).
 
 Everything notebook 00 shows or writes about an identification result
-(:func:`robusthunt.identify.identify`) is built here, so the notebook holds only its
+(:func:`robusthunt.identification.identify.identify`) is built here, so the notebook holds only its
 parameters, calls, displays and prose:
 
 * :func:`candidates` — the discrete candidates with their fit loss and hold-out screening;
@@ -200,9 +200,9 @@ def model_macros(prefix: str, result: Mapping, evidence: pd.DataFrame) -> dict[s
         Macro prefix: ``ident`` (the first identification, ``data/identification.json``) or
         ``phys`` (the physical model, ``data/physical/identification.json``).
     result : Mapping
-        The identification result (:func:`robusthunt.identify.identify`).
+        The identification result (:func:`robusthunt.identification.identify.identify`).
     evidence : pandas.DataFrame
-        The evidence catalogue (:func:`robusthunt.identify.load_evidence`): the fit
+        The evidence catalogue (:func:`robusthunt.identification.identify.load_evidence`): the fit
         tolerance of each Table 3 value.
 
     Returns
@@ -273,13 +273,13 @@ def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidate
     phys : Mapping
         The identification result of the physical model (``data/physical/identification.json``).
     pop : Mapping
-        Model name → its population report (:func:`robusthunt.population.model_report`).
+        Model name → its population report (:func:`robusthunt.search.population.model_report`).
     candidates_settings : Mapping
         The ``[settings]`` of the candidates file.
     evidence : pandas.DataFrame
-        The evidence catalogue (:func:`robusthunt.identify.load_evidence`).
+        The evidence catalogue (:func:`robusthunt.identification.identify.load_evidence`).
     accepted : Mapping
-        The ``[acceptance]`` table (:func:`robusthunt.identify.acceptance`).
+        The ``[acceptance]`` table (:func:`robusthunt.identification.identify.acceptance`).
     hold : pandas.DataFrame
         :func:`holdout` of ``result``.
     phys_misses : pandas.DataFrame
@@ -393,7 +393,7 @@ def folds(result: Mapping) -> pd.DataFrame:
 
 
 def population(reports: Mapping[str, Mapping]) -> pd.DataFrame:
-    """The population check of each model's hunting rule (:mod:`robusthunt.population`), side by side.
+    """The population check of each model's hunting rule (:mod:`robusthunt.search.population`), side by side.
 
     Parameters
     ----------
@@ -414,7 +414,9 @@ def population(reports: Mapping[str, Mapping]) -> pd.DataFrame:
 
 
 def predictive(result: Mapping) -> pd.DataFrame:
-    """The per-index predictive verdict of an identification (:func:`robusthunt.acceptance.per_index_verdicts`).
+    """The per-index predictive verdict of an identification, as a table.
+
+    Built by :func:`robusthunt.identification.acceptance.per_index_verdicts`.
 
     Parameters
     ----------
@@ -457,7 +459,7 @@ def three_models(result: Mapping, phys: Mapping, accepted_mae: Mapping[str, floa
 
 
 def misses(result: Mapping, evidence: pd.DataFrame, thresholds, conditions, n_par: int) -> pd.DataFrame:
-    """Where the typical sets miss Table 1 or their own condition (:func:`robusthunt.acceptance.misses`).
+    """Where the typical sets miss Table 1 or their own condition (:func:`robusthunt.identification.acceptance.misses`).
 
     Parameters
     ----------
@@ -475,7 +477,7 @@ def misses(result: Mapping, evidence: pd.DataFrame, thresholds, conditions, n_pa
     Returns
     -------
     pd.DataFrame
-        One row per miss (:func:`robusthunt.acceptance.misses`).
+        One row per miss (:func:`robusthunt.identification.acceptance.misses`).
     """
     rows = acceptance.misses(result["predicted"], result["sets"], thresholds, conditions,
                              list(identify.fit_targets(evidence).condition), result["mae"], n_par)

@@ -69,7 +69,7 @@ def search_macros(search: SearchResult, stages: pd.DataFrame, thresholds: Thresh
         The search: every design drawn (column ``passed``), its configuration (``seed``,
         ``method``), its file, where it came from and its wall time [s] (NaN: not recorded).
     stages : DataFrame
-        :func:`robusthunt.discrete.stage_counts` (columns stage, reached, passed).
+        :func:`robusthunt.search.discrete.stage_counts` (columns stage, reached, passed).
     thresholds : Thresholds
         Table 1 as used by the search.
     settings : IndexSettings
@@ -114,11 +114,11 @@ def matching_macros(passed: pd.DataFrame, polylines: pd.DataFrame, conditions: S
     passed : DataFrame
         The designs that passed Table 1.
     polylines : DataFrame
-        Their distinct discrete polylines, most frequent first (:func:`robusthunt.discrete.polylines`).
+        Their distinct discrete polylines, most frequent first (:func:`robusthunt.search.discrete.polylines`).
     conditions : sequence of SingleIndexCondition
         The three conditions of Section 3.2.
     count_rows : sequence of dict
-        :func:`robusthunt.paper.verdicts.count_rows`, in the order of ``conditions``.
+        :func:`robusthunt.analysis.verdicts.count_rows`, in the order of ``conditions``.
     rules : sequence of RuleCheck
         The Section 3 rule checks (:func:`robusthunt.paper.rules.rule_checks_search`).
     handbook : mapping
@@ -175,9 +175,10 @@ def stability_macros(*, ours: pd.DataFrame, mae: Mapping[str, float], frame: pd.
     ours : DataFrame
         Our indices [-] of s1-s6 (rows: sets, columns: :data:`robusthunt.names.INDEX_NAMES`).
     mae : mapping
-        Mean absolute difference, ours against the paper, of Table 3 per index [-] (:func:`robusthunt.table3.mae`).
+        Mean absolute difference, ours against the paper, of Table 3 per index [-]
+        (:func:`robusthunt.analysis.table3.mae`).
     frame : DataFrame
-        :func:`robusthunt.table3.compare` (one row per value, column ``verdict``).
+        :func:`robusthunt.analysis.table3.compare` (one row per value, column ``verdict``).
     critical : DataFrame
         Critical speeds [km/h], rows: sets, columns (conicity, mode)
         (:func:`robusthunt.paper.typical_sets.critical_speeds`).

@@ -427,7 +427,7 @@ def search_funnel(stages: pd.DataFrame, n_sets: int) -> Figure:
     ----------
     stages : pd.DataFrame
         one row per stage in evaluation order, columns stage (index name),
-        reached, passed (:func:`robusthunt.doe.stage_counts`).
+        reached, passed (:func:`robusthunt.search.doe.stage_counts`).
     n_sets : int
         designs drawn.
 

@@ -2,8 +2,8 @@
 evaluations-to-K curves, hypervolume curves, the Pareto front and the Table 2 interval
 shares of DOE vs NSGA-II.
 
-Every function takes results already computed by :mod:`robusthunt.gsa` /
-:mod:`robusthunt.moo` (no model evaluation here) and returns a Figure in the package style
+Every function takes results already computed by :mod:`robusthunt.beyond.gsa` /
+:mod:`robusthunt.beyond.moo` (no model evaluation here) and returns a Figure in the package style
 (``robusthunt.mplstyle``, the style helpers of :mod:`robusthunt.paper.plots`); save with
 :func:`robusthunt.paper.plots.finish` / ``save``.
 Units: design parameters in the paper's units; indices dimensionless.
@@ -32,12 +32,12 @@ def _colour(label: str) -> str:
 def sobol_bars(sobol: pd.DataFrame, outputs: Sequence[str] | None = None) -> Figure:
     """One panel per output: S1 and ST of each parameter as bars with their ± conf intervals.
 
-    ``sobol``: the frame of :func:`robusthunt.gsa.sobol_indices` / ``vehicle_sobol``.
+    ``sobol``: the frame of :func:`robusthunt.beyond.gsa.sobol_indices` / ``vehicle_sobol``.
 
     Parameters
     ----------
     sobol : pd.DataFrame
-        The frame of :func:`robusthunt.gsa.sobol_indices` / ``vehicle_sobol``.
+        The frame of :func:`robusthunt.beyond.gsa.sobol_indices` / ``vehicle_sobol``.
     outputs : Sequence[str] | None, default None
         The outputs to draw; ``None`` for all, in the frame's order.
 
@@ -68,13 +68,13 @@ def std_par_check(frames: Mapping[int, pd.DataFrame], full: int, thresholds: Seq
                   ) -> Figure:
     """std(ζ_par) with reduced vs ``full`` samples, one panel per reduced sample size.
 
-    ``frames``: {reduced sample size: frame of :func:`robusthunt.gsa.compare_std_par_samples`};
+    ``frames``: {reduced sample size: frame of :func:`robusthunt.beyond.gsa.compare_std_par_samples`};
     the diagonal and the thresholds (dashed) are drawn.
 
     Parameters
     ----------
     frames : Mapping[int, pd.DataFrame]
-        Reduced sample size → frame of :func:`robusthunt.gsa.compare_std_par_samples`.
+        Reduced sample size → frame of :func:`robusthunt.beyond.gsa.compare_std_par_samples`.
     full : int
         The full sample size.
     thresholds : Sequence[float], default (0.045, 0.035)
@@ -104,12 +104,12 @@ def found_curves(curves: Mapping[str, Mapping[str, pd.DataFrame]], ks: Mapping[s
     """Distinct designs found vs evaluations, one panel per condition.
 
     ``curves``: {condition label: {run label ("DOE seed 1", "NSGA-II seed 2"…): frame of
-    :func:`robusthunt.moo_compare.found_curve`}}; ``ks``: {condition label: K} drawn as a line.
+    :func:`robusthunt.beyond.moo_compare.found_curve`}}; ``ks``: {condition label: K} drawn as a line.
 
     Parameters
     ----------
     curves : Mapping[str, Mapping[str, pd.DataFrame]]
-        Condition label → run label → frame of :func:`robusthunt.moo_compare.found_curve`.
+        Condition label → run label → frame of :func:`robusthunt.beyond.moo_compare.found_curve`.
     ks : Mapping[str, int] | None, default None
         Condition label → K, drawn as a line; ``None`` for none.
 
@@ -137,12 +137,12 @@ def found_curves(curves: Mapping[str, Mapping[str, pd.DataFrame]], ks: Mapping[s
 
 def hypervolume_curves(curves: Mapping[str, pd.DataFrame]) -> Figure:
     """Normalised hypervolume vs evaluations ({run label: frame of
-    :func:`robusthunt.moo_compare.hypervolume_curve`}).
+    :func:`robusthunt.beyond.moo_compare.hypervolume_curve`}).
 
     Parameters
     ----------
     curves : Mapping[str, pd.DataFrame]
-        Run label → frame of :func:`robusthunt.moo_compare.hypervolume_curve`.
+        Run label → frame of :func:`robusthunt.beyond.moo_compare.hypervolume_curve`.
 
     Returns
     -------
@@ -191,12 +191,12 @@ def pareto_front(sets: Mapping[str, pd.DataFrame], objectives: Sequence[str] = (
 
 def interval_shares(bins: pd.DataFrame) -> Figure:
     """Share of designs in each Table 2 interval, DOE vs NSGA-II, one panel per parameter
-    (``bins`` of :func:`robusthunt.moo.matching_rules_compare`).
+    (``bins`` of :func:`robusthunt.beyond.moo_compare.matching_rules_compare`).
 
     Parameters
     ----------
     bins : pd.DataFrame
-        The ``bins`` frame of :func:`robusthunt.moo_compare.matching_rules_compare`.
+        The ``bins`` frame of :func:`robusthunt.beyond.moo_compare.matching_rules_compare`.
 
     Returns
     -------

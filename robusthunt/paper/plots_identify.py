@@ -1,6 +1,6 @@
 """Figures of the identification (notebooks/00_identification), from its computed result.
 
-Compute apart from draw: :func:`robusthunt.identify.identify` computes the profiles; this
+Compute apart from draw: :func:`robusthunt.identification.identify.identify` computes the profiles; this
 module only draws them, in the package style of :mod:`robusthunt.paper.plots`.
 """
 from __future__ import annotations
@@ -25,7 +25,7 @@ def identification_profiles(result: Mapping) -> Figure:
     Parameters
     ----------
     result : Mapping
-        An identification result (:func:`robusthunt.identify.identify`).
+        An identification result (:func:`robusthunt.identification.identify.identify`).
 
     Returns
     -------

@@ -1,6 +1,6 @@
 """Fig. 1 of the paper: the vehicle model's bodies and elements, drawn from the model data.
 
-Compute apart from draw: :func:`model_layout` reads the :class:`robusthunt.model.Model`
+Compute apart from draw: :func:`model_layout` reads the :class:`robusthunt.model.car.Model`
 built from a vehicle (its bodies and every suspension element, with the point where it
 acts and the two bodies it connects) and places each element; :func:`model_figure` draws
 that layout: (a) plan view of the whole car with every element, (b) plan view of the
@@ -143,7 +143,7 @@ def element_direction(g: np.ndarray, a: Body, b: Body, point: tuple[float, float
     ----------
     g : numpy.ndarray
         The element's elongation form, shape (ndof,) [m per coordinate unit].
-    a, b : robusthunt.model.Body
+    a, b : robusthunt.model.car.Body
         The bodies it connects (elongation from ``a`` to ``b``).
     point : tuple of float
         Where the element acts, ``(x, y, z)`` [m].
@@ -175,7 +175,7 @@ def model_layout(vehicle: Vehicle, model: Model | None = None) -> ModelLayout:
     ----------
     vehicle : Vehicle
         The vehicle (SI), e.g. ``setup.vehicle`` of a :class:`robusthunt.models.Setup`.
-    model : robusthunt.model.Model, optional
+    model : robusthunt.model.car.Model, optional
         The assembled model; default ``build_model(vehicle)``.
 
     Returns

@@ -42,8 +42,8 @@ def root_loci(loci: Mapping[str, pd.DataFrame], by: str, *, marker: str = "+", f
     Parameters
     ----------
     loci : Mapping[str, pd.DataFrame]
-        set name -> long DataFrame from :func:`robusthunt.stability.root_locus_speed`
-        or :func:`~robusthunt.stability.root_locus_conicity` (columns ``by``, zeta,
+        set name -> long DataFrame from :func:`robusthunt.model.stability.root_locus_speed`
+        or :func:`~robusthunt.model.stability.root_locus_conicity` (columns ``by``, zeta,
         freq_hz, hunting).
     by : str
         ``"speed_kmh"`` (Fig. 11) or ``"conicity"`` (Fig. 12); the marker size grows
@@ -106,7 +106,7 @@ def zeta_contours(maps: Mapping[str, np.ndarray], speeds_kmh, conicities, *, nco
     ----------
     maps : Mapping[str, np.ndarray]
         set name -> (len(speeds_kmh), len(conicities)) array from
-        :func:`robusthunt.stability.zeta_map`.
+        :func:`robusthunt.model.stability.zeta_map`.
     speeds_kmh : array_like
         Speeds of the maps, km/h.
     conicities : array_like

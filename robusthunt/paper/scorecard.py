@@ -6,8 +6,8 @@ One row per item of the paper that the reproduction knows of, built from the reg
 * the paper's tables and figures: the outputs registry (:mod:`robusthunt.paper.outputs`;
   ``tableN`` is the paper's Table N, ``figNN_*`` its Fig. NN; a number without a file of
   ours is listed as *not drawn*);
-* Table 3 (the 24 values, :func:`robusthunt.table3.compare`), the typical sets' own
-  conditions and the three counts (:func:`robusthunt.paper.verdicts.count_verdict`,
+* Table 3 (the 24 values, :func:`robusthunt.analysis.table3.compare`), the typical sets' own
+  conditions and the three counts (:func:`robusthunt.analysis.verdicts.count_verdict`,
   ``data/paper_counts.csv``);
 * every matching rule and statement of the rule registry (:data:`robusthunt.paper.rules.REGISTRY`),
   with the verdict of its check.
@@ -66,7 +66,7 @@ def combine(found: Sequence[str]) -> str:
     Parameters
     ----------
     found : sequence of str
-        Verdicts (:data:`robusthunt.paper.verdicts.REPRODUCED`, ``PARTLY``, ``NOT``);
+        Verdicts (:data:`robusthunt.analysis.verdicts.REPRODUCED`, ``PARTLY``, ``NOT``);
         others (e.g. :data:`NOT_RECORDED`) are ignored.
 
     Returns
@@ -117,7 +117,7 @@ def stored_search(n_sets: int, seed: int, thresholds: Thresholds | None = None,
     Returns
     -------
     DataFrame or None
-        One row per design (:func:`robusthunt.doe.load_results`).
+        One row per design (:func:`robusthunt.search.doe.load_results`).
     """
     key = searchsetup.make_setup(n_sets=n_sets, seed=seed, thresholds=thresholds, setup=setup).key()
     path = Path(results_dir if results_dir is not None else paths.RESULTS) / f"doe-{key}.parquet"
@@ -161,7 +161,7 @@ def build(table3_frame: pd.DataFrame, ours: pd.DataFrame, sets_checks: Sequence 
     Parameters
     ----------
     table3_frame : DataFrame
-        :func:`robusthunt.table3.compare` of our Table 3 with the published one.
+        :func:`robusthunt.analysis.table3.compare` of our Table 3 with the published one.
     ours : DataFrame
         Our four indices of s1-s6 (index: set), for the sets' own conditions.
     sets_checks, search_checks : sequence of RuleCheck or None
@@ -172,7 +172,7 @@ def build(table3_frame: pd.DataFrame, ours: pd.DataFrame, sets_checks: Sequence 
         The three counts (:func:`search_verdicts`; keys condition, published, ours, n_sets,
         ratio, verdict).
     facts : DataFrame, optional
-        The evidence catalogue (default :func:`robusthunt.evidence.load_evidence`).
+        The evidence catalogue (default :func:`robusthunt.identification.evidence.load_evidence`).
 
     Returns
     -------

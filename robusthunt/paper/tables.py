@@ -27,7 +27,7 @@ def stages_tex(stages: pd.DataFrame, thresholds: Thresholds) -> str:
     Parameters
     ----------
     stages : pd.DataFrame
-        Stage counts (:func:`robusthunt.discrete.stage_counts`).
+        Stage counts (:func:`robusthunt.search.discrete.stage_counts`).
     thresholds : Thresholds
         Table 1 (the range of each stage).
 
@@ -106,11 +106,11 @@ def appendix_table_tex(paper_rows: Sequence[Mapping], assumed_rows: Sequence[Map
     Parameters
     ----------
     paper_rows : Sequence[Mapping]
-        Rows of :func:`robusthunt.vehicle.paper_table`.
+        Rows of :func:`robusthunt.model.vehicle.paper_table`.
     assumed_rows : Sequence[Mapping]
-        Rows of :func:`robusthunt.vehicle.assumed_table`.
+        Rows of :func:`robusthunt.model.vehicle.assumed_table`.
     identified_rows : Sequence[Mapping], default ()
-        Rows of :func:`robusthunt.vehicle.identified_table`.
+        Rows of :func:`robusthunt.model.vehicle.identified_table`.
 
     Returns
     -------
@@ -177,7 +177,7 @@ def table3_report_tex(frame: pd.DataFrame) -> str:
     Parameters
     ----------
     frame : pd.DataFrame
-        A :func:`robusthunt.table3.compare` frame.
+        A :func:`robusthunt.analysis.table3.compare` frame.
 
     Returns
     -------
@@ -344,7 +344,7 @@ def polylines_tex(poly: pd.DataFrame, top: int = 10) -> str:
     Parameters
     ----------
     poly : pd.DataFrame
-        Polylines with counts (:func:`robusthunt.discrete.polylines`).
+        Polylines with counts (:func:`robusthunt.search.discrete.polylines`).
     top : int, default 10
         How many rows.
 
@@ -394,7 +394,7 @@ def critical_speeds_tex(crit: pd.DataFrame) -> str:
 
 def sensitivity_tex(sens: pd.DataFrame) -> str:
     """Reproduction report, part 4: MAE [-] against Table 3 per assumption variant
-    (:func:`robusthunt.sensitivity.assumption_sensitivity`).
+    (:func:`robusthunt.analysis.assumptions.assumption_sensitivity`).
 
     Parameters
     ----------

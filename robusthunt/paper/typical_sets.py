@@ -101,8 +101,8 @@ def root_loci(sets: Sequence[str], designs: np.ndarray, grid: Grids,
     Returns
     -------
     (dict, dict)
-        Set -> :func:`robusthunt.stability.root_locus_speed` and set ->
-        :func:`robusthunt.stability.root_locus_conicity`.
+        Set -> :func:`robusthunt.model.stability.root_locus_speed` and set ->
+        :func:`robusthunt.model.stability.root_locus_conicity`.
     """
     over_speed = {s: stability.root_locus_speed(d, grid.locus_conicity, grid.locus_speeds_kmh, setup.vehicle,
                                                 setup.rule) for s, d in zip(sets, designs)}
@@ -128,7 +128,7 @@ def zeta_maps(sets: Sequence[str], designs: np.ndarray, grid: Grids, setup: Setu
     Returns
     -------
     dict
-        Set -> array (len(map_speeds_kmh), len(map_conicities)) (:func:`robusthunt.stability.zeta_map`).
+        Set -> array (len(map_speeds_kmh), len(map_conicities)) (:func:`robusthunt.model.stability.zeta_map`).
     """
     return {s: stability.zeta_map(d, grid.map_speeds_kmh, grid.map_conicities, setup.vehicle, setup.rule)
             for s, d in zip(sets, designs)}
@@ -153,7 +153,7 @@ def critical_speeds(sets: Sequence[str], designs: np.ndarray, conicities: Iterab
     -------
     DataFrame
         Rows: ``sets``; columns: (conicity, "hunting" | "any"), conicity ascending
-        (:func:`robusthunt.stability.critical_speed`: inf = stable to 800 km/h).
+        (:func:`robusthunt.model.stability.critical_speed`: inf = stable to 800 km/h).
     """
     crit = {}
     for lam in sorted(set(conicities)):

@@ -1,7 +1,7 @@
 """Discrete statistics of the passing designs (Section 3.1, Figs. 3–5, 7–10).
 
 Each parameter's range is split into the five intervals of Table 2, numbered 1–5 (Min,
-Small, Medium, Large, Max; :mod:`robusthunt.designspace`, an edge value belongs to the
+Small, Medium, Large, Max; :mod:`robusthunt.analysis.designspace`, an edge value belongs to the
 lower interval).  A design becomes a *discrete polyline*, the 6-tuple of its interval
 numbers (Fig. 3b); the more often a polyline occurs among the passing designs, the more
 marked the matching rule.  Figs. 4, 5 and 10 are counts over the (a-bin, b-bin) grid of
@@ -12,7 +12,7 @@ the Section 3.2 conditions counted from a search's results (:func:`condition_res
 
 Every function takes designs as an (n, 6) array in the paper's units (kN/mm, kN s/m) or
 a DataFrame with the columns kpx, kpy, csx, csy, kncsx, kncsy (e.g. the results of
-:func:`robusthunt.doe.run`, filtered to ``passed``), and returns a DataFrame.
+:func:`robusthunt.search.doe.run`, filtered to ``passed``), and returns a DataFrame.
 """
 from __future__ import annotations
 
@@ -181,7 +181,7 @@ def load_paper_counts(path: str | Path | None = None) -> pd.DataFrame:
 def compare_counts(ours, paper: pd.DataFrame | None = None) -> pd.DataFrame:
     """Our condition counts next to the paper's (39, 49, 137), with ratio ours / paper.
 
-    ``ours`` is the output of :func:`robusthunt.doe.condition_results` (columns condition,
+    ``ours`` is the output of :func:`robusthunt.search.doe.condition_results` (columns condition,
     count, ...) or a mapping {condition number: count}.  Equality is not expected (the
     vehicle data the paper does not give are assumed); the ratio says how far off we are.
 
@@ -268,7 +268,7 @@ def condition_designs(df: pd.DataFrame, condition) -> pd.DataFrame:
     df : pd.DataFrame
         Search results with ``passed`` and the index columns.
     condition : SingleIndexCondition
-        One condition (:func:`robusthunt.thresholds.load_conditions`).
+        One condition (:func:`robusthunt.analysis.thresholds.load_conditions`).
 
     Returns
     -------

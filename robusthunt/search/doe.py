@@ -8,7 +8,7 @@ since the set of passing designs does not depend on the order (each design passe
 it passes all four ranges, whatever order they are checked in).
 
 Exact early rejection of std(ζ_par).  By default ``std_par`` is computed with
-``reject_above = thresholds['std_par'].max`` (:meth:`robusthunt.indices.Evaluator.std_par`):
+``reject_above = thresholds['std_par'].max`` (:meth:`robusthunt.analysis.indices.Evaluator.std_par`):
 a design stops as soon as the sum of squared deviations of the perturbed ζ seen so far
 *proves* that its std over all 1000 perturbations exceeds the threshold (the full sum
 about the full mean can only be larger).  This cannot change any pass/fail verdict, nor
@@ -234,7 +234,7 @@ def run(n_sets: int = PAPER_N_SETS, seed: int = PAPER_SEED, out: str | Path | No
         numba threads (``numba.set_num_threads``); with ``dask_local`` the number
         of worker processes.  Default: all cores.
     thresholds : Thresholds, Mapping or None
-        :class:`~robusthunt.thresholds.Thresholds`, or overrides of Table 1 ranges
+        :class:`~robusthunt.analysis.thresholds.Thresholds`, or overrides of Table 1 ranges
         ``{"zeta_norm": (-0.25, -0.15)}``.
     order : Sequence[str] | None, default None
         evaluation order of the four indices (default :data:`INDEX_ORDER`).
@@ -257,7 +257,7 @@ def run(n_sets: int = PAPER_N_SETS, seed: int = PAPER_SEED, out: str | Path | No
         the model (:class:`robusthunt.models.Setup`: vehicle, hunting rule, index
         settings); default the default model read from its files at call time.
     solver : str, default eigen.DEFAULT_SOLVER
-        eigenvalue solver of the kernels (:data:`robusthunt.eigen.SOLVERS`).
+        eigenvalue solver of the kernels (:data:`robusthunt.model.eigen.SOLVERS`).
     settings : IndexSettings | None, default None
         index sampling settings replacing ``setup.settings`` (e.g. fewer std_par samples).
 

@@ -1,10 +1,10 @@
-"""GPU variant of :mod:`robusthunt.eigen` with numba.cuda: one matrix per thread (issue 16).
+"""GPU variant of :mod:`robusthunt.model.eigen` with numba.cuda: one matrix per thread (issue 16).
 
 The same algorithm, line for line (balance → Householder Hessenberg → Francis double-shift
 QR, eigenvalues only), as CUDA device functions; the scratch vectors are slices of arrays
 passed in (no allocation on the device).  :func:`eigvals_batch` solves a batch (m, n, n) →
 complex (m, n) and a convergence flag per matrix; a matrix that did not converge is solved
-again on the host by LAPACK (:func:`robusthunt.kernels.eigvals`).
+again on the host by LAPACK (:func:`robusthunt.model.kernels.eigvals`).
 
 The project never needs a GPU: without one this module is exercised through numba's CUDA
 simulator (``NUMBA_ENABLE_CUDASIM=1``, see ``tests/test_eigen.py``), and

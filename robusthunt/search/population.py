@@ -1,6 +1,6 @@
 """Population checks of a hunting-mode rule: frame modes never reported, no pick decided by a hair.
 
-A rule (:class:`robusthunt.modes.HuntingRule`) is judged on many random designs of the
+A rule (:class:`robusthunt.model.modes.HuntingRule`) is judged on many random designs of the
 Table 2 box at every condition the indices use, not on the six published sets alone
 (``data/population.toml`` lists the designs, the conditions and the criteria):
 
@@ -13,7 +13,7 @@ Table 2 box at every condition the indices use, not on the six published sets al
   each move, against the criteria.
 
 The picks use the numba kernel (:func:`robusthunt.model.batch_kernels.hunting_pick_batch`), which
-:func:`robusthunt.stability.hunting_zeta_reference` checks in the tests.
+:func:`robusthunt.model.stability.hunting_zeta_reference` checks in the tests.
 """
 from __future__ import annotations
 
@@ -383,6 +383,7 @@ def write_designs(path: str | Path | None = None, n: int = 2000, seed: int = 777
     d = sample(n, seed, "random", load_design_space())
     header = ("# Designs of the hunting-rule population check (data/population.toml): "
               f"{n} designs uniform over Table 2, robusthunt.doe.sample(method='random', seed={seed}).\n")
+    # the header's words (old module name included) are kept: the file's bytes enter the population key
     body = pd.DataFrame(d, columns=list(PARAMETER_NAMES)).to_csv(index=False, float_format="%.10g")
     path.write_text(header + body, encoding="utf-8")
     return path

@@ -146,7 +146,7 @@ class SearchSetup:
     space : DesignSpace
         The design space (Table 2).
     solver : str, default 'lapack'
-        Eigenvalue solver of the kernels (:data:`robusthunt.eigen.SOLVERS`).
+        Eigenvalue solver of the kernels (:data:`robusthunt.model.eigen.SOLVERS`).
     """
 
     n_sets: int
@@ -244,13 +244,13 @@ def make_setup(n_sets: int = PAPER_N_SETS, seed: int = PAPER_SEED, thresholds=No
     Parameters
     ----------
     n_sets : int, default PAPER_N_SETS
-        Number of designs (the paper: :data:`robusthunt.designspace.PAPER_N_SETS`).
+        Number of designs (the paper: :data:`robusthunt.analysis.designspace.PAPER_N_SETS`).
     seed : int, default PAPER_SEED
         Seed of the design sample.
     thresholds : Thresholds, Mapping or None
         Table 1, or overrides of its ranges (:func:`resolve_thresholds`).
     order : sequence of str, str or None
-        Evaluation order (:func:`robusthunt.discrete.check_order`).
+        Evaluation order (:func:`robusthunt.search.discrete.check_order`).
     method : str, default 'random'
         ``"random"``, ``"lhs"`` or ``"sobol"``.
     early_reject : bool, default True
@@ -262,7 +262,7 @@ def make_setup(n_sets: int = PAPER_N_SETS, seed: int = PAPER_SEED, thresholds=No
     space : DesignSpace | None, default None
         The design space; ``None`` for Table 2.
     solver : str, default eigen.DEFAULT_SOLVER
-        Eigenvalue solver (:data:`robusthunt.eigen.SOLVERS`).
+        Eigenvalue solver (:data:`robusthunt.model.eigen.SOLVERS`).
     settings : IndexSettings | None, default None
         Replaces ``setup.settings``.
 

@@ -32,7 +32,7 @@ def hunting_curve(locus: pd.DataFrame, by: str) -> pd.Series:
     Parameters
     ----------
     locus : pd.DataFrame
-        A root-locus table (:func:`robusthunt.stability.root_locus_speed` or ``root_locus_conicity``).
+        A root-locus table (:func:`robusthunt.model.stability.root_locus_speed` or ``root_locus_conicity``).
     by : str
         ``"speed_kmh"`` or ``"conicity"``.
 
