@@ -70,7 +70,7 @@ docs: $(VENV)/.installed
 # compare it bit for bit: prints "identical" or the differences (exit 1).  Resumable:
 # an interrupted `make reproduce` continues where it stopped.
 reproduce: $(VENV)/.installed
-	$(VENV)/bin/python -m robusthunt.artefacts.shipped reproduce $(if $(REPRODUCE_OUT),--out $(REPRODUCE_OUT)) $(if $(MODEL),--model $(MODEL))
+	$(VENV)/bin/python -m robusthunt.cli.shipped reproduce $(if $(REPRODUCE_OUT),--out $(REPRODUCE_OUT)) $(if $(MODEL),--model $(MODEL))
 
 bench: $(VENV)/.installed
 	$(VENV)/bin/python benchmarks/bench_doe.py
@@ -137,7 +137,7 @@ TEX_REQUIRED ?= 1
 paper: $(VENV)/.installed tex $(PAPER_DIR)/main.pdf $(NB_HTML)
 	@echo "paper: wrote $(PAPER_DIR)/main.pdf; figures, tables, macros in $(PAPER_DIR)/{figures,tables,generated}/; rendered notebooks in $(RENDERED)/"
 	@$(if $(ALT_RUN),echo "paper: a QUICK=1 / NB_ARGS run: the committed renderings and PDF were not touched")
-	@$(if $(ALT_RUN),,$(VENV)/bin/python -m robusthunt.artefacts.readme >/dev/null && echo "paper: README.md's scorecard and times regenerated")
+	@$(if $(ALT_RUN),,$(VENV)/bin/python -m robusthunt.cli.readme >/dev/null && echo "paper: README.md's scorecard and times regenerated")
 
 notebooks: $(NB_SRC)
 
@@ -164,7 +164,7 @@ STAMP_KEY = $(if $(QUICK)$(NB_ARGS),none,paper)
 $(RENDERED)/%.ipynb: notebooks/%.ipynb $(PKG_SRC) $(DATA_SRC) $(RUN_CONFIG)
 	@mkdir -p $(RENDERED)
 	$(VENV)/bin/papermill --cwd $(CURDIR) $< $(RENDERED)/.$*.running.ipynb $(NB_PARAMS)
-	$(VENV)/bin/python -m robusthunt.artefacts.rendered stamp $(RENDERED)/.$*.running.ipynb notebooks/$*.py $(STAMP_KEY) --output $@
+	$(VENV)/bin/python -m robusthunt.cli.rendered stamp $(RENDERED)/.$*.running.ipynb notebooks/$*.py $(STAMP_KEY) --output $@
 	@mv $(RENDERED)/.$*.running.ipynb $@
 
 # The paper-size design search runs first, from the terminal, so that its progress bar is
@@ -180,10 +180,10 @@ $(RENDERED)/%.ipynb: notebooks/%.ipynb $(PKG_SRC) $(DATA_SRC) $(RUN_CONFIG)
 # unless RECOMPUTE=1 asks for the search to be computed instead.
 RECOMPUTE ?=
 search: $(VENV)/.installed
-	@rc=0; $(VENV)/bin/python -m robusthunt.artefacts.shipped current || rc=$$?; \
+	@rc=0; $(VENV)/bin/python -m robusthunt.cli.shipped current || rc=$$?; \
 	if [ $$rc = 0 ]; then exit 0; fi; \
 	if [ $$rc != 1 ] && [ -z "$(RECOMPUTE)" ]; then exit $$rc; fi; \
-	key=$$($(VENV)/bin/python -m robusthunt.artefacts.shipped key) || exit 2; \
+	key=$$($(VENV)/bin/python -m robusthunt.cli.shipped key) || exit 2; \
 	$(VENV)/bin/python -m robusthunt doe --out data/results/doe-$$key.parquet --resume
 $(RENDERED)/02_design_process.ipynb: | $(if $(QUICK)$(NB_ARGS),,search)
 
@@ -204,7 +204,7 @@ $(RENDERED)/%.html: $(RENDERED)/%.ipynb
 # A QUICK=1 / NB_ARGS run builds a copy of paper/main.tex in its own folder (other inputs of
 # paper/, e.g. a bibliography, are found through TEXINPUTS/BIBINPUTS).
 $(PAPER_DIR)/main.pdf: paper/main.tex $(NB_RUN) | tex
-	$(VENV)/bin/python -m robusthunt.paper.outputs --check $(PAPER_DIR)
+	$(VENV)/bin/python -m robusthunt.cli.outputs --check $(PAPER_DIR)
 	$(if $(ALT_RUN),cp paper/main.tex $(PAPER_DIR)/main.tex)
 	cd $(PAPER_DIR) && $(LATEX_ENV) latexmk -pdf -interaction=nonstopmode -halt-on-error -file-line-error main.tex
 
@@ -251,7 +251,7 @@ run-notebook:
 
 # The paper's outputs, one path a line (relative to paper/), from the registry.
 outputs: $(VENV)/.installed
-	@$(VENV)/bin/python -m robusthunt.paper.outputs
+	@$(VENV)/bin/python -m robusthunt.cli.outputs
 
 # Remove the paper's generated outputs (not the cached design searches in data/results/).
 paper-clean:

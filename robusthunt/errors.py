@@ -1,8 +1,8 @@
 """The package's own error classes share one base, :class:`RobusthuntError`, and every
 command line reports errors through one path, :func:`run_command`.
 
-The command lines (:mod:`robusthunt.cli` and the side CLIs ``python -m robusthunt.artefacts.shipped``,
-``.computed``, ``.rendered``, ``.paper.outputs``) turn exactly these, and OS-level
+The command lines (:mod:`robusthunt.cli`: ``robusthunt …`` and ``python -m robusthunt.cli.shipped``,
+``.computed``, ``.rendered``, ``.outputs``, ``.readme``) turn exactly these, and OS-level
 failures (no space, read-only folder, no permission, missing file), into a one-line
 message and exit code 2; any other exception is a bug and shows its traceback.  Every
 subclass is also a :class:`ValueError`, as it was before this base existed.

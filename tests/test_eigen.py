@@ -1,6 +1,6 @@
 """The numba Francis-QR eigen-solver (robusthunt.model.eigen) against LAPACK through scipy (issue 16).
 
-Sample sizes are small here; ``python -m robusthunt.analysis.eigen_check --n-designs 10000`` runs the
+Sample sizes are small here; ``python -m robusthunt.cli.eigen_check --n-designs 10000`` runs the
 issue's 10,000-design check (result recorded in the README)."""
 import os
 import subprocess

@@ -17,6 +17,7 @@ import pytest
 from robusthunt import errors, store
 from robusthunt.artefacts import shipped
 from robusthunt.cli import main as cli_main
+from robusthunt.cli import shipped as shipped_cli
 from robusthunt.search import doe
 from test_doe import SMALL_TOML  # the small index settings of the search tests, one copy
 
@@ -136,12 +137,12 @@ def test_ship_failure_keeps_the_results_and_the_manifest(tmp_path, monkeypatch, 
         raise OSError(code, FAILURES[code], str(dst))
 
     monkeypatch.setattr(shutil, "copyfile", no_copy)
-    assert shipped.main(["ship", str(out)]) == 2
+    assert shipped_cli.main(["ship", str(out)]) == 2
     line = _one_line(capsys.readouterr().err)
     key = shipped.config_key(doe.load_results(out)[1])
     assert str(ship_dir / f"doe-{key}.parquet") in line and f"[{errno.errorcode[code]}]" in line
     assert f"kept: the results file {out}" in line
-    assert line.endswith(f"python -m robusthunt.artefacts.shipped ship {out}")
+    assert line.endswith(f"python -m robusthunt.cli.shipped ship {out}")
     assert out.read_bytes() == before and (ship_dir / "manifest.toml").read_text() == "# earlier manifest\n"
     assert sorted(p.name for p in ship_dir.iterdir()) == ["manifest.toml"]
 
@@ -175,18 +176,18 @@ def _corrupt_copy(tmp_path) -> tuple[pathlib.Path, str]:
 def test_corrupt_shipped_search_stops_with_the_restore_command(tmp_path, monkeypatch, capsys):
     copy, name = _corrupt_copy(tmp_path)
     monkeypatch.setattr(shipped, "SHIPPED", copy)
-    assert shipped.main(["current"]) == 2        # 0: current, 1: nothing shipped, 2: corrupt
+    assert shipped_cli.main(["current"]) == 2        # 0: current, 1: nothing shipped, 2: corrupt
     line = _one_line(capsys.readouterr().err)
     assert "sha256 mismatch" in line and str(copy / name) in line
     assert f"git checkout -- {copy / name}" in line and "make paper RECOMPUTE=1" in line
-    assert shipped.main(["check"]) == 2
+    assert shipped_cli.main(["check"]) == 2
 
 
 FAKE_PYTHON = """#!/bin/sh
 echo "$@" >> "{log}"
 case "$*" in
-  *"robusthunt.artefacts.shipped current"*) exit {rc} ;;
-  *"robusthunt.artefacts.shipped key"*) echo 0123456789abcdef ;;
+  *"robusthunt.cli.shipped current"*) exit {rc} ;;
+  *"robusthunt.cli.shipped key"*) echo 0123456789abcdef ;;
 esac
 exit 0
 """
@@ -216,7 +217,7 @@ def test_make_search_stops_on_a_corrupt_shipped_file_unless_recompute(tmp_path, 
                        cwd=paths.ROOT, capture_output=True, text=True, timeout=60)
     assert (r.returncode == 0) == make_ok, r.stderr
     calls = log.read_text().splitlines()
-    assert calls[0] == "-m robusthunt.artefacts.shipped current"
+    assert calls[0] == "-m robusthunt.cli.shipped current"
     doe_calls = [c for c in calls if c.startswith("-m robusthunt doe")]
     assert doe_calls == (["-m robusthunt doe --out data/results/doe-0123456789abcdef.parquet --resume"]
                          if searched else [])

@@ -18,7 +18,7 @@ OPTIONAL = ("papermill", "jupytext", "nbformat", "nbconvert", "ipykernel", "IPyt
 def test_core_import_pulls_in_no_optional_dependency():
     code = ("import json, sys; import robusthunt, robusthunt.search.doe, robusthunt.model.stability, "
             "robusthunt.analysis.indices, "
-            "robusthunt.artefacts.shipped, robusthunt.artefacts.rendered; "
+            "robusthunt.artefacts.shipped, robusthunt.artefacts.rendered, robusthunt.cli.shipped; "
             f"print(json.dumps(sorted({{m.split('.')[0] for m in sys.modules}} & set({list(OPTIONAL)!r}))))")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr

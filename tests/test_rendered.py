@@ -86,7 +86,7 @@ def test_cli_stamp_and_check(pair):
     nb, src = pair
 
     def run(*args):
-        return subprocess.run([sys.executable, "-m", "robusthunt.artefacts.rendered", *map(str, args)],
+        return subprocess.run([sys.executable, "-m", "robusthunt.cli.rendered", *map(str, args)],
                               capture_output=True, text=True, timeout=300)
 
     assert run("check", nb, src, "abc").returncode == 1

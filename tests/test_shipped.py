@@ -136,6 +136,6 @@ def test_reproduce_tiny_identical_then_different(tiny, tmp_path):
 
 def test_paper_key_and_cli_check():
     assert shipped.paper_key() == searchsetup.make_setup(n_sets=50_000, seed=2023).key()
-    r = subprocess.run([sys.executable, "-m", "robusthunt.artefacts.shipped", "--help"], capture_output=True, text=True,
+    r = subprocess.run([sys.executable, "-m", "robusthunt.cli.shipped", "--help"], capture_output=True, text=True,
                        timeout=300)
     assert r.returncode == 0 and "reproduce" in r.stdout and "ship" in r.stdout

@@ -160,7 +160,13 @@ def test_every_package_exception_derives_from_robusthunt_error():
 
 
 def test_side_command_lines_share_the_error_path():
-    """shipped, computed, rendered and paper.outputs report through robusthunt.errors.run_command."""
-    for module in ("artefacts/shipped", "artefacts/computed", "artefacts/rendered", "paper/outputs", "cli/main"):
-        text = (PACKAGE / f"{module}.py").read_text(encoding="utf-8")
+    """Every command line lives in cli/ and reports through robusthunt.errors.run_command; no other
+    module parses arguments or runs as ``__main__``."""
+    for module in ("shipped", "computed", "rendered", "outputs", "readme", "main"):
+        text = (PACKAGE / "cli" / f"{module}.py").read_text(encoding="utf-8")
         assert "run_command(" in text and "except (ValueError, OSError)" not in text, module
+    outside = [str(p.relative_to(PACKAGE)) for p in PACKAGE.rglob("*.py")
+               if p.relative_to(PACKAGE).parts[0] not in ("cli", "__main__.py")
+               and ("argparse" in p.read_text(encoding="utf-8")
+                    or 'if __name__ == "__main__"' in p.read_text(encoding="utf-8"))]
+    assert outside == []

@@ -10,16 +10,14 @@ space, version); :func:`cached_table` finds it, in this order,
 2. in ``data/results/`` (an earlier run on this machine);
 3. otherwise it computes it and stores it in ``data/results/`` (atomically).
 
-``python -m robusthunt.artefacts.computed ship`` copies the tables of ``data/results/`` into
+``python -m robusthunt.cli.computed ship`` copies the tables of ``data/results/`` into
 ``data/shipped/`` and lists them in the manifest, so that a fresh clone reads them.
 """
 from __future__ import annotations
 
-import argparse
 import datetime
 import json
 import shutil
-import sys
 import time
 from collections.abc import Callable, Mapping
 from pathlib import Path
@@ -32,7 +30,6 @@ import pyarrow.parquet as pq
 from .. import paths
 from ..analysis import models
 from ..analysis.models import Setup
-from ..errors import run_command
 from ..store import atomic_write, config_hash, make_dir, sha256_file
 from . import shipped
 
@@ -158,33 +155,3 @@ def ship(results_dir: str | Path | None = None, directory: str | Path | None = N
         added.append(entry)
     shipped.add_entries(directory, added)
     return added
-
-
-def main(argv: list[str] | None = None) -> int:
-    """``python -m robusthunt.artefacts.computed ship``: ship the current cached tables.
-
-    Parameters
-    ----------
-    argv : list[str] | None, default None
-        Command-line arguments; ``None`` for ``sys.argv[1:]``.
-
-    Returns
-    -------
-    int
-        Exit status of :func:`robusthunt.errors.run_command` (0; 2 with a one-line error).
-    """
-    parser = argparse.ArgumentParser(prog="python -m robusthunt.artefacts.computed", description=__doc__.split("\n")[0])
-    parser.add_argument("command", choices=("ship",))
-    argv = list(sys.argv[1:] if argv is None else argv)
-    parser.parse_args(argv)
-
-    def body() -> int:
-        for e in ship():
-            print(f"shipped {e['file']} ({e['note']}, key {e['config_key']})")
-        return 0
-
-    return run_command("python -m robusthunt.artefacts.computed", body, argv)
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -4,12 +4,11 @@
 * ``scorecard`` — the scorecard of the paper-size run (``paper/generated/scorecard.md``,
   written by notebook 04 through :func:`robusthunt.paper.scorecard.write`).
 
-``python -m robusthunt.artefacts.readme`` rewrites both (``make paper`` runs it after the notebooks).
+``python -m robusthunt.cli.readme`` rewrites both (``make paper`` runs it after the notebooks).
 """
 from __future__ import annotations
 
 import re
-import sys
 from pathlib import Path
 
 from .. import paths
@@ -92,10 +91,3 @@ def update(path: str | Path | None = None, scorecard_md: str | Path | None = Non
     if md.exists():
         text = splice(text, "scorecard", md.read_text(encoding="utf-8"))
     return write_text_atomic(path, text)
-
-
-if __name__ == "__main__":
-    if sys.argv[1:]:
-        print("usage: python -m robusthunt.artefacts.readme", file=sys.stderr)
-        raise SystemExit(2)
-    print(update())

@@ -15,8 +15,8 @@ and package version), so a rendering older than its source or model is caught by
 
 Command line::
 
-    python -m robusthunt.artefacts.rendered stamp NB.ipynb SOURCE.py KEY [--quick true|false] [--output FINAL.ipynb]
-    python -m robusthunt.artefacts.rendered check NB.ipynb SOURCE.py KEY      # exit 1 on problems
+    python -m robusthunt.cli.rendered stamp NB.ipynb SOURCE.py KEY [--quick true|false] [--output FINAL.ipynb]
+    python -m robusthunt.cli.rendered check NB.ipynb SOURCE.py KEY      # exit 1 on problems
 
 ``KEY`` ``paper`` stands for the paper-size key.  Notebooks are read and written as plain
 JSON (no nbformat import), with nbformat's layout (indent 1, sorted keys).
@@ -31,16 +31,14 @@ written relative (``paper/figures/x.pdf``, ``<stdlib>/warnings.py``, ``~/...``).
 """
 from __future__ import annotations
 
-import argparse
 import hashlib
 import json
 import os
 import re
-import sys
 import sysconfig
 from pathlib import Path
 
-from ..errors import RobusthuntError, run_command
+from ..errors import RobusthuntError
 from ..store import sha256_file, write_text_atomic
 
 STAMP_KEY = "robusthunt"
@@ -282,52 +280,3 @@ def check(ipynb_path: str | Path, source_py_path: str | Path, config_key: str,
     if info.get("quick") is not False:
         problems.append(f"{path}: quick is {info.get('quick')!r}, not false (a QUICK=1 rendering)")
     return problems
-
-
-def main(argv: list[str] | None = None) -> int:
-    """Command line: ``stamp`` or ``check`` a rendered notebook (``--help`` for the arguments).
-
-    Parameters
-    ----------
-    argv : list[str] | None, default None
-        Command-line arguments; ``None`` for ``sys.argv[1:]``.
-
-    Returns
-    -------
-    int
-        Exit status: 0, 1 for problems found by ``check``, 2 for an error.
-    """
-    parser = argparse.ArgumentParser(prog="python -m robusthunt.artefacts.rendered", description=__doc__.split("\n")[0])
-    sub = parser.add_subparsers(dest="command", required=True)
-    for name, what in (("stamp", "write the stamp into an executed notebook"),
-                       ("check", "check an executed notebook against its source and key (exit 1 on problems)")):
-        p = sub.add_parser(name, help=what)
-        p.add_argument("notebook", type=Path)
-        p.add_argument("source", type=Path, help="the jupytext source notebooks/NN_*.py")
-        p.add_argument("key", help="configuration key; 'paper' = the paper-size search's key")
-        if name == "stamp":
-            p.add_argument("--quick", choices=("true", "false"), default=None,
-                           help="default: the quick parameter papermill used")
-            p.add_argument("--output", default=None,
-                           help="the rendering's final name, recorded as papermill's output_path")
-    argv = list(sys.argv[1:] if argv is None else argv)
-    args = parser.parse_args(argv)
-
-    def body() -> int:
-        if args.command == "stamp":
-            quick = None if args.quick is None else args.quick == "true"
-            info = stamp(args.notebook, args.source, args.key, quick, args.output)
-            print(f"stamped {args.notebook}: key {info['config_key']}, quick {str(info['quick']).lower()}")
-            return 0
-        problems = check(args.notebook, args.source, args.key)
-        for p in problems:
-            print(p)
-        if not problems:
-            print(f"{args.notebook}: current")
-        return 1 if problems else 0
-
-    return run_command("python -m robusthunt.artefacts.rendered", body, argv)
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -20,21 +20,19 @@ hunting rule, index settings, thresholds, design space, sample, package version;
 when its key matches and its sha256 verifies, so a changed model never silently reuses old
 results; :func:`.bitwise.compare` checks two results tables column by column, bit for bit.
 
-Command line (no dependency on :mod:`robusthunt.cli`)::
+Command line (:mod:`robusthunt.cli.shipped`)::
 
-    python -m robusthunt.artefacts.shipped reproduce [--out PATH]   # rerun the paper-size search, compare
-    python -m robusthunt.artefacts.shipped ship PATH                # copy a finished results file in
-    python -m robusthunt.artefacts.shipped check                    # verify every file of the manifest
+    python -m robusthunt.cli.shipped reproduce [--out PATH]   # rerun the paper-size search, compare
+    python -m robusthunt.cli.shipped ship PATH                # copy a finished results file in
+    python -m robusthunt.cli.shipped check                    # verify every file of the manifest
 """
 from __future__ import annotations
 
-import argparse
 import datetime
 import json
 import os
 import platform
 import shutil
-import sys
 import tomllib
 from collections.abc import Mapping
 from pathlib import Path
@@ -45,7 +43,7 @@ import pyarrow.parquet as pq
 from .. import paths
 from ..analysis import models
 from ..analysis.designspace import PAPER_N_SETS, PAPER_SEED
-from ..errors import RobusthuntError, run_command
+from ..errors import RobusthuntError
 from ..store import (
     METADATA_KEY,
     RUN_KEY,
@@ -190,7 +188,7 @@ def read_manifest(directory: str | Path | None = None) -> list[dict]:
 
 def _write_entries(path: Path, entries: list[dict]) -> None:
     lines = ["# Shipped results (robusthunt.artefacts.shipped):",
-             "# written by `python -m robusthunt.artefacts.shipped ship`.",
+             "# written by `python -m robusthunt.cli.shipped ship`.",
              "# A file is used only when config_key matches the search's configuration and sha256 verifies.",
              ""]
     for e in entries:
@@ -375,7 +373,7 @@ def reproduce(out: str | Path | None = None, n_sets: int = PAPER_N_SETS, seed: i
     shipped = lookup(key, directory)
     if shipped is None:
         raise ShippedError(f"nothing shipped for this configuration (key {key}) in {directory / MANIFEST_NAME}; "
-                           "ship a finished run first: python -m robusthunt.artefacts.shipped ship PATH")
+                           "ship a finished run first: python -m robusthunt.cli.shipped ship PATH")
     if out is None:
         name = getattr(run_kwargs.get("setup"), "name", None)
         out = REPRODUCE_OUT if name in (None, models.DEFAULT) else paths.RESULTS / f"reproduce-{name}.parquet"
@@ -415,78 +413,6 @@ def ship(results: str | Path, directory: str | Path | None = None, **manifest_kw
     if src.resolve() != dst.resolve():
         atomic_write(dst, lambda tmp: shutil.copyfile(src, tmp), kept=f"the results file {src} and {directory}")
     return write_manifest(dst, config, **manifest_kwargs)
-
-
-def main(argv: list[str] | None = None) -> int:
-    """The command line (module docstring) → exit code: 0, 1 (differences; ``current``: not
-    shipped), 2 (an error, one line: :func:`robusthunt.errors.run_command`), 130.
-
-    Parameters
-    ----------
-    argv : list[str] | None, default None
-        Command-line arguments; ``None`` for ``sys.argv[1:]``.
-
-    Returns
-    -------
-    int
-        Exit status.
-    """
-    parser = argparse.ArgumentParser(prog="python -m robusthunt.artefacts.shipped", description=__doc__.split("\n")[0])
-    sub = parser.add_subparsers(dest="command", required=True)
-    p = sub.add_parser("reproduce", help="rerun the paper-size search (resumable) and compare with the shipped file")
-    p.add_argument("--out", type=Path, default=None,
-                   help=f"results file (default {REPRODUCE_OUT}; another model's: reproduce-<model>.parquet)")
-    p.add_argument("--no-progress", action="store_true", help="no progress bar")
-    p = sub.add_parser("ship", help="copy a finished results parquet into data/shipped/ and write the manifest")
-    p.add_argument("path", type=Path)
-    p.add_argument("--wall-time", type=float, default=None, help="wall time in s (default: the file's last session)")
-    p.add_argument("--machine", default=None, help="machine description (default: this machine)")
-    sub.add_parser("check", help="verify the sha256 of every shipped file")
-    sub.add_parser("current", help="exit 0 if the paper-size search of the current configuration is shipped "
-                                   "(and verifies), 1 if not, 2 if its file is corrupt")
-    sub.add_parser("key", help="print the configuration key of the paper-size search")
-    for name in ("reproduce", "current", "key"):
-        sub.choices[name].add_argument("--model", choices=models.names(), default=None,
-                                       help=f"the model (default {models.DEFAULT})")
-    argv = list(sys.argv[1:] if argv is None else argv)
-    args = parser.parse_args(argv)
-
-    def body() -> int:
-        setup = models.load(args.model) if getattr(args, "model", None) else None
-        if args.command == "reproduce":
-            diffs = reproduce(args.out, progress=not args.no_progress, setup=setup)
-            if diffs:
-                print(f"{len(diffs)} difference(s) from the shipped results:")
-                for d in diffs:
-                    print("  " + d)
-                return 1
-            print("identical")
-            return 0
-        if args.command == "ship":
-            entry = ship(args.path, wall_time_s=args.wall_time, machine=args.machine)
-            print(f"shipped {SHIPPED / entry['file']} (key {entry['config_key']}); manifest {SHIPPED / MANIFEST_NAME}")
-            return 0
-        if args.command == "key":
-            print(paper_key(setup))
-            return 0
-        if args.command == "current":
-            key = paper_key(setup)
-            found = lookup(key)
-            print(f"shipped: {found}" if found else f"no shipped results for the current configuration (key {key})")
-            return 0 if found else 1
-        entries = read_manifest()
-        for e in entries:
-            lookup(e["config_key"])
-            print(f"ok {e['file']} (key {e['config_key']})")
-        if not entries:
-            print(f"nothing shipped ({SHIPPED / MANIFEST_NAME} has no entries)")
-        return 0
-
-    return run_command("python -m robusthunt.artefacts.shipped", body, argv)
-
-
-if __name__ == "__main__":
-    sys.exit(main())
 
 
 __all__ = ["SHIPPED", "ShippedError", "ShippedFileError", "config_key", "lookup", "paper_key",

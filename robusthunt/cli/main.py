@@ -30,8 +30,8 @@ def build_parser() -> Parser:
     parser = Parser(prog="python -m robusthunt", description="Robust hunting stability of high-speed trains.")
     parser.add_argument("--debug", action="store_true", help="show the traceback of an error")
     parser.add_argument("--model", choices=models.names(), default=None,
-                        help="the model: 'identified' (default; data/vehicle.toml, the values identified from the "
-                             "paper's evidence) or 'handbook' (data/handbook/, the model before the identification); "
+                        help=f"the model: one of {', '.join(models.names())} (default {models.DEFAULT}; "
+                             "robusthunt.analysis.models describes each); "
                              f"also set by ${models.ENVIRONMENT}")
     sub = parser.add_subparsers(dest="command", parser_class=Parser)
     evaluate.add_commands(sub)

@@ -4,9 +4,9 @@ macro fragment.
 The notebooks check their outputs against it (:func:`files`), the tests iterate it, and
 the Makefile lists and checks it::
 
-    python -m robusthunt.paper.outputs                 # every output, relative to paper/
-    python -m robusthunt.paper.outputs --notebook 03_matching_rules
-    python -m robusthunt.paper.outputs --check paper   # exit 1 naming what is missing or empty
+    python -m robusthunt.cli.outputs                 # every output, relative to paper/
+    python -m robusthunt.cli.outputs --notebook 03_matching_rules
+    python -m robusthunt.cli.outputs --check paper   # exit 1 naming what is missing or empty
 
 Paths are relative to the output folder (``paper/`` by default): ``figures/<name>.pdf``
 and ``.png``, ``tables/<name>.tex``, ``generated/numbers-<section>.json`` (the
@@ -14,12 +14,8 @@ notebook's macros) and ``generated/numbers.tex`` (all macros).
 """
 from __future__ import annotations
 
-import argparse
 import dataclasses
-import sys
 from pathlib import Path
-
-from ..errors import run_command
 
 FIGURE_FORMATS = ("pdf", "png")
 NUMBERS = "generated/numbers.tex"
@@ -163,39 +159,3 @@ def missing(root: str | Path, notebook: str | None = None) -> list[str]:
     """
     root = Path(root)
     return [f for f in files(notebook) if not (root / f).is_file() or (root / f).stat().st_size == 0]
-
-
-def main(argv: list[str] | None = None) -> int:
-    """List the outputs (one path a line), or ``--check ROOT`` them (exit 1 if any is missing).
-
-    Parameters
-    ----------
-    argv : list[str] | None, default None
-        Command-line arguments; ``None`` for ``sys.argv[1:]``.
-
-    Returns
-    -------
-    int
-        Exit status: 0, or 1 if a file is missing.
-    """
-    parser = argparse.ArgumentParser(prog="python -m robusthunt.paper.outputs", description=__doc__.split("\n\n")[0])
-    parser.add_argument("--notebook", choices=NOTEBOOKS, help="only this notebook's outputs")
-    parser.add_argument("--check", metavar="ROOT", help="check that every output exists under ROOT and is not empty")
-    argv = list(sys.argv[1:] if argv is None else argv)
-    args = parser.parse_args(argv)
-
-    def body() -> int:
-        if args.check is None:
-            print("\n".join(files(args.notebook)))
-            return 0
-        bad = missing(args.check, args.notebook)
-        if bad:
-            print(f"outputs missing or empty under {args.check}: {', '.join(bad)}", file=sys.stderr)
-            return 1
-        return 0
-
-    return run_command("python -m robusthunt.paper.outputs", body, argv)
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import dataclasses
 import json
-import sys
 import tomllib
 from pathlib import Path
 
@@ -387,32 +386,3 @@ def write_designs(path: str | Path | None = None, n: int = 2000, seed: int = 777
     body = pd.DataFrame(d, columns=list(PARAMETER_NAMES)).to_csv(index=False, float_format="%.10g")
     path.write_text(header + body, encoding="utf-8")
     return path
-
-
-def main(argv: list[str] | None = None) -> int:
-    """``python -m robusthunt.search.population designs|check [MODEL]``.
-
-    Parameters
-    ----------
-    argv : list[str] | None, default None
-        Command-line arguments; ``None`` for ``sys.argv[1:]``.
-
-    Returns
-    -------
-    int
-        Exit status: 0, or 2 for a usage error.
-    """
-    argv = list(sys.argv[1:] if argv is None else argv)
-    if argv[:1] == ["designs"]:
-        print(write_designs())
-        return 0
-    if argv[:1] == ["check"]:
-        from ..analysis.models import DEFAULT
-        print(json.dumps(model_report(argv[1] if len(argv) > 1 else DEFAULT), indent=1))
-        return 0
-    print("usage: python -m robusthunt.search.population designs | check [MODEL]", file=sys.stderr)
-    return 2
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())
