@@ -318,7 +318,7 @@ def search_grid(ctx: Context, progress: bool = True) -> Grid:
     return Grid(structs, points, rules, settings, loss, time.perf_counter() - t0)
 
 
-def refine(ctx: Context, grid: Grid, idx, sets: np.ndarray) -> tuple[dict, float, int]:
+def refine(ctx: Context, grid: Grid, idx, sets: np.ndarray) -> tuple[dict, float, int, bool]:
     """Bounded scipy.optimize over the continuous values, discrete values of ``idx`` fixed.
 
     Starts from the grid point of ``idx``; returns (choice, loss, evaluations, converged).  The grid

@@ -14,6 +14,7 @@ import math
 import os
 from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pandas as pd
@@ -22,6 +23,9 @@ from .. import paths
 from ..model import units
 from ..names import INDEX_NAMES
 from .rules.registry import RuleCheck, _markdown_text
+
+if TYPE_CHECKING:
+    from IPython.display import Markdown
 
 #: Order in which verdicts are listed in the summaries (others follow in order of appearance).
 VERDICT_ORDER = ("reproduced", "consistent", "partly", "inconclusive", "not reproduced", "not consistent")
@@ -329,7 +333,7 @@ def _ordered(counts: Mapping[str, int]) -> list[str]:
     return [v for v in VERDICT_ORDER if v in counts] + [v for v in counts if v not in VERDICT_ORDER]
 
 
-def summary_markdown(groups: Mapping[str, Mapping[str, str]], notes: Iterable[str] = ()):
+def summary_markdown(groups: Mapping[str, Mapping[str, str]], notes: Iterable[str] = ()) -> Markdown:
     """A short Markdown summary of what agrees and what does not (IPython Markdown).
 
     Parameters
@@ -342,7 +346,7 @@ def summary_markdown(groups: Mapping[str, Mapping[str, str]], notes: Iterable[st
     Returns
     -------
     IPython.display.Markdown
-        The summary, for display (the return annotation says None).
+        The summary, for display.
     """
     from IPython.display import Markdown
 
