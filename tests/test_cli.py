@@ -43,3 +43,20 @@ def test_table3_print_out(capsys):
     out = capsys.readouterr().out
     for s in ("s1", "s6", "paper", "ours", "difference", "zeta_low", "std_lambda"):
         assert s in out
+
+
+@pytest.mark.parametrize("model, result_file", [("physical", "physical/identification.json"),
+                                                ("identified", "identification.json")])
+def test_identify_reads_the_models_own_result(capsys, model, result_file):
+    """``--model M identify`` reports M's identification (its stored result, key checked), not another's."""
+    from robusthunt import paths
+    stored = json.loads((paths.DATA / result_file).read_text(encoding="utf-8"))
+    assert cli.main(["--model", model, "identify"]) == 0
+    first = capsys.readouterr().out.splitlines()[0]
+    assert first.startswith(f"identification {stored['key']} ({stored['n_combinations']} combinations")
+
+
+def test_identify_refuses_a_model_that_is_not_identified(capsys):
+    assert cli.main(["--model", "handbook", "identify"]) == 2
+    err = capsys.readouterr().err
+    assert "handbook" in err and "not an identified model" in err and len(err.strip().splitlines()) == 1

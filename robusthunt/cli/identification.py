@@ -12,9 +12,10 @@ def add_commands(subparsers) -> None:
     subparsers : argparse._SubParsersAction
         The subparsers of the main parser.
     """
-    p = subparsers.add_parser("identify", help="identify the values the paper leaves out (cached in "
-                                               "data/identification.json; about 5-10 min on 2 cores when recomputed)")
+    p = subparsers.add_parser("identify", help="identify the values the paper leaves out for the model of --model "
+                                               "(identified or physical; cached in its identification.json)")
     p.add_argument("--force", action="store_true", help="recompute even if the stored result is current")
+    p.add_argument("--out", default=None, help="the result file (default the model's identification.json)")
     p.add_argument("--json", action="store_true", help="print the whole result as JSON")
     p.set_defaults(func=cmd_identify)
 
@@ -33,7 +34,14 @@ def cmd_identify(args) -> int:
         Exit status (0).
     """
     from ..identification import identify
-    res = identify.cached_identification(force=args.force)
+    from .errors import UsageError
+    name = args.setup.name
+    if name not in identify.IDENTIFICATIONS:
+        raise UsageError(f"--model {name}: not an identified model (identified ones: "
+                         f"{', '.join(identify.IDENTIFICATIONS)})")
+    candidates, result_file, holdout = identify.IDENTIFICATIONS[name]
+    res = identify.cached_identification(args.out if args.out is not None else result_file, force=args.force,
+                                         candidates_path=candidates, holdout=holdout)
     if args.json:
         print(json.dumps(res, indent=1, sort_keys=True))
         return 0

@@ -348,6 +348,16 @@ def load_result(path: str | Path | None = None) -> dict | None:
         raise IdentificationError(f"{path}: corrupt identification result: {exc}") from None
 
 
+#: The identified models: name → (candidates file, result file, run the hold-out screens).  The
+#: physical model's hold-out evidence is judged on its shipped paper-size search (notebooks 03
+#: and 00), so its identification runs without the small hold-out screens; the first
+#: identification (``identified``) keeps them, as it was run.
+IDENTIFICATIONS = {
+    "identified": (paths.MODEL_CANDIDATES, paths.IDENTIFICATION, True),
+    "physical": (paths.PHYSICAL / "model_candidates.toml", paths.PHYSICAL / "identification.json", False),
+}
+
+
 def cached_identification(path: str | Path | None = None, force: bool = False, progress: bool = True,
                           candidates_path: str | Path | None = None, holdout: bool = True) -> dict:
     """The identification, from ``data/identification.json`` when its key matches, else run and store.
