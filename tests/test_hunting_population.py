@@ -79,3 +79,16 @@ def test_rule_file_without_frame_criterion_means_none(tmp_path):
     p.write_text("[rule]\nf_min_hz = 0.5\nf_max_hz = 12.0\nmin_wheelset_share = 0.05\nmax_frame_share = 1.5\n")
     with pytest.raises(modes.HuntingRuleError, match="max_frame_share"):
         modes.load_hunting_rule(p)
+
+
+def test_designs_command_rewrites_the_shipped_file_byte_for_byte(tmp_path):
+    """``python -m robusthunt.cli.population designs`` takes its size and seed from the spec."""
+    spec = tmp_path / "population.toml"
+    spec.write_text(population.SPEC.read_text(encoding="utf-8"), encoding="utf-8")
+    out = population.write_designs(spec=spec)
+    assert out == tmp_path / "population_designs.csv"
+    assert out.read_bytes() == (population.SPEC.parent / "population_designs.csv").read_bytes()
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[population]\ndesigns = 'x.csv'\n", encoding="utf-8")
+    with pytest.raises(population.PopulationError, match=r"bad.toml: field 'population.n_designs'"):
+        population.write_designs(spec=bad)

@@ -160,11 +160,17 @@ def test_every_package_exception_derives_from_robusthunt_error():
 
 
 def test_side_command_lines_share_the_error_path():
-    """Every command line lives in cli/ and reports through robusthunt.errors.run_command; no other
-    module parses arguments or runs as ``__main__``."""
-    for module in ("shipped", "computed", "rendered", "outputs", "readme", "main"):
+    """Every command line lives in cli/ and reports through robusthunt.errors.run_command (the side
+    commands through robusthunt.cli.errors.side_main, which calls it); no other module parses
+    arguments or runs as ``__main__``."""
+    commands = sorted(p.stem for p in (PACKAGE / "cli").glob("*.py") if 'if __name__ == "__main__"' in
+                      p.read_text(encoding="utf-8"))
+    assert commands == ["computed", "eigen_check", "outputs", "population", "readme", "rendered", "shipped"]
+    for module in commands:
         text = (PACKAGE / "cli" / f"{module}.py").read_text(encoding="utf-8")
-        assert "run_command(" in text and "except (ValueError, OSError)" not in text, module
+        assert "side_main(" in text and "ArgumentParser(" not in text and "except " not in text, module
+    main_text = (PACKAGE / "cli" / "main.py").read_text(encoding="utf-8")
+    assert "run_command(" in main_text and "except (ValueError, OSError)" not in main_text
     outside = [str(p.relative_to(PACKAGE)) for p in PACKAGE.rglob("*.py")
                if p.relative_to(PACKAGE).parts[0] not in ("cli", "__main__.py")
                and ("argparse" in p.read_text(encoding="utf-8")

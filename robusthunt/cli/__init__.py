@@ -11,7 +11,7 @@ The parser and the error handling are in :mod:`.main`: the package's own errors 
 one-line message and exit code 2 (``--debug``: the traceback).
 
 The maintainers' command lines, one module each (``python -m robusthunt.cli.NAME``, the same
-error path, :func:`robusthunt.errors.run_command`)::
+error path, :func:`robusthunt.cli.errors.side_main`)::
 
     shipped      reproduce | ship PATH | check | current | key   (:mod:`robusthunt.artefacts.shipped`)
     computed     ship        the cached computed tables            (:mod:`robusthunt.artefacts.computed`)

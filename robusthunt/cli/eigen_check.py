@@ -1,5 +1,7 @@
 """``python -m robusthunt.cli.eigen_check [--n-designs 10000]``: the HQR-against-LAPACK accuracy check
 (:mod:`robusthunt.analysis.eigen_check`).
+
+Errors take the one path of every command line (:func:`robusthunt.cli.errors.side_main`).
 """
 from __future__ import annotations
 
@@ -8,30 +10,19 @@ import sys
 import time
 
 from ..analysis import eigen_check
+from .errors import side_main
 
 
-def main(argv=None) -> int:
-    """Command line: run :func:`check` and print :func:`report` (``--help`` for the options).
-
-    Parameters
-    ----------
-    argv : list of str, optional
-        Arguments; ``None`` for ``sys.argv[1:]``.
-
-    Returns
-    -------
-    int
-        Exit status: 0 on PASS (errors within 1e-10 relative, ``|Δζ|`` within 1e-12, same picks), 1 otherwise.
-    """
-    ap = argparse.ArgumentParser(prog="python -m robusthunt.cli.eigen_check",
-                                 description=(eigen_check.__doc__ or "").splitlines()[0])
+def _arguments(ap: argparse.ArgumentParser) -> None:
     ap.add_argument("--n-designs", type=int, default=10_000, help="box designs (default 10000)")
     ap.add_argument("--n-perturbed", type=int, default=None, help="of them also perturbed (default a quarter)")
     ap.add_argument("--seed", type=int, default=16)
     ap.add_argument("--scipy", action="store_true",
                     help="reference scipy.linalg.eigvals (slow) instead of kernels.eigvals")
     ap.add_argument("--out", default=None, help="CSV file for every ζ difference")
-    args = ap.parse_args(argv)
+
+
+def _body(args: argparse.Namespace) -> int:
     t = time.perf_counter()
     res = eigen_check.check(args.n_designs, args.n_perturbed, args.seed, scipy_reference=args.scipy)
     print(eigen_check.report(res))
@@ -45,6 +36,9 @@ def main(argv=None) -> int:
     print("PASS" if ok else "FAIL")
     return 0 if ok else 1
 
+
+main = side_main("robusthunt.cli.eigen_check", eigen_check.__doc__, _arguments, _body,
+                 "0 on PASS (errors within 1e-10 relative, ``|Δζ|`` within 1e-12, same picks), 1 otherwise")
 
 if __name__ == "__main__":
     sys.exit(main())

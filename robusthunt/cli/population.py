@@ -1,38 +1,36 @@
 """``python -m robusthunt.cli.population designs|check [MODEL]``: the population check of a
 hunting-mode rule (:mod:`robusthunt.search.population`).
+
+Errors take the one path of every command line (:func:`robusthunt.cli.errors.side_main`).
 """
 from __future__ import annotations
 
+import argparse
 import json
-import sys
 
-from ..analysis.models import DEFAULT
+from ..analysis import models
 from ..search import population
+from .errors import side_main
 
 
-def main(argv: list[str] | None = None) -> int:
-    """``python -m robusthunt.cli.population designs|check [MODEL]``.
+def _arguments(parser: argparse.ArgumentParser) -> None:
+    sub = parser.add_subparsers(dest="command", required=True)
+    sub.add_parser("designs", help="write the population's designs (data/population_designs.csv)")
+    p = sub.add_parser("check", help="run the population check of a model's rule and print its report (JSON)")
+    p.add_argument("model", nargs="?", choices=models.names(), default=models.DEFAULT,
+                   help=f"the model (default {models.DEFAULT})")
 
-    Parameters
-    ----------
-    argv : list[str] | None, default None
-        Command-line arguments; ``None`` for ``sys.argv[1:]``.
 
-    Returns
-    -------
-    int
-        Exit status: 0, or 2 for a usage error.
-    """
-    argv = list(sys.argv[1:] if argv is None else argv)
-    if argv[:1] == ["designs"]:
+def _body(args: argparse.Namespace) -> int:
+    if args.command == "designs":
         print(population.write_designs())
-        return 0
-    if argv[:1] == ["check"]:
-        print(json.dumps(population.model_report(argv[1] if len(argv) > 1 else DEFAULT), indent=1))
-        return 0
-    print("usage: python -m robusthunt.cli.population designs | check [MODEL]", file=sys.stderr)
-    return 2
+    else:
+        print(json.dumps(population.model_report(args.model), indent=1))
+    return 0
 
+
+main = side_main("robusthunt.cli.population", population.__doc__, _arguments, _body,
+                 "0")
 
 if __name__ == "__main__":
     raise SystemExit(main())

@@ -1,6 +1,6 @@
 """``python -m robusthunt.cli.shipped``: the command line of :mod:`robusthunt.artefacts.shipped`.
 
-Errors take the one path of every command line (:func:`robusthunt.errors.run_command`).
+Errors take the one path of every command line (:func:`robusthunt.cli.errors.side_main`).
 """
 from __future__ import annotations
 
@@ -11,26 +11,10 @@ from pathlib import Path
 from ..analysis import models
 from ..artefacts import shipped as _module
 from ..artefacts.shipped import MANIFEST_NAME, REPRODUCE_OUT, SHIPPED, lookup, paper_key, read_manifest, reproduce, ship
-from ..errors import run_command
-
-_DESCRIPTION = (_module.__doc__ or "").split("\n")[0]
+from .errors import side_main
 
 
-def main(argv: list[str] | None = None) -> int:
-    """The command line (module docstring) → exit code: 0, 1 (differences; ``current``: not
-    shipped), 2 (an error, one line: :func:`robusthunt.errors.run_command`), 130.
-
-    Parameters
-    ----------
-    argv : list[str] | None, default None
-        Command-line arguments; ``None`` for ``sys.argv[1:]``.
-
-    Returns
-    -------
-    int
-        Exit status.
-    """
-    parser = argparse.ArgumentParser(prog="python -m robusthunt.cli.shipped", description=_DESCRIPTION)
+def _arguments(parser: argparse.ArgumentParser) -> None:
     sub = parser.add_subparsers(dest="command", required=True)
     p = sub.add_parser("reproduce", help="rerun the paper-size search (resumable) and compare with the shipped file")
     p.add_argument("--out", type=Path, default=None,
@@ -47,42 +31,42 @@ def main(argv: list[str] | None = None) -> int:
     for name in ("reproduce", "current", "key"):
         sub.choices[name].add_argument("--model", choices=models.names(), default=None,
                                        help=f"the model (default {models.DEFAULT})")
-    argv = list(sys.argv[1:] if argv is None else argv)
-    args = parser.parse_args(argv)
 
-    def body() -> int:
-        setup = models.load(args.model) if getattr(args, "model", None) else None
-        if args.command == "reproduce":
-            diffs = reproduce(args.out, progress=not args.no_progress, setup=setup)
-            if diffs:
-                print(f"{len(diffs)} difference(s) from the shipped results:")
-                for d in diffs:
-                    print("  " + d)
-                return 1
-            print("identical")
-            return 0
-        if args.command == "ship":
-            entry = ship(args.path, wall_time_s=args.wall_time, machine=args.machine)
-            print(f"shipped {SHIPPED / entry['file']} (key {entry['config_key']}); manifest {SHIPPED / MANIFEST_NAME}")
-            return 0
-        if args.command == "key":
-            print(paper_key(setup))
-            return 0
-        if args.command == "current":
-            key = paper_key(setup)
-            found = lookup(key)
-            print(f"shipped: {found}" if found else f"no shipped results for the current configuration (key {key})")
-            return 0 if found else 1
-        entries = read_manifest()
-        for e in entries:
-            lookup(e["config_key"])
-            print(f"ok {e['file']} (key {e['config_key']})")
-        if not entries:
-            print(f"nothing shipped ({SHIPPED / MANIFEST_NAME} has no entries)")
+
+def _body(args: argparse.Namespace) -> int:
+    setup = models.load(args.model) if getattr(args, "model", None) else None
+    if args.command == "reproduce":
+        diffs = reproduce(args.out, progress=not args.no_progress, setup=setup)
+        if diffs:
+            print(f"{len(diffs)} difference(s) from the shipped results:")
+            for d in diffs:
+                print("  " + d)
+            return 1
+        print("identical")
         return 0
+    if args.command == "ship":
+        entry = ship(args.path, wall_time_s=args.wall_time, machine=args.machine)
+        print(f"shipped {SHIPPED / entry['file']} (key {entry['config_key']}); manifest {SHIPPED / MANIFEST_NAME}")
+        return 0
+    if args.command == "key":
+        print(paper_key(setup))
+        return 0
+    if args.command == "current":
+        key = paper_key(setup)
+        found = lookup(key)
+        print(f"shipped: {found}" if found else f"no shipped results for the current configuration (key {key})")
+        return 0 if found else 1
+    entries = read_manifest()
+    for e in entries:
+        lookup(e["config_key"])
+        print(f"ok {e['file']} (key {e['config_key']})")
+    if not entries:
+        print(f"nothing shipped ({SHIPPED / MANIFEST_NAME} has no entries)")
+    return 0
 
-    return run_command("python -m robusthunt.cli.shipped", body, argv)
 
+main = side_main("robusthunt.cli.shipped", _module.__doc__, _arguments, _body,
+                 "0; 1 for differences (``reproduce``) or nothing shipped (``current``)")
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -359,26 +359,38 @@ def model_report(setup: Setup | str, force: bool = False) -> dict:
     return cached_check(setup.vehicle, setup.rule, setup.settings, report_path(setup.name), force=force)
 
 
-def write_designs(path: str | Path | None = None, n: int = 2000, seed: int = 777) -> Path:
+def write_designs(path: str | Path | None = None, n: int | None = None, seed: int | None = None,
+                  spec: str | Path | None = None) -> Path:
     """Draw the population's designs (uniform over Table 2, ``robusthunt.search.searchsetup.sample``) and write them.
 
     Parameters
     ----------
     path : str | Path | None, default None
-        The CSV file; ``None`` for ``data/population_designs.csv``.
-    n : int, default 2000
-        Number of designs.
-    seed : int, default 777
-        Seed of the sample.
+        The CSV file; ``None`` for the ``population.designs`` file of ``spec``.
+    n : int | None, default None
+        Number of designs; ``None`` for ``population.n_designs`` of ``spec``.
+    seed : int | None, default None
+        Seed of the sample; ``None`` for ``population.seed`` of ``spec``.
+    spec : str | Path | None, default None
+        The population file; ``None`` for ``data/population.toml``.
 
     Returns
     -------
     Path
         ``path``.
     """
+    spec = Path(spec) if spec is not None else SPEC
+    try:
+        pop = tomllib.loads(spec.read_text(encoding="utf-8"))["population"]
+        n = int(pop["n_designs"]) if n is None else int(n)
+        seed = int(pop["seed"]) if seed is None else int(seed)
+        path = Path(path) if path is not None else spec.parent / pop["designs"]
+    except (OSError, tomllib.TOMLDecodeError) as exc:
+        raise PopulationError(f"{spec}: cannot read: {exc}") from None
+    except KeyError as exc:
+        raise PopulationError(f"{spec}: field 'population.{exc.args[0]}': missing") from None
     from ..analysis.designspace import load_design_space
     from .searchsetup import sample  # the search module pulls in pyarrow
-    path = Path(path) if path is not None else paths.DATA / "population_designs.csv"
     d = sample(n, seed, "random", load_design_space())
     header = ("# Designs of the hunting-rule population check (data/population.toml): "
               f"{n} designs uniform over Table 2, robusthunt.doe.sample(method='random', seed={seed}).\n")
