@@ -145,21 +145,18 @@ latex.write_tex(out.tables, "repro_rules_sets", tables.rules_report_tex(
 show.checks_frame(rules)
 
 # %% [markdown]
-# ## The other model beside it
-# The same indices and statements with the other named model (`robusthunt.analysis.models`: the
-# handbook model of `data/handbook/` beside the default, physical one), on the same grids; the
-# reproduction report sets the two side by side.
+# ## The other models beside it
+# The same indices and statements with every other named model (`robusthunt.analysis.models`: the
+# handbook model of `data/handbook/` and the first identification of `data/`, beside the
+# default, physical one), on the same grids; the reproduction report sets them side by side.
 
 # %%
 other = models.other(setup.name)
-alt = models.load(other)
-alt_ours = table3.compute(published, alt, thresholds)
-alt_speed_loci, alt_conicity_loci = typical_sets.root_loci(sets, designs, grid, alt)
-alt_maps = typical_sets.zeta_maps(sets, designs, grid, alt)
+beside = {name: typical_sets.model_statements(models.load(name), published, thresholds, grid)
+          for name in models.names() if name != setup.name}
+alt_ours, alt_rules = beside[other].ours, beside[other].rules
 alt_mae = table3.mae(table3.compare(alt_ours, published))
-alt_rules = rulebook.rule_checks_sets(alt_ours, published, thresholds, alt_speed_loci, alt_conicity_loci, alt_maps,
-                                      grid.map_speeds_kmh, grid.map_conicities, alt)
-side = pd.DataFrame({setup.name: [r.verdict for r in rules], other: [r.verdict for r in alt_rules]},
+side = pd.DataFrame({setup.name: [r.verdict for r in rules], **{n: [r.verdict for r in b.rules] for n, b in beside.items()}},
                     index=[r.key for r in rules])
 side
 
@@ -178,8 +175,9 @@ display(Markdown(scorecard.markdown(card)))
 numbers = macros.stability_macros(ours=ours, mae=mae, frame=frame, critical=crit, critical_conicity=lam_norm,
                                   rules=rules, n_passing=typical_sets.n_passing(ours, thresholds), model=setup.name,
                                   other=other, alt_mae=alt_mae, alt_rules=alt_rules,
-                                  alt_n_passing=typical_sets.n_passing(alt_ours, thresholds), params=params,
-                                  map_speeds_kmh=grid.map_speeds_kmh, map_conicities=grid.map_conicities)
+                                  alt_n_passing=beside[other].n_passing, params=params,
+                                  map_speeds_kmh=grid.map_speeds_kmh, map_conicities=grid.map_conicities,
+                                  model_rules={setup.name: rules, **{n: b.rules for n, b in beside.items()}})
 latex.update_numbers(out.generated, "04", numbers)
 out.check(outputs.files("04_stability_analysis"))
 show.macros_line(numbers, out.generated, "04")

@@ -59,6 +59,21 @@ def test_predict_matches_robust_indices(published):
     np.testing.assert_allclose(pred, ref[list(indices.INDEX_NAMES)].to_numpy(), rtol=0, atol=1e-12)
 
 
+def test_evaluate_counts_the_sets_passing_table1(published):
+    """fit.Context.evaluate: the loss of :meth:`losses` and the sets passing all four thresholds,
+    counted here from robust_indices with the same perturbations (the screening's first rows)."""
+    ctx = fit.Context(identify.load_candidates(paths.PHYSICAL / "model_candidates.toml"), identify.load_evidence())
+    loss, passing = ctx.evaluate(ctx.base.vehicle, [{}], [{}], 50)
+    np.testing.assert_array_equal(loss, ctx.losses(ctx.base.vehicle, [{}], [{}], 50))
+    setup = ctx.base.replace(settings=dataclasses.replace(ctx.base.settings, n_par=50))
+    ref = indices.robust_indices(ctx.targets.designs, setup)
+    th = load_thresholds()
+    ok = np.ones(len(ref), bool)
+    for name in indices.INDEX_NAMES:
+        ok &= np.asarray(th[name].passes(ref[name].to_numpy(float)), bool)
+    assert passing.shape == (1, 1) and int(passing[0, 0]) == int(ok.sum())
+
+
 # ------------------------------------------------------------------ loss
 
 def test_set_losses_dead_band_and_ranges():
@@ -298,6 +313,10 @@ def test_identify_end_to_end_small(tmp_path):
     res = identify.identify(p, progress=False, holdout=False)
     assert set(res["chosen"]) == {"b_yd", "creep_factor", "n_ld", "std_par.ddof"}
     assert res["n_grid_points"] == 4 and res["n_combinations"] == 4
+    g = res["grid_passing"]
+    assert g["n_choices"] == 16 and 0 <= g["best_grid_passing"] <= g["max_passing"] <= 6
+    assert g["by_passing"]["0"]["n_choices"] == 16 and g["by_passing"]["0"]["least_loss"] == pytest.approx(
+        min(r["grid_loss"] for r in res["candidates_table"]))
     assert 1.0 <= res["chosen"]["b_yd"] <= 1.45 and 0.5 <= res["chosen"]["creep_factor"] <= 1.0
     assert res["loss"] <= res["grid_loss"]
     assert len(res["folds"]) == 6

@@ -167,6 +167,11 @@ def test_numbers_and_tables_equal_what_the_package_computes(built):
     # --- the executed notebooks' verdict counts add up
     n_rules = int(num["nRulesSets"])
     assert sum(int(num[k]) for k in ("nRulesSetsReproduced", "nRulesSetsPartly", "nRulesSetsNot")) == n_rules
+    # every named model's statements on the typical sets, on the same grids (the three-model table)
+    for name in ("Physical", "Identified", "Handbook"):
+        assert sum(int(num[f"rulesSets{name}{v}"]) for v in ("Reproduced", "Partly", "Not")) == n_rules
+    assert num["rulesSetsPhysicalReproduced"] == num["nRulesSetsReproduced"]
+    assert num["rulesSetsHandbookReproduced"] == num["altRulesSetsReproduced"]
     assert sum(int(num[k]) for k in ("nValuesReproduced", "nValuesPartly", "nValuesNot")) == 24
 
 

@@ -124,7 +124,12 @@ def test_stability_macros():
     m = macros.stability_macros(ours=ours, mae=mae, frame=frame, critical=crit, critical_conicity=0.17, rules=rules,
                                 n_passing=1, model="identified", other="handbook", alt_mae=mae, alt_rules=rules[:1],
                                 alt_n_passing=0, params=DEFAULTS, map_speeds_kmh=np.linspace(100, 600, 11),
-                                map_conicities=np.linspace(0.02, 0.5, 13))
+                                map_conicities=np.linspace(0.02, 0.5, 13),
+                                model_rules={"identified": rules, "handbook": rules[:1], "physical": rules[1:]})
+    assert (m["rulesSetsIdentifiedReproduced"], m["rulesSetsIdentifiedPartly"], m["rulesSetsIdentifiedNot"]) == (
+        "1", "1", "0")
+    assert (m["rulesSetsHandbookReproduced"], m["rulesSetsPhysicalReproduced"], m["rulesSetsPhysicalPartly"]) == (
+        "1", "0", "1")
     assert (m["oursZetaLowSOne"], m["oursStdLambdaSTwo"], m["maeZetaNorm"]) == ("$-$0.300", "0.060", "0.012")
     assert (m["critHuntingSOne"], m["critHuntingSTwo"], m["critConicity"]) == ("412", r"$\infty$", "0.17")
     assert (m["nValues"], m["nValuesReproduced"], m["nValuesPartly"], m["nValuesNot"]) == ("4", "1", "1", "2")

@@ -158,6 +158,9 @@ class Grid:
         Set losses, shape (n_struct, n_grid, n_rules, n_settings, n_sets), dimensionless.
     seconds : float
         Wall time of the screen, s.
+    passing : np.ndarray
+        How many sets pass all four thresholds of Table 1 at each grid choice (screening
+        std(ζ_par)), shape (n_struct, n_grid, n_rules, n_settings).
     """
 
     structs: list[dict]
@@ -166,6 +169,7 @@ class Grid:
     settings: list[dict]
     loss: np.ndarray
     seconds: float
+    passing: np.ndarray
 
     def choice(self, idx) -> dict:
         """The candidate values behind one grid index ``(struct, point, rule, settings)``.
@@ -274,11 +278,38 @@ class Context:
         np.ndarray
             Shape (n_rules, n_settings, n_sets), dimensionless.
         """
+        return self.evaluate(model_vehicle, rules, settings, n_par)[0]
+
+    def evaluate(self, model_vehicle: Vehicle, rules: list[dict], settings: list[dict],
+                 n_par: int | None) -> tuple[np.ndarray, np.ndarray]:
+        """Set losses of one vehicle (:meth:`losses`) and how many sets pass all of Table 1.
+
+        Parameters
+        ----------
+        model_vehicle : Vehicle
+            The vehicle, SI.
+        rules : list[dict]
+            Rule field changes, one dict per rule.
+        settings : list[dict]
+            Index-setting changes, one dict per variant.
+        n_par : int | None
+            Perturbation rows of std(ζ_par) (``None``: the settings').
+
+        Returns
+        -------
+        loss : np.ndarray
+            Shape (n_rules, n_settings, n_sets), dimensionless.
+        passing : np.ndarray
+            Sets passing the four thresholds of Table 1, shape (n_rules, n_settings), int.
+        """
         rr = [dataclasses.replace(self.base.rule, **{k: float(x) for k, x in r.items()}) for r in rules]
         ss = [dataclasses.replace(self.base.settings,
                                   **{SETTINGS_FIELDS[k]: int(x) for k, x in s.items()}) for s in settings]
         pred = predict(model_vehicle, rr, ss, self.targets.designs, self.thresholds, n_par)
-        return set_losses(pred, self.targets, self.thresholds, self.conditions, self.scale)
+        ok = np.ones(pred.shape[:-1], bool)
+        for j, name in enumerate(INDEX_NAMES):
+            ok &= np.asarray(self.thresholds[name].passes(pred[..., j]), bool)
+        return set_losses(pred, self.targets, self.thresholds, self.conditions, self.scale), ok.sum(axis=-1)
 
 
 def search_grid(ctx: Context, progress: bool = True) -> Grid:
@@ -304,18 +335,19 @@ def search_grid(ctx: Context, progress: bool = True) -> Grid:
     points = [dict(zip([x.field for x in c.continuous], vals))
               for vals in itertools.product(*[x.values() for x in c.continuous])]
     loss = np.empty((len(structs), len(points), len(rules), len(settings), len(ctx.targets.sets)))
+    passing = np.empty(loss.shape[:-1], int)
     total = len(structs) * len(points)
     for a, st in enumerate(structs):
         for g, pt in enumerate(points):
             veh = apply_choice(ctx.base, {**st, **pt}, c).vehicle
-            loss[a, g] = ctx.losses(veh, rules, settings, ctx.n_screen)
+            loss[a, g], passing[a, g] = ctx.evaluate(veh, rules, settings, ctx.n_screen)
             if progress:
                 k = a * len(points) + g + 1
                 print(f"\ridentify: grid {k}/{total} ({time.perf_counter() - t0:.0f} s)", end="", file=sys.stderr,
                       flush=True)
     if progress:
         print(file=sys.stderr)
-    return Grid(structs, points, rules, settings, loss, time.perf_counter() - t0)
+    return Grid(structs, points, rules, settings, loss, time.perf_counter() - t0, passing)
 
 
 def refine(ctx: Context, grid: Grid, idx, sets: np.ndarray) -> tuple[dict, float, int, bool]:

@@ -176,6 +176,38 @@ def profiles(ctx: Context, grid: Grid, idx, chosen: dict, s2: float, n_points: i
     return out
 
 
+def passing_tradeoff(grid: Grid, idx) -> dict:
+    """What passing more typical sets costs on the candidate grid (screening std(ζ_par)).
+
+    For each number k of the sets, the least grid loss (summed over the sets) among the grid's
+    choices with at least k sets passing all four thresholds of Table 1, and how many choices
+    reach it: it shows whether the candidates' physical ranges allow more sets to pass, and at
+    what cost on the rest of the fit evidence.
+
+    Parameters
+    ----------
+    grid : Grid
+        The grid of losses (:func:`robusthunt.identification.fit.search_grid`).
+    idx : tuple of int
+        The best grid index (the start of the refinement).
+
+    Returns
+    -------
+    dict
+        ``n_choices``, ``max_passing``, ``best_grid_passing`` (at ``idx``) and ``by_passing``:
+        ``{k: {"n_choices": ..., "least_loss": ...}}`` for k = 0 .. n_sets (``least_loss``
+        ``None`` where no choice reaches k).
+    """
+    total = grid.loss.sum(axis=-1)
+    n_sets = grid.loss.shape[-1]
+    by = {}
+    for k in range(n_sets + 1):
+        sel = grid.passing >= k
+        by[str(k)] = {"n_choices": int(sel.sum()), "least_loss": float(total[sel].min()) if sel.any() else None}
+    return {"n_choices": int(grid.passing.size), "max_passing": int(grid.passing.max()),
+            "best_grid_passing": int(grid.passing[tuple(idx)]), "by_passing": by}
+
+
 def holdout_screen(model: Setup, n_sets: int, seed: int, n_par: int) -> dict:
     """Hold-out screening of one model (never used to choose): a small random search.
 
@@ -309,7 +341,7 @@ def identify(candidates_path: str | Path | None = None, evidence_path: str | Pat
         "predictive": bool(all(r <= float(acceptance()["cv_ratio_max"]) for r in ratio.values())),
         "verdicts": _verdicts(pred, ctx), "prior_verdicts": _verdicts(prior_pred, ctx),
         "folds": folds, "profiles": prof, "held": held, "candidates_table": table,
-        "grid_seconds": grid.seconds,
+        "grid_seconds": grid.seconds, "grid_passing": passing_tradeoff(grid, idx),
     }
     if holdout:
         st = cands.settings

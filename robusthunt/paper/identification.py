@@ -291,9 +291,11 @@ def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidate
         :func:`model_macros` of both identifications (``ident…``, ``phys…``), the population
         check of the three rules (``physFramePicks…``), the physical model's misses
         (``physMisses…``: how many, how many within its Table 3 MAE, the largest distance
-        beyond a bound [-]), the acceptance bounds and the hold-out screening.
+        beyond a bound [-]), the acceptance bounds, the hold-out screening, and what passing more
+        sets costs on the physical model's candidate grid (``physGrid…``, :func:`passing_tradeoff_macros`).
     """
     return {
+        **passing_tradeoff_macros(phys),
         "physMissesN": latex.fmt(len(phys_misses)),
         "physMissesWithinMae": latex.fmt(int(phys_misses["within_mae"].sum())),
         "physMissMax": latex.fmt(float(phys_misses["beyond"].max()) if len(phys_misses) else 0.0, 4),
@@ -317,6 +319,34 @@ def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidate
         **{latex.macro_key("identHold", k): latex.fmt(v, 0) for k, v in
            zip(("passed", "one", "two", "three"), hold["identified"])},
     }
+
+
+def passing_tradeoff_macros(result: Mapping) -> dict[str, str]:
+    """Macros of an identification's ``grid_passing`` (:func:`robusthunt.identification.identify.passing_tradeoff`).
+
+    Parameters
+    ----------
+    result : Mapping
+        An identification result with ``grid_passing``.
+
+    Returns
+    -------
+    dict of str to str
+        ``physGridChoices`` (grid choices screened), ``physGridMaxPassing`` (the most sets passing
+        Table 1 at any of them), ``physGridBestPassing`` (at the best one), ``physGridLeastLoss``
+        (the least grid loss) and, for every k above the best's count that some choice reaches,
+        ``physGridLeastLoss<k>`` and ``physGridChoicesPassing<k>`` (choices with at least k sets
+        passing).
+    """
+    g = result["grid_passing"]
+    out = {"physGridChoices": latex.fmt(g["n_choices"]), "physGridMaxPassing": latex.fmt(g["max_passing"]),
+           "physGridBestPassing": latex.fmt(g["best_grid_passing"]),
+           "physGridLeastLoss": latex.fmt(g["by_passing"]["0"]["least_loss"], 1)}
+    for k, row in g["by_passing"].items():
+        if int(k) > g["best_grid_passing"] and row["least_loss"] is not None:
+            out[latex.macro_key("physGridLeastLoss", int(k))] = latex.fmt(row["least_loss"], 1)
+            out[latex.macro_key("physGridChoicesPassing", int(k))] = latex.fmt(row["n_choices"])
+    return out
 
 
 def set_verdicts(result: Mapping) -> pd.DataFrame:

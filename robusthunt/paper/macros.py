@@ -167,8 +167,9 @@ def stability_macros(*, ours: pd.DataFrame, mae: Mapping[str, float], frame: pd.
                      critical: pd.DataFrame, critical_conicity: float, rules: Sequence, n_passing: int,
                      model: str, other: str, alt_mae: Mapping[str, float], alt_rules: Sequence,
                      alt_n_passing: int, params: Mapping[str, Any], map_speeds_kmh: Sequence[float],
-                     map_conicities: Sequence[float]) -> dict[str, str]:
-    """Notebook 04's macros: Table 3, the critical speeds, the Section 4 statements, both models.
+                     map_conicities: Sequence[float],
+                     model_rules: Mapping[str, Sequence] | None = None) -> dict[str, str]:
+    """Notebook 04's macros: Table 3, the critical speeds, the Section 4 statements, every model.
 
     Parameters
     ----------
@@ -200,6 +201,9 @@ def stability_macros(*, ours: pd.DataFrame, mae: Mapping[str, float], frame: pd.
         Notebook 04's checked parameters (``f_max_hz``, the ``locus_*`` grid).
     map_speeds_kmh, map_conicities : sequence of float
         The axes of Fig. 13 [km/h], [-].
+    model_rules : mapping, optional
+        Model name -> its Section 4 statements checked on the same grids, for every named model
+        (``rulesSets<Name>Reproduced`` / ``Partly`` / ``Not``, the three-model table).
 
     Returns
     -------
@@ -228,6 +232,8 @@ def stability_macros(*, ours: pd.DataFrame, mae: Mapping[str, float], frame: pd.
         **{macro_key("altMae", i): fmt(alt_mae[i], 3) for i in INDEX_NAMES},
         "altNSetsPassing": fmt(int(alt_n_passing)),
         **_rule_counts("altRulesSets", alt_rules),
+        **{k: v for name, checks in (model_rules or {}).items()
+           for k, v in _rule_counts(macro_key("rulesSets", name), checks).items()},
         "locusConicity": fmt(params["locus_conicity"], 2),
         "locusSpeed": fmt(params["locus_speed_kmh"], 0),
         "locusNSpeeds": fmt(params["locus_n_speeds"]),

@@ -182,6 +182,62 @@ def n_passing(ours: pd.DataFrame, thresholds: Thresholds) -> int:
     return int(ok.sum())
 
 
+@dataclasses.dataclass(frozen=True)
+class ModelStatements:
+    """One model's Table 3 and Section 4 statements on the typical sets (notebook 04).
+
+    Parameters
+    ----------
+    name : str
+        The model's name (:func:`robusthunt.analysis.models.names`).
+    ours : DataFrame
+        Its indices [-] of s1-s6 (rows: sets, columns: :data:`robusthunt.names.INDEX_NAMES`).
+    rules : list
+        Its :class:`~robusthunt.paper.rules.registry.RuleCheck` of every Section 4 statement.
+    n_passing : int
+        How many of the sets pass all of Table 1 with it.
+    """
+
+    name: str
+    ours: pd.DataFrame
+    rules: list
+    n_passing: int
+
+
+def model_statements(setup: Setup, published: pd.DataFrame, thresholds: Thresholds, grid: Grids) -> ModelStatements:
+    """Table 3 and the Section 4 statements of one model, on the root-locus and ζ-map grids of ``grid``.
+
+    The same computation as notebook 04's for the model in use (:func:`root_loci`,
+    :func:`zeta_maps`, :func:`robusthunt.paper.rules.rule_checks_sets`), for a model beside it.
+
+    Parameters
+    ----------
+    setup : Setup
+        The model.
+    published : DataFrame
+        The paper's Table 3 (:func:`robusthunt.analysis.table3.load_published`).
+    thresholds : Thresholds
+        Table 1.
+    grid : Grids
+        The loci and map grids (:func:`grids`).
+
+    Returns
+    -------
+    ModelStatements
+        The model's indices, statements and number of sets passing Table 1.
+    """
+    from ..analysis import table3
+    from .rules import rule_checks_sets
+    sets = [str(x) for x in published["set"]]
+    designs = table3.designs(published)
+    ours = table3.compute(published, setup, thresholds)
+    speed_loci, conicity_loci = root_loci(sets, designs, grid, setup)
+    maps = zeta_maps(sets, designs, grid, setup)
+    checks = rule_checks_sets(ours, published, thresholds, speed_loci, conicity_loci, maps, grid.map_speeds_kmh,
+                              grid.map_conicities, setup)
+    return ModelStatements(setup.name, ours, checks, n_passing(ours, thresholds))
+
+
 def sensitivity_setup(setup: Setup, n_par: int) -> Setup:
     """The model of the sensitivity table: ``setup`` with ``n_par`` perturbations of std(ζ_par).
 
