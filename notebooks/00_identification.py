@@ -147,6 +147,20 @@ phys_misses = tables.misses(phys, evidence, load_thresholds(), load_conditions()
 phys_misses.round(4)
 
 # %% [markdown]
+# The fit screens std(ζ_par) on its first perturbations (`screen_n_par` of the candidates file);
+# the indices above use all of them.  With the chosen values, the screened and the full
+# std(ζ_par) of each set, and how many sets pass Table 1 with each: where a set lies within the
+# screen's sampling error of the bound, the two disagree.  The grid's own record
+# (`grid_passing`) gives the least loss with at least k sets passing (screened).
+
+# %%
+phys_screen = identify.screen_against_full(phys, paths.PHYSICAL / "model_candidates.toml")
+tables.screen(phys_screen, phys, load_thresholds()["std_par"].max).round(4)
+
+# %%
+tables.grid_passing(phys).round(1)
+
+# %% [markdown]
 # ### The held heights, justified by their profiles
 # Each height one at a time over its physical range, the other values as identified: the
 # loss gained by fitting it (kept − least) against the indistinguishability threshold
@@ -181,7 +195,7 @@ hold
 tables.three_models(result, phys, acc["table3_mae_max"]).round(4)
 
 # %%
-numbers = tables.macros(result, phys, pop, cands.settings, evidence, acc, hold, phys_misses)
+numbers = tables.macros(result, phys, pop, cands.settings, evidence, acc, hold, phys_misses, phys_screen)
 latex.update_numbers(out.generated, "00", numbers)
 out.check(outputs.files("00_identification"))
 display.macros_line(numbers, out.generated, "00")

@@ -37,3 +37,29 @@ def test_macros_name_the_cost_of_each_count_above_the_best():
     assert (m["physGridLeastLossFive"], m["physGridChoicesPassingFive"], m["physGridLeastLossSix"]) == (
         "20.0", "3", "30.0")
     assert "physGridLeastLossFour" not in m
+
+
+def test_screen_against_full_counts_passes_with_both_samples():
+    """The stored physical identification: its chosen values, std(ζ_par) screened and full."""
+    import json
+
+    from robusthunt import paths
+    from robusthunt.analysis import indices, models
+    from robusthunt.analysis.thresholds import load_thresholds
+    from robusthunt.identification import identify
+    from robusthunt.paper import identification as tables
+
+    res = json.loads((paths.PHYSICAL / "identification.json").read_text(encoding="utf-8"))
+    out = identify.screen_against_full(res, paths.PHYSICAL / "model_candidates.toml")
+    assert out["full_n_par"] == models.load("physical").settings.n_par and out["screen_n_par"] < out["full_n_par"]
+    # the full sample gives the stored indices of the result
+    np.testing.assert_allclose(out["std_par_full"], np.array(res["predicted"])[:, indices.INDEX_NAMES.index("std_par")],
+                               rtol=0, atol=1e-12)
+    assert out["passing_full"] == sum(res["verdicts"]["passes_table1"])
+    assert 0 <= out["passing_screen"] <= 6 and out["passes_full"] == res["verdicts"]["passes_table1"]
+    assert out["solves_full"] - out["solves_screen"] == out["full_n_par"] - out["screen_n_par"]
+    frame = tables.screen(out, res, load_thresholds()["std_par"].max)
+    assert list(frame.index) == [*res["sets"], "sets passing Table 1"]
+    assert list(frame.iloc[-1, :2]) == [out["passing_screen"], out["passing_full"]]
+    gp = tables.grid_passing(res)
+    assert list(gp.index) == list(range(7)) and gp["grid choices"].iloc[0] == res["grid_passing"]["n_choices"]

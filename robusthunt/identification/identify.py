@@ -58,7 +58,7 @@ from .evidence import (  # noqa: F401 (re-exported)
     load_evidence,
     set_losses,
 )
-from .fit import Context, Grid, apply_choice, refine, search_grid
+from .fit import Context, Grid, apply_choice, predict, refine, search_grid
 from .vehicle_file import identified_section  # noqa: F401  (part of this module's interface)
 
 # ----------------------------------------------------------------------------- the identification
@@ -206,6 +206,51 @@ def passing_tradeoff(grid: Grid, idx) -> dict:
         by[str(k)] = {"n_choices": int(sel.sum()), "least_loss": float(total[sel].min()) if sel.any() else None}
     return {"n_choices": int(grid.passing.size), "max_passing": int(grid.passing.max()),
             "best_grid_passing": int(grid.passing[tuple(idx)]), "by_passing": by}
+
+
+def screen_against_full(result: dict, candidates_path: str | Path | None = None,
+                        evidence_path: str | Path | None = None) -> dict:
+    """The chosen model's std(ζ_par) and Table 1 passes with the fit's screening sample and the full one.
+
+    The fit evaluates std(ζ_par) on the first ``screen_n_par`` perturbation rows (the loss
+    is screened); the reported indices use all of them.  Where a set's std(ζ_par) lies within
+    the screening's sampling error of the Table 1 bound, the two can disagree on a pass.
+
+    Parameters
+    ----------
+    result : dict
+        An identification result (its ``chosen`` values).
+    candidates_path : str | Path | None, default None
+        Its candidates file; ``None`` for ``data/model_candidates.toml``.
+    evidence_path : str | Path | None, default None
+        The evidence file; ``None`` for ``data/evidence.toml``.
+
+    Returns
+    -------
+    dict
+        ``screen_n_par`` and ``full_n_par`` (perturbations), ``passing_screen`` and
+        ``passing_full`` (sets passing all of Table 1), ``passes_screen`` and ``passes_full``
+        (per set), ``std_par_screen`` and ``std_par_full`` (per set, dimensionless),
+        ``loss_screen`` and ``loss_full`` (the fit loss, summed), ``solves_screen`` and
+        ``solves_full`` (eigen-solves per set and evaluation: ζ_low, ζ_norm, every conicity of
+        std(ζ_λ) and the perturbations).
+    """
+    cands = load_candidates(candidates_path)
+    ctx = Context(cands, load_evidence(evidence_path))
+    model = apply_choice(ctx.base, result["chosen"], cands)
+    out: dict[str, Any] = {}
+    for label, n_par in (("screen", ctx.n_screen), ("full", model.settings.n_par)):
+        pred = predict(model.vehicle, [model.rule], [model.settings], ctx.targets.designs, ctx.thresholds, n_par)
+        loss = set_losses(pred, ctx.targets, ctx.thresholds, ctx.conditions, ctx.scale)[0, 0]
+        ok = np.ones(len(ctx.targets.sets), bool)
+        for j, name in enumerate(INDEX_NAMES):
+            ok &= np.asarray(ctx.thresholds[name].passes(pred[0, 0, :, j]), bool)
+        out.update({f"{label}_n_par": int(n_par), f"passing_{label}": int(ok.sum()),
+                    f"passes_{label}": [bool(x) for x in ok],
+                    f"std_par_{label}": pred[0, 0, :, INDEX_NAMES.index("std_par")].tolist(),
+                    f"loss_{label}": float(loss.sum()),
+                    f"solves_{label}": 2 + len(model.settings.conicities()) + int(n_par)})
+    return out
 
 
 def holdout_screen(model: Setup, n_sets: int, seed: int, n_par: int) -> dict:

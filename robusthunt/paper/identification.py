@@ -15,6 +15,7 @@ write (:func:`robusthunt.paper.latex.write_tex`).
 """
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping, Sequence
 
 import numpy as np
@@ -263,7 +264,8 @@ def model_macros(prefix: str, result: Mapping, evidence: pd.DataFrame) -> dict[s
 
 
 def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidates_settings: Mapping,
-           evidence: pd.DataFrame, accepted: Mapping, hold: pd.DataFrame, phys_misses: pd.DataFrame) -> dict[str, str]:
+           evidence: pd.DataFrame, accepted: Mapping, hold: pd.DataFrame, phys_misses: pd.DataFrame,
+           phys_screen: Mapping) -> dict[str, str]:
     """The numbers of Section 2.1 that the manuscript quotes, as LaTeX macro text.
 
     Parameters
@@ -284,6 +286,8 @@ def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidate
         :func:`holdout` of ``result``.
     phys_misses : pandas.DataFrame
         :func:`misses` of ``phys``: where its typical sets miss Table 1 or their condition.
+    phys_screen : Mapping
+        :func:`robusthunt.identification.identify.screen_against_full` of ``phys``.
 
     Returns
     -------
@@ -292,10 +296,18 @@ def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidate
         check of the three rules (``physFramePicks…``), the physical model's misses
         (``physMisses…``: how many, how many within its Table 3 MAE, the largest distance
         beyond a bound [-]), the acceptance bounds, the hold-out screening, and what passing more
-        sets costs on the physical model's candidate grid (``physGrid…``, :func:`passing_tradeoff_macros`).
+        sets costs on the physical model's candidate grid (``physGrid…``, :func:`passing_tradeoff_macros`),
+        and its chosen values with the screened and the full std(ζ_par) (``physScreen…``, ``physFull…``).
     """
     return {
         **passing_tradeoff_macros(phys),
+        "physScreenNPar": latex.fmt(phys_screen["screen_n_par"]),
+        "physScreenPassing": latex.fmt(phys_screen["passing_screen"]),
+        "physFullPassing": latex.fmt(phys_screen["passing_full"]),
+        "physFullNPar": latex.fmt(phys_screen["full_n_par"]),
+        "physFullCostRatio": latex.fmt(phys_screen["solves_full"] / phys_screen["solves_screen"], 0),
+        "physScreenOnly": _set_list(phys["sets"], [not (a and not b) for a, b in
+                                                   zip(phys_screen["passes_screen"], phys_screen["passes_full"])]),
         "physMissesN": latex.fmt(len(phys_misses)),
         "physMissesWithinMae": latex.fmt(int(phys_misses["within_mae"].sum())),
         "physMissMax": latex.fmt(float(phys_misses["beyond"].max()) if len(phys_misses) else 0.0, 4),
@@ -347,6 +359,54 @@ def passing_tradeoff_macros(result: Mapping) -> dict[str, str]:
             out[latex.macro_key("physGridLeastLoss", int(k))] = latex.fmt(row["least_loss"], 1)
             out[latex.macro_key("physGridChoicesPassing", int(k))] = latex.fmt(row["n_choices"])
     return out
+
+
+def screen(phys_screen: Mapping, result: Mapping, std_par_max: float) -> pd.DataFrame:
+    """The chosen model's std(ζ_par) per set, screened and full, beside the Table 1 bound.
+
+    Parameters
+    ----------
+    phys_screen : Mapping
+        :func:`robusthunt.identification.identify.screen_against_full`.
+    result : Mapping
+        The identification result (its ``sets``).
+    std_par_max : float
+        Table 1's bound on std(ζ_par) [-].
+
+    Returns
+    -------
+    pd.DataFrame
+        One row per set and a last row ``sets passing Table 1``; columns the screened and
+        the full std(ζ_par) [-].
+    """
+    cols = [f"std(ζ_par), {phys_screen['screen_n_par']} perturbations (fit)",
+            f"std(ζ_par), {phys_screen['full_n_par']} perturbations (reported)"]
+    df = pd.DataFrame({cols[0]: phys_screen["std_par_screen"], cols[1]: phys_screen["std_par_full"]},
+                      index=list(result["sets"]))
+    df["passes the bound (screened / full)"] = [f"{a <= std_par_max} / {b <= std_par_max}"
+                                                for a, b in zip(df[cols[0]], df[cols[1]])]
+    df.loc["sets passing Table 1"] = [phys_screen["passing_screen"], phys_screen["passing_full"], ""]
+    return df
+
+
+def grid_passing(result: Mapping) -> pd.DataFrame:
+    """The grid's least loss with at least k sets passing Table 1 (``grid_passing`` of a result).
+
+    Parameters
+    ----------
+    result : Mapping
+        An identification result with ``grid_passing``.
+
+    Returns
+    -------
+    pd.DataFrame
+        One row per k: the grid choices reaching it and their least loss (NaN where none).
+    """
+    by = result["grid_passing"]["by_passing"]
+    return pd.DataFrame({"grid choices": [by[k]["n_choices"] for k in by],
+                         "least grid loss": [by[k]["least_loss"] if by[k]["least_loss"] is not None else math.nan
+                                             for k in by]},
+                        index=pd.Index([int(k) for k in by], name="at least k sets passing Table 1"))
 
 
 def set_verdicts(result: Mapping) -> pd.DataFrame:
