@@ -161,6 +161,16 @@ tables.screen(phys_screen, phys, load_thresholds()["std_par"].max).round(4)
 tables.grid_passing(phys).round(1)
 
 # %% [markdown]
+# A check, not part of the fit: the chosen continuous values refined again on the full
+# perturbation sample, the discrete values and the loss (fit evidence only) unchanged
+# (`identify.cached_full_sample_refinement`, cached beside the result).  Whether the screen or
+# the evidence decides how many sets pass Table 1.
+
+# %%
+phys_full = identify.cached_full_sample_refinement("physical")
+tables.full_sample(phys_full).round(4)
+
+# %% [markdown]
 # ### The held heights, justified by their profiles
 # Each height one at a time over its physical range, the other values as identified: the
 # loss gained by fitting it (kept − least) against the indistinguishability threshold
@@ -195,7 +205,8 @@ hold
 tables.three_models(result, phys, acc["table3_mae_max"]).round(4)
 
 # %%
-numbers = tables.macros(result, phys, pop, cands.settings, evidence, acc, hold, phys_misses, phys_screen)
+numbers = tables.macros(result, phys, pop, cands.settings, evidence, acc, hold, phys_misses, phys_screen,
+                        phys_full)
 latex.update_numbers(out.generated, "00", numbers)
 out.check(outputs.files("00_identification"))
 display.macros_line(numbers, out.generated, "00")

@@ -1,5 +1,6 @@
 """What passing more typical sets costs on the identification's candidate grid (issue 13)."""
 import numpy as np
+import pytest
 
 from robusthunt.identification.fit import Grid
 from robusthunt.identification.identify import passing_tradeoff
@@ -63,3 +64,71 @@ def test_screen_against_full_counts_passes_with_both_samples():
     assert list(frame.iloc[-1, :2]) == [out["passing_screen"], out["passing_full"]]
     gp = tables.grid_passing(res)
     assert list(gp.index) == list(range(7)) and gp["grid choices"].iloc[0] == res["grid_passing"]["n_choices"]
+
+
+def _small_physical(tmp_path):
+    """The physical candidates with 20 perturbations and at most 6 refinement evaluations."""
+    from robusthunt import paths
+    settings = (paths.PHYSICAL / "index_settings.toml").read_text(encoding="utf-8")
+    (tmp_path / "index_settings.toml").write_text(settings.replace("n_samples = 1000", "n_samples = 20"),
+                                                  encoding="utf-8")
+    cands = (paths.PHYSICAL / "model_candidates.toml").read_text(encoding="utf-8")
+    cands = cands.replace('base_vehicle = "../handbook/vehicle.toml"',
+                          f'base_vehicle = "{paths.HANDBOOK}/vehicle.toml"')
+    cands = cands.replace('base_rule = "hunting_rule.toml"', f'base_rule = "{paths.PHYSICAL}/hunting_rule.toml"')
+    cands = cands.replace("screen_n_par = 100", "screen_n_par = 10").replace("refine_maxfev = 200", "refine_maxfev = 6")
+    path = tmp_path / "model_candidates.toml"
+    path.write_text(cands, encoding="utf-8")
+    return path
+
+
+def test_full_sample_refinement_minimises_the_same_loss(tmp_path):
+    import json
+
+    from robusthunt import paths
+    from robusthunt.identification import fit, identify
+
+    cands_path = _small_physical(tmp_path)
+    res = json.loads((paths.PHYSICAL / "identification.json").read_text(encoding="utf-8"))
+    out = identify.full_sample_refinement(res, cands_path)
+    assert out["key"] == res["key"] and out["n_par"] == 20 and 1 <= out["evaluations"] <= 8
+    assert out["start"]["values"] == {k: res["chosen"][k] for k in ("b_yd", "creep_factor", "carbody_roll_inertia")}
+    # the start's loss and passes, recomputed here with every (20) perturbation
+    c = identify.load_candidates(cands_path)
+    ctx = fit.Context(c, identify.load_evidence())
+    loss, passing = ctx.evaluate(fit.apply_choice(ctx.base, res["chosen"], c).vehicle, [{}], [{}], None)
+    assert out["start"]["loss"] == float(loss.sum()) and out["start"]["passing"] == int(passing[0, 0])
+    assert out["refined"]["loss"] <= out["start"]["loss"]
+
+
+def test_full_sample_cache_follows_the_identification_key(tmp_path, monkeypatch):
+    import json
+
+    from robusthunt import paths
+    from robusthunt.identification import identify
+
+    res_path = tmp_path / "identification.json"
+    res = json.loads((paths.PHYSICAL / "identification.json").read_text(encoding="utf-8"))
+    res_path.write_text(json.dumps(res), encoding="utf-8")
+    monkeypatch.setitem(identify.IDENTIFICATIONS, "small", (_small_physical(tmp_path), res_path, False))
+    first = identify.cached_full_sample_refinement("small")
+    cache = tmp_path / "identification_full_sample.json"
+    assert json.loads(cache.read_text(encoding="utf-8")) == first
+    cache.write_text(json.dumps({**first, "seconds": -1.0}), encoding="utf-8")
+    assert identify.cached_full_sample_refinement("small")["seconds"] == -1.0       # current: read back
+    res_path.write_text(json.dumps({**res, "key": "0" * 16}), encoding="utf-8")
+    assert identify.cached_full_sample_refinement("small")["key"] == "0" * 16        # stale: recomputed
+    cache.write_text("{not json", encoding="utf-8")
+    with pytest.raises(identify.IdentificationError, match="identification_full_sample.json: corrupt"):
+        identify.cached_full_sample_refinement("small")
+
+
+def test_shipped_full_sample_check_is_current():
+    import json
+
+    from robusthunt import paths
+    stored = json.loads((paths.PHYSICAL / "identification_full_sample.json").read_text(encoding="utf-8"))
+    res = json.loads((paths.PHYSICAL / "identification.json").read_text(encoding="utf-8"))
+    assert stored["key"] == res["key"] and stored["n_par"] == 1000 and stored["converged"]
+    assert stored["start"]["passing"] == sum(res["verdicts"]["passes_table1"])
+    assert stored["refined"]["loss"] <= stored["start"]["loss"]

@@ -350,6 +350,36 @@ def search_grid(ctx: Context, progress: bool = True) -> Grid:
     return Grid(structs, points, rules, settings, loss, time.perf_counter() - t0, passing)
 
 
+def minimize_continuous(candidates: Candidates, fun, x0: np.ndarray) -> scipy.optimize.OptimizeResult:
+    """The bounded refinement of the continuous values: ``refine_method`` (Powell) on values scaled
+    to [0, 1] of their ranges, so that one tolerance (``refine_xtol``, ``refine_ftol``) fits all.
+
+    Parameters
+    ----------
+    candidates : Candidates
+        The candidates (their continuous ranges and the ``refine_*`` settings).
+    fun : callable
+        Loss of the continuous values (SI, in the order of ``candidates.continuous``).
+    x0 : np.ndarray
+        The start, SI.
+
+    Returns
+    -------
+    scipy.optimize.OptimizeResult
+        scipy's result with ``x`` back in SI.
+    """
+    lo = np.array([x.min for x in candidates.continuous])
+    span = np.array([x.max - x.min for x in candidates.continuous])
+    st = candidates.settings
+    res = scipy.optimize.minimize(lambda u: fun(lo + u * span), (np.asarray(x0, float) - lo) / span,
+                                  method=str(st["refine_method"]), bounds=[(0.0, 1.0)] * len(lo),
+                                  options={"maxfev": int(st["refine_maxfev"]),
+                                           "xtol": float(st.get("refine_xtol", 1e-3)),
+                                           "ftol": float(st.get("refine_ftol", 1e-4))})
+    res.x = lo + np.asarray(res.x, float) * span
+    return res
+
+
 def refine(ctx: Context, grid: Grid, idx, sets: np.ndarray) -> tuple[dict, float, int, bool]:
     """Bounded scipy.optimize over the continuous values, discrete values of ``idx`` fixed.
 
@@ -390,15 +420,7 @@ def refine(ctx: Context, grid: Grid, idx, sets: np.ndarray) -> tuple[dict, float
         return float(ctx.losses(veh, [grid.rules[r]], [grid.settings[k]], ctx.n_screen)[0, 0, sets].sum())
 
     f0 = float(grid.loss[idx][sets].sum())
-    # Powell on values scaled to [0, 1] of their ranges, so one tolerance fits all of them
-    lo = np.array([x.min for x in c.continuous])
-    span = np.array([x.max - x.min for x in c.continuous])
-    st = c.settings
-    res = scipy.optimize.minimize(lambda u: fun(lo + u * span), (x0 - lo) / span, method=str(st["refine_method"]),
-                                  bounds=[(0.0, 1.0)] * len(fields),
-                                  options={"maxfev": int(st["refine_maxfev"]),
-                                           "xtol": float(st.get("refine_xtol", 1e-3)),
-                                           "ftol": float(st.get("refine_ftol", 1e-4))})
-    x, fx = (lo + np.asarray(res.x, float) * span, float(res.fun)) if res.fun < f0 else (x0, f0)
+    res = minimize_continuous(c, fun, x0)
+    x, fx = (res.x, float(res.fun)) if res.fun < f0 else (x0, f0)
     return ({**grid.structs[s], **dict(zip(fields, (float(v) for v in x))), **grid.rules[r], **grid.settings[k]},
             fx, count[0], bool(res.success))

@@ -58,7 +58,7 @@ from .evidence import (  # noqa: F401 (re-exported)
     load_evidence,
     set_losses,
 )
-from .fit import Context, Grid, apply_choice, predict, refine, search_grid
+from .fit import Context, Grid, apply_choice, minimize_continuous, predict, refine, search_grid
 from .vehicle_file import identified_section  # noqa: F401  (part of this module's interface)
 
 # ----------------------------------------------------------------------------- the identification
@@ -468,3 +468,96 @@ def cached_identification(path: str | Path | None = None, force: bool = False, p
     result = identify(candidates_path, progress=progress, holdout=holdout)
     write_text_atomic(path, json.dumps(result, indent=1, sort_keys=True))
     return result
+
+
+def full_sample_refinement(result: dict, candidates_path: str | Path | None = None,
+                           evidence_path: str | Path | None = None) -> dict:
+    """A check of the fit, not part of it: refine the continuous values again on the full std(ζ_par) sample.
+
+    The identification screens std(ζ_par) on its first ``screen_n_par`` perturbations
+    (:func:`robusthunt.identification.fit.refine`).  This starts from its chosen values,
+    discrete values fixed, and minimises the same loss (the fit evidence only) with every
+    perturbation, with the same optimiser and tolerances
+    (:func:`robusthunt.identification.fit.minimize_continuous`).  It shows whether the screen,
+    rather than the evidence, decides how many typical sets pass Table 1.
+
+    Parameters
+    ----------
+    result : dict
+        An identification result (its ``key`` and ``chosen`` values).
+    candidates_path : str | Path | None, default None
+        Its candidates file; ``None`` for ``data/model_candidates.toml``.
+    evidence_path : str | Path | None, default None
+        The evidence file; ``None`` for ``data/evidence.toml``.
+
+    Returns
+    -------
+    dict
+        ``key`` (the result's), ``n_par``, ``start`` and ``refined`` (each ``{"values": {field: SI},
+        "loss": ..., "passing": sets passing all of Table 1}``), ``evaluations``, ``converged``,
+        ``seconds``.
+    """
+    t0 = time.perf_counter()
+    cands = load_candidates(candidates_path)
+    ctx = Context(cands, load_evidence(evidence_path))
+    chosen = result["chosen"]
+    fields = [x.field for x in cands.continuous]
+    rules = [{d.field: chosen[d.field] for d in cands.discrete if d.target == "rule"}]
+    settings = [{d.field: chosen[d.field] for d in cands.discrete if d.target == "settings"}]
+    count = [0]
+
+    def evaluate(x) -> tuple[float, int]:
+        veh = apply_choice(ctx.base, {**chosen, **dict(zip(fields, (float(v) for v in x)))}, cands).vehicle
+        loss, passing = ctx.evaluate(veh, rules, settings, None)
+        return float(loss[0, 0].sum()), int(passing[0, 0])
+
+    def fun(x) -> float:
+        count[0] += 1
+        return evaluate(x)[0]
+
+    x0 = np.array([chosen[f] for f in fields], float)
+    res = minimize_continuous(cands, fun, x0)
+    points = {"start": x0, "refined": np.asarray(res.x, float)}
+    out: dict[str, Any] = {"key": result["key"], "n_par": int(ctx.base.settings.n_par)}
+    for name, x in points.items():
+        loss, passing = evaluate(x)
+        out[name] = {"values": dict(zip(fields, (float(v) for v in x))), "loss": loss, "passing": passing}
+    out.update({"evaluations": count[0], "converged": bool(res.success), "seconds": time.perf_counter() - t0})
+    return jsonable(out)
+
+
+def cached_full_sample_refinement(name: str = "physical", force: bool = False) -> dict:
+    """:func:`full_sample_refinement` of a model's stored identification, cached beside it.
+
+    The cache, ``<result>_full_sample.json``, holds the identification's key; a different key
+    (the identification was run again) or ``force`` recomputes it (about two minutes).
+
+    Parameters
+    ----------
+    name : str, default "physical"
+        A model of :data:`IDENTIFICATIONS`.
+    force : bool, default False
+        Recompute even if the cache is current.
+
+    Returns
+    -------
+    dict
+        :func:`full_sample_refinement`.
+    """
+    if name not in IDENTIFICATIONS:
+        raise IdentificationError(f"model {name!r}: not identified (identified models: {', '.join(IDENTIFICATIONS)})")
+    candidates, result_path, _ = IDENTIFICATIONS[name]
+    result = load_result(result_path)
+    if result is None:
+        raise IdentificationError(f"{result_path}: missing; run `robusthunt --model {name} identify`")
+    path = Path(result_path).with_name(Path(result_path).stem + "_full_sample.json")
+    if not force and path.exists():
+        try:
+            stored = json.loads(path.read_text(encoding="utf-8"))
+        except (OSError, json.JSONDecodeError) as exc:
+            raise IdentificationError(f"{path}: corrupt check ({exc}); delete it to recompute") from None
+        if stored.get("key") == result["key"]:
+            return stored
+    out = full_sample_refinement(result, candidates)
+    write_text_atomic(path, json.dumps(out, indent=1, sort_keys=True) + "\n")
+    return out

@@ -265,7 +265,7 @@ def model_macros(prefix: str, result: Mapping, evidence: pd.DataFrame) -> dict[s
 
 def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidates_settings: Mapping,
            evidence: pd.DataFrame, accepted: Mapping, hold: pd.DataFrame, phys_misses: pd.DataFrame,
-           phys_screen: Mapping) -> dict[str, str]:
+           phys_screen: Mapping, phys_full: Mapping) -> dict[str, str]:
     """The numbers of Section 2.1 that the manuscript quotes, as LaTeX macro text.
 
     Parameters
@@ -288,6 +288,8 @@ def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidate
         :func:`misses` of ``phys``: where its typical sets miss Table 1 or their condition.
     phys_screen : Mapping
         :func:`robusthunt.identification.identify.screen_against_full` of ``phys``.
+    phys_full : Mapping
+        :func:`robusthunt.identification.identify.full_sample_refinement` of ``phys``.
 
     Returns
     -------
@@ -297,7 +299,8 @@ def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidate
         (``physMisses…``: how many, how many within its Table 3 MAE, the largest distance
         beyond a bound [-]), the acceptance bounds, the hold-out screening, and what passing more
         sets costs on the physical model's candidate grid (``physGrid…``, :func:`passing_tradeoff_macros`),
-        and its chosen values with the screened and the full std(ζ_par) (``physScreen…``, ``physFull…``).
+        and its chosen values with the screened and the full std(ζ_par) (``physScreen…``, ``physFull…``),
+        refined again on the full sample (``physFullRefine…``).
     """
     return {
         **passing_tradeoff_macros(phys),
@@ -305,7 +308,10 @@ def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidate
         "physScreenPassing": latex.fmt(phys_screen["passing_screen"]),
         "physFullPassing": latex.fmt(phys_screen["passing_full"]),
         "physFullNPar": latex.fmt(phys_screen["full_n_par"]),
-        "physFullCostRatio": latex.fmt(phys_screen["solves_full"] / phys_screen["solves_screen"], 0),
+        "physFullRefinePassing": latex.fmt(phys_full["refined"]["passing"]),
+        "physFullRefineLoss": latex.fmt(phys_full["refined"]["loss"], 2),
+        "physFullStartLoss": latex.fmt(phys_full["start"]["loss"], 2),
+        "physFullRefineEvaluations": latex.fmt(phys_full["evaluations"]),
         "physScreenOnly": _set_list(phys["sets"], [not (a and not b) for a, b in
                                                    zip(phys_screen["passes_screen"], phys_screen["passes_full"])]),
         "physMissesN": latex.fmt(len(phys_misses)),
@@ -387,6 +393,25 @@ def screen(phys_screen: Mapping, result: Mapping, std_par_max: float) -> pd.Data
                                                 for a, b in zip(df[cols[0]], df[cols[1]])]
     df.loc["sets passing Table 1"] = [phys_screen["passing_screen"], phys_screen["passing_full"], ""]
     return df
+
+
+def full_sample(phys_full: Mapping) -> pd.DataFrame:
+    """The chosen values and their refinement on the full std(ζ_par) sample, side by side.
+
+    Parameters
+    ----------
+    phys_full : Mapping
+        :func:`robusthunt.identification.identify.full_sample_refinement`.
+
+    Returns
+    -------
+    pd.DataFrame
+        Rows ``start`` (the identification's values) and ``refined``: the continuous values (SI),
+        the fit loss and the sets passing Table 1, all with every perturbation.
+    """
+    rows = {name: {**phys_full[name]["values"], "fit loss": phys_full[name]["loss"],
+                   "sets passing Table 1": phys_full[name]["passing"]} for name in ("start", "refined")}
+    return pd.DataFrame(rows).T
 
 
 def grid_passing(result: Mapping) -> pd.DataFrame:
