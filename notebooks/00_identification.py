@@ -52,9 +52,10 @@ import pandas as pd
 from robusthunt import paths
 from robusthunt.analysis.indices import load_index_settings
 from robusthunt.analysis.thresholds import load_conditions, load_thresholds
-from robusthunt.identification import identify
+from robusthunt.identification import checks, identify
 from robusthunt.paper import display, latex, outputs, plots, plots_identify
 from robusthunt.paper import identification as tables
+from robusthunt.paper import identification_checks as check_tables
 from robusthunt.paper import params as parameters
 from robusthunt.search import population
 
@@ -154,21 +155,21 @@ phys_misses.round(4)
 # (`grid_passing`) gives the least loss with at least k sets passing (screened).
 
 # %%
-phys_screen = identify.screen_against_full(phys, paths.PHYSICAL / "model_candidates.toml")
-tables.screen(phys_screen, phys, load_thresholds()["std_par"].max).round(4)
+phys_screen = checks.screen_against_full(phys, paths.PHYSICAL / "model_candidates.toml")
+check_tables.screen(phys_screen, phys, load_thresholds()["std_par"].max).round(4)
 
 # %%
-tables.grid_passing(phys).round(1)
+check_tables.grid_passing(phys).round(1)
 
 # %% [markdown]
 # A check, not part of the fit: the chosen continuous values refined again on the full
 # perturbation sample, the discrete values and the loss (fit evidence only) unchanged
-# (`identify.cached_full_sample_refinement`, cached beside the result).  Whether the screen or
+# (`checks.cached_full_sample_refinement`, cached beside the result).  Whether the screen or
 # the evidence decides how many sets pass Table 1.
 
 # %%
-phys_full = identify.cached_full_sample_refinement("physical")
-tables.full_sample(phys_full).round(4)
+phys_full = checks.cached_full_sample_refinement("physical")
+check_tables.full_sample(phys_full).round(4)
 
 # %% [markdown]
 # ### The held heights, justified by their profiles

@@ -2,9 +2,8 @@
 import numpy as np
 import pytest
 
-from robusthunt.identification.fit import Grid
-from robusthunt.identification.identify import passing_tradeoff
-from robusthunt.paper.identification import passing_tradeoff_macros
+from robusthunt.identification.fit import Grid, passing_tradeoff
+from robusthunt.paper.identification_checks import passing_tradeoff_macros
 
 
 def _grid():
@@ -47,11 +46,11 @@ def test_screen_against_full_counts_passes_with_both_samples():
     from robusthunt import paths
     from robusthunt.analysis import indices, models
     from robusthunt.analysis.thresholds import load_thresholds
-    from robusthunt.identification import identify
-    from robusthunt.paper import identification as tables
+    from robusthunt.identification import checks
+    from robusthunt.paper import identification_checks as tables
 
     res = json.loads((paths.PHYSICAL / "identification.json").read_text(encoding="utf-8"))
-    out = identify.screen_against_full(res, paths.PHYSICAL / "model_candidates.toml")
+    out = checks.screen_against_full(res, paths.PHYSICAL / "model_candidates.toml")
     assert out["full_n_par"] == models.load("physical").settings.n_par and out["screen_n_par"] < out["full_n_par"]
     # the full sample gives the stored indices of the result
     np.testing.assert_allclose(out["std_par_full"], np.array(res["predicted"])[:, indices.INDEX_NAMES.index("std_par")],
@@ -86,11 +85,11 @@ def test_full_sample_refinement_minimises_the_same_loss(tmp_path):
     import json
 
     from robusthunt import paths
-    from robusthunt.identification import fit, identify
+    from robusthunt.identification import checks, fit, identify
 
     cands_path = _small_physical(tmp_path)
     res = json.loads((paths.PHYSICAL / "identification.json").read_text(encoding="utf-8"))
-    out = identify.full_sample_refinement(res, cands_path)
+    out = checks.full_sample_refinement(res, cands_path)
     assert out["key"] == res["key"] and out["n_par"] == 20 and 1 <= out["evaluations"] <= 8
     assert out["start"]["values"] == {k: res["chosen"][k] for k in ("b_yd", "creep_factor", "carbody_roll_inertia")}
     # the start's loss and passes, recomputed here with every (20) perturbation
@@ -105,22 +104,22 @@ def test_full_sample_cache_follows_the_identification_key(tmp_path, monkeypatch)
     import json
 
     from robusthunt import paths
-    from robusthunt.identification import identify
+    from robusthunt.identification import checks, identify
 
     res_path = tmp_path / "identification.json"
     res = json.loads((paths.PHYSICAL / "identification.json").read_text(encoding="utf-8"))
     res_path.write_text(json.dumps(res), encoding="utf-8")
     monkeypatch.setitem(identify.IDENTIFICATIONS, "small", (_small_physical(tmp_path), res_path, False))
-    first = identify.cached_full_sample_refinement("small")
+    first = checks.cached_full_sample_refinement("small")
     cache = tmp_path / "identification_full_sample.json"
     assert json.loads(cache.read_text(encoding="utf-8")) == first
     cache.write_text(json.dumps({**first, "seconds": -1.0}), encoding="utf-8")
-    assert identify.cached_full_sample_refinement("small")["seconds"] == -1.0       # current: read back
+    assert checks.cached_full_sample_refinement("small")["seconds"] == -1.0       # current: read back
     res_path.write_text(json.dumps({**res, "key": "0" * 16}), encoding="utf-8")
-    assert identify.cached_full_sample_refinement("small")["key"] == "0" * 16        # stale: recomputed
+    assert checks.cached_full_sample_refinement("small")["key"] == "0" * 16        # stale: recomputed
     cache.write_text("{not json", encoding="utf-8")
     with pytest.raises(identify.IdentificationError, match="identification_full_sample.json: corrupt"):
-        identify.cached_full_sample_refinement("small")
+        checks.cached_full_sample_refinement("small")
 
 
 def test_shipped_full_sample_check_is_current():

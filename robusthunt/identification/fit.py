@@ -424,3 +424,35 @@ def refine(ctx: Context, grid: Grid, idx, sets: np.ndarray) -> tuple[dict, float
     x, fx = (res.x, float(res.fun)) if res.fun < f0 else (x0, f0)
     return ({**grid.structs[s], **dict(zip(fields, (float(v) for v in x))), **grid.rules[r], **grid.settings[k]},
             fx, count[0], bool(res.success))
+
+
+def passing_tradeoff(grid: Grid, idx) -> dict:
+    """What passing more typical sets costs on the candidate grid (screening std(ζ_par)).
+
+    For each number k of the sets, the least grid loss (summed over the sets) among the grid's
+    choices with at least k sets passing all four thresholds of Table 1, and how many choices
+    reach it: it shows whether the candidates' physical ranges allow more sets to pass, and at
+    what cost on the rest of the fit evidence.
+
+    Parameters
+    ----------
+    grid : Grid
+        The grid of losses (:func:`robusthunt.identification.fit.search_grid`).
+    idx : tuple of int
+        The best grid index (the start of the refinement).
+
+    Returns
+    -------
+    dict
+        ``n_choices``, ``max_passing``, ``best_grid_passing`` (at ``idx``) and ``by_passing``:
+        ``{k: {"n_choices": ..., "least_loss": ...}}`` for k = 0 .. n_sets (``least_loss``
+        ``None`` where no choice reaches k).
+    """
+    total = grid.loss.sum(axis=-1)
+    n_sets = grid.loss.shape[-1]
+    by = {}
+    for k in range(n_sets + 1):
+        sel = grid.passing >= k
+        by[str(k)] = {"n_choices": int(sel.sum()), "least_loss": float(total[sel].min()) if sel.any() else None}
+    return {"n_choices": int(grid.passing.size), "max_passing": int(grid.passing.max()),
+            "best_grid_passing": int(grid.passing[tuple(idx)]), "by_passing": by}

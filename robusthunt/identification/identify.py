@@ -58,7 +58,7 @@ from .evidence import (  # noqa: F401 (re-exported)
     load_evidence,
     set_losses,
 )
-from .fit import Context, Grid, apply_choice, minimize_continuous, predict, refine, search_grid
+from .fit import Context, Grid, apply_choice, passing_tradeoff, refine, search_grid
 from .vehicle_file import identified_section  # noqa: F401  (part of this module's interface)
 
 # ----------------------------------------------------------------------------- the identification
@@ -173,83 +173,6 @@ def profiles(ctx: Context, grid: Grid, idx, chosen: dict, s2: float, n_points: i
         out["discrete"][d.field] = {"value": chosen[d.field], "alternatives": rows,
                                     "cannot_tell_apart": [k for k, r in rows.items()
                                                           if not r["told_apart"] and k != str(chosen[d.field])]}
-    return out
-
-
-def passing_tradeoff(grid: Grid, idx) -> dict:
-    """What passing more typical sets costs on the candidate grid (screening std(ζ_par)).
-
-    For each number k of the sets, the least grid loss (summed over the sets) among the grid's
-    choices with at least k sets passing all four thresholds of Table 1, and how many choices
-    reach it: it shows whether the candidates' physical ranges allow more sets to pass, and at
-    what cost on the rest of the fit evidence.
-
-    Parameters
-    ----------
-    grid : Grid
-        The grid of losses (:func:`robusthunt.identification.fit.search_grid`).
-    idx : tuple of int
-        The best grid index (the start of the refinement).
-
-    Returns
-    -------
-    dict
-        ``n_choices``, ``max_passing``, ``best_grid_passing`` (at ``idx``) and ``by_passing``:
-        ``{k: {"n_choices": ..., "least_loss": ...}}`` for k = 0 .. n_sets (``least_loss``
-        ``None`` where no choice reaches k).
-    """
-    total = grid.loss.sum(axis=-1)
-    n_sets = grid.loss.shape[-1]
-    by = {}
-    for k in range(n_sets + 1):
-        sel = grid.passing >= k
-        by[str(k)] = {"n_choices": int(sel.sum()), "least_loss": float(total[sel].min()) if sel.any() else None}
-    return {"n_choices": int(grid.passing.size), "max_passing": int(grid.passing.max()),
-            "best_grid_passing": int(grid.passing[tuple(idx)]), "by_passing": by}
-
-
-def screen_against_full(result: dict, candidates_path: str | Path | None = None,
-                        evidence_path: str | Path | None = None) -> dict:
-    """The chosen model's std(ζ_par) and Table 1 passes with the fit's screening sample and the full one.
-
-    The fit evaluates std(ζ_par) on the first ``screen_n_par`` perturbation rows (the loss
-    is screened); the reported indices use all of them.  Where a set's std(ζ_par) lies within
-    the screening's sampling error of the Table 1 bound, the two can disagree on a pass.
-
-    Parameters
-    ----------
-    result : dict
-        An identification result (its ``chosen`` values).
-    candidates_path : str | Path | None, default None
-        Its candidates file; ``None`` for ``data/model_candidates.toml``.
-    evidence_path : str | Path | None, default None
-        The evidence file; ``None`` for ``data/evidence.toml``.
-
-    Returns
-    -------
-    dict
-        ``screen_n_par`` and ``full_n_par`` (perturbations), ``passing_screen`` and
-        ``passing_full`` (sets passing all of Table 1), ``passes_screen`` and ``passes_full``
-        (per set), ``std_par_screen`` and ``std_par_full`` (per set, dimensionless),
-        ``loss_screen`` and ``loss_full`` (the fit loss, summed), ``solves_screen`` and
-        ``solves_full`` (eigen-solves per set and evaluation: ζ_low, ζ_norm, every conicity of
-        std(ζ_λ) and the perturbations).
-    """
-    cands = load_candidates(candidates_path)
-    ctx = Context(cands, load_evidence(evidence_path))
-    model = apply_choice(ctx.base, result["chosen"], cands)
-    out: dict[str, Any] = {}
-    for label, n_par in (("screen", ctx.n_screen), ("full", model.settings.n_par)):
-        pred = predict(model.vehicle, [model.rule], [model.settings], ctx.targets.designs, ctx.thresholds, n_par)
-        loss = set_losses(pred, ctx.targets, ctx.thresholds, ctx.conditions, ctx.scale)[0, 0]
-        ok = np.ones(len(ctx.targets.sets), bool)
-        for j, name in enumerate(INDEX_NAMES):
-            ok &= np.asarray(ctx.thresholds[name].passes(pred[0, 0, :, j]), bool)
-        out.update({f"{label}_n_par": int(n_par), f"passing_{label}": int(ok.sum()),
-                    f"passes_{label}": [bool(x) for x in ok],
-                    f"std_par_{label}": pred[0, 0, :, INDEX_NAMES.index("std_par")].tolist(),
-                    f"loss_{label}": float(loss.sum()),
-                    f"solves_{label}": 2 + len(model.settings.conicities()) + int(n_par)})
     return out
 
 
@@ -468,96 +391,3 @@ def cached_identification(path: str | Path | None = None, force: bool = False, p
     result = identify(candidates_path, progress=progress, holdout=holdout)
     write_text_atomic(path, json.dumps(result, indent=1, sort_keys=True))
     return result
-
-
-def full_sample_refinement(result: dict, candidates_path: str | Path | None = None,
-                           evidence_path: str | Path | None = None) -> dict:
-    """A check of the fit, not part of it: refine the continuous values again on the full std(ζ_par) sample.
-
-    The identification screens std(ζ_par) on its first ``screen_n_par`` perturbations
-    (:func:`robusthunt.identification.fit.refine`).  This starts from its chosen values,
-    discrete values fixed, and minimises the same loss (the fit evidence only) with every
-    perturbation, with the same optimiser and tolerances
-    (:func:`robusthunt.identification.fit.minimize_continuous`).  It shows whether the screen,
-    rather than the evidence, decides how many typical sets pass Table 1.
-
-    Parameters
-    ----------
-    result : dict
-        An identification result (its ``key`` and ``chosen`` values).
-    candidates_path : str | Path | None, default None
-        Its candidates file; ``None`` for ``data/model_candidates.toml``.
-    evidence_path : str | Path | None, default None
-        The evidence file; ``None`` for ``data/evidence.toml``.
-
-    Returns
-    -------
-    dict
-        ``key`` (the result's), ``n_par``, ``start`` and ``refined`` (each ``{"values": {field: SI},
-        "loss": ..., "passing": sets passing all of Table 1}``), ``evaluations``, ``converged``,
-        ``seconds``.
-    """
-    t0 = time.perf_counter()
-    cands = load_candidates(candidates_path)
-    ctx = Context(cands, load_evidence(evidence_path))
-    chosen = result["chosen"]
-    fields = [x.field for x in cands.continuous]
-    rules = [{d.field: chosen[d.field] for d in cands.discrete if d.target == "rule"}]
-    settings = [{d.field: chosen[d.field] for d in cands.discrete if d.target == "settings"}]
-    count = [0]
-
-    def evaluate(x) -> tuple[float, int]:
-        veh = apply_choice(ctx.base, {**chosen, **dict(zip(fields, (float(v) for v in x)))}, cands).vehicle
-        loss, passing = ctx.evaluate(veh, rules, settings, None)
-        return float(loss[0, 0].sum()), int(passing[0, 0])
-
-    def fun(x) -> float:
-        count[0] += 1
-        return evaluate(x)[0]
-
-    x0 = np.array([chosen[f] for f in fields], float)
-    res = minimize_continuous(cands, fun, x0)
-    points = {"start": x0, "refined": np.asarray(res.x, float)}
-    out: dict[str, Any] = {"key": result["key"], "n_par": int(ctx.base.settings.n_par)}
-    for name, x in points.items():
-        loss, passing = evaluate(x)
-        out[name] = {"values": dict(zip(fields, (float(v) for v in x))), "loss": loss, "passing": passing}
-    out.update({"evaluations": count[0], "converged": bool(res.success), "seconds": time.perf_counter() - t0})
-    return jsonable(out)
-
-
-def cached_full_sample_refinement(name: str = "physical", force: bool = False) -> dict:
-    """:func:`full_sample_refinement` of a model's stored identification, cached beside it.
-
-    The cache, ``<result>_full_sample.json``, holds the identification's key; a different key
-    (the identification was run again) or ``force`` recomputes it (about two minutes).
-
-    Parameters
-    ----------
-    name : str, default "physical"
-        A model of :data:`IDENTIFICATIONS`.
-    force : bool, default False
-        Recompute even if the cache is current.
-
-    Returns
-    -------
-    dict
-        :func:`full_sample_refinement`.
-    """
-    if name not in IDENTIFICATIONS:
-        raise IdentificationError(f"model {name!r}: not identified (identified models: {', '.join(IDENTIFICATIONS)})")
-    candidates, result_path, _ = IDENTIFICATIONS[name]
-    result = load_result(result_path)
-    if result is None:
-        raise IdentificationError(f"{result_path}: missing; run `robusthunt --model {name} identify`")
-    path = Path(result_path).with_name(Path(result_path).stem + "_full_sample.json")
-    if not force and path.exists():
-        try:
-            stored = json.loads(path.read_text(encoding="utf-8"))
-        except (OSError, json.JSONDecodeError) as exc:
-            raise IdentificationError(f"{path}: corrupt check ({exc}); delete it to recompute") from None
-        if stored.get("key") == result["key"]:
-            return stored
-    out = full_sample_refinement(result, candidates)
-    write_text_atomic(path, json.dumps(out, indent=1, sort_keys=True) + "\n")
-    return out

@@ -15,7 +15,6 @@ write (:func:`robusthunt.paper.latex.write_tex`).
 """
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping, Sequence
 
 import numpy as np
@@ -24,7 +23,8 @@ import pandas as pd
 from .. import names
 from ..identification import acceptance, identify
 from ..names import INDEX_NAMES
-from . import latex
+from . import identification_checks, latex
+from .identification_checks import failing_sets
 
 #: the hold-out screening rows: passed Table 1, then the three single-index conditions
 HOLD_ROWS = ("passed Table 1", "First Condition", "Second Condition", "Third Condition")
@@ -185,10 +185,6 @@ def holdout(result: Mapping, paper_counts: Sequence[int]) -> pd.DataFrame:
                          "paper": [np.nan, *paper_counts]}, index=list(HOLD_ROWS))
 
 
-def _set_list(sets: Sequence[str], ok: Sequence[bool]) -> str:
-    return ", ".join(f"$s_{s[1:]}$" for s, good in zip(sets, ok) if not good) or "none"
-
-
 def model_macros(prefix: str, result: Mapping, evidence: pd.DataFrame) -> dict[str, str]:
     """The numbers the manuscript quotes about one identification, as LaTeX macro text.
 
@@ -242,8 +238,8 @@ def model_macros(prefix: str, result: Mapping, evidence: pd.DataFrame) -> dict[s
         "SetsPassing": latex.fmt(sum(result["verdicts"]["passes_table1"])),
         "SetsPassingPrior": latex.fmt(sum(result["prior_verdicts"]["passes_table1"])),
         "SetsCondition": latex.fmt(sum(result["verdicts"]["meets_condition"])),
-        "SetsFailing": _set_list(sets, result["verdicts"]["passes_table1"]),
-        "SetsConditionFailing": _set_list(sets, result["verdicts"]["meets_condition"]),
+        "SetsFailing": failing_sets(sets, result["verdicts"]["passes_table1"]),
+        "SetsConditionFailing": failing_sets(sets, result["verdicts"]["meets_condition"]),
         "WithinFitTol": latex.fmt(int(np.sum(np.abs(np.array(result["predicted"]) - pub) <= tol + 1e-12))),
         "NFitValues": latex.fmt(int(np.isfinite(pub).sum())),
         "FitTol": latex.fmt(float(np.max(tol)), 3),
@@ -287,9 +283,9 @@ def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidate
     phys_misses : pandas.DataFrame
         :func:`misses` of ``phys``: where its typical sets miss Table 1 or their condition.
     phys_screen : Mapping
-        :func:`robusthunt.identification.identify.screen_against_full` of ``phys``.
+        :func:`robusthunt.identification.checks.screen_against_full` of ``phys``.
     phys_full : Mapping
-        :func:`robusthunt.identification.identify.full_sample_refinement` of ``phys``.
+        :func:`robusthunt.identification.checks.full_sample_refinement` of ``phys``.
 
     Returns
     -------
@@ -298,22 +294,11 @@ def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidate
         check of the three rules (``physFramePicks…``), the physical model's misses
         (``physMisses…``: how many, how many within its Table 3 MAE, the largest distance
         beyond a bound [-]), the acceptance bounds, the hold-out screening, and what passing more
-        sets costs on the physical model's candidate grid (``physGrid…``, :func:`passing_tradeoff_macros`),
-        and its chosen values with the screened and the full std(ζ_par) (``physScreen…``, ``physFull…``),
-        refined again on the full sample (``physFullRefine…``).
+        sets costs on the physical model's candidate grid and its checks against the full std(ζ_par)
+        sample (:func:`robusthunt.paper.identification_checks.macros`).
     """
     return {
-        **passing_tradeoff_macros(phys),
-        "physScreenNPar": latex.fmt(phys_screen["screen_n_par"]),
-        "physScreenPassing": latex.fmt(phys_screen["passing_screen"]),
-        "physFullPassing": latex.fmt(phys_screen["passing_full"]),
-        "physFullNPar": latex.fmt(phys_screen["full_n_par"]),
-        "physFullRefinePassing": latex.fmt(phys_full["refined"]["passing"]),
-        "physFullRefineLoss": latex.fmt(phys_full["refined"]["loss"], 2),
-        "physFullStartLoss": latex.fmt(phys_full["start"]["loss"], 2),
-        "physFullRefineEvaluations": latex.fmt(phys_full["evaluations"]),
-        "physScreenOnly": _set_list(phys["sets"], [not (a and not b) for a, b in
-                                                   zip(phys_screen["passes_screen"], phys_screen["passes_full"])]),
+        **identification_checks.macros(phys, phys_screen, phys_full),
         "physMissesN": latex.fmt(len(phys_misses)),
         "physMissesWithinMae": latex.fmt(int(phys_misses["within_mae"].sum())),
         "physMissMax": latex.fmt(float(phys_misses["beyond"].max()) if len(phys_misses) else 0.0, 4),
@@ -337,101 +322,6 @@ def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidate
         **{latex.macro_key("identHold", k): latex.fmt(v, 0) for k, v in
            zip(("passed", "one", "two", "three"), hold["identified"])},
     }
-
-
-def passing_tradeoff_macros(result: Mapping) -> dict[str, str]:
-    """Macros of an identification's ``grid_passing`` (:func:`robusthunt.identification.identify.passing_tradeoff`).
-
-    Parameters
-    ----------
-    result : Mapping
-        An identification result with ``grid_passing``.
-
-    Returns
-    -------
-    dict of str to str
-        ``physGridChoices`` (grid choices screened), ``physGridMaxPassing`` (the most sets passing
-        Table 1 at any of them), ``physGridBestPassing`` (at the best one), ``physGridLeastLoss``
-        (the least grid loss) and, for every k above the best's count that some choice reaches,
-        ``physGridLeastLoss<k>`` and ``physGridChoicesPassing<k>`` (choices with at least k sets
-        passing).
-    """
-    g = result["grid_passing"]
-    out = {"physGridChoices": latex.fmt(g["n_choices"]), "physGridMaxPassing": latex.fmt(g["max_passing"]),
-           "physGridBestPassing": latex.fmt(g["best_grid_passing"]),
-           "physGridLeastLoss": latex.fmt(g["by_passing"]["0"]["least_loss"], 1)}
-    for k, row in g["by_passing"].items():
-        if int(k) > g["best_grid_passing"] and row["least_loss"] is not None:
-            out[latex.macro_key("physGridLeastLoss", int(k))] = latex.fmt(row["least_loss"], 1)
-            out[latex.macro_key("physGridChoicesPassing", int(k))] = latex.fmt(row["n_choices"])
-    return out
-
-
-def screen(phys_screen: Mapping, result: Mapping, std_par_max: float) -> pd.DataFrame:
-    """The chosen model's std(ζ_par) per set, screened and full, beside the Table 1 bound.
-
-    Parameters
-    ----------
-    phys_screen : Mapping
-        :func:`robusthunt.identification.identify.screen_against_full`.
-    result : Mapping
-        The identification result (its ``sets``).
-    std_par_max : float
-        Table 1's bound on std(ζ_par) [-].
-
-    Returns
-    -------
-    pd.DataFrame
-        One row per set and a last row ``sets passing Table 1``; columns the screened and
-        the full std(ζ_par) [-].
-    """
-    cols = [f"std(ζ_par), {phys_screen['screen_n_par']} perturbations (fit)",
-            f"std(ζ_par), {phys_screen['full_n_par']} perturbations (reported)"]
-    df = pd.DataFrame({cols[0]: phys_screen["std_par_screen"], cols[1]: phys_screen["std_par_full"]},
-                      index=list(result["sets"]))
-    df["passes the bound (screened / full)"] = [f"{a <= std_par_max} / {b <= std_par_max}"
-                                                for a, b in zip(df[cols[0]], df[cols[1]])]
-    df.loc["sets passing Table 1"] = [phys_screen["passing_screen"], phys_screen["passing_full"], ""]
-    return df
-
-
-def full_sample(phys_full: Mapping) -> pd.DataFrame:
-    """The chosen values and their refinement on the full std(ζ_par) sample, side by side.
-
-    Parameters
-    ----------
-    phys_full : Mapping
-        :func:`robusthunt.identification.identify.full_sample_refinement`.
-
-    Returns
-    -------
-    pd.DataFrame
-        Rows ``start`` (the identification's values) and ``refined``: the continuous values (SI),
-        the fit loss and the sets passing Table 1, all with every perturbation.
-    """
-    rows = {name: {**phys_full[name]["values"], "fit loss": phys_full[name]["loss"],
-                   "sets passing Table 1": phys_full[name]["passing"]} for name in ("start", "refined")}
-    return pd.DataFrame(rows).T
-
-
-def grid_passing(result: Mapping) -> pd.DataFrame:
-    """The grid's least loss with at least k sets passing Table 1 (``grid_passing`` of a result).
-
-    Parameters
-    ----------
-    result : Mapping
-        An identification result with ``grid_passing``.
-
-    Returns
-    -------
-    pd.DataFrame
-        One row per k: the grid choices reaching it and their least loss (NaN where none).
-    """
-    by = result["grid_passing"]["by_passing"]
-    return pd.DataFrame({"grid choices": [by[k]["n_choices"] for k in by],
-                         "least grid loss": [by[k]["least_loss"] if by[k]["least_loss"] is not None else math.nan
-                                             for k in by]},
-                        index=pd.Index([int(k) for k in by], name="at least k sets passing Table 1"))
 
 
 def set_verdicts(result: Mapping) -> pd.DataFrame:

@@ -1,0 +1,166 @@
+"""The tables and macros of the identification's checks (notebook 00, Section 2.1): why the typical
+sets pass Table 1 as they do.
+
+* :func:`grid_passing` — the grid's least loss with at least k sets passing
+  (:func:`robusthunt.identification.fit.passing_tradeoff`);
+* :func:`screen` — the chosen values' std(ζ_par) screened and full
+  (:func:`robusthunt.identification.checks.screen_against_full`);
+* :func:`full_sample` — the chosen values refined again on the full sample
+  (:func:`robusthunt.identification.checks.full_sample_refinement`);
+* :func:`macros` — their numbers in the manuscript (``physGrid…``, ``physScreen…``, ``physFull…``).
+"""
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+
+import pandas as pd
+
+from . import latex
+
+
+def failing_sets(sets: Sequence[str], ok: Sequence[bool]) -> str:
+    """The sets whose ``ok`` is false, as LaTeX (``$s_1$, $s_5$``), or ``none``.
+
+    Parameters
+    ----------
+    sets : sequence of str
+        Set names (``s1`` … ``s6``).
+    ok : sequence of bool
+        One flag per set.
+
+    Returns
+    -------
+    str
+        LaTeX text.
+    """
+    return ", ".join(f"$s_{s[1:]}$" for s, good in zip(sets, ok) if not good) or "none"
+
+
+def macros(phys: Mapping, phys_screen: Mapping, phys_full: Mapping) -> dict[str, str]:
+    """The checks' numbers as LaTeX macro text.
+
+    Parameters
+    ----------
+    phys : Mapping
+        The physical model's identification result (with ``grid_passing``).
+    phys_screen : Mapping
+        :func:`robusthunt.identification.checks.screen_against_full` of ``phys``.
+    phys_full : Mapping
+        :func:`robusthunt.identification.checks.full_sample_refinement` of ``phys``.
+
+    Returns
+    -------
+    dict of str to str
+        :func:`passing_tradeoff_macros`, the screened and full passes (``physScreen…``,
+        ``physFull…``; ``physScreenOnly``: the sets that pass only with the screen) and the
+        full-sample refinement (``physFullRefine…``, ``physFullStartLoss``).
+    """
+    return {
+        **passing_tradeoff_macros(phys),
+        "physScreenNPar": latex.fmt(phys_screen["screen_n_par"]),
+        "physScreenPassing": latex.fmt(phys_screen["passing_screen"]),
+        "physFullPassing": latex.fmt(phys_screen["passing_full"]),
+        "physFullNPar": latex.fmt(phys_screen["full_n_par"]),
+        "physFullRefinePassing": latex.fmt(phys_full["refined"]["passing"]),
+        "physFullRefineLoss": latex.fmt(phys_full["refined"]["loss"], 2),
+        "physFullStartLoss": latex.fmt(phys_full["start"]["loss"], 2),
+        "physFullRefineEvaluations": latex.fmt(phys_full["evaluations"]),
+        "physScreenOnly": failing_sets(phys["sets"], [not (a and not b) for a, b in
+                                                   zip(phys_screen["passes_screen"], phys_screen["passes_full"])]),
+    }
+
+
+def passing_tradeoff_macros(result: Mapping) -> dict[str, str]:
+    """Macros of an identification's ``grid_passing`` (:func:`robusthunt.identification.fit.passing_tradeoff`).
+
+    Parameters
+    ----------
+    result : Mapping
+        An identification result with ``grid_passing``.
+
+    Returns
+    -------
+    dict of str to str
+        ``physGridChoices`` (grid choices screened), ``physGridMaxPassing`` (the most sets passing
+        Table 1 at any of them), ``physGridBestPassing`` (at the best one), ``physGridLeastLoss``
+        (the least grid loss) and, for every k above the best's count that some choice reaches,
+        ``physGridLeastLoss<k>`` and ``physGridChoicesPassing<k>`` (choices with at least k sets
+        passing).
+    """
+    g = result["grid_passing"]
+    out = {"physGridChoices": latex.fmt(g["n_choices"]), "physGridMaxPassing": latex.fmt(g["max_passing"]),
+           "physGridBestPassing": latex.fmt(g["best_grid_passing"]),
+           "physGridLeastLoss": latex.fmt(g["by_passing"]["0"]["least_loss"], 1)}
+    for k, row in g["by_passing"].items():
+        if int(k) > g["best_grid_passing"] and row["least_loss"] is not None:
+            out[latex.macro_key("physGridLeastLoss", int(k))] = latex.fmt(row["least_loss"], 1)
+            out[latex.macro_key("physGridChoicesPassing", int(k))] = latex.fmt(row["n_choices"])
+    return out
+
+
+def screen(phys_screen: Mapping, result: Mapping, std_par_max: float) -> pd.DataFrame:
+    """The chosen model's std(ζ_par) per set, screened and full, beside the Table 1 bound.
+
+    Parameters
+    ----------
+    phys_screen : Mapping
+        :func:`robusthunt.identification.checks.screen_against_full`.
+    result : Mapping
+        The identification result (its ``sets``).
+    std_par_max : float
+        Table 1's bound on std(ζ_par) [-].
+
+    Returns
+    -------
+    pd.DataFrame
+        One row per set and a last row ``sets passing Table 1``; columns the screened and
+        the full std(ζ_par) [-].
+    """
+    cols = [f"std(ζ_par), {phys_screen['screen_n_par']} perturbations (fit)",
+            f"std(ζ_par), {phys_screen['full_n_par']} perturbations (reported)"]
+    df = pd.DataFrame({cols[0]: phys_screen["std_par_screen"], cols[1]: phys_screen["std_par_full"]},
+                      index=list(result["sets"]))
+    df["passes the bound (screened / full)"] = [f"{a <= std_par_max} / {b <= std_par_max}"
+                                                for a, b in zip(df[cols[0]], df[cols[1]])]
+    df.loc["sets passing Table 1"] = [phys_screen["passing_screen"], phys_screen["passing_full"], ""]
+    return df
+
+
+def full_sample(phys_full: Mapping) -> pd.DataFrame:
+    """The chosen values and their refinement on the full std(ζ_par) sample, side by side.
+
+    Parameters
+    ----------
+    phys_full : Mapping
+        :func:`robusthunt.identification.checks.full_sample_refinement`.
+
+    Returns
+    -------
+    pd.DataFrame
+        Rows ``start`` (the identification's values) and ``refined``: the continuous values (SI),
+        the fit loss and the sets passing Table 1, all with every perturbation.
+    """
+    rows = {name: {**phys_full[name]["values"], "fit loss": phys_full[name]["loss"],
+                   "sets passing Table 1": phys_full[name]["passing"]} for name in ("start", "refined")}
+    return pd.DataFrame(rows).T
+
+
+def grid_passing(result: Mapping) -> pd.DataFrame:
+    """The grid's least loss with at least k sets passing Table 1 (``grid_passing`` of a result).
+
+    Parameters
+    ----------
+    result : Mapping
+        An identification result with ``grid_passing``.
+
+    Returns
+    -------
+    pd.DataFrame
+        One row per k: the grid choices reaching it and their least loss (NaN where none).
+    """
+    by = result["grid_passing"]["by_passing"]
+    return pd.DataFrame({"grid choices": [by[k]["n_choices"] for k in by],
+                         "least grid loss": [by[k]["least_loss"] if by[k]["least_loss"] is not None else math.nan
+                                             for k in by]},
+                        index=pd.Index([int(k) for k in by], name="at least k sets passing Table 1"))
