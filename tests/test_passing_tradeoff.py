@@ -57,6 +57,19 @@ def test_screen_against_full_counts_passes_with_both_samples():
                                rtol=0, atol=1e-12)
     assert out["passing_full"] == sum(res["verdicts"]["passes_table1"])
     assert 0 <= out["passing_screen"] <= 6 and out["passes_full"] == res["verdicts"]["passes_table1"]
+    # the screened std(ζ_par): robust_indices with the first screen_n_par perturbation rows
+    import dataclasses
+
+    from robusthunt.identification import fit, identify
+    c = identify.load_candidates(paths.PHYSICAL / "model_candidates.toml")
+    chosen = fit.apply_choice(models.load("physical"), res["chosen"], c)
+    small = chosen.replace(settings=dataclasses.replace(chosen.settings, n_par=out["screen_n_par"]))
+    ref = indices.robust_indices(identify.fit_targets(identify.load_evidence()).designs, small)
+    np.testing.assert_allclose(out["std_par_screen"], ref["std_par"].to_numpy(), rtol=0, atol=1e-12)
+    th = load_thresholds()
+    by_hand = [all(lo <= v <= hi for v, (lo, hi) in zip(row, [(th[n].min, th[n].max) for n in indices.INDEX_NAMES]))
+               for row in ref[list(indices.INDEX_NAMES)].to_numpy()]
+    assert out["passes_screen"] == by_hand
     assert out["solves_full"] - out["solves_screen"] == out["full_n_par"] - out["screen_n_par"]
     frame = tables.screen(out, res, load_thresholds()["std_par"].max)
     assert list(frame.index) == [*res["sets"], "sets passing Table 1"]
@@ -92,11 +105,19 @@ def test_full_sample_refinement_minimises_the_same_loss(tmp_path):
     out = checks.full_sample_refinement(res, cands_path)
     assert out["key"] == res["key"] and out["n_par"] == 20 and 1 <= out["evaluations"] <= 8
     assert out["start"]["values"] == {k: res["chosen"][k] for k in ("b_yd", "creep_factor", "carbody_roll_inertia")}
-    # the start's loss and passes, recomputed here with every (20) perturbation
+    # the start's loss and passes, recomputed here from robust_indices (the reference path) with
+    # every (20) perturbation
+    from robusthunt.analysis import indices
+    from robusthunt.analysis.thresholds import load_conditions, load_thresholds
     c = identify.load_candidates(cands_path)
     ctx = fit.Context(c, identify.load_evidence())
-    loss, passing = ctx.evaluate(fit.apply_choice(ctx.base, res["chosen"], c).vehicle, [{}], [{}], None)
-    assert out["start"]["loss"] == float(loss.sum()) and out["start"]["passing"] == int(passing[0, 0])
+    ref = indices.robust_indices(ctx.targets.designs, fit.apply_choice(ctx.base, res["chosen"], c))
+    pred = ref[list(indices.INDEX_NAMES)].to_numpy()
+    th = load_thresholds()
+    loss = identify.set_losses(pred, ctx.targets, th, load_conditions(), 0.005)
+    assert out["start"]["loss"] == pytest.approx(float(loss.sum()), rel=1e-9)
+    assert out["start"]["passing"] == int(sum(all(th[n].min <= v <= th[n].max for n, v in
+                                                  zip(indices.INDEX_NAMES, row)) for row in pred))
     assert out["refined"]["loss"] <= out["start"]["loss"]
 
 
@@ -131,3 +152,15 @@ def test_shipped_full_sample_check_is_current():
     assert stored["key"] == res["key"] and stored["n_par"] == 1000 and stored["converged"]
     assert stored["start"]["passing"] == sum(res["verdicts"]["passes_table1"])
     assert stored["refined"]["loss"] <= stored["start"]["loss"]
+
+
+def test_passes_all_is_every_index_within_its_range():
+    from robusthunt.analysis.thresholds import load_thresholds
+    from robusthunt.names import INDEX_NAMES
+    th = load_thresholds()
+    inside = [th[n].min if np.isfinite(th[n].min) else th[n].max for n in INDEX_NAMES]
+    rows = np.array([inside, inside, inside])
+    rows[1, INDEX_NAMES.index("std_par")] = th["std_par"].max + 1e-9
+    rows[2, INDEX_NAMES.index("zeta_low")] = np.nan
+    np.testing.assert_array_equal(th.passes_all(rows), [True, False, False])
+    assert th.passes_all(rows[None]).shape == (1, 3)

@@ -125,6 +125,26 @@ class Thresholds(Mapping):
                     if c.index in ranges else c for c in self.conditions)
         return Thresholds(new, self.source + " (overridden)" if ranges else self.source)
 
+    def passes_all(self, values) -> np.ndarray:
+        """Boolean mask: every index within its Table 1 range (NaN fails).
+
+        Parameters
+        ----------
+        values : array_like
+            Indices, shape (..., 4), the last axis in the order of
+            :data:`robusthunt.names.INDEX_NAMES`, dimensionless.
+
+        Returns
+        -------
+        np.ndarray
+            Shape (...), bool.
+        """
+        values = np.asarray(values, float)
+        ok = np.ones(values.shape[:-1], bool)
+        for j, name in enumerate(INDEX_NAMES):
+            ok &= np.asarray(self[name].passes(values[..., j]), bool)
+        return ok
+
     def as_dict(self) -> dict:
         """Plain data for metadata: {index: [speed_kmh, conicity, min, max]} (inf as None).
 

@@ -26,43 +26,14 @@ class Parser(argparse.ArgumentParser):
         raise UsageError(message)
 
 
-def side_command(module: str, doc: str | None, arguments: Callable[[argparse.ArgumentParser], None],
-                 body: Callable[[argparse.Namespace], int], argv: list[str] | None = None) -> int:
-    """Parse and run one maintainers' command line, ``python -m MODULE``, on the one error path.
-
-    Every side command (``python -m robusthunt.cli.NAME``) is this call: its parser takes the first
-    paragraph of ``doc`` as its description, reports a bad argument in one line like every other
-    error, and ``body`` runs under :func:`robusthunt.errors.run_command` (one line for the
-    package's errors and for OS-level failures, the resume command, exit 130 when interrupted).
-
-    Parameters
-    ----------
-    module : str
-        The module run with ``python -m`` (e.g. ``robusthunt.cli.shipped``).
-    doc : str | None
-        The docstring whose first paragraph describes the command.
-    arguments : callable
-        Adds the command's arguments to the parser.
-    body : callable
-        The command's work on the parsed arguments; returns the exit code.
-    argv : list[str] | None, default None
-        Command-line arguments; ``None`` for ``sys.argv[1:]``.
-
-    Returns
-    -------
-    int
-        ``body``'s exit code; 2 with a one-line error; 130 when interrupted.
-    """
-    prog = f"python -m {module}"
-    parser = Parser(prog=prog, description=" ".join((doc or "").split("\n\n")[0].split()))
-    arguments(parser)
-    argv = list(sys.argv[1:] if argv is None else argv)
-    return run_command(prog, lambda: body(parser.parse_args(argv)), argv)
-
-
 def side_main(module: str, doc: str | None, arguments: Callable[[argparse.ArgumentParser], None],
               body: Callable[[argparse.Namespace], int], exits: str) -> Callable[[list[str] | None], int]:
-    """The ``main`` of one side command: :func:`side_command` with the module's arguments and body.
+    """The ``main`` of one side command (``python -m robusthunt.cli.NAME``), on the one error path.
+
+    Its parser takes the first paragraph of ``doc`` as its description and reports a bad argument
+    in one line like every other error; ``body`` runs under :func:`robusthunt.errors.run_command`
+    (one line for the package's errors and for OS-level failures, the resume command, exit 130
+    when interrupted).
 
     Parameters
     ----------
@@ -83,10 +54,15 @@ def side_main(module: str, doc: str | None, arguments: Callable[[argparse.Argume
     callable
         ``main(argv=None) -> int``, the exit status; ``argv`` ``None`` reads ``sys.argv[1:]``.
     """
-    def main(argv: list[str] | None = None) -> int:
-        return side_command(module, doc, arguments, body, argv)
-
+    prog = f"python -m {module}"
     summary = " ".join((doc or module).split("\n\n")[0].split())
+
+    def main(argv: list[str] | None = None) -> int:
+        parser = Parser(prog=prog, description=summary)
+        arguments(parser)
+        argv = list(sys.argv[1:] if argv is None else argv)
+        return run_command(prog, lambda: body(parser.parse_args(argv)), argv)
+
     main.__module__, main.__qualname__ = module, "main"
     main.__doc__ = (f"{summary}\n\n    Parameters\n    ----------\n    argv : list[str] | None, default None\n"
                     "        Command-line arguments; ``None`` for ``sys.argv[1:]``.\n\n    Returns\n    -------\n"

@@ -19,7 +19,7 @@ import numpy as np
 
 from ..names import INDEX_NAMES
 from ..store import jsonable, write_text_atomic
-from .evidence import IdentificationError, load_candidates, load_evidence, set_losses
+from .evidence import IdentificationError, load_candidates, load_evidence
 from .fit import Context, apply_choice, minimize_continuous, predict
 from .identify import IDENTIFICATIONS, load_result
 
@@ -56,15 +56,13 @@ def screen_against_full(result: dict, candidates_path: str | Path | None = None,
     model = apply_choice(ctx.base, result["chosen"], cands)
     out: dict[str, Any] = {}
     for label, n_par in (("screen", ctx.n_screen), ("full", model.settings.n_par)):
-        pred = predict(model.vehicle, [model.rule], [model.settings], ctx.targets.designs, ctx.thresholds, n_par)
-        loss = set_losses(pred, ctx.targets, ctx.thresholds, ctx.conditions, ctx.scale)[0, 0]
-        ok = np.ones(len(ctx.targets.sets), bool)
-        for j, name in enumerate(INDEX_NAMES):
-            ok &= np.asarray(ctx.thresholds[name].passes(pred[0, 0, :, j]), bool)
+        pred = predict(model.vehicle, [model.rule], [model.settings], ctx.targets.designs, ctx.thresholds,
+                       n_par)[0, 0]
+        ok = ctx.thresholds.passes_all(pred)
         out.update({f"{label}_n_par": int(n_par), f"passing_{label}": int(ok.sum()),
                     f"passes_{label}": [bool(x) for x in ok],
-                    f"std_par_{label}": pred[0, 0, :, INDEX_NAMES.index("std_par")].tolist(),
-                    f"loss_{label}": float(loss.sum()),
+                    f"std_par_{label}": pred[:, INDEX_NAMES.index("std_par")].tolist(),
+                    f"loss_{label}": float(ctx.score(pred)[0].sum()),
                     f"solves_{label}": 2 + len(model.settings.conicities()) + int(n_par)})
     return out
 
@@ -103,22 +101,26 @@ def full_sample_refinement(result: dict, candidates_path: str | Path | None = No
     fields = [x.field for x in cands.continuous]
     rules = [{d.field: chosen[d.field] for d in cands.discrete if d.target == "rule"}]
     settings = [{d.field: chosen[d.field] for d in cands.discrete if d.target == "settings"}]
+    seen: dict[bytes, tuple[float, int]] = {}     # solved points: the start and the optimum are not solved again
     count = [0]
 
     def evaluate(x) -> tuple[float, int]:
-        veh = apply_choice(ctx.base, {**chosen, **dict(zip(fields, (float(v) for v in x)))}, cands).vehicle
-        loss, passing = ctx.evaluate(veh, rules, settings, None)
-        return float(loss[0, 0].sum()), int(passing[0, 0])
+        x = np.asarray(x, float)
+        if x.tobytes() not in seen:
+            veh = apply_choice(ctx.base, {**chosen, **dict(zip(fields, (float(v) for v in x)))}, cands).vehicle
+            loss, passing = ctx.evaluate(veh, rules, settings, None)
+            seen[x.tobytes()] = (float(loss[0, 0].sum()), int(passing[0, 0]))
+        return seen[x.tobytes()]
+
+    x0 = np.array([chosen[f] for f in fields], float)
 
     def fun(x) -> float:
         count[0] += 1
         return evaluate(x)[0]
 
-    x0 = np.array([chosen[f] for f in fields], float)
     res = minimize_continuous(cands, fun, x0)
-    points = {"start": x0, "refined": np.asarray(res.x, float)}
     out: dict[str, Any] = {"key": result["key"], "n_par": int(ctx.base.settings.n_par)}
-    for name, x in points.items():
+    for name, x in (("start", x0), ("refined", np.asarray(res.x, float))):
         loss, passing = evaluate(x)
         out[name] = {"values": dict(zip(fields, (float(v) for v in x))), "loss": loss, "passing": passing}
     out.update({"evaluations": count[0], "converged": bool(res.success), "seconds": time.perf_counter() - t0})

@@ -305,11 +305,26 @@ class Context:
         rr = [dataclasses.replace(self.base.rule, **{k: float(x) for k, x in r.items()}) for r in rules]
         ss = [dataclasses.replace(self.base.settings,
                                   **{SETTINGS_FIELDS[k]: int(x) for k, x in s.items()}) for s in settings]
-        pred = predict(model_vehicle, rr, ss, self.targets.designs, self.thresholds, n_par)
-        ok = np.ones(pred.shape[:-1], bool)
-        for j, name in enumerate(INDEX_NAMES):
-            ok &= np.asarray(self.thresholds[name].passes(pred[..., j]), bool)
-        return set_losses(pred, self.targets, self.thresholds, self.conditions, self.scale), ok.sum(axis=-1)
+        return self.score(predict(model_vehicle, rr, ss, self.targets.designs, self.thresholds, n_par))
+
+    def score(self, pred: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Set losses of predicted indices and how many sets pass all of Table 1.
+
+        Parameters
+        ----------
+        pred : np.ndarray
+            Our indices of the fit's sets, shape (..., n_sets, 4) in the order of INDEX_NAMES
+            (:func:`predict`), dimensionless.
+
+        Returns
+        -------
+        loss : np.ndarray
+            Shape (..., n_sets), dimensionless (:func:`robusthunt.identification.evidence.set_losses`).
+        passing : np.ndarray
+            Sets passing the four thresholds of Table 1, shape (...), int.
+        """
+        loss = set_losses(pred, self.targets, self.thresholds, self.conditions, self.scale)
+        return loss, self.thresholds.passes_all(pred).sum(axis=-1)
 
 
 def search_grid(ctx: Context, progress: bool = True) -> Grid:

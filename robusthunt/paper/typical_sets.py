@@ -19,11 +19,13 @@ import numpy as np
 import pandas as pd
 
 from .. import paths
+from ..analysis import table3
 from ..analysis.models import Setup
 from ..analysis.thresholds import Thresholds
 from ..datafiles import DataFileError
 from ..model import stability
 from ..names import INDEX_NAMES
+from .rules import rule_checks_sets
 from .rules.registry import set_symbol
 
 T = TypeVar("T")
@@ -176,10 +178,7 @@ def n_passing(ours: pd.DataFrame, thresholds: Thresholds) -> int:
     -------
     int
     """
-    ok = np.ones(len(ours), bool)
-    for i in INDEX_NAMES:
-        ok &= np.asarray(thresholds[i].passes(ours[i].to_numpy(float)), bool)
-    return int(ok.sum())
+    return int(thresholds.passes_all(ours[list(INDEX_NAMES)].to_numpy(float)).sum())
 
 
 @dataclasses.dataclass(frozen=True)
@@ -226,8 +225,6 @@ def model_statements(setup: Setup, published: pd.DataFrame, thresholds: Threshol
     ModelStatements
         The model's indices, statements and number of sets passing Table 1.
     """
-    from ..analysis import table3
-    from .rules import rule_checks_sets
     sets = [str(x) for x in published["set"]]
     designs = table3.designs(published)
     ours = table3.compute(published, setup, thresholds)
