@@ -270,9 +270,7 @@ def target_count(paper_count: int, n_sets: int) -> int:
 def _sets_in(values: pd.DataFrame, thresholds: Thresholds, cond_index: str | None = None,
              lo: float = -math.inf, hi: float = math.inf) -> np.ndarray:
     """Rows of a table of indices that pass Table 1 and (optionally) ``lo <= index <= hi``."""
-    ok = np.ones(len(values), bool)
-    for i in INDEX_NAMES:
-        ok &= thresholds[i].passes(values[i].to_numpy(float))
+    ok = thresholds.passes_all(values[list(INDEX_NAMES)].to_numpy(float))
     if cond_index is not None:
         ok &= in_range(values[cond_index].to_numpy(float), lo, hi)
     return ok

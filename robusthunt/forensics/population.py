@@ -14,7 +14,7 @@ import pandas as pd
 from ..analysis.designspace import DesignSpace
 from ..analysis.thresholds import SingleIndexCondition, Thresholds, load_conditions, load_thresholds
 from ..names import INDEX_NAMES
-from ..search import discrete
+from ..search import discrete, sequential
 from .counts import _known, _paper_count, _sets_in, set_conditions
 
 
@@ -175,11 +175,12 @@ def order_check(results: pd.DataFrame, thresholds: Thresholds | None = None, ord
                 n_par: int | None = None) -> tuple[pd.DataFrame, dict]:
     """The passing set in all 24 orders of the four stages.
 
-    On the designs with all four indices stored (``complete``), the sequential filter is
-    redone in each order; on all designs it is redone with a value not stored counting as
-    a failure.  A design lacking an index always has another, stored index that fails
-    (the one it stopped at; an early-rejection bound of ``std_par`` already exceeds the
-    threshold), so it fails in every order: the passing set cannot depend on the order.
+    On the designs with all four indices stored (``complete``), the sequential filter
+    (:func:`robusthunt.search.sequential.sequential_filter`) is redone in each order; on all
+    designs it is redone with a value not stored counting as a failure.  A design lacking
+    an index always has another, stored index that fails (the one it stopped at; an
+    early-rejection bound of ``std_par`` already exceeds the threshold), so it fails in
+    every order: the passing set cannot depend on the order.
 
     Parameters
     ----------
@@ -202,14 +203,12 @@ def order_check(results: pd.DataFrame, thresholds: Thresholds | None = None, ord
     thresholds = thresholds if thresholds is not None else load_thresholds()
     comp, _, kfail = _known(results, thresholds, order)
     complete = np.logical_and.reduce([comp[i] for i in INDEX_NAMES])
-    ok = {i: thresholds[i].passes(results[i].to_numpy(float)) for i in INDEX_NAMES}
+    values = results[list(INDEX_NAMES)].to_numpy(float)
     stored = results["passed"].astype(bool).to_numpy()
     rows, sets = [], set()
     for perm in itertools.permutations(INDEX_NAMES):
-        alive_c, alive = complete.copy(), np.ones(len(results), bool)
-        for i in perm:  # sequential: a stage sees only the designs alive before it
-            alive_c[alive_c] = ok[i][alive_c]
-            alive[alive] = ok[i][alive]
+        alive = sequential.sequential_filter(values, thresholds, perm).failed_at == sequential.PASSED
+        alive_c = alive & complete
         sets.add(tuple(np.flatnonzero(alive)))
         rows.append({"order": " > ".join(perm), "passed_complete": int(alive_c.sum()), "passed_all": int(alive.sum()),
                      "same_as_stored": bool(np.array_equal(alive, stored)

@@ -24,7 +24,7 @@ from ..analysis.thresholds import Thresholds
 from ..artefacts import shipped
 from ..names import INDEX_NAMES
 from ..search import doe, searchsetup
-from ..search.discrete import stage_counts
+from ..search.sequential import sequential_filter, stage_counts
 from ..store import METADATA_KEY
 
 #: configuration fields that may differ between a stored run and the one asked for
@@ -57,7 +57,8 @@ def refilter(df: pd.DataFrame, thresholds: Thresholds, order: Sequence[str] | No
     earlier one), and every index a fresh run would compute is stored.  In evaluation
     ``order`` (default :data:`robusthunt.names.INDEX_ORDER`) each design fails at the first
     index outside its range (``failed_at``); the indices after that stage, which a fresh
-    run never computes, become NaN (``std_par_n``: <NA>).  ``passed``, ``failed_at`` and
+    run never computes, become NaN (``std_par_n``: <NA>); the decision is
+    :func:`robusthunt.search.sequential.sequential_filter`'s.  ``passed``, ``failed_at`` and
     the stage counts then equal those of a fresh run.  One difference remains by design:
     a design that now fails at ``std_par`` keeps the value computed under the wider limit
     (a fresh run with early rejection may stop sooner, see :mod:`robusthunt.search.doe`); both
@@ -77,21 +78,13 @@ def refilter(df: pd.DataFrame, thresholds: Thresholds, order: Sequence[str] | No
     pd.DataFrame
         The refiltered results.
     """
-    order = doe.check_order(order)
+    stages = sequential_filter(df[list(INDEX_NAMES)].to_numpy(float), thresholds, order)
     out = df.copy()
-    n = len(out)
-    reached = np.ones(n, dtype=bool)
-    failed = np.full(n, "", dtype=object)
-    for name in order:
-        values = out[name].to_numpy(float)
-        out.loc[~reached, name] = np.nan
-        if name == "std_par":
-            out.loc[~reached, "std_par_n"] = pd.NA
-        ok = reached & thresholds[name].passes(values)
-        failed[reached & ~ok] = name
-        reached = ok
-    out["failed_at"] = failed.astype(str)
-    out["passed"] = reached
+    for name in stages.order:
+        out.loc[~stages.reached(name), name] = np.nan
+    out.loc[~stages.reached("std_par"), "std_par_n"] = pd.NA
+    out["failed_at"] = stages.failed_at.astype(str)
+    out["passed"] = stages.passed
     return out
 
 

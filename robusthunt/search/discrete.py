@@ -7,8 +7,10 @@ numbers (Fig. 3b); the more often a polyline occurs among the passing designs, t
 marked the matching rule.  Figs. 4, 5 and 10 are counts over the (a-bin, b-bin) grid of
 two parameters, one panel per bin of a third.
 
-The sequential filter's bookkeeping lives here too: :func:`stage_counts` (Fig. 2) and
-the Section 3.2 conditions counted from a search's results (:func:`condition_results`).
+The Section 3.2 conditions counted from a search's results live here too
+(:func:`condition_results`); the sequential filter of Fig. 2, its order and stage counts
+are :mod:`robusthunt.search.sequential` (:func:`check_order` and :func:`stage_counts`
+are importable from here as before).
 
 Every function takes designs as an (n, 6) array in the paper's units (kN/mm, kN s/m) or
 a DataFrame with the columns kpx, kpy, csx, csy, kncsx, kncsy (e.g. the results of
@@ -17,7 +19,7 @@ a DataFrame with the columns kpx, kpy, csx, csy, kncsx, kncsy (e.g. the results 
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from pathlib import Path
 
 import numpy as np
@@ -27,8 +29,8 @@ from .. import paths
 from ..analysis.designspace import DesignSpace, load_design_space
 from ..analysis.thresholds import load_conditions
 from ..datafiles import number, read_csv
-from ..errors import DoeError
-from ..names import INDEX_ORDER, PARAMETER_NAMES
+from ..names import PARAMETER_NAMES
+from .sequential import check_order, stage_counts  # noqa: F401 (aliases: their home is .sequential)
 
 PARAMETERS = PARAMETER_NAMES
 
@@ -206,60 +208,7 @@ def compare_counts(ours, paper: pd.DataFrame | None = None) -> pd.DataFrame:
     return df
 
 
-# --------------------------------------------------------------------------- stages and conditions
-def check_order(order: Sequence[str] | None) -> tuple[str, ...]:
-    """The evaluation order: a permutation of the four Table 1 indices (default :data:`INDEX_ORDER`).
-
-    Parameters
-    ----------
-    order : Sequence[str] | None
-        Index names, or a comma-separated string of them; ``None`` for the default.
-
-    Returns
-    -------
-    tuple[str, ...]
-        The order; :class:`robusthunt.errors.DoeError` unless it is a permutation of the four indices.
-    """
-    if order is None:
-        return INDEX_ORDER
-    if isinstance(order, str):
-        order = [s.strip() for s in order.split(",") if s.strip()]
-    order = tuple(order)
-    unknown = [o for o in order if o not in INDEX_ORDER]
-    if unknown:
-        raise DoeError(f"order: unknown index {unknown[0]!r}; known: {', '.join(INDEX_ORDER)}")
-    if sorted(order) != sorted(INDEX_ORDER):
-        raise DoeError(f"order: must name each of {', '.join(INDEX_ORDER)} exactly once, got {', '.join(order)}")
-    return order
-
-
-def stage_counts(df: pd.DataFrame, order: Sequence[str] | None = None) -> pd.DataFrame:
-    """How many designs reached and passed each stage of the filter (in evaluation order).
-
-    Parameters
-    ----------
-    df : pd.DataFrame
-        Search results with a ``failed_at`` column (the index a design failed at, or empty).
-    order : Sequence[str] | None, default None
-        The evaluation order (:func:`check_order`).
-
-    Returns
-    -------
-    pd.DataFrame
-        One row per stage: stage, reached, passed, pass_fraction.
-    """
-    order = check_order(order)
-    fails = df["failed_at"].astype(str)
-    reached = len(df)
-    rows = []
-    for name in order:
-        failed = int((fails == name).sum())
-        rows.append({"stage": name, "reached": reached, "passed": reached - failed,
-                     "pass_fraction": (reached - failed) / reached if reached else math.nan})
-        reached -= failed
-    return pd.DataFrame(rows)
-
-
+# --------------------------------------------------------------------------- conditions
 def condition_designs(df: pd.DataFrame, condition) -> pd.DataFrame:
     """The passing designs that also meet one single-index condition of Section 3.2.
 

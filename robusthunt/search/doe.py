@@ -49,8 +49,8 @@ from ..analysis.thresholds import Thresholds
 from ..errors import DoeError
 from ..model import eigen, modes
 from ..model.vehicle import Vehicle
-from ..names import PARAMETER_NAMES
-from .discrete import check_order, condition_designs, condition_results, stage_counts  # noqa: F401 (aliases)
+from ..names import INDEX_NAMES, PARAMETER_NAMES
+from .discrete import condition_designs, condition_results  # noqa: F401 (aliases)
 from .rundir import (  # noqa: F401 (aliases: robusthunt.doe is the search's interface)
     COLUMNS,
     METADATA_KEY,
@@ -63,6 +63,7 @@ from .rundir import (  # noqa: F401 (aliases: robusthunt.doe is the search's int
     run_dir_for,
 )
 from .searchsetup import DEFAULT_CHUNK, INDEX_COLUMNS, SearchSetup, _positive_int, make_setup
+from .sequential import check_order, sequential_filter, stage_counts  # noqa: F401 (aliases)
 
 # --------------------------------------------------------------------------- one chunk
 
@@ -133,15 +134,15 @@ def filter_designs(designs: np.ndarray, setup: SearchSetup, design_ids: Iterable
     d = np.asarray(designs, float)
     n = len(d)
     ev = _evaluator(setup)
-    values = {name: np.full(n, np.nan) for name in INDEX_COLUMNS}
+    values = np.full((n, len(INDEX_NAMES)), np.nan)  # NaN: not computed (never passes)
     n_used = np.zeros(n, dtype=np.int64)
     reached_par = np.zeros(n, dtype=bool)
-    failed = np.full(n, "", dtype=object)
-    alive = np.arange(n)
     import numba
     # dynamic scheduling of the prange loops (designs differ in cost); results unchanged
     with numba.parallel_chunksize(1):
         for name in setup.order:
+            # the designs that passed every stage computed so far reach this one
+            alive = np.flatnonzero(sequential_filter(values, setup.thresholds, setup.order).reached(name))
             if len(alive) == 0:
                 break
             sub = d[alive]
@@ -152,22 +153,18 @@ def filter_designs(designs: np.ndarray, setup: SearchSetup, design_ids: Iterable
                 reached_par[alive] = True
             else:
                 v = ev.compute(name, sub)
-            values[name][alive] = v
-            ok = setup.thresholds[name].passes(v)
-            failed[alive[~ok]] = name
-            alive = alive[ok]
+            values[alive, INDEX_NAMES.index(name)] = v
+    stages = sequential_filter(values, setup.thresholds, setup.order)
     ids = np.arange(n) if design_ids is None else np.asarray(list(design_ids), dtype=np.int64)
     df = pd.DataFrame({"design_id": ids.astype(np.int64)})
     for j, col in enumerate(PARAMETER_NAMES):
         df[col] = d[:, j]
     for name in INDEX_COLUMNS:
-        df[name] = values[name]
+        df[name] = values[:, INDEX_NAMES.index(name)]
     df["std_par_n"] = pd.array(np.where(reached_par, n_used, 0), dtype="Int64")
     df.loc[~reached_par, "std_par_n"] = pd.NA
-    df["failed_at"] = failed.astype(str)
-    passed = np.zeros(n, dtype=bool)
-    passed[alive] = True
-    df["passed"] = passed
+    df["failed_at"] = stages.failed_at.astype(str)
+    df["passed"] = stages.passed
     return df
 
 

@@ -27,7 +27,7 @@ from ..model.eigen import SOLVERS, solver_code
 from ..model.vehicle import Vehicle
 from ..names import INDEX_ORDER
 from ..store import config_hash
-from .discrete import check_order
+from .sequential import check_order
 
 INDEX_COLUMNS: tuple[str, ...] = INDEX_ORDER
 METHODS = ("random", "lhs", "sobol")
@@ -250,7 +250,7 @@ def make_setup(n_sets: int = PAPER_N_SETS, seed: int = PAPER_SEED, thresholds=No
     thresholds : Thresholds, Mapping or None
         Table 1, or overrides of its ranges (:func:`resolve_thresholds`).
     order : sequence of str, str or None
-        Evaluation order (:func:`robusthunt.search.discrete.check_order`).
+        Evaluation order (:func:`robusthunt.search.sequential.check_order`).
     method : str, default 'random'
         ``"random"``, ``"lhs"`` or ``"sobol"``.
     early_reject : bool, default True
