@@ -1,11 +1,12 @@
 """robusthunt.paper: notebook parameters, the search cache, numbers.tex, LaTeX tables, verdicts, rules."""
 import math
+import tomllib
 
 import numpy as np
 import pandas as pd
 import pytest
 
-from robusthunt import names
+from robusthunt import names, paths
 from robusthunt.analysis import table3, verdicts
 from robusthunt.analysis.designspace import load_design_space
 from robusthunt.analysis.indices import IndexSettings
@@ -22,8 +23,8 @@ SPEC03 = parameters.PARAMETERS["03_matching_rules"]
 def namespace(notebook="03_matching_rules", **over):
     """A notebook namespace with every parameter at its notebook default, plus overrides."""
     defaults = {"quick": False, "output_dir": "paper", "model_name": "physical", "force": False, "results_dir": None,
-                "n_sets": None, "quick_n_sets": 600,
-                "seed": 2023, "method": "random", "workers": None, "progress": True, "nominal_design": None,
+                "n_sets": None, "quick_n_sets": None,
+                "seed": None, "method": "random", "workers": None, "progress": True, "nominal_design": None,
                 "nominal_speed_kmh": 350.0, "nominal_conicity": 0.17, "locus_conicity": 0.17,
                 "locus_speed_min_kmh": 20.0, "locus_speed_max_kmh": 800.0, "locus_n_speeds": 40,
                 "locus_speed_kmh": 350.0, "locus_conicity_min": 0.02, "locus_conicity_max": 0.5,
@@ -46,9 +47,26 @@ def test_defaults_validate_and_resolve_to_data():
     base = load_thresholds()
     assert all((th[i].min, th[i].max) == (base[i].min, base[i].max) for i in names.INDEX_NAMES)
     assert [(c.min, c.max) for c in parameters.condition_list(p)] == [(c.min, c.max) for c in load_conditions()]
-    assert parameters.effective_n_sets(p) == 50_000
-    assert parameters.effective_n_sets({**p, "quick": True}) == 600
+    # seed, quick_n_sets and the paper's size come from data/paper_search.toml (read here with tomllib)
+    paper = tomllib.loads((paths.DATA / "paper_search.toml").read_text(encoding="utf-8"))
+    assert (p["seed"], p["quick_n_sets"]) == (paper["seed"], paper["quick_n_sets"])
+    assert parameters.effective_n_sets(p) == paper["n_sets"] == 50_000
+    assert parameters.effective_n_sets({**p, "quick": True}) == paper["quick_n_sets"]
     assert parameters.effective_n_sets({**p, "quick": True, "n_sets": 77}) == 77
+
+
+@pytest.mark.parametrize("notebook", ["02_design_process", "03_matching_rules"])
+def test_seed_and_quick_size_left_none_take_the_data_file_and_a_given_value_wins(notebook, monkeypatch):
+    given = parameters.check_parameters(namespace(notebook, seed=7, quick_n_sets="40"), notebook, before=BEFORE)
+    assert (given["seed"], given["quick_n_sets"]) == (7, 40)
+    assert parameters.effective_n_sets({**given, "quick": True}) == 40
+    # another data file: the values left None follow it (SEARCH_DEFAULTS is read from data/ at import)
+    monkeypatch.setitem(parameters.SEARCH_DEFAULTS, "seed", 11)
+    monkeypatch.setitem(parameters.SEARCH_DEFAULTS, "quick_n_sets", 33)
+    p = parameters.check_parameters(namespace(notebook), notebook, before=BEFORE)
+    assert (p["seed"], p["quick_n_sets"]) == (11, 33)
+    with pytest.raises(parameters.ParameterError, match="'quick_n_sets' must be an integer >= 1"):
+        parameters.check_parameters(namespace(notebook, quick_n_sets=0), notebook, before=BEFORE)
 
 
 def test_unknown_parameter_is_named_with_a_suggestion():

@@ -38,3 +38,29 @@ def test_the_checker_finds_each_kind_of_offence():
 @pytest.mark.parametrize("name", NOTEBOOKS)
 def test_notebook_is_thin(name):
     assert offences(code_of(name)) == []
+
+
+def parameters_cell(name: str) -> str:
+    """The source of a jupytext percent notebook's papermill ``parameters`` cell."""
+    cells = re.split(r"^# %%", code_of(name), flags=re.M)
+    found = [c for c in cells if c.lstrip().startswith('tags=["parameters"]')]
+    assert len(found) == 1, f"{name}: one parameters cell expected, found {len(found)}"
+    return found[0].split("\n", 1)[1]  # the code below the cell marker
+
+
+def literal_parameters(name: str) -> dict:
+    return {t.id: ast.literal_eval(node.value) for node in ast.parse(parameters_cell(name)).body
+            if isinstance(node, ast.Assign) for t in node.targets if isinstance(t, ast.Name)}
+
+
+def test_the_parameters_reader_sees_each_assignment():
+    assert literal_parameters("02_design_process")["method"] == "random"
+    assert "quick" in literal_parameters("03_matching_rules")
+
+
+@pytest.mark.parametrize("name", ["02_design_process", "03_matching_rules"])
+def test_search_seed_and_sizes_are_not_repeated_in_the_notebooks(name):
+    """seed, quick_n_sets and n_sets are None: data/paper_search.toml holds them (robusthunt.paper.params)."""
+    p = literal_parameters(name)
+    assert {k: p[k] for k in ("seed", "quick_n_sets", "n_sets")} == {"seed": None, "quick_n_sets": None,
+                                                                      "n_sets": None}

@@ -46,8 +46,12 @@ CONDITION_PARAMETERS = {"cond1_zeta_low_min": (1, "min"), "cond1_zeta_low_max": 
                         "cond2_std_par_max": (2, "max"), "cond3_std_lambda_max": (3, "max")}
 
 _SEARCH = {**{k: "optional_float" for k in THRESHOLD_PARAMETERS},
-           "n_sets": "optional_positive_int", "quick_n_sets": "positive_int", "seed": "nonnegative_int",
+           "n_sets": "optional_positive_int", "quick_n_sets": "optional_positive_int",
+           "seed": "optional_nonnegative_int",
            "method": "method", "results_dir": "path", "workers": "optional_positive_int", "progress": "bool"}
+#: search parameters that a notebook leaves None to take the value of ``data/paper_search.toml``
+#: (:func:`robusthunt.analysis.designspace.load_paper_search`); :func:`check_parameters` fills them in
+SEARCH_DEFAULTS = {"quick_n_sets": QUICK_N_SETS, "seed": PAPER_SEED}
 _COMMON = {"quick": "bool", "output_dir": "path"}
 #: the model a notebook computes with (robusthunt.models; loaded by :func:`model_setup`)
 _MODEL = {"model_name": "model"}
@@ -182,7 +186,9 @@ def check_parameters(namespace: Mapping[str, Any], notebook: str, before: Iterab
 
     Raises :class:`ParameterError` for an unknown name, a missing parameter, a value of
     the wrong type, or a range with min > max (after the defaults of ``data/`` are
-    filled in, see :func:`search_thresholds` and :func:`condition_list`).
+    filled in, see :func:`search_thresholds` and :func:`condition_list`).  ``seed`` and
+    ``quick_n_sets`` left None become the values of ``data/paper_search.toml``
+    (:data:`SEARCH_DEFAULTS`).
 
     Parameters
     ----------
@@ -216,6 +222,7 @@ def check_parameters(namespace: Mapping[str, Any], notebook: str, before: Iterab
     if missing:
         raise ParameterError(f"notebook {notebook}: parameter {missing[0]!r} is not defined in its parameters cell")
     out = {n: _convert(n, kind, namespace[n]) for n, kind in spec.items()}
+    out.update({n: SEARCH_DEFAULTS[n] for n in spec if n in SEARCH_DEFAULTS and out[n] is None})
     if any(k in out for k in THRESHOLD_PARAMETERS):
         search_thresholds(out)
     if any(k in out for k in CONDITION_PARAMETERS):
