@@ -18,7 +18,7 @@ from ..analysis import models
 from ..analysis.thresholds import SingleIndexCondition, Thresholds, in_range, load_conditions, load_thresholds
 from ..identification.evidence import load_evidence
 from ..names import INDEX_NAMES
-from ..search import discrete
+from ..search import discrete, sequential
 
 QUANTILES: tuple[float, ...] = (0.05, 0.25, 0.50, 0.75, 0.95)
 
@@ -28,7 +28,7 @@ def _qname(q: float) -> str:
 
 
 def _order(order) -> tuple[str, ...]:
-    return discrete.check_order(order)
+    return sequential.check_order(order)
 
 
 def reached(results: pd.DataFrame, order: Sequence[str] | None = None) -> dict[str, np.ndarray]:
