@@ -2,8 +2,9 @@
 
 Notebook 05 (Sobol' indices, NSGA-II and DOE runs) computes tables that take minutes.  Each
 is identified by a name, a specification (every parameter it depends on) and the model
-(:func:`robusthunt.artefacts.shipped.paper_key`: vehicle, rule, index settings, thresholds, design
-space, version); :func:`cached_table` finds it, in this order,
+(the values of its paper-size search: vehicle, rule, index settings, Table 1, design space,
+solver), hashed by :func:`robusthunt.key.artefact_key` (:func:`table_key`);
+:func:`cached_table` finds it, in this order,
 
 1. in ``data/shipped/`` (committed; used only when listed in the manifest with this key and
    its sha256 verifies, :func:`robusthunt.artefacts.shipped.lookup`);
@@ -30,7 +31,8 @@ import pyarrow.parquet as pq
 from .. import paths
 from ..analysis import models
 from ..analysis.models import Setup
-from ..store import atomic_write, config_hash, make_dir, sha256_file
+from ..key import artefact_key
+from ..store import atomic_write, make_dir, sha256_file
 from . import shipped
 
 METADATA_KEY = b"robusthunt_table"
@@ -44,18 +46,19 @@ def table_key(name: str, spec: Mapping[str, Any], setup: Setup | None = None) ->
     name : str
         The table's name.
     spec : Mapping[str, Any]
-        Its specification (JSON-able; other values by their ``str``).
+        Its specification (numbers, strings, lists: :func:`robusthunt.key.canonical`).
     setup : robusthunt.models.Setup or None, default None
-        The model the table is computed with (default the default model); it enters through
-        its paper-size search key (:func:`robusthunt.artefacts.shipped.paper_key`).
+        The model the table is computed with (default the default model); it enters by the
+        values of its paper-size search (:func:`robusthunt.search.searchsetup.search_values`).
 
     Returns
     -------
     str
         16 hexadecimal digits.
     """
-    data = {"name": name, "spec": spec, "model": shipped.paper_key(setup)}
-    return config_hash(data, default=str)
+    from ..search import searchsetup
+    model = searchsetup.search_values(shipped.paper_search(setup).config())
+    return artefact_key("table", {"name": name, "spec": spec, "model": model})
 
 
 def _read(path: Path) -> tuple[pd.DataFrame, dict]:

@@ -6,7 +6,7 @@ The paper-size design search (50,000 designs, about an hour on 2 cores) is commi
 
     [[results]]
     file = "doe-0123456789abcdef.parquet"
-    config_key = "0123456789abcdef"    # robusthunt.search.searchsetup.make_setup(n_sets=..., seed=...).key()
+    config_key = "0123456789abcdef"    # robusthunt.search.searchsetup.make_setup(n_sets=..., seed=..., setup=...).key()
     sha256 = "..."                     # of the parquet file's bytes
     n_sets = 50000
     seed = 2023
@@ -14,17 +14,22 @@ The paper-size design search (50,000 designs, about an hour on 2 cores) is commi
     wall_time_s = 4402.0
     machine = "x86_64 Linux, 2 cores, Python 3.11.7"
 
-The configuration key covers everything that determines the results (model file sha256,
-hunting rule, index settings, thresholds, design space, sample, package version; see
-:meth:`robusthunt.search.searchsetup.SearchSetup.config`).  :func:`lookup` hands out a shipped file only
-when its key matches and its sha256 verifies, so a changed model never silently reuses old
-results; :func:`.bitwise.compare` checks two results tables column by column, bit for bit.
+The configuration key is :func:`robusthunt.key.artefact_key` of every value that determines
+the rows (the vehicle's field values, hunting rule, index settings, Table 1, design space,
+sample, evaluation order, early rejection, eigenvalue solver; see
+:meth:`robusthunt.search.searchsetup.SearchSetup.config`), never a file's bytes or path, the
+chunk size or the package version.  :func:`lookup` hands out a shipped file only when its
+key matches and its sha256 verifies, so a model changed in a file or in memory never
+silently reuses old results; :func:`.bitwise.compare` checks two results tables column by
+column, bit for bit.  A results file of the format before key schema 1 is brought up to
+date by :func:`robusthunt.artefacts.rekey.rekey` (which recomputes a sample of its rows first).
 
 Command line (:mod:`robusthunt.cli.shipped`)::
 
     python -m robusthunt.cli.shipped reproduce [--out PATH]   # rerun the paper-size search, compare
     python -m robusthunt.cli.shipped ship PATH                # copy a finished results file in
     python -m robusthunt.cli.shipped check                    # verify every file of the manifest
+    python -m robusthunt.cli.shipped rekey PATH --model NAME  # re-key a results file (sample recomputed)
 """
 from __future__ import annotations
 
@@ -48,7 +53,6 @@ from ..store import (
     METADATA_KEY,
     RUN_KEY,
     atomic_write,
-    config_hash,
     make_dir,
     sha256_file,
     toml_value,
@@ -99,8 +103,8 @@ def config_key(config: Any) -> str:
 
     ``config`` is a :class:`robusthunt.search.searchsetup.SearchSetup` or its
     :meth:`~robusthunt.search.searchsetup.SearchSetup.config` dictionary (as stored in a results
-    file; a ``run`` entry is ignored).  The same hash as
-    :meth:`robusthunt.search.searchsetup.SearchSetup.key`.
+    file; ``run``, ``chunk_size`` and ``provenance`` are not keyed).  The same hash as
+    :meth:`robusthunt.search.searchsetup.SearchSetup.key` (:func:`robusthunt.search.searchsetup.search_key`).
 
     Parameters
     ----------
@@ -116,12 +120,29 @@ def config_key(config: Any) -> str:
         return config.key()
     if not isinstance(config, Mapping):
         raise TypeError(f"config: expected a SearchSetup or a configuration dict, got {type(config).__name__}")
-    data = {k: v for k, v in config.items() if k != "run"}
-    return config_hash(data)
+    from ..search import searchsetup
+    return searchsetup.search_key(config)
+
+
+def paper_search(setup=None):
+    """The paper-size search of a model: ``searchsetup.make_setup(n_sets=50000, seed=2023, setup=setup)``.
+
+    Parameters
+    ----------
+    setup : Setup or None
+        The model; ``None`` for the default model.
+
+    Returns
+    -------
+    robusthunt.search.searchsetup.SearchSetup
+        Its configuration (the default solver, thresholds, order and design space).
+    """
+    from ..search import searchsetup
+    return searchsetup.make_setup(n_sets=PAPER_N_SETS, seed=PAPER_SEED, setup=setup)
 
 
 def paper_key(setup=None) -> str:
-    """The key of the paper-size search, ``searchsetup.make_setup(n_sets=50000, seed=2023).key()``.
+    """The key of the paper-size search, ``paper_search(setup).key()``.
 
     ``setup`` (:class:`robusthunt.models.Setup`) is the model, default the default model.
 
@@ -135,8 +156,7 @@ def paper_key(setup=None) -> str:
     str
         16 hexadecimal digits.
     """
-    from ..search import searchsetup
-    return searchsetup.make_setup(n_sets=PAPER_N_SETS, seed=PAPER_SEED, setup=setup).key()
+    return paper_search(setup).key()
 
 
 def _file_metadata(path: Path) -> tuple[dict, dict]:
@@ -152,6 +172,14 @@ def _file_metadata(path: Path) -> tuple[dict, dict]:
     if not isinstance(config, dict):
         raise ShippedFileError(path, "metadata 'robusthunt' holds no search configuration")
     return config, run
+
+
+def _stored_key(path: Path, stored: dict) -> str:
+    """The key of the configuration stored in a results file (an old-format one names the file)."""
+    try:
+        return config_key(stored)
+    except RobusthuntError as exc:
+        raise ShippedFileError(path, str(exc)) from None
 
 
 # --------------------------------------------------------------------------- manifest
@@ -241,7 +269,7 @@ def write_manifest(parquet_path: str | Path, config: Any = None, *, wall_time_s:
     if not path.is_file():
         raise ShippedFileError(path, "no such results file")
     stored, run = _file_metadata(path)
-    key = config_key(stored)
+    key = _stored_key(path, stored)
     if config is not None and config_key(config) != key:
         from ..search import doe
         given = config.config() if hasattr(config, "config") else dict(config)
@@ -406,7 +434,7 @@ def ship(results: str | Path, directory: str | Path | None = None, **manifest_kw
     config, _ = _file_metadata(src) if src.is_file() else (None, None)
     if config is None:
         raise ShippedFileError(src, "no such results file")
-    key = config_key(config)
+    key = _stored_key(src, config)
     directory = Path(directory if directory is not None else SHIPPED)
     make_dir(directory, kept=f"the results file {src}")
     dst = directory / f"doe-{key}.parquet"
@@ -415,5 +443,5 @@ def ship(results: str | Path, directory: str | Path | None = None, **manifest_kw
     return write_manifest(dst, config, **manifest_kwargs)
 
 
-__all__ = ["SHIPPED", "ShippedError", "ShippedFileError", "config_key", "lookup", "paper_key",
+__all__ = ["SHIPPED", "ShippedError", "ShippedFileError", "config_key", "lookup", "paper_key", "paper_search",
            "read_manifest", "reproduce", "ship", "write_manifest", "machine_description"]

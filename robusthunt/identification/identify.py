@@ -42,8 +42,9 @@ import scipy.optimize
 from .. import __version__, paths
 from ..analysis.indices import INDEX_NAMES, robust_indices
 from ..analysis.models import Setup
+from ..key import artefact_key, canonical
 from ..model import units
-from ..store import jsonable, short_hash, write_text_atomic
+from ..store import jsonable, write_text_atomic
 from .acceptance import per_index_verdicts
 from .evidence import (  # noqa: F401 (re-exported)
     SETTINGS_FIELDS,
@@ -209,8 +210,20 @@ def holdout_screen(model: Setup, n_sets: int, seed: int, n_par: int) -> dict:
             "counts_per_50000": [float(x * 50_000 / n_sets) for x in counts["count"]]}
 
 
+#: fields of the candidates file that describe a value, never change a result (not keyed)
+_DESCRIPTIVE = ("reason", "source")
+#: ``[settings]`` of the candidates file naming the base model's files: keyed by the base model's values
+_BASE_FILES = ("base_vehicle", "base_rule", "base_settings")
+
+
 def config_key(candidates: Candidates, evidence: pd.DataFrame) -> str:
-    """Key of an identification: candidates, fit evidence, base model files, thresholds, version.
+    """Key of an identification: the values it depends on (:func:`robusthunt.key.artefact_key`).
+
+    The candidates (ranges, grids, priors, readings, held values, settings; not their
+    reasons and sources), the base model's values (vehicle, rule, index settings), the fit
+    evidence as the fit reads it (:func:`.evidence.fit_targets`: the published Table 3
+    values, tolerances and statements), Table 1, the Section 3.2 conditions and the
+    acceptance criteria.  Never file bytes, paths or the package version.
 
     Parameters
     ----------
@@ -224,11 +237,23 @@ def config_key(candidates: Candidates, evidence: pd.DataFrame) -> str:
     str
         16 hexadecimal digits.
     """
-    fit = [{k: v for k, v in rec.items() if not (isinstance(v, float) and math.isnan(v))}
-           for rec in evidence[evidence["role"] == "fit"].to_dict("records")]
-    files = (*candidates.base_files(), paths.PAPER_TABLE3, paths.THRESHOLDS, paths.CONDITIONS)
-    return short_hash(candidates.sha256, json.dumps(jsonable(fit), sort_keys=True, default=str),
-                      *(Path(p).read_bytes() for p in files), __version__)
+    def described(rec) -> dict:
+        rec = rec if isinstance(rec, dict) else canonical(rec)
+        return {k: v for k, v in rec.items() if k not in _DESCRIPTIVE}
+
+    ctx = Context(candidates, evidence)
+    values = {
+        "continuous": [described(c) for c in candidates.continuous],
+        "discrete": [described(d) for d in candidates.discrete],
+        "held": [described(dict(h)) for h in candidates.held],
+        "settings": {k: v for k, v in candidates.settings.items() if k not in _BASE_FILES},
+        "base": {"vehicle": ctx.base.vehicle, "rule": ctx.base.rule, "settings": ctx.base.settings},
+        "fit": ctx.targets,
+        "thresholds": ctx.thresholds.as_dict(),
+        "conditions": list(ctx.conditions),
+        "acceptance": acceptance(),
+    }
+    return artefact_key("identification", values)
 
 
 def identify(candidates_path: str | Path | None = None, evidence_path: str | Path | None = None,

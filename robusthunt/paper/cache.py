@@ -30,7 +30,7 @@ from ..store import METADATA_KEY
 #: configuration fields that may differ between a stored run and the one asked for
 #: (thresholds: refiltered; the rest: bookkeeping that does not change any row).  The
 #: evaluation order must be the same: it decides which indices were computed.
-_REFILTERABLE = ("thresholds", "chunk_size", "std_par_early_reject")
+_REFILTERABLE = ("thresholds", "chunk_size", "std_par_early_reject", "provenance")
 
 
 def _stored_config(path: Path) -> dict | None:

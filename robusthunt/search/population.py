@@ -31,12 +31,13 @@ from ..analysis.models import Setup
 from ..analysis.thresholds import load_thresholds
 from ..datafiles import read_csv
 from ..errors import RobusthuntError
+from ..key import artefact_key
 from ..model import batch_kernels, statespace, units
 from ..model.modes import HuntingRule
 from ..model.stability import kernel_inputs
 from ..model.vehicle import Vehicle
 from ..names import PARAMETER_NAMES
-from ..store import short_hash, write_text_atomic
+from ..store import write_text_atomic
 
 SPEC = paths.DATA / "population.toml"
 
@@ -261,28 +262,28 @@ def check(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, pop: Pop
 
 
 def report_key(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, spec: str | Path | None = None) -> str:
-    """Key of a population check: the model, the population file and its designs.
+    """Key of a population check: the model's values, Table 1's conditions and the population's.
 
     Parameters
     ----------
     vehicle : Vehicle
-        The vehicle, SI (its file's SHA-256 enters the key).
+        The vehicle, SI (its field values enter the key, not its file).
     rule : HuntingRule
         The hunting-mode rule.
     settings : IndexSettings
         The index settings.
     spec : str | Path | None, default None
-        The population file; ``None`` for ``data/population.toml``.
+        The population file; ``None`` for ``data/population.toml`` (its parsed values and
+        designs enter the key, not its bytes).
 
     Returns
     -------
     str
-        16 hexadecimal digits.
+        16 hexadecimal digits (:func:`robusthunt.key.artefact_key`).
     """
-    spec = Path(spec) if spec is not None else SPEC
-    model = {"vehicle": vehicle.sha256, "rule": dataclasses.asdict(rule), "settings": dataclasses.asdict(settings)}
-    designs = spec.parent / tomllib.loads(spec.read_text(encoding="utf-8"))["population"]["designs"]
-    return short_hash(json.dumps(model, sort_keys=True), spec.read_bytes(), designs.read_bytes())
+    return artefact_key("population", {"vehicle": vehicle, "rule": rule, "settings": settings,
+                                       "thresholds": load_thresholds().as_dict(),
+                                       "population": load_population(spec)})
 
 
 def cached_check(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, path: str | Path,

@@ -47,8 +47,9 @@ class CorruptFileError(DoeError):
         super().__init__(f"{path}: {message}")
 
 
-# Fields whose difference is not a reason to refuse a resume (description only).
-_IGNORED_FIELDS = ("vehicle_source",)
+# Fields whose difference is not a reason to refuse a resume (description only: the vehicle
+# file, its sha256 and the package version, robusthunt.search.searchsetup.SearchSetup.config).
+_IGNORED_FIELDS = ("provenance",)
 
 
 def config_differences(stored: Mapping, current: Mapping) -> list[str]:
@@ -64,7 +65,7 @@ def config_differences(stored: Mapping, current: Mapping) -> list[str]:
     Returns
     -------
     list[str]
-        One line per differing field (``vehicle_source`` and ``run`` ignored), e.g.
+        One line per differing field (``provenance`` and ``run`` ignored), e.g.
         ``"thresholds.zeta_norm: stored ... vs now ..."``.
     """
     out = []

@@ -3,7 +3,8 @@
 :func:`sample` draws the N designs in the Table 2 box (``random``, the paper's; ``lhs``,
 ``sobol``); :func:`make_setup` validates the arguments of a search into a frozen
 :class:`SearchSetup` (sample, thresholds of Table 1, evaluation order, model, solver,
-chunks), whose :meth:`SearchSetup.config` / :meth:`SearchSetup.key` identify a run.
+chunks), whose :meth:`SearchSetup.config` / :meth:`SearchSetup.key` identify a run by the
+values its rows depend on (:func:`search_key`, :func:`robusthunt.key.artefact_key`).
 The search itself (sequential filtering, chunked runs, Dask) is :mod:`robusthunt.search.doe`.
 """
 from __future__ import annotations
@@ -22,11 +23,11 @@ from ..analysis.indices import IndexSettings
 from ..analysis.models import Setup
 from ..analysis.thresholds import Thresholds, load_thresholds
 from ..errors import DoeError
+from ..key import artefact_key, canonical
 from ..model import eigen, modes
 from ..model.eigen import SOLVERS, solver_code
 from ..model.vehicle import Vehicle
 from ..names import INDEX_ORDER
-from ..store import config_hash
 from .discrete import check_order
 
 INDEX_COLUMNS: tuple[str, ...] = INDEX_ORDER
@@ -165,17 +166,19 @@ class SearchSetup:
     def config(self) -> dict:
         """The configuration as plain JSON data (stored in the results' metadata).
 
-        The eigenvalue solver is recorded only when it is not LAPACK (the solver of every
-        earlier run), so earlier results keep their configuration key.
+        Every value the rows depend on, by value (:func:`search_values` of it is what the
+        key hashes): sizes, seed, method, order, Table 1 (``thresholds``), the early
+        rejection, the vehicle's field values, the hunting rule, the index settings, the
+        design space and the eigenvalue solver (LAPACK and HQR give rows that differ near
+        1e-12, so the solver is a value the rows depend on).  Besides them, not keyed:
+        ``chunk_size`` (any split gives the same rows; a resume needs the same chunks) and
+        ``provenance`` (the vehicle file and its sha256, the package version).
 
         Returns
         -------
         dict
-            JSON-ready configuration: sizes, seed, method, order, thresholds, the vehicle's SHA-256 and
-            file, the rule, the settings, the design space, the package version (and the solver when not
-            LAPACK).
+            JSON-ready configuration (see above).
         """
-        solver = {} if self.solver == "lapack" else {"eigen_solver": self.solver}
         return {
             "n_sets": self.n_sets,
             "seed": self.seed,
@@ -183,25 +186,25 @@ class SearchSetup:
             "order": list(self.order),
             "thresholds": self.thresholds.as_dict(),
             "std_par_early_reject": self.early_reject,
-            "chunk_size": self.chunk_size,
-            "vehicle_sha256": self.vehicle.sha256,
-            "vehicle_source": _relative(self.vehicle.source),
-            "hunting_rule": self.rule.key_dict(),
+            "vehicle": canonical(self.vehicle),
+            "hunting_rule": dataclasses.asdict(self.rule),
             "index_settings": dataclasses.asdict(self.settings),
             "design_space": self.space.edges.tolist(),
-            "package_version": __version__,
-            **solver,
+            "eigen_solver": self.solver,
+            "chunk_size": self.chunk_size,
+            "provenance": {"vehicle_source": _relative(self.vehicle.source), "vehicle_sha256": self.vehicle.sha256,
+                           "package_version": __version__},
         }
 
     def key(self) -> str:
-        """A short hash of :meth:`config` (written into every chunk).
+        """The search's key, :func:`search_key` of :meth:`config` (written into every chunk).
 
         Returns
         -------
         str
             16 hexadecimal digits.
         """
-        return config_hash(self.config())
+        return search_key(self.config())
 
     def designs(self) -> np.ndarray:
         """The search's designs, shape (n_sets, 6), paper units (:func:`sample`).
@@ -222,6 +225,71 @@ class SearchSetup:
             ``[(0, chunk_size), (chunk_size, 2 chunk_size), ...]``, the last one ending at ``n_sets``.
         """
         return [(s, min(s + self.chunk_size, self.n_sets)) for s in range(0, self.n_sets, self.chunk_size)]
+
+
+#: configuration fields that are not values of the rows: they never enter the key
+NOT_KEYED = ("chunk_size", "provenance", "run")
+#: the command that brings a results file of the format before key schema 1 up to date
+REKEY_COMMAND = "python -m robusthunt.cli.shipped rekey PATH --model NAME"
+
+
+def is_old_config(config: Mapping) -> bool:
+    """Whether a stored configuration is of the format before key schema 1 (no vehicle values).
+
+    That format named the vehicle by its file (``vehicle_sha256``, ``vehicle_source``) and
+    recorded the solver only when not LAPACK (``eigen_solver``).
+
+    Parameters
+    ----------
+    config : Mapping
+        A configuration read from a results file.
+
+    Returns
+    -------
+    bool
+        ``True`` for the old format.
+    """
+    return "vehicle" not in config and "vehicle_sha256" in config
+
+
+def search_values(config: Mapping) -> dict:
+    """The values of a configuration that the rows depend on (:data:`NOT_KEYED` left out).
+
+    Parameters
+    ----------
+    config : Mapping
+        :meth:`SearchSetup.config`, or that dictionary read back from a results file.
+
+    Returns
+    -------
+    dict
+        The keyed fields.
+
+    Raises
+    ------
+    DoeError
+        For a configuration of the old format (:func:`is_old_config`), which names no vehicle values.
+    """
+    if is_old_config(config) or "vehicle" not in config:
+        raise DoeError("configuration: of the format before key schema 1 (the vehicle named by its file, "
+                       f"not by its values); re-key the results file: {REKEY_COMMAND}")
+    return {k: v for k, v in config.items() if k not in NOT_KEYED}
+
+
+def search_key(config: Mapping) -> str:
+    """The key of a search: :func:`robusthunt.key.artefact_key` of :func:`search_values`.
+
+    Parameters
+    ----------
+    config : Mapping
+        :meth:`SearchSetup.config`, or that dictionary read back from a results file.
+
+    Returns
+    -------
+    str
+        16 hexadecimal digits; the same for the configuration in memory and read back.
+    """
+    return artefact_key("search", search_values(config))
 
 
 def _relative(path: str) -> str:
