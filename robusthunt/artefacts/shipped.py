@@ -39,7 +39,7 @@ import os
 import platform
 import shutil
 import tomllib
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -49,6 +49,7 @@ from .. import paths
 from ..analysis import models
 from ..analysis.designspace import PAPER_N_SETS, PAPER_SEED
 from ..errors import RobusthuntError
+from ..key import SCHEMA
 from ..store import (
     METADATA_KEY,
     RUN_KEY,
@@ -215,9 +216,13 @@ def read_manifest(directory: str | Path | None = None) -> list[dict]:
 
 
 def _write_entries(path: Path, entries: list[dict]) -> None:
-    lines = ["# Shipped results (robusthunt.artefacts.shipped):",
-             "# written by `python -m robusthunt.cli.shipped ship`.",
-             "# A file is used only when config_key matches the search's configuration and sha256 verifies.",
+    lines = ["# Shipped results (robusthunt.artefacts.shipped): written by `python -m robusthunt.cli.shipped ship`",
+             "# (a search), `python -m robusthunt.cli.computed ship` (a computed table) or `... shipped rekey`.",
+             "# A file is used only when config_key is the key of the values it depends on (robusthunt.key,",
+             f"# key schema {SCHEMA}) and sha256 verifies; comments in the data files never enter a key.",
+             "# An entry with rekeyed_from was re-keyed, not recomputed: a search after its checked_rows were",
+             "# recomputed bit for bit (robusthunt.artefacts.rekey), a table after its old key was recomputed",
+             "# from its model's files by the file-based recipe of the time (see rekeyed_from).",
              ""]
     for e in entries:
         lines.append("[[results]]")
@@ -289,7 +294,7 @@ def write_manifest(parquet_path: str | Path, config: Any = None, *, wall_time_s:
     return entry
 
 
-def add_entries(directory: str | Path, new: list[dict]) -> None:
+def add_entries(directory: str | Path, new: list[dict], replacing: Sequence[str] = ()) -> None:
     """Add (or replace: same key or file name) entries of ``<directory>/manifest.toml``.
 
     Parameters
@@ -298,9 +303,11 @@ def add_entries(directory: str | Path, new: list[dict]) -> None:
         The folder of ``manifest.toml``.
     new : list[dict]
         The entries to add.
+    replacing : Sequence[str], default ()
+        File names whose entries go too (a re-keyed file's old name).
     """
     directory = Path(directory)
-    entries = read_manifest(directory)
+    entries = [e for e in read_manifest(directory) if e["file"] not in replacing]
     for entry in new:
         entries = [e for e in entries if e["config_key"] != entry["config_key"] and e["file"] != entry["file"]]
         entries.append(entry)

@@ -10,6 +10,7 @@ from pathlib import Path
 
 from ..analysis import models
 from ..artefacts import shipped as _module
+from ..artefacts.rekey import SAMPLE_SIZE, rekey
 from ..artefacts.shipped import MANIFEST_NAME, REPRODUCE_OUT, SHIPPED, lookup, paper_key, read_manifest, reproduce, ship
 from .errors import side_main
 
@@ -28,7 +29,11 @@ def _arguments(parser: argparse.ArgumentParser) -> None:
     sub.add_parser("current", help="exit 0 if the paper-size search of the current configuration is shipped "
                                    "(and verifies), 1 if not, 2 if its file is corrupt")
     sub.add_parser("key", help="print the configuration key of the paper-size search")
-    for name in ("reproduce", "current", "key"):
+    p = sub.add_parser("rekey", help="re-key a results file (old or new metadata format) under the key of its values, "
+                                     "after recomputing a sample of its rows bit for bit; writes data/shipped/")
+    p.add_argument("path", type=Path)
+    p.add_argument("--sample", type=int, default=SAMPLE_SIZE, help=f"designs recomputed (default {SAMPLE_SIZE})")
+    for name in ("reproduce", "current", "key", "rekey"):
         sub.choices[name].add_argument("--model", choices=models.names(), default=None,
                                        help=f"the model (default {models.DEFAULT})")
 
@@ -47,6 +52,11 @@ def _body(args: argparse.Namespace) -> int:
     if args.command == "ship":
         entry = ship(args.path, wall_time_s=args.wall_time, machine=args.machine)
         print(f"shipped {SHIPPED / entry['file']} (key {entry['config_key']}); manifest {SHIPPED / MANIFEST_NAME}")
+        return 0
+    if args.command == "rekey":
+        entry = rekey(args.path, setup, n_sample=args.sample)
+        print(f"re-keyed {args.path} -> {SHIPPED / entry['file']} (key {entry['config_key']}; rows "
+              f"{entry['checked_rows']} recomputed bit for bit); manifest {SHIPPED / MANIFEST_NAME}")
         return 0
     if args.command == "key":
         print(paper_key(setup))
