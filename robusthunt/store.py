@@ -5,8 +5,8 @@
   leaves the old file.  An OS-level failure (no space, read-only folder, no permission)
   raises :class:`robusthunt.errors.OutputError` naming the path (:func:`make_dir` too).
 * :func:`sha256_file`: the sha256 of a file's bytes (shipped results, rendered notebooks).
-* :func:`short_hash` / :func:`config_hash`: the 16-hex configuration keys (design search,
-  shipped results, computed tables, identification, population check).
+* :func:`short_hash`: 16 hex digits of a sha256, the length of every artefact key (the keys
+  themselves are defined once, over values, in :mod:`robusthunt.key`).
 * :data:`METADATA_KEY` / :data:`RUN_KEY`: the parquet schema-metadata keys of a results file.
 * :func:`jsonable`: plain JSON data from numpy scalars, tuples and non-finite floats.
 * :func:`toml_value`: a Python value as a TOML value (manifest, generated vehicle files).
@@ -163,26 +163,6 @@ def short_hash(*parts: bytes | str) -> str:
     for p in parts:
         h.update(p.encode() if isinstance(p, str) else p)
     return h.hexdigest()[:KEY_LENGTH]
-
-
-def config_hash(data: Any, default: Callable[[Any], Any] | None = None) -> str:
-    """Configuration key of JSON-able ``data``: :func:`short_hash` of ``json.dumps(data, sort_keys=True)``.
-
-    ``default`` is passed to :func:`json.dumps` (``str``: the computed tables' keys).
-
-    Parameters
-    ----------
-    data : Any
-        JSON-able configuration.
-    default : Callable[[Any], Any] | None, default None
-        Passed to :func:`json.dumps` for values it cannot encode.
-
-    Returns
-    -------
-    str
-        16 hexadecimal digits.
-    """
-    return short_hash(json.dumps(data, sort_keys=True, default=default))
 
 
 def jsonable(x: Any, nonfinite_as_none: bool = False) -> Any:

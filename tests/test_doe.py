@@ -147,11 +147,12 @@ def test_results_table_columns_and_metadata(tmp_path):
     pd.testing.assert_frame_equal(loaded, df)
     assert cfg["n_sets"] == 12 and cfg["seed"] == 3 and cfg["method"] == "random"
     assert cfg["order"] == list(ORDER)
-    assert cfg["vehicle_sha256"] == models.load().vehicle.sha256
+    assert cfg["vehicle"]["m_c"] == models.load().vehicle.m_c and cfg["eigen_solver"] == "lapack"
+    assert cfg["provenance"]["vehicle_sha256"] == models.load().vehicle.sha256   # provenance, not keyed
     assert cfg["thresholds"]["std_par"][3] == load_thresholds()["std_par"].max
     assert cfg["index_settings"]["n_par"] == 24
     import robusthunt
-    assert cfg["package_version"] == robusthunt.__version__
+    assert cfg["provenance"]["package_version"] == robusthunt.__version__
     assert not doe.run_dir_for(out).exists(), "chunks are removed once the results file is written"
     np.testing.assert_array_equal(df[list(units.DESIGN_COLUMNS)].to_numpy(), searchsetup.sample(12, 3))
 
@@ -320,7 +321,8 @@ def test_solver_option_is_recorded_and_gives_the_lapack_verdicts(tmp_path, capsy
         assert cli.main(argv) == 0
         runs[solver] = load_results(out)
     (a, ca), (b, cb) = runs["lapack"], runs["hqr"]
-    assert "eigen_solver" not in ca and cb["eigen_solver"] == "hqr"     # LAPACK runs keep their old keys
+    assert ca["eigen_solver"] == "lapack" and cb["eigen_solver"] == "hqr"   # the solver is always keyed
+    assert searchsetup.search_key(ca) != searchsetup.search_key(cb)
     assert np.array_equal(a["passed"], b["passed"]) and np.array_equal(a["failed_at"], b["failed_at"])
     for c in searchsetup.INDEX_COLUMNS:
         assert np.allclose(a[c], b[c], rtol=0, atol=1e-10, equal_nan=True)

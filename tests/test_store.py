@@ -1,24 +1,14 @@
 """robusthunt.store: the one home of the artefact helpers, against independent references
-(hashlib and json for the keys, tomllib for the TOML writer, json for the JSON cleaning)."""
+(hashlib for the hashes, tomllib for the TOML writer, json for the JSON cleaning)."""
 import hashlib
 import json
 import math
 import tomllib
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 from robusthunt import store
-
-
-def test_config_hash_is_the_keys_definition():
-    data = {"seed": 2023, "n_sets": 50000, "thresholds": {"zeta_low": [300.0, 0.05, None, -0.1]}}
-    want = hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()[:16]
-    assert store.config_hash(data) == want and len(want) == 16
-    odd = {"path": Path("data/x.toml"), "n": 3}              # default=str: the computed tables' keys
-    assert store.config_hash(odd, default=str) == hashlib.sha256(
-        b'{"n": 3, "path": "data/x.toml"}').hexdigest()[:16]
 
 
 def test_short_hash_of_several_parts_is_the_hash_of_their_concatenation():
