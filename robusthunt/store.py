@@ -8,6 +8,8 @@
 * :func:`short_hash`: 16 hex digits of a sha256, the length of every artefact key (the keys
   themselves are defined once, over values, in :mod:`robusthunt.key`).
 * :data:`METADATA_KEY` / :data:`RUN_KEY`: the parquet schema-metadata keys of a results file.
+* :func:`cached_json`: the one front end of the JSON caches (population reports, identifications):
+  ``{"key": ..., ...}`` in one file, served when its key is the one asked for.
 * :func:`jsonable`: plain JSON data from numpy scalars, tuples and non-finite floats.
 * :func:`toml_value`: a Python value as a TOML value (manifest, generated vehicle files).
 
@@ -163,6 +165,47 @@ def short_hash(*parts: bytes | str) -> str:
     for p in parts:
         h.update(p.encode() if isinstance(p, str) else p)
     return h.hexdigest()[:KEY_LENGTH]
+
+
+def cached_json(path: str | Path, key: str, compute: Callable[[], dict], force: bool = False,
+                error: type[Exception] = ValueError, what: str = "cache") -> dict:
+    """The JSON artefact in ``path`` when it holds ``key``; else ``compute()`` stored there with ``key``.
+
+    The one file convention of the JSON caches: one JSON object whose ``"key"`` is the key
+    of the values it was computed from (:func:`robusthunt.key.artefact_key`), written
+    atomically, indented, keys sorted.
+
+    Parameters
+    ----------
+    path : str | Path
+        The JSON file.
+    key : str
+        The key of the values asked for.
+    compute : Callable[[], dict]
+        Computes the artefact (a JSON-able dict) when the file is missing, stale or ``force``.
+    force : bool, default False
+        Recompute even when the stored key matches.
+    error : type[Exception], default ValueError
+        Raised, naming the file, for a corrupt file.
+    what : str, default "cache"
+        What the file is, for that message.
+
+    Returns
+    -------
+    dict
+        The stored or computed artefact, with ``"key"``.
+    """
+    path = Path(path)
+    if not force and path.exists():
+        try:
+            stored = json.loads(path.read_text(encoding="utf-8"))
+        except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+            raise error(f"{path}: corrupt {what} ({exc}); delete it to recompute") from None
+        if isinstance(stored, dict) and stored.get("key") == key:
+            return stored
+    result = {**compute(), "key": key}
+    write_text_atomic(path, json.dumps(result, indent=1, sort_keys=True) + "\n")
+    return result
 
 
 def jsonable(x: Any, nonfinite_as_none: bool = False) -> Any:

@@ -6,10 +6,10 @@ is identified by a name, a specification (every parameter it depends on) and the
 solver), hashed by :func:`robusthunt.key.artefact_key` (:func:`table_key`);
 :func:`cached_table` finds it, in this order,
 
-1. in ``data/shipped/`` (committed; used only when listed in the manifest with this key and
-   its sha256 verifies, :func:`robusthunt.artefacts.shipped.lookup`);
-2. in ``data/results/`` (an earlier run on this machine);
-3. otherwise it computes it and stores it in ``data/results/`` (atomically).
+1. in ``data/results/`` (an earlier run on this machine), or in ``data/shipped/`` (committed;
+   used only when listed in the manifest with this key and its sha256 verifies), both by
+   :func:`robusthunt.artefacts.shipped.find`, the file convention the design search shares;
+2. otherwise it computes it and stores it in ``data/results/`` (atomically).
 
 ``python -m robusthunt.cli.computed ship`` copies the tables of ``data/results/`` into
 ``data/shipped/`` and lists them in the manifest, so that a fresh clone reads them.
@@ -99,15 +99,12 @@ def cached_table(name: str, spec: Mapping[str, Any], compute: Callable[[], pd.Da
         ``source``, ``seconds``, ``key``, ``path`` (and ``name``, ``spec``).
     """
     key = table_key(name, spec, setup)
-    found = shipped.lookup(key)
-    if found is not None:
-        df, meta = _read(found)
-        return df, {**meta, "source": "shipped", "path": str(found)}
     results_dir = Path(results_dir) if results_dir is not None else paths.RESULTS
+    found = shipped.find(name, key, results_dir)
+    if found is not None:
+        df, meta = _read(found[0])
+        return df, {**meta, "source": found[1], "path": str(found[0])}
     path = results_dir / f"{name}-{key}.parquet"
-    if path.exists():
-        df, meta = _read(path)
-        return df, {**meta, "source": "cache", "path": str(path)}
     t0 = time.perf_counter()
     df = compute()
     meta = {"name": name, "spec": spec, "key": key, "seconds": time.perf_counter() - t0,

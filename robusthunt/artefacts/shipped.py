@@ -349,6 +349,38 @@ def lookup(key: str, directory: str | Path | None = None) -> Path | None:
     return None
 
 
+def find(name: str, key: str, results_dir: str | Path | None = None,
+         directory: str | Path | None = None) -> tuple[Path, str] | None:
+    """The stored parquet artefact ``<name>-<key>.parquet``: computed here before, or shipped.
+
+    The one file convention of the parquet caches (design searches, ``name`` ``"doe"``;
+    computed tables): first ``results_dir/<name>-<key>.parquet`` (an earlier run on this
+    machine, e.g. one recomputed because its shipped file was corrupt), then the shipped
+    file of ``key`` (:func:`lookup`: listed in the manifest, sha256 verified).
+
+    Parameters
+    ----------
+    name : str
+        The artefact's name (the file's prefix).
+    key : str
+        Its key (:func:`robusthunt.key.artefact_key`).
+    results_dir : str | Path | None, default None
+        The local cache folder; ``None`` for ``data/results/``.
+    directory : str | Path | None, default None
+        The shipped folder; ``None`` for ``data/shipped/``.
+
+    Returns
+    -------
+    tuple[Path, str] | None
+        ``(path, "cache")``, ``(path, "shipped")`` or ``None``.
+    """
+    local = Path(results_dir if results_dir is not None else paths.RESULTS) / f"{name}-{key}.parquet"
+    if local.exists():
+        return local, "cache"
+    found = lookup(key, directory)
+    return (found, "shipped") if found is not None else None
+
+
 # --------------------------------------------------------------------------- comparison
 
 def verified_files(directory: str | Path | None = None) -> list[Path]:
@@ -450,5 +482,5 @@ def ship(results: str | Path, directory: str | Path | None = None, **manifest_kw
     return write_manifest(dst, config, **manifest_kwargs)
 
 
-__all__ = ["SHIPPED", "ShippedError", "ShippedFileError", "config_key", "lookup", "paper_key", "paper_search",
+__all__ = ["SHIPPED", "ShippedError", "ShippedFileError", "config_key", "find", "lookup", "paper_key", "paper_search",
            "read_manifest", "reproduce", "ship", "write_manifest", "machine_description"]

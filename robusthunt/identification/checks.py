@@ -10,7 +10,6 @@ They read the fit evidence only, like the fit; they report and never choose.
 """
 from __future__ import annotations
 
-import json
 import time
 from pathlib import Path
 from typing import Any
@@ -18,7 +17,7 @@ from typing import Any
 import numpy as np
 
 from ..names import INDEX_NAMES
-from ..store import jsonable, write_text_atomic
+from ..store import cached_json, jsonable
 from .evidence import IdentificationError, load_candidates, load_evidence
 from .fit import Context, apply_choice, minimize_continuous, predict
 from .identify import IDENTIFICATIONS, load_result
@@ -152,13 +151,5 @@ def cached_full_sample_refinement(name: str = "physical", force: bool = False) -
     if result is None:
         raise IdentificationError(f"{result_path}: missing; run `robusthunt --model {name} identify`")
     path = Path(result_path).with_name(Path(result_path).stem + "_full_sample.json")
-    if not force and path.exists():
-        try:
-            stored = json.loads(path.read_text(encoding="utf-8"))
-        except (OSError, json.JSONDecodeError) as exc:
-            raise IdentificationError(f"{path}: corrupt check ({exc}); delete it to recompute") from None
-        if stored.get("key") == result["key"]:
-            return stored
-    out = full_sample_refinement(result, candidates)
-    write_text_atomic(path, json.dumps(out, indent=1, sort_keys=True) + "\n")
-    return out
+    return cached_json(path, result["key"], lambda: full_sample_refinement(result, candidates), force,
+                       IdentificationError, "check")

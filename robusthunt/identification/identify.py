@@ -44,7 +44,7 @@ from ..analysis.indices import INDEX_NAMES, robust_indices
 from ..analysis.models import Setup
 from ..key import artefact_key, canonical
 from ..model import units
-from ..store import jsonable, write_text_atomic
+from ..store import cached_json, jsonable
 from .acceptance import per_index_verdicts
 from .evidence import (  # noqa: F401 (re-exported)
     SETTINGS_FIELDS,
@@ -409,10 +409,6 @@ def cached_identification(path: str | Path | None = None, force: bool = False, p
         The result of :func:`identify`.
     """
     path = Path(path) if path is not None else paths.IDENTIFICATION
-    key = config_key(load_candidates(candidates_path), load_evidence())
-    stored = None if force else load_result(path)
-    if stored is not None and stored.get("key") == key:
-        return stored
-    result = identify(candidates_path, progress=progress, holdout=holdout)
-    write_text_atomic(path, json.dumps(result, indent=1, sort_keys=True))
-    return result
+    return cached_json(path, config_key(load_candidates(candidates_path), load_evidence()),
+                       lambda: identify(candidates_path, progress=progress, holdout=holdout), force,
+                       IdentificationError, "identification result")

@@ -187,13 +187,11 @@ def cached_search(n_sets: int, seed: int, thresholds: Thresholds, results_dir: s
     search = searchsetup.make_setup(n_sets=n_sets, seed=seed, thresholds=thresholds, method=method, setup=setup)
     want = search.config()
     path = results_dir / f"doe-{search.key()}.parquet"
-    if path.exists():
-        df, info = doe.load_results(path)
-        return SearchResult(df, info, path, "cache", _elapsed(info))
-    ship = shipped.lookup(search.key())
-    if ship is not None:
-        df, info = doe.load_results(ship)
-        return SearchResult(df, info, ship, "shipped (data/shipped/)", _elapsed(info))
+    found = shipped.find("doe", search.key(), results_dir)
+    if found is not None:
+        df, info = doe.load_results(found[0])
+        return SearchResult(df, info, found[0], "cache" if found[1] == "cache" else "shipped (data/shipped/)",
+                            _elapsed(info))
     wide = _wider_run(results_dir, want)
     if wide is not None:
         df, info = doe.load_results(wide)

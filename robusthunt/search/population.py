@@ -18,7 +18,6 @@ The picks use the numba kernel (:func:`robusthunt.model.batch_kernels.hunting_pi
 from __future__ import annotations
 
 import dataclasses
-import json
 import tomllib
 from pathlib import Path
 
@@ -37,7 +36,7 @@ from ..model.modes import HuntingRule
 from ..model.stability import kernel_inputs
 from ..model.vehicle import Vehicle
 from ..names import PARAMETER_NAMES
-from ..store import write_text_atomic
+from ..store import cached_json
 
 SPEC = paths.DATA / "population.toml"
 
@@ -308,18 +307,8 @@ def cached_check(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, p
     dict
         The report of :func:`check` with its ``key``.
     """
-    path = Path(path)
-    key = report_key(vehicle, rule, settings)
-    if not force and path.exists():
-        try:
-            stored = json.loads(path.read_text(encoding="utf-8"))
-        except (OSError, json.JSONDecodeError) as exc:
-            raise PopulationError(f"{path}: corrupt population report ({exc}); delete it to recompute") from None
-        if stored.get("key") == key:
-            return stored
-    rep = {"key": key, **check(vehicle, rule, settings)}
-    write_text_atomic(path, json.dumps(rep, indent=1, sort_keys=True) + "\n")
-    return rep
+    return cached_json(path, report_key(vehicle, rule, settings), lambda: check(vehicle, rule, settings), force,
+                       PopulationError, "population report")
 
 
 def report_path(model: str) -> Path:
