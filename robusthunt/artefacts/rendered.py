@@ -10,8 +10,9 @@ the Makefile right after papermill has run it::
 
 :func:`check` compares the stamp with the current source and the current configuration key
 of the paper-size search (``robusthunt.search.searchsetup.make_setup(n_sets=50000, seed=2023).key()``, which
-changes with the model file, hunting rule, index settings, thresholds, design space, sample
-and package version), so a rendering older than its source or model is caught by the tests.
+changes with the model's values, hunting rule, index settings, thresholds, design space,
+sample and solver, :func:`robusthunt.key.artefact_key`), so a rendering older than its source or
+model is caught by the tests.
 
 Command line::
 
