@@ -95,6 +95,18 @@ def test_a_value_changed_in_memory_changes_the_key_and_nothing_shipped_is_served
     assert computed.table_key("t", {"n": 1}, heavy) != computed.table_key("t", {"n": 1}, default)
 
 
+def test_the_search_cache_serves_nothing_for_a_model_changed_in_memory(tmp_path, monkeypatch, default):
+    from robusthunt.analysis.thresholds import load_thresholds
+    computed_runs = []
+    monkeypatch.setattr(doe, "run", lambda **kw: computed_runs.append(kw) or (_ for _ in ()).throw(RuntimeError("run")))
+    served = cache.cached_search(50_000, 2023, load_thresholds(), results_dir=tmp_path, progress=False, setup=default)
+    assert served.source.startswith("shipped") and computed_runs == []
+    heavy = default.replace(vehicle=default.vehicle.replace(m_c=default.vehicle.m_c * 1.5))
+    with pytest.raises(RuntimeError, match="run"):                      # neither shipped nor refiltered: computed
+        cache.cached_search(50_000, 2023, load_thresholds(), results_dir=tmp_path, progress=False, setup=heavy)
+    assert computed_runs[0]["setup"] is heavy
+
+
 def test_every_key_field_of_the_search_counts():
     base = searchsetup.make_setup(n_sets=10, seed=1)
     for change in ({"n_sets": 11}, {"seed": 2}, {"method": "sobol"}, {"early_reject": False},
