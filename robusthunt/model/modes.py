@@ -80,22 +80,6 @@ class HuntingRule:
         if not 0 < self.max_frame_share <= 1:
             raise HuntingRuleError(f"hunting rule: 'max_frame_share' must be in (0, 1], got {self.max_frame_share}")
 
-    def key_dict(self) -> dict:
-        """The rule as data for configuration keys.
-
-        ``max_frame_share`` is left out at its neutral value 1 (no frame criterion), so the
-        rules written before the criterion existed keep their keys (and shipped results).
-
-        Returns
-        -------
-        dict
-            The fields by name, without ``max_frame_share`` when it is 1.
-        """
-        d = dataclasses.asdict(self)
-        if d["max_frame_share"] == 1.0:
-            del d["max_frame_share"]
-        return d
-
     def as_row(self) -> tuple[float, float, float, float]:
         """(f_min_hz, f_max_hz, min_wheelset_share, max_frame_share), the kernels' rule row.
 
