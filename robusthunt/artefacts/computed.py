@@ -8,7 +8,7 @@ solver), hashed by :func:`robusthunt.key.artefact_key` (:func:`table_key`);
 
 1. in ``data/results/`` (an earlier run on this machine), or in ``data/shipped/`` (committed;
    used only when listed in the manifest with this key and its sha256 verifies), both by
-   :func:`robusthunt.artefacts.shipped.find`, the file convention the design search shares;
+   :func:`find`, the file convention the design search shares;
 2. otherwise it computes it and stores it in ``data/results/`` (atomically).
 
 ``python -m robusthunt.cli.computed ship`` copies the tables of ``data/results/`` into
@@ -61,6 +61,38 @@ def table_key(name: str, spec: Mapping[str, Any], setup: Setup | None = None) ->
     return artefact_key("table", {"name": name, "spec": spec, "model": model})
 
 
+def find(name: str, key: str, results_dir: str | Path | None = None,
+         directory: str | Path | None = None) -> tuple[Path, str] | None:
+    """The stored parquet artefact ``<name>-<key>.parquet``: computed here before, or shipped.
+
+    The one file convention of the parquet caches (design searches, ``name`` ``"doe"``;
+    computed tables): first ``results_dir/<name>-<key>.parquet`` (an earlier run on this
+    machine, e.g. one recomputed because its shipped file was corrupt), then the shipped
+    file of ``key`` (:func:`robusthunt.artefacts.shipped.lookup`: listed in the manifest, sha256 verified).
+
+    Parameters
+    ----------
+    name : str
+        The artefact's name (the file's prefix).
+    key : str
+        Its key (:func:`robusthunt.key.artefact_key`).
+    results_dir : str | Path | None, default None
+        The local cache folder; ``None`` for ``data/results/``.
+    directory : str | Path | None, default None
+        The shipped folder; ``None`` for ``data/shipped/``.
+
+    Returns
+    -------
+    tuple[Path, str] | None
+        ``(path, "cache")``, ``(path, "shipped")`` or ``None``.
+    """
+    local = Path(results_dir if results_dir is not None else paths.RESULTS) / f"{name}-{key}.parquet"
+    if local.exists():
+        return local, "cache"
+    found = shipped.lookup(key, directory)
+    return (found, "shipped") if found is not None else None
+
+
 def _read(path: Path) -> tuple[pd.DataFrame, dict]:
     try:
         table = pq.read_table(path)
@@ -100,7 +132,7 @@ def cached_table(name: str, spec: Mapping[str, Any], compute: Callable[[], pd.Da
     """
     key = table_key(name, spec, setup)
     results_dir = Path(results_dir) if results_dir is not None else paths.RESULTS
-    found = shipped.find(name, key, results_dir)
+    found = find(name, key, results_dir)
     if found is not None:
         df, meta = _read(found[0])
         return df, {**meta, "source": found[1], "path": str(found[0])}

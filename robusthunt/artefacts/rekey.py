@@ -203,6 +203,7 @@ def rekey(path: str | Path, setup: Setup | None = None, directory: str | Path | 
         entry.update({"date": datetime.date.today().isoformat(), "machine": shipped.machine_description()})
         if "elapsed_s_this_session" in run:
             entry["wall_time_s"] = float(run["elapsed_s_this_session"])
+        entry.update(shipped.run_note(run))
     entry["rekeyed_from"] = f"{src.name} (sha256 {old_sha})"
     entry["checked_rows"] = ids.tolist()
     shipped.add_entries(directory, [entry], replacing=[src.name] if old is not None else [])

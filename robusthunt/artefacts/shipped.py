@@ -245,6 +245,25 @@ def machine_description() -> str:
             f"Python {platform.python_version()}")
 
 
+def run_note(run: Mapping) -> dict:
+    """``{"note": ...}`` for a resumed run (its wall time is its last session's), else ``{}``.
+
+    Parameters
+    ----------
+    run : Mapping
+        A results file's run information (:data:`robusthunt.store.RUN_KEY`).
+
+    Returns
+    -------
+    dict
+        The manifest fields to add.
+    """
+    if not run.get("chunks_resumed"):
+        return {}
+    return {"note": f"resumed run: {run['chunks_resumed']} chunks from earlier sessions; "
+                    "wall_time_s is the last session's"}
+
+
 def write_manifest(parquet_path: str | Path, config: Any = None, *, wall_time_s: float | None = None,
                    machine: str | None = None, date: str | None = None) -> dict:
     """Add (or replace) the manifest entry of a results file; returns the entry.
@@ -287,9 +306,7 @@ def write_manifest(parquet_path: str | Path, config: Any = None, *, wall_time_s:
              "n_sets": int(stored.get("n_sets", -1)), "seed": int(stored.get("seed", -1)),
              "date": date or datetime.date.today().isoformat(),
              "wall_time_s": wall_time_s, "machine": machine or machine_description()}
-    if run.get("chunks_resumed"):
-        entry["note"] = (f"resumed run: {run['chunks_resumed']} chunks from earlier sessions; "
-                         "wall_time_s is the last session's")
+    entry.update(run_note(run))
     add_entries(path.parent, [entry])
     return entry
 
@@ -347,38 +364,6 @@ def lookup(key: str, directory: str | Path | None = None) -> Path | None:
                                          f"or recompute it instead: `make paper {RECOMPUTE_VARIABLE}=1`")
         return path
     return None
-
-
-def find(name: str, key: str, results_dir: str | Path | None = None,
-         directory: str | Path | None = None) -> tuple[Path, str] | None:
-    """The stored parquet artefact ``<name>-<key>.parquet``: computed here before, or shipped.
-
-    The one file convention of the parquet caches (design searches, ``name`` ``"doe"``;
-    computed tables): first ``results_dir/<name>-<key>.parquet`` (an earlier run on this
-    machine, e.g. one recomputed because its shipped file was corrupt), then the shipped
-    file of ``key`` (:func:`lookup`: listed in the manifest, sha256 verified).
-
-    Parameters
-    ----------
-    name : str
-        The artefact's name (the file's prefix).
-    key : str
-        Its key (:func:`robusthunt.key.artefact_key`).
-    results_dir : str | Path | None, default None
-        The local cache folder; ``None`` for ``data/results/``.
-    directory : str | Path | None, default None
-        The shipped folder; ``None`` for ``data/shipped/``.
-
-    Returns
-    -------
-    tuple[Path, str] | None
-        ``(path, "cache")``, ``(path, "shipped")`` or ``None``.
-    """
-    local = Path(results_dir if results_dir is not None else paths.RESULTS) / f"{name}-{key}.parquet"
-    if local.exists():
-        return local, "cache"
-    found = lookup(key, directory)
-    return (found, "shipped") if found is not None else None
 
 
 # --------------------------------------------------------------------------- comparison
@@ -482,5 +467,5 @@ def ship(results: str | Path, directory: str | Path | None = None, **manifest_kw
     return write_manifest(dst, config, **manifest_kwargs)
 
 
-__all__ = ["SHIPPED", "ShippedError", "ShippedFileError", "config_key", "find", "lookup", "paper_key", "paper_search",
+__all__ = ["SHIPPED", "ShippedError", "ShippedFileError", "config_key", "lookup", "paper_key", "paper_search",
            "read_manifest", "reproduce", "ship", "write_manifest", "machine_description"]

@@ -21,7 +21,7 @@ import pandas as pd
 from .. import paths
 from ..analysis.models import Setup
 from ..analysis.thresholds import Thresholds
-from ..artefacts import shipped
+from ..artefacts import computed, shipped
 from ..names import INDEX_NAMES
 from ..search import doe, searchsetup
 from ..search.discrete import stage_counts
@@ -187,7 +187,7 @@ def cached_search(n_sets: int, seed: int, thresholds: Thresholds, results_dir: s
     search = searchsetup.make_setup(n_sets=n_sets, seed=seed, thresholds=thresholds, method=method, setup=setup)
     want = search.config()
     path = results_dir / f"doe-{search.key()}.parquet"
-    found = shipped.find("doe", search.key(), results_dir)
+    found = computed.find("doe", search.key(), results_dir)
     if found is not None:
         df, info = doe.load_results(found[0])
         return SearchResult(df, info, found[0], "cache" if found[1] == "cache" else "shipped (data/shipped/)",
