@@ -270,7 +270,7 @@ def search_values(config: Mapping) -> dict:
     DoeError
         For a configuration of the old format (:func:`is_old_config`), which names no vehicle values.
     """
-    if is_old_config(config) or "vehicle" not in config:
+    if "vehicle" not in config:
         raise DoeError("configuration: of the format before key schema 1 (the vehicle named by its file, "
                        f"not by its values); re-key the results file: {REKEY_COMMAND}")
     return {k: v for k, v in config.items() if k not in NOT_KEYED}
