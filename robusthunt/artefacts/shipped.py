@@ -6,7 +6,7 @@ The paper-size design search (50,000 designs, about an hour on 2 cores) is commi
 
     [[results]]
     file = "doe-0123456789abcdef.parquet"
-    config_key = "0123456789abcdef"    # robusthunt.search.searchsetup.make_setup(n_sets=..., seed=...).key()
+    config_key = "0123456789abcdef"    # robusthunt.search.searchsetup.make_setup(n_sets=..., seed=..., setup=...).key()
     sha256 = "..."                     # of the parquet file's bytes
     n_sets = 50000
     seed = 2023
@@ -14,17 +14,22 @@ The paper-size design search (50,000 designs, about an hour on 2 cores) is commi
     wall_time_s = 4402.0
     machine = "x86_64 Linux, 2 cores, Python 3.11.7"
 
-The configuration key covers everything that determines the results (model file sha256,
-hunting rule, index settings, thresholds, design space, sample, package version; see
-:meth:`robusthunt.search.searchsetup.SearchSetup.config`).  :func:`lookup` hands out a shipped file only
-when its key matches and its sha256 verifies, so a changed model never silently reuses old
-results; :func:`.bitwise.compare` checks two results tables column by column, bit for bit.
+The configuration key is :func:`robusthunt.key.artefact_key` of every value that determines
+the rows (the vehicle's field values, hunting rule, index settings, Table 1, design space,
+sample, evaluation order, early rejection, eigenvalue solver; see
+:meth:`robusthunt.search.searchsetup.SearchSetup.config`), never a file's bytes or path, the
+chunk size or the package version.  :func:`lookup` hands out a shipped file only when its
+key matches and its sha256 verifies, so a model changed in a file or in memory never
+silently reuses old results; :func:`.bitwise.compare` checks two results tables column by
+column, bit for bit.  A results file of the format before key schema 1 is brought up to
+date by :func:`robusthunt.artefacts.rekey.rekey` (which recomputes a sample of its rows first).
 
 Command line (:mod:`robusthunt.cli.shipped`)::
 
     python -m robusthunt.cli.shipped reproduce [--out PATH]   # rerun the paper-size search, compare
     python -m robusthunt.cli.shipped ship PATH                # copy a finished results file in
     python -m robusthunt.cli.shipped check                    # verify every file of the manifest
+    python -m robusthunt.cli.shipped rekey PATH --model NAME  # re-key a results file (sample recomputed)
 """
 from __future__ import annotations
 
@@ -34,7 +39,7 @@ import os
 import platform
 import shutil
 import tomllib
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -44,11 +49,11 @@ from .. import paths
 from ..analysis import models
 from ..analysis.designspace import PAPER_N_SETS, PAPER_SEED
 from ..errors import RobusthuntError
+from ..key import SCHEMA
 from ..store import (
     METADATA_KEY,
     RUN_KEY,
     atomic_write,
-    config_hash,
     make_dir,
     sha256_file,
     toml_value,
@@ -99,8 +104,8 @@ def config_key(config: Any) -> str:
 
     ``config`` is a :class:`robusthunt.search.searchsetup.SearchSetup` or its
     :meth:`~robusthunt.search.searchsetup.SearchSetup.config` dictionary (as stored in a results
-    file; a ``run`` entry is ignored).  The same hash as
-    :meth:`robusthunt.search.searchsetup.SearchSetup.key`.
+    file; ``run``, ``chunk_size`` and ``provenance`` are not keyed).  The same hash as
+    :meth:`robusthunt.search.searchsetup.SearchSetup.key` (:func:`robusthunt.search.searchsetup.search_key`).
 
     Parameters
     ----------
@@ -116,12 +121,29 @@ def config_key(config: Any) -> str:
         return config.key()
     if not isinstance(config, Mapping):
         raise TypeError(f"config: expected a SearchSetup or a configuration dict, got {type(config).__name__}")
-    data = {k: v for k, v in config.items() if k != "run"}
-    return config_hash(data)
+    from ..search import searchsetup
+    return searchsetup.search_key(config)
+
+
+def paper_search(setup=None):
+    """The paper-size search of a model: ``searchsetup.make_setup(n_sets=50000, seed=2023, setup=setup)``.
+
+    Parameters
+    ----------
+    setup : Setup or None
+        The model; ``None`` for the default model.
+
+    Returns
+    -------
+    robusthunt.search.searchsetup.SearchSetup
+        Its configuration (the default solver, thresholds, order and design space).
+    """
+    from ..search import searchsetup
+    return searchsetup.make_setup(n_sets=PAPER_N_SETS, seed=PAPER_SEED, setup=setup)
 
 
 def paper_key(setup=None) -> str:
-    """The key of the paper-size search, ``searchsetup.make_setup(n_sets=50000, seed=2023).key()``.
+    """The key of the paper-size search, ``paper_search(setup).key()``.
 
     ``setup`` (:class:`robusthunt.models.Setup`) is the model, default the default model.
 
@@ -135,8 +157,7 @@ def paper_key(setup=None) -> str:
     str
         16 hexadecimal digits.
     """
-    from ..search import searchsetup
-    return searchsetup.make_setup(n_sets=PAPER_N_SETS, seed=PAPER_SEED, setup=setup).key()
+    return paper_search(setup).key()
 
 
 def _file_metadata(path: Path) -> tuple[dict, dict]:
@@ -152,6 +173,14 @@ def _file_metadata(path: Path) -> tuple[dict, dict]:
     if not isinstance(config, dict):
         raise ShippedFileError(path, "metadata 'robusthunt' holds no search configuration")
     return config, run
+
+
+def _stored_key(path: Path, stored: dict) -> str:
+    """The key of the configuration stored in a results file (an old-format one names the file)."""
+    try:
+        return config_key(stored)
+    except RobusthuntError as exc:
+        raise ShippedFileError(path, str(exc)) from None
 
 
 # --------------------------------------------------------------------------- manifest
@@ -187,9 +216,13 @@ def read_manifest(directory: str | Path | None = None) -> list[dict]:
 
 
 def _write_entries(path: Path, entries: list[dict]) -> None:
-    lines = ["# Shipped results (robusthunt.artefacts.shipped):",
-             "# written by `python -m robusthunt.cli.shipped ship`.",
-             "# A file is used only when config_key matches the search's configuration and sha256 verifies.",
+    lines = ["# Shipped results (robusthunt.artefacts.shipped): written by `python -m robusthunt.cli.shipped ship`",
+             "# (a search), `python -m robusthunt.cli.computed ship` (a computed table) or `... shipped rekey`.",
+             "# A file is used only when config_key is the key of the values it depends on (robusthunt.key,",
+             f"# key schema {SCHEMA}) and sha256 verifies; comments in the data files never enter a key.",
+             "# An entry with rekeyed_from was re-keyed, not recomputed: a search after its checked_rows were",
+             "# recomputed bit for bit (robusthunt.artefacts.rekey), a table after its old key was recomputed",
+             "# from its model's files by the file-based recipe of the time (see rekeyed_from).",
              ""]
     for e in entries:
         lines.append("[[results]]")
@@ -210,6 +243,25 @@ def machine_description() -> str:
     """
     return (f"{platform.machine()} {platform.system()}, {os.cpu_count()} cores, "
             f"Python {platform.python_version()}")
+
+
+def run_note(run: Mapping) -> dict:
+    """``{"note": ...}`` for a resumed run (its wall time is its last session's), else ``{}``.
+
+    Parameters
+    ----------
+    run : Mapping
+        A results file's run information (:data:`robusthunt.store.RUN_KEY`).
+
+    Returns
+    -------
+    dict
+        The manifest fields to add.
+    """
+    if not run.get("chunks_resumed"):
+        return {}
+    return {"note": f"resumed run: {run['chunks_resumed']} chunks from earlier sessions; "
+                    "wall_time_s is the last session's"}
 
 
 def write_manifest(parquet_path: str | Path, config: Any = None, *, wall_time_s: float | None = None,
@@ -241,7 +293,7 @@ def write_manifest(parquet_path: str | Path, config: Any = None, *, wall_time_s:
     if not path.is_file():
         raise ShippedFileError(path, "no such results file")
     stored, run = _file_metadata(path)
-    key = config_key(stored)
+    key = _stored_key(path, stored)
     if config is not None and config_key(config) != key:
         from ..search import doe
         given = config.config() if hasattr(config, "config") else dict(config)
@@ -254,14 +306,12 @@ def write_manifest(parquet_path: str | Path, config: Any = None, *, wall_time_s:
              "n_sets": int(stored.get("n_sets", -1)), "seed": int(stored.get("seed", -1)),
              "date": date or datetime.date.today().isoformat(),
              "wall_time_s": wall_time_s, "machine": machine or machine_description()}
-    if run.get("chunks_resumed"):
-        entry["note"] = (f"resumed run: {run['chunks_resumed']} chunks from earlier sessions; "
-                         "wall_time_s is the last session's")
+    entry.update(run_note(run))
     add_entries(path.parent, [entry])
     return entry
 
 
-def add_entries(directory: str | Path, new: list[dict]) -> None:
+def add_entries(directory: str | Path, new: list[dict], replacing: Sequence[str] = ()) -> None:
     """Add (or replace: same key or file name) entries of ``<directory>/manifest.toml``.
 
     Parameters
@@ -270,9 +320,11 @@ def add_entries(directory: str | Path, new: list[dict]) -> None:
         The folder of ``manifest.toml``.
     new : list[dict]
         The entries to add.
+    replacing : Sequence[str], default ()
+        File names whose entries go too (a re-keyed file's old name).
     """
     directory = Path(directory)
-    entries = read_manifest(directory)
+    entries = [e for e in read_manifest(directory) if e["file"] not in replacing]
     for entry in new:
         entries = [e for e in entries if e["config_key"] != entry["config_key"] and e["file"] != entry["file"]]
         entries.append(entry)
@@ -406,7 +458,7 @@ def ship(results: str | Path, directory: str | Path | None = None, **manifest_kw
     config, _ = _file_metadata(src) if src.is_file() else (None, None)
     if config is None:
         raise ShippedFileError(src, "no such results file")
-    key = config_key(config)
+    key = _stored_key(src, config)
     directory = Path(directory if directory is not None else SHIPPED)
     make_dir(directory, kept=f"the results file {src}")
     dst = directory / f"doe-{key}.parquet"
@@ -415,5 +467,5 @@ def ship(results: str | Path, directory: str | Path | None = None, **manifest_kw
     return write_manifest(dst, config, **manifest_kwargs)
 
 
-__all__ = ["SHIPPED", "ShippedError", "ShippedFileError", "config_key", "lookup", "paper_key",
+__all__ = ["SHIPPED", "ShippedError", "ShippedFileError", "config_key", "lookup", "paper_key", "paper_search",
            "read_manifest", "reproduce", "ship", "write_manifest", "machine_description"]

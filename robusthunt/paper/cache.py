@@ -21,7 +21,7 @@ import pandas as pd
 from .. import paths
 from ..analysis.models import Setup
 from ..analysis.thresholds import Thresholds
-from ..artefacts import shipped
+from ..artefacts import computed, shipped
 from ..names import INDEX_NAMES
 from ..search import doe, searchsetup
 from ..search.sequential import sequential_filter, stage_counts
@@ -30,7 +30,7 @@ from ..store import METADATA_KEY
 #: configuration fields that may differ between a stored run and the one asked for
 #: (thresholds: refiltered; the rest: bookkeeping that does not change any row).  The
 #: evaluation order must be the same: it decides which indices were computed.
-_REFILTERABLE = ("thresholds", "chunk_size", "std_par_early_reject")
+_REFILTERABLE = ("thresholds", "chunk_size", "std_par_early_reject", "provenance")
 
 
 def _stored_config(path: Path) -> dict | None:
@@ -180,13 +180,11 @@ def cached_search(n_sets: int, seed: int, thresholds: Thresholds, results_dir: s
     search = searchsetup.make_setup(n_sets=n_sets, seed=seed, thresholds=thresholds, method=method, setup=setup)
     want = search.config()
     path = results_dir / f"doe-{search.key()}.parquet"
-    if path.exists():
-        df, info = doe.load_results(path)
-        return SearchResult(df, info, path, "cache", _elapsed(info))
-    ship = shipped.lookup(search.key())
-    if ship is not None:
-        df, info = doe.load_results(ship)
-        return SearchResult(df, info, ship, "shipped (data/shipped/)", _elapsed(info))
+    found = computed.find("doe", search.key(), results_dir)
+    if found is not None:
+        df, info = doe.load_results(found[0])
+        return SearchResult(df, info, found[0], "cache" if found[1] == "cache" else "shipped (data/shipped/)",
+                            _elapsed(info))
     wide = _wider_run(results_dir, want)
     if wide is not None:
         df, info = doe.load_results(wide)

@@ -18,7 +18,6 @@ The picks use the numba kernel (:func:`robusthunt.model.batch_kernels.hunting_pi
 from __future__ import annotations
 
 import dataclasses
-import json
 import tomllib
 from pathlib import Path
 
@@ -31,12 +30,13 @@ from ..analysis.models import Setup
 from ..analysis.thresholds import load_thresholds
 from ..datafiles import read_csv
 from ..errors import RobusthuntError
+from ..key import artefact_key
 from ..model import batch_kernels, statespace, units
 from ..model.modes import HuntingRule
 from ..model.stability import kernel_inputs
 from ..model.vehicle import Vehicle
 from ..names import PARAMETER_NAMES
-from ..store import short_hash, write_text_atomic
+from ..store import cached_json
 
 SPEC = paths.DATA / "population.toml"
 
@@ -261,28 +261,28 @@ def check(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, pop: Pop
 
 
 def report_key(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, spec: str | Path | None = None) -> str:
-    """Key of a population check: the model, the population file and its designs.
+    """Key of a population check: the model's values, Table 1's conditions and the population's.
 
     Parameters
     ----------
     vehicle : Vehicle
-        The vehicle, SI (its file's SHA-256 enters the key).
+        The vehicle, SI (its field values enter the key, not its file).
     rule : HuntingRule
         The hunting-mode rule.
     settings : IndexSettings
         The index settings.
     spec : str | Path | None, default None
-        The population file; ``None`` for ``data/population.toml``.
+        The population file; ``None`` for ``data/population.toml`` (its parsed values and
+        designs enter the key, not its bytes).
 
     Returns
     -------
     str
-        16 hexadecimal digits.
+        16 hexadecimal digits (:func:`robusthunt.key.artefact_key`).
     """
-    spec = Path(spec) if spec is not None else SPEC
-    model = {"vehicle": vehicle.sha256, "rule": dataclasses.asdict(rule), "settings": dataclasses.asdict(settings)}
-    designs = spec.parent / tomllib.loads(spec.read_text(encoding="utf-8"))["population"]["designs"]
-    return short_hash(json.dumps(model, sort_keys=True), spec.read_bytes(), designs.read_bytes())
+    return artefact_key("population", {"vehicle": vehicle, "rule": rule, "settings": settings,
+                                       "thresholds": load_thresholds().as_dict(),
+                                       "population": load_population(spec)})
 
 
 def cached_check(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, path: str | Path,
@@ -307,18 +307,8 @@ def cached_check(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, p
     dict
         The report of :func:`check` with its ``key``.
     """
-    path = Path(path)
-    key = report_key(vehicle, rule, settings)
-    if not force and path.exists():
-        try:
-            stored = json.loads(path.read_text(encoding="utf-8"))
-        except (OSError, json.JSONDecodeError) as exc:
-            raise PopulationError(f"{path}: corrupt population report ({exc}); delete it to recompute") from None
-        if stored.get("key") == key:
-            return stored
-    rep = {"key": key, **check(vehicle, rule, settings)}
-    write_text_atomic(path, json.dumps(rep, indent=1, sort_keys=True) + "\n")
-    return rep
+    return cached_json(path, report_key(vehicle, rule, settings), lambda: check(vehicle, rule, settings), force,
+                       PopulationError, "population report")
 
 
 def report_path(model: str) -> Path:
