@@ -71,7 +71,7 @@ force = False                  # True: run the first identification again even i
 # %%
 params = parameters.check_parameters(globals(), "00_identification", before=_before)
 out = parameters.OutputFolders(params["output_dir"])
-phys = identify.load_result(paths.PHYSICAL / "identification.json")
+phys = identify.load_result(paths.generated("physical") / "identification.json")
 result = identify.cached_identification(force=params["force"], progress=False)
 cands = identify.load_candidates()
 evidence = identify.load_evidence()

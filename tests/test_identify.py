@@ -230,7 +230,7 @@ def test_identified_values_inside_their_ranges(result):
 
 @pytest.fixture(scope="module")
 def default_result() -> dict:
-    res = identify.load_result(paths.PHYSICAL / "identification.json")
+    res = identify.load_result(paths.generated("physical") / "identification.json")
     assert res is not None, "data/physical/identification.json is missing: run `robusthunt --model physical identify`"
     return res
 
@@ -328,7 +328,7 @@ def test_identify_end_to_end_small(tmp_path):
 @pytest.fixture(scope="module")
 def physical_result():
     from robusthunt.identification import evidence
-    res = identify.load_result(paths.PHYSICAL / "identification.json")
+    res = identify.load_result(paths.generated("physical") / "identification.json")
     cands = evidence.load_candidates(paths.PHYSICAL / "model_candidates.toml")
     assert res["key"] == identify.config_key(cands, identify.load_evidence()), "physical identification stale"
     return res

@@ -49,7 +49,7 @@ def test_screen_against_full_counts_passes_with_both_samples():
     from robusthunt.identification import checks
     from robusthunt.paper import identification_checks as tables
 
-    res = json.loads((paths.PHYSICAL / "identification.json").read_text(encoding="utf-8"))
+    res = json.loads((paths.generated("physical") / "identification.json").read_text(encoding="utf-8"))
     out = checks.screen_against_full(res, paths.PHYSICAL / "model_candidates.toml")
     assert out["full_n_par"] == models.load("physical").settings.n_par and out["screen_n_par"] < out["full_n_par"]
     # the full sample gives the stored indices of the result
@@ -101,7 +101,7 @@ def test_full_sample_refinement_minimises_the_same_loss(tmp_path):
     from robusthunt.identification import checks, fit, identify
 
     cands_path = _small_physical(tmp_path)
-    res = json.loads((paths.PHYSICAL / "identification.json").read_text(encoding="utf-8"))
+    res = json.loads((paths.generated("physical") / "identification.json").read_text(encoding="utf-8"))
     out = checks.full_sample_refinement(res, cands_path)
     assert out["key"] == res["key"] and out["n_par"] == 20 and 1 <= out["evaluations"] <= 8
     assert out["start"]["values"] == {k: res["chosen"][k] for k in ("b_yd", "creep_factor", "carbody_roll_inertia")}
@@ -128,7 +128,7 @@ def test_full_sample_cache_follows_the_identification_key(tmp_path, monkeypatch)
     from robusthunt.identification import checks, identify
 
     res_path = tmp_path / "identification.json"
-    res = json.loads((paths.PHYSICAL / "identification.json").read_text(encoding="utf-8"))
+    res = json.loads((paths.generated("physical") / "identification.json").read_text(encoding="utf-8"))
     res_path.write_text(json.dumps(res), encoding="utf-8")
     monkeypatch.setitem(identify.IDENTIFICATIONS, "small", (_small_physical(tmp_path), res_path, False))
     first = checks.cached_full_sample_refinement("small")
@@ -147,8 +147,8 @@ def test_shipped_full_sample_check_is_current():
     import json
 
     from robusthunt import paths
-    stored = json.loads((paths.PHYSICAL / "identification_full_sample.json").read_text(encoding="utf-8"))
-    res = json.loads((paths.PHYSICAL / "identification.json").read_text(encoding="utf-8"))
+    stored = json.loads((paths.generated("physical") / "identification_full_sample.json").read_text(encoding="utf-8"))
+    res = json.loads((paths.generated("physical") / "identification.json").read_text(encoding="utf-8"))
     assert stored["key"] == res["key"] and stored["n_par"] == 1000 and stored["converged"]
     assert stored["start"]["passing"] == sum(res["verdicts"]["passes_table1"])
     assert stored["refined"]["loss"] <= stored["start"]["loss"]

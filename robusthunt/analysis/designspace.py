@@ -161,7 +161,7 @@ def load_paper_search(path: str | Path | None = None) -> dict[str, int]:
     dict[str, int]
         ``{"n_sets": ..., "seed": ..., "quick_n_sets": ...}``.
     """
-    path = Path(path) if path is not None else paths.DATA / "paper_search.toml"
+    path = Path(path) if path is not None else paths.PAPER_SEARCH
     try:
         data = tomllib.loads(path.read_text(encoding="utf-8"))
     except (OSError, tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:

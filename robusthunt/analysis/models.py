@@ -164,7 +164,7 @@ def handbook_record() -> dict:
     dict
         The record as parsed TOML; :class:`ModelError` naming the file if it cannot be read.
     """
-    path = paths.HANDBOOK / "search_record.toml"
+    path = paths.DATA / "handbook_search_record.toml"
     try:
         return tomllib.loads(path.read_text(encoding="utf-8"))
     except (OSError, tomllib.TOMLDecodeError) as exc:

@@ -354,7 +354,8 @@ def load_result(path: str | Path | None = None) -> dict | None:
 #: identification (``identified``) keeps them, as it was run.
 IDENTIFICATIONS = {
     "identified": (paths.MODEL_CANDIDATES, paths.IDENTIFICATION, True),
-    "physical": (paths.PHYSICAL / "model_candidates.toml", paths.PHYSICAL / "identification.json", False),
+    "physical": (paths.PHYSICAL / "model_candidates.toml", paths.generated("physical") / "identification.json",
+                 False),
 }
 
 

@@ -1,8 +1,12 @@
-"""The vehicle's parameters: load ``data/vehicle.toml``, validate, hold them in SI.
+"""The vehicle's parameters: load a model's vehicle file, validate, hold them in SI.
 
-The file has a ``[paper]`` section (Appendix Table 1 as printed) and an ``[assumed]``
-section (values the paper does not give, each with a reason and a source).  Every
-entry is ``{ value = ..., unit = "..." }``; :mod:`robusthunt.model.units` converts it.
+A vehicle file (``robusthunt/data/models/<name>/vehicle.toml``, hand-edited) has a ``[paper]``
+section (Appendix Table 1 as printed), an ``[assumed]`` section (values the paper does not
+give, each with a reason and a source) and ``[notes]``.  Values identified from the paper's
+own evidence are generated, never typed: they sit in the ``[identified]`` section of a separate
+file beside it, ``identified.toml`` (written by :mod:`robusthunt.identification.vehicle_file`),
+which :func:`load_vehicle` merges over the vehicle file; a field is in one of the two, never in
+both.  Every entry is ``{ value = ..., unit = "..." }``; :mod:`robusthunt.model.units` converts it.
 
 Bad input raises :class:`VehicleFileError`, whose message names the file and the field.
 """
@@ -83,12 +87,15 @@ FIELDS: dict[str, tuple[str, str, str]] = {
 #: fields a vehicle file may leave out (then None: the model uses the printed values)
 OPTIONAL = frozenset({"carbody_roll_inertia"})
 #: fields that the identification (robusthunt.identification.identify) may set: they may sit in
-#: ``[assumed]`` (a handbook value) or in ``[identified]`` (a value identified from the
-#: paper's own evidence), never in both.
+#: ``[assumed]`` (a handbook value) or in ``[identified]`` of the generated ``identified.toml``
+#: (a value identified from the paper's own evidence), never in both.
 IDENTIFIABLE = frozenset({"b_yd", "n_ld", "x_joint_inboard", "n_primary", "creep_factor",
                           "carbody_inertias_exchanged", "h_c", "h_f", "h_s", "h_ld", "n_yd",
                           "carbody_roll_inertia"})
 SECTIONS = ("paper", "assumed", "identified", "notes")
+#: the sections of the hand-edited vehicle file, and of its generated companion
+HAND_SECTIONS = ("paper", "assumed", "notes")
+GENERATED_SECTIONS = ("identified",)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -178,9 +185,10 @@ class Vehicle:
     carbody_roll_inertia : float | None, default None
         Carbody roll inertia overriding the printed one, kg m²; ``None`` to use the printed value.
     source : str, optional
-        The file the values were read from (not compared).
+        The vehicle file the values were read from (not compared).
     sha256 : str, optional
-        SHA-256 of that file's bytes, hex (not compared).
+        SHA-256 of that file's bytes, followed by its ``identified.toml``'s where there is one,
+        hex (not compared).
     """
 
     m_w: float
@@ -329,7 +337,7 @@ def _check_value(path, name: str, entry, expected_dim: str, rule: str):
     return si
 
 
-def parse_vehicle(data: dict, path="<dict>") -> Vehicle:
+def parse_vehicle(data: dict, path="<dict>", identified_path=None) -> Vehicle:
     """Validate a parsed vehicle TOML document and build a :class:`Vehicle` (SI).
 
     Parameters
@@ -339,6 +347,9 @@ def parse_vehicle(data: dict, path="<dict>") -> Vehicle:
         entries ``{ value, unit }`` in any unit of :data:`robusthunt.model.units.UNITS`.
     path : str or Path, optional
         File name used in the error messages.
+    identified_path : str or Path, optional
+        File name used in the error messages of the ``[identified]`` section (its generated
+        file); ``None`` for ``path``.
 
     Returns
     -------
@@ -350,58 +361,76 @@ def parse_vehicle(data: dict, path="<dict>") -> Vehicle:
             raise VehicleFileError(path, section, f"unknown section (expected {', '.join(SECTIONS)})")
     values = {}
     for section in ("paper", "assumed", "identified"):
+        where = identified_path if section == "identified" and identified_path is not None else path
         table = data.get(section, {})
         if not isinstance(table, dict):
-            raise VehicleFileError(path, section, "must be a table")
+            raise VehicleFileError(where, section, "must be a table")
         for name, entry in table.items():
             if name not in FIELDS:
-                raise VehicleFileError(path, f"{section}.{name}", "unknown key")
+                raise VehicleFileError(where, f"{section}.{name}", "unknown key")
             expected_section, dim, rule = FIELDS[name]
             allowed = (expected_section, "identified") if name in IDENTIFIABLE else (expected_section,)
             if section not in allowed:
-                raise VehicleFileError(path, f"{section}.{name}", f"belongs in section [{expected_section}]")
+                raise VehicleFileError(where, f"{section}.{name}", f"belongs in section [{expected_section}]")
             if name in values:
-                raise VehicleFileError(path, f"{section}.{name}", "given twice ([assumed] and [identified])")
-            values[name] = _check_value(path, f"{section}.{name}", entry, dim, rule)
+                raise VehicleFileError(where, f"{section}.{name}", "given twice ([assumed] and [identified])")
+            values[name] = _check_value(where, f"{section}.{name}", entry, dim, rule)
     for name, (section, _, _) in FIELDS.items():
         if name not in values and name not in OPTIONAL:
             raise VehicleFileError(path, f"{section}.{name}", "missing")
     return Vehicle(**values)
 
 
+def _read_toml(path: Path, sections: tuple[str, ...], other: str) -> tuple[bytes, dict]:
+    try:
+        raw = path.read_bytes()
+        data = tomllib.loads(raw.decode("utf-8"))
+    except OSError as exc:
+        raise VehicleFileError(path, None, f"cannot be read ({exc.strerror})") from None
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
+        raise VehicleFileError(path, None, f"is not valid TOML: {exc}") from None
+    for section in set(data) & set(SECTIONS) - set(sections):
+        raise VehicleFileError(path, section, f"belongs in {other}")
+    return raw, data
+
+
+def _read(path: Path) -> tuple[list[bytes], dict, Path | None]:
+    """The vehicle file and its generated ``identified.toml`` beside it (if any), read and merged."""
+    raw, data = _read_toml(path, HAND_SECTIONS, f"the generated {paths.IDENTIFIED_FILE} beside it")
+    extra = path.with_name(paths.IDENTIFIED_FILE)
+    if not extra.is_file():
+        return [raw], data, None
+    raw_id, ident = _read_toml(extra, GENERATED_SECTIONS, f"the hand-edited vehicle file {path.name}")
+    return [raw, raw_id], {**data, **ident}, extra
+
+
 def load_vehicle(path: str | Path | None = None) -> Vehicle:
-    """Load and validate a vehicle file (default ``data/vehicle.toml``); values in SI.
+    """Load and validate a vehicle file, merged with its generated ``identified.toml``; SI values.
 
     Parameters
     ----------
     path : str | Path | None, default None
         The vehicle TOML file; ``None`` for the default model's (:data:`robusthunt.paths.DEFAULT_MODEL`).
+        Its identified values, where it has any, are read from ``identified.toml`` beside it.
 
     Returns
     -------
     Vehicle
-        The validated parameters, SI, with the file's name and SHA-256.
+        The validated parameters, SI, with the file's name and the SHA-256 of the bytes read.
     """
     path = Path(path) if path is not None else paths.model_files(paths.DEFAULT_MODEL)[0]
-    try:
-        raw = path.read_bytes()
-    except OSError as exc:
-        raise VehicleFileError(path, None, f"cannot be read ({exc.strerror})") from None
-    try:
-        data = tomllib.loads(raw.decode("utf-8"))
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
-        raise VehicleFileError(path, None, f"is not valid TOML: {exc}") from None
-    vehicle = parse_vehicle(data, path)
-    return dataclasses.replace(vehicle, source=str(path), sha256=hashlib.sha256(raw).hexdigest())
+    raws, data, extra = _read(path)
+    vehicle = parse_vehicle(data, path, extra)
+    return dataclasses.replace(vehicle, source=str(path), sha256=hashlib.sha256(b"".join(raws)).hexdigest())
 
 
 def section_table(section: str, path: str | Path | None = None) -> list[dict]:
-    """The entries of one section of a vehicle file as rows (name, then the entry's keys).
+    """The entries of one section of a vehicle file (with its ``identified.toml``) as rows.
 
     Parameters
     ----------
     section : str
-        ``"paper"``, ``"assumed"``, ``"identified"`` or ``"notes"``.
+        ``"paper"``, ``"assumed"``, ``"identified"`` (from the generated file) or ``"notes"``.
     path : str | Path | None, default None
         The vehicle TOML file; ``None`` for the default model's.
 
@@ -411,7 +440,7 @@ def section_table(section: str, path: str | Path | None = None) -> list[dict]:
         One row per entry: ``{"name": ..., **entry}`` with the values as written (paper units).
     """
     path = Path(path) if path is not None else paths.model_files(paths.DEFAULT_MODEL)[0]
-    data = tomllib.loads(path.read_text(encoding="utf-8"))
+    data = _read(path)[1]
     return [{"name": k, **v} for k, v in data.get(section, {}).items()]
 
 
@@ -432,7 +461,7 @@ def assumed_table(path: str | Path | None = None) -> list[dict]:
 
 
 def identified_table(path: str | Path | None = None) -> list[dict]:
-    """The ``[identified]`` entries (name, value, unit, prior, range, source, ...).
+    """The ``[identified]`` entries of the generated ``identified.toml`` (name, value, unit, prior, range, ...).
 
     Parameters
     ----------

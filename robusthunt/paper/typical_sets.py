@@ -293,7 +293,7 @@ def sets_by_condition(set_conditions: Mapping[str, int]) -> dict[int, tuple[str,
 
 
 #: the run sizes of notebook 04's quick mode, in ``[quick_stability]`` of this file
-QUICK_STABILITY_FILE = paths.DATA / "paper_search.toml"
+QUICK_STABILITY_FILE = paths.PAPER_SEARCH
 _QUICK_STABILITY = {"map_n_speeds": 2, "map_n_conicities": 2, "sensitivity_n_par": 2}
 
 

@@ -322,7 +322,7 @@ def cached_check(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, p
 
 
 def report_path(model: str) -> Path:
-    """Where the population report of a named model is cached (beside its rule file).
+    """Where the population report of a named model is cached (``data/generated/<model>/``).
 
     Parameters
     ----------
@@ -334,8 +334,7 @@ def report_path(model: str) -> Path:
     Path
         The JSON report file.
     """
-    return paths.model_files(model)[1].parent / ("population_report.json" if model != "identified"
-                                                 else "population_report_identified.json")
+    return paths.generated(model) / "population_report.json"
 
 
 def model_report(setup: Setup | str, force: bool = False) -> dict:
