@@ -171,7 +171,7 @@ $(RENDERED)/%.ipynb: notebooks/%.ipynb $(PKG_SRC) $(DATA_SRC) $(RUN_CONFIG)
 # visible (in the notebook it is switched off) and an interrupted run resumes on the next
 # `make paper`; it writes the search cache's own file, data/results/doe-<key>.parquet, where
 # notebooks 02-04 find it before any shipped file.  Its size and seed are the doe command's
-# defaults, defined once in data/paper_search.toml (nothing is passed here).
+# defaults, defined once in robusthunt/data/paper/search.toml (nothing is passed here).
 # Skipped for QUICK=1 and when NB_ARGS changes the notebooks' parameters.
 # When the shipped results (data/shipped/, robusthunt.artefacts.shipped) are those of the current
 # configuration, nothing is computed: the notebooks read them.  `shipped current` exits 1

@@ -161,9 +161,9 @@ def data_substitutions() -> dict[str, str]:
 
     ``default_model``: its name; ``hunting_rule``: every value of its rule file as ``key = value`` (whatever
     keys the rule has now) and ``std_par_*`` / ``std_lambda_*``: the default model's rule and index
-    settings (``paths.model_files(paths.DEFAULT_MODEL)``, ``data/physical/`` now);
-    ``<index>_speed`` / ``<index>_conicity`` / ``<index>_range``: data/thresholds.csv;
-    ``conditions``: data/single_index_conditions.csv.
+    settings (``paths.model_files(paths.DEFAULT_MODEL)``, ``robusthunt/data/models/physical/`` now);
+    ``<index>_speed`` / ``<index>_conicity`` / ``<index>_range``: robusthunt/data/paper/thresholds.csv;
+    ``conditions``: robusthunt/data/paper/single_index_conditions.csv.
     """
     _, rule_file, settings_file = paths.model_files(paths.DEFAULT_MODEL)
     rule = _toml(rule_file)

@@ -19,19 +19,19 @@
 # the hunting mode is picked, how the two robustness indices are sampled.  Three models are
 # selectable by name (`--model`, the notebooks' `model_name`):
 #
-# * **physical** (the default, `data/physical/`): the hunting-mode rule is fixed by the
+# * **physical** (the default, `robusthunt/data/models/physical/`): the hunting-mode rule is fixed by the
 #   physics *before any fit* — the wheelsets take part (kinetic-energy share ≥ 0.02) **and**
 #   the bogie frames carry at most 0.8 of the mode's energy, so a frame roll mode is never
 #   called hunting; the sampling conventions are read from the text (26 conicities, ddof 1);
 #   the vehicle values the paper leaves out are identified under these constraints;
-# * **identified** (`data/vehicle.toml`, …): the first identification, whose rule looks at
+# * **identified** (`robusthunt/data/models/identified/vehicle.toml`, …): the first identification, whose rule looks at
 #   the wheelset share alone (fitted to 0.02) and whose std(ζ_λ) grid was fitted;
-# * **handbook** (`data/handbook/`): nothing fitted.
+# * **handbook** (`robusthunt/data/models/handbook/`): nothing fitted.
 #
 # Every identification follows one protocol:
 #
 # 1. the candidates and their physical ranges were written down first
-#    (`data/physical/model_candidates.toml`, `data/model_candidates.toml`);
+#    (`robusthunt/data/models/physical/model_candidates.toml`, `robusthunt/data/models/identified/model_candidates.toml`);
 # 2. every published fact is catalogued with its role (`data/evidence.toml`): the 24 Table 3
 #    values and the statement that s1–s6 pass Table 1 and their own condition are **fit**
 #    evidence; the three counts, the matching rules of Sections 3.1–3.5 and the statements
@@ -42,7 +42,7 @@
 #    the sixth; a value is adopted only if, for every index, the left-out error is within
 #    1.5× the in-sample error **and** no worse than the unfitted model's.
 #
-# The results are cached (`data/physical/identification.json`, `data/identification.json`;
+# The results are cached (`data/generated/physical/identification.json`, `data/generated/identified/identification.json`;
 # recomputed when the candidates, the fit evidence or the unfitted model change:
 # `robusthunt --model physical identify --force`).
 

@@ -42,7 +42,7 @@ _before = set(globals())
 # Parameters (papermill).  Defaults reproduce the paper's set-up.
 quick = False                 # no effect here (nothing expensive); kept for a uniform interface
 output_dir = "paper"          # figures/, tables/, generated/ are written below this folder
-model_name = "physical"        # "physical" (data/physical/, the default), "identified" (data/vehicle.toml) or "handbook"
+model_name = "physical"        # "physical" (robusthunt/data/models/physical/, the default), "identified" (robusthunt/data/models/identified/vehicle.toml) or "handbook"
 nominal_design = None         # 6 values (kpx, kpy [kN/mm], csx, csy [kN s/m], kncsx, kncsy [kN/mm]); None: centre of Table 2
 nominal_speed_kmh = 350.0     # speed of the modal analysis [km/h]
 nominal_conicity = 0.17       # equivalent conicity of the modal analysis [-]
@@ -86,7 +86,7 @@ pd.DataFrame([{"element": e.name, "kind": e.kind, "direction": e.direction, "fro
 
 # %% [markdown]
 # ## Appendix Table 1, our assumptions and the identified values
-# The paper's values (`data/vehicle.toml [paper]`, in the paper's units) beside the values
+# The paper's values (the `[paper]` section of the model's `vehicle.toml`, in the paper's units) beside the values
 # our model uses, then the values the paper does not give: handbook values (`[assumed]`,
 # each with its reason and source) and values identified from the paper's evidence
 # (`[identified]`, notebook 00).  The identification found the carbody's roll and yaw
@@ -108,7 +108,7 @@ show.identified_frame(identified_rows)
 # Eigen-analysis of the state matrix A (Eq. 3) at the given speed and conicity:
 # damped frequency, ζ = Re(s)/|s| and the share of kinetic energy in the wheelsets,
 # frames and carbody of every oscillatory mode.  The hunting mode is picked by the rule of
-# `data/hunting_rule.toml` (frequency band and wheelset share).
+# the model's `hunting_rule.toml` (frequency band and wheelset share).
 
 # %%
 space = load_design_space()

@@ -35,7 +35,7 @@ _before = set(globals())
 # Parameters (papermill).  None = the value of data/ (thresholds.csv, Table 1).
 quick = False            # True: a small search of quick_n_sets designs (unless n_sets is given)
 output_dir = "paper"     # figures/, tables/, generated/ below this folder
-model_name = "physical"        # "physical" (data/physical/, the default), "identified" (data/vehicle.toml) or "handbook"
+model_name = "physical"        # "physical" (robusthunt/data/models/physical/, the default), "identified" (robusthunt/data/models/identified/vehicle.toml) or "handbook"
 results_dir = None       # cache of design searches; None: data/results
 n_sets = None            # designs drawn; None: 50,000 as in the paper (quick_n_sets when quick)
 quick_n_sets = 600
@@ -60,7 +60,7 @@ parameters.parameter_table(params)
 
 # %% [markdown]
 # ## Table 1 — indices, conditions, thresholds
-# The published thresholds (`data/thresholds.csv`) beside the ones this run uses (they
+# The published thresholds (`robusthunt/data/paper/thresholds.csv`) beside the ones this run uses (they
 # differ only where a parameter changed them).
 
 # %%

@@ -54,7 +54,7 @@ _before = set(globals())
 # Parameters (papermill).  None = the value of data/ (thresholds.csv, single_index_conditions.csv).
 quick = False            # True: a small search of quick_n_sets designs (unless n_sets is given)
 output_dir = "paper"     # figures/, tables/, generated/ below this folder
-model_name = "physical"        # "physical" (data/physical/, the default), "identified" (data/vehicle.toml) or "handbook"
+model_name = "physical"        # "physical" (robusthunt/data/models/physical/, the default), "identified" (robusthunt/data/models/identified/vehicle.toml) or "handbook"
 results_dir = None       # cache of design searches; None: data/results
 n_sets = None            # designs drawn; None: 50,000 as in the paper (quick_n_sets when quick)
 quick_n_sets = 600
@@ -139,9 +139,9 @@ _ = plots.finish(fig, out.figures, "fig10_third_kpx_csy_kncsx")
 
 # %% [markdown]
 # ## Reproduction: counts and matching rules
-# The paper's counts of designs per condition (`data/paper_counts.csv`) beside ours, ours
+# The paper's counts of designs per condition (`robusthunt/data/paper/counts.csv`) beside ours, ours
 # scaled to the paper's number of designs drawn; the condition bounds of this run beside
-# the paper's (`data/single_index_conditions.csv`); then each matching rule the paper
+# the paper's (`robusthunt/data/paper/single_index_conditions.csv`); then each matching rule the paper
 # states, checked on our designs.
 
 # %%

@@ -35,10 +35,10 @@ plots.use_style()
 _before = set(globals())
 
 # %% tags=["parameters"]
-# Parameters (papermill).  None = the value of data/thresholds.csv (Table 1).
+# Parameters (papermill).  None = the value of robusthunt/data/paper/thresholds.csv (Table 1).
 quick = False                  # True: coarser grid for the contour maps
 output_dir = "paper"           # figures/, tables/, generated/ below this folder
-model_name = "physical"        # "physical" (data/physical/, the default), "identified" (data/vehicle.toml) or "handbook"
+model_name = "physical"        # "physical" (robusthunt/data/models/physical/, the default), "identified" (robusthunt/data/models/identified/vehicle.toml) or "handbook"
 zeta_low_min = None            # Table 1 thresholds [-] (to mark which sets pass)
 zeta_low_max = None
 zeta_norm_min = None
@@ -67,13 +67,13 @@ params = parameters.check_parameters(globals(), "04_stability_analysis", before=
 setup = parameters.model_setup(params)       # the model (vehicle, rule, settings) every call below is given
 out = parameters.OutputFolders(params["output_dir"])
 thresholds = parameters.search_thresholds(params)
-sizes = typical_sets.stability_sizes(params, setup.settings.n_par)   # quick mode: data/paper_search.toml
+sizes = typical_sets.stability_sizes(params, setup.settings.n_par)   # quick mode: robusthunt/data/paper/search.toml
 grid = typical_sets.grids(params, sizes["map_n_speeds"], sizes["map_n_conicities"])
 parameters.parameter_table(params)
 
 # %% [markdown]
 # ## Table 3 — the typical sets and their indices
-# The published indices of s1–s6 (`data/paper_table3.csv`) beside ours, computed for the
+# The published indices of s1–s6 (`robusthunt/data/paper/table3.csv`) beside ours, computed for the
 # published parameters; then the verdict of each value (tolerances of
 # `data/verdict_criteria.toml`) and the mean absolute difference per index.
 
@@ -97,7 +97,7 @@ mae.round(3).rename("mean |ours - paper| (-)").to_frame()
 # recomputed for each.  This is a one-at-a-time view only: the values are chosen by the
 # identification (notebook 00), which searches every combination of its candidates on the
 # fit evidence.  Quick runs use 100 perturbations for std(ζ_par) (`[quick_stability]` of
-# `data/paper_search.toml`, which also gives their coarser grid of Fig. 13).
+# `robusthunt/data/paper/search.toml`, which also gives their coarser grid of Fig. 13).
 
 # %%
 sens = sensitivity.assumption_sensitivity(typical_sets.sensitivity_setup(setup, sizes["sensitivity_n_par"]))
@@ -147,7 +147,7 @@ show.checks_frame(rules)
 # %% [markdown]
 # ## The other models beside it
 # The same indices and statements with every other named model (`robusthunt.analysis.models`: the
-# handbook model of `data/handbook/` and the first identification of `data/`, beside the
+# handbook model of `robusthunt/data/models/handbook/` and the first identification of `data/`, beside the
 # default, physical one), on the same grids; the reproduction report sets them side by side.
 
 # %%

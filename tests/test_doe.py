@@ -34,7 +34,7 @@ conicity_max = 0.30
 n_conicities = 6
 ddof = 1
 """
-# Table 2 of the paper, typed in here (independent of data/design_space.csv)
+# Table 2 of the paper, typed in here (independent of robusthunt/data/paper/design_space.csv)
 LOWER = np.array([10, 3, 300, 10, 5, 5], float)
 UPPER = np.array([100, 15, 5000, 50, 25, 25], float)
 ORDER = ("zeta_low", "zeta_norm", "std_lambda", "std_par")

@@ -22,7 +22,7 @@ DATA = Path(__file__).parent / "data"
 @pytest.fixture(scope="module")
 def result() -> dict:
     res = identify.load_result()
-    assert res is not None, "data/identification.json is missing: run `robusthunt identify`"
+    assert res is not None, "data/generated/identified/identification.json is missing: run `robusthunt identify`"
     return res
 
 
@@ -182,7 +182,7 @@ def test_vehicle_identified_section(tmp_path):
 # ------------------------------------------------------------------ the handbook model stays available
 
 def test_handbook_model_gives_the_table3_numbers_of_before():
-    """Regression: data/handbook/ reproduces, bit for bit, the Table 3 indices of commit b7bdee2."""
+    """Regression: robusthunt/data/models/handbook/ reproduces, bit for bit, the Table 3 indices of commit b7bdee2."""
     ref = pd.read_csv(DATA / "handbook_table3.csv", comment="#")
     pub = pd.read_csv(paths.PAPER_TABLE3, comment="#")
     m = models.load("handbook")
@@ -194,7 +194,7 @@ def test_handbook_model_gives_the_table3_numbers_of_before():
 
 def test_stored_identification_is_current(result):
     assert result["key"] == identify.config_key(identify.load_candidates(), identify.load_evidence()), \
-        "data/identification.json is stale: rerun `robusthunt identify --force`"
+        "data/generated/identified/identification.json is stale: rerun `robusthunt identify --force`"
 
 
 def test_adopted_values_are_the_identified_ones(result):
@@ -231,7 +231,8 @@ def test_identified_values_inside_their_ranges(result):
 @pytest.fixture(scope="module")
 def default_result() -> dict:
     res = identify.load_result(paths.generated("physical") / "identification.json")
-    assert res is not None, "data/physical/identification.json is missing: run `robusthunt --model physical identify`"
+    assert res is not None, ("data/generated/physical/identification.json is missing: "
+                             "run `robusthunt --model physical identify`")
     return res
 
 
@@ -299,9 +300,9 @@ def test_identify_end_to_end_small(tmp_path):
     text = paths.MODEL_CANDIDATES.read_text(encoding="utf-8")
     text = text.replace("grid = 10", "grid = 2").replace("grid = 6", "grid = 2")
     text = text.replace("screen_n_par = 100", "screen_n_par = 10")
-    text = text.replace('base_vehicle = "handbook/vehicle.toml"', f'base_vehicle = "{paths.HANDBOOK}/vehicle.toml"')
-    text = text.replace('base_rule = "handbook/hunting_rule.toml"', f'base_rule = "{paths.HANDBOOK}/hunting_rule.toml"')
-    text = text.replace('base_settings = "handbook/index_settings.toml"',
+    text = text.replace('base_vehicle = "../handbook/vehicle.toml"', f'base_vehicle = "{paths.HANDBOOK}/vehicle.toml"')
+    text = text.replace('base_rule = "../handbook/hunting_rule.toml"', f'base_rule = "{paths.HANDBOOK}/hunting_rule.toml"')
+    text = text.replace('base_settings = "../handbook/index_settings.toml"',
                         f'base_settings = "{paths.HANDBOOK}/index_settings.toml"')
     # keep two discrete candidates; drop the others
     head, _, rest = text.partition("[[discrete]]")
@@ -345,7 +346,7 @@ def test_physical_rule_and_settings_are_not_fitted():
 
 
 def test_physical_model_is_its_identification(published, physical_result):
-    """data/physical/ gives the indices the identification predicted, and its per-index verdicts
+    """robusthunt/data/models/physical/ gives the indices the identification predicted, and its per-index verdicts
     follow from the reported MAEs (left out <= ratio x in sample and <= unfitted)."""
     m = models.load("physical")
     d = published[list(units.DESIGN_COLUMNS)].to_numpy(float)

@@ -161,7 +161,7 @@ def test_numbers_and_tables_equal_what_the_package_computes(built):
     assert [num["paperCountFirst"], num["paperCountSecond"], num["paperCountThird"]] == [str(c) for c in paper_counts]
     crow = _cell_numbers((out / "tables" / "repro_counts.tex").read_text(), "First")
     assert crow[0][2] == f"{latex.fmt(int(counts[0]))} of {QUICK_N}"
-    # --- Table 1 as written, against data/thresholds.csv
+    # --- Table 1 as written, against robusthunt/data/paper/thresholds.csv
     t1 = (out / "tables" / "table1.tex").read_text()
     assert "[$-$0.40, 0.05]" in t1 and "[$-$0.25, $-$0.15]" in t1 and r"$\leq$ 0.045" in t1 and r"$\leq$ 0.15" in t1
     # --- the executed notebooks' verdict counts add up

@@ -65,7 +65,7 @@ def test_parameter_of_another_notebook_is_unknown():
 
 
 def test_upside_down_threshold_after_defaults():
-    # only the min is given: the max comes from data/thresholds.csv (0.05)
+    # only the min is given: the max comes from robusthunt/data/paper/thresholds.csv (0.05)
     with pytest.raises(parameters.ParameterError, match=r"zeta_low is upside down: min 0.1 > max 0.05"):
         parameters.check_parameters(namespace(zeta_low_min=0.1), "03_matching_rules", before=BEFORE)
     with pytest.raises(parameters.ParameterError, match="First Condition.*upside down"):
@@ -341,7 +341,7 @@ def _locus(by, xs, zeta, freq):
 
 def test_set_rules_on_synthetic_sets():
     sets = ["s1", "s2", "s3", "s4", "s5", "s6"]
-    pub = pd.read_csv("data/paper_table3.csv", comment="#")
+    pub = pd.read_csv("robusthunt/data/paper/table3.csv", comment="#")
     ours = pub[list(names.INDEX_NAMES)].copy()          # "ours" = the published values
     v = np.linspace(20, 800, 40)
     lam = np.linspace(0.02, 0.5, 25)

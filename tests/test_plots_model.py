@@ -2,7 +2,7 @@
 model's matrices make it act, and the figure draws.
 
 The expected counts and positions come from the paper's printed geometry (Appendix Table 1,
-data/vehicle.toml [paper]) and the element counts of the vehicle file, not from the layout."""
+the vehicle file's [paper]) and the element counts of the vehicle file, not from the layout."""
 import dataclasses
 from collections import Counter
 

@@ -1,5 +1,5 @@
 """What notebook 04 used to compute inline (issue 14, point 6), now in robusthunt.paper: its
-quick-mode run sizes (data/paper_search.toml), the grids of Figs. 11-13, the root loci, the
+quick-mode run sizes (robusthunt/data/paper/search.toml), the grids of Figs. 11-13, the root loci, the
 ζ maps, the critical speeds, the sets passing Table 1 and its macros.  References: the plain
 numpy/scipy hunting ζ (robusthunt.model.stability.hunting_zeta_reference), the sign of ζ either
 side of a critical speed, hand-made index tables."""

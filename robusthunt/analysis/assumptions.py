@@ -93,7 +93,10 @@ def assumption_sensitivity(setup: Setup | None = None, variants: list[dict] | No
 
 
 def _source_name(vehicle: Vehicle) -> str:
-    """The vehicle's file relative to the repository (``data/vehicle.toml``), or "the model" if unknown."""
+    """The vehicle's file relative to the repository (``robusthunt/data/models/<name>/vehicle.toml``).
+
+    "the model" if unknown, its name if outside the repository.
+    """
     if not vehicle.source:
         return "the model"
     path = Path(vehicle.source)

@@ -1,4 +1,4 @@
-"""The design space of Table 2 (``data/design_space.csv``): ranges and five intervals.
+"""The design space of Table 2 (``robusthunt/data/paper/design_space.csv``): ranges and five intervals.
 
 Six parameters (kpx, kpy [kN/mm], csx, csy [kN·s/m], kncsx, kncsy [kN/mm]); each range
 is split into five intervals numbered 1–5 = Min, Small, Medium, Large, Max (Section 3.1).
@@ -118,7 +118,7 @@ def load_design_space(path: str | Path | None = None) -> DesignSpace:
     Parameters
     ----------
     path : str | Path | None, default None
-        The CSV file; ``None`` for ``data/design_space.csv``.
+        The CSV file; ``None`` for ``robusthunt/data/paper/design_space.csv``.
 
     Returns
     -------
@@ -148,13 +148,13 @@ def load_design_space(path: str | Path | None = None) -> DesignSpace:
 def load_paper_search(path: str | Path | None = None) -> dict[str, int]:
     """The paper's design search (Section 2.3): ``n_sets``, ``seed``, ``quick_n_sets``.
 
-    Read from ``data/paper_search.toml`` (the one definition; each value's source is
+    Read from ``robusthunt/data/paper/search.toml`` (the one definition; each value's source is
     written there).  A missing or bad value raises :class:`DataFileError` naming it.
 
     Parameters
     ----------
     path : str | Path | None, default None
-        The TOML file; ``None`` for ``data/paper_search.toml``.
+        The TOML file; ``None`` for ``robusthunt/data/paper/search.toml``.
 
     Returns
     -------
@@ -176,9 +176,9 @@ def load_paper_search(path: str | Path | None = None) -> dict[str, int]:
 
 
 _PAPER_SEARCH = load_paper_search()
-#: designs of the paper's search (Section 2.3), from ``data/paper_search.toml``
+#: designs of the paper's search (Section 2.3), from ``robusthunt/data/paper/search.toml``
 PAPER_N_SETS: int = _PAPER_SEARCH["n_sets"]
-#: seed of the paper-size search's random designs (assumed), from ``data/paper_search.toml``
+#: seed of the paper-size search's random designs (assumed), from ``robusthunt/data/paper/search.toml``
 PAPER_SEED: int = _PAPER_SEARCH["seed"]
-#: designs of a quick run (``make paper QUICK=1``), from ``data/paper_search.toml``
+#: designs of a quick run (``make paper QUICK=1``), from ``robusthunt/data/paper/search.toml``
 QUICK_N_SETS: int = _PAPER_SEARCH["quick_n_sets"]

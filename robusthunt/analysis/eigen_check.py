@@ -2,7 +2,7 @@
 
 For random designs of the Table 2 box (:mod:`robusthunt.analysis.designspace`) and for the same
 designs perturbed as ``std_par`` perturbs them, at every (speed, conicity) the four indices
-use (read from ``data/thresholds.csv`` and ``data/index_settings.toml``), this compares
+use (read from ``robusthunt/data/paper/thresholds.csv`` and the model's ``index_settings.toml``), this compares
 
 * the eigenvalues of :func:`robusthunt.model.eigen.eigvals_hqr` with ``scipy.linalg.eigvals``
   (:func:`robusthunt.model.eigen.eigvals_reference`), paired by the assignment of least total

@@ -7,8 +7,8 @@
 * ``std_lambda`` — std of ζ at 350 km/h over λ evenly spread on 0.05–0.30 (conicity
   robustness).
 
-Speeds and conicities come from ``data/thresholds.csv`` (Table 1); sample sizes, seed and
-ddof from ``data/index_settings.toml`` (the choices are written down there).
+Speeds and conicities come from ``robusthunt/data/paper/thresholds.csv`` (Table 1); sample sizes, seed and
+ddof from a model's ``index_settings.toml`` (the choices are written down there).
 """
 from __future__ import annotations
 
@@ -36,7 +36,7 @@ class IndexSettingsError(RobusthuntError):
 
 @dataclasses.dataclass(frozen=True)
 class IndexSettings:
-    """Sampling choices of the two robustness indices (see ``data/index_settings.toml``).
+    """Sampling choices of the two robustness indices (a model's ``index_settings.toml``).
 
     Parameters
     ----------
@@ -105,7 +105,7 @@ class IndexSettings:
 
 
 def load_index_settings(path: str | Path | None = None) -> IndexSettings:
-    """Read ``data/index_settings.toml`` (or ``path``).
+    """Read a model's ``index_settings.toml`` (``path``).
 
     Parameters
     ----------
@@ -332,7 +332,7 @@ def evaluator(setup: ModelParts | None = None, thresholds: Thresholds | None = N
         The model (vehicle, hunting rule, index settings); default the default model read from its files at
         call time (:func:`robusthunt.models.load`).
     thresholds : Thresholds | None, default None
-        Table 1 (speeds and conicities of the indices); default ``data/thresholds.csv``.
+        Table 1 (speeds and conicities of the indices); default ``robusthunt/data/paper/thresholds.csv``.
     solver : str, default eigen.DEFAULT_SOLVER
         Eigenvalue solver of the kernels (:data:`robusthunt.model.eigen.SOLVERS`).
     settings : IndexSettings | None, default None
@@ -363,7 +363,7 @@ def robust_indices(designs, setup: ModelParts | None = None, thresholds: Thresho
     setup : robusthunt.models.Setup, optional
         The model; default the default model read from its files at call time.
     thresholds : Thresholds, optional
-        Table 1; default ``data/thresholds.csv``.
+        Table 1; default ``robusthunt/data/paper/thresholds.csv``.
     index : list of str, optional
         Row labels of the result.
     settings : IndexSettings, optional

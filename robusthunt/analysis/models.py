@@ -2,15 +2,15 @@
 
 Three models exist (:data:`robusthunt.paths.MODELS`):
 
-* ``"physical"`` (the default, :data:`DEFAULT`, ``data/physical/``): the hunting-mode rule
+* ``"physical"`` (the default, :data:`DEFAULT`, ``robusthunt/data/models/physical/``): the hunting-mode rule
   fixed by the physics before any fit (wheelsets take part, frames carry at most 0.8 of the
   mode's kinetic energy), the sampling conventions read from the text, and the values the
   paper leaves out identified under these constraints (:mod:`robusthunt.identification.identify`,
   notebooks/00_identification); its fit is predictive for every index;
-* ``"identified"``: the first identification (``data/vehicle.toml`` …), whose rule (wheelset
+* ``"identified"``: the first identification (``robusthunt/data/models/identified/``), whose rule (wheelset
   share alone) and std(ζ_λ) grid were fitted too; its rule reports frame modes as hunting and
   its fit does not predict std(ζ_λ) and std(ζ_par): kept for comparison, never adopted;
-* ``"handbook"``: nothing fitted, handbook values throughout (``data/handbook/``).
+* ``"handbook"``: nothing fitted, handbook values throughout (``robusthunt/data/models/handbook/``).
 
 There is no "model in use": a model is an explicit object, a :class:`Setup`, loaded with
 :func:`load` and passed to every function that computes with it (the indices, the Table 3
@@ -157,7 +157,7 @@ def other(name: str) -> str:
 
 
 def handbook_record() -> dict:
-    """The recorded paper-size search of the handbook model (``data/handbook/search_record.toml``).
+    """The recorded paper-size search of the handbook model (``data/handbook_search_record.toml``).
 
     Returns
     -------

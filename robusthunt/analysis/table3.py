@@ -2,7 +2,7 @@
 
 The one place the Table 3 comparison lives; the command line (``evaluate --table3``),
 :mod:`robusthunt.analysis.assumptions`, notebook 04 and the tests all use it.  The published
-values (``data/paper_table3.csv``) are reference data: compared against, never returned
+values (``robusthunt/data/paper/table3.csv``) are reference data: compared against, never returned
 as results.
 """
 from __future__ import annotations
@@ -28,7 +28,7 @@ def load_published(path: str | Path | None = None) -> pd.DataFrame:
     Parameters
     ----------
     path : str | Path | None, default None
-        The CSV file; ``None`` for ``data/paper_table3.csv``.
+        The CSV file; ``None`` for ``robusthunt/data/paper/table3.csv``.
 
     Returns
     -------
@@ -85,7 +85,7 @@ def compute(published: pd.DataFrame | None = None, setup: Setup | None = None,
     setup : robusthunt.models.Setup, optional
         The model; default the default model read from its files at call time.
     thresholds : Thresholds, optional
-        Table 1; default ``data/thresholds.csv``.
+        Table 1; default ``robusthunt/data/paper/thresholds.csv``.
 
     Returns
     -------

@@ -1,4 +1,4 @@
-"""Table 1 thresholds (``data/thresholds.csv``) and the Section 3.2 single-index conditions.
+"""Table 1 thresholds (``robusthunt/data/paper/thresholds.csv``) and the Section 3.2 single-index conditions.
 
 A threshold is a closed range ``[min, max]`` on one index; an empty bound is unbounded.
 A value passes when ``min <= value <= max``; NaN never passes.
@@ -219,12 +219,12 @@ def in_range(values, lo: float, hi: float) -> np.ndarray:
 
 
 def load_thresholds(path: str | Path | None = None) -> Thresholds:
-    """Read and validate Table 1 (``data/thresholds.csv``).
+    """Read and validate Table 1 (``robusthunt/data/paper/thresholds.csv``).
 
     Parameters
     ----------
     path : str | Path | None, default None
-        The CSV file; ``None`` for ``data/thresholds.csv``.
+        The CSV file; ``None`` for ``robusthunt/data/paper/thresholds.csv``.
 
     Returns
     -------
@@ -295,12 +295,12 @@ class SingleIndexCondition:
 
 
 def load_conditions(path: str | Path | None = None) -> list[SingleIndexCondition]:
-    """Read ``data/single_index_conditions.csv``.
+    """Read ``robusthunt/data/paper/single_index_conditions.csv``.
 
     Parameters
     ----------
     path : str | Path | None, default None
-        The CSV file; ``None`` for ``data/single_index_conditions.csv``.
+        The CSV file; ``None`` for ``robusthunt/data/paper/single_index_conditions.csv``.
 
     Returns
     -------

@@ -6,8 +6,8 @@ designs of the shipped paper-size search (``data/shipped/doe-*.parquet``, read t
 (Table 2) and the four robust indices (Table 1), and writes an HTML fragment for
 ``docs/explorer.md`` plus plotly's JavaScript bundle (from the plotly package, no CDN).
 
-The initial constraint ranges are the Table 1 thresholds (``data/thresholds.csv``); one preset
-per Section 3.2 single-index condition (``data/single_index_conditions.csv``) adds that
+The initial constraint ranges are the Table 1 thresholds (``robusthunt/data/paper/thresholds.csv``); one preset
+per Section 3.2 single-index condition (``robusthunt/data/paper/single_index_conditions.csv``) adds that
 condition's narrower range to Table 1's.  A few lines of JavaScript count the designs inside
 every constraint range and show "N of M designs remain", after every brush (plotly's
 ``plotly_restyle`` event) or preset.  Only designs for which the search computed all four
@@ -119,8 +119,8 @@ def presets(shown: pd.DataFrame) -> dict[str, dict[str, list[float]]]:
     -------
     dict
         ``{label: {column: [min, max]}}``; a column without an entry has no constraint.
-        ``"Table 1"`` holds the thresholds of ``data/thresholds.csv``; each condition of
-        ``data/single_index_conditions.csv`` holds Table 1's ranges with its own index's
+        ``"Table 1"`` holds the thresholds of ``robusthunt/data/paper/thresholds.csv``; each condition of
+        ``robusthunt/data/paper/single_index_conditions.csv`` holds Table 1's ranges with its own index's
         range narrowed to the condition's.
     """
     table1 = {name: _span(shown[name].to_numpy(), c.min, c.max) for name, c in load_thresholds().items()}

@@ -8,7 +8,7 @@ evaluation history with the DOE's:
   (the DOE evaluates its designs in ``design_id`` order); :func:`run_doe` runs one.
 * :func:`evaluations_to_k` / :func:`found_curve` — evaluations needed to find the first k
   distinct designs meeting a Section 3.2 condition (all Table 1 ranges + the narrower
-  single-index range of ``data/single_index_conditions.csv``).
+  single-index range of ``robusthunt/data/paper/single_index_conditions.csv``).
 * :func:`hypervolume_curve` — hypervolume of the feasible designs found so far (the
   front itself: :func:`robusthunt.beyond.moo.pareto_front`).
 * :func:`matching_rules_compare` — do the GA's feasible designs show the DOE's matching
@@ -102,7 +102,7 @@ def doe_history(results: pd.DataFrame, n_conicities: int | None = None, order: S
     The DOE evaluates its designs in ``design_id`` order, so design ``i`` is evaluation
     ``i + 1``.  ``n_solves`` counts the eigen-solves of the stages each design reached
     (order default :data:`robusthunt.names.INDEX_ORDER`: ζ_low 1, ζ_norm 1, std(ζ_λ)
-    ``n_conicities`` (default from ``data/index_settings.toml``), std(ζ_par) ``std_par_n``).
+    ``n_conicities`` (default from the model's index settings), std(ζ_par) ``std_par_n``).
     ``feasible`` = the DOE's ``passed``.  ``budget``: keep the first ``budget`` evaluations.
 
     Parameters
@@ -200,7 +200,7 @@ def resolve_condition(condition: SingleIndexCondition | int | str) -> SingleInde
         if condition == c.number or (isinstance(condition, str) and condition.strip().lower()
                                      in (c.name.lower(), c.name.lower().split()[0])):
             return c
-    raise KeyError(f"unknown condition {condition!r} (data/single_index_conditions.csv has 1, 2, 3)")
+    raise KeyError(f"unknown condition {condition!r} (robusthunt/data/paper/single_index_conditions.csv has 1, 2, 3)")
 
 
 def satisfies(history: pd.DataFrame, condition: SingleIndexCondition | int | str | None,
@@ -215,7 +215,7 @@ def satisfies(history: pd.DataFrame, condition: SingleIndexCondition | int | str
     condition : SingleIndexCondition | int | str | None
         A Section 3.2 condition (object, number or name), or ``None`` for Table 1 alone.
     thresholds : Thresholds | None, default None
-        Table 1; ``None`` for ``data/thresholds.csv``.
+        Table 1; ``None`` for ``robusthunt/data/paper/thresholds.csv``.
 
     Returns
     -------
@@ -244,7 +244,7 @@ def found_curve(history: pd.DataFrame, condition: SingleIndexCondition | int | s
     condition : SingleIndexCondition | int | str | None
         A Section 3.2 condition, or ``None`` for Table 1 alone.
     thresholds : Thresholds | None, default None
-        Table 1; ``None`` for ``data/thresholds.csv``.
+        Table 1; ``None`` for ``robusthunt/data/paper/thresholds.csv``.
     parameters : Sequence[str], default PARAMETERS
         Columns that identify a design.
 
@@ -275,7 +275,7 @@ def evaluations_to_k(history: pd.DataFrame, condition: SingleIndexCondition | in
     k : int
         Number of distinct designs wanted.
     thresholds : Thresholds | None, default None
-        Table 1; ``None`` for ``data/thresholds.csv``.
+        Table 1; ``None`` for ``robusthunt/data/paper/thresholds.csv``.
 
     Returns
     -------
@@ -318,7 +318,7 @@ def default_reference(thresholds: Thresholds | None = None, objectives: Sequence
     Parameters
     ----------
     thresholds : Thresholds | None, default None
-        Table 1; ``None`` for ``data/thresholds.csv``.
+        Table 1; ``None`` for ``robusthunt/data/paper/thresholds.csv``.
     objectives : Sequence[str], default OBJECTIVES
         The objective columns.
 
@@ -350,7 +350,7 @@ def hypervolume_curve(history: pd.DataFrame, ref_point: Sequence[float] | None =
     objectives : Sequence[str], default OBJECTIVES
         The minimised objective columns.
     thresholds : Thresholds | None, default None
-        Table 1 for the default corners; ``None`` for ``data/thresholds.csv``.
+        Table 1 for the default corners; ``None`` for ``robusthunt/data/paper/thresholds.csv``.
     ideal : Sequence[float] | None, default None
         Ideal corner of the normalising box (default :func:`default_reference`).
     n_points : int, default 40

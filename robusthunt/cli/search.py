@@ -96,9 +96,9 @@ def add_commands(subparsers) -> None:
 
     p = subparsers.add_parser("doe", help="the design search of Section 2.3 (Fig. 2)")
     p.add_argument("--n-sets", type=_positive, default=PAPER_N_SETS,
-                   help=f"number of random designs (default {PAPER_N_SETS}, the paper's: data/paper_search.toml)")
+                   help=f"number of random designs (default {PAPER_N_SETS}, the paper's, Section 2.3)")
     p.add_argument("--seed", type=_nonneg, default=PAPER_SEED,
-                   help=f"seed of the design sample (default {PAPER_SEED}: data/paper_search.toml)")
+                   help=f"seed of the design sample (default {PAPER_SEED}: robusthunt/data/paper/search.toml)")
     p.add_argument("--out", default=str(paths.DOE_RESULTS), help="results parquet (default data/results/doe.parquet)")
     p.add_argument("--resume", action="store_true", help="continue an interrupted run with the same options")
     p.add_argument("--workers", type=_positive, help="numba threads (with --dask local: worker processes)")

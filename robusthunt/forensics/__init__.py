@@ -2,7 +2,7 @@
 
 The paper draws 50,000 designs, filters them by the four Table 1 ranges (Fig. 2) and
 counts the passing designs of three single-index conditions (39 / 49 / 137,
-``data/paper_counts.csv``).  This module takes the results of a design search
+``robusthunt/data/paper/counts.csv``).  This module takes the results of a design search
 (:func:`robusthunt.search.doe.run`, one row per drawn design) and computes, without rerunning
 anything, what the counts say about the model and the procedure: the stage-by-stage
 funnel, the thresholds and the index offsets that would give each published count (and
@@ -138,11 +138,11 @@ def analyse(results: pd.DataFrame, ours: pd.DataFrame, published: pd.DataFrame,
     published : pandas.DataFrame
         The published Table 3 (:func:`robusthunt.analysis.table3.load_published`).
     thresholds : Thresholds | None, default None
-        Table 1 (default ``data/thresholds.csv``).
+        Table 1 (default ``robusthunt/data/paper/thresholds.csv``).
     conditions : Sequence[SingleIndexCondition] | None, default None
-        The Section 3.2 conditions (default ``data/single_index_conditions.csv``).
+        The Section 3.2 conditions (default ``robusthunt/data/paper/single_index_conditions.csv``).
     paper_counts : pd.DataFrame | None, default None
-        The published counts (default ``data/paper_counts.csv``).
+        The published counts (default ``robusthunt/data/paper/counts.csv``).
     order : Sequence[str] | None, default None
         The search's evaluation order (its configuration).
     n_par : int | None, default None

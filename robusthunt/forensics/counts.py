@@ -106,7 +106,7 @@ def funnel(results: pd.DataFrame, thresholds: Thresholds | None = None, order: S
     results : DataFrame
         Search results (:data:`robusthunt.search.doe.COLUMNS`).
     thresholds : Thresholds, optional
-        Table 1 (for the ranges shown); default ``data/thresholds.csv``.
+        Table 1 (for the ranges shown); default ``robusthunt/data/paper/thresholds.csv``.
     order : sequence of str, optional
         Evaluation order of the search (its configuration's ``order``).
     quantiles : sequence of float
@@ -299,11 +299,11 @@ def count_thresholds(results: pd.DataFrame, ours: pd.DataFrame, published: pd.Da
     published : pd.DataFrame
         The published Table 3.
     thresholds : Thresholds | None, default None
-        Table 1; ``None`` for ``data/thresholds.csv``.
+        Table 1; ``None`` for ``robusthunt/data/paper/thresholds.csv``.
     conditions : Sequence[SingleIndexCondition] | None, default None
-        The Section 3.2 conditions; ``None`` for ``data/single_index_conditions.csv``.
+        The Section 3.2 conditions; ``None`` for ``robusthunt/data/paper/single_index_conditions.csv``.
     paper_counts : pd.DataFrame | None, default None
-        The published counts; ``None`` for ``data/paper_counts.csv``.
+        The published counts; ``None`` for ``robusthunt/data/paper/counts.csv``.
 
     Returns
     -------

@@ -84,7 +84,7 @@ def offset_for_count(results: pd.DataFrame, index: str, count: int, lo: float, h
     hi : float
         Upper end of that range.
     thresholds : Thresholds | None, default None
-        Table 1; ``None`` for ``data/thresholds.csv``.
+        Table 1; ``None`` for ``robusthunt/data/paper/thresholds.csv``.
     order : Sequence[str] | None, default None
         The search's evaluation order.
     n_par : int | None, default None
@@ -141,7 +141,7 @@ def count_offsets(results: pd.DataFrame, ours: pd.DataFrame, published: pd.DataF
     published : pd.DataFrame
         The published Table 3.
     thresholds : Thresholds | None, default None
-        Table 1; ``None`` for ``data/thresholds.csv``.
+        Table 1; ``None`` for ``robusthunt/data/paper/thresholds.csv``.
     conditions : Sequence[SingleIndexCondition] | None, default None
         The Section 3.2 conditions; ``None`` for the data file's.
     paper_counts : pd.DataFrame | None, default None

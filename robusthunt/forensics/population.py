@@ -148,7 +148,7 @@ def typical_membership(ours: pd.DataFrame, published: pd.DataFrame, thresholds: 
     published : pd.DataFrame
         The published Table 3 (the sets' names).
     thresholds : Thresholds | None, default None
-        Table 1; ``None`` for ``data/thresholds.csv``.
+        Table 1; ``None`` for ``robusthunt/data/paper/thresholds.csv``.
     conditions : Sequence[SingleIndexCondition] | None, default None
         The Section 3.2 conditions; ``None`` for the data file's.
 
@@ -186,7 +186,7 @@ def order_check(results: pd.DataFrame, thresholds: Thresholds | None = None, ord
     results : pd.DataFrame
         Search results.
     thresholds : Thresholds | None, default None
-        Table 1; ``None`` for ``data/thresholds.csv``.
+        Table 1; ``None`` for ``robusthunt/data/paper/thresholds.csv``.
     order : Sequence[str] | None, default None
         The search's evaluation order (the stored one).
     n_par : int | None, default None
@@ -263,7 +263,7 @@ def tightening(results: pd.DataFrame, ours: pd.DataFrame, published: pd.DataFram
     published : pd.DataFrame
         The published Table 3.
     thresholds : Thresholds | None, default None
-        Table 1; ``None`` for ``data/thresholds.csv``.
+        Table 1; ``None`` for ``robusthunt/data/paper/thresholds.csv``.
     conditions : Sequence[SingleIndexCondition] | None, default None
         The Section 3.2 conditions; ``None`` for the data file's.
     paper_counts : pd.DataFrame | None, default None

@@ -37,7 +37,7 @@ def screen_against_full(result: dict, candidates_path: str | Path | None = None,
     result : dict
         An identification result (its ``chosen`` values).
     candidates_path : str | Path | None, default None
-        Its candidates file; ``None`` for ``data/model_candidates.toml``.
+        Its candidates file; ``None`` for the identified model's.
     evidence_path : str | Path | None, default None
         The evidence file; ``None`` for ``data/evidence.toml``.
 
@@ -83,7 +83,7 @@ def full_sample_refinement(result: dict, candidates_path: str | Path | None = No
     result : dict
         An identification result (its ``key`` and ``chosen`` values).
     candidates_path : str | Path | None, default None
-        Its candidates file; ``None`` for ``data/model_candidates.toml``.
+        Its candidates file; ``None`` for the identified model's.
     evidence_path : str | Path | None, default None
         The evidence file; ``None`` for ``data/evidence.toml``.
 

@@ -1,6 +1,6 @@
 """The evidence and the candidates of the identification (issue #7), and the loss on the fit evidence.
 
-* ``data/model_candidates.toml`` — the unstated choices, each with a physical range or a
+* ``robusthunt/data/models/<name>/model_candidates.toml`` — the unstated choices, each with a physical range or a
   list of readings, a prior (the handbook value) and a source (:func:`load_candidates`);
 * ``data/evidence.toml`` — every published fact the model can be tested on, with where it
   is in the paper, how it is computed, its tolerance and its role, ``fit`` or ``holdout``
@@ -127,7 +127,7 @@ class Discrete:
 
 @dataclasses.dataclass(frozen=True)
 class Candidates:
-    """The contents of ``data/model_candidates.toml``.
+    """The contents of a model's ``model_candidates.toml``.
 
     Parameters
     ----------
@@ -197,7 +197,7 @@ def load_candidates(path: str | Path | None = None) -> Candidates:
     Parameters
     ----------
     path : str | Path | None, default None
-        The TOML file; ``None`` for ``data/model_candidates.toml``.
+        The TOML file; ``None`` for the identified model's (:data:`robusthunt.paths.MODEL_CANDIDATES`).
 
     Returns
     -------
@@ -329,7 +329,7 @@ def fit_targets(evidence: pd.DataFrame, table3_path: str | Path | None = None) -
     evidence : pd.DataFrame
         The evidence (:func:`load_evidence`).
     table3_path : str | Path | None, default None
-        The published Table 3; ``None`` for ``data/paper_table3.csv``.
+        The published Table 3; ``None`` for ``robusthunt/data/paper/table3.csv``.
 
     Returns
     -------

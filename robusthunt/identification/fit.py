@@ -1,6 +1,6 @@
 """The fit of one identification (issue #7): a choice → a model → its loss, the grid and the refinement.
 
-:func:`apply_choice` turns a choice of the candidates (``data/model_candidates.toml``) into
+:func:`apply_choice` turns a choice of the candidates (a model's ``model_candidates.toml``) into
 a model, :func:`predict` gives its Table 3 indices, :class:`Context` holds the fit evidence
 and the loss of a set; :func:`search_grid` evaluates every combination of the discrete
 candidates on the grid of the continuous ones (:class:`Grid`) and :func:`refine` refines

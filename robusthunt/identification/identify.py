@@ -2,7 +2,7 @@
 
 The paper prints the vehicle (Appendix Table 1) but not everything a 25-DOF model needs.
 The unstated choices and the values each may take are written down first, in
-``data/model_candidates.toml``; the published facts and their roles in
+each model's ``model_candidates.toml`` (``robusthunt/data/models/<name>/``); the published facts and their roles in
 ``data/evidence.toml``.  This module
 
 1. evaluates every combination of the discrete candidates on the grid of the continuous
@@ -238,7 +238,7 @@ def identify(candidates_path: str | Path | None = None, evidence_path: str | Pat
     Parameters
     ----------
     candidates_path : str | Path | None, default None
-        The candidates file; ``None`` for ``data/model_candidates.toml``.
+        The candidates file; ``None`` for the identified model's.
     evidence_path : str | Path | None, default None
         The evidence file; ``None`` for ``data/evidence.toml``.
     progress : bool, default True
@@ -332,7 +332,7 @@ def load_result(path: str | Path | None = None) -> dict | None:
     Parameters
     ----------
     path : str | Path | None, default None
-        The JSON file; ``None`` for ``data/identification.json``.
+        The JSON file; ``None`` for ``data/generated/identified/identification.json``.
 
     Returns
     -------
@@ -361,15 +361,15 @@ IDENTIFICATIONS = {
 
 def cached_identification(path: str | Path | None = None, force: bool = False, progress: bool = True,
                           candidates_path: str | Path | None = None, holdout: bool = True) -> dict:
-    """The identification, from ``data/identification.json`` when its key matches, else run and store.
+    """The identification, from its result file when the stored key matches, else run and store.
 
-    ``candidates_path`` selects another candidates file (e.g. ``data/physical/model_candidates.toml``,
-    whose result is ``data/physical/identification.json``).
+    ``candidates_path`` selects another candidates file (e.g. ``robusthunt/data/models/physical/model_candidates.toml``,
+    whose result is ``data/generated/physical/identification.json``).
 
     Parameters
     ----------
     path : str | Path | None, default None
-        The JSON file; ``None`` for ``data/identification.json``.
+        The JSON file; ``None`` for ``data/generated/identified/identification.json``.
     force : bool, default False
         Run even when the stored key matches.
     progress : bool, default True

@@ -15,9 +15,9 @@ import json
 from collections.abc import Mapping
 from pathlib import Path
 
+from .. import paths
 from ..analysis.indices import INDEX_NAMES
 from ..model import units
-from .. import paths
 from ..store import toml_value, write_text_atomic
 from .evidence import Candidates, load_candidates
 
@@ -100,8 +100,8 @@ def identified_text(result: Mapping, candidates: Candidates, result_file: str) -
     """
     header = ["# GENERATED: do not edit by hand.  Written by robusthunt.identification.vehicle_file.write_identified",
               f"# from the identification result {result_file}; rerun the identification to change it.",
-              "# The identified values of the hand-edited vehicle.toml beside it: robusthunt.model.vehicle.load_vehicle",
-              "# merges them over it (a field sits in one of the two files, never in both)."]
+              "# The identified values of the hand-edited vehicle.toml beside it: robusthunt.model.vehicle",
+              "# .load_vehicle merges them over it (a field sits in one of the two files, never in both)."]
     return "\n".join(header) + "\n\n" + identified_section(result, candidates, result_file)
 
 

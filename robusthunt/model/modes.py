@@ -12,7 +12,7 @@ For an eigenvalue s = σ + iω of A (Section 2.2):
 The hunting mode is **not** simply the least-damped mode: with the printed carbody
 inertias there is a very slow, lightly damped carbody roll/sway mode, and the frames
 have lightly damped modes near 15–20 Hz and frame roll modes near 9 Hz.  The rule
-(:class:`HuntingRule`, values in ``data/hunting_rule.toml``) classifies each mode by where
+(:class:`HuntingRule`, values in each model's ``hunting_rule.toml``) classifies each mode by where
 its kinetic energy is (:func:`energy_shares`: wheelsets, frames, carbody): among
 oscillatory modes (ω > 0) whose frequency lies in ``[f_min_hz, f_max_hz]``, whose
 kinetic-energy share in the wheelsets is at least ``min_wheelset_share`` (the wheelsets
@@ -113,7 +113,7 @@ OPTIONAL_KEYS = ("max_frame_share",)
 
 
 def load_hunting_rule(path: str | Path | None = None) -> HuntingRule:
-    """Read the ``[rule]`` table of ``data/hunting_rule.toml`` (or ``path``).
+    """Read the ``[rule]`` table of a model's ``hunting_rule.toml`` (``path``).
 
     Every key of :class:`HuntingRule` is required except those of :data:`OPTIONAL_KEYS`
     (``max_frame_share``: a file written before the frame criterion has none, i.e. 1).

@@ -30,7 +30,7 @@ if TYPE_CHECKING:
 #: Order in which verdicts are listed in the summaries (others follow in order of appearance).
 VERDICT_ORDER = ("reproduced", "consistent", "partly", "inconclusive", "not reproduced", "not consistent")
 
-#: How a paper entry of ``data/vehicle.toml`` maps to the value the model uses (a Vehicle attribute).
+#: How a paper entry of a vehicle file maps to the value the model uses (a Vehicle attribute).
 _MODEL_ATTRIBUTE = {"I_cx": "I_c_roll", "I_cz": "I_c_yaw", "f_11": "f11", "f_22": "f22"}
 
 SAME, CHANGED = "as in the paper", "changed"
@@ -160,7 +160,7 @@ def thresholds_frame(ours, paper) -> pd.DataFrame:
     Parameters
     ----------
     ours, paper : Thresholds
-        The thresholds of this run and the published Table 1 (``data/thresholds.csv``).
+        The thresholds of this run and the published Table 1 (``robusthunt/data/paper/thresholds.csv``).
 
     Returns
     -------
@@ -186,7 +186,8 @@ def conditions_frame(ours, paper) -> pd.DataFrame:
     Parameters
     ----------
     ours, paper : list of SingleIndexCondition
-        This run's conditions and ``thresholds.load_conditions()`` (``data/single_index_conditions.csv``).
+        This run's conditions and ``thresholds.load_conditions()``
+        (``robusthunt/data/paper/single_index_conditions.csv``).
 
     Returns
     -------
@@ -234,7 +235,7 @@ def counts_frame(count_rows: Sequence[Mapping], n_paper: int) -> pd.DataFrame:
     ----------
     count_rows : sequence of dict
         Rows with name, published, ours, n_sets, scaled, ratio, verdict
-        (``verdicts.count_verdict`` per condition, ``published`` from ``data/paper_counts.csv``).
+        (``verdicts.count_verdict`` per condition, ``published`` from ``robusthunt/data/paper/counts.csv``).
     n_paper : int
         The paper's number of designs drawn (50,000).
 

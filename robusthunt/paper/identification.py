@@ -37,10 +37,10 @@ def candidates(result: Mapping, paper_counts: Sequence[int]) -> tuple[pd.DataFra
     ----------
     result : Mapping
         An identification result (``candidates_table``). Where its rows carry a hold-out
-        screening (the first identification, ``data/identification.json``), it is shown;
+        screening (the first identification, ``data/generated/identified/identification.json``), it is shown;
         an identification without one (the physical model's) shows the fit loss only.
     paper_counts : sequence of int
-        The paper's three single-index condition counts (``data/paper_counts.csv``).
+        The paper's three single-index condition counts (``robusthunt/data/paper/counts.csv``).
 
     Returns
     -------
@@ -194,8 +194,8 @@ def model_macros(prefix: str, result: Mapping, evidence: pd.DataFrame) -> dict[s
     Parameters
     ----------
     prefix : str
-        Macro prefix: ``ident`` (the first identification, ``data/identification.json``) or
-        ``phys`` (the physical model, ``data/physical/identification.json``).
+        Macro prefix: ``ident`` (the first identification, ``data/generated/identified/identification.json``) or
+        ``phys`` (the physical model, ``data/generated/physical/identification.json``).
     result : Mapping
         The identification result (:func:`robusthunt.identification.identify.identify`).
     evidence : pandas.DataFrame
@@ -267,9 +267,9 @@ def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidate
     Parameters
     ----------
     result : Mapping
-        The identification result of the identified model (``data/identification.json``).
+        The identification result of the identified model (``data/generated/identified/identification.json``).
     phys : Mapping
-        The identification result of the physical model (``data/physical/identification.json``).
+        The identification result of the physical model (``data/generated/physical/identification.json``).
     pop : Mapping
         Model name → its population report (:func:`robusthunt.search.population.model_report`).
     candidates_settings : Mapping

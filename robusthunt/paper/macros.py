@@ -28,7 +28,7 @@ def condition_word(condition: SingleIndexCondition) -> str:
     Parameters
     ----------
     condition : SingleIndexCondition
-        A condition of ``data/single_index_conditions.csv`` ("First Condition", ...).
+        A condition of ``robusthunt/data/paper/single_index_conditions.csv`` ("First Condition", ...).
 
     Returns
     -------
@@ -143,7 +143,7 @@ def matching_macros(passed: pd.DataFrame, polylines: pd.DataFrame, conditions: S
         **{macro_key("scaledCount", w): fmt(r["scaled"], 0) for w, r in zip(word, count_rows)},
         **{macro_key("countRatio", w): fmt(r["ratio"], 1) for w, r in zip(word, count_rows)},
         **{macro_key("countVerdict", w): r["verdict"] for w, r in zip(word, count_rows)},
-        # the handbook model's recorded paper-size search, beside ours (data/handbook/search_record.toml)
+        # the handbook model's recorded paper-size search, beside ours (data/handbook_search_record.toml)
         **{macro_key("hbCount", k.capitalize()): fmt(v) for k, v in handbook["counts"].items()},
         "hbPassed": fmt(handbook["stages"]["std_par"]),
         "hbNSets": fmt(handbook["run"]["n_sets"]),

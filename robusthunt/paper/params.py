@@ -250,7 +250,7 @@ def _bounds(params: Mapping[str, Any], index: str, lo: float, hi: float,
 
 
 def search_thresholds(params: Mapping[str, Any], base: Thresholds | None = None) -> Thresholds:
-    """Table 1 (``data/thresholds.csv``) with the notebook's threshold parameters applied.
+    """Table 1 (``robusthunt/data/paper/thresholds.csv``) with the notebook's threshold parameters applied.
 
     A parameter left ``None`` keeps the value of ``data/``.  Raises
     :class:`ParameterError` if a bound lies outside the index's meaningful range
@@ -261,7 +261,7 @@ def search_thresholds(params: Mapping[str, Any], base: Thresholds | None = None)
     params : Mapping[str, Any]
         The checked parameters.
     base : Thresholds | None, default None
-        Table 1 to start from; ``None`` for ``data/thresholds.csv``.
+        Table 1 to start from; ``None`` for ``robusthunt/data/paper/thresholds.csv``.
 
     Returns
     -------
@@ -275,7 +275,7 @@ def search_thresholds(params: Mapping[str, Any], base: Thresholds | None = None)
         lo, hi = _bounds(params, idx, base[idx].min, base[idx].max, bound_of)
         if lo > hi:
             raise ParameterError(f"threshold range of {idx} is upside down: min {lo} > max {hi} "
-                                 f"(parameters {', '.join(bound_of)}; data/thresholds.csv gives "
+                                 f"(parameters {', '.join(bound_of)}; robusthunt/data/paper/thresholds.csv gives "
                                  f"[{base[idx].min}, {base[idx].max}])")
         if (lo, hi) != (base[idx].min, base[idx].max):
             ranges[idx] = (lo, hi)
@@ -284,7 +284,7 @@ def search_thresholds(params: Mapping[str, Any], base: Thresholds | None = None)
 
 def condition_list(params: Mapping[str, Any],
                    base: Sequence[SingleIndexCondition] | None = None) -> list[SingleIndexCondition]:
-    """The Section 3.2 conditions (``data/single_index_conditions.csv``) with the
+    """The Section 3.2 conditions (``robusthunt/data/paper/single_index_conditions.csv``) with the
     notebook's ``cond*`` parameters applied (``None`` keeps the value of ``data/``).
 
     Raises :class:`ParameterError` as :func:`search_thresholds` does.
@@ -294,7 +294,7 @@ def condition_list(params: Mapping[str, Any],
     params : Mapping[str, Any]
         The checked parameters.
     base : Sequence[SingleIndexCondition] | None, default None
-        The conditions to start from; ``None`` for ``data/single_index_conditions.csv``.
+        The conditions to start from; ``None`` for ``robusthunt/data/paper/single_index_conditions.csv``.
 
     Returns
     -------
@@ -335,7 +335,7 @@ def stored_search_size(params: Mapping[str, Any]) -> tuple[int, int]:
     """The designs and seed of the search run by ``make paper`` in this notebook's mode.
 
     For a notebook without search parameters (04): the quick run's ``quick_n_sets`` designs
-    when ``quick``, else the paper's (``data/paper_search.toml``), both with the paper-size
+    when ``quick``, else the paper's (``robusthunt/data/paper/search.toml``), both with the paper-size
     seed.
 
     Parameters

@@ -8,7 +8,7 @@ One row per item of the paper that the reproduction knows of, built from the reg
   ours is listed as *not drawn*);
 * Table 3 (the 24 values, :func:`robusthunt.analysis.table3.compare`), the typical sets' own
   conditions and the three counts (:func:`robusthunt.analysis.verdicts.count_verdict`,
-  ``data/paper_counts.csv``);
+  ``robusthunt/data/paper/counts.csv``);
 * every matching rule and statement of the rule registry (:data:`robusthunt.paper.rules.REGISTRY`),
   with the verdict of its check.
 
@@ -108,7 +108,7 @@ def stored_search(n_sets: int, seed: int, thresholds: Thresholds | None = None,
     n_sets, seed : int
         The designs drawn (Section 2.3).
     thresholds : Thresholds, optional
-        Table 1 ranges (default ``data/thresholds.csv``).
+        Table 1 ranges (default ``robusthunt/data/paper/thresholds.csv``).
     results_dir : path, optional
         The search cache (default ``data/results``).
     setup : robusthunt.models.Setup, optional
@@ -133,7 +133,7 @@ def search_verdicts(results: pd.DataFrame, conditions=None) -> tuple[list, list[
     results : DataFrame
         All designs of a search (column ``passed``, the indices, the parameters).
     conditions : list of SingleIndexCondition, optional
-        Section 3.2 conditions (default ``data/single_index_conditions.csv``).
+        Section 3.2 conditions (default ``robusthunt/data/paper/single_index_conditions.csv``).
 
     Returns
     -------

@@ -7,7 +7,7 @@ matching rules of Section 3.  For a model whose paper-size search is shipped
 (``data/shipped/``), these are computed here from its results, with the same conditions,
 Table 1 and rule registry as the default model's (notebook 03); nothing is recorded by hand.
 A model without a shipped search has no summary (``None``): the handbook model's recorded
-search (``data/handbook/search_record.toml``) stands in for it.
+search (``data/handbook_search_record.toml``) stands in for it.
 """
 from __future__ import annotations
 

@@ -136,7 +136,7 @@ def appendix_table_tex(paper_rows: Sequence[Mapping], assumed_rows: Sequence[Map
     return latex_table(["Field", "Value", "Unit", "Definition / reason", "Origin"], rows,
                        r"l r l p{0.56\linewidth} l", caption="Vehicle model parameters: Appendix Table 1 of the "
                        "paper as printed, then every value taken from handbooks (assumed) and every value identified "
-                       "from the paper's evidence (data/vehicle.toml, Section~\\ref{sec:identification}).",
+                       "from the paper's evidence (the model's identified.toml, Section~\\ref{sec:identification}).",
                        label="tab:vehicle", long=True, size=r"\footnotesize",
                        midrules_after=[n_paper - 1] + ([n_assumed - 1] if identified_rows else []))
 
@@ -319,7 +319,7 @@ def model_assumptions_tex(setup: Setup) -> str:
          rf"{fmt(rule.f_max_hz, 1)}\,Hz whose wheelset kinetic-energy share is $\geq$ "
          rf"{fmt(rule.min_wheelset_share, 2)}, "
          r"the hunting mode is the least damped one (largest $\zeta$); none: $\zeta$ undefined "
-         r"(data/hunting\_rule.toml)."],
+         r"(the model's hunting\_rule.toml)."],
         [r"$\mathrm{std}(\zeta_{par})$",
          rf"{st.n_par} perturbed designs, each of the six parameters times an independent factor "
          rf"U({fmt(1 - st.relative_range, 2)}, {fmt(1 + st.relative_range, 2)}); "

@@ -298,7 +298,7 @@ _QUICK_STABILITY = {"map_n_speeds": 2, "map_n_conicities": 2, "sensitivity_n_par
 
 
 def load_quick_stability(path: str | Path | None = None) -> dict[str, int]:
-    """Notebook 04's quick-mode run sizes (``[quick_stability]`` of ``data/paper_search.toml``).
+    """Notebook 04's quick-mode run sizes (``[quick_stability]`` of ``robusthunt/data/paper/search.toml``).
 
     Parameters
     ----------

@@ -64,7 +64,7 @@ def bins(designs, space: DesignSpace | None = None) -> pd.DataFrame:
     designs : array_like or pandas.DataFrame
         Designs, shape (n, 6), paper units (module docstring).
     space : DesignSpace | None, default None
-        The design space; ``None`` for Table 2 (``data/design_space.csv``).
+        The design space; ``None`` for Table 2 (``robusthunt/data/paper/design_space.csv``).
 
     Returns
     -------
@@ -158,12 +158,12 @@ def count_table(designs, a: str, b: str, by: str | None = None, long: bool = Fal
 
 
 def load_paper_counts(path: str | Path | None = None) -> pd.DataFrame:
-    """The paper's counts of designs per single-index condition (``data/paper_counts.csv``).
+    """The paper's counts of designs per single-index condition (``robusthunt/data/paper/counts.csv``).
 
     Parameters
     ----------
     path : str | Path | None, default None
-        The CSV file; ``None`` for ``data/paper_counts.csv``.
+        The CSV file; ``None`` for ``robusthunt/data/paper/counts.csv``.
 
     Returns
     -------
@@ -282,7 +282,7 @@ def condition_designs(df: pd.DataFrame, condition) -> pd.DataFrame:
 def condition_results(df: pd.DataFrame, conditions=None) -> pd.DataFrame:
     """Counts of the Section 3.2 single-index conditions, from the results (no rerun).
 
-    Each condition (``data/single_index_conditions.csv``: First −0.40 ≤ ζ_low ≤ −0.25,
+    Each condition (``robusthunt/data/paper/single_index_conditions.csv``: First −0.40 ≤ ζ_low ≤ −0.25,
     Second std_par ≤ 0.035, Third std_lambda ≤ 0.055) narrows one index among the designs
     that passed all of Table 1.  The values involved are exact: a passing design never
     stops early at ``std_par``.  Columns: condition, name, index, min, max, count.
@@ -292,7 +292,7 @@ def condition_results(df: pd.DataFrame, conditions=None) -> pd.DataFrame:
     df : pd.DataFrame
         Search results with ``passed`` and the index columns.
     conditions : list of SingleIndexCondition, optional
-        ``None`` for ``data/single_index_conditions.csv``.
+        ``None`` for ``robusthunt/data/paper/single_index_conditions.csv``.
 
     Returns
     -------

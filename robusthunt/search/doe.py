@@ -1,6 +1,6 @@
 """The design search of Section 2.3 (Fig. 2): N random designs, sequential filtering.
 
-Every design is drawn in the Table 2 box (``data/design_space.csv``); the four indices of
+Every design is drawn in the Table 2 box (``robusthunt/data/paper/design_space.csv``); the four indices of
 Table 1 are computed one after the other, and an index is computed **only for the designs
 that passed all the previous ones** (Fig. 2).  The default order puts the cheap indices
 first — ζ_low and ζ_norm (one eigen-solve each), std(ζ_λ) (26), std(ζ_par) (1000) —

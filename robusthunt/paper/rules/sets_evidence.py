@@ -3,8 +3,8 @@
 :class:`SetsEvidence` holds our and the published Table 3 of the typical sets s1-s6,
 their root loci over speed and conicity (Figs. 11-12) and their hunting-ζ maps (Fig. 13);
 :func:`hunting_curve` and :func:`hunting_slope` read the hunting mode off a locus.  Speeds
-and conicities come from ``data/thresholds.csv`` (the low / normal conicity and their
-speeds) and ``data/index_settings.toml`` (the high end of the conicity range); the groups
+and conicities come from ``robusthunt/data/paper/thresholds.csv`` (the low / normal conicity and their
+speeds) and the model's ``index_settings.toml`` (the high end of the conicity range); the groups
 of sets and the frequency bands from ``data/verdict_criteria.toml``.
 """
 from __future__ import annotations
