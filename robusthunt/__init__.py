@@ -6,18 +6,20 @@ High-speed Train": a 25-coordinate linear lateral model, the hunting stability i
 
 Public interface (designs in the paper's units, speeds in km/h)::
 
-    models.load(name="physical")                    -> Setup (vehicle, hunting rule, index settings)
+    load(name="physical")                           -> Setup (vehicle, hunting rule, index settings)
+    models                                          the named models (robusthunt.models: load, names, Setup)
     load_vehicle(path=None)                         -> Vehicle (SI)
     hunting_zeta(designs, speed_kmh, conicity)      -> ζ
     robust_indices(designs, setup=None)             -> DataFrame
     critical_speed(designs, conicity)               -> km/h
     wheelset_critical_speed(...)                    -> m/s
 """
-from .analysis import models  # noqa: F401  (rh.models.load(name) -> Setup; no model is "in use")
+from . import models  # rh.models.load(name) -> Setup; no model is "in use"
 from .analysis.indices import robust_indices
+from .analysis.models import Setup, load
 from .model.stability import critical_speed, hunting_zeta, wheelset_critical_speed
 from .model.vehicle import Vehicle, VehicleFileError, load_vehicle
 
 __version__ = "0.1.0"
-__all__ = ["load_vehicle", "hunting_zeta", "robust_indices", "critical_speed", "wheelset_critical_speed",
-           "Vehicle", "VehicleFileError", "__version__"]
+__all__ = ["load", "Setup", "models", "load_vehicle", "hunting_zeta", "robust_indices", "critical_speed",
+           "wheelset_critical_speed", "Vehicle", "VehicleFileError", "__version__"]

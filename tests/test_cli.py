@@ -45,12 +45,11 @@ def test_table3_print_out(capsys):
         assert s in out
 
 
-@pytest.mark.parametrize("model, result_file", [("physical", "physical/identification.json"),
-                                                ("identified", "identification.json")])
-def test_identify_reads_the_models_own_result(capsys, model, result_file):
+@pytest.mark.parametrize("model", ["physical", "identified"])
+def test_identify_reads_the_models_own_result(capsys, model):
     """``--model M identify`` reports M's identification (its stored result, key checked), not another's."""
     from robusthunt import paths
-    stored = json.loads((paths.DATA / result_file).read_text(encoding="utf-8"))
+    stored = json.loads((paths.generated(model) / "identification.json").read_text(encoding="utf-8"))
     assert cli.main(["--model", model, "identify"]) == 0
     first = capsys.readouterr().out.splitlines()[0]
     assert first.startswith(f"identification {stored['key']} ({stored['n_combinations']} combinations")

@@ -70,7 +70,8 @@ def _uses() -> tuple[set[str], str]:
                                    if isinstance(n, ast.Assign) and n.targets[0].id == "__all__"))
     used.update(public)                              # the package's public interface (README)
     docs = [*(ROOT / "docs").glob("*.md"), ROOT / "Makefile", ROOT / "pyproject.toml", ROOT / "README.md",
-            *(ROOT / "data").rglob("*.toml")]        # a data file names the function that generated it
+            *(ROOT / "data").rglob("*.toml"),        # a data file names the function that generated it
+            *(PACKAGE / "data").rglob("*.toml")]
     text = "\n".join(p.read_text(encoding="utf-8") for p in docs)
     return used, text
 

@@ -14,7 +14,7 @@ INDICES = ("zeta_low", "zeta_norm", "std_par", "std_lambda")
 
 
 def _csv(name: str) -> pd.DataFrame:
-    return pd.read_csv(paths.DATA / name, comment="#")
+    return pd.read_csv(paths.PAPER_DATA / name, comment="#")
 
 
 def _within(values: pd.Series, lo, hi) -> np.ndarray:

@@ -72,10 +72,11 @@ def test_no_import_cycle_inside_the_package():
 #: the layers, bottom up: a module may import its own subpackage and the layers below it only
 #: ("top": the shared top-level modules paths, errors, names, store, datafiles); two
 #: subpackages of one rank (identification and beyond; artefacts and forensics) do not import
-#: each other.  The root package (the public facade) and ``__main__`` import anything.
+#: each other.  The root package (the public facade), ``robusthunt.models`` (the facade's name for
+#: robusthunt.analysis.models) and ``__main__`` import anything.
 LAYERS = {"top": 0, "model": 1, "analysis": 2, "search": 3, "identification": 4, "beyond": 4,
           "artefacts": 5, "forensics": 5, "paper": 6, "cli": 7}
-FACADE = {"robusthunt", "robusthunt.__main__"}
+FACADE = {"robusthunt", "robusthunt.__main__", "robusthunt.models"}
 
 
 def _layer(name: str, mods: dict[str, Path]) -> str:

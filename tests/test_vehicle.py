@@ -9,7 +9,7 @@ import pytest
 import robusthunt
 from robusthunt import paths
 from robusthunt.model import units
-from robusthunt.model.vehicle import VehicleFileError, load_vehicle
+from robusthunt.model.vehicle import VehicleFileError, load_vehicle, section_table
 
 
 def _write(tmp_path, text):
@@ -80,14 +80,15 @@ ALTERNATIVE = {"kg": ("t", 1e-3), "kg m2": ("t m2", 1e-3), "mm": ("m", 1e-3), "m
 
 def test_results_unchanged_in_other_units(tmp_path, vehicle, table3_designs):
     """The same vehicle written in other units gives the same SI values and the same ζ."""
-    data = tomllib.loads(Path(vehicle.source).read_text())      # the file the fixture was read from
-    lines = []
-    for section in ("paper", "assumed", "identified"):
+    files = {"paper": [], "assumed": [], "identified": []}     # identified: the generated file beside it
+    for section, lines in files.items():
         lines.append(f"[{section}]")
-        for key, entry in data[section].items():
-            unit, f = ALTERNATIVE.get(entry["unit"], (entry["unit"], 1.0))
-            lines.append(f'{key} = {{ value = {entry["value"] * f!r}, unit = "{unit}" }}')
-    p = _write(tmp_path, "\n".join(lines) + "\n")
+        for row in section_table(section, vehicle.source):      # the files the fixture was read from
+            unit, f = ALTERNATIVE.get(row["unit"], (row["unit"], 1.0))
+            lines.append(f'{row["name"]} = {{ value = {row["value"] * f!r}, unit = "{unit}" }}')
+    assert len(files["identified"]) > 1, "the default model has identified values"
+    p = _write(tmp_path, "\n".join(files["paper"] + files["assumed"]) + "\n")
+    (tmp_path / "identified.toml").write_text("\n".join(files["identified"]) + "\n")
     other = load_vehicle(p)
     assert other.m_c == pytest.approx(vehicle.m_c, rel=1e-12)
     assert other.k_phi == pytest.approx(vehicle.k_phi, rel=1e-12)
