@@ -301,7 +301,8 @@ def test_identify_end_to_end_small(tmp_path):
     text = text.replace("grid = 10", "grid = 2").replace("grid = 6", "grid = 2")
     text = text.replace("screen_n_par = 100", "screen_n_par = 10")
     text = text.replace('base_vehicle = "../handbook/vehicle.toml"', f'base_vehicle = "{paths.HANDBOOK}/vehicle.toml"')
-    text = text.replace('base_rule = "../handbook/hunting_rule.toml"', f'base_rule = "{paths.HANDBOOK}/hunting_rule.toml"')
+    text = text.replace('base_rule = "../handbook/hunting_rule.toml"',
+                        f'base_rule = "{paths.HANDBOOK}/hunting_rule.toml"')
     text = text.replace('base_settings = "../handbook/index_settings.toml"',
                         f'base_settings = "{paths.HANDBOOK}/index_settings.toml"')
     # keep two discrete candidates; drop the others

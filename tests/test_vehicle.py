@@ -1,7 +1,5 @@
 """Loading and validating the vehicle file; unit conversion."""
 import re
-import tomllib
-from pathlib import Path
 
 import numpy as np
 import pytest
