@@ -119,7 +119,11 @@ NB_HTML  := $(NB_RUN:.ipynb=.html)
 # every module of the package (robusthunt/*.py, robusthunt/paper/*.py, robusthunt/paper/rules/*.py,
 # robusthunt/cli/*.py), the figure style and data/: a change re-runs the notebooks
 PKG_SRC  := $(wildcard robusthunt/*.py robusthunt/*/*.py robusthunt/*/*/*.py) robusthunt/paper/robusthunt.mplstyle
-DATA_SRC := $(wildcard data/*.csv data/*.toml)
+# the inputs: the package data (each model's files, what the paper prints) and the workflow's
+# inputs at the top of data/; not data/generated/ (caches the notebooks write, keyed by their
+# inputs) nor data/shipped/ (keyed results)
+DATA_SRC := $(wildcard robusthunt/data/models/*/*.toml robusthunt/data/paper/*.csv robusthunt/data/paper/*.toml \
+                       data/*.csv data/*.toml)
 RUN_CONFIG := $(if $(ALT_RUN),$(ALT_DIR)/run-config.txt,build/paper-config.txt)
 # output_dir relative to the repository root (papermill's --cwd): no absolute path is recorded
 NB_PARAMS = -p output_dir $(PAPER_DIR) $(if $(QUICK),-p quick True) $(NB_EXTRA) $(NB_ARGS)
