@@ -161,20 +161,40 @@ def test_holdout_facts_cannot_influence_the_fit(tmp_path):
     assert identify.config_key(c, full) == identify.config_key(c, fit_only)
 
 
+def _model_dir(tmp_path, name: str, hand: str, identified: str | None = None):
+    """A vehicle file ``hand`` and, if given, its generated identified.toml, in a folder of their own."""
+    folder = tmp_path / name
+    folder.mkdir()
+    if identified is not None:
+        (folder / "identified.toml").write_text(identified, encoding="utf-8")
+    return _write(folder, hand, "vehicle.toml")
+
+
 def test_vehicle_identified_section(tmp_path):
+    """Identified values come from identified.toml beside the vehicle file: merged, never given twice."""
     text = (paths.HANDBOOK / "vehicle.toml").read_text(encoding="utf-8")
     line = next(l for l in text.splitlines() if l.startswith("b_yd"))
-    moved = (text.replace(line + "\n", "") + "\n[identified]\n"
-             + line.replace("b_yd  = { value = 1.35", "b_yd = { value = 1.2") + "\n")
-    v = vehicle.load_vehicle(_write(tmp_path, moved, "v.toml"))
+    moved = text.replace(line + "\n", "")
+    assert moved != text
+    ident = "[identified]\n" + line.replace("b_yd  = { value = 1.35", "b_yd = { value = 1.2") + "\n"
+    assert "1.2," in ident
+    v = vehicle.load_vehicle(_model_dir(tmp_path, "moved", moved, ident))
     assert v.b_yd == pytest.approx(1.2)
-    twice = text + "\n[identified]\n" + line + "\n"
-    with pytest.raises(vehicle.VehicleFileError, match="identified.b_yd': given twice"):
-        vehicle.load_vehicle(_write(tmp_path, twice, "v2.toml"))
-    wrong = text + "\n[identified]\nm_w = { value = 1, unit = \"kg\" }\n"
+    with pytest.raises(vehicle.VehicleFileError, match="b_yd'"):       # missing without its generated file
+        vehicle.load_vehicle(_model_dir(tmp_path, "alone", moved))
+    p = _model_dir(tmp_path, "twice", text, "[identified]\n" + line + "\n")
+    with pytest.raises(vehicle.VehicleFileError, match="identified.b_yd': given twice") as exc:
+        vehicle.load_vehicle(p)
+    assert str(p.with_name("identified.toml")) in str(exc.value)       # the generated file is named
+    wrong = "[identified]\nm_w = { value = 1, unit = \"kg\" }\n"
     with pytest.raises(vehicle.VehicleFileError, match="identified.m_w': belongs in section"):
-        vehicle.load_vehicle(_write(tmp_path, wrong, "v3.toml"))
+        vehicle.load_vehicle(_model_dir(tmp_path, "wrong", text, wrong))
+    with pytest.raises(vehicle.VehicleFileError, match="'identified': belongs in the generated identified.toml"):
+        vehicle.load_vehicle(_model_dir(tmp_path, "inside", moved + "\n" + ident))
+    with pytest.raises(vehicle.VehicleFileError, match="'paper': belongs in the hand-edited vehicle file"):
+        vehicle.load_vehicle(_model_dir(tmp_path, "paper", moved, ident + "[paper]\n"))
     bad = text.replace('creep_factor = { value = 1.0', 'creep_factor = { value = 1.5')
+    assert bad != text
     with pytest.raises(vehicle.VehicleFileError, match=r"assumed.creep_factor': must be in \(0, 1\]"):
         vehicle.load_vehicle(_write(tmp_path, bad, "v4.toml"))
 

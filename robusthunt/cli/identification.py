@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import json
+import sys
 
 
 def add_commands(subparsers) -> None:
@@ -17,6 +18,8 @@ def add_commands(subparsers) -> None:
     p.add_argument("--force", action="store_true", help="recompute even if the stored result is current")
     p.add_argument("--out", default=None, help="the result file (default the model's identification.json)")
     p.add_argument("--json", action="store_true", help="print the whole result as JSON")
+    p.add_argument("--write-model", action="store_true",
+                   help="write the model's generated identified.toml (beside its vehicle file) from the result")
     p.set_defaults(func=cmd_identify)
 
 
@@ -42,6 +45,12 @@ def cmd_identify(args) -> int:
     candidates, result_file, holdout = identify.IDENTIFICATIONS[name]
     res = identify.cached_identification(args.out if args.out is not None else result_file, force=args.force,
                                          candidates_path=candidates, holdout=holdout)
+    if args.write_model:
+        from .. import paths
+        from ..identification import evidence, vehicle_file
+        named = vehicle_file.relative_name(args.out if args.out is not None else result_file)
+        out = vehicle_file.write_identified(paths.model_files(name)[0], res, evidence.load_candidates(candidates), named)
+        print(f"wrote {out}", file=sys.stderr)
     if args.json:
         print(json.dumps(res, indent=1, sort_keys=True))
         return 0
