@@ -49,7 +49,8 @@ def cmd_identify(args) -> int:
         from .. import paths
         from ..identification import evidence, vehicle_file
         named = vehicle_file.relative_name(args.out if args.out is not None else result_file)
-        out = vehicle_file.write_identified(paths.model_files(name)[0], res, evidence.load_candidates(candidates), named)
+        cands = evidence.load_candidates(candidates)
+        out = vehicle_file.write_identified(paths.model_files(name)[0], res, cands, named)
         print(f"wrote {out}", file=sys.stderr)
     if args.json:
         print(json.dumps(res, indent=1, sort_keys=True))
