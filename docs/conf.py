@@ -177,8 +177,8 @@ def data_substitutions() -> dict[str, str]:
                 flat.append(f"`{prefix}{k} = {_fmt(v)}`")
     walk(rule)
     s = {"hunting_rule": ", ".join(flat), "default_model": paths.DEFAULT_MODEL,
-         "rule_file": f"`data/{rule_file.relative_to(paths.DATA).as_posix()}`",
-         "settings_file": f"`data/{settings_file.relative_to(paths.DATA).as_posix()}`"}
+         "rule_file": f"`{rule_file.relative_to(paths.ROOT).as_posix()}`",
+         "settings_file": f"`{settings_file.relative_to(paths.ROOT).as_posix()}`"}
     settings = _toml(settings_file)
     for key in ("std_par.n_samples", "std_par.relative_range", "std_par.ddof", "std_lambda.conicity_min",
                 "std_lambda.conicity_max", "std_lambda.n_conicities", "std_lambda.ddof"):
