@@ -119,7 +119,11 @@ NB_HTML  := $(NB_RUN:.ipynb=.html)
 # every module of the package (robusthunt/*.py, robusthunt/paper/*.py, robusthunt/paper/rules/*.py,
 # robusthunt/cli/*.py), the figure style and data/: a change re-runs the notebooks
 PKG_SRC  := $(wildcard robusthunt/*.py robusthunt/*/*.py robusthunt/*/*/*.py) robusthunt/paper/robusthunt.mplstyle
-DATA_SRC := $(wildcard data/*.csv data/*.toml)
+# the inputs: the package data (each model's files, what the paper prints) and the workflow's
+# inputs at the top of data/; not data/generated/ (caches the notebooks write, keyed by their
+# inputs) nor data/shipped/ (keyed results)
+DATA_SRC := $(wildcard robusthunt/data/models/*/*.toml robusthunt/data/paper/*.csv robusthunt/data/paper/*.toml \
+                       data/*.csv data/*.toml)
 RUN_CONFIG := $(if $(ALT_RUN),$(ALT_DIR)/run-config.txt,build/paper-config.txt)
 # output_dir relative to the repository root (papermill's --cwd): no absolute path is recorded
 NB_PARAMS = -p output_dir $(PAPER_DIR) $(if $(QUICK),-p quick True) $(NB_EXTRA) $(NB_ARGS)
@@ -171,7 +175,7 @@ $(RENDERED)/%.ipynb: notebooks/%.ipynb $(PKG_SRC) $(DATA_SRC) $(RUN_CONFIG)
 # visible (in the notebook it is switched off) and an interrupted run resumes on the next
 # `make paper`; it writes the search cache's own file, data/results/doe-<key>.parquet, where
 # notebooks 02-04 find it before any shipped file.  Its size and seed are the doe command's
-# defaults, defined once in data/paper_search.toml (nothing is passed here).
+# defaults, defined once in robusthunt/data/paper/search.toml (nothing is passed here).
 # Skipped for QUICK=1 and when NB_ARGS changes the notebooks' parameters.
 # When the shipped results (data/shipped/, robusthunt.artefacts.shipped) are those of the current
 # configuration, nothing is computed: the notebooks read them.  `shipped current` exits 1

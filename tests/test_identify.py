@@ -22,7 +22,7 @@ DATA = Path(__file__).parent / "data"
 @pytest.fixture(scope="module")
 def result() -> dict:
     res = identify.load_result()
-    assert res is not None, "data/identification.json is missing: run `robusthunt identify`"
+    assert res is not None, "data/generated/identified/identification.json is missing: run `robusthunt identify`"
     return res
 
 
@@ -161,20 +161,40 @@ def test_holdout_facts_cannot_influence_the_fit(tmp_path):
     assert identify.config_key(c, full) == identify.config_key(c, fit_only)
 
 
+def _model_dir(tmp_path, name: str, hand: str, identified: str | None = None):
+    """A vehicle file ``hand`` and, if given, its generated identified.toml, in a folder of their own."""
+    folder = tmp_path / name
+    folder.mkdir()
+    if identified is not None:
+        (folder / "identified.toml").write_text(identified, encoding="utf-8")
+    return _write(folder, hand, "vehicle.toml")
+
+
 def test_vehicle_identified_section(tmp_path):
+    """Identified values come from identified.toml beside the vehicle file: merged, never given twice."""
     text = (paths.HANDBOOK / "vehicle.toml").read_text(encoding="utf-8")
     line = next(l for l in text.splitlines() if l.startswith("b_yd"))
-    moved = (text.replace(line + "\n", "") + "\n[identified]\n"
-             + line.replace("b_yd  = { value = 1.35", "b_yd = { value = 1.2") + "\n")
-    v = vehicle.load_vehicle(_write(tmp_path, moved, "v.toml"))
+    moved = text.replace(line + "\n", "")
+    assert moved != text
+    ident = "[identified]\n" + line.replace("b_yd  = { value = 1.35", "b_yd = { value = 1.2") + "\n"
+    assert "1.2," in ident
+    v = vehicle.load_vehicle(_model_dir(tmp_path, "moved", moved, ident))
     assert v.b_yd == pytest.approx(1.2)
-    twice = text + "\n[identified]\n" + line + "\n"
-    with pytest.raises(vehicle.VehicleFileError, match="identified.b_yd': given twice"):
-        vehicle.load_vehicle(_write(tmp_path, twice, "v2.toml"))
-    wrong = text + "\n[identified]\nm_w = { value = 1, unit = \"kg\" }\n"
+    with pytest.raises(vehicle.VehicleFileError, match="b_yd'"):       # missing without its generated file
+        vehicle.load_vehicle(_model_dir(tmp_path, "alone", moved))
+    p = _model_dir(tmp_path, "twice", text, "[identified]\n" + line + "\n")
+    with pytest.raises(vehicle.VehicleFileError, match="identified.b_yd': given twice") as exc:
+        vehicle.load_vehicle(p)
+    assert str(p.with_name("identified.toml")) in str(exc.value)       # the generated file is named
+    wrong = "[identified]\nm_w = { value = 1, unit = \"kg\" }\n"
     with pytest.raises(vehicle.VehicleFileError, match="identified.m_w': belongs in section"):
-        vehicle.load_vehicle(_write(tmp_path, wrong, "v3.toml"))
+        vehicle.load_vehicle(_model_dir(tmp_path, "wrong", text, wrong))
+    with pytest.raises(vehicle.VehicleFileError, match="'identified': belongs in the generated identified.toml"):
+        vehicle.load_vehicle(_model_dir(tmp_path, "inside", moved + "\n" + ident))
+    with pytest.raises(vehicle.VehicleFileError, match="'paper': belongs in the hand-edited vehicle file"):
+        vehicle.load_vehicle(_model_dir(tmp_path, "paper", moved, ident + "[paper]\n"))
     bad = text.replace('creep_factor = { value = 1.0', 'creep_factor = { value = 1.5')
+    assert bad != text
     with pytest.raises(vehicle.VehicleFileError, match=r"assumed.creep_factor': must be in \(0, 1\]"):
         vehicle.load_vehicle(_write(tmp_path, bad, "v4.toml"))
 
@@ -182,7 +202,7 @@ def test_vehicle_identified_section(tmp_path):
 # ------------------------------------------------------------------ the handbook model stays available
 
 def test_handbook_model_gives_the_table3_numbers_of_before():
-    """Regression: data/handbook/ reproduces, bit for bit, the Table 3 indices of commit b7bdee2."""
+    """Regression: robusthunt/data/models/handbook/ reproduces, bit for bit, the Table 3 indices of commit b7bdee2."""
     ref = pd.read_csv(DATA / "handbook_table3.csv", comment="#")
     pub = pd.read_csv(paths.PAPER_TABLE3, comment="#")
     m = models.load("handbook")
@@ -194,7 +214,7 @@ def test_handbook_model_gives_the_table3_numbers_of_before():
 
 def test_stored_identification_is_current(result):
     assert result["key"] == identify.config_key(identify.load_candidates(), identify.load_evidence()), \
-        "data/identification.json is stale: rerun `robusthunt identify --force`"
+        "data/generated/identified/identification.json is stale: rerun `robusthunt identify --force`"
 
 
 def test_adopted_values_are_the_identified_ones(result):
@@ -230,8 +250,9 @@ def test_identified_values_inside_their_ranges(result):
 
 @pytest.fixture(scope="module")
 def default_result() -> dict:
-    res = identify.load_result(paths.PHYSICAL / "identification.json")
-    assert res is not None, "data/physical/identification.json is missing: run `robusthunt --model physical identify`"
+    res = identify.load_result(paths.generated("physical") / "identification.json")
+    assert res is not None, ("data/generated/physical/identification.json is missing: "
+                             "run `robusthunt --model physical identify`")
     return res
 
 
@@ -299,9 +320,10 @@ def test_identify_end_to_end_small(tmp_path):
     text = paths.MODEL_CANDIDATES.read_text(encoding="utf-8")
     text = text.replace("grid = 10", "grid = 2").replace("grid = 6", "grid = 2")
     text = text.replace("screen_n_par = 100", "screen_n_par = 10")
-    text = text.replace('base_vehicle = "handbook/vehicle.toml"', f'base_vehicle = "{paths.HANDBOOK}/vehicle.toml"')
-    text = text.replace('base_rule = "handbook/hunting_rule.toml"', f'base_rule = "{paths.HANDBOOK}/hunting_rule.toml"')
-    text = text.replace('base_settings = "handbook/index_settings.toml"',
+    text = text.replace('base_vehicle = "../handbook/vehicle.toml"', f'base_vehicle = "{paths.HANDBOOK}/vehicle.toml"')
+    text = text.replace('base_rule = "../handbook/hunting_rule.toml"',
+                        f'base_rule = "{paths.HANDBOOK}/hunting_rule.toml"')
+    text = text.replace('base_settings = "../handbook/index_settings.toml"',
                         f'base_settings = "{paths.HANDBOOK}/index_settings.toml"')
     # keep two discrete candidates; drop the others
     head, _, rest = text.partition("[[discrete]]")
@@ -328,7 +350,7 @@ def test_identify_end_to_end_small(tmp_path):
 @pytest.fixture(scope="module")
 def physical_result():
     from robusthunt.identification import evidence
-    res = identify.load_result(paths.PHYSICAL / "identification.json")
+    res = identify.load_result(paths.generated("physical") / "identification.json")
     cands = evidence.load_candidates(paths.PHYSICAL / "model_candidates.toml")
     assert res["key"] == identify.config_key(cands, identify.load_evidence()), "physical identification stale"
     return res
@@ -345,7 +367,7 @@ def test_physical_rule_and_settings_are_not_fitted():
 
 
 def test_physical_model_is_its_identification(published, physical_result):
-    """data/physical/ gives the indices the identification predicted, and its per-index verdicts
+    """robusthunt/data/models/physical/ gives the indices the identification predicted, and its per-index verdicts
     follow from the reported MAEs (left out <= ratio x in sample and <= unfitted)."""
     m = models.load("physical")
     d = published[list(units.DESIGN_COLUMNS)].to_numpy(float)
