@@ -126,6 +126,9 @@ def test_provenance_never_enters_a_key(default):
 
 def test_a_comment_edit_in_a_copy_of_a_data_file_keeps_the_key(tmp_path, default):
     vehicle_file, rule_file, settings_file = paths.model_files(models.DEFAULT)
+    identified = vehicle_file.parent / paths.IDENTIFIED_FILE   # the generated values beside the vehicle file
+    if identified.exists():
+        shutil.copyfile(identified, tmp_path / paths.IDENTIFIED_FILE)
     edited = load_vehicle(_with_comments(vehicle_file, tmp_path / "vehicle.toml"))
     assert edited.sha256 != default.vehicle.sha256 and edited.source != default.vehicle.source
     copy = default.replace(vehicle=edited)
