@@ -9,6 +9,12 @@ elongations of the Maxwell dampers, this module computes, per mode:
 wheelsets have no roll), as shares of the total (:data:`ENERGY_COLUMNS`; the shares by
 group are :func:`robusthunt.model.modes.energy_shares`).
 
+**Frames relative to rigid bogies.**  ``frame_relative = Σ_frames m |R φ|² / Σ m |φ|²``
+(:func:`rigid_bogie_map`): the kinetic energy of each frame's motion relative to the line
+through its two wheelsets (and all of its roll), over the mode's kinetic energy; near 0 when
+the bogies move as rigid units or follow the carbody, near 1 when a frame moves on its
+primary suspension (it may exceed 1: the line may move against the frame).
+
 **Kinematic ratio of the wheelsets** (Klingel).  A wheelset rolling without creep on
 conicity λ runs the sine ``y = Y sin(2π x / L_k)`` with Klingel's wavelength
 ``L_k = 2π sqrt(r0 l0 / λ)``; its yaw is the slope of that path, ``ψ = dy/dx``, so
