@@ -22,8 +22,8 @@ primary-suspension wheelset modes (κ of 1–5) from hunting, and in a purely ki
 the creepages, and with them the contact's power, vanish, so a small ζ_creep does not mean
 the contact takes no part (``data/families.toml`` gives the reasons).
 
-No threshold is set by hand: each is the antimode (:func:`antimode`, the deepest valley of
-a Gaussian kernel density) of its quantity over the modes that reach its step, pooled over
+No threshold is set by hand: each is the antimode (:func:`antimode`: the lowest Gaussian
+kernel density between the modes of the sample's two Otsu classes) of its quantity over the modes that reach its step, pooled over
 a population of random designs at every index condition (:func:`derive_thresholds`).  Which
 population, which quantities, on which scale, and why, is in ``data/families.toml``; the
 derived values with their record are generated into ``data/family_thresholds.json`` by
@@ -58,7 +58,7 @@ class FamiliesError(RobusthuntError):
 
 @dataclasses.dataclass(frozen=True)
 class Antimode:
-    """The deepest valley of a sample's density between two of its modes.
+    """The lowest density of a sample between the modes of its two classes (:func:`antimode`).
 
     Parameters
     ----------
@@ -133,13 +133,44 @@ def density(x: np.ndarray, bandwidth: float, grid_size: int = 1024) -> tuple[np.
     return 0.5 * (edges[:-1] + edges[1:]), f
 
 
-def antimode(x, grid_size: int = 1024, bandwidth: float | None = None) -> Antimode:
-    """The antimode of a sample: the grid point whose valley below the lower of its two side peaks is deepest.
+def otsu_split(grid: np.ndarray, weights: np.ndarray) -> float:
+    """Otsu's split of a binned sample: the cut that maximises the between-class variance.
 
-    For each grid point g the valley depth is ``min(max_{x<g} f, max_{x>g} f) − f(g)`` (how
-    far the density at g lies below the lower of the highest densities on either side); the
-    antimode is the g of the largest depth.  For a mixture of two well separated bumps it is
-    the density minimum between them; small ripples on one bump have small depths.
+    ``w0 w1 (μ0 − μ1)²`` over the cuts between grid points (Otsu 1979); where it is flat (an
+    empty gap) the middle of the maximal cuts.
+
+    Parameters
+    ----------
+    grid : np.ndarray
+        Bin centres, shape (k,), increasing.
+    weights : np.ndarray
+        Weight (count or density) of each bin, shape (k,).
+
+    Returns
+    -------
+    float
+        The cut, between two bin centres.
+    """
+    w = np.asarray(weights, float)
+    w0 = np.cumsum(w)[:-1]
+    m0 = np.cumsum(w * grid)[:-1]
+    total, mtot = w.sum(), (w * grid).sum()
+    w1 = total - w0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        between = np.where((w0 > 0) & (w1 > 0), w0 * w1 * (m0 / w0 - (mtot - m0) / w1) ** 2, -np.inf)
+    best = np.flatnonzero(between >= between.max() * (1 - 1e-12))
+    k = best[len(best) // 2]
+    return float(0.5 * (grid[k] + grid[k + 1]))
+
+
+def antimode(x, grid_size: int = 1024, bandwidth: float | None = None) -> Antimode:
+    """The antimode of a bimodal sample: the density minimum between the modes of its two classes.
+
+    The sample is split in two by Otsu's method (:func:`otsu_split`, no parameter); each
+    class's mode is the highest kernel density (:func:`density`) on its side; the antimode
+    is the lowest density between the two modes (the middle of the lowest points where the
+    density is flat at its minimum, e.g. an empty gap).  Ripples on one bump neither move
+    the split nor the modes.
 
     Parameters
     ----------
@@ -153,12 +184,12 @@ def antimode(x, grid_size: int = 1024, bandwidth: float | None = None) -> Antimo
     Returns
     -------
     Antimode
-        The antimode with its peaks, valley ratio and bandwidth.
+        The antimode with its two modes, the valley ratio and the bandwidth.
 
     Raises
     ------
     FamiliesError
-        When the sample has fewer than 10 finite values or its density has no valley.
+        When the sample has fewer than 10 finite values or no spread.
     """
     x = np.asarray(x, float)
     x = x[np.isfinite(x)]
@@ -168,14 +199,15 @@ def antimode(x, grid_size: int = 1024, bandwidth: float | None = None) -> Antimo
     if not h > 0:
         raise FamiliesError("antimode: the sample has no spread")
     grid, f = density(x, h, grid_size)
-    left = np.maximum.accumulate(f)
-    right = np.maximum.accumulate(f[::-1])[::-1]
-    depth = np.minimum(left, right) - f
-    k = int(np.argmax(depth))
-    if not depth[k] > 0:
-        raise FamiliesError("antimode: the density has no valley (one mode)")
-    lp = int(np.argmax(f[:k + 1]))
-    rp = k + int(np.argmax(f[k:]))
+    counts, _ = np.histogram(x, np.linspace(grid[0] - 0.5 * (grid[1] - grid[0]),
+                                            grid[-1] + 0.5 * (grid[1] - grid[0]), len(grid) + 1))
+    cut = otsu_split(grid, counts)
+    left = grid <= cut
+    lp = int(np.argmax(np.where(left, f, -np.inf)))
+    rp = int(np.argmax(np.where(left, -np.inf, f)))
+    between = f[lp:rp + 1]
+    low = np.flatnonzero(between <= between.min() * (1 + 1e-9) + 1e-300)
+    k = lp + int(low[len(low) // 2])
     return Antimode(float(grid[k]), float(grid[lp]), float(grid[rp]), float(f[k] / min(f[lp], f[rp])), h, len(x))
 
 

@@ -1,6 +1,7 @@
 """The families population report: derive the thresholds, compare the rules, write the files.
 
-``python -m robusthunt.forensics.families_report`` computes, over the population of
+:func:`main` (``python -c "from robusthunt.forensics.families_report import main; main()"``;
+no command-line entry yet) computes, over the population of
 ``data/families.toml`` (:mod:`robusthunt.forensics.families`):
 
 * the tree's thresholds, derived from the population (:func:`robusthunt.analysis.families.derive_thresholds`),
@@ -267,6 +268,3 @@ def main(argv: list[str] | None = None) -> int:
     print(markdown(derived, report))
     return 0
 
-
-if __name__ == "__main__":
-    raise SystemExit(main())
