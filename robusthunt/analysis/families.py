@@ -23,11 +23,11 @@ the creepages, and with them the contact's power, vanish, so a small ζ_creep do
 the contact takes no part (``data/families.toml`` gives the reasons).
 
 No threshold is set by hand: each is the antimode (:func:`antimode`: the lowest Gaussian
-kernel density between the modes of the sample's two Otsu classes) of its quantity over the modes that reach its step, pooled over
-a population of random designs at every index condition (:func:`derive_thresholds`).  Which
-population, which quantities, on which scale, and why, is in ``data/families.toml``; the
-derived values with their record are generated into ``data/family_thresholds.json`` by
-:mod:`robusthunt.forensics.families`.
+kernel density between the modes of the sample's two Otsu classes) of its quantity over the
+modes that reach its step, pooled over a population of random designs at every index
+condition (:func:`derive_thresholds`).  Which population, which quantities, on which scale,
+and why, is in ``data/families.toml``; the derived values with their record are generated
+into ``data/family_thresholds.json`` by :mod:`robusthunt.forensics.families_report`.
 """
 from __future__ import annotations
 

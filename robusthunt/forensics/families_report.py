@@ -82,6 +82,19 @@ def _family_medians(table, families) -> dict:
     return out
 
 
+def _differences(table, families, conds, a: np.ndarray, b: np.ndarray, limit: int = 50) -> list[dict]:
+    """The evaluations where two rules pick different modes (at most ``limit``), with both modes."""
+    out = []
+    cols = ("freq_hz", "zeta", "e_w", "e_f", "e_c", "frame_relative")
+    for k, d in np.argwhere(a != b)[:limit]:
+        row = {"speed_kmh": conds[k][0], "conicity": conds[k][1], "design": int(d)}
+        for tag, p in (("default", a[k, d]), ("classification", b[k, d])):
+            row[tag] = ({"family": str(families[p]), **{c: float(table[c].iat[p]) for c in cols}} if p >= 0
+                        else {"family": ff.NO_PICK})
+        out.append(row)
+    return out
+
+
 def build(setup: models.Setup | None = None, designs: np.ndarray | None = None,
           spec: fam.FamilySpec | None = None, rspec: ff.ReportSpec | None = None,
           thresholds: fam.FamilyThresholds | None = None) -> tuple[dict, dict]:
@@ -144,10 +157,12 @@ def build(setup: models.Setup | None = None, designs: np.ndarray | None = None,
     ranges = ff.plausible_ranges(setup.vehicle, conds, rspec)
     changes = ff.range_changes(table, setup.rule, ranges, rspec.n_points)
     checks = {name: ff.family_check(p, families, rspec.max_non_hunting_picks) for name, p in picks.items()}
+    differ = _differences(table, families, conds, picks["default"], picks["classification"])
     report = {"key": key, "model": setup.name, "rule": dataclasses.asdict(setup.rule),
               "thresholds": dataclasses.asdict(thresholds), "n_designs": int(len(designs)),
               "n_conditions": len(conds), "n_modes": int(len(table)), "families": _family_medians(table, families),
-              "conditions": per_cond, "switching": switch, "ranges": changes, "checks": checks,
+              "conditions": per_cond, "default_vs_classification": differ, "switching": switch,
+              "ranges": changes, "checks": checks,
               "seconds": round(time.perf_counter() - t0, 1)}
     return jsonable(derived, nonfinite_as_none=True), jsonable(report, nonfinite_as_none=True)
 
@@ -200,6 +215,19 @@ def markdown(derived: dict, report: dict) -> str:
         lines.append(f"| {r['speed_kmh']:g} | {r['conicity']:.2f} | {cell(r['share_only'])} | {cell(r['default'])} | "
                      f"{cell(r['classification'])} | {r['default_equals_classification']} | "
                      f"{r['share_only_equals_classification']} |")
+    diff = report["default_vs_classification"]
+    lines += ["", f"## Where the default rule and the classification rule differ ({len(diff)} evaluations)", "",
+              "| v | λ | design | default: family, f (Hz), ζ, e_w, frame_rel | classification: family, f, ζ, e_w, "
+              "frame_rel |", "|---|---|---|---|---|"]
+
+    def mode(m):
+        if m["family"] == ff.NO_PICK:
+            return ff.NO_PICK
+        return (f"{m['family']}, {m['freq_hz']:.2f}, {m['zeta']:.3f}, {m['e_w']:.3g}, "
+                f"{m['frame_relative']:.3g}")
+    for r in diff:
+        lines.append(f"| {r['speed_kmh']:g} | {r['conicity']:.2f} | {r['design']} | {mode(r['default'])} | "
+                     f"{mode(r['classification'])} |")
     lines += ["", "## Switching across the std(ζ_λ) conicities (designs)", "",
               "| rule | carbody and bogie picks | family changes between neighbours | a frame/other pick |",
               "|---|---|---|---|"]
