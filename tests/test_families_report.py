@@ -135,3 +135,10 @@ def test_bad_report_inputs_name_the_field(tmp_path):
     p.write_text(text, encoding="utf-8")
     with pytest.raises(fam.FamiliesError, match="field 'ranges'"):
         ff.load_report_spec(p)
+
+
+def test_shipped_summary_is_rendered_from_the_shipped_report():
+    derived = json.loads(fam.DERIVED.read_text(encoding="utf-8"))
+    report = json.loads(fr.REPORT.read_text(encoding="utf-8"))
+    assert fr.SUMMARY.read_text(encoding="utf-8") == fr.markdown(derived, report)
+    assert report["n_designs"] >= 2000 and not report["checks"]["share_only"]["passes"]
