@@ -199,3 +199,10 @@ def test_otsu_split_cuts_an_empty_gap_in_its_middle():
     grid = np.arange(10.0)
     weights = np.array([5, 9, 4, 0, 0, 0, 0, 3, 8, 2], float)
     assert fam.otsu_split(grid, weights) == pytest.approx(4.5)
+
+
+def test_planted_gaps_hold_under_other_smoothing():
+    table, labels = _planted()
+    for factor in (0.5, 2.0):
+        th, _ = fam.derive_thresholds(table, bandwidth_factor=factor)
+        assert (fam.classify(table, th) == labels).all()

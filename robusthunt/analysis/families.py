@@ -392,7 +392,8 @@ def reached(table: pd.DataFrame, spec: FamilySpec, done: dict[str, float]) -> np
     return keep
 
 
-def derive_thresholds(table: pd.DataFrame, spec: FamilySpec | None = None) -> tuple[FamilyThresholds, dict]:
+def derive_thresholds(table: pd.DataFrame, spec: FamilySpec | None = None,
+                      bandwidth_factor: float = 1.0) -> tuple[FamilyThresholds, dict]:
     """Each threshold as the antimode of its quantity over the modes that reach its step.
 
     Parameters
@@ -401,6 +402,9 @@ def derive_thresholds(table: pd.DataFrame, spec: FamilySpec | None = None) -> tu
         The population's oscillatory modes (every design at every condition).
     spec : FamilySpec | None, default None
         The derivation inputs; ``None`` for :data:`SPEC`.
+    bandwidth_factor : float, default 1.0
+        Multiplies Silverman's bandwidth (1 for the derivation; other values only to report
+        how far the thresholds move with the smoothing).
 
     Returns
     -------
@@ -420,7 +424,9 @@ def derive_thresholds(table: pd.DataFrame, spec: FamilySpec | None = None) -> tu
     record = {}
     for s in spec.steps:
         mask = reached(table, spec, done)
-        a = antimode(s.transform(table.loc[mask, s.quantity]), spec.grid_size)
+        x = s.transform(table.loc[mask, s.quantity])
+        h = None if bandwidth_factor == 1.0 else bandwidth_factor * silverman_bandwidth(x[np.isfinite(x)])
+        a = antimode(x, spec.grid_size, bandwidth=h)
         if a.valley_ratio > spec.max_valley_ratio:
             raise FamiliesError(f"step {s.name}: {s.quantity} has no clear gap (valley ratio {a.valley_ratio:.2f} > "
                                 f"{spec.max_valley_ratio})")

@@ -72,6 +72,19 @@ def _shares(pf_row: np.ndarray) -> dict:
     return {f: round(float(np.sum(pf_row == f)) / n, 4) for f in (*fam.FAMILIES, ff.NO_PICK)}
 
 
+def _pick_stats(table, picks_row: np.ndarray, pf_row: np.ndarray) -> dict:
+    """Per family of a rule's picks at one condition: count, 5/50/95 % quantiles of f [Hz] and e_w, median ζ."""
+    out = {}
+    for f in fam.HUNTING + ("frame", "other"):
+        rows = picks_row[pf_row == f]
+        if len(rows):
+            fr_, ew = table["freq_hz"].to_numpy()[rows], table["e_w"].to_numpy()[rows]
+            out[f] = {"n": int(len(rows)), "freq_hz": np.percentile(fr_, [5, 50, 95]).round(3).tolist(),
+                      "e_w": np.percentile(ew, [5, 50, 95]).round(4).tolist(),
+                      "zeta_median": float(np.median(table["zeta"].to_numpy()[rows]))}
+    return out
+
+
 def _family_medians(table, families) -> dict:
     out = {}
     for f in fam.FAMILIES:
@@ -147,6 +160,7 @@ def build(setup: models.Setup | None = None, designs: np.ndarray | None = None,
         row = {"speed_kmh": kmh, "conicity": lam}
         for name in picks:
             row[name] = _shares(pf[name][k])
+        row["default_picks"] = _pick_stats(table, picks["default"][k], pf["default"][k])
         row["default_equals_classification"] = int(np.sum(picks["default"][k] == picks["classification"][k]))
         row["share_only_equals_classification"] = int(np.sum(picks["share_only"][k] == picks["classification"][k]))
         row["default_equals_share_only"] = int(np.sum(picks["default"][k] == picks["share_only"][k]))
@@ -157,11 +171,17 @@ def build(setup: models.Setup | None = None, designs: np.ndarray | None = None,
     ranges = ff.plausible_ranges(setup.vehicle, conds, rspec)
     changes = ff.range_changes(table, setup.rule, ranges, rspec.n_points)
     checks = {name: ff.family_check(p, families, rspec.max_non_hunting_picks) for name, p in picks.items()}
+    smoothing = {}
+    for factor in (0.5, 2.0):
+        th_f, _ = fam.derive_thresholds(table, spec, bandwidth_factor=factor)
+        moved = ff.classification_picks(table, fam.classify(table, th_f, spec))
+        smoothing[f"{factor:g}"] = {"thresholds": dataclasses.asdict(th_f),
+                                    "classification_picks_changed": int(np.sum(moved != picks["classification"]))}
     differ = _differences(table, families, conds, picks["default"], picks["classification"])
     report = {"key": key, "model": setup.name, "rule": dataclasses.asdict(setup.rule),
               "thresholds": dataclasses.asdict(thresholds), "n_designs": int(len(designs)),
               "n_conditions": len(conds), "n_modes": int(len(table)), "families": _family_medians(table, families),
-              "conditions": per_cond, "default_vs_classification": differ, "switching": switch,
+              "smoothing": smoothing, "conditions": per_cond, "default_vs_classification": differ, "switching": switch,
               "ranges": changes, "checks": checks,
               "seconds": round(time.perf_counter() - t0, 1)}
     return jsonable(derived, nonfinite_as_none=True), jsonable(report, nonfinite_as_none=True)
@@ -205,6 +225,12 @@ def markdown(derived: dict, report: dict) -> str:
         if isinstance(r, dict):
             lines.append(f"| {name} | {r['quantity']} | {r['scale']} | {r['n_modes']:,} | {r['threshold']:.4g} | "
                          f"{r['left_peak']:.3g} | {r['right_peak']:.3g} | {r['valley_ratio']:.3f} |")
+    lines += ["", "How far the thresholds move with the smoothing (Silverman's bandwidth times 0.5 or 2; reported, "
+              "never chosen):", "", "| bandwidth x | " + " | ".join(fam.STEPS) + " | classification picks changed |",
+              "|---|" + "---|" * (len(fam.STEPS) + 1)]
+    for factor, sm in report["smoothing"].items():
+        lines.append(f"| {factor} | " + " | ".join(f"{sm['thresholds'][k]:.4g}" for k in fam.STEPS)
+                     + f" | {sm['classification_picks_changed']} of {n * report['n_conditions']:,} |")
     lines += ["", "## Families (medians over all modes of the family)", "",
               "| family | modes | f (Hz) | ζ | e_w | e_f | e_c | κ | ω/ω_k | ζ_creep | frame_rel |",
               "|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -223,6 +249,13 @@ def markdown(derived: dict, report: dict) -> str:
         lines.append(f"| {r['speed_kmh']:g} | {r['conicity']:.2f} | {cell(r['share_only'])} | {cell(r['default'])} | "
                      f"{cell(r['classification'])} | {r['default_equals_classification']} | "
                      f"{r['share_only_equals_classification']} |")
+    lines += ["", "## The default rule's picks at the two ζ conditions (5 / 50 / 95 % quantiles)", "",
+              "| v | λ | family | designs | f (Hz) | e_w | median ζ |", "|---|---|---|---|---|---|---|"]
+    for r in report["conditions"][:2]:
+        for f, st in r["default_picks"].items():
+            lines.append(f"| {r['speed_kmh']:g} | {r['conicity']:.2f} | {f} | {st['n']} | "
+                         + " / ".join(f"{x:.2f}" for x in st["freq_hz"]) + " | "
+                         + " / ".join(f"{x:.3g}" for x in st["e_w"]) + f" | {st['zeta_median']:.3f} |")
     diff = report["default_vs_classification"]
     lines += ["", f"## Where the default rule and the classification rule differ ({len(diff)} evaluations)", "",
               "| v | λ | design | default: family, f (Hz), ζ, e_w, frame_rel | classification: family, f, ζ, e_w, "
