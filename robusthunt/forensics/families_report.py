@@ -234,7 +234,8 @@ def markdown(derived: dict, report: dict) -> str:
     lines += ["", "## Families (medians over all modes of the family)", "",
               "| family | modes | f (Hz) | ζ | e_w | e_f | e_c | κ | ω/ω_k | ζ_creep | frame_rel |",
               "|---|---|---|---|---|---|---|---|---|---|---|"]
-    for f, m in report["families"].items():
+    for f in fam.FAMILIES:
+        m = report["families"][f]
         if m["n_modes"]:
             lines.append(f"| {f} | {m['n_modes']:,} | " + " | ".join(
                 f"{m[c]:.3g}" for c in ("freq_hz", "zeta", "e_w", "e_f", "e_c", "kinematic_ratio", "klingel_ratio",
@@ -308,9 +309,11 @@ def write(derived: dict, report: dict, derived_path: Path | None = None, report_
         ``None`` for :data:`SUMMARY`.
     """
     head = {"generated_by": "robusthunt.forensics.families_report (do not edit by hand)"}
-    write_text_atomic(derived_path or fam.DERIVED, json.dumps({**head, **derived}, indent=1, sort_keys=True) + "\n")
-    write_text_atomic(report_path or REPORT, json.dumps({**head, **report}, indent=1, sort_keys=True) + "\n")
-    write_text_atomic(summary_path or SUMMARY, markdown(derived, report))
+    texts = [json.dumps({**head, **d}, indent=1, sort_keys=True) + "\n" for d in (derived, report)]
+    write_text_atomic(derived_path or fam.DERIVED, texts[0])
+    write_text_atomic(report_path or REPORT, texts[1])
+    # the summary is rendered from the files' contents, so that it can be re-rendered from them alone
+    write_text_atomic(summary_path or SUMMARY, markdown(*(json.loads(t) for t in texts)))
 
 
 def main(argv: list[str] | None = None) -> int:
