@@ -27,7 +27,7 @@ kernel density between the modes of the sample's two Otsu classes) of its quanti
 modes that reach its step, pooled over a population of random designs at every index
 condition (:func:`derive_thresholds`).  Which population, which quantities, on which scale,
 and why, is in ``data/families.toml``; the derived values with their record are generated
-into ``data/family_thresholds.json`` by :mod:`robusthunt.forensics.families_report`.
+into ``data/generated/physical/family_thresholds.json`` by :mod:`robusthunt.forensics.families_report`.
 """
 from __future__ import annotations
 
@@ -43,7 +43,7 @@ from .. import paths
 from ..errors import RobusthuntError
 
 SPEC = paths.DATA / "families.toml"
-DERIVED = paths.DATA / "family_thresholds.json"
+DERIVED = paths.generated(paths.DEFAULT_MODEL) / "family_thresholds.json"
 #: the families, in report order
 FAMILIES = ("carbody_hunting", "bogie_hunting", "frame", "other")
 #: the families a hunting mode belongs to
@@ -439,7 +439,7 @@ def derive_thresholds(table: pd.DataFrame, spec: FamilySpec | None = None,
 
 
 def load_thresholds(path: str | Path | None = None) -> FamilyThresholds:
-    """The generated thresholds of ``data/family_thresholds.json``.
+    """The generated thresholds of ``data/generated/physical/family_thresholds.json``.
 
     Parameters
     ----------

@@ -5,14 +5,15 @@ no command-line entry yet) computes, over the population of
 ``data/families.toml`` (:mod:`robusthunt.forensics.families`):
 
 * the tree's thresholds, derived from the population (:func:`robusthunt.analysis.families.derive_thresholds`),
-  written with their record to ``data/family_thresholds.json``;
+  written with their record to ``data/generated/physical/family_thresholds.json``;
 * per index condition, the family shares of the picks of the share-only rule, the model's
   rule and the classification rule, and how often they agree;
 * the designs that switch family across the std(ζ_λ) grid, per rule;
 * the picks that change when each rule value moves over its plausible range;
 * the population check of each rule (:func:`robusthunt.forensics.families.family_check`);
 
-into ``data/families_report.json`` and a summary ``data/families_report.md``.  Both files
+into ``data/generated/physical/families_report.json`` and a summary
+``data/generated/physical/families_report.md``.  Both files
 carry a key of the values they depend on (vehicle values, design values, conditions, the
 derivation inputs and the rule), never of file bytes.
 """
@@ -29,13 +30,13 @@ import numpy as np
 from .. import paths
 from ..analysis import families as fam
 from ..analysis import models
+from ..key import artefact_key
 from ..search.population import load_population
-from ..store import config_hash, jsonable, write_text_atomic
+from ..store import jsonable, write_text_atomic
 from . import families as ff
 
-SCHEMA = 1
-REPORT = paths.DATA / "families_report.json"
-SUMMARY = paths.DATA / "families_report.md"
+REPORT = paths.generated(paths.DEFAULT_MODEL) / "families_report.json"
+SUMMARY = paths.generated(paths.DEFAULT_MODEL) / "families_report.md"
 
 
 def report_key(setup: models.Setup, designs: np.ndarray, conds, spec: fam.FamilySpec,
@@ -60,11 +61,10 @@ def report_key(setup: models.Setup, designs: np.ndarray, conds, spec: fam.Family
     str
         16 hexadecimal digits.
     """
-    vehicle = {k: v for k, v in dataclasses.asdict(setup.vehicle).items() if k not in ("source", "sha256")}
-    return config_hash({"schema": SCHEMA, "vehicle": vehicle, "rule": dataclasses.asdict(setup.rule),
-                        "designs": np.round(np.asarray(designs, float), 10).tolist(), "conditions": conds,
-                        "spec": dataclasses.asdict(spec), "ranges": [rspec.n_points, list(rspec.f_min_range)],
-                        "check": rspec.max_non_hunting_picks}, default=str)
+    return artefact_key("families", {"vehicle": setup.vehicle, "rule": setup.rule,
+                                     "designs": np.asarray(designs, float), "conditions": conds, "spec": spec,
+                                     "ranges": [rspec.n_points, list(rspec.f_min_range)],
+                                     "check": rspec.max_non_hunting_picks})
 
 
 def _shares(pf_row: np.ndarray) -> dict:
@@ -217,7 +217,8 @@ def markdown(derived: dict, report: dict) -> str:
              "exact share of ζ from the eigenpair's energy balance (ζ = ζ_creep + ζ_susp). Conditions: ζ_low's and "
              "the 26 std(ζ_λ) conicities at 350 km/h (ζ_norm's 0.17 among them); std(ζ_par)'s perturbed designs "
              "are not included. Counts are over all random designs, not only the Table 1 passers.", "",
-             "## Thresholds derived from the population (antimodes; data/family_thresholds.json)", "",
+             "## Thresholds derived from the population "
+             "(antimodes; data/generated/physical/family_thresholds.json)", "",
              "| step | quantity | scale | modes | threshold | left peak | right peak | valley ratio |",
              "|---|---|---|---|---|---|---|---|"]
     for name in fam.STEPS:
