@@ -1,7 +1,9 @@
 # Makefile for robusthunt (GNU make).
 #
 #   make venv    build .venv from environment.lock (hash-checked), install robusthunt editable
-#   make test    run the test suite (installs TeX Live first when it can: see `tex`)
+#   make test    the fast tier of the tests, on two xdist workers (installs TeX Live first when it can:
+#                see `tex`); the paper-size and whole-chain checks (marker `slow`) are left out
+#   make test-all   every test, the `slow` tier included (what CI runs besides `make test`)
 #   make paper   run the notebooks, build paper/main.pdf (main job); QUICK=1: small search,
 #                into build/paper-quick/ (NB_ARGS: build/paper-args/), never over the committed files
 #   make notebooks  derive notebooks/*.ipynb from the jupytext sources notebooks/*.py
@@ -29,7 +31,7 @@ LOCK_CMD   = $(UV) pip compile pyproject.toml --all-extras --generate-hashes \
              --python-version 3.11 --python-platform x86_64-unknown-linux-gnu \
              -o environment.lock
 
-.PHONY: venv test lint docs reproduce bench paper notebooks run-notebook tex browser lock clean paper-clean search outputs FORCE
+.PHONY: venv test test-all lint docs reproduce bench paper notebooks run-notebook tex browser lock clean paper-clean search outputs FORCE
 
 venv: $(VENV)/.installed
 
@@ -48,9 +50,23 @@ $(VENV)/.installed: environment.lock pyproject.toml
 	$(VENV)/bin/python -m pip install --no-deps --no-build-isolation -e .
 	touch $@
 
+# pytest-xdist: TEST_WORKERS processes (make test TEST_WORKERS=4 on a bigger machine; 0: none);
+# --dist loadscope keeps each module on one worker, so a module's fixtures are built once.
+# In a worker every test starts with one numba thread (tests/conftest.py).  The numba kernels
+# are cached on disk (cache=True, in robusthunt/model/__pycache__): only the first run of a
+# fresh clone compiles them.
+TEST_WORKERS ?= 2
+PYTEST = $(VENV)/bin/python -m pytest $(if $(filter-out 0,$(TEST_WORKERS)),-n $(TEST_WORKERS) --dist loadscope)
 test: TEX_REQUIRED = 0
 test: $(VENV)/.installed lint tex browser
-	$(VENV)/bin/python -m pytest
+	$(PYTEST) -m "not slow" $(PYTEST_ARGS)
+
+# Every test, the slow tier too: the six notebooks end to end and the PDF, the README example
+# at paper size, the paper-size population check, the small identification end to end, the
+# documentation site and its browser test.
+test-all: TEX_REQUIRED = 0
+test-all: $(VENV)/.installed lint tex browser
+	$(PYTEST) $(PYTEST_ARGS)
 
 # ruff: rules and paths in [tool.ruff] of pyproject.toml (the jupytext percent sources
 # notebooks/*.py included).  `make lint RUFF_ARGS=--fix` applies the safe fixes.

@@ -1,4 +1,9 @@
-"""Shared fixtures: the default vehicle, rule and the published Table 3 (reference data)."""
+"""Shared fixtures: the default vehicle, rule and the published Table 3 (reference data); one
+numba thread per test in a pytest-xdist worker (``make test`` runs ``-n 2``: the two workers
+share the cores, instead of each starting a thread per core)."""
+import os
+
+import numba
 import numpy as np
 import pandas as pd
 import pytest
@@ -34,3 +39,15 @@ def random_designs():
     lo = np.array([10, 3, 300, 10, 5, 5], float)
     hi = np.array([100, 15, 5000, 50, 25, 25], float)
     return lo + np.random.default_rng(7).random((12, 6)) * (hi - lo)
+
+
+@pytest.fixture(autouse=True)
+def _one_numba_thread_per_xdist_worker(request):
+    """In an xdist worker every test starts with one numba thread (a test may set more itself,
+    e.g. to compare thread counts; tests marked ``numba_threads`` start with numba's default)."""
+    if "PYTEST_XDIST_WORKER" not in os.environ:
+        yield
+        return
+    numba.set_num_threads(numba.config.NUMBA_NUM_THREADS if request.node.get_closest_marker("numba_threads")
+                          else 1)
+    yield

@@ -75,6 +75,7 @@ def test_std_par_early_rejection_is_a_proven_bound(random_designs):
     np.testing.assert_array_equal(bound <= thr, exact <= thr)   # same verdict
 
 
+@pytest.mark.numba_threads
 def test_thread_count_does_not_change_results(random_designs):
     import numba
     before = numba.get_num_threads()

@@ -1,7 +1,12 @@
 """The paper pipeline end to end: every registered notebook (robusthunt.paper.outputs) through
 papermill (quick parameters, in a temporary folder), their outputs, the numbers they quote
 against the package, the PDF build, and early, clear failures on bad parameters.  Notebook 05
-(beyond the paper) needs the extra `beyond` (SALib, pymoo), which the locked venv has."""
+(beyond the paper) needs the extra `beyond` (SALib, pymoo), which the locked venv has.
+
+The whole chain (the six notebooks, the PDF, every bad parameter through papermill) is the
+``slow`` tier (``make test-all``); ``make test`` runs one bad parameter through papermill and
+checks the others with the notebooks' own parameter checker (robusthunt.paper.params)."""
+import ast
 import re
 import shutil
 import subprocess
@@ -90,6 +95,7 @@ def test_main_tex_uses_exactly_the_registered_outputs():
     assert inputs == {f"tables/{t}.tex" for t in outputs.TABLES} | {outputs.NUMBERS}
 
 
+@pytest.mark.slow
 @pytest.mark.e2e
 def test_every_figure_table_and_macro_file_is_written(built):
     out = built["out"]
@@ -114,6 +120,7 @@ def _cell_numbers(tex: str, start: str) -> list[list[str]]:
     return [[c.strip() for c in line.rstrip("\\ ").split("&")] for line in tex.splitlines() if line.startswith(start)]
 
 
+@pytest.mark.slow
 @pytest.mark.e2e
 def test_numbers_and_tables_equal_what_the_package_computes(built):
     out = built["out"]
@@ -175,6 +182,7 @@ def test_numbers_and_tables_equal_what_the_package_computes(built):
     assert sum(int(num[k]) for k in ("nValuesReproduced", "nValuesPartly", "nValuesNot")) == 24
 
 
+@pytest.mark.slow
 @pytest.mark.e2e
 def test_beyond_numbers_state_the_same_budget_and_the_seeds(built):
     """Notebook 05 in quick mode: NSGA-II and DOE on the same budget (16 x 6 designs), the
@@ -194,6 +202,7 @@ def test_beyond_numbers_state_the_same_budget_and_the_seeds(built):
     assert all(line.split("&")[1].strip() == "96" for line in runs.splitlines() if " seed " in line)
 
 
+@pytest.mark.slow
 @pytest.mark.e2e
 def test_narrower_threshold_run_reuses_the_cached_search(built, sources):
     """The README example: notebook 03 with ``-p quick True -p zeta_low_max -0.30``."""
@@ -210,6 +219,7 @@ def test_narrower_threshold_run_reuses_the_cached_search(built, sources):
     assert (out2 / "figures" / "fig03_design_results.png").stat().st_size > 1000
 
 
+@pytest.mark.slow
 @pytest.mark.e2e
 def test_pdf_builds(built):
     latexmk = shutil.which("latexmk")
@@ -232,15 +242,57 @@ def test_pdf_builds(built):
     test_manuscript.check_build(out)        # numbering, caption clashes, citations (tests/test_manuscript.py)
 
 
-@pytest.mark.e2e
-@pytest.mark.parametrize("name,parameters,message", [
-    ("01_vehicle_model", {"zeta_lo_max": -0.3}, "unknown parameter 'zeta_lo_max'"),
+#: (notebook, injected parameters, message); the first runs through papermill in `make test`,
+#: the others in `make test-all`; all of them go through the checker in `make test`
+BAD_PARAMETERS = [
     ("03_matching_rules", {"zeta_low_min": 0.1, "results_dir": "/nonexistent/never-created"},
      "threshold range of zeta_low is upside down: min 0.1 > max 0.05"),
+    ("01_vehicle_model", {"zeta_lo_max": -0.3}, "unknown parameter 'zeta_lo_max'"),
     ("03_matching_rules", {"zeta_low_max": -0.3, "zeta_low_min": -0.2}, "upside down: min -0.2 > max -0.3"),
     ("05_beyond_the_paper", {"quick": True, "popsize": 3}, "unknown parameter 'popsize' (did you mean 'pop_size'?)"),
     ("05_beyond_the_paper", {"quick": True, "gsa_n": 30}, "parameter 'gsa_n' must be a power of 2"),
-])
+]
+
+
+def parameter_cells(name: str) -> tuple[str, str]:
+    """(the ``parameters`` cell, the code cell after it) of notebooks/<name>.py."""
+    nb = jupytext.read(paths.NOTEBOOKS / f"{name}.py")
+    code = [c for c in nb.cells if c.cell_type == "code"]
+    i = next(i for i, c in enumerate(code) if "parameters" in c.metadata.get("tags", []))
+    return code[i].source, code[i + 1].source
+
+
+@pytest.mark.parametrize("name,injected,message", BAD_PARAMETERS)
+def test_bad_parameter_is_refused_by_the_checker(name, injected, message):
+    """The notebook's defaults (its parameters cell, run here) with the bad parameters injected,
+    through robusthunt.paper.params.check_parameters as the notebook's next cell calls it."""
+    cell, _ = parameter_cells(name)
+    namespace: dict = {}
+    exec(compile(cell, f"{name}: parameters cell", "exec"), namespace)
+    namespace.update(injected)
+    with pytest.raises(parameters.ParameterError) as err:
+        parameters.check_parameters(namespace, name)
+    assert message in str(err.value)
+    assert len(str(err.value).splitlines()) == 1
+
+
+@pytest.mark.parametrize("name", NOTEBOOKS)
+def test_every_notebook_checks_its_parameters_first(name):
+    """The cell after the parameters cell starts with the check, for this notebook, of every
+    name the parameters cell added: nothing runs on unchecked parameters (what a papermill run
+    of a bad parameter shows for one notebook below, and for five in `make test-all`)."""
+    _, after = parameter_cells(name)
+    first = ast.parse(after).body[0]
+    assert isinstance(first, ast.Assign) and isinstance(first.value, ast.Call), after
+    call = first.value
+    assert ast.unparse(call.func) == "parameters.check_parameters", after
+    assert [ast.unparse(a) for a in call.args] == ["globals()", repr(name)], after
+    assert [(k.arg, ast.unparse(k.value)) for k in call.keywords] == [("before", "_before")], after
+
+
+@pytest.mark.parametrize("name,parameters,message", [
+    pytest.param(*bad, marks=() if i == 0 else (pytest.mark.slow, pytest.mark.e2e))
+    for i, bad in enumerate(BAD_PARAMETERS)])
 def test_bad_parameter_fails_early_with_a_clear_message(sources, tmp_path, name, parameters, message):
     with pytest.raises(pm.PapermillExecutionError) as err:
         execute(name, sources[name], tmp_path / "x", output_dir=str(tmp_path / "out"), **parameters)
