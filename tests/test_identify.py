@@ -9,6 +9,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from edits import replaced
 from robusthunt import paths
 from robusthunt.analysis import indices, models
 from robusthunt.analysis.thresholds import load_conditions, load_thresholds
@@ -123,14 +124,14 @@ def test_candidates_file_is_valid_and_complete():
 def test_bad_candidates_name_file_and_field(tmp_path, change, message):
     text = paths.MODEL_CANDIDATES.read_text(encoding="utf-8")
     assert change[0] in text
-    p = _write(tmp_path, text.replace(change[0], change[1], 1))
+    p = _write(tmp_path, replaced(text, change[0], change[1], 1))
     with pytest.raises(identify.IdentificationError) as err:
         identify.load_candidates(p)
     assert str(p) in str(err.value) and message in str(err.value)
 
 
 def test_bad_evidence_role_is_refused(tmp_path):
-    text = paths.EVIDENCE.read_text(encoding="utf-8").replace('role = "holdout"', 'role = "maybe"', 1)
+    text = replaced(paths.EVIDENCE.read_text(encoding="utf-8"), 'role = "holdout"', 'role = "maybe"', 1)
     p = _write(tmp_path, text, "e.toml")
     with pytest.raises(identify.IdentificationError, match=r"e.toml: field 'fact\[\d+\].role'"):
         identify.load_evidence(p)
@@ -164,8 +165,8 @@ def test_holdout_facts_cannot_influence_the_fit(tmp_path):
 def test_vehicle_identified_section(tmp_path):
     text = (paths.HANDBOOK / "vehicle.toml").read_text(encoding="utf-8")
     line = next(l for l in text.splitlines() if l.startswith("b_yd"))
-    moved = (text.replace(line + "\n", "") + "\n[identified]\n"
-             + line.replace("b_yd  = { value = 1.35", "b_yd = { value = 1.2") + "\n")
+    moved = (replaced(text, line + "\n", "") + "\n[identified]\n"
+             + replaced(line, "b_yd  = { value = 1.35", "b_yd = { value = 1.2") + "\n")
     v = vehicle.load_vehicle(_write(tmp_path, moved, "v.toml"))
     assert v.b_yd == pytest.approx(1.2)
     twice = text + "\n[identified]\n" + line + "\n"
@@ -174,7 +175,7 @@ def test_vehicle_identified_section(tmp_path):
     wrong = text + "\n[identified]\nm_w = { value = 1, unit = \"kg\" }\n"
     with pytest.raises(vehicle.VehicleFileError, match="identified.m_w': belongs in section"):
         vehicle.load_vehicle(_write(tmp_path, wrong, "v3.toml"))
-    bad = text.replace('creep_factor = { value = 1.0', 'creep_factor = { value = 1.5')
+    bad = replaced(text, 'creep_factor = { value = 1.0', 'creep_factor = { value = 1.5')
     with pytest.raises(vehicle.VehicleFileError, match=r"assumed.creep_factor': must be in \(0, 1\]"):
         vehicle.load_vehicle(_write(tmp_path, bad, "v4.toml"))
 
@@ -270,15 +271,40 @@ def test_default_model_misses_lie_within_its_own_error(published, default_result
     assert rows and all(r["within_mae"] for r in rows), rows
 
 
-@pytest.mark.xfail(strict=True, reason="physical model: 4 of 6 sets pass Table 1 (s1, s5 miss std_par by "
-                                       "0.0012 / 0.0011, below its MAE 0.0034); the criterion is 5 of 6 "
-                                       "(data/evidence.toml) and is not moved. Strict: passing means update this mark.")
-def test_default_model_passes_min_sets_of_table1(published):
-    acc = identify.acceptance()
+def _table1_misses(published) -> dict[str, dict[str, float]]:
+    """set -> {index: how far the default model's value lies outside Table 1's range} (misses only)."""
     ours = _default_indices(published)
     th = load_thresholds()
-    passing = sum(all(th[n].passes(np.array([ours.iloc[i][n]]))[0] for n in indices.INDEX_NAMES)
-                  for i in range(len(ours)))
+    out = {}
+    for i, name in enumerate(published["set"]):
+        out[name] = {}
+        for n in indices.INDEX_NAMES:
+            x = float(ours.iloc[i][n])
+            beyond = max(th[n].min - x, x - th[n].max)
+            if not th[n].passes(np.array([x]))[0]:
+                assert beyond > 0, (name, n, x)
+                out[name][n] = beyond
+    return out
+
+
+def test_default_model_passes_table1_on_exactly_four_sets(published):
+    """Pinned (README, notebook 00): s2, s3, s4, s6 pass all of Table 1; s1 and s5 miss only
+    std(zeta_par) <= 0.045, by 0.0012 and 0.0011 (std_par 0.0462 and 0.0461).  A change in the
+    count, in which sets miss, in which index or by how much (to 1e-4) fails here, either way."""
+    misses = _table1_misses(published)
+    assert sorted(s for s, m in misses.items() if not m) == ["s2", "s3", "s4", "s6"], misses
+    assert {s: sorted(m) for s, m in misses.items() if m} == {"s1": ["std_par"], "s5": ["std_par"]}, misses
+    assert misses["s1"]["std_par"] == pytest.approx(0.0012, abs=5e-5)
+    assert misses["s5"]["std_par"] == pytest.approx(0.0011, abs=5e-5)
+
+
+@pytest.mark.xfail(strict=True, reason="acceptance criterion NOT MET: the physical model passes Table 1 on 4 of 6 "
+                                       "sets (pinned by test_default_model_passes_table1_on_exactly_four_sets); "
+                                       "data/evidence.toml asks for 5 of 6 and is not moved. Strict: passing "
+                                       "means update this mark and the pinned test.")
+def test_default_model_passes_min_sets_of_table1(published):
+    acc = identify.acceptance()
+    passing = sum(not m for m in _table1_misses(published).values())
     assert passing >= acc["min_sets_passing_table1"]
 
 
@@ -295,14 +321,18 @@ def test_result_reports_cross_validation_beside_in_sample(result):
 
 # ------------------------------------------------------------------ a small end-to-end run
 
+@pytest.mark.slow
+@pytest.mark.e2e
 def test_identify_end_to_end_small(tmp_path):
+    """The whole identification (grid, screening, refinement, six folds) on a small grid: `make test-all`."""
     text = paths.MODEL_CANDIDATES.read_text(encoding="utf-8")
-    text = text.replace("grid = 10", "grid = 2").replace("grid = 6", "grid = 2")
-    text = text.replace("screen_n_par = 100", "screen_n_par = 10")
-    text = text.replace('base_vehicle = "handbook/vehicle.toml"', f'base_vehicle = "{paths.HANDBOOK}/vehicle.toml"')
-    text = text.replace('base_rule = "handbook/hunting_rule.toml"', f'base_rule = "{paths.HANDBOOK}/hunting_rule.toml"')
-    text = text.replace('base_settings = "handbook/index_settings.toml"',
-                        f'base_settings = "{paths.HANDBOOK}/index_settings.toml"')
+    text = replaced(replaced(text, "grid = 10", "grid = 2"), "grid = 6", "grid = 2")
+    text = replaced(text, "screen_n_par = 100", "screen_n_par = 10")
+    text = replaced(text, 'base_vehicle = "handbook/vehicle.toml"', f'base_vehicle = "{paths.HANDBOOK}/vehicle.toml"')
+    text = replaced(text, 'base_rule = "handbook/hunting_rule.toml"',
+                    f'base_rule = "{paths.HANDBOOK}/hunting_rule.toml"')
+    text = replaced(text, 'base_settings = "handbook/index_settings.toml"',
+                    f'base_settings = "{paths.HANDBOOK}/index_settings.toml"')
     # keep two discrete candidates; drop the others
     head, _, rest = text.partition("[[discrete]]")
     blocks = ["[[discrete]]" + b for b in ("[[discrete]]" + rest).split("[[discrete]]")[1:]]

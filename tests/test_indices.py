@@ -69,10 +69,11 @@ def test_bad_threshold_file(tmp_path):
 
 
 def test_bad_design_space_file(tmp_path):
+    from edits import replaced
     from robusthunt import paths
     from robusthunt.analysis.designspace import load_design_space
     from robusthunt.datafiles import DataFileError
-    text = paths.DESIGN_SPACE.read_text().replace("csy,kN s/m,10,18", "csy,kN s/m,10,8")
+    text = replaced(paths.DESIGN_SPACE.read_text(), "csy,kN s/m,10,18", "csy,kN s/m,10,8")
     p = tmp_path / "design_space.csv"
     p.write_text(text)
     with pytest.raises(DataFileError, match="csy.*increase"):

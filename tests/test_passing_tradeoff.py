@@ -80,15 +80,17 @@ def test_screen_against_full_counts_passes_with_both_samples():
 
 def _small_physical(tmp_path):
     """The physical candidates with 20 perturbations and at most 6 refinement evaluations."""
+    from edits import replaced
     from robusthunt import paths
     settings = (paths.PHYSICAL / "index_settings.toml").read_text(encoding="utf-8")
-    (tmp_path / "index_settings.toml").write_text(settings.replace("n_samples = 1000", "n_samples = 20"),
+    (tmp_path / "index_settings.toml").write_text(replaced(settings, "n_samples = 1000", "n_samples = 20"),
                                                   encoding="utf-8")
     cands = (paths.PHYSICAL / "model_candidates.toml").read_text(encoding="utf-8")
-    cands = cands.replace('base_vehicle = "../handbook/vehicle.toml"',
-                          f'base_vehicle = "{paths.HANDBOOK}/vehicle.toml"')
-    cands = cands.replace('base_rule = "hunting_rule.toml"', f'base_rule = "{paths.PHYSICAL}/hunting_rule.toml"')
-    cands = cands.replace("screen_n_par = 100", "screen_n_par = 10").replace("refine_maxfev = 200", "refine_maxfev = 6")
+    cands = replaced(cands, 'base_vehicle = "../handbook/vehicle.toml"',
+                     f'base_vehicle = "{paths.HANDBOOK}/vehicle.toml"')
+    cands = replaced(cands, 'base_rule = "hunting_rule.toml"', f'base_rule = "{paths.PHYSICAL}/hunting_rule.toml"')
+    cands = replaced(cands, "screen_n_par = 100", "screen_n_par = 10")
+    cands = replaced(cands, "refine_maxfev = 200", "refine_maxfev = 6")
     path = tmp_path / "model_candidates.toml"
     path.write_text(cands, encoding="utf-8")
     return path

@@ -54,15 +54,29 @@ def _sha(p):
     return hashlib.sha256(p.read_bytes()).hexdigest()
 
 
-def test_rerun_example_works_as_written(tmp_path):
-    """The README's re-run command, run as written (its OUT folder moved to a temporary one):
-    it reuses the shipped search, writes its outputs there and touches no committed artefact."""
+def rerun_example(out, quick: bool) -> list[str]:
+    """The README's re-run command as arguments, its OUT folder moved to ``out``; ``quick``:
+    with ``-p quick True`` in its NB_ARGS (the small search the README names beside it)."""
     block = README.split("<!-- rerun-example -->", 1)[1]
     cmd = re.search(r"```sh\n(.*?)\n```", block, re.S).group(1).strip()
     args = shlex.split(cmd)
     assert args[:2] == ["make", "run-notebook"]
-    out = tmp_path / "myrun"
     args = [f"OUT={out}" if a.startswith("OUT=") else a for a in args]
+    nb_args = [i for i, a in enumerate(args) if a.startswith("NB_ARGS=")]
+    assert len(nb_args) == 1, args
+    if quick and "-p quick True" not in args[nb_args[0]]:
+        args[nb_args[0]] = args[nb_args[0]].replace("NB_ARGS=", "NB_ARGS=-p quick True ", 1)
+    return args
+
+
+@pytest.mark.parametrize("quick", [True, pytest.param(False, marks=pytest.mark.slow)], ids=["quick", "as-written"])
+def test_rerun_example_works_as_written(tmp_path, quick):
+    """The README's re-run command (its OUT folder moved to a temporary one): as written (the
+    paper-size search, shipped, `make test-all`) and with ``-p quick True`` (a 600-design
+    search, computed or cached in data/results/, `make test`); it writes its outputs there and
+    touches no committed artefact."""
+    out = tmp_path / "myrun"
+    args = rerun_example(out, quick)
     committed = [paths.PAPER / "main.pdf", *sorted(paths.RENDERED.glob("*.ipynb"))]
     before = {p: _sha(p) for p in committed}
     r = subprocess.run(args, cwd=paths.ROOT, capture_output=True, text=True, timeout=1200,
