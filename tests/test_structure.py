@@ -3,9 +3,13 @@ imports only downward through the layers of subpackages, every public name of be
 restructuring still importable."""
 import ast
 import importlib
+import inspect
 from pathlib import Path
 
+import pandas as pd
 import pytest
+
+from robusthunt.errors import RobusthuntError
 
 PACKAGE = Path(__file__).resolve().parent.parent / "robusthunt"
 MAX_LINES = 500
@@ -120,15 +124,58 @@ def test_imports_go_only_down_the_layers():
     assert not _upward_imports(_modules())
 
 
-@pytest.mark.parametrize("module,names", [
-    ("robusthunt", ["load_vehicle", "hunting_zeta", "robust_indices", "critical_speed", "wheelset_critical_speed"]),
-    ("robusthunt.cli", ["main", "build_parser", "UsageError"]),
-    ("robusthunt.search.doe", ["run", "stage_counts", "condition_results", "condition_designs", "check_order",
-                               "DoeError", "load_results", "COLUMNS"]),
-])
-def test_public_names_keep_working(module, names):
-    mod = importlib.import_module(module)
-    assert all(hasattr(mod, n) for n in names)
+S1 = [88.4, 5.92, 4009, 43.6, 6.67, 15.4]   # Table 3's s1 (kN/mm, kN s/m)
+INDICES = {"zeta_low", "zeta_norm", "std_par", "std_lambda"}
+DESIGN = {"kpx", "kpy", "csx", "csy", "kncsx", "kncsy"}
+
+
+def _wheelset(f, yaw_stiffness):
+    return f(1639, 822, 5e6, yaw_stiffness, 1.0e7, 0.7465, 0.43, 0.17)
+
+
+def _indices_of_s1(f):
+    df = f([S1])
+    return len(df) == 1 and INDICES <= set(df.columns)
+
+
+def _stages_of_three_rows(f):
+    """Three search rows (failed at zeta_low, failed at std_par, passed): every stage is
+    reached by no more designs than the one before, the first by all three."""
+    t = f(pd.DataFrame({"failed_at": ["zeta_low", "std_par", ""], "passed": [False, False, True]}))
+    return t["reached"].iloc[0] == 3 and list(t["reached"]) == sorted(t["reached"], reverse=True)
+
+
+def _takes(*names):
+    return lambda f: callable(f) and set(names) <= set(inspect.signature(f).parameters)
+
+
+#: module, name, a small call of it (or a check of its kind) that must hold
+PUBLIC = [
+    ("robusthunt", "load_vehicle", lambda f: f().m_w > 0),
+    ("robusthunt", "hunting_zeta", lambda f: -1 < float(f([S1], 350, 0.17)[0]) < 0),
+    ("robusthunt", "robust_indices", _indices_of_s1),
+    ("robusthunt", "critical_speed", lambda f: 20 < float(f(S1, 0.17)) < 800),
+    ("robusthunt", "wheelset_critical_speed", lambda f: 0 < _wheelset(f, 1e6) < _wheelset(f, 1e7) < float("inf")),
+    ("robusthunt.cli", "main", lambda f: f(["frobnicate"]) == 2),
+    ("robusthunt.cli", "build_parser", lambda f: f().parse_args(["evaluate", "--set", "s1"]).set == "s1"),
+    ("robusthunt.cli", "UsageError", lambda c: issubclass(c, RobusthuntError)),
+    ("robusthunt.search.doe", "run", _takes("n_sets", "seed", "out", "resume")),
+    ("robusthunt.search.doe", "check_order", lambda f: sorted(f(None)) == sorted(INDICES)),
+    ("robusthunt.search.doe", "stage_counts", _stages_of_three_rows),
+    ("robusthunt.search.doe", "condition_results", _takes("df")),
+    ("robusthunt.search.doe", "condition_designs", _takes("df")),
+    ("robusthunt.search.doe", "DoeError", lambda c: issubclass(c, RobusthuntError) and issubclass(c, ValueError)),
+    ("robusthunt.search.doe", "load_results", _takes("path")),
+    ("robusthunt.search.doe", "COLUMNS", lambda c: (DESIGN | INDICES | {"passed"}) <= set(c)),
+]
+
+
+@pytest.mark.parametrize("module,name,works", PUBLIC, ids=[f"{m}.{n}" for m, n, _ in PUBLIC])
+def test_public_names_keep_working(module, name, works):
+    """Each public name of before the restructuring is still importable from its module and does
+    its job (a small call or a check of its kind), not merely present."""
+    obj = getattr(importlib.import_module(module), name)
+    assert works(obj), f"{module}.{name}"
 
 
 def test_package_errors_share_one_base_and_stay_value_errors():
