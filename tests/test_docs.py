@@ -14,11 +14,11 @@ from docs_site import DOCS, build, built_site
 from robusthunt import paths
 from robusthunt.artefacts import shipped
 
-pytestmark = pytest.mark.slow
-
 
 @pytest.fixture(scope="session")
 def site(tmp_path_factory):
+    """The whole site (about a minute of Sphinx): its tests are the ``slow`` tier (`make test-all`);
+    the small site of test_docs_show_committed_notebooks_not_hidden_or_html runs in `make test`."""
     return built_site(tmp_path_factory)
 
 
@@ -57,12 +57,14 @@ def shipped_search_counts() -> tuple[int, int]:
     return len(df), int(df[["zeta_low", "zeta_norm", "std_par", "std_lambda"]].notna().all(axis=1).sum())
 
 
+@pytest.mark.slow
 def test_docs_build_without_warnings(site):
     for page in ("index.html", "model.html", "api.html", "notebooks.html", "explorer.html", "maintainers.html"):
         assert (site / page).is_file(), page
     assert "pydata-sphinx-theme" in (site / "index.html").read_text(encoding="utf-8")
 
 
+@pytest.mark.slow
 def test_every_public_module_has_an_api_page(site):
     modules = package_modules()
     assert len(modules) > 40 and "robusthunt.paper.rules.search" in modules and "robusthunt.cli.main" in modules
@@ -77,6 +79,7 @@ def test_every_public_module_has_an_api_page(site):
     assert not missing, missing
 
 
+@pytest.mark.slow
 def test_api_pages_show_numpydoc_sections(site):
     doe = (site / "api" / "robusthunt.search.doe.html").read_text(encoding="utf-8")
     assert 'id="robusthunt.search.doe.run"' in doe
@@ -87,6 +90,7 @@ def test_api_pages_show_numpydoc_sections(site):
         assert f'id="robusthunt.{name}"' in top, name
 
 
+@pytest.mark.slow
 def test_six_notebooks_in_order(site):
     text = (site / "notebooks.html").read_text(encoding="utf-8")
     positions = []
@@ -96,6 +100,7 @@ def test_six_notebooks_in_order(site):
     assert positions == sorted(positions)
 
 
+@pytest.mark.slow
 def test_model_page_states_the_values_of_the_data_files(site):
     text = text_of(site / "model.html")
     assert "{{" not in text
@@ -112,6 +117,7 @@ def test_model_page_states_the_values_of_the_data_files(site):
     assert f"= {settings['std_par']['n_samples']} perturbed designs" in text
 
 
+@pytest.mark.slow
 def test_explorer_page_states_its_sample(site):
     html = (site / "explorer.html").read_text(encoding="utf-8")
     assert 'id="explorer-plot"' in html and 'id="explorer-count"' in html

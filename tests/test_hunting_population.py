@@ -1,4 +1,9 @@
-"""The hunting-mode rule on a population (data/population.toml), not only on s1–s6."""
+"""The hunting-mode rule on a population (data/population.toml), not only on s1–s6.
+
+`make test` checks the population's first 300 designs; the whole 2,000-design population (the
+criterion as data/population.toml states it, 60,000 evaluations) is the ``slow`` tier."""
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -10,6 +15,21 @@ from robusthunt.search import population
 @pytest.fixture(scope="module")
 def physical():
     return models.load("physical")
+
+
+#: designs of the fast tier's check (the population's first ones)
+SMALL = 300
+
+
+@pytest.fixture(scope="module")
+def small_population():
+    pop = population.load_population()
+    return dataclasses.replace(pop, designs=pop.designs[:SMALL])
+
+
+@pytest.fixture(scope="module")
+def small_report(physical, small_population):
+    return population.check(physical.vehicle, physical.rule, physical.settings, small_population)
 
 
 @pytest.fixture(scope="module")
@@ -27,29 +47,47 @@ def test_population_file_lists_designs_and_criteria():
     np.testing.assert_allclose(pop.designs, redraw, rtol=1e-9)
 
 
-def test_no_frame_mode_reported_as_hunting(report):
-    """Over 2,000 random designs at every index condition: no frame mode (frame share >= 0.9)."""
-    assert report["n_evaluations"] == 2000 * (3 + 26 + 1)
+def _no_frame_mode(report, n_designs):
+    assert report["n_designs"] == n_designs
+    assert report["n_evaluations"] == n_designs * (3 + 26 + 1)
     assert report["frame_picks"] == 0
     assert report["max_frame_share"] < report["criteria"]["frame_mode_share"]
 
 
-def test_pick_not_decided_by_a_hair(report):
-    """Each threshold moved 10 % either way changes at most 2 % of the picks."""
+def _not_by_a_hair(report):
     assert len(report["changed"]) == 8
     for name, frac in report["changed"].items():
         assert frac <= report["criteria"]["max_changed"], name
     assert report["passes"]
 
 
-def test_share_rule_alone_fails_the_frame_criterion(physical):
+def test_no_frame_mode_reported_as_hunting_on_300_designs(small_report):
+    """The first 300 designs at every index condition: no frame mode (frame share >= 0.9)."""
+    _no_frame_mode(small_report, SMALL)
+
+
+def test_pick_not_decided_by_a_hair_on_300_designs(small_report):
+    """Each threshold moved 10 % either way changes at most 2 % of the first 300 designs' picks."""
+    _not_by_a_hair(small_report)
+
+
+@pytest.mark.slow
+def test_no_frame_mode_reported_as_hunting(report):
+    """Over 2,000 random designs at every index condition: no frame mode (frame share >= 0.9)."""
+    _no_frame_mode(report, 2000)
+
+
+@pytest.mark.slow
+def test_pick_not_decided_by_a_hair(report):
+    """Each threshold moved 10 % either way changes at most 2 % of the picks."""
+    _not_by_a_hair(report)
+
+
+def test_share_rule_alone_fails_the_frame_criterion(physical, small_population):
     """The check can fail: without the frame criterion (the first identification's rule,
     share 0.02) frame modes are reported as hunting for the same designs."""
-    import dataclasses
-    pop = population.load_population()
-    small = dataclasses.replace(pop, designs=pop.designs[:300])
     old = dataclasses.replace(physical.rule, max_frame_share=1.0)
-    rep = population.check(physical.vehicle, old, physical.settings, small)
+    rep = population.check(physical.vehicle, old, physical.settings, small_population)
     assert rep["frame_picks"] > 0 and not rep["passes"]
 
 
