@@ -55,6 +55,7 @@ $(VENV)/.installed: environment.lock pyproject.toml
 # In a worker every test starts with one numba thread (tests/conftest.py).  The numba kernels
 # are cached on disk (cache=True, in robusthunt/model/__pycache__): only the first run of a
 # fresh clone compiles them.
+# PYTEST_ARGS: more pytest options, e.g. make test PYTEST_ARGS='--durations=40' or PYTEST_ARGS='-k notebooks'.
 TEST_WORKERS ?= 2
 PYTEST = $(VENV)/bin/python -m pytest $(if $(filter-out 0,$(TEST_WORKERS)),-n $(TEST_WORKERS) --dist loadscope)
 test: TEX_REQUIRED = 0
