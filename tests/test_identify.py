@@ -346,7 +346,8 @@ def test_identify_end_to_end_small(tmp_path):
     text = paths.MODEL_CANDIDATES.read_text(encoding="utf-8")
     text = replaced(replaced(text, "grid = 10", "grid = 2"), "grid = 6", "grid = 2")
     text = replaced(text, "screen_n_par = 100", "screen_n_par = 10")
-    text = replaced(text, 'base_vehicle = "../handbook/vehicle.toml"', f'base_vehicle = "{paths.HANDBOOK}/vehicle.toml"')
+    text = replaced(text, 'base_vehicle = "../handbook/vehicle.toml"',
+                    f'base_vehicle = "{paths.HANDBOOK}/vehicle.toml"')
     text = replaced(text, 'base_rule = "../handbook/hunting_rule.toml"',
                     f'base_rule = "{paths.HANDBOOK}/hunting_rule.toml"')
     text = replaced(text, 'base_settings = "../handbook/index_settings.toml"',
