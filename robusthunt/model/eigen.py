@@ -5,30 +5,31 @@ The alternative to LAPACK ``dgeev`` (:func:`robusthunt.model.kernels.eigvals`) o
 classic algorithm of EISPACK ``balanc``/``orthes``/``hqr`` as LAPACK refines it in ``dgebal``,
 ``dgehd2`` and ``dlahqr`` (Golub & Van Loan, *Matrix Computations*, 4th ed., §7.4–7.5):
 
-1. optional balancing (:func:`balance`): a diagonal similarity by powers of 2 (exact in
+1. optional balancing (``balance``): a diagonal similarity by powers of 2 (exact in
    floating point) that makes row and column norms alike (Parlett & Reinsch 1969);
-2. Householder reduction to upper Hessenberg form (:func:`hessenberg`), no Q formed;
+2. Householder reduction to upper Hessenberg form (``hessenberg``), no Q formed;
 3. the implicit double-shift (Francis) QR iteration on the active block with deflation
-   at negligible subdiagonals (:func:`hqr`), the 2 × 2 blocks split by :func:`_lanv2`.
+   at negligible subdiagonals (``hqr``), the 2 × 2 blocks split by ``lanv2``.
 
-Every loop is written out (no BLAS call), a row-major array is walked along its rows, and
-the order n is fixed at compile time for n = :data:`FIXED_N` (any other n runs the same code
-with n at run time).
-:func:`eigvals_hqr` returns the eigenvalues and a flag; where the QR iteration does not
-converge (``30 · max(10, n)`` iterations, as ``dlahqr``) the caller falls back to LAPACK
-(:func:`robusthunt.model.kernels.solve_eigvals`).  :func:`eigvals_reference` is the plain
-scipy path the tests compare against.
+The algorithm is written once, in :mod:`robusthunt.model.eigen_source`; this module compiles it
+for the CPU with ``numba.njit`` (:mod:`robusthunt.search.eigen_cuda` for CUDA).  Every loop is
+written out (no BLAS call), a row-major array is walked along its rows, and the order n is fixed
+at compile time for n = :data:`FIXED_N` (any other n runs the same code with n at run time).
+:func:`eigvals_hqr` returns the eigenvalues and a flag; where the QR iteration does not converge
+(``30 · max(10, n)`` iterations, as ``dlahqr``) the caller falls back to LAPACK
+(:func:`robusthunt.model.kernels.solve_eigvals`).  :func:`eigvals_reference` is the plain scipy
+path the tests compare against.
 
 Solvers are named in the Python API (:data:`SOLVERS`) and passed into the numba kernels as
 an integer code (:func:`solver_code`).
 """
 from __future__ import annotations
 
-import math
-
 import numba as nb
 import numpy as np
 import scipy.linalg
+
+from . import eigen_source
 
 #: solver names accepted by the Python API, in the order of their integer codes
 SOLVERS: tuple[str, ...] = ("lapack", "hqr")
@@ -41,12 +42,6 @@ DEFAULT_CODE = SOLVERS.index(DEFAULT_SOLVER)
 #: :mod:`robusthunt.model.statespace` for the default vehicle); any other size takes the general path
 FIXED_N = 42
 
-_ULP = float(np.finfo(np.float64).eps)        # LAPACK dlamch('P'), 2**-52
-_SAFMIN = float(np.finfo(np.float64).tiny)    # dlamch('S')
-_SFMIN1 = _SAFMIN / _ULP                      # dgebal's limits on the scale factors
-_SFMAX1 = 1.0 / _SFMIN1
-_SFMIN2 = _SFMIN1 * 2.0
-_SFMAX2 = 1.0 / _SFMIN2
 # Floating-point contraction (a·b + c as one fused multiply-add) is allowed, nothing else of
 # fastmath: no reassociation, NaN and inf kept.  Measured (interleaved, CPU time of the thread)
 # about 1.15x faster than strict IEEE with the same accuracy against LAPACK; every matrix still
@@ -90,369 +85,16 @@ def eigvals_reference(A: np.ndarray) -> np.ndarray:
     return scipy.linalg.eigvals(np.asarray(A, float), check_finite=False)
 
 
-@nb.njit(cache=True, nogil=True, inline="always", fastmath=_FASTMATH)
-def balance(H, n):
-    """Balance H in place by a diagonal similarity D⁻¹ H D with D = powers of 2 (``dgebal`` 'S').
-
-    Parameters
-    ----------
-    H : ndarray, shape (n, n)
-        Real square matrix, overwritten.  The eigenvalues do not change (the similarity
-        is exact); the row and column 2-norms of each index are brought within a factor 2.
-    n : int
-        Its order, ``H.shape[0]`` (inlined into the caller: a compile-time constant there
-        when the caller passes one, which lets the compiler unroll and vectorise).
-    """
-    scale = np.ones(n)
-    noconv = True
-    while noconv:
-        noconv = False
-        for i in range(n):
-            c = 0.0
-            r = 0.0
-            ca = 0.0
-            ra = 0.0
-            for j in range(n):
-                x = H[j, i]
-                c += x * x
-                ca = max(ca, abs(x))
-                y = H[i, j]
-                r += y * y
-                ra = max(ra, abs(y))
-            c = math.sqrt(c)
-            r = math.sqrt(r)
-            if c + r != c + r:       # NaN: stop (dgebal returns an error); the QR then fails
-                return
-            if c == 0.0 or r == 0.0:
-                continue
-            g = r / 2.0
-            f = 1.0
-            s = c + r
-            while c < g and max(f, c, ca) < _SFMAX2 and min(r, g, ra) > _SFMIN2:
-                f *= 2.0
-                c *= 2.0
-                ca *= 2.0
-                r /= 2.0
-                g /= 2.0
-                ra /= 2.0
-            g = c / 2.0
-            while g >= r and max(r, ra) < _SFMAX2 and min(f, c, g, ca) > _SFMIN2:
-                f /= 2.0
-                c /= 2.0
-                g /= 2.0
-                ca /= 2.0
-                r *= 2.0
-                ra *= 2.0
-            if c + r >= 0.95 * s:
-                continue
-            if f < 1.0 and scale[i] < 1.0 and f * scale[i] <= _SFMIN1:
-                continue
-            if f > 1.0 and scale[i] > 1.0 and scale[i] >= _SFMAX1 / f:
-                continue
-            g = 1.0 / f
-            scale[i] *= f
-            noconv = True
-            for j in range(n):
-                H[i, j] *= g
-                H[j, i] *= f
+def _cpu(f):
+    """numba CPU build of one function of :mod:`robusthunt.model.eigen_source`: inlined into its
+    caller (so that n is a compile-time constant there), but for the rarely called ``lanv2``."""
+    return nb.njit(cache=True, nogil=True, fastmath=_FASTMATH, inline="never" if f.__name__ == "lanv2" else "always")(f)
 
 
-@nb.njit(cache=True, nogil=True, inline="always", fastmath=_FASTMATH)
-def hessenberg(H, n):
-    """Reduce H in place to upper Hessenberg form by Householder similarities (``dgehd2``).
-
-    Parameters
-    ----------
-    H : ndarray, shape (n, n)
-        Real square matrix, overwritten by Qᵀ H Q (Q is not formed; entries below the
-        first subdiagonal are set to 0).
-    n : int
-        Its order, ``H.shape[0]`` (inlined into the caller: a compile-time constant there
-        when the caller passes one, which lets the compiler unroll and vectorise).
-    """
-    v = np.empty(n)
-    w = np.empty(n)
-    for k in range(n - 2):
-        # reflector P = I - tau u uᵀ (u[k+1] = 1) with P H[k+1:, k] = beta e1
-        alpha = H[k + 1, k]
-        xnorm = 0.0
-        for r in range(k + 2, n):
-            xnorm += H[r, k] * H[r, k]
-        if xnorm == 0.0:
-            continue
-        xnorm = math.sqrt(xnorm)
-        beta = -math.copysign(math.hypot(alpha, xnorm), alpha)
-        tau = (beta - alpha) / beta
-        sc = 1.0 / (alpha - beta)
-        v[k + 1] = 1.0
-        for r in range(k + 2, n):
-            v[r] = H[r, k] * sc
-        H[k + 1, k] = beta
-        for r in range(k + 2, n):
-            H[r, k] = 0.0
-        # from the right on every row: H[:, k+1:] -= tau (H[:, k+1:] u) uᵀ
-        for r in range(n):
-            d = 0.0
-            for c in range(k + 1, n):
-                d += H[r, c] * v[c]
-            d *= tau
-            for c in range(k + 1, n):
-                H[r, c] -= d * v[c]
-        # from the left on the trailing rows: H[k+1:, k+1:] -= tau u (uᵀ H[k+1:, k+1:])
-        for c in range(k + 1, n):
-            w[c] = 0.0
-        for r in range(k + 1, n):
-            vr = v[r]
-            for c in range(k + 1, n):
-                w[c] += vr * H[r, c]
-        for r in range(k + 1, n):
-            t = tau * v[r]
-            for c in range(k + 1, n):
-                H[r, c] -= t * w[c]
-
-
-@nb.njit(cache=True, nogil=True, fastmath=_FASTMATH)
-def _lanv2(a, b, c, d):
-    """Eigenvalues (rt1r, rt1i, rt2r, rt2i) of the real 2 × 2 block [[a, b], [c, d]] (``dlanv2``).
-
-    The block is brought to standard Schur form by a rotation, so that a complex pair
-    comes out as a ± i·sqrt(|b|)·sqrt(|c|) with equal real parts.
-    """
-    eps = _ULP
-    if c != 0.0 and b == 0.0:
-        a, d = d, a
-        b = -c
-        c = 0.0
-    elif c != 0.0 and not (a - d == 0.0 and math.copysign(1.0, b) != math.copysign(1.0, c)):
-        temp = a - d
-        p = 0.5 * temp
-        bcmax = max(abs(b), abs(c))
-        bcmis = min(abs(b), abs(c)) * math.copysign(1.0, b) * math.copysign(1.0, c)
-        scale = max(abs(p), bcmax)
-        z = (p / scale) * p + (bcmax / scale) * bcmis
-        if z >= 4.0 * eps:
-            # real eigenvalues
-            z = p + math.copysign(math.sqrt(scale) * math.sqrt(z), p)
-            a = d + z
-            d = d - (bcmax / z) * bcmis
-            b = b - c
-            c = 0.0
-        else:
-            # complex or nearly equal real eigenvalues: make the diagonal equal
-            sigma = b + c
-            tau = math.hypot(sigma, temp)
-            cs = math.sqrt(0.5 * (1.0 + abs(sigma) / tau))
-            sn = -(p / (tau * cs)) * math.copysign(1.0, sigma)
-            aa = a * cs + b * sn
-            bb = -a * sn + b * cs
-            cc = c * cs + d * sn
-            dd = -c * sn + d * cs
-            a = aa * cs + cc * sn
-            b = bb * cs + dd * sn
-            c = -aa * sn + cc * cs
-            d = -bb * sn + dd * cs
-            temp = 0.5 * (a + d)
-            a = d = temp
-            if c != 0.0:
-                if b != 0.0:
-                    if math.copysign(1.0, b) == math.copysign(1.0, c):
-                        # real eigenvalues after all
-                        sab = math.sqrt(abs(b))
-                        sac = math.sqrt(abs(c))
-                        p = math.copysign(sab * sac, c)
-                        a = temp + p
-                        d = temp - p
-                        b = b - c
-                        c = 0.0
-                else:
-                    b = -c
-                    c = 0.0
-    if c == 0.0:
-        return a, 0.0, d, 0.0
-    im = math.sqrt(abs(b)) * math.sqrt(abs(c))
-    return a, im, d, -im
-
-
-@nb.njit(cache=True, nogil=True, inline="always", fastmath=_FASTMATH)
-def hqr(H, n, wr, wi):
-    """Eigenvalues of an upper Hessenberg H by the Francis double-shift QR (``dlahqr``).
-
-    Parameters
-    ----------
-    H : ndarray, shape (n, n)
-        Upper Hessenberg, overwritten (only the active blocks are updated: eigenvalues only).
-    n : int
-        Its order, ``H.shape[0]`` (inlined into the caller: a compile-time constant there
-        when the caller passes one, which lets the compiler unroll and vectorise).
-    wr, wi : ndarray, shape (n,)
-        Out: real and imaginary parts of the eigenvalues.
-
-    Returns
-    -------
-    bool
-        True when every eigenvalue converged within ``30 · max(10, n)`` iterations per
-        eigenvalue; False otherwise (then ``wr, wi`` are incomplete).
-    """
-    ulp = _ULP
-    smlnum = _SAFMIN * (n / ulp)
-    itmax = 30 * max(10, n)
-    for j in range(n - 3):
-        H[j + 2, j] = 0.0
-        H[j + 3, j] = 0.0
-    if n >= 3:
-        H[n - 1, n - 3] = 0.0
-    kdefl = 0
-    i = n - 1
-    while i >= 0:
-        l = 0
-        converged = False
-        for _its in range(itmax + 1):
-            # look for a single small subdiagonal element (deflation test of dlahqr)
-            k = i
-            while k > l:
-                hk = abs(H[k, k - 1])
-                if hk <= smlnum:
-                    break
-                tst = abs(H[k - 1, k - 1]) + abs(H[k, k])
-                if tst == 0.0:
-                    if k - 2 >= 0:
-                        tst += abs(H[k - 1, k - 2])
-                    if k + 1 <= n - 1:
-                        tst += abs(H[k + 1, k])
-                if hk <= ulp * tst:
-                    ab = max(hk, abs(H[k - 1, k]))
-                    ba = min(hk, abs(H[k - 1, k]))
-                    dk = abs(H[k - 1, k - 1] - H[k, k])
-                    aa = max(abs(H[k, k]), dk)
-                    bb = min(abs(H[k, k]), dk)
-                    s = aa + ab
-                    if ba * (ab / s) <= max(smlnum, ulp * (bb * (aa / s))):
-                        break
-                k -= 1
-            l = k
-            if l > 0:
-                H[l, l - 1] = 0.0
-            if l >= i - 1:
-                converged = True
-                break
-            kdefl += 1
-            # shifts: the eigenvalues of the trailing 2 × 2, or an exceptional shift
-            if kdefl % 20 == 0:
-                s = abs(H[i, i - 1]) + abs(H[i - 1, i - 2])
-                h11 = 0.75 * s + H[i, i]
-                h12 = -0.4375 * s
-                h21 = s
-                h22 = h11
-            elif kdefl % 10 == 0:
-                s = abs(H[l + 1, l]) + abs(H[l + 2, l + 1])
-                h11 = 0.75 * s + H[l, l]
-                h12 = -0.4375 * s
-                h21 = s
-                h22 = h11
-            else:
-                h11 = H[i - 1, i - 1]
-                h21 = H[i, i - 1]
-                h12 = H[i - 1, i]
-                h22 = H[i, i]
-            s = abs(h11) + abs(h12) + abs(h21) + abs(h22)
-            if s == 0.0:
-                rt1r = rt1i = rt2r = rt2i = 0.0
-            else:
-                h11, h21, h12, h22 = h11 / s, h21 / s, h12 / s, h22 / s
-                tr = (h11 + h22) / 2.0
-                det = (h11 - tr) * (h22 - tr) - h12 * h21
-                rtdisc = math.sqrt(abs(det))
-                if det >= 0.0:
-                    rt1r = tr * s
-                    rt2r = rt1r
-                    rt1i = rtdisc * s
-                    rt2i = -rt1i
-                else:
-                    rt1r = tr + rtdisc
-                    rt2r = tr - rtdisc
-                    if abs(rt1r - h22) <= abs(rt2r - h22):
-                        rt1r *= s
-                        rt2r = rt1r
-                    else:
-                        rt2r *= s
-                        rt1r = rt2r
-                    rt1i = rt2i = 0.0
-            # look for two consecutive small subdiagonals: start the bulge at m
-            m = i - 2
-            while True:
-                h21s = H[m + 1, m]
-                s = abs(H[m, m] - rt2r) + abs(rt2i) + abs(h21s)
-                h21s = H[m + 1, m] / s
-                v0 = h21s * H[m, m + 1] + (H[m, m] - rt1r) * ((H[m, m] - rt2r) / s) - rt1i * (rt2i / s)
-                v1 = h21s * (H[m, m] + H[m + 1, m + 1] - rt1r - rt2r)
-                v2 = h21s * H[m + 2, m + 1]
-                s = abs(v0) + abs(v1) + abs(v2)
-                v0, v1, v2 = v0 / s, v1 / s, v2 / s
-                if m == l:
-                    break
-                h00 = abs(H[m, m - 1]) * (abs(v1) + abs(v2))
-                h01 = abs(v0) * (abs(H[m - 1, m - 1]) + abs(H[m, m]) + abs(H[m + 1, m + 1]))
-                if h00 <= ulp * h01:
-                    break
-                m -= 1
-            # the double-shift QR sweep: chase the bulge down rows m..i
-            for k in range(m, i):
-                three = k < i - 1
-                if k > m:
-                    v0 = H[k, k - 1]
-                    v1 = H[k + 1, k - 1]
-                    v2 = H[k + 2, k - 1] if three else 0.0
-                # reflector (dlarfg) on (v0, v1[, v2]): I - t1 u uᵀ, u = (1, v1, v2)
-                xn = v1 * v1 + v2 * v2
-                if xn == 0.0:
-                    t1 = 0.0
-                else:
-                    beta = -math.copysign(math.hypot(v0, math.sqrt(xn)), v0)
-                    t1 = (beta - v0) / beta
-                    sc = 1.0 / (v0 - beta)
-                    v1 *= sc
-                    v2 *= sc
-                    v0 = beta
-                if k > m:
-                    H[k, k - 1] = v0
-                    H[k + 1, k - 1] = 0.0
-                    if three:
-                        H[k + 2, k - 1] = 0.0
-                elif m > l:
-                    H[k, k - 1] *= 1.0 - t1
-                t2 = t1 * v1
-                if three:
-                    t3 = t1 * v2
-                    for j in range(k, i + 1):
-                        sm = H[k, j] + v1 * H[k + 1, j] + v2 * H[k + 2, j]
-                        H[k, j] -= sm * t1
-                        H[k + 1, j] -= sm * t2
-                        H[k + 2, j] -= sm * t3
-                    for j in range(l, min(k + 3, i) + 1):
-                        sm = H[j, k] + v1 * H[j, k + 1] + v2 * H[j, k + 2]
-                        H[j, k] -= sm * t1
-                        H[j, k + 1] -= sm * t2
-                        H[j, k + 2] -= sm * t3
-                else:
-                    for j in range(k, i + 1):
-                        sm = H[k, j] + v1 * H[k + 1, j]
-                        H[k, j] -= sm * t1
-                        H[k + 1, j] -= sm * t2
-                    for j in range(l, i + 1):
-                        sm = H[j, k] + v1 * H[j, k + 1]
-                        H[j, k] -= sm * t1
-                        H[j, k + 1] -= sm * t2
-        if not converged:
-            return False
-        if l == i:
-            wr[i] = H[i, i]
-            wi[i] = 0.0
-        else:
-            wr[i - 1], wi[i - 1], wr[i], wi[i] = _lanv2(H[i - 1, i - 1], H[i - 1, i], H[i, i - 1], H[i, i])
-        kdefl = 0
-        i = l - 1
-    return True
-
+_built = eigen_source.build(_cpu)
+balance = _built["balance"]
+hessenberg = _built["hessenberg"]
+hqr = _built["hqr"]
 
 @nb.njit(cache=True, nogil=True, inline="always", fastmath=_FASTMATH)
 def _solve(A, n, balanced):
@@ -461,9 +103,11 @@ def _solve(A, n, balanced):
     for r in range(n):
         for c in range(n):
             H[r, c] = A[r, c]
+    v = np.empty(n)
+    w = np.empty(n)
     if balanced:
-        balance(H, n)
-    hessenberg(H, n)
+        balance(H, n, v)
+    hessenberg(H, n, v, w)
     wr = np.empty(n)
     wi = np.empty(n)
     ok = hqr(H, n, wr, wi)
