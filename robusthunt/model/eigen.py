@@ -35,7 +35,9 @@ from . import eigen_source
 SOLVERS: tuple[str, ...] = ("lapack", "hqr")
 LAPACK = 0
 HQR = 1
-#: the solver the kernels use unless told otherwise (issue 16: the new one only if >= 1.5x faster per solve)
+#: the solver every kernel, evaluator, search and command line uses unless told otherwise: the one
+#: place to change it (issue 23: "hqr" once the paper-size HQR search is shipped; LAPACK stays
+#: the reference, selectable as ``solver="lapack"``)
 DEFAULT_SOLVER = "lapack"
 DEFAULT_CODE = SOLVERS.index(DEFAULT_SOLVER)
 #: the matrix size the kernel is specialised for at compile time (the state size 2·17 + 8 of
@@ -46,7 +48,7 @@ FIXED_N = 42
 # fastmath: no reassociation, NaN and inf kept.  Measured (interleaved, CPU time of the thread)
 # about 1.15x faster than strict IEEE with the same accuracy against LAPACK; every matrix still
 # gets the same arithmetic whatever the thread count.
-_FASTMATH = {"contract"}
+FASTMATH = {"contract"}
 
 
 def solver_code(solver: str | int) -> int:
@@ -88,15 +90,16 @@ def eigvals_reference(A: np.ndarray) -> np.ndarray:
 def _cpu(f):
     """numba CPU build of one function of :mod:`robusthunt.model.eigen_source`: inlined into its
     caller (so that n is a compile-time constant there), but for the rarely called ``lanv2``."""
-    return nb.njit(cache=True, nogil=True, fastmath=_FASTMATH, inline="never" if f.__name__ == "lanv2" else "always")(f)
+    return nb.njit(cache=True, nogil=True, fastmath=FASTMATH, inline="never" if f.__name__ == "lanv2" else "always")(f)
 
 
-_built = eigen_source.build(_cpu)
-balance = _built["balance"]
-hessenberg = _built["hessenberg"]
-hqr = _built["hqr"]
+#: the CPU build of every function of :mod:`robusthunt.model.eigen_source`, by name
+CPU = eigen_source.build(_cpu)
+balance = CPU["balance"]
+hessenberg = CPU["hessenberg"]
+hqr = CPU["hqr"]
 
-@nb.njit(cache=True, nogil=True, inline="always", fastmath=_FASTMATH)
+@nb.njit(cache=True, nogil=True, inline="always", fastmath=FASTMATH)
 def _solve(A, n, balanced):
     """:func:`eigvals_hqr` for order n (inlined: n may be a compile-time constant)."""
     H = np.empty((n, n))
@@ -120,7 +123,7 @@ def _solve(A, n, balanced):
     return out, True
 
 
-@nb.njit(cache=True, nogil=True, fastmath=_FASTMATH)
+@nb.njit(cache=True, nogil=True, fastmath=FASTMATH)
 def eigvals_hqr(A, balanced=True):
     """Eigenvalues of a real square matrix: [balance →] Hessenberg → Francis QR.
 

@@ -28,6 +28,41 @@ SFMIN2 = SFMIN1 * 2.0
 SFMAX2 = 1.0 / SFMIN2
 
 
+def _scale_factor(c, r, ca, ra, si):
+    """The power of 2 by which ``dgebal`` scales index i, from its column and row norms."""
+    c = math.sqrt(c)
+    r = math.sqrt(r)
+    if c + r != c + r:       # NaN
+        return -1.0
+    if c == 0.0 or r == 0.0:
+        return 1.0
+    g = r / 2.0
+    f = 1.0
+    s = c + r
+    while c < g and max(f, c, ca) < SFMAX2 and min(r, g, ra) > SFMIN2:
+        f *= 2.0
+        c *= 2.0
+        ca *= 2.0
+        r /= 2.0
+        g /= 2.0
+        ra /= 2.0
+    g = c / 2.0
+    while g >= r and max(r, ra) < SFMAX2 and min(f, c, g, ca) > SFMIN2:
+        f /= 2.0
+        c /= 2.0
+        g /= 2.0
+        ca /= 2.0
+        r *= 2.0
+        ra *= 2.0
+    if c + r >= 0.95 * s:
+        return 1.0
+    if f < 1.0 and si < 1.0 and f * si <= SFMIN1:
+        return 1.0
+    if f > 1.0 and si > 1.0 and si >= SFMAX1 / f:
+        return 1.0
+    return f
+
+
 def balance(H, n, scale):
     """Balance H in place by a diagonal similarity D⁻¹ H D with D = powers of 2 (``dgebal`` 'S').
 
@@ -59,35 +94,10 @@ def balance(H, n, scale):
                 y = H[i, j]
                 r += y * y
                 ra = max(ra, abs(y))
-            c = math.sqrt(c)
-            r = math.sqrt(r)
-            if c + r != c + r:       # NaN: stop (dgebal returns an error); the QR then fails
+            f = _scale_factor(c, r, ca, ra, scale[i])
+            if f < 0.0:              # NaN: stop (dgebal returns an error); the QR then fails
                 return
-            if c == 0.0 or r == 0.0:
-                continue
-            g = r / 2.0
-            f = 1.0
-            s = c + r
-            while c < g and max(f, c, ca) < SFMAX2 and min(r, g, ra) > SFMIN2:
-                f *= 2.0
-                c *= 2.0
-                ca *= 2.0
-                r /= 2.0
-                g /= 2.0
-                ra /= 2.0
-            g = c / 2.0
-            while g >= r and max(r, ra) < SFMAX2 and min(f, c, g, ca) > SFMIN2:
-                f /= 2.0
-                c /= 2.0
-                g /= 2.0
-                ca /= 2.0
-                r *= 2.0
-                ra *= 2.0
-            if c + r >= 0.95 * s:
-                continue
-            if f < 1.0 and scale[i] < 1.0 and f * scale[i] <= SFMIN1:
-                continue
-            if f > 1.0 and scale[i] > 1.0 and scale[i] >= SFMAX1 / f:
+            if f == 1.0:
                 continue
             g = 1.0 / f
             scale[i] *= f
@@ -221,6 +231,182 @@ def lanv2(a, b, c, d):
     return a, im, d, -im
 
 
+def _clear_below(H, n):
+    """Set the entries below the first subdiagonal of H to 0 (what :func:`hessenberg` leaves there
+    is not read; :func:`hqr` writes these entries while it chases a bulge)."""
+    for j in range(n - 3):
+        H[j + 2, j] = 0.0
+        H[j + 3, j] = 0.0
+    if n >= 3:
+        H[n - 1, n - 3] = 0.0
+
+
+def _deflation_point(H, n, l, i):
+    """Lowest k in (l, i] below which H[k, k-1] is negligible (the deflation test of ``dlahqr``), or l."""
+    ulp = ULP
+    smlnum = SAFMIN * (n / ulp)
+    k = i
+    while k > l:
+        hk = abs(H[k, k - 1])
+        if hk <= smlnum:
+            break
+        tst = abs(H[k - 1, k - 1]) + abs(H[k, k])
+        if tst == 0.0:
+            if k - 2 >= 0:
+                tst += abs(H[k - 1, k - 2])
+            if k + 1 <= n - 1:
+                tst += abs(H[k + 1, k])
+        if hk <= ulp * tst:
+            ab = max(hk, abs(H[k - 1, k]))
+            ba = min(hk, abs(H[k - 1, k]))
+            dk = abs(H[k - 1, k - 1] - H[k, k])
+            aa = max(abs(H[k, k]), dk)
+            bb = min(abs(H[k, k]), dk)
+            s = aa + ab
+            if ba * (ab / s) <= max(smlnum, ulp * (bb * (aa / s))):
+                break
+        k -= 1
+    return k
+
+
+def _shifts(H, l, i, kdefl):
+    """The two shifts of the next sweep: the eigenvalues of the trailing 2 × 2 of the active block,
+    or every 10th sweep an exceptional shift (``dlahqr``)."""
+    # shifts: the eigenvalues of the trailing 2 × 2, or an exceptional shift
+    if kdefl % 20 == 0:
+        s = abs(H[i, i - 1]) + abs(H[i - 1, i - 2])
+        h11 = 0.75 * s + H[i, i]
+        h12 = -0.4375 * s
+        h21 = s
+        h22 = h11
+    elif kdefl % 10 == 0:
+        s = abs(H[l + 1, l]) + abs(H[l + 2, l + 1])
+        h11 = 0.75 * s + H[l, l]
+        h12 = -0.4375 * s
+        h21 = s
+        h22 = h11
+    else:
+        h11 = H[i - 1, i - 1]
+        h21 = H[i, i - 1]
+        h12 = H[i - 1, i]
+        h22 = H[i, i]
+    s = abs(h11) + abs(h12) + abs(h21) + abs(h22)
+    if s == 0.0:
+        rt1r = rt1i = rt2r = rt2i = 0.0
+    else:
+        h11, h21, h12, h22 = h11 / s, h21 / s, h12 / s, h22 / s
+        tr = (h11 + h22) / 2.0
+        det = (h11 - tr) * (h22 - tr) - h12 * h21
+        rtdisc = math.sqrt(abs(det))
+        if det >= 0.0:
+            rt1r = tr * s
+            rt2r = rt1r
+            rt1i = rtdisc * s
+            rt2i = -rt1i
+        else:
+            rt1r = tr + rtdisc
+            rt2r = tr - rtdisc
+            if abs(rt1r - h22) <= abs(rt2r - h22):
+                rt1r *= s
+                rt2r = rt1r
+            else:
+                rt2r *= s
+                rt1r = rt2r
+            rt1i = rt2i = 0.0
+    return rt1r, rt1i, rt2r, rt2i
+
+
+def _bulge_start(H, l, i, rt1r, rt1i, rt2r, rt2i):
+    """Where the next sweep starts (two consecutive small subdiagonals) and its first column."""
+    ulp = ULP
+    # look for two consecutive small subdiagonals: start the bulge at m
+    m = i - 2
+    while True:
+        h21s = H[m + 1, m]
+        s = abs(H[m, m] - rt2r) + abs(rt2i) + abs(h21s)
+        h21s = H[m + 1, m] / s
+        v0 = h21s * H[m, m + 1] + (H[m, m] - rt1r) * ((H[m, m] - rt2r) / s) - rt1i * (rt2i / s)
+        v1 = h21s * (H[m, m] + H[m + 1, m + 1] - rt1r - rt2r)
+        v2 = h21s * H[m + 2, m + 1]
+        s = abs(v0) + abs(v1) + abs(v2)
+        v0, v1, v2 = v0 / s, v1 / s, v2 / s
+        if m == l:
+            break
+        h00 = abs(H[m, m - 1]) * (abs(v1) + abs(v2))
+        h01 = abs(v0) * (abs(H[m - 1, m - 1]) + abs(H[m, m]) + abs(H[m + 1, m + 1]))
+        if h00 <= ulp * h01:
+            break
+        m -= 1
+    return m, v0, v1, v2
+
+
+def _reflector(v0, v1, v2):
+    """Householder reflector ``I - t1 u uᵀ``, u = (1, u1, u2), taking (v0, v1, v2) to (beta, 0, 0) (``dlarfg``).
+
+    ``|beta|`` is ``sqrt(v0² + v1² + v2²)`` where the sum of squares is safely in range, else
+    ``hypot`` (measured: ``hypot`` on every step cost about 12 % of the whole solve)."""
+    xn = v1 * v1 + v2 * v2
+    if xn == 0.0:
+        return v0, v1, v2, 0.0
+    sq = v0 * v0 + xn
+    if sq > SFMIN1 and sq < SFMAX1:
+        beta = -math.copysign(math.sqrt(sq), v0)
+    else:
+        beta = -math.copysign(math.hypot(v0, math.sqrt(xn)), v0)
+    sc = 1.0 / (v0 - beta)
+    return beta, v1 * sc, v2 * sc, (beta - v0) / beta
+
+
+def _sweep(H, l, i, m, v0, v1, v2):
+    """One implicit double-shift QR sweep: chase the bulge down rows m..i of the active block."""
+    # the double-shift QR sweep: chase the bulge down rows m..i
+    for k in range(m, i):
+        three = k < i - 1
+        if k > m:
+            v0 = H[k, k - 1]
+            v1 = H[k + 1, k - 1]
+            v2 = H[k + 2, k - 1] if three else 0.0
+        v0, v1, v2, t1 = _reflector(v0, v1, v2)
+        if k > m:
+            H[k, k - 1] = v0
+            H[k + 1, k - 1] = 0.0
+            if three:
+                H[k + 2, k - 1] = 0.0
+        elif m > l:
+            H[k, k - 1] *= 1.0 - t1
+        t2 = t1 * v1
+        if three:
+            t3 = t1 * v2
+            for j in range(k, i + 1):
+                sm = H[k, j] + v1 * H[k + 1, j] + v2 * H[k + 2, j]
+                H[k, j] -= sm * t1
+                H[k + 1, j] -= sm * t2
+                H[k + 2, j] -= sm * t3
+            for j in range(l, min(k + 3, i) + 1):
+                sm = H[j, k] + v1 * H[j, k + 1] + v2 * H[j, k + 2]
+                H[j, k] -= sm * t1
+                H[j, k + 1] -= sm * t2
+                H[j, k + 2] -= sm * t3
+        else:
+            for j in range(k, i + 1):
+                sm = H[k, j] + v1 * H[k + 1, j]
+                H[k, j] -= sm * t1
+                H[k + 1, j] -= sm * t2
+            for j in range(l, i + 1):
+                sm = H[j, k] + v1 * H[j, k + 1]
+                H[j, k] -= sm * t1
+                H[j, k + 1] -= sm * t2
+
+
+def _store(H, l, i, wr, wi):
+    """Write the eigenvalues of the deflated 1 × 1 or 2 × 2 block l..i into wr, wi."""
+    if l == i:
+        wr[i] = H[i, i]
+        wi[i] = 0.0
+    else:
+        wr[i - 1], wi[i - 1], wr[i], wi[i] = lanv2(H[i - 1, i - 1], H[i - 1, i], H[i, i - 1], H[i, i])
+
+
 def hqr(H, n, wr, wi):
     """Eigenvalues of an upper Hessenberg H by the Francis double-shift QR (``dlahqr``).
 
@@ -240,169 +426,35 @@ def hqr(H, n, wr, wi):
         True when every eigenvalue converged within ``30 · max(10, n)`` iterations per
         eigenvalue; False otherwise (then ``wr, wi`` are incomplete).
     """
-    ulp = ULP
-    smlnum = SAFMIN * (n / ulp)
     itmax = 30 * max(10, n)
-    for j in range(n - 3):
-        H[j + 2, j] = 0.0
-        H[j + 3, j] = 0.0
-    if n >= 3:
-        H[n - 1, n - 3] = 0.0
+    _clear_below(H, n)
     kdefl = 0
     i = n - 1
     while i >= 0:
         l = 0
         converged = False
         for _its in range(itmax + 1):
-            # look for a single small subdiagonal element (deflation test of dlahqr)
-            k = i
-            while k > l:
-                hk = abs(H[k, k - 1])
-                if hk <= smlnum:
-                    break
-                tst = abs(H[k - 1, k - 1]) + abs(H[k, k])
-                if tst == 0.0:
-                    if k - 2 >= 0:
-                        tst += abs(H[k - 1, k - 2])
-                    if k + 1 <= n - 1:
-                        tst += abs(H[k + 1, k])
-                if hk <= ulp * tst:
-                    ab = max(hk, abs(H[k - 1, k]))
-                    ba = min(hk, abs(H[k - 1, k]))
-                    dk = abs(H[k - 1, k - 1] - H[k, k])
-                    aa = max(abs(H[k, k]), dk)
-                    bb = min(abs(H[k, k]), dk)
-                    s = aa + ab
-                    if ba * (ab / s) <= max(smlnum, ulp * (bb * (aa / s))):
-                        break
-                k -= 1
-            l = k
+            l = _deflation_point(H, n, l, i)
             if l > 0:
                 H[l, l - 1] = 0.0
             if l >= i - 1:
                 converged = True
                 break
             kdefl += 1
-            # shifts: the eigenvalues of the trailing 2 × 2, or an exceptional shift
-            if kdefl % 20 == 0:
-                s = abs(H[i, i - 1]) + abs(H[i - 1, i - 2])
-                h11 = 0.75 * s + H[i, i]
-                h12 = -0.4375 * s
-                h21 = s
-                h22 = h11
-            elif kdefl % 10 == 0:
-                s = abs(H[l + 1, l]) + abs(H[l + 2, l + 1])
-                h11 = 0.75 * s + H[l, l]
-                h12 = -0.4375 * s
-                h21 = s
-                h22 = h11
-            else:
-                h11 = H[i - 1, i - 1]
-                h21 = H[i, i - 1]
-                h12 = H[i - 1, i]
-                h22 = H[i, i]
-            s = abs(h11) + abs(h12) + abs(h21) + abs(h22)
-            if s == 0.0:
-                rt1r = rt1i = rt2r = rt2i = 0.0
-            else:
-                h11, h21, h12, h22 = h11 / s, h21 / s, h12 / s, h22 / s
-                tr = (h11 + h22) / 2.0
-                det = (h11 - tr) * (h22 - tr) - h12 * h21
-                rtdisc = math.sqrt(abs(det))
-                if det >= 0.0:
-                    rt1r = tr * s
-                    rt2r = rt1r
-                    rt1i = rtdisc * s
-                    rt2i = -rt1i
-                else:
-                    rt1r = tr + rtdisc
-                    rt2r = tr - rtdisc
-                    if abs(rt1r - h22) <= abs(rt2r - h22):
-                        rt1r *= s
-                        rt2r = rt1r
-                    else:
-                        rt2r *= s
-                        rt1r = rt2r
-                    rt1i = rt2i = 0.0
-            # look for two consecutive small subdiagonals: start the bulge at m
-            m = i - 2
-            while True:
-                h21s = H[m + 1, m]
-                s = abs(H[m, m] - rt2r) + abs(rt2i) + abs(h21s)
-                h21s = H[m + 1, m] / s
-                v0 = h21s * H[m, m + 1] + (H[m, m] - rt1r) * ((H[m, m] - rt2r) / s) - rt1i * (rt2i / s)
-                v1 = h21s * (H[m, m] + H[m + 1, m + 1] - rt1r - rt2r)
-                v2 = h21s * H[m + 2, m + 1]
-                s = abs(v0) + abs(v1) + abs(v2)
-                v0, v1, v2 = v0 / s, v1 / s, v2 / s
-                if m == l:
-                    break
-                h00 = abs(H[m, m - 1]) * (abs(v1) + abs(v2))
-                h01 = abs(v0) * (abs(H[m - 1, m - 1]) + abs(H[m, m]) + abs(H[m + 1, m + 1]))
-                if h00 <= ulp * h01:
-                    break
-                m -= 1
-            # the double-shift QR sweep: chase the bulge down rows m..i
-            for k in range(m, i):
-                three = k < i - 1
-                if k > m:
-                    v0 = H[k, k - 1]
-                    v1 = H[k + 1, k - 1]
-                    v2 = H[k + 2, k - 1] if three else 0.0
-                # reflector (dlarfg) on (v0, v1[, v2]): I - t1 u uᵀ, u = (1, v1, v2)
-                xn = v1 * v1 + v2 * v2
-                if xn == 0.0:
-                    t1 = 0.0
-                else:
-                    beta = -math.copysign(math.hypot(v0, math.sqrt(xn)), v0)
-                    t1 = (beta - v0) / beta
-                    sc = 1.0 / (v0 - beta)
-                    v1 *= sc
-                    v2 *= sc
-                    v0 = beta
-                if k > m:
-                    H[k, k - 1] = v0
-                    H[k + 1, k - 1] = 0.0
-                    if three:
-                        H[k + 2, k - 1] = 0.0
-                elif m > l:
-                    H[k, k - 1] *= 1.0 - t1
-                t2 = t1 * v1
-                if three:
-                    t3 = t1 * v2
-                    for j in range(k, i + 1):
-                        sm = H[k, j] + v1 * H[k + 1, j] + v2 * H[k + 2, j]
-                        H[k, j] -= sm * t1
-                        H[k + 1, j] -= sm * t2
-                        H[k + 2, j] -= sm * t3
-                    for j in range(l, min(k + 3, i) + 1):
-                        sm = H[j, k] + v1 * H[j, k + 1] + v2 * H[j, k + 2]
-                        H[j, k] -= sm * t1
-                        H[j, k + 1] -= sm * t2
-                        H[j, k + 2] -= sm * t3
-                else:
-                    for j in range(k, i + 1):
-                        sm = H[k, j] + v1 * H[k + 1, j]
-                        H[k, j] -= sm * t1
-                        H[k + 1, j] -= sm * t2
-                    for j in range(l, i + 1):
-                        sm = H[j, k] + v1 * H[j, k + 1]
-                        H[j, k] -= sm * t1
-                        H[j, k + 1] -= sm * t2
+            rt1r, rt1i, rt2r, rt2i = _shifts(H, l, i, kdefl)
+            m, v0, v1, v2 = _bulge_start(H, l, i, rt1r, rt1i, rt2r, rt2i)
+            _sweep(H, l, i, m, v0, v1, v2)
         if not converged:
             return False
-        if l == i:
-            wr[i] = H[i, i]
-            wi[i] = 0.0
-        else:
-            wr[i - 1], wi[i - 1], wr[i], wi[i] = lanv2(H[i - 1, i - 1], H[i - 1, i], H[i, i - 1], H[i, i])
+        _store(H, l, i, wr, wi)
         kdefl = 0
         i = l - 1
     return True
 
 
 #: the algorithm's functions, each after the functions it calls
-FUNCTIONS = (balance, hessenberg, lanv2, hqr)
+FUNCTIONS = (_scale_factor, balance, hessenberg, lanv2, _clear_below, _deflation_point, _shifts, _bulge_start,
+             _reflector, _sweep, _store, hqr)
 
 
 def build(decorate) -> dict:
