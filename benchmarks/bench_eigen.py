@@ -1,13 +1,17 @@
-"""Benchmark of the numba eigen-solver against LAPACK (issue 16): run by ``make bench``, not by tests.
+"""Benchmark of the numba eigen-solver against LAPACK (issues 16, 23): run by ``make bench``, not by tests.
 
 Prints, from one process on this machine, both solvers side by side:
 
-1. per solve, one thread: the bare eigenvalue call (``kernels.eigvals`` = LAPACK ``dgeev``
-   against ``eigen.eigvals_hqr``) and the whole hunting-ζ kernel (``hunting_zeta_batch``
-   with ``solver`` LAPACK / HQR), on the same 42×42 state matrices; repetitions
-   interleaved, the median and the minimum of the CPU time of the thread
+1. per solve, one thread: the bare eigenvalue call (``numpy.linalg.eigvals`` and
+   ``kernels.eigvals``, both LAPACK ``dgeev``, against the scalar HQR ``eigen.eigvals_hqr``)
+   and the whole hunting-ζ kernel (``hunting_zeta_batch`` with ``solver`` LAPACK / HQR:
+   assembly, solve, the rule with its energy shares), on the same 42×42 state matrices;
+   repetitions interleaved, the median and the minimum of the CPU time of the thread
    (``time.thread_time``: time the thread was not running because the shared machine was
-   busy does not count) and the wall-clock median; the ratio LAPACK / HQR (> 1: HQR faster);
+   busy does not count) and the wall-clock median; the ratio LAPACK / HQR (> 1: HQR faster)
+   and each kernel against bare numpy LAPACK (issue 23's target: the default kernel at
+   most 0.5).  The lock-step (batched) HQR was tried and is slower; it is not in the
+   package (``benchmarks/lockstep_trial.py`` times it);
 2. a search of ``--n-sets`` designs (default 2,000) with each solver: times, ratio, and
    whether the passing sets, the failure stages and every count are identical;
 3. the projected paper-size search (50,000 designs) of each solver from the 400/1,400-design
@@ -79,7 +83,7 @@ def main(argv=None) -> int:
 
     threads = numba.get_num_threads()
     print(f"machine: {os.cpu_count()} CPUs, numba threads {threads}, load average {os.getloadavg()[0]:.2f} "
-          "(shared machine: timings disturbed by other work)")
+          f"(shared machine: timings disturbed by other work); default solver {eigen.DEFAULT_SOLVER}")
     ev = evaluator()
     cond = ev.thresholds["zeta_norm"]
     basis = ev.basis(cond.speed_kmh, cond.conicity)
@@ -94,9 +98,14 @@ def main(argv=None) -> int:
             acc += kernels.solve_eigvals(As[k], solver)[0].real
         return acc
 
+    def numpy_loop():
+        for A in As:
+            np.linalg.eigvals(A)
+
     numba.set_num_threads(1)
     try:
         res = interleaved({
+            "eigvals numpy": numpy_loop,
             "eigvals LAPACK": lambda: loop(As, eigen.LAPACK),
             "eigvals HQR": lambda: loop(As, eigen.HQR),
             "hunting ζ LAPACK": lambda: batch_kernels.hunting_zeta_batch(basis, theta, *ev.kin, eigen.LAPACK),
@@ -113,6 +122,12 @@ def main(argv=None) -> int:
         lp, hq = res[f"{what} LAPACK"], res[f"{what} HQR"]
         print(f"ratio LAPACK / HQR, {what}: {lp[0] / hq[0]:.2f} (median CPU), {lp[1] / hq[1]:.2f} (min CPU), "
               f"{lp[2] / hq[2]:.2f} (median wall)")
+    bare = res["eigvals numpy"]
+    for s in eigen.SOLVERS:
+        k = res[f"hunting ζ {'LAPACK' if s == 'lapack' else 'HQR'}"]
+        mark = " (the default)" if s == eigen.DEFAULT_SOLVER else ""
+        print(f"hunting-ζ kernel {s}{mark} / bare numpy eigvals: {k[0] / bare[0]:.2f} (median CPU), "
+              f"{k[1] / bare[1]:.2f} (min CPU); issue 23's target <= 0.5")
     if args.quick:
         return 0
 
@@ -137,6 +152,9 @@ def main(argv=None) -> int:
         proj[s] = t400 + (PAPER_N - 400) * (t1400 - t400) / 1000
         print(f"{s:6s}: 400 designs {t400:6.1f} s, 1,400 designs {t1400:6.1f} s → {proj[s] / 60:.1f} min")
     print(f"ratio of the projections LAPACK / HQR: {proj['lapack'] / proj['hqr']:.2f}")
+    d = eigen.DEFAULT_SOLVER
+    print(f"default model, default solver ({d}): projected {proj[d] / 60:.1f} min; against LAPACK's projection "
+          f"in this run: {proj[d] / proj['lapack']:.2f} (issue 23's target <= 0.5)")
     print(f"load average at the end {os.getloadavg()[0]:.2f}")
     return 0
 

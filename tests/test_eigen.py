@@ -1,7 +1,8 @@
-"""The numba Francis-QR eigen-solver (robusthunt.model.eigen) against LAPACK through scipy (issue 16).
+"""The numba Francis-QR eigen-solver (robusthunt.model.eigen) against LAPACK through scipy (issues 16, 23).
 
-Sample sizes are small here; ``python -m robusthunt.cli.eigen_check --n-designs 10000`` runs the
-issue's 10,000-design check (result recorded in the README)."""
+Sample sizes are small here (the accuracy test below: 16 box + 8 perturbed designs at every index
+condition); ``python -m robusthunt.cli.eigen_check`` runs the full check, 10,000 + 2,500 designs
+× 8 conditions = 100,000 matrices (about half an hour; result in benchmarks/eigen_results.md)."""
 import os
 import subprocess
 import sys
@@ -58,6 +59,16 @@ def test_non_convergence_falls_back_to_lapack():
     got = kernels.solve_eigvals(A, eigen.HQR)
     ref = kernels.solve_eigvals(A, eigen.LAPACK)
     np.testing.assert_array_equal(got, ref)   # the LAPACK result, whatever it is for NaN input
+
+
+def test_one_source_for_cpu_and_cuda():
+    """The CPU solver is compiled from robusthunt.model.eigen_source (not a copy of it), and so is the
+    CUDA one (its module builds from the same functions: no solver code of its own)."""
+    from robusthunt.model import eigen_source
+    for f in eigen_source.FUNCTIONS:
+        assert eigen.CPU[f.__name__].py_func.__code__ is f.__code__
+    cuda_src = (ROOT / "robusthunt" / "search" / "eigen_cuda.py").read_text(encoding="utf-8")
+    assert "eigen_source.build(cuda.jit(device=True))" in cuda_src and "def _hqr" not in cuda_src
 
 
 def test_solver_names():

@@ -6,7 +6,7 @@ import scipy.linalg
 
 import robusthunt
 from robusthunt.analysis import indices
-from robusthunt.model import batch_kernels, kernels, modes, stability, statespace, units
+from robusthunt.model import batch_kernels, kernels, linalg, modes, stability, statespace, units
 
 
 def test_eigvals_equal_scipy():
@@ -19,6 +19,20 @@ def test_eigvals_equal_scipy():
 
 
 @pytest.mark.parametrize("kmh, lam", [(200, 0.05), (350, 0.17), (500, 0.30)])
+def test_lu_factor_and_solve_equal_numpy():
+    """The written-out complex LU of the energy shares against numpy's solve, with pivoting needed."""
+    rng = np.random.default_rng(4)
+    for n in (1, 8, 17):
+        M = rng.standard_normal((n, n)) + 1j * rng.standard_normal((n, n))
+        M[0, 0] = 1e-14                          # a zero-ish leading pivot: rows must be swapped
+        b = rng.standard_normal((n, 3)) + 1j * rng.standard_normal((n, 3))
+        ref = np.linalg.solve(M, b)
+        F = M.copy()
+        x = b.copy()
+        linalg.lu_solve(F, linalg.lu_factor(F), x)
+        np.testing.assert_allclose(x, ref, rtol=0, atol=1e-9 * np.abs(ref).max())
+
+
 def test_batched_zeta_equals_reference(random_designs, table3_designs, kmh, lam):
     d = np.vstack([random_designs, table3_designs])
     fast = robusthunt.hunting_zeta(d, kmh, lam)

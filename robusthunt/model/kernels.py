@@ -28,7 +28,7 @@ import numpy as np
 from numba import types
 from numba.extending import get_cython_function_address
 
-from . import eigen
+from . import eigen, linalg
 
 # LAPACK dgeev from scipy, declared by symbol name so that the kernels can be cached
 llvm.add_symbol("robusthunt_dgeev", get_cython_function_address("scipy.linalg.cython_lapack", "dgeev"))
@@ -124,84 +124,6 @@ def assemble(basis, theta):
 
 
 @nb.njit(cache=True, nogil=True)
-def lu_factor(M):
-    """LU factorisation with partial pivoting of a small complex matrix, in place (``zgetf2``).
-
-    The pivot of each column is its entry of largest ``|Re| + |Im|`` (LAPACK's choice); rows
-    are swapped in M, ``piv[k]`` is the row swapped with row k.
-
-    Parameters
-    ----------
-    M : np.ndarray of complex, shape (n, n)
-        The matrix, overwritten by L (unit diagonal, below) and U.
-
-    Returns
-    -------
-    np.ndarray of int, shape (n,)
-        The pivot rows.
-    """
-    n = M.shape[0]
-    piv = np.empty(n, dtype=np.int64)
-    for k in range(n):
-        p = k
-        best = -1.0
-        for r in range(k, n):
-            a = abs(M[r, k].real) + abs(M[r, k].imag)
-            if a > best:
-                best = a
-                p = r
-        piv[k] = p
-        if p != k:
-            for c in range(n):
-                M[k, c], M[p, c] = M[p, c], M[k, c]
-        d = M[k, k]
-        if d == 0:
-            continue
-        inv = 1.0 / d
-        for r in range(k + 1, n):
-            f = M[r, k] * inv
-            M[r, k] = f
-            for c in range(k + 1, n):
-                M[r, c] -= f * M[k, c]
-    return piv
-
-
-@nb.njit(cache=True, nogil=True)
-def lu_solve(M, piv, b):
-    """Solve M x = b in place with the factors of :func:`lu_factor` (b: (n,) or (n, k)).
-
-    Parameters
-    ----------
-    M : np.ndarray of complex, shape (n, n)
-        The factors from :func:`lu_factor`.
-    piv : np.ndarray of int, shape (n,)
-        The pivot rows from :func:`lu_factor`.
-    b : np.ndarray of complex, shape (n, k)
-        Right-hand sides, overwritten by the solutions.
-    """
-    n = M.shape[0]
-    m = b.shape[1]
-    for k in range(n):
-        p = piv[k]
-        if p != k:
-            for j in range(m):
-                b[k, j], b[p, j] = b[p, j], b[k, j]
-    for r in range(n):
-        for c in range(r):
-            f = M[r, c]
-            for j in range(m):
-                b[r, j] -= f * b[c, j]
-    for r in range(n - 1, -1, -1):
-        for c in range(r + 1, n):
-            f = M[r, c]
-            for j in range(m):
-                b[r, j] -= f * b[c, j]
-        inv = 1.0 / M[r, r]
-        for j in range(m):
-            b[r, j] *= inv
-
-
-@nb.njit(cache=True, nogil=True)
 def dynamic_matrix(A, s, ndof):
     """T(s) = s² I − s A22 − A21 − A23 (sI − A33)⁻¹ A31, the Schur complement of A − sI.
 
@@ -236,7 +158,7 @@ def dynamic_matrix(A, s, ndof):
         for i in range(m):
             S[i, i] += s
         W = A[2 * n:, :n].astype(np.complex128)
-        lu_solve(S, lu_factor(S), W)                                    # (sI − A33)⁻¹ A31
+        linalg.lu_solve(S, linalg.lu_factor(S), W)                                    # (sI − A33)⁻¹ A31
         for r in range(n):
             for i in range(m):
                 a = A[n + r, 2 * n + i]
@@ -253,7 +175,7 @@ def mode_shares(A, s, mass, groups):
     The displacement shape φ (q-part of the eigenvector) is the null vector of the
     17 × 17 :func:`dynamic_matrix`, found by two steps of inverse iteration with the
     shift ``s (1 + 1e-10)`` (shifted so the factorised matrix is not exactly singular), one
-    :func:`lu_factor` for both (the linear algebra written out: no allocation-heavy
+    :func:`robusthunt.model.linalg.lu_factor` for both (the linear algebra written out: no allocation-heavy
     ``np.linalg.solve`` per step, about 4x faster per call).
     Group 0 is the wheelsets, group 1 the frames (:data:`robusthunt.model.car.GROUPS`).
 
@@ -277,10 +199,10 @@ def mode_shares(A, s, mass, groups):
     """
     ndof = mass.shape[0]
     T = dynamic_matrix(A, s * (1.0 + 1e-10) + 1e-12, ndof)
-    piv = lu_factor(T)                     # one factorisation for both steps
+    piv = linalg.lu_factor(T)              # one factorisation for both steps
     x = np.ones((ndof, 1), dtype=np.complex128)
     for _ in range(2):
-        lu_solve(T, piv, x)
+        linalg.lu_solve(T, piv, x)
         x /= np.sqrt(np.sum(np.abs(x) ** 2))
     ew = 0.0
     ef = 0.0
