@@ -17,6 +17,9 @@ Prints, from one process on this machine, both solvers side by side:
 3. the projected paper-size search (50,000 designs) of each solver from the 400/1,400-design
    slope, as issue 16 measures it: ``t400 + (50000 - 400) * (t1400 - t400) / 1000``.
 
+The searches are timed by the wall clock and by the CPU time of the process (which does not
+count the time the shared machine gave to other work: its ratios are the ones to compare).
+
 ``--quick`` skips 2 and 3.  Timings on a shared machine are disturbed by whatever else runs;
 the load average is printed.
 """
@@ -48,10 +51,12 @@ def interleaved(fns: dict, reps: int) -> dict:
 
 
 def timed_search(n: int, seed: int, solver: str, settings=None):
+    """(wall s, CPU s of the process, results) of one search; the CPU time does not count the time the
+    shared machine ran other work, so the ratios of the CPU times are the ones to compare."""
     from robusthunt.search import doe
-    t = time.perf_counter()
+    t, c = time.perf_counter(), time.process_time()
     df = doe.run(n_sets=n, seed=seed, progress=False, solver=solver, settings=settings)
-    return time.perf_counter() - t, df
+    return time.perf_counter() - t, time.process_time() - c, df
 
 
 def same_search(a, b) -> tuple[bool, float]:
@@ -133,28 +138,34 @@ def main(argv=None) -> int:
 
     print(f"\n== search of {args.n_sets} designs (seed {args.seed}, {threads} threads), each solver ==")
     t = {}
+    cpu = {}
     runs = {}
     for s in eigen.SOLVERS:
-        t[s], runs[s] = timed_search(args.n_sets, args.seed, s)
-        print(f"{s:6s}: {t[s]:7.1f} s, {int(runs[s]['passed'].sum())} passed")
+        t[s], cpu[s], runs[s] = timed_search(args.n_sets, args.seed, s)
+        print(f"{s:6s}: {t[s]:7.1f} s wall, {cpu[s]:7.1f} s CPU, {int(runs[s]['passed'].sum())} passed")
     same, diff = same_search(runs["lapack"], runs["hqr"])
-    print(f"ratio LAPACK / HQR: {t['lapack'] / t['hqr']:.2f}; passing sets, stages and counts identical: {same}; "
-          f"max |Δ index value| {diff:.2e}")
+    print(f"ratio LAPACK / HQR: {cpu['lapack'] / cpu['hqr']:.2f} (CPU), {t['lapack'] / t['hqr']:.2f} (wall); "
+          f"passing sets, stages and counts identical: {same}; max |Δ index value| {diff:.2e}")
     print(doe.stage_counts(runs["hqr"]).to_string(index=False))
     if args.no_projection:
         return 0
 
     print(f"\n== projected paper-size search ({PAPER_N} designs) from the 400/1,400-design slope ==")
-    ts = {(n, s): timed_search(n, args.seed, s)[0] for n in (400, 1400) for s in eigen.SOLVERS}  # interleaved
+    ts = {(n, s): timed_search(n, args.seed, s)[:2] for n in (400, 1400) for s in eigen.SOLVERS}  # interleaved
     proj = {}
     for s in eigen.SOLVERS:
-        t400, t1400 = ts[400, s], ts[1400, s]
-        proj[s] = t400 + (PAPER_N - 400) * (t1400 - t400) / 1000
-        print(f"{s:6s}: 400 designs {t400:6.1f} s, 1,400 designs {t1400:6.1f} s → {proj[s] / 60:.1f} min")
-    print(f"ratio of the projections LAPACK / HQR: {proj['lapack'] / proj['hqr']:.2f}")
+        for j, clock in ((1, "CPU"), (0, "wall")):
+            t400, t1400 = ts[400, s][j], ts[1400, s][j]
+            p = t400 + (PAPER_N - 400) * (t1400 - t400) / 1000
+            if j == 1:
+                proj[s] = p
+            print(f"{s:6s} ({clock:4s}): 400 designs {t400:6.1f} s, 1,400 designs {t1400:6.1f} s → {p / 60:.1f} min")
+    print(f"ratio of the projections LAPACK / HQR (CPU): {proj['lapack'] / proj['hqr']:.2f}")
     d = eigen.DEFAULT_SOLVER
-    print(f"default model, default solver ({d}): projected {proj[d] / 60:.1f} min; against LAPACK's projection "
-          f"in this run: {proj[d] / proj['lapack']:.2f} (issue 23's target <= 0.5)")
+    for s in eigen.SOLVERS:
+        mark = " (the default)" if s == d else ""
+        print(f"default model, solver {s}{mark}: projected {proj[s] / 60:.1f} min CPU; against LAPACK's projection "
+              f"in this run: {proj[s] / proj['lapack']:.2f} (issue 23's target for the default <= 0.5)")
     print(f"load average at the end {os.getloadavg()[0]:.2f}")
     return 0
 

@@ -18,7 +18,6 @@ def test_eigvals_equal_scipy():
         np.testing.assert_allclose(got, ref, rtol=0, atol=1e-11 * np.abs(ref).max())
 
 
-@pytest.mark.parametrize("kmh, lam", [(200, 0.05), (350, 0.17), (500, 0.30)])
 def test_lu_factor_and_solve_equal_numpy():
     """The written-out complex LU of the energy shares against numpy's solve, with pivoting needed."""
     rng = np.random.default_rng(4)
@@ -33,6 +32,7 @@ def test_lu_factor_and_solve_equal_numpy():
         np.testing.assert_allclose(x, ref, rtol=0, atol=1e-9 * np.abs(ref).max())
 
 
+@pytest.mark.parametrize("kmh, lam", [(200, 0.05), (350, 0.17), (500, 0.30)])
 def test_batched_zeta_equals_reference(random_designs, table3_designs, kmh, lam):
     d = np.vstack([random_designs, table3_designs])
     fast = robusthunt.hunting_zeta(d, kmh, lam)
