@@ -164,7 +164,7 @@ def lanv2(a, b, c, d):
     """Eigenvalues (rt1r, rt1i, rt2r, rt2i) of the real 2 × 2 block [[a, b], [c, d]] (``dlanv2``).
 
     The block is brought to standard Schur form by a rotation, so that a complex pair
-    comes out as a ± i·sqrt(|b|)·sqrt(|c|) with equal real parts.
+    comes out as ``a ± i·sqrt(|b|)·sqrt(|c|)`` with equal real parts.
 
     Parameters
     ----------
