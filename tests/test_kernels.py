@@ -6,7 +6,7 @@ import scipy.linalg
 
 import robusthunt
 from robusthunt.analysis import indices
-from robusthunt.model import batch_kernels, kernels, modes, stability, statespace, units
+from robusthunt.model import batch_kernels, kernels, linalg, modes, stability, statespace, units
 
 
 def test_eigvals_equal_scipy():
@@ -16,6 +16,20 @@ def test_eigvals_equal_scipy():
         got = np.sort_complex(kernels.eigvals(A))
         ref = np.sort_complex(scipy.linalg.eigvals(A))
         np.testing.assert_allclose(got, ref, rtol=0, atol=1e-11 * np.abs(ref).max())
+
+
+def test_lu_factor_and_solve_equal_numpy():
+    """The written-out complex LU of the energy shares against numpy's solve, with pivoting needed."""
+    rng = np.random.default_rng(4)
+    for n in (1, 8, 17):
+        M = rng.standard_normal((n, n)) + 1j * rng.standard_normal((n, n))
+        M[0, 0] = 1e-14                          # a zero-ish leading pivot: rows must be swapped
+        b = rng.standard_normal((n, 3)) + 1j * rng.standard_normal((n, 3))
+        ref = np.linalg.solve(M, b)
+        F = M.copy()
+        x = b.copy()
+        linalg.lu_solve(F, linalg.lu_factor(F), x)
+        np.testing.assert_allclose(x, ref, rtol=0, atol=1e-9 * np.abs(ref).max())
 
 
 @pytest.mark.parametrize("kmh, lam", [(200, 0.05), (350, 0.17), (500, 0.30)])
