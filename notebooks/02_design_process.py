@@ -54,7 +54,7 @@ std_lambda_max = None
 params = parameters.check_parameters(globals(), "02_design_process", before=_before)
 setup = parameters.model_setup(params)       # the model (vehicle, rule, settings) every call below is given
 out = parameters.OutputFolders(params["output_dir"])
-thresholds = parameters.search_thresholds(params)
+thresholds = parameters.search_thresholds(params, setup.thresholds)
 n = parameters.effective_n_sets(params)
 parameters.parameter_table(params)
 

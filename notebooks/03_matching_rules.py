@@ -77,7 +77,7 @@ cond3_std_lambda_max = None  # Third Condition (3.5); paper: std_lambda at most 
 params = parameters.check_parameters(globals(), "03_matching_rules", before=_before)
 setup = parameters.model_setup(params)       # the model (vehicle, rule, settings) every call below is given
 out = parameters.OutputFolders(params["output_dir"])
-thresholds = parameters.search_thresholds(params)
+thresholds = parameters.search_thresholds(params, setup.thresholds)
 conditions = parameters.condition_list(params)
 n = parameters.effective_n_sets(params)
 parameters.parameter_table(params)

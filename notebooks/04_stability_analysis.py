@@ -66,7 +66,7 @@ f_max_hz = 15.0                # highest frequency drawn in the root loci [Hz]
 params = parameters.check_parameters(globals(), "04_stability_analysis", before=_before)
 setup = parameters.model_setup(params)       # the model (vehicle, rule, settings) every call below is given
 out = parameters.OutputFolders(params["output_dir"])
-thresholds = parameters.search_thresholds(params)
+thresholds = parameters.search_thresholds(params, setup.thresholds)
 sizes = typical_sets.stability_sizes(params, setup.settings.n_par)   # quick mode: data/paper_search.toml
 grid = typical_sets.grids(params, sizes["map_n_speeds"], sizes["map_n_conicities"])
 parameters.parameter_table(params)
@@ -81,7 +81,7 @@ parameters.parameter_table(params)
 published = table3.load_published()
 sets = [str(s) for s in published["set"]]
 designs = table3.designs(published)
-ours = table3.compute(published, setup, thresholds)
+ours = table3.compute(published, setup)
 frame = table3.compare(ours, published)
 latex.write_tex(out.tables, "table3", tables.table3_tex(published, ours))
 latex.write_tex(out.tables, "repro_table3", tables.table3_report_tex(frame))

@@ -43,7 +43,7 @@ from IPython.display import display
 
 from robusthunt.analysis.designspace import load_design_space
 from robusthunt.analysis.indices import evaluator
-from robusthunt.analysis.thresholds import load_conditions, load_thresholds
+from robusthunt.analysis.thresholds import load_conditions
 from robusthunt.artefacts import computed
 from robusthunt.beyond import gsa, moo, moo_compare
 from robusthunt.paper import beyond, latex, outputs, plots, plots_beyond, tables
@@ -77,8 +77,8 @@ conditions = load_conditions()
 sizes = report.run_sizes(params, discrete.load_paper_counts()["paper_count"].tolist(), len(conditions))
 budget = sizes["budget"]
 out = parameters.OutputFolders(params["output_dir"])
-thresholds = load_thresholds()
-setup = parameters.model_setup(params)   # the default model (vehicle, rule, settings), passed to every call
+setup = parameters.model_setup(params)   # the default model (vehicle, rule, settings, Table 1), passed to every call
+thresholds = setup.thresholds
 base_settings = setup.settings
 report.sizes_frame(sizes)
 

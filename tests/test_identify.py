@@ -54,7 +54,7 @@ def test_multi_rule_kernel_equals_single_rule_kernel():
 def test_predict_matches_robust_indices(published):
     m = models.load("handbook")
     d = published[list(units.DESIGN_COLUMNS)].to_numpy(float)
-    pred = fit.predict(m.vehicle, [m.rule], [m.settings], d, load_thresholds())[0, 0]
+    pred = fit.predict(d, [m.rule], [m.settings], setup=m)[0, 0]
     ref = indices.robust_indices(d, m)
     np.testing.assert_allclose(pred, ref[list(indices.INDEX_NAMES)].to_numpy(), rtol=0, atol=1e-12)
 

@@ -7,145 +7,28 @@
 * ``std_lambda`` — std of ζ at 350 km/h over λ evenly spread on 0.05–0.30 (conicity
   robustness).
 
-Speeds and conicities come from ``data/thresholds.csv`` (Table 1); sample sizes, seed and
-ddof from ``data/index_settings.toml`` (the choices are written down there).
+Speeds and conicities come from Table 1 (``setup.thresholds``, ``data/thresholds.csv``); sample
+sizes, seed and ddof from the model's index settings (``setup.settings``,
+:mod:`robusthunt.model.index_settings`, re-exported here).  Every function takes the model as
+``setup`` (default the default model, :func:`robusthunt.model.setup.resolve`).
 """
 from __future__ import annotations
 
 import dataclasses
 import math
-import tomllib
-from pathlib import Path
-from typing import Protocol
 
 import numpy as np
 import pandas as pd
 
-from .. import paths
-from ..errors import RobusthuntError
 from ..model import batch_kernels, eigen, modes, statespace, units
-from ..model.stability import as_designs, kernel_inputs, resolve
+from ..model.index_settings import IndexSettings, IndexSettingsError, load_index_settings
+from ..model.setup import Setup, resolve
+from ..model.stability import as_designs, kernel_inputs
+from ..model.table1 import Thresholds
 from ..model.vehicle import Vehicle
 from ..names import INDEX_NAMES
-from .thresholds import Thresholds, load_thresholds
 
-
-class IndexSettingsError(RobusthuntError):
-    """A bad index-settings file."""
-
-
-@dataclasses.dataclass(frozen=True)
-class IndexSettings:
-    """Sampling choices of the two robustness indices (see ``data/index_settings.toml``).
-
-    Parameters
-    ----------
-    n_par : int, default 1000
-        Number of perturbed designs of std(ζ_par) (Section 2.2: 1000).
-    relative_range : float, default 0.2
-        Half-width r of the uniform perturbation factor U(1 - r, 1 + r) (Section 2.2: ±20 %).
-    seed : int, default 20230101
-        Seed of the perturbation factors.
-    ddof_par : int, default 1
-        Delta degrees of freedom of std(ζ_par), 0 or 1.
-    conicity_min : float, default 0.05
-        Lowest conicity of std(ζ_λ) (Section 2.2: 0.05).
-    conicity_max : float, default 0.3
-        Highest conicity of std(ζ_λ) (Section 2.2: 0.30).
-    n_conicities : int, default 26
-        Number of evenly spaced conicities of std(ζ_λ).
-    ddof_lambda : int, default 1
-        Delta degrees of freedom of std(ζ_λ), 0 or 1.
-    """
-
-    n_par: int = 1000
-    relative_range: float = 0.20
-    seed: int = 20230101
-    ddof_par: int = 1
-    conicity_min: float = 0.05
-    conicity_max: float = 0.30
-    n_conicities: int = 26
-    ddof_lambda: int = 1
-
-    def __post_init__(self):
-        if self.n_par < 2 or self.n_conicities < 2:
-            raise IndexSettingsError("index settings: n_samples and n_conicities must be >= 2")
-        if not 0 < self.relative_range < 1:
-            raise IndexSettingsError(f"index settings: std_par.relative_range must be in (0, 1), got "
-                                     f"{self.relative_range}")
-        if not 0 < self.conicity_min < self.conicity_max:
-            raise IndexSettingsError(
-                f"index settings: need 0 < std_lambda.conicity_min < conicity_max, got {self.conicity_min}, "
-                f"{self.conicity_max}")
-        for name in ("ddof_par", "ddof_lambda"):
-            if getattr(self, name) not in (0, 1):
-                raise IndexSettingsError(f"index settings: {name} must be 0 or 1")
-
-    def factors(self) -> np.ndarray:
-        """The (n_par, 6) perturbation factors, U(1 - r, 1 + r), the same for every design.
-
-        Returns
-        -------
-        np.ndarray
-            Shape (n_par, 6), dimensionless, drawn from ``seed``.
-        """
-        rng = np.random.default_rng(self.seed)
-        r = self.relative_range
-        return rng.uniform(1.0 - r, 1.0 + r, size=(self.n_par, 6))
-
-    def conicities(self) -> np.ndarray:
-        """The conicity grid of ``std_lambda``.
-
-        Returns
-        -------
-        np.ndarray
-            Shape (n_conicities,), from ``conicity_min`` to ``conicity_max``.
-        """
-        return np.linspace(self.conicity_min, self.conicity_max, self.n_conicities)
-
-
-def load_index_settings(path: str | Path | None = None) -> IndexSettings:
-    """Read ``data/index_settings.toml`` (or ``path``).
-
-    Parameters
-    ----------
-    path : str | Path | None, default None
-        The settings file; ``None`` for the default model's (:data:`robusthunt.paths.DEFAULT_MODEL`).
-
-    Returns
-    -------
-    IndexSettings
-        The settings; :class:`IndexSettingsError` naming the file and field otherwise.
-    """
-    path = Path(path) if path is not None else paths.model_files(paths.DEFAULT_MODEL)[2]
-    try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
-        p, l = data["std_par"], data["std_lambda"]
-        return IndexSettings(n_par=int(p["n_samples"]), relative_range=float(p["relative_range"]),
-                             seed=int(p["seed"]), ddof_par=int(p["ddof"]),
-                             conicity_min=float(l["conicity_min"]), conicity_max=float(l["conicity_max"]),
-                             n_conicities=int(l["n_conicities"]), ddof_lambda=int(l["ddof"]))
-    except KeyError as exc:
-        raise IndexSettingsError(f"{path}: field {exc.args[0]!r} missing") from None
-    except (OSError, tomllib.TOMLDecodeError, TypeError, ValueError) as exc:
-        raise IndexSettingsError(f"{path}: {exc}") from None
-
-
-class ModelParts(Protocol):
-    """What the indices need of a model: a :class:`robusthunt.models.Setup` (defined there, since
-    :mod:`robusthunt.models` builds on this module)."""
-
-    @property
-    def vehicle(self) -> Vehicle:
-        """The vehicle, SI."""
-
-    @property
-    def rule(self) -> modes.HuntingRule:
-        """The hunting-mode rule."""
-
-    @property
-    def settings(self) -> IndexSettings:
-        """The sampling choices of the robustness indices."""
+__all__ = ["IndexSettings", "IndexSettingsError", "load_index_settings", "Evaluator", "evaluator", "robust_indices"]
 
 
 @dataclasses.dataclass
@@ -157,23 +40,35 @@ class Evaluator:
 
     Parameters
     ----------
-    vehicle : Vehicle
-        The vehicle, SI.
-    rule : modes.HuntingRule
-        The hunting-mode rule.
-    settings : IndexSettings
-        Sampling choices of std(ζ_par) and std(ζ_λ).
-    thresholds : Thresholds
-        Table 1: the speed and conicity of each index.
+    setup : Setup
+        The model: vehicle, hunting-mode rule, index settings and Table 1 (the speed and conicity of
+        each index).
     solver : str, default eigen.DEFAULT_SOLVER
         Eigenvalue solver of the kernels (:data:`robusthunt.model.eigen.SOLVERS`).
     """
 
-    vehicle: Vehicle
-    rule: modes.HuntingRule
-    settings: IndexSettings
-    thresholds: Thresholds
+    setup: Setup
     solver: str = eigen.DEFAULT_SOLVER
+
+    @property
+    def vehicle(self) -> Vehicle:
+        """The model's vehicle, SI."""
+        return self.setup.vehicle
+
+    @property
+    def rule(self) -> modes.HuntingRule:
+        """The model's hunting-mode rule."""
+        return self.setup.rule
+
+    @property
+    def settings(self) -> IndexSettings:
+        """The model's sampling choices of std(ζ_par) and std(ζ_λ)."""
+        return self.setup.settings
+
+    @property
+    def thresholds(self) -> Thresholds:
+        """Table 1 of the model (the speed and conicity of each index)."""
+        return self.setup.thresholds
 
     def __post_init__(self):
         self._solver = eigen.solver_code(self.solver)
@@ -322,17 +217,15 @@ class Evaluator:
         return getattr(self, index)(designs)
 
 
-def evaluator(setup: ModelParts | None = None, thresholds: Thresholds | None = None,
-              solver: str = eigen.DEFAULT_SOLVER, *, settings: IndexSettings | None = None) -> Evaluator:
+def evaluator(setup: Setup | None = None, solver: str = eigen.DEFAULT_SOLVER, *,
+              settings: IndexSettings | None = None) -> Evaluator:
     """An :class:`Evaluator` of the model ``setup``.
 
     Parameters
     ----------
-    setup : ModelParts | None, default None
-        The model (vehicle, hunting rule, index settings); default the default model read from its files at
-        call time (:func:`robusthunt.models.load`).
-    thresholds : Thresholds | None, default None
-        Table 1 (speeds and conicities of the indices); default ``data/thresholds.csv``.
+    setup : Setup | None, default None
+        The model (vehicle, hunting rule, index settings, Table 1); ``None`` for the default model
+        (:func:`robusthunt.model.setup.resolve`).
     solver : str, default eigen.DEFAULT_SOLVER
         Eigenvalue solver of the kernels (:data:`robusthunt.model.eigen.SOLVERS`).
     settings : IndexSettings | None, default None
@@ -343,27 +236,21 @@ def evaluator(setup: ModelParts | None = None, thresholds: Thresholds | None = N
     Evaluator
         The evaluator, with the set-up done once.
     """
-    if setup is not None:
-        vehicle, rule, base = setup.vehicle, setup.rule, setup.settings
-    else:
-        vehicle, rule = resolve(None, None)
-        base = load_index_settings(paths.model_files(paths.DEFAULT_MODEL)[2]) if settings is None else settings
-    return Evaluator(vehicle, rule, settings if settings is not None else base,
-                     thresholds if thresholds is not None else load_thresholds(), solver)
+    setup = resolve(setup)
+    return Evaluator(setup if settings is None else setup.replace(settings=settings), solver)
 
 
-def robust_indices(designs, setup: ModelParts | None = None, thresholds: Thresholds | None = None,
-                   index: list[str] | None = None, *, settings: IndexSettings | None = None) -> pd.DataFrame:
+def robust_indices(designs, setup: Setup | None = None, index: list[str] | None = None, *,
+                   settings: IndexSettings | None = None) -> pd.DataFrame:
     """The four indices of Table 1 for each design → DataFrame (zeta_low, zeta_norm, std_par, std_lambda).
 
     Parameters
     ----------
     designs : array_like
         (n, 6) or (6,) in the paper's units (kN/mm, kN s/m).
-    setup : robusthunt.models.Setup, optional
-        The model; default the default model read from its files at call time.
-    thresholds : Thresholds, optional
-        Table 1; default ``data/thresholds.csv``.
+    setup : Setup | None, default None
+        The model (vehicle, hunting rule, index settings, Table 1 as ``setup.thresholds``);
+        ``None`` for the default model (:func:`robusthunt.model.setup.resolve`).
     index : list of str, optional
         Row labels of the result.
     settings : IndexSettings, optional
@@ -374,7 +261,19 @@ def robust_indices(designs, setup: ModelParts | None = None, thresholds: Thresho
     pandas.DataFrame
         The four indices [-] of every design (no filtering; see :mod:`robusthunt.search.doe` for
         the sequential search).
+
+    Examples
+    --------
+    Set s1 of Table 3 under the default model, with 50 perturbed designs for std(ζ_par):
+
+    >>> import robusthunt as rh
+    >>> setup = rh.load()
+    >>> setup = setup.replace(settings=setup.settings.replace(n_par=50))
+    >>> s1 = [88.4, 5.92, 4009, 43.6, 6.67, 15.4]
+    >>> rh.robust_indices(s1, setup, index=["s1"]).round(3)
+        zeta_low  zeta_norm  std_par  std_lambda
+    s1     -0.25     -0.243    0.041       0.105
     """
     d, _ = as_designs(designs)
-    ev = evaluator(setup, thresholds, settings=settings)
+    ev = evaluator(setup, settings=settings)
     return pd.DataFrame({name: ev.compute(name, d) for name in INDEX_NAMES}, index=index)

@@ -17,7 +17,6 @@ from ..datafiles import read_csv
 from ..names import INDEX_NAMES, PARAMETER_NAMES
 from .indices import robust_indices
 from .models import Setup
-from .thresholds import Thresholds
 
 COLUMNS: tuple[str, ...] = ("set", *PARAMETER_NAMES, *INDEX_NAMES)
 
@@ -74,8 +73,7 @@ def design_of(name: str, published: pd.DataFrame | None = None) -> np.ndarray | 
     return None if row.empty else designs(row)[0]
 
 
-def compute(published: pd.DataFrame | None = None, setup: Setup | None = None,
-            thresholds: Thresholds | None = None) -> pd.DataFrame:
+def compute(published: pd.DataFrame | None = None, setup: Setup | None = None) -> pd.DataFrame:
     """Our four indices [-] of the typical sets, computed for the published parameters (index: set).
 
     Parameters
@@ -83,9 +81,7 @@ def compute(published: pd.DataFrame | None = None, setup: Setup | None = None,
     published : DataFrame, optional
         The published Table 3 (:func:`load_published`, the default).
     setup : robusthunt.models.Setup, optional
-        The model; default the default model read from its files at call time.
-    thresholds : Thresholds, optional
-        Table 1; default ``data/thresholds.csv``.
+        The model (its Table 1, ``setup.thresholds``, places the indices); ``None`` for the default model.
 
     Returns
     -------
@@ -93,7 +89,7 @@ def compute(published: pd.DataFrame | None = None, setup: Setup | None = None,
         The four indices, one row per set (index: set name), dimensionless.
     """
     published = published if published is not None else load_published()
-    return robust_indices(designs(published), setup, thresholds, index=[str(s) for s in published["set"]])
+    return robust_indices(designs(published), setup, index=[str(s) for s in published["set"]])
 
 
 def compare(ours: pd.DataFrame, published: pd.DataFrame, tolerance: dict[str, float] | None = None) -> pd.DataFrame:

@@ -23,7 +23,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..analysis.thresholds import load_conditions, load_thresholds
+from ..analysis import models
+from ..analysis.models import Setup
+from ..analysis.thresholds import load_conditions
 from ..names import INDEX_NAMES, PARAMETER_NAMES, PARAMETER_UNIT
 from . import shipped
 
@@ -107,23 +109,25 @@ def _span(values: np.ndarray, lo: float, hi: float) -> list[float]:
     return [lo, hi]
 
 
-def presets(shown: pd.DataFrame) -> dict[str, dict[str, list[float]]]:
+def presets(shown: pd.DataFrame, *, setup: Setup | None = None) -> dict[str, dict[str, list[float]]]:
     """Constraint ranges by preset name: Table 1, then each Section 3.2 condition.
 
     Parameters
     ----------
     shown : pandas.DataFrame
         The designs shown (for the extremes that replace an unbounded side).
+    setup : Setup | None, default None
+        The model whose Table 1 (``setup.thresholds``) gives the ranges; ``None`` for the default model.
 
     Returns
     -------
     dict
         ``{label: {column: [min, max]}}``; a column without an entry has no constraint.
-        ``"Table 1"`` holds the thresholds of ``data/thresholds.csv``; each condition of
+        ``"Table 1"`` holds the thresholds of ``setup.thresholds``; each condition of
         ``data/single_index_conditions.csv`` holds Table 1's ranges with its own index's
         range narrowed to the condition's.
     """
-    table1 = {name: _span(shown[name].to_numpy(), c.min, c.max) for name, c in load_thresholds().items()}
+    table1 = {name: _span(shown[name].to_numpy(), c.min, c.max) for name, c in models.resolve(setup).thresholds.items()}
     out = {"Table 1": table1}
     for cond in load_conditions():
         ranges = dict(table1)
@@ -227,7 +231,7 @@ _SCRIPT = """
 """
 
 
-def page_html(shown: pd.DataFrame, static_prefix: str = "_static/") -> str:
+def page_html(shown: pd.DataFrame, static_prefix: str = "_static/", *, setup: Setup | None = None) -> str:
     """The HTML fragment of the explorer page: buttons, count, plot div and scripts.
 
     Parameters
@@ -236,6 +240,8 @@ def page_html(shown: pd.DataFrame, static_prefix: str = "_static/") -> str:
         The designs (:func:`designs`).
     static_prefix : str
         Where the page finds :data:`PLOTLY_JS`, relative to the page.
+    setup : Setup | None, default None
+        The model whose Table 1 gives the first preset (:func:`presets`); ``None`` for the default model.
 
     Returns
     -------
@@ -244,7 +250,7 @@ def page_html(shown: pd.DataFrame, static_prefix: str = "_static/") -> str:
     """
     import html
 
-    ps = presets(shown)
+    ps = presets(shown, setup=setup)
     fig = figure(shown, ps["Table 1"])
     spec = {"plot_id": PLOT_ID, "count_id": COUNT_ID, "columns": list(COLUMNS), "presets": ps,
             "figure": fig.to_plotly_json()}
@@ -258,7 +264,7 @@ def page_html(shown: pd.DataFrame, static_prefix: str = "_static/") -> str:
             f"<script>{_SCRIPT % {'spec': json.dumps(spec, separators=(',', ':'))}}</script>\n")
 
 
-def write(html_path: str | Path, static_dir: str | Path, n: int, seed: int) -> dict:
+def write(html_path: str | Path, static_dir: str | Path, n: int, seed: int, *, setup: Setup | None = None) -> dict:
     """Write the explorer's HTML fragment and plotly's JavaScript bundle (for ``make docs``).
 
     Files are rewritten only when their content changes (Sphinx then rebuilds nothing).
@@ -271,6 +277,8 @@ def write(html_path: str | Path, static_dir: str | Path, n: int, seed: int) -> d
         Folder for :data:`PLOTLY_JS` (a Sphinx ``html_static_path`` entry).
     n, seed : int
         Size and seed of the random subsample (:func:`designs`).
+    setup : Setup | None, default None
+        The model whose Table 1 gives the first preset (:func:`presets`); ``None`` for the default model.
 
     Returns
     -------
@@ -283,10 +291,12 @@ def write(html_path: str | Path, static_dir: str | Path, n: int, seed: int) -> d
 
     results, entry = shipped_search()
     shown, n_full = designs(results, n, seed)
-    _write_if_changed(Path(html_path), page_html(shown))
+    setup = models.resolve(setup)
+    _write_if_changed(Path(html_path), page_html(shown, setup=setup))
     _write_if_changed(Path(static_dir) / PLOTLY_JS, get_plotlyjs())
     return {"shown": len(shown), "full": n_full, "n_sets": int(entry.get("n_sets", len(results))),
-            "config_key": entry["config_key"], "seed": seed, "table1": count(shown, presets(shown)["Table 1"])}
+            "config_key": entry["config_key"], "seed": seed,
+            "table1": count(shown, presets(shown, setup=setup)["Table 1"])}
 
 
 def _write_if_changed(path: Path, text: str) -> None:

@@ -27,7 +27,7 @@ import pandas as pd
 
 from ..analysis.designspace import DesignSpace, load_design_space
 from ..analysis.indices import INDEX_NAMES
-from ..analysis.thresholds import SingleIndexCondition, Thresholds, load_conditions, load_thresholds
+from ..analysis.thresholds import SingleIndexCondition, Thresholds, load_conditions
 from ..model import units
 from .moo import OBJECTIVES
 
@@ -126,7 +126,7 @@ def doe_history(results: pd.DataFrame, n_conicities: int | None = None, order: S
     from ..search import doe
 
     order = doe.check_order(order)
-    n_lam = int(n_conicities) if n_conicities is not None else models.load().settings.n_conicities
+    n_lam = int(n_conicities) if n_conicities is not None else models.resolve(None).settings.n_conicities
     df = results.sort_values("design_id").reset_index(drop=True)
     if budget is not None:
         df = df.iloc[:int(budget)].copy()
@@ -204,7 +204,7 @@ def resolve_condition(condition: SingleIndexCondition | int | str) -> SingleInde
 
 
 def satisfies(history: pd.DataFrame, condition: SingleIndexCondition | int | str | None,
-              thresholds: Thresholds | None = None) -> np.ndarray:
+              thresholds: Thresholds) -> np.ndarray:
     """Mask: all Table 1 ranges pass, and (unless ``condition`` is None) the narrower range
     of the single-index condition (Section 3.2).  NaN never passes.
 
@@ -214,15 +214,15 @@ def satisfies(history: pd.DataFrame, condition: SingleIndexCondition | int | str
         A history with the index columns.
     condition : SingleIndexCondition | int | str | None
         A Section 3.2 condition (object, number or name), or ``None`` for Table 1 alone.
-    thresholds : Thresholds | None, default None
-        Table 1; ``None`` for ``data/thresholds.csv``.
+    thresholds : Thresholds
+        Table 1 (e.g. ``setup.thresholds``).
 
     Returns
     -------
     np.ndarray
         Boolean mask, one entry per row.
     """
-    th = thresholds if thresholds is not None else load_thresholds()
+    th = thresholds
     ok = np.all([th[i].passes(history[i]) for i in INDEX_NAMES], axis=0)
     if condition is not None:
         c = resolve_condition(condition)
@@ -231,7 +231,7 @@ def satisfies(history: pd.DataFrame, condition: SingleIndexCondition | int | str
 
 
 def found_curve(history: pd.DataFrame, condition: SingleIndexCondition | int | str | None,
-                thresholds: Thresholds | None = None, parameters: Sequence[str] = PARAMETERS) -> pd.DataFrame:
+                thresholds: Thresholds, parameters: Sequence[str] = PARAMETERS) -> pd.DataFrame:
     """Distinct designs meeting ``condition`` found after each evaluation.
 
     Returns ``evaluation, n_found`` (one row per evaluation; distinct = a different
@@ -243,8 +243,8 @@ def found_curve(history: pd.DataFrame, condition: SingleIndexCondition | int | s
         A history with ``evaluation``, the parameters and the indices.
     condition : SingleIndexCondition | int | str | None
         A Section 3.2 condition, or ``None`` for Table 1 alone.
-    thresholds : Thresholds | None, default None
-        Table 1; ``None`` for ``data/thresholds.csv``.
+    thresholds : Thresholds
+        Table 1 (e.g. ``setup.thresholds``).
     parameters : Sequence[str], default PARAMETERS
         Columns that identify a design.
 
@@ -262,7 +262,7 @@ def found_curve(history: pd.DataFrame, condition: SingleIndexCondition | int | s
 
 
 def evaluations_to_k(history: pd.DataFrame, condition: SingleIndexCondition | int | str | None, k: int,
-                     thresholds: Thresholds | None = None) -> int | None:
+                     thresholds: Thresholds) -> int | None:
     """Evaluations needed to find the first ``k`` distinct designs meeting ``condition``
     (Table 1 + the Section 3.2 range); ``None`` if the history never gets there.
 
@@ -274,8 +274,8 @@ def evaluations_to_k(history: pd.DataFrame, condition: SingleIndexCondition | in
         A Section 3.2 condition, or ``None`` for Table 1 alone.
     k : int
         Number of distinct designs wanted.
-    thresholds : Thresholds | None, default None
-        Table 1; ``None`` for ``data/thresholds.csv``.
+    thresholds : Thresholds
+        Table 1 (e.g. ``setup.thresholds``).
 
     Returns
     -------
@@ -307,7 +307,7 @@ def summarise_runs(values: Mapping[Any, int | None]) -> dict[str, float]:
 
 
 # =============================================================================== hypervolume
-def default_reference(thresholds: Thresholds | None = None, objectives: Sequence[str] = OBJECTIVES
+def default_reference(thresholds: Thresholds, objectives: Sequence[str] = OBJECTIVES
                       ) -> tuple[np.ndarray, np.ndarray]:
     """(ideal, reference) corners of the hypervolume box: the Table 1 bounds of the objectives.
 
@@ -317,8 +317,8 @@ def default_reference(thresholds: Thresholds | None = None, objectives: Sequence
 
     Parameters
     ----------
-    thresholds : Thresholds | None, default None
-        Table 1; ``None`` for ``data/thresholds.csv``.
+    thresholds : Thresholds
+        Table 1 (e.g. ``setup.thresholds``).
     objectives : Sequence[str], default OBJECTIVES
         The objective columns.
 
@@ -329,7 +329,7 @@ def default_reference(thresholds: Thresholds | None = None, objectives: Sequence
     reference : np.ndarray
         The reference corner, one value per objective.
     """
-    th = thresholds if thresholds is not None else load_thresholds()
+    th = thresholds
     ref = np.array([th[o].max for o in objectives], float)
     ideal = np.array([th[o].min if math.isfinite(th[o].min) else 0.0 for o in objectives], float)
     return ideal, ref
@@ -350,7 +350,8 @@ def hypervolume_curve(history: pd.DataFrame, ref_point: Sequence[float] | None =
     objectives : Sequence[str], default OBJECTIVES
         The minimised objective columns.
     thresholds : Thresholds | None, default None
-        Table 1 for the default corners; ``None`` for ``data/thresholds.csv``.
+        Table 1 for the default corners (e.g. ``setup.thresholds``); needed only when a corner is left
+        ``None`` (a ``ValueError`` says so).
     ideal : Sequence[float] | None, default None
         Ideal corner of the normalising box (default :func:`default_reference`).
     n_points : int, default 40
@@ -368,6 +369,9 @@ def hypervolume_curve(history: pd.DataFrame, ref_point: Sequence[float] | None =
     from pymoo.indicators.hv import HV
 
     if ref_point is None or (normalise and ideal is None):
+        if thresholds is None:
+            raise ValueError("thresholds: Table 1 is needed for the default corners of the hypervolume box "
+                             "(pass thresholds=setup.thresholds, or both ref_point and ideal)")
         d_ideal, d_ref = default_reference(thresholds, objectives)
     ref = np.asarray(ref_point, float) if ref_point is not None else d_ref
     ideal = np.asarray(ideal, float) if ideal is not None else (d_ideal if normalise else np.zeros(len(ref)))

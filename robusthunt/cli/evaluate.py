@@ -37,8 +37,8 @@ def evaluate_design(design, setup: Setup) -> dict:
     crit = {}
     for lam in CONICITIES:
         crit[f"{lam:.2f}"] = {
-            "hunting_kmh": float(critical_speed(design, lam, setup.vehicle, rule=setup.rule)),
-            "any_mode_kmh": float(critical_speed(design, lam, setup.vehicle, mode="any", rule=setup.rule)),
+            "hunting_kmh": float(critical_speed(design, lam, setup=setup)),
+            "any_mode_kmh": float(critical_speed(design, lam, setup=setup, mode="any")),
         }
     return {"design": dict(zip(PARAMETER_NAMES, map(float, design))),
             "units": dict(zip(PARAMETER_NAMES, PARAMETER_UNITS)),

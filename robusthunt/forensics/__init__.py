@@ -34,7 +34,7 @@ from collections.abc import Sequence
 import pandas as pd
 
 from ..analysis.designspace import DesignSpace
-from ..analysis.thresholds import SingleIndexCondition, Thresholds, load_conditions, load_thresholds
+from ..analysis.thresholds import SingleIndexCondition, Thresholds, load_conditions
 from ..search import discrete
 from .counts import (
     QUANTILES,
@@ -124,7 +124,7 @@ class Forensics:
 
 
 def analyse(results: pd.DataFrame, ours: pd.DataFrame, published: pd.DataFrame,
-            thresholds: Thresholds | None = None, conditions: Sequence[SingleIndexCondition] | None = None,
+            thresholds: Thresholds, conditions: Sequence[SingleIndexCondition] | None = None,
             paper_counts: pd.DataFrame | None = None, order: Sequence[str] | None = None,
             n_par: int | None = None, space: DesignSpace | None = None) -> Forensics:
     """All of the count forensics of one search.
@@ -137,8 +137,8 @@ def analyse(results: pd.DataFrame, ours: pd.DataFrame, published: pd.DataFrame,
         Our four indices of s1–s6 (:func:`robusthunt.analysis.table3.compute`), rows in the order of ``published``.
     published : pandas.DataFrame
         The published Table 3 (:func:`robusthunt.analysis.table3.load_published`).
-    thresholds : Thresholds | None, default None
-        Table 1 (default ``data/thresholds.csv``).
+    thresholds : Thresholds
+        Table 1 (e.g. ``setup.thresholds``).
     conditions : Sequence[SingleIndexCondition] | None, default None
         The Section 3.2 conditions (default ``data/single_index_conditions.csv``).
     paper_counts : pd.DataFrame | None, default None
@@ -155,7 +155,6 @@ def analyse(results: pd.DataFrame, ours: pd.DataFrame, published: pd.DataFrame,
     Forensics
         Every table of the forensics, with the conclusion.
     """
-    thresholds = thresholds if thresholds is not None else load_thresholds()
     conditions = list(conditions if conditions is not None else load_conditions())
     paper_counts = paper_counts if paper_counts is not None else discrete.load_paper_counts()
     ours = ours.reset_index(drop=True)

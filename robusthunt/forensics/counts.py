@@ -15,7 +15,7 @@ import numpy as np
 import pandas as pd
 
 from ..analysis import models
-from ..analysis.thresholds import SingleIndexCondition, Thresholds, in_range, load_conditions, load_thresholds
+from ..analysis.thresholds import SingleIndexCondition, Thresholds, in_range, load_conditions
 from ..identification.evidence import load_evidence
 from ..names import INDEX_NAMES
 from ..search import discrete
@@ -76,7 +76,7 @@ def exact(results: pd.DataFrame, index: str, n_par: int | None = None) -> np.nda
     v = np.isfinite(results[index].to_numpy(float))
     if index != "std_par":
         return v
-    n_par = n_par if n_par is not None else models.load().settings.n_par
+    n_par = n_par if n_par is not None else models.resolve(None).settings.n_par
     n = results["std_par_n"].astype("Int64").fillna(-1).to_numpy(np.int64)
     return v & (n == n_par)
 
@@ -97,7 +97,7 @@ def _quantiles(v: np.ndarray, ex: np.ndarray, quantiles: Sequence[float]) -> dic
 
 
 # --------------------------------------------------------------------------- 1. funnel
-def funnel(results: pd.DataFrame, thresholds: Thresholds | None = None, order: Sequence[str] | None = None,
+def funnel(results: pd.DataFrame, thresholds: Thresholds, order: Sequence[str] | None = None,
            quantiles: Sequence[float] = QUANTILES, n_par: int | None = None) -> pd.DataFrame:
     """The sequential filter stage by stage (Fig. 2) with quantiles of each stage's index.
 
@@ -105,8 +105,8 @@ def funnel(results: pd.DataFrame, thresholds: Thresholds | None = None, order: S
     ----------
     results : DataFrame
         Search results (:data:`robusthunt.search.doe.COLUMNS`).
-    thresholds : Thresholds, optional
-        Table 1 (for the ranges shown); default ``data/thresholds.csv``.
+    thresholds : Thresholds
+        Table 1 (for the ranges shown; e.g. ``setup.thresholds``).
     order : sequence of str, optional
         Evaluation order of the search (its configuration's ``order``).
     quantiles : sequence of float
@@ -124,7 +124,6 @@ def funnel(results: pd.DataFrame, thresholds: Thresholds | None = None, order: S
         quantiles ``q05`` … and ``exact_up_to``: the highest quantile level whose value
         uses exact values only (levels above it are lower bounds).
     """
-    thresholds = thresholds if thresholds is not None else load_thresholds()
     fails = results["failed_at"].astype(str).to_numpy()
     rows = []
     for name, mask in reached(results, order).items():
@@ -279,7 +278,7 @@ def _sets_in(values: pd.DataFrame, thresholds: Thresholds, cond_index: str | Non
 
 
 def count_thresholds(results: pd.DataFrame, ours: pd.DataFrame, published: pd.DataFrame,
-                     thresholds: Thresholds | None = None, conditions: Sequence[SingleIndexCondition] | None = None,
+                     thresholds: Thresholds, conditions: Sequence[SingleIndexCondition] | None = None,
                      paper_counts: pd.DataFrame | None = None) -> pd.DataFrame:
     """For each condition and each finite bound: the threshold that gives the paper's count.
 
@@ -298,8 +297,8 @@ def count_thresholds(results: pd.DataFrame, ours: pd.DataFrame, published: pd.Da
         Our four indices of s1–s6.
     published : pd.DataFrame
         The published Table 3.
-    thresholds : Thresholds | None, default None
-        Table 1; ``None`` for ``data/thresholds.csv``.
+    thresholds : Thresholds
+        Table 1 (e.g. ``setup.thresholds``).
     conditions : Sequence[SingleIndexCondition] | None, default None
         The Section 3.2 conditions; ``None`` for ``data/single_index_conditions.csv``.
     paper_counts : pd.DataFrame | None, default None
@@ -311,7 +310,6 @@ def count_thresholds(results: pd.DataFrame, ours: pd.DataFrame, published: pd.Da
         One row per condition and bound: the threshold (:func:`threshold_for_count`), its interval,
         target_count, own_sets_ours, own_sets_published, n_own_sets.
     """
-    thresholds = thresholds if thresholds is not None else load_thresholds()
     conditions = conditions if conditions is not None else load_conditions()
     paper_counts = paper_counts if paper_counts is not None else discrete.load_paper_counts()
     passed = results[results["passed"].astype(bool)]

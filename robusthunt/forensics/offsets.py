@@ -17,14 +17,14 @@ from collections.abc import Sequence
 import numpy as np
 import pandas as pd
 
-from ..analysis.thresholds import SingleIndexCondition, Thresholds, load_conditions, load_thresholds
+from ..analysis.thresholds import SingleIndexCondition, Thresholds, load_conditions
 from ..names import INDEX_NAMES
 from ..search import discrete
 from .counts import _known, _paper_count, _sets_in, exact, set_conditions, target_count
 
 
 def offset_counts(results: pd.DataFrame, index: str, delta, lo: float, hi: float,
-                  thresholds: Thresholds | None = None, order: Sequence[str] | None = None,
+                  thresholds: Thresholds, order: Sequence[str] | None = None,
                   n_par: int | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Designs meeting ``lo <= v + delta <= hi`` on ``index`` and Table 1 on the other three.
 
@@ -49,7 +49,6 @@ def offset_counts(results: pd.DataFrame, index: str, delta, lo: float, hi: float
         lower bound counted when ``bound + delta <= hi``).  Equal when the stored values
         decide the count.
     """
-    thresholds = thresholds if thresholds is not None else load_thresholds()
     comp, kpass, kfail = _known(results, thresholds, order)
     others = [i for i in INDEX_NAMES if i != index]
     sure = np.logical_and.reduce([kpass[i] for i in others])
@@ -67,7 +66,7 @@ def offset_counts(results: pd.DataFrame, index: str, delta, lo: float, hi: float
 
 
 def offset_for_count(results: pd.DataFrame, index: str, count: int, lo: float, hi: float,
-                     thresholds: Thresholds | None = None, order: Sequence[str] | None = None,
+                     thresholds: Thresholds, order: Sequence[str] | None = None,
                      n_par: int | None = None) -> dict:
     """The shift δ of ``index`` closest to 0 at which the certain count equals ``count``.
 
@@ -83,8 +82,8 @@ def offset_for_count(results: pd.DataFrame, index: str, count: int, lo: float, h
         Lower end of the range applied to the shifted index.
     hi : float
         Upper end of that range.
-    thresholds : Thresholds | None, default None
-        Table 1; ``None`` for ``data/thresholds.csv``.
+    thresholds : Thresholds
+        Table 1 (e.g. ``setup.thresholds``).
     order : Sequence[str] | None, default None
         The search's evaluation order.
     n_par : int | None, default None
@@ -97,7 +96,6 @@ def offset_for_count(results: pd.DataFrame, index: str, count: int, lo: float, h
         (that open interval), ``count`` and ``count_possible`` at ``delta``; NaN when no
         shift gives ``count``.
     """
-    thresholds = thresholds if thresholds is not None else load_thresholds()
     comp, kpass, _ = _known(results, thresholds, order)
     sure = np.logical_and.reduce([kpass[i] for i in INDEX_NAMES if i != index])
     v = results[index].to_numpy(float)[sure & exact(results, index, n_par)]
@@ -120,7 +118,7 @@ def offset_for_count(results: pd.DataFrame, index: str, count: int, lo: float, h
 
 
 def count_offsets(results: pd.DataFrame, ours: pd.DataFrame, published: pd.DataFrame,
-                  thresholds: Thresholds | None = None, conditions: Sequence[SingleIndexCondition] | None = None,
+                  thresholds: Thresholds, conditions: Sequence[SingleIndexCondition] | None = None,
                   paper_counts: pd.DataFrame | None = None, order: Sequence[str] | None = None,
                   n_par: int | None = None) -> pd.DataFrame:
     """Per condition: the offset δ of its index that reproduces the paper's count (scaled to
@@ -140,8 +138,8 @@ def count_offsets(results: pd.DataFrame, ours: pd.DataFrame, published: pd.DataF
         Our four indices of s1–s6.
     published : pd.DataFrame
         The published Table 3.
-    thresholds : Thresholds | None, default None
-        Table 1; ``None`` for ``data/thresholds.csv``.
+    thresholds : Thresholds
+        Table 1 (e.g. ``setup.thresholds``).
     conditions : Sequence[SingleIndexCondition] | None, default None
         The Section 3.2 conditions; ``None`` for the data file's.
     paper_counts : pd.DataFrame | None, default None
@@ -158,7 +156,6 @@ def count_offsets(results: pd.DataFrame, ours: pd.DataFrame, published: pd.DataF
         above.
     """
     from ..analysis.verdicts import table3_tolerance
-    thresholds = thresholds if thresholds is not None else load_thresholds()
     conditions = conditions if conditions is not None else load_conditions()
     paper_counts = paper_counts if paper_counts is not None else discrete.load_paper_counts()
     tol = table3_tolerance()

@@ -12,7 +12,7 @@ import numpy as np
 import pandas as pd
 
 from ..analysis.designspace import DesignSpace
-from ..analysis.thresholds import SingleIndexCondition, Thresholds, load_conditions, load_thresholds
+from ..analysis.thresholds import SingleIndexCondition, Thresholds, load_conditions
 from ..names import INDEX_NAMES
 from ..search import discrete
 from .counts import _known, _paper_count, _sets_in, set_conditions
@@ -135,7 +135,7 @@ def typical_positions(results: pd.DataFrame, ours: pd.DataFrame, published: pd.D
     return pd.DataFrame(rows)
 
 
-def typical_membership(ours: pd.DataFrame, published: pd.DataFrame, thresholds: Thresholds | None = None,
+def typical_membership(ours: pd.DataFrame, published: pd.DataFrame, thresholds: Thresholds,
                        conditions: Sequence[SingleIndexCondition] | None = None) -> pd.DataFrame:
     """Whether each typical set (our indices) passes Table 1 and would be in each condition.
 
@@ -147,8 +147,8 @@ def typical_membership(ours: pd.DataFrame, published: pd.DataFrame, thresholds: 
         Our four indices of s1–s6.
     published : pd.DataFrame
         The published Table 3 (the sets' names).
-    thresholds : Thresholds | None, default None
-        Table 1; ``None`` for ``data/thresholds.csv``.
+    thresholds : Thresholds
+        Table 1 (e.g. ``setup.thresholds``).
     conditions : Sequence[SingleIndexCondition] | None, default None
         The Section 3.2 conditions; ``None`` for the data file's.
 
@@ -157,7 +157,6 @@ def typical_membership(ours: pd.DataFrame, published: pd.DataFrame, thresholds: 
     pd.DataFrame
         One row per set with the columns described above.
     """
-    thresholds = thresholds if thresholds is not None else load_thresholds()
     conditions = conditions if conditions is not None else load_conditions()
     own = set_conditions()
     df = pd.DataFrame({"set": [str(s) for s in published["set"]]})
@@ -171,7 +170,7 @@ def typical_membership(ours: pd.DataFrame, published: pd.DataFrame, thresholds: 
 
 
 # --------------------------------------------------------------------------- 7. robustness
-def order_check(results: pd.DataFrame, thresholds: Thresholds | None = None, order: Sequence[str] | None = None,
+def order_check(results: pd.DataFrame, thresholds: Thresholds, order: Sequence[str] | None = None,
                 n_par: int | None = None) -> tuple[pd.DataFrame, dict]:
     """The passing set in all 24 orders of the four stages.
 
@@ -185,8 +184,8 @@ def order_check(results: pd.DataFrame, thresholds: Thresholds | None = None, ord
     ----------
     results : pd.DataFrame
         Search results.
-    thresholds : Thresholds | None, default None
-        Table 1; ``None`` for ``data/thresholds.csv``.
+    thresholds : Thresholds
+        Table 1 (e.g. ``setup.thresholds``).
     order : Sequence[str] | None, default None
         The search's evaluation order (the stored one).
     n_par : int | None, default None
@@ -199,7 +198,6 @@ def order_check(results: pd.DataFrame, thresholds: Thresholds | None = None, ord
         n_orders, n_designs, n_complete, n_incomplete, n_incomplete_with_known_failure,
         n_distinct_passing_sets, same (bool).
     """
-    thresholds = thresholds if thresholds is not None else load_thresholds()
     comp, _, kfail = _known(results, thresholds, order)
     complete = np.logical_and.reduce([comp[i] for i in INDEX_NAMES])
     ok = {i: thresholds[i].passes(results[i].to_numpy(float)) for i in INDEX_NAMES}
@@ -240,7 +238,7 @@ def _critical_factor(values: np.ndarray, lo: float, hi: float) -> np.ndarray:
 
 
 def tightening(results: pd.DataFrame, ours: pd.DataFrame, published: pd.DataFrame,
-               thresholds: Thresholds | None = None, conditions: Sequence[SingleIndexCondition] | None = None,
+               thresholds: Thresholds, conditions: Sequence[SingleIndexCondition] | None = None,
                paper_counts: pd.DataFrame | None = None, factors: Sequence[float] | None = None
                ) -> tuple[pd.DataFrame, pd.DataFrame]:
     """One shared extra tightening of the Table 1 ranges of the *other* three indices.
@@ -262,8 +260,8 @@ def tightening(results: pd.DataFrame, ours: pd.DataFrame, published: pd.DataFram
         Our four indices of s1–s6.
     published : pd.DataFrame
         The published Table 3.
-    thresholds : Thresholds | None, default None
-        Table 1; ``None`` for ``data/thresholds.csv``.
+    thresholds : Thresholds
+        Table 1 (e.g. ``setup.thresholds``).
     conditions : Sequence[SingleIndexCondition] | None, default None
         The Section 3.2 conditions; ``None`` for the data file's.
     paper_counts : pd.DataFrame | None, default None
@@ -278,7 +276,6 @@ def tightening(results: pd.DataFrame, ours: pd.DataFrame, published: pd.DataFram
         binding_index, count_at_one, count_at_min, count_envelope, paper_count) and the scan (factor and
         one count column per condition, ``sets_pass``: typical sets passing).
     """
-    thresholds = thresholds if thresholds is not None else load_thresholds()
     conditions = conditions if conditions is not None else load_conditions()
     paper_counts = paper_counts if paper_counts is not None else discrete.load_paper_counts()
     factors = np.asarray(factors if factors is not None else np.linspace(1.0, 0.0, 21), float)

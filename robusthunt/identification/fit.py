@@ -21,12 +21,13 @@ import numpy as np
 import pandas as pd
 import scipy.optimize
 
-from ..analysis.indices import INDEX_NAMES, IndexSettings, load_index_settings
-from ..analysis.models import Setup
-from ..analysis.thresholds import Thresholds, load_conditions, load_thresholds
+from ..analysis.indices import INDEX_NAMES, IndexSettings
+from ..analysis.models import Setup, resolve
+from ..analysis.thresholds import load_conditions
 from ..model import batch_kernels, modes, statespace, units
+from ..model.setup import from_files
 from ..model.stability import kernel_inputs
-from ..model.vehicle import FIELDS, Vehicle, load_vehicle
+from ..model.vehicle import FIELDS, Vehicle
 from .evidence import (
     SETTINGS_FIELDS,
     Candidates,
@@ -65,14 +66,15 @@ def apply_choice(base: Setup, choice: Mapping[str, Any], candidates: Candidates)
             rule[field] = float(value)
         else:
             sett[SETTINGS_FIELDS[field]] = int(value)
-    return Setup("identified", base.vehicle.replace(**veh), dataclasses.replace(base.rule, **rule),
-                 dataclasses.replace(base.settings, **sett))
+    return base.replace(name="identified", vehicle=base.vehicle.replace(**veh),
+                        rule=dataclasses.replace(base.rule, **rule),
+                        settings=dataclasses.replace(base.settings, **sett))
 
 
 # ----------------------------------------------------------------------------- predictions and loss
 
-def predict(vehicle: Vehicle, rules: Sequence[modes.HuntingRule], settings: Sequence[IndexSettings],
-            designs: np.ndarray, thresholds: Thresholds, n_par: int | None = None) -> np.ndarray:
+def predict(designs: np.ndarray, rules: Sequence[modes.HuntingRule], settings: Sequence[IndexSettings],
+            n_par: int | None = None, *, setup: Setup | None = None) -> np.ndarray:
     """The four indices of each design under each rule and each settings variant.
 
     Returns (n_rules, n_settings, n_designs, 4), columns in the order of INDEX_NAMES.  One
@@ -82,25 +84,26 @@ def predict(vehicle: Vehicle, rules: Sequence[modes.HuntingRule], settings: Sequ
 
     Parameters
     ----------
-    vehicle : Vehicle
-        The vehicle, SI.
-    rules : Sequence[modes.HuntingRule]
-        The hunting-mode rules to evaluate.
-    settings : Sequence[IndexSettings]
-        The index-settings variants (same seed and range).
     designs : np.ndarray
         Designs, shape (n_designs, 6), paper units.
-    thresholds : Thresholds
-        Table 1 (speeds and conicities).
+    rules : Sequence[modes.HuntingRule]
+        The hunting-mode rules to evaluate (in place of ``setup.rule``).
+    settings : Sequence[IndexSettings]
+        The index-settings variants (same seed and range; in place of ``setup.settings``).
     n_par : int | None, default None
         Perturbation rows of std(ζ_par); ``None`` for each variant's ``n_par``.
+    setup : Setup | None, default None
+        The model whose vehicle and Table 1 (speeds and conicities, ``setup.thresholds``) are used;
+        ``None`` for the default model.
 
     Returns
     -------
     np.ndarray
         Shape (n_rules, n_settings, n_designs, 4), dimensionless.
     """
-    parts = statespace.system_parts(vehicle)
+    setup = resolve(setup)
+    thresholds = setup.thresholds
+    parts = statespace.system_parts(setup.vehicle)
     mass, groups = kernel_inputs(parts, rules[0])[:2]
     R = np.array([r.as_row() for r in rules])
     si = units.design_to_si(designs)
@@ -252,8 +255,8 @@ class Context:
         self.candidates = candidates
         self.targets = fit_targets(evidence)
         v, r, s = candidates.base_files()
-        self.base = Setup("base", load_vehicle(v), modes.load_hunting_rule(r), load_index_settings(s))
-        self.thresholds = load_thresholds()
+        self.base = from_files("base", v, r, s)
+        self.thresholds = self.base.thresholds
         self.conditions = load_conditions()
         st = candidates.settings
         self.scale = float(st["loss_scale"])
@@ -305,7 +308,7 @@ class Context:
         rr = [dataclasses.replace(self.base.rule, **{k: float(x) for k, x in r.items()}) for r in rules]
         ss = [dataclasses.replace(self.base.settings,
                                   **{SETTINGS_FIELDS[k]: int(x) for k, x in s.items()}) for s in settings]
-        return self.score(predict(model_vehicle, rr, ss, self.targets.designs, self.thresholds, n_par))
+        return self.score(predict(self.targets.designs, rr, ss, n_par, setup=self.base.replace(vehicle=model_vehicle)))
 
     def score(self, pred: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Set losses of predicted indices and how many sets pass all of Table 1.

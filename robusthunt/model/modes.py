@@ -34,7 +34,6 @@ from pathlib import Path
 import numpy as np
 import scipy.linalg
 
-from .. import paths
 from ..errors import RobusthuntError
 from .car import GROUPS, Model
 
@@ -112,23 +111,23 @@ class HuntingRule:
 OPTIONAL_KEYS = ("max_frame_share",)
 
 
-def load_hunting_rule(path: str | Path | None = None) -> HuntingRule:
-    """Read the ``[rule]`` table of ``data/hunting_rule.toml`` (or ``path``).
+def load_hunting_rule(path: str | Path) -> HuntingRule:
+    """Read the ``[rule]`` table of a hunting-rule file (a named model's: ``rh.load(name).rule``).
 
     Every key of :class:`HuntingRule` is required except those of :data:`OPTIONAL_KEYS`
     (``max_frame_share``: a file written before the frame criterion has none, i.e. 1).
 
     Parameters
     ----------
-    path : str | Path | None, default None
-        The rule file; ``None`` for the default model's (:data:`robusthunt.paths.DEFAULT_MODEL`).
+    path : str | Path
+        The rule file.
 
     Returns
     -------
     HuntingRule
         The validated rule; :class:`HuntingRuleError` naming the file and field otherwise.
     """
-    path = Path(path) if path is not None else paths.model_files(paths.DEFAULT_MODEL)[1]
+    path = Path(path)
     try:
         data = tomllib.loads(path.read_text(encoding="utf-8"))
     except (OSError, tomllib.TOMLDecodeError) as exc:

@@ -2,7 +2,9 @@
 
 Public functions take speeds in km/h and designs in the paper's units (an (n, 6) or (6,)
 array, columns kpx, kpy [kN/mm], csx, csy [kN·s/m], kncsx, kncsy [kN/mm]); everything is
-converted to SI once, here, through :mod:`robusthunt.model.units`.
+converted to SI once, here, through :mod:`robusthunt.model.units`.  Every function takes the
+model as the keyword ``setup`` (a :class:`robusthunt.model.setup.Setup`; default ``None``, the
+default model, :func:`robusthunt.model.setup.resolve`).
 """
 from __future__ import annotations
 
@@ -13,39 +15,11 @@ import numpy as np
 import pandas as pd
 import scipy.optimize
 
-from .. import paths
 from . import batch_kernels, eigen, elements, kernels, modes, statespace, units
 from .car import GROUPS
 from .creep import creep_matrices
 from .elements import spring
-from .vehicle import Vehicle, load_vehicle
-
-
-def resolve(vehicle: Vehicle | None, rule: modes.HuntingRule | None) -> tuple[Vehicle, modes.HuntingRule]:
-    """The given vehicle and rule; either one None: the default model's, read from its files now.
-
-    There is no model "in use": a caller with another model passes its ``setup.vehicle``
-    and ``setup.rule`` (:class:`robusthunt.models.Setup`).
-
-    Parameters
-    ----------
-    vehicle : Vehicle | None
-        A vehicle, SI, or ``None`` for the default model's.
-    rule : modes.HuntingRule | None
-        A hunting-mode rule, or ``None`` for the default model's.
-
-    Returns
-    -------
-    vehicle : Vehicle
-        The vehicle.
-    rule : HuntingRule
-        The rule.
-    """
-    if vehicle is None or rule is None:
-        v, r, _ = paths.model_files(paths.DEFAULT_MODEL)
-        vehicle = vehicle if vehicle is not None else load_vehicle(v)
-        rule = rule if rule is not None else modes.load_hunting_rule(r)
-    return vehicle, rule
+from .setup import Setup, resolve
 
 
 def as_designs(designs) -> tuple[np.ndarray, bool]:
@@ -93,9 +67,8 @@ def kernel_inputs(parts: statespace.SystemParts, rule: modes.HuntingRule):
     return (parts.model.mass, modes.group_index(parts.model).astype(np.int64), *rule.as_row())
 
 
-def hunting_zeta(designs, speed_kmh: float, conicity: float, vehicle: Vehicle | None = None,
-                 rule: modes.HuntingRule | None = None, return_frequency: bool = False,
-                 solver: str = eigen.DEFAULT_SOLVER):
+def hunting_zeta(designs, speed_kmh: float, conicity: float, *, setup: Setup | None = None,
+                 return_frequency: bool = False, solver: str = eigen.DEFAULT_SOLVER):
     """Stability index ζ of the hunting mode (Section 2.2) for each design.
 
     Parameters
@@ -106,10 +79,8 @@ def hunting_zeta(designs, speed_kmh: float, conicity: float, vehicle: Vehicle | 
         Running speed, km/h.
     conicity : float
         Equivalent conicity λ, dimensionless.
-    vehicle : Vehicle | None, default None
-        Defaults to the default model's ``data/vehicle.toml``.
-    rule : modes.HuntingRule | None, default None
-        Hunting-mode rule, defaults to ``data/hunting_rule.toml``.
+    setup : Setup | None, default None
+        The model (vehicle and hunting rule); ``None`` for the default model (:func:`robusthunt.model.setup.resolve`).
     return_frequency : bool, default False
         Also return the hunting frequency, Hz.
     solver : str, default eigen.DEFAULT_SOLVER
@@ -123,19 +94,18 @@ def hunting_zeta(designs, speed_kmh: float, conicity: float, vehicle: Vehicle | 
     freq_hz : float or numpy.ndarray
         Only with ``return_frequency``: the hunting frequency, Hz, same shape.
     """
-    vehicle, rule = resolve(vehicle, rule)
+    setup = resolve(setup)
     d, single = as_designs(designs)
-    parts = statespace.system_parts(vehicle)
+    parts = statespace.system_parts(setup.vehicle)
     basis = statespace.affine_basis(parts, float(units.kmh_to_ms(speed_kmh)), float(conicity))
     theta = statespace.design_coefficients(units.design_to_si(d))
-    z, f = batch_kernels.hunting_zeta_batch(basis, theta, *kernel_inputs(parts, rule), eigen.solver_code(solver))
+    z, f = batch_kernels.hunting_zeta_batch(basis, theta, *kernel_inputs(parts, setup.rule), eigen.solver_code(solver))
     if single:
         z, f = float(z[0]), float(f[0])
     return (z, f) if return_frequency else z
 
 
-def hunting_zeta_reference(designs, speed_kmh: float, conicity: float, vehicle: Vehicle | None = None,
-                           rule: modes.HuntingRule | None = None) -> np.ndarray:
+def hunting_zeta_reference(designs, speed_kmh: float, conicity: float, *, setup: Setup | None = None) -> np.ndarray:
     """Plain numpy/scipy path of :func:`hunting_zeta`: assemble A directly, ``scipy.linalg.eig``
     with eigenvectors, energy shares of every mode, the rule.  Used to test the kernel.
 
@@ -147,28 +117,26 @@ def hunting_zeta_reference(designs, speed_kmh: float, conicity: float, vehicle: 
         Running speed, km/h.
     conicity : float
         Equivalent conicity λ.
-    vehicle : Vehicle | None, default None
-        Defaults to the default model's vehicle.
-    rule : modes.HuntingRule | None, default None
-        Defaults to the default model's hunting rule.
+    setup : Setup | None, default None
+        The model (vehicle and hunting rule); ``None`` for the default model (:func:`robusthunt.model.setup.resolve`).
 
     Returns
     -------
     np.ndarray
         ζ of the hunting mode, shape (n,); NaN where no mode fits the rule.
     """
-    vehicle, rule = resolve(vehicle, rule)
+    setup = resolve(setup)
     d, _ = as_designs(designs)
-    parts = statespace.system_parts(vehicle)
+    parts = statespace.system_parts(setup.vehicle)
     out = np.empty(len(d))
     for i, row in enumerate(units.design_to_si(d)):
         A = statespace.state_matrix_for(parts, row, float(units.kmh_to_ms(speed_kmh)), float(conicity))
-        m = modes.modes(A, parts.model, rule)
+        m = modes.modes(A, parts.model, setup.rule)
         out[i] = m.zeta[m.hunting] if m.hunting >= 0 else np.nan
     return out
 
 
-def max_zeta(design, speed_kmh: float, conicity: float, vehicle: Vehicle | None = None) -> float:
+def max_zeta(design, speed_kmh: float, conicity: float, *, setup: Setup | None = None) -> float:
     """Largest ζ over all modes (any mode, not only hunting) of one design.
 
     Parameters
@@ -179,17 +147,16 @@ def max_zeta(design, speed_kmh: float, conicity: float, vehicle: Vehicle | None 
         Running speed, km/h.
     conicity : float
         Equivalent conicity λ.
-    vehicle : Vehicle | None, default None
-        Defaults to the default model's vehicle.
+    setup : Setup | None, default None
+        The model (its vehicle); ``None`` for the default model (:func:`robusthunt.model.setup.resolve`).
 
     Returns
     -------
     float
         The largest ζ = ``Re(s)/|s|`` over all eigenvalues of A.
     """
-    vehicle, _ = resolve(vehicle, None)
     d, _ = as_designs(design)
-    parts = statespace.system_parts(vehicle)
+    parts = statespace.system_parts(resolve(setup).vehicle)
     A = statespace.state_matrix_for(parts, units.design_to_si(d[0]), float(units.kmh_to_ms(speed_kmh)), float(conicity))
     return float(kernels.max_zeta_from_matrix(A))
 
@@ -230,9 +197,9 @@ def first_crossing(fun: Callable[[float], float], grid: np.ndarray, xtol: float)
     return math.inf
 
 
-def critical_speed(designs, conicity: float, vehicle: Vehicle | None = None, mode: str = "hunting",
+def critical_speed(designs, conicity: float, *, setup: Setup | None = None, mode: str = "hunting",
                    v_min_kmh: float = 20.0, v_max_kmh: float = 800.0, step_kmh: float = 10.0,
-                   rule: modes.HuntingRule | None = None, xtol_kmh: float = 0.01):
+                   xtol_kmh: float = 0.01):
     """Linear critical speed [km/h]: the lowest speed at which ζ becomes >= 0.
 
     ``mode="hunting"`` follows the hunting mode of the rule; ``mode="any"`` the largest ζ
@@ -248,8 +215,8 @@ def critical_speed(designs, conicity: float, vehicle: Vehicle | None = None, mod
         Designs in the paper's units.
     conicity : float
         Equivalent conicity λ.
-    vehicle : Vehicle | None, default None
-        Defaults to the default model's vehicle.
+    setup : Setup | None, default None
+        The model (its vehicle); ``None`` for the default model (:func:`robusthunt.model.setup.resolve`).
     mode : str, default 'hunting'
         ``"hunting"`` (the rule's hunting mode) or ``"any"`` (largest ζ over all modes).
     v_min_kmh : float, default 20.0
@@ -258,8 +225,6 @@ def critical_speed(designs, conicity: float, vehicle: Vehicle | None = None, mod
         Highest speed of the scan, km/h.
     step_kmh : float, default 10.0
         Step of the bracketing scan, km/h.
-    rule : modes.HuntingRule | None, default None
-        Defaults to the default model's hunting rule.
     xtol_kmh : float, default 0.01
         Tolerance of the located speed, km/h.
 
@@ -273,16 +238,16 @@ def critical_speed(designs, conicity: float, vehicle: Vehicle | None = None, mod
         raise ValueError(f"mode must be 'hunting' or 'any', got {mode!r}")
     if not 0 < v_min_kmh < v_max_kmh:
         raise ValueError(f"need 0 < v_min_kmh < v_max_kmh, got {v_min_kmh}, {v_max_kmh}")
-    vehicle, rule = resolve(vehicle, rule)
+    setup = resolve(setup)
     d, single = as_designs(designs)
     grid = np.arange(v_min_kmh, v_max_kmh + 0.5 * step_kmh, step_kmh)
     grid[-1] = min(grid[-1], v_max_kmh)
     out = np.empty(len(d))
     for i, row in enumerate(d):
         if mode == "hunting":
-            fun = lambda v, row=row: float(hunting_zeta(row, v, conicity, vehicle, rule))
+            fun = lambda v, row=row: float(hunting_zeta(row, v, conicity, setup=setup))
         else:
-            fun = lambda v, row=row: max_zeta(row, v, conicity, vehicle)
+            fun = lambda v, row=row: max_zeta(row, v, conicity, setup=setup)
         out[i] = first_crossing(fun, grid, xtol_kmh)
     return float(out[0]) if single else out
 
@@ -313,14 +278,14 @@ def track_modes(s_steps: list[np.ndarray]) -> np.ndarray:
     return np.array(order)
 
 
-def _locus(design, points: list[tuple[float, float]], vehicle, rule) -> pd.DataFrame:
-    vehicle, rule = resolve(vehicle, rule)
+def _locus(design, points: list[tuple[float, float]], setup: Setup | None) -> pd.DataFrame:
+    setup = resolve(setup)
     d, _ = as_designs(design)
-    parts = statespace.system_parts(vehicle)
+    parts = statespace.system_parts(setup.vehicle)
     results = []
     for kmh, lam in points:
         A = statespace.state_matrix_for(parts, units.design_to_si(d[0]), float(units.kmh_to_ms(kmh)), float(lam))
-        results.append(modes.modes(A, parts.model, rule, oscillatory_only=False))
+        results.append(modes.modes(A, parts.model, setup.rule, oscillatory_only=False))
     order = track_modes([r.s for r in results])
     rows = []
     for (kmh, lam), r, idx in zip(points, results, order):
@@ -334,8 +299,7 @@ def _locus(design, points: list[tuple[float, float]], vehicle, rule) -> pd.DataF
     return pd.DataFrame(rows)
 
 
-def root_locus_speed(design, conicity: float, speeds_kmh, vehicle: Vehicle | None = None,
-                     rule: modes.HuntingRule | None = None) -> pd.DataFrame:
+def root_locus_speed(design, conicity: float, speeds_kmh, *, setup: Setup | None = None) -> pd.DataFrame:
     """Oscillatory eigenvalues of one design over speed (Fig. 11), tracked across steps.
 
     Returns a long table: speed_kmh, conicity, mode (track id), real, imag [1/s],
@@ -351,21 +315,18 @@ def root_locus_speed(design, conicity: float, speeds_kmh, vehicle: Vehicle | Non
         Equivalent conicity λ.
     speeds_kmh : sequence of float
         Speeds of the locus, km/h.
-    vehicle : Vehicle | None, default None
-        Defaults to the default model's vehicle.
-    rule : modes.HuntingRule | None, default None
-        Defaults to the default model's hunting rule.
+    setup : Setup | None, default None
+        The model (vehicle and hunting rule); ``None`` for the default model (:func:`robusthunt.model.setup.resolve`).
 
     Returns
     -------
     pd.DataFrame
         The long table described above, one row per oscillatory eigenvalue and speed.
     """
-    return _locus(design, [(float(v), float(conicity)) for v in speeds_kmh], vehicle, rule)
+    return _locus(design, [(float(v), float(conicity)) for v in speeds_kmh], setup)
 
 
-def root_locus_conicity(design, speed_kmh: float, conicities, vehicle: Vehicle | None = None,
-                        rule: modes.HuntingRule | None = None) -> pd.DataFrame:
+def root_locus_conicity(design, speed_kmh: float, conicities, *, setup: Setup | None = None) -> pd.DataFrame:
     """As :func:`root_locus_speed`, over equivalent conicity at one speed (Fig. 12).
 
     Parameters
@@ -376,21 +337,18 @@ def root_locus_conicity(design, speed_kmh: float, conicities, vehicle: Vehicle |
         Running speed, km/h.
     conicities : sequence of float
         Equivalent conicities of the locus.
-    vehicle : Vehicle | None, default None
-        Defaults to the default model's vehicle.
-    rule : modes.HuntingRule | None, default None
-        Defaults to the default model's hunting rule.
+    setup : Setup | None, default None
+        The model (vehicle and hunting rule); ``None`` for the default model (:func:`robusthunt.model.setup.resolve`).
 
     Returns
     -------
     pd.DataFrame
         The long table of :func:`root_locus_speed`, one row per oscillatory eigenvalue and conicity.
     """
-    return _locus(design, [(float(speed_kmh), float(c)) for c in conicities], vehicle, rule)
+    return _locus(design, [(float(speed_kmh), float(c)) for c in conicities], setup)
 
 
-def zeta_map(design, speeds_kmh, conicities, vehicle: Vehicle | None = None,
-             rule: modes.HuntingRule | None = None) -> np.ndarray:
+def zeta_map(design, speeds_kmh, conicities, *, setup: Setup | None = None) -> np.ndarray:
     """Hunting ζ over a speed × conicity grid (Fig. 13) → (len(speeds), len(conicities)).
 
     Parameters
@@ -401,24 +359,22 @@ def zeta_map(design, speeds_kmh, conicities, vehicle: Vehicle | None = None,
         Speeds, km/h.
     conicities : sequence of float
         Equivalent conicities.
-    vehicle : Vehicle | None, default None
-        Defaults to the default model's vehicle.
-    rule : modes.HuntingRule | None, default None
-        Defaults to the default model's hunting rule.
+    setup : Setup | None, default None
+        The model (vehicle and hunting rule); ``None`` for the default model (:func:`robusthunt.model.setup.resolve`).
 
     Returns
     -------
     np.ndarray
         Hunting ζ, shape (len(speeds_kmh), len(conicities)); NaN where no mode fits the rule.
     """
-    vehicle, rule = resolve(vehicle, rule)
+    setup = resolve(setup)
     d, _ = as_designs(design)
-    parts = statespace.system_parts(vehicle)
+    parts = statespace.system_parts(setup.vehicle)
     theta = statespace.design_coefficients(units.design_to_si(d))
     out = np.empty((len(speeds_kmh), len(conicities)))
     for i, v in enumerate(speeds_kmh):
         bases = np.array([statespace.affine_basis(parts, float(units.kmh_to_ms(v)), float(c)) for c in conicities])
-        out[i] = batch_kernels.hunting_zeta_multi(bases, theta, *kernel_inputs(parts, rule))[0]
+        out[i] = batch_kernels.hunting_zeta_multi(bases, theta, *kernel_inputs(parts, setup.rule))[0]
     return out
 
 

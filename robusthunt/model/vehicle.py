@@ -14,7 +14,6 @@ import math
 import tomllib
 from pathlib import Path
 
-from .. import paths
 from ..errors import RobusthuntError
 from . import units
 
@@ -369,20 +368,23 @@ def parse_vehicle(data: dict, path="<dict>") -> Vehicle:
     return Vehicle(**values)
 
 
-def load_vehicle(path: str | Path | None = None) -> Vehicle:
-    """Load and validate a vehicle file (default ``data/vehicle.toml``); values in SI.
+def load_vehicle(path: str | Path) -> Vehicle:
+    """Load and validate a vehicle file; values in SI.
+
+    A loader: it takes a file (a named model's vehicle is ``rh.load(name).vehicle``,
+    :func:`robusthunt.model.setup.load`).
 
     Parameters
     ----------
-    path : str | Path | None, default None
-        The vehicle TOML file; ``None`` for the default model's (:data:`robusthunt.paths.DEFAULT_MODEL`).
+    path : str | Path
+        The vehicle TOML file.
 
     Returns
     -------
     Vehicle
         The validated parameters, SI, with the file's name and SHA-256.
     """
-    path = Path(path) if path is not None else paths.model_files(paths.DEFAULT_MODEL)[0]
+    path = Path(path)
     try:
         raw = path.read_bytes()
     except OSError as exc:
@@ -395,33 +397,33 @@ def load_vehicle(path: str | Path | None = None) -> Vehicle:
     return dataclasses.replace(vehicle, source=str(path), sha256=hashlib.sha256(raw).hexdigest())
 
 
-def section_table(section: str, path: str | Path | None = None) -> list[dict]:
+def section_table(section: str, path: str | Path) -> list[dict]:
     """The entries of one section of a vehicle file as rows (name, then the entry's keys).
 
     Parameters
     ----------
     section : str
         ``"paper"``, ``"assumed"``, ``"identified"`` or ``"notes"``.
-    path : str | Path | None, default None
-        The vehicle TOML file; ``None`` for the default model's.
+    path : str | Path
+        The vehicle TOML file (e.g. ``setup.vehicle.source``).
 
     Returns
     -------
     list[dict]
         One row per entry: ``{"name": ..., **entry}`` with the values as written (paper units).
     """
-    path = Path(path) if path is not None else paths.model_files(paths.DEFAULT_MODEL)[0]
+    path = Path(path)
     data = tomllib.loads(path.read_text(encoding="utf-8"))
     return [{"name": k, **v} for k, v in data.get(section, {}).items()]
 
 
-def assumed_table(path: str | Path | None = None) -> list[dict]:
+def assumed_table(path: str | Path) -> list[dict]:
     """The ``[assumed]`` entries (name, value, unit, reason, source).
 
     Parameters
     ----------
-    path : str | Path | None, default None
-        The vehicle TOML file; ``None`` for the default model's.
+    path : str | Path
+        The vehicle TOML file (e.g. ``setup.vehicle.source``).
 
     Returns
     -------
@@ -431,13 +433,13 @@ def assumed_table(path: str | Path | None = None) -> list[dict]:
     return section_table("assumed", path)
 
 
-def identified_table(path: str | Path | None = None) -> list[dict]:
+def identified_table(path: str | Path) -> list[dict]:
     """The ``[identified]`` entries (name, value, unit, prior, range, source, ...).
 
     Parameters
     ----------
-    path : str | Path | None, default None
-        The vehicle TOML file; ``None`` for the default model's.
+    path : str | Path
+        The vehicle TOML file (e.g. ``setup.vehicle.source``).
 
     Returns
     -------
@@ -447,13 +449,13 @@ def identified_table(path: str | Path | None = None) -> list[dict]:
     return section_table("identified", path)
 
 
-def paper_table(path: str | Path | None = None) -> list[dict]:
+def paper_table(path: str | Path) -> list[dict]:
     """The ``[paper]`` entries (name, value, unit, definition).
 
     Parameters
     ----------
-    path : str | Path | None, default None
-        The vehicle TOML file; ``None`` for the default model's.
+    path : str | Path
+        The vehicle TOML file (e.g. ``setup.vehicle.source``).
 
     Returns
     -------

@@ -23,7 +23,7 @@ from .. import paths
 from ..analysis import models
 from ..analysis.designspace import PAPER_N_SETS, PAPER_SEED, QUICK_N_SETS
 from ..analysis.models import Setup
-from ..analysis.thresholds import SingleIndexCondition, Thresholds, load_conditions, load_thresholds
+from ..analysis.thresholds import SingleIndexCondition, Thresholds, load_conditions
 from ..errors import RobusthuntError
 from ..names import INDEX_NAMES, PARAMETER_NAMES, PARAMETER_UNITS
 
@@ -249,8 +249,8 @@ def _bounds(params: Mapping[str, Any], index: str, lo: float, hi: float,
     return lo, hi
 
 
-def search_thresholds(params: Mapping[str, Any], base: Thresholds | None = None) -> Thresholds:
-    """Table 1 (``data/thresholds.csv``) with the notebook's threshold parameters applied.
+def search_thresholds(params: Mapping[str, Any], base: Thresholds) -> Thresholds:
+    """Table 1 of the model (``setup.thresholds``) with the notebook's threshold parameters applied.
 
     A parameter left ``None`` keeps the value of ``data/``.  Raises
     :class:`ParameterError` if a bound lies outside the index's meaningful range
@@ -260,15 +260,14 @@ def search_thresholds(params: Mapping[str, Any], base: Thresholds | None = None)
     ----------
     params : Mapping[str, Any]
         The checked parameters.
-    base : Thresholds | None, default None
-        Table 1 to start from; ``None`` for ``data/thresholds.csv``.
+    base : Thresholds
+        Table 1 to start from: the model's (``setup.thresholds``, :func:`model_setup`).
 
     Returns
     -------
     Thresholds
         The thresholds.
     """
-    base = base if base is not None else load_thresholds()
     ranges = {}
     for idx in INDEX_NAMES:
         bound_of = {p: bound for p, (i, bound) in THRESHOLD_PARAMETERS.items() if i == idx}

@@ -106,10 +106,10 @@ def root_loci(sets: Sequence[str], designs: np.ndarray, grid: Grids,
         Set -> :func:`robusthunt.model.stability.root_locus_speed` and set ->
         :func:`robusthunt.model.stability.root_locus_conicity`.
     """
-    over_speed = {s: stability.root_locus_speed(d, grid.locus_conicity, grid.locus_speeds_kmh, setup.vehicle,
-                                                setup.rule) for s, d in zip(sets, designs)}
+    over_speed = {s: stability.root_locus_speed(d, grid.locus_conicity, grid.locus_speeds_kmh, setup=setup)
+                  for s, d in zip(sets, designs)}
     over_conicity = {s: stability.root_locus_conicity(d, grid.locus_speed_kmh, grid.locus_conicities,
-                                                      setup.vehicle, setup.rule) for s, d in zip(sets, designs)}
+                                                      setup=setup) for s, d in zip(sets, designs)}
     return over_speed, over_conicity
 
 
@@ -132,7 +132,7 @@ def zeta_maps(sets: Sequence[str], designs: np.ndarray, grid: Grids, setup: Setu
     dict
         Set -> array (len(map_speeds_kmh), len(map_conicities)) (:func:`robusthunt.model.stability.zeta_map`).
     """
-    return {s: stability.zeta_map(d, grid.map_speeds_kmh, grid.map_conicities, setup.vehicle, setup.rule)
+    return {s: stability.zeta_map(d, grid.map_speeds_kmh, grid.map_conicities, setup=setup)
             for s, d in zip(sets, designs)}
 
 
@@ -160,7 +160,7 @@ def critical_speeds(sets: Sequence[str], designs: np.ndarray, conicities: Iterab
     crit = {}
     for lam in sorted(set(conicities)):
         for mode in ("hunting", "any"):
-            crit[(lam, mode)] = stability.critical_speed(designs, lam, setup.vehicle, mode=mode, rule=setup.rule)
+            crit[(lam, mode)] = stability.critical_speed(designs, lam, setup=setup, mode=mode)
     return pd.DataFrame(crit, index=list(sets))
 
 
@@ -227,7 +227,7 @@ def model_statements(setup: Setup, published: pd.DataFrame, thresholds: Threshol
     """
     sets = [str(x) for x in published["set"]]
     designs = table3.designs(published)
-    ours = table3.compute(published, setup, thresholds)
+    ours = table3.compute(published, setup)
     speed_loci, conicity_loci = root_loci(sets, designs, grid, setup)
     maps = zeta_maps(sets, designs, grid, setup)
     checks = rule_checks_sets(ours, published, thresholds, speed_loci, conicity_loci, maps, grid.map_speeds_kmh,

@@ -45,10 +45,8 @@ import pandas as pd
 from ..analysis.designspace import PAPER_N_SETS, PAPER_SEED
 from ..analysis.indices import Evaluator, IndexSettings
 from ..analysis.models import Setup
-from ..analysis.thresholds import Thresholds
 from ..errors import DoeError
-from ..model import eigen, modes
-from ..model.vehicle import Vehicle
+from ..model import eigen
 from ..names import PARAMETER_NAMES
 from .discrete import check_order, condition_designs, condition_results, stage_counts  # noqa: F401 (aliases)
 from .rundir import (  # noqa: F401 (aliases: robusthunt.doe is the search's interface)
@@ -72,14 +70,13 @@ _KERNEL_LOCK = threading.Lock()
 
 
 @functools.lru_cache(maxsize=4)
-def _evaluator_of(vehicle: Vehicle, rule: modes.HuntingRule, settings: IndexSettings, thresholds: Thresholds,
-                  solver: str):
-    """The evaluator of one model and Table 1, cached by their values (never "the current model")."""
-    return Evaluator(vehicle, rule, settings, thresholds, solver)
+def _evaluator_of(model: Setup, solver: str):
+    """The evaluator of one model with its Table 1, cached by their values (never "the current model")."""
+    return Evaluator(model, solver)
 
 
 def _evaluator(setup: SearchSetup):
-    return _evaluator_of(setup.vehicle, setup.rule, setup.settings, setup.thresholds, setup.solver)
+    return _evaluator_of(setup.model, setup.solver)
 
 
 def evaluate_chunk(setup: SearchSetup, start: int, stop: int, numba_threads: int | None = None) -> pd.DataFrame:
@@ -234,8 +231,8 @@ def run(n_sets: int = PAPER_N_SETS, seed: int = PAPER_SEED, out: str | Path | No
         numba threads (``numba.set_num_threads``); with ``dask_local`` the number
         of worker processes.  Default: all cores.
     thresholds : Thresholds, Mapping or None
-        :class:`~robusthunt.analysis.thresholds.Thresholds`, or overrides of Table 1 ranges
-        ``{"zeta_norm": (-0.25, -0.15)}``.
+        :class:`~robusthunt.analysis.thresholds.Thresholds` of the search, or overrides of the ranges of
+        ``setup.thresholds`` (Table 1) ``{"zeta_norm": (-0.25, -0.15)}``; ``None`` for ``setup.thresholds``.
     order : Sequence[str] | None, default None
         evaluation order of the four indices (default :data:`INDEX_ORDER`).
     method : str, default 'random'
@@ -255,7 +252,7 @@ def run(n_sets: int = PAPER_N_SETS, seed: int = PAPER_SEED, out: str | Path | No
         Keep the chunk files of ``<out>.run/`` after the results file is written.
     setup : Setup | None, default None
         the model (:class:`robusthunt.models.Setup`: vehicle, hunting rule, index
-        settings); default the default model read from its files at call time.
+        settings, Table 1); ``None`` for the default model (:func:`robusthunt.model.setup.resolve`).
     solver : str, default eigen.DEFAULT_SOLVER
         eigenvalue solver of the kernels (:data:`robusthunt.model.eigen.SOLVERS`).
     settings : IndexSettings | None, default None

@@ -26,15 +26,12 @@ import numpy as np
 import pandas as pd
 
 from .. import paths
-from ..analysis.indices import IndexSettings
-from ..analysis.models import Setup
-from ..analysis.thresholds import load_thresholds
+from ..analysis.models import Setup, load, resolve
 from ..datafiles import read_csv
 from ..errors import RobusthuntError
 from ..model import batch_kernels, statespace, units
 from ..model.modes import HuntingRule
 from ..model.stability import kernel_inputs
-from ..model.vehicle import Vehicle
 from ..names import PARAMETER_NAMES
 from ..store import short_hash, write_text_atomic
 
@@ -109,20 +106,22 @@ def load_population(path: str | Path | None = None) -> Population:
     return out
 
 
-def conditions(settings: IndexSettings) -> list[tuple[str, float, float]]:
+def conditions(setup: Setup | None = None) -> list[tuple[str, float, float]]:
     """(index, speed [km/h], conicity) of every condition the indices use (Table 1 + settings).
 
     Parameters
     ----------
-    settings : IndexSettings
-        The index settings (the conicities of std(ζ_λ)).
+    setup : Setup | None, default None
+        The model: its Table 1 (``setup.thresholds``) and index settings (the conicities of std(ζ_λ));
+        ``None`` for the default model.
 
     Returns
     -------
     list[tuple[str, float, float]]
         ``(index, speed [km/h], conicity)`` of every condition, zeta_low, zeta_norm, std_lambda's, std_par.
     """
-    th = load_thresholds()
+    setup = resolve(setup)
+    th, settings = setup.thresholds, setup.settings
     out = [("zeta_low", th["zeta_low"].speed_kmh, th["zeta_low"].conicity),
            ("zeta_norm", th["zeta_norm"].speed_kmh, th["zeta_norm"].conicity)]
     out += [("std_lambda", th["std_lambda"].speed_kmh, float(c)) for c in settings.conicities()]
@@ -130,11 +129,12 @@ def conditions(settings: IndexSettings) -> list[tuple[str, float, float]]:
     return out
 
 
-def _evaluations(vehicle: Vehicle, settings: IndexSettings, designs: np.ndarray, n_perturbations: int):
+def _evaluations(setup: Setup, designs: np.ndarray, n_perturbations: int):
     """Yield (index, speed, conicity, basis (1, N, N), θ, design ids, perturbation ids) per condition."""
-    parts = statespace.system_parts(vehicle)
+    parts = statespace.system_parts(setup.vehicle)
+    settings = setup.settings
     si = units.design_to_si(designs)
-    for index, kmh, lam in conditions(settings):
+    for index, kmh, lam in conditions(setup):
         basis = statespace.affine_basis(parts, float(units.kmh_to_ms(kmh)), float(lam))[None]
         if index == "std_par":
             f = settings.factors()[:n_perturbations]
@@ -146,18 +146,12 @@ def _evaluations(vehicle: Vehicle, settings: IndexSettings, designs: np.ndarray,
         yield index, kmh, lam, basis, statespace.design_coefficients(d), ids, pert
 
 
-def picks(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, designs: np.ndarray,
-          n_perturbations: int, others: tuple[HuntingRule, ...] = ()) -> pd.DataFrame:
+def picks(designs: np.ndarray, n_perturbations: int, others: tuple[HuntingRule, ...] = (), *,
+          setup: Setup | None = None) -> pd.DataFrame:
     """The reported hunting mode of each design at each condition.
 
     Parameters
     ----------
-    vehicle : Vehicle
-        The vehicle, SI.
-    rule : HuntingRule
-        The hunting-mode rule.
-    settings : IndexSettings
-        The index settings.
     designs : np.ndarray
         Designs, shape (n, 6), paper units.
     n_perturbations : int
@@ -165,6 +159,8 @@ def picks(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, designs:
     others : tuple[HuntingRule, ...], default ()
         Further rules whose ζ is computed from the same eigen-solves
         (:func:`robusthunt.model.batch_kernels.hunting_zeta_rules`), as columns ``zeta_1``, ``zeta_2``, ...
+    setup : Setup | None, default None
+        The model (vehicle, hunting rule, index settings, Table 1); ``None`` for the default model.
 
     Returns
     -------
@@ -173,10 +169,11 @@ def picks(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, designs:
         ``perturbation`` (-1 unperturbed), ``zeta``, ``freq_hz``, ``wheelset_share``,
         ``frame_share`` (NaN where no mode fits the rule), then ``zeta_k`` of ``others``.
     """
-    kin = kernel_inputs(statespace.system_parts(vehicle), rule)
+    setup = resolve(setup)
+    kin = kernel_inputs(statespace.system_parts(setup.vehicle), setup.rule)
     R = np.array([r.as_row() for r in others]) if others else None
     rows = []
-    for index, kmh, lam, basis, theta, ids, pert in _evaluations(vehicle, settings, designs, n_perturbations):
+    for index, kmh, lam, basis, theta, ids, pert in _evaluations(setup, designs, n_perturbations):
         out = batch_kernels.hunting_pick_batch(basis, theta, *kin)[:, 0, :]
         df = pd.DataFrame({"design": ids, "index": index, "speed_kmh": float(kmh), "conicity": float(lam),
                            "perturbation": pert, "zeta": out[:, 0], "freq_hz": out[:, 1],
@@ -216,19 +213,15 @@ def moved_rules(rule: HuntingRule, move: float) -> dict[str, HuntingRule]:
     return out
 
 
-def check(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, pop: Population | None = None) -> dict:
+def check(pop: Population | None = None, *, setup: Setup | None = None) -> dict:
     """Frame modes reported and picks changed under each threshold move (module docstring).
 
     Parameters
     ----------
-    vehicle : Vehicle
-        The vehicle, SI.
-    rule : HuntingRule
-        The hunting-mode rule.
-    settings : IndexSettings
-        The index settings.
     pop : Population | None, default None
         The population; ``None`` for ``data/population.toml``.
+    setup : Setup | None, default None
+        The model (vehicle, hunting rule, index settings, Table 1); ``None`` for the default model.
 
     Returns
     -------
@@ -240,8 +233,9 @@ def check(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, pop: Pop
         designs with any change), ``max_changed``, and ``passes`` against the criteria.
     """
     pop = pop if pop is not None else load_population()
-    moves = moved_rules(rule, pop.move)
-    base = picks(vehicle, rule, settings, pop.designs, pop.n_perturbations, tuple(moves.values()))
+    setup = resolve(setup)
+    moves = moved_rules(setup.rule, pop.move)
+    base = picks(pop.designs, pop.n_perturbations, tuple(moves.values()), setup=setup)
     z0 = base["zeta"].to_numpy()
     changed, changed_designs = {}, {}
     for k, name in enumerate(moves):
@@ -260,19 +254,16 @@ def check(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, pop: Pop
             "passes": bool(frame <= pop.max_frame_picks and worst <= pop.max_changed)}
 
 
-def report_key(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, spec: str | Path | None = None) -> str:
+def report_key(spec: str | Path | None = None, *, setup: Setup | None = None) -> str:
     """Key of a population check: the model, the population file and its designs.
 
     Parameters
     ----------
-    vehicle : Vehicle
-        The vehicle, SI (its file's SHA-256 enters the key).
-    rule : HuntingRule
-        The hunting-mode rule.
-    settings : IndexSettings
-        The index settings.
     spec : str | Path | None, default None
         The population file; ``None`` for ``data/population.toml``.
+    setup : Setup | None, default None
+        The model (its vehicle file's SHA-256, rule and index settings enter the key); ``None`` for the
+        default model.
 
     Returns
     -------
@@ -280,27 +271,24 @@ def report_key(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, spe
         16 hexadecimal digits.
     """
     spec = Path(spec) if spec is not None else SPEC
+    setup = resolve(setup)
+    vehicle, rule, settings = setup.vehicle, setup.rule, setup.settings
     model = {"vehicle": vehicle.sha256, "rule": dataclasses.asdict(rule), "settings": dataclasses.asdict(settings)}
     designs = spec.parent / tomllib.loads(spec.read_text(encoding="utf-8"))["population"]["designs"]
     return short_hash(json.dumps(model, sort_keys=True), spec.read_bytes(), designs.read_bytes())
 
 
-def cached_check(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, path: str | Path,
-                 force: bool = False) -> dict:
+def cached_check(path: str | Path, force: bool = False, *, setup: Setup | None = None) -> dict:
     """:func:`check`, from the JSON file ``path`` when its key matches, else computed and stored.
 
     Parameters
     ----------
-    vehicle : Vehicle
-        The vehicle, SI.
-    rule : HuntingRule
-        The hunting-mode rule.
-    settings : IndexSettings
-        The index settings.
     path : str | Path
         The JSON report file.
     force : bool, default False
         Recompute even when the stored key matches.
+    setup : Setup | None, default None
+        The model (vehicle, hunting rule, index settings, Table 1); ``None`` for the default model.
 
     Returns
     -------
@@ -308,7 +296,8 @@ def cached_check(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, p
         The report of :func:`check` with its ``key``.
     """
     path = Path(path)
-    key = report_key(vehicle, rule, settings)
+    setup = resolve(setup)
+    key = report_key(setup=setup)
     if not force and path.exists():
         try:
             stored = json.loads(path.read_text(encoding="utf-8"))
@@ -316,7 +305,7 @@ def cached_check(vehicle: Vehicle, rule: HuntingRule, settings: IndexSettings, p
             raise PopulationError(f"{path}: corrupt population report ({exc}); delete it to recompute") from None
         if stored.get("key") == key:
             return stored
-    rep = {"key": key, **check(vehicle, rule, settings)}
+    rep = {"key": key, **check(setup=setup)}
     write_text_atomic(path, json.dumps(rep, indent=1, sort_keys=True) + "\n")
     return rep
 
@@ -354,9 +343,8 @@ def model_report(setup: Setup | str, force: bool = False) -> dict:
     dict
         The report of :func:`check` with its ``key``.
     """
-    from ..analysis import models
-    setup = models.load(setup) if isinstance(setup, str) else setup
-    return cached_check(setup.vehicle, setup.rule, setup.settings, report_path(setup.name), force=force)
+    setup = load(setup) if isinstance(setup, str) else setup
+    return cached_check(report_path(setup.name), force=force, setup=setup)
 
 
 def write_designs(path: str | Path | None = None, n: int | None = None, seed: int | None = None,

@@ -20,7 +20,7 @@ from ..analysis import models
 from ..analysis.designspace import PAPER_N_SETS, PAPER_SEED, DesignSpace, load_design_space
 from ..analysis.indices import IndexSettings
 from ..analysis.models import Setup
-from ..analysis.thresholds import Thresholds, load_thresholds
+from ..analysis.thresholds import Thresholds
 from ..errors import DoeError
 from ..model import eigen, modes
 from ..model.eigen import SOLVERS, solver_code
@@ -91,13 +91,16 @@ def _seed(value) -> int:
     return int(value)
 
 
-def resolve_thresholds(thresholds: Thresholds | Mapping[str, tuple[float, float]] | None) -> Thresholds:
-    """Table 1, or Table 1 with some ranges overridden (``{"zeta_norm": (-0.25, -0.15)}``).
+def resolve_thresholds(thresholds: Thresholds | Mapping[str, tuple[float, float]] | None,
+                       base: Thresholds) -> Thresholds:
+    """``base`` (the model's Table 1), or ``base`` with some ranges overridden (``{"zeta_norm": (-0.25, -0.15)}``).
 
     Parameters
     ----------
     thresholds : Thresholds | Mapping[str, tuple[float, float]] | None
-        Thresholds, overrides ``{index: (min, max)}`` of Table 1, or ``None`` for Table 1.
+        Thresholds, overrides ``{index: (min, max)}`` of ``base``, or ``None`` for ``base``.
+    base : Thresholds
+        The model's Table 1 (``setup.thresholds``).
 
     Returns
     -------
@@ -106,7 +109,6 @@ def resolve_thresholds(thresholds: Thresholds | Mapping[str, tuple[float, float]
     """
     if isinstance(thresholds, Thresholds):
         return thresholds
-    base = load_thresholds()
     if not thresholds:
         return base
     try:
@@ -131,18 +133,14 @@ class SearchSetup:
         Sampling method (:data:`METHODS`).
     order : tuple[str, ...]
         Evaluation order of the four indices.
-    thresholds : Thresholds
-        Table 1 (possibly overridden).
     early_reject : bool
         The exact early rejection of ``std_par`` (module docstring).
     chunk_size : int
         Designs per chunk.
-    vehicle : Vehicle
-        The vehicle, SI.
-    rule : modes.HuntingRule
-        The hunting-mode rule.
-    settings : IndexSettings
-        The index sampling settings.
+    model : Setup
+        The model searched with: vehicle, hunting rule, index settings and Table 1 (its ranges
+        possibly overridden for this search); :attr:`vehicle`, :attr:`rule`, :attr:`settings` and
+        :attr:`thresholds` are its parts.
     space : DesignSpace
         The design space (Table 2).
     solver : str, default 'lapack'
@@ -153,14 +151,31 @@ class SearchSetup:
     seed: int
     method: str
     order: tuple[str, ...]
-    thresholds: Thresholds
     early_reject: bool
     chunk_size: int
-    vehicle: Vehicle
-    rule: modes.HuntingRule
-    settings: IndexSettings
+    model: Setup
     space: DesignSpace
     solver: str = "lapack"
+
+    @property
+    def vehicle(self) -> Vehicle:
+        """The model's vehicle, SI."""
+        return self.model.vehicle
+
+    @property
+    def rule(self) -> modes.HuntingRule:
+        """The model's hunting-mode rule."""
+        return self.model.rule
+
+    @property
+    def settings(self) -> IndexSettings:
+        """The model's index sampling settings."""
+        return self.model.settings
+
+    @property
+    def thresholds(self) -> Thresholds:
+        """Table 1 of the search (the model's, possibly overridden)."""
+        return self.model.thresholds
 
     def config(self) -> dict:
         """The configuration as plain JSON data (stored in the results' metadata).
@@ -248,7 +263,8 @@ def make_setup(n_sets: int = PAPER_N_SETS, seed: int = PAPER_SEED, thresholds=No
     seed : int, default PAPER_SEED
         Seed of the design sample.
     thresholds : Thresholds, Mapping or None
-        Table 1, or overrides of its ranges (:func:`resolve_thresholds`).
+        Table 1 of the search, or overrides of the ranges of ``setup.thresholds`` (:func:`resolve_thresholds`);
+        ``None`` for ``setup.thresholds``.
     order : sequence of str, str or None
         Evaluation order (:func:`robusthunt.search.discrete.check_order`).
     method : str, default 'random'
@@ -277,9 +293,9 @@ def make_setup(n_sets: int = PAPER_N_SETS, seed: int = PAPER_SEED, thresholds=No
         raise DoeError(f"method: must be one of {METHODS}, got {method!r}")
     chunk_size = _positive_int(chunk_size, "chunk_size")
     setup = models.resolve(setup)
+    model = setup.replace(thresholds=resolve_thresholds(thresholds, setup.thresholds),
+                          settings=settings if settings is not None else setup.settings)
     return SearchSetup(n_sets=n_sets, seed=seed, method=method, order=check_order(order),
-                       thresholds=resolve_thresholds(thresholds), early_reject=bool(early_reject),
-                       chunk_size=chunk_size, vehicle=setup.vehicle, rule=setup.rule,
-                       settings=settings if settings is not None else setup.settings,
+                       early_reject=bool(early_reject), chunk_size=chunk_size, model=model,
                        space=space if space is not None else load_design_space(),
                        solver=SOLVERS[solver_code(solver)])
