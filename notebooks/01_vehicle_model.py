@@ -77,7 +77,7 @@ dofs
 # (`robusthunt.paper.plots_model`).
 
 # %%
-layout = plots_model.model_layout(veh, mdl)
+layout = plots_model.model_layout(setup, mdl)
 fig = plots_model.model_figure(layout)
 plots.finish(fig, out.figures, "fig01_model")
 pd.DataFrame([{"element": e.name, "kind": e.kind, "direction": e.direction, "from": e.bodies[0], "to": e.bodies[1],
@@ -98,7 +98,7 @@ assumed_rows = vehicle.assumed_table(veh.source)
 identified_rows = vehicle.identified_table(veh.source)
 latex.write_tex(out.tables, "appendix_vehicle", tables.appendix_table_tex(paper_rows, assumed_rows, identified_rows))
 latex.write_tex(out.tables, "assumptions_model", tables.model_assumptions_tex(setup))
-vehicle_table = show.vehicle_frame(paper_rows, veh)
+vehicle_table = show.vehicle_frame(paper_rows, setup)
 display(vehicle_table)
 display(pd.DataFrame(assumed_rows))
 show.identified_frame(identified_rows)

@@ -162,7 +162,7 @@ for s in sizes["doe_seeds"]:
         functools.partial(moo_compare.run_doe, budget, s, settings=moo_settings, setup=setup), setup=setup)
     seconds[f"DOE seed {s}"] = info["seconds"]
 assert all(len(h) == budget for h in runs.values()), {k: len(h) for k, h in runs.items()}
-run_table = report.run_table(runs, seconds, conditions)
+run_table = report.run_table(runs, seconds, conditions, thresholds)
 latex.write_tex(out.tables, "beyond_runs", beyond.runs_tex(run_table, [c.name for c in conditions]))
 run_table
 
@@ -172,7 +172,7 @@ run_table
 # gets there within the budget is "not reached" (it counts as $+\infty$ in the median).
 
 # %%
-curves, etk_summary = report.evaluations_to_k(runs, methods, conditions, sizes["ks"])
+curves, etk_summary = report.evaluations_to_k(runs, methods, conditions, sizes["ks"], thresholds)
 fig = plots_beyond.found_curves(curves, {f"{c.name} (K = {k})": k for c, k in zip(conditions, sizes["ks"])})
 plots.finish(fig, out.figures, "fig_beyond_evaluations_to_k")
 pd.DataFrame({(c, m): s for c, d in etk_summary.items() for m, s in d.items()}).T
@@ -218,8 +218,8 @@ corr = match["correlations"]
 sig = corr[corr["doe_significant"]]
 third_condition = [c for c in conditions if c.index == "std_lambda"][0]
 space = load_design_space()
-third = {"DOE": report.csx_min_share(doe_feasible, third_condition, space),
-         "NSGA-II": report.csx_min_share(ga_feasible, third_condition, space)}
+third = {"DOE": report.csx_min_share(doe_feasible, third_condition, space, thresholds),
+         "NSGA-II": report.csx_min_share(ga_feasible, third_condition, space, thresholds)}
 display(match["distance"])
 display(sig)
 pd.DataFrame({"set": list(third), "Third-Condition designs": [n for _, n in third.values()],

@@ -5,17 +5,17 @@ import pytest
 
 import robusthunt
 from robusthunt import paths
-from robusthunt.model import modes, units
+from robusthunt.model import units
 
 
 @pytest.fixture(scope="session")
 def vehicle():
-    return robusthunt.load_vehicle()
+    return robusthunt.models.load().vehicle
 
 
 @pytest.fixture(scope="session")
 def rule():
-    return modes.load_hunting_rule()
+    return robusthunt.models.load().rule
 
 
 @pytest.fixture(scope="session")

@@ -14,7 +14,7 @@ def physical():
 
 @pytest.fixture(scope="module")
 def report(physical):
-    return population.check(physical.vehicle, physical.rule, physical.settings)
+    return population.check(setup=physical)
 
 
 def test_population_file_lists_designs_and_criteria():
@@ -49,7 +49,7 @@ def test_share_rule_alone_fails_the_frame_criterion(physical):
     pop = population.load_population()
     small = dataclasses.replace(pop, designs=pop.designs[:300])
     old = dataclasses.replace(physical.rule, max_frame_share=1.0)
-    rep = population.check(physical.vehicle, old, physical.settings, small)
+    rep = population.check(small, setup=physical.replace(rule=old))
     assert rep["frame_picks"] > 0 and not rep["passes"]
 
 
@@ -60,10 +60,10 @@ def test_kernel_pick_equals_reference_eigenvectors(physical):
     d = pop.designs[:40]
     parts = statespace.system_parts(physical.vehicle)
     for kmh, lam in ((200, 0.05), (350, 0.12), (350, 0.30)):
-        ref = stability.hunting_zeta_reference(d, kmh, lam, vehicle=physical.vehicle, rule=physical.rule)
-        got = stability.hunting_zeta(d, kmh, lam, vehicle=physical.vehicle, rule=physical.rule)
+        ref = stability.hunting_zeta_reference(d, kmh, lam, setup=physical)
+        got = stability.hunting_zeta(d, kmh, lam, setup=physical)
         np.testing.assert_allclose(got, ref, rtol=0, atol=1e-10)
-    df = population.picks(physical.vehicle, physical.rule, physical.settings, d[:5], 0)
+    df = population.picks(d[:5], 0, setup=physical)
     row = df[df["index"] == "zeta_norm"].iloc[0]
     A = statespace.state_matrix_for(parts, units.design_to_si(d[0]), units.kmh_to_ms(row.speed_kmh), row.conicity)
     m = modes.modes(A, parts.model, physical.rule)

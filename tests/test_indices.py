@@ -4,13 +4,13 @@ import pandas as pd
 import pytest
 
 import robusthunt
-from robusthunt.analysis import indices, table3
+from robusthunt.analysis import indices, models, table3
 from robusthunt.analysis.thresholds import load_thresholds
 from robusthunt.model import stability
 
 
 def test_std_lambda_is_std_over_the_conicity_grid(table3_designs):
-    settings = indices.load_index_settings()
+    settings = models.load().settings
     d = table3_designs[:2]
     z = np.column_stack([robusthunt.hunting_zeta(d, 350, lam) for lam in settings.conicities()])
     got = indices.evaluator().std_lambda(d)
@@ -28,7 +28,7 @@ def test_zeta_low_and_norm_use_table1_conditions(table3_designs):
 
 
 def test_perturbation_factors_are_seeded_uniform():
-    s = indices.load_index_settings()
+    s = models.load().settings
     f1, f2 = s.factors(), s.factors()
     np.testing.assert_array_equal(f1, f2)
     assert f1.shape == (1000, 6)

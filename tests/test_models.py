@@ -66,7 +66,7 @@ def _numbers(setup: models.Setup, design: np.ndarray) -> dict[str, float]:
     for i in INDEX_NAMES:
         assert tab[i] == ind[i] and filt[i] == ind[i], i
     cond = load_thresholds()["zeta_norm"]
-    zeta = stability.hunting_zeta(design, cond.speed_kmh, cond.conicity, setup.vehicle, setup.rule)
+    zeta = stability.hunting_zeta(design, cond.speed_kmh, cond.conicity, setup=setup)
     assert zeta == ind["zeta_norm"]
     return {i: float(ind[i]) for i in INDEX_NAMES}
 

@@ -8,7 +8,8 @@ import pytest
 
 pytest.importorskip("pymoo")
 
-from robusthunt.analysis.indices import evaluator, load_index_settings  # noqa: E402
+from robusthunt.analysis import models  # noqa: E402
+from robusthunt.analysis.indices import evaluator  # noqa: E402
 from robusthunt.beyond import moo, moo_compare
 from robusthunt.model import units  # noqa: E402
 from robusthunt.search import doe
@@ -50,7 +51,7 @@ def test_nsga2_respects_constraints():
 
 @pytest.fixture(scope="module")
 def tiny_ev():
-    return evaluator(settings=dataclasses.replace(load_index_settings(), n_par=20))
+    return evaluator(settings=dataclasses.replace(models.load().settings, n_par=20))
 
 
 def test_vehicle_nsga2_tiny_budget(tiny_ev):
@@ -71,7 +72,7 @@ def test_vehicle_nsga2_tiny_budget(tiny_ev):
     full = tiny_ev.std_par(d[ran.to_numpy()])[0]
     ok = h.loc[ran, "feasible"].to_numpy()
     assert np.allclose(h.loc[ran, "std_par"].to_numpy()[ok], full[ok])
-    assert np.array_equal(h["feasible"], moo_compare.satisfies(h, None))
+    assert np.array_equal(h["feasible"], moo_compare.satisfies(h, None, tiny_ev.thresholds))
     # box bounds respected
     from robusthunt.analysis.designspace import load_design_space
     sp = load_design_space()
@@ -89,18 +90,18 @@ def test_doe_history_and_evaluations_to_k(tiny_ev):
     assert (h["n_solves"] == 1 + reached_norm + settings.n_conicities * reached_lam + res["std_par_n"].fillna(0)).all()
     assert np.array_equal(h["feasible"], res["passed"])
     for cond in (None, 1, 2, 3):
-        ok = moo_compare.satisfies(h, cond)
+        ok = moo_compare.satisfies(h, cond, tiny_ev.thresholds)
         k = int(ok.sum())
         if k:
-            assert moo_compare.evaluations_to_k(h, cond, k) == int(np.flatnonzero(ok)[-1]) + 1
-            assert moo_compare.evaluations_to_k(h, cond, 1) == int(np.flatnonzero(ok)[0]) + 1
-        assert moo_compare.evaluations_to_k(h, cond, k + 1) is None
+            assert moo_compare.evaluations_to_k(h, cond, k, tiny_ev.thresholds) == int(np.flatnonzero(ok)[-1]) + 1
+            assert moo_compare.evaluations_to_k(h, cond, 1, tiny_ev.thresholds) == int(np.flatnonzero(ok)[0]) + 1
+        assert moo_compare.evaluations_to_k(h, cond, k + 1, tiny_ev.thresholds) is None
     assert moo_compare.resolve_condition("Third").index == "std_lambda"
     assert moo_compare.resolve_condition(2).max == 0.035
     # duplicates count once
     dup = pd.concat([h, h.assign(evaluation=h["evaluation"] + 40)], ignore_index=True)
-    assert moo_compare.found_curve(dup, None)["n_found"].iloc[-1] == int(h["feasible"].sum())
-    hv = moo_compare.hypervolume_curve(h, n_points=5)
+    assert moo_compare.found_curve(dup, None, tiny_ev.thresholds)["n_found"].iloc[-1] == int(h["feasible"].sum())
+    hv = moo_compare.hypervolume_curve(h, n_points=5, thresholds=tiny_ev.thresholds)
     assert hv["hypervolume"].between(0, 1).all() and hv["evaluation"].iloc[-1] == 40
     ga = moo.run_nsga2(n_gen=2, pop_size=8, seed=5, evaluator=tiny_ev).history
     # a 16-design GA may find no feasible design: compare with all it evaluated then (the shape is tested here)

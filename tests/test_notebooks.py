@@ -119,7 +119,7 @@ def test_numbers_and_tables_equal_what_the_package_computes(built):
     out = built["out"]
     num = latex.parse_numbers(out / "generated" / "numbers.tex")
     # --- notebook 01: the model
-    v = rh.load_vehicle()
+    v = rh.models.load().vehicle
     assert num["nStates"] == str(statespace.system_parts(v).nstate)
     assert num["nCoordinates"] == "25"
     # --- notebook 04: Table 3 recomputed here from the published parameters

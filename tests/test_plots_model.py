@@ -10,13 +10,14 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
+from robusthunt.analysis import models
 from robusthunt.model import car
 from robusthunt.paper import plots_model
 
 
 @pytest.fixture(scope="module")
 def layout(vehicle):
-    return plots_model.model_layout(vehicle)
+    return plots_model.model_layout(models.load())
 
 
 def test_every_element_is_placed_once(vehicle, layout):
@@ -61,7 +62,7 @@ def test_a_point_that_is_not_the_matrices_one_is_refused(vehicle):
     moved = dataclasses.replace(e, point=(e.point[0], e.point[1] + 0.1, e.point[2]))
     bad = dataclasses.replace(m, elements=(moved, *m.elements[1:]))
     with pytest.raises(ValueError, match="does not match"):
-        plots_model.model_layout(vehicle, bad)
+        plots_model.model_layout(models.load(), bad)
 
 
 def test_figure_draws_every_view_and_label(layout):

@@ -85,7 +85,7 @@ def test_rule_validation(tmp_path):
 
 def test_no_mode_in_band_gives_nan(vehicle, table3_designs):
     impossible = modes.HuntingRule(f_min_hz=100.0, f_max_hz=101.0, min_wheelset_share=0.5)
-    z = robusthunt.hunting_zeta(table3_designs[0], 350, 0.17, rule=impossible)
+    z = robusthunt.hunting_zeta(table3_designs[0], 350, 0.17, setup=robusthunt.models.load().replace(rule=impossible))
     assert math.isnan(z)
 
 

@@ -71,14 +71,14 @@ def test_zeta_maps_and_loci_match_the_reference_hunting_zeta():
     for s, d in zip(sets, designs):
         for i, v in enumerate(g.map_speeds_kmh):
             for j, lam in enumerate(g.map_conicities):
-                ref = stability.hunting_zeta_reference(d, v, lam, SETUP.vehicle, SETUP.rule)
+                ref = stability.hunting_zeta_reference(d, v, lam, setup=SETUP)
                 assert maps[s][i, j] == pytest.approx(float(np.ravel(ref)[0]), abs=1e-9)
     over_speed, over_conicity = typical_sets.root_loci(sets, designs, g, SETUP)
     for s, d in zip(sets, designs):
         h = over_speed[s][over_speed[s]["hunting"]]
         assert sorted(h["speed_kmh"]) == [200.0, 400.0] and set(h["conicity"]) == {0.17}
         for v, z in zip(h["speed_kmh"], h["zeta"]):
-            ref = stability.hunting_zeta_reference(d, v, 0.17, SETUP.vehicle, SETUP.rule)
+            ref = stability.hunting_zeta_reference(d, v, 0.17, setup=SETUP)
             assert z == pytest.approx(float(np.ravel(ref)[0]), abs=1e-9)
         c = over_conicity[s][over_conicity[s]["hunting"]]
         assert sorted(c["conicity"]) == [0.1, 0.3] and set(c["speed_kmh"]) == {350.0}
@@ -92,8 +92,8 @@ def test_critical_speeds_bracket_the_sign_change_of_the_hunting_zeta():
     for lam in (0.17, 0.30):
         v = crit.loc[sets[0], (lam, "hunting")]
         if math.isfinite(v):
-            below = stability.hunting_zeta_reference(designs[0], v - 1.0, lam, SETUP.vehicle, SETUP.rule)
-            above = stability.hunting_zeta_reference(designs[0], v + 1.0, lam, SETUP.vehicle, SETUP.rule)
+            below = stability.hunting_zeta_reference(designs[0], v - 1.0, lam, setup=SETUP)
+            above = stability.hunting_zeta_reference(designs[0], v + 1.0, lam, setup=SETUP)
             assert float(np.ravel(below)[0]) < 0 <= float(np.ravel(above)[0])
         assert crit.loc[sets[0], (lam, "any")] <= v + 0.01     # any mode goes unstable no later
 

@@ -91,6 +91,6 @@ def test_results_unchanged_in_other_units(tmp_path, vehicle, table3_designs):
     other = load_vehicle(p)
     assert other.m_c == pytest.approx(vehicle.m_c, rel=1e-12)
     assert other.k_phi == pytest.approx(vehicle.k_phi, rel=1e-12)
-    z0 = robusthunt.hunting_zeta(table3_designs, 350, 0.17, vehicle=vehicle)
-    z1 = robusthunt.hunting_zeta(table3_designs, 350, 0.17, vehicle=other)
+    z0 = robusthunt.hunting_zeta(table3_designs, 350, 0.17, setup=robusthunt.models.load().replace(vehicle=vehicle))
+    z1 = robusthunt.hunting_zeta(table3_designs, 350, 0.17, setup=robusthunt.models.load().replace(vehicle=other))
     np.testing.assert_allclose(z1, z0, rtol=1e-9, atol=1e-12)

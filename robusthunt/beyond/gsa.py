@@ -25,7 +25,6 @@ full one.  :func:`compare_std_par_samples` quantifies the difference on a subset
 """
 from __future__ import annotations
 
-import dataclasses
 import math
 from collections.abc import Callable, Sequence
 
@@ -136,7 +135,7 @@ def _with_n_par(ev: Evaluator | None, std_par_samples: int | None) -> Evaluator:
     if ev is None:
         ev = make_evaluator()
     if std_par_samples is not None and int(std_par_samples) != ev.settings.n_par:
-        ev = Evaluator(ev.vehicle, ev.rule, dataclasses.replace(ev.settings, n_par=int(std_par_samples)), ev.thresholds)
+        ev = Evaluator(ev.setup.replace(settings=ev.settings.replace(n_par=int(std_par_samples))))
     return ev
 
 

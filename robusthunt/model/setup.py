@@ -128,18 +128,18 @@ def load(name: str = DEFAULT) -> Setup:
     return from_files(name, *files)
 
 
-def from_files(name: str, vehicle: str | Path, rule: str | Path, settings: str | Path) -> Setup:
+def from_files(name: str, vehicle_file: str | Path, rule_file: str | Path, settings_file: str | Path) -> Setup:
     """A model read from its three files, with the paper's Table 1 (``data/thresholds.csv``).
 
     Parameters
     ----------
     name : str
         The name the model is given.
-    vehicle : str | Path
+    vehicle_file : str | Path
         Its vehicle file (:func:`robusthunt.model.vehicle.load_vehicle`).
-    rule : str | Path
+    rule_file : str | Path
         Its hunting-rule file (:func:`robusthunt.model.modes.load_hunting_rule`).
-    settings : str | Path
+    settings_file : str | Path
         Its index-settings file (:func:`robusthunt.model.index_settings.load_index_settings`).
 
     Returns
@@ -147,7 +147,7 @@ def from_files(name: str, vehicle: str | Path, rule: str | Path, settings: str |
     Setup
         The validated model.
     """
-    return Setup(name, load_vehicle(vehicle), load_hunting_rule(rule), load_index_settings(settings),
+    return Setup(name, load_vehicle(vehicle_file), load_hunting_rule(rule_file), load_index_settings(settings_file),
                  load_thresholds(paths.THRESHOLDS))
 
 

@@ -16,7 +16,7 @@ import numpy as np
 import pandas as pd
 
 from ..analysis.designspace import DesignSpace
-from ..analysis.thresholds import SingleIndexCondition
+from ..analysis.thresholds import SingleIndexCondition, Thresholds
 from ..beyond import moo, moo_compare
 from ..model import units
 from ..names import PARAMETER_TEX
@@ -125,7 +125,7 @@ def of_method(methods: Mapping[str, str], method: str) -> list[str]:
 
 
 def run_table(runs: Mapping[str, pd.DataFrame], seconds: Mapping[str, float],
-              conditions: Sequence[SingleIndexCondition]) -> pd.DataFrame:
+              conditions: Sequence[SingleIndexCondition], thresholds: Thresholds) -> pd.DataFrame:
     """One row per run: evaluations, eigen-solves, distinct feasible designs, per condition, seconds.
 
     Parameters
@@ -136,6 +136,8 @@ def run_table(runs: Mapping[str, pd.DataFrame], seconds: Mapping[str, float],
         Label → wall time, s.
     conditions : Sequence[SingleIndexCondition]
         The Section 3.2 conditions.
+    thresholds : Thresholds
+        Table 1 (``setup.thresholds``).
 
     Returns
     -------
@@ -143,13 +145,14 @@ def run_table(runs: Mapping[str, pd.DataFrame], seconds: Mapping[str, float],
         One row per run.
     """
     return pd.DataFrame([{"run": label, "evaluations": len(h), "eigen_solves": int(h["n_solves"].sum()),
-                          "distinct_feasible": int(moo_compare.found_curve(h, None)["n_found"].iloc[-1]),
-                          **{c.name: int(moo_compare.found_curve(h, c)["n_found"].iloc[-1]) for c in conditions},
+                          "distinct_feasible": int(moo_compare.found_curve(h, None, thresholds)["n_found"].iloc[-1]),
+                          **{c.name: int(moo_compare.found_curve(h, c, thresholds)["n_found"].iloc[-1]) for c in conditions},
                           "seconds": round(seconds[label], 1)} for label, h in runs.items()])
 
 
 def evaluations_to_k(runs: Mapping[str, pd.DataFrame], methods: Mapping[str, str],
-                     conditions: Sequence[SingleIndexCondition], ks: Sequence[int]) -> tuple[dict, dict]:
+                     conditions: Sequence[SingleIndexCondition], ks: Sequence[int],
+                     thresholds: Thresholds) -> tuple[dict, dict]:
     """Found-designs curves and the per-method summary of evaluations to the first K designs.
 
     Parameters
@@ -162,6 +165,8 @@ def evaluations_to_k(runs: Mapping[str, pd.DataFrame], methods: Mapping[str, str
         The Section 3.2 conditions.
     ks : Sequence[int]
         K per condition.
+    thresholds : Thresholds
+        Table 1 (``setup.thresholds``).
 
     Returns
     -------
@@ -170,9 +175,9 @@ def evaluations_to_k(runs: Mapping[str, pd.DataFrame], methods: Mapping[str, str
     """
     curves, etk = {}, {}
     for c, k in zip(conditions, ks):
-        curves[f"{c.name} (K = {k})"] = {label: moo_compare.found_curve(h, c) for label, h in runs.items()}
+        curves[f"{c.name} (K = {k})"] = {label: moo_compare.found_curve(h, c, thresholds) for label, h in runs.items()}
         for label, h in runs.items():
-            etk[(c.name, label)] = moo_compare.evaluations_to_k(h, c, k)
+            etk[(c.name, label)] = moo_compare.evaluations_to_k(h, c, k, thresholds)
     summary = {c.name: {m: moo_compare.summarise_runs({lab: etk[(c.name, lab)] for lab in of_method(methods, m)})
                         for m in METHODS} for c in conditions}
     return curves, summary
@@ -239,7 +244,8 @@ def feasible(runs: Mapping[str, pd.DataFrame], methods: Mapping[str, str], metho
     return pd.concat([runs[lab][runs[lab]["feasible"]] for lab in of_method(methods, method)], ignore_index=True)
 
 
-def csx_min_share(history: pd.DataFrame, third: SingleIndexCondition, space: DesignSpace) -> tuple[float, int]:
+def csx_min_share(history: pd.DataFrame, third: SingleIndexCondition, space: DesignSpace,
+                  thresholds: Thresholds) -> tuple[float, int]:
     """Share of the distinct Third-Condition designs with c_sx in its Min interval (Section 3.5), and their number.
 
     Parameters
@@ -250,6 +256,8 @@ def csx_min_share(history: pd.DataFrame, third: SingleIndexCondition, space: Des
         The Third Condition.
     space : DesignSpace
         Table 2.
+    thresholds : Thresholds
+        Table 1 (``setup.thresholds``).
 
     Returns
     -------
@@ -259,7 +267,7 @@ def csx_min_share(history: pd.DataFrame, third: SingleIndexCondition, space: Des
         Distinct Third-Condition designs.
     """
     cols = list(units.DESIGN_COLUMNS)
-    sel = history[moo_compare.satisfies(history, third)].drop_duplicates(subset=cols)
+    sel = history[moo_compare.satisfies(history, third, thresholds)].drop_duplicates(subset=cols)
     if not len(sel):
         return float("nan"), 0
     return float(np.mean(space.bins(sel[cols].to_numpy())[:, cols.index("csx")] == 1)), len(sel)
@@ -382,13 +390,13 @@ def macros(*, sizes: Mapping[str, Any], gsa_seed: int, gsa_resamples: int, conf_
             s = etk_summary[c.name][m]
             numbers[key("evalsToK", condition_word(c), tag)] = etk_text(s["median"])
             numbers[key("reachedK", condition_word(c), tag)] = f"{s['n_reached']} of {s['n_runs']}"
-            found = [int(moo_compare.found_curve(runs[lab], c)["n_found"].iloc[-1]) for lab in of_method(methods, m)]
+            found = [int(moo_compare.found_curve(runs[lab], c, thresholds)["n_found"].iloc[-1]) for lab in of_method(methods, m)]
             numbers[key("found", condition_word(c), tag)] = fmt(int(np.median(found)))
     for m, tag in METHODS.items():
         labels = of_method(methods, m)
         final, half = hv["after the budget"][m], hv["after half the budget"][m]
         numbers[key("foundFeasible", tag)] = fmt(int(np.median(
-            [moo_compare.found_curve(runs[lab], None)["n_found"].iloc[-1] for lab in labels])))
+            [moo_compare.found_curve(runs[lab], None, thresholds)["n_found"].iloc[-1] for lab in labels])))
         numbers[key("solves", tag)] = fmt(int(np.median([runs[lab]["n_solves"].sum() for lab in labels])))
         numbers[key("hv", tag)] = fmt(float(np.median(final)), 3)
         numbers[key("hvHalf", tag)] = fmt(float(np.median(half)), 3)

@@ -20,6 +20,8 @@ import numpy as np
 import pandas as pd
 
 from .. import paths
+from ..analysis import models
+from ..analysis.models import Setup
 from ..model import units
 from ..names import INDEX_NAMES
 from .rules.registry import RuleCheck, _markdown_text
@@ -74,7 +76,7 @@ def _clean_definition(text: str) -> str:
     return text
 
 
-def vehicle_frame(paper_rows: Sequence[Mapping], vehicle) -> pd.DataFrame:
+def vehicle_frame(paper_rows: Sequence[Mapping], setup: Setup | None = None) -> pd.DataFrame:
     """Appendix Table 1 (``vehicle.paper_table()``) beside the values our model uses.
 
     Parameters
@@ -82,8 +84,9 @@ def vehicle_frame(paper_rows: Sequence[Mapping], vehicle) -> pd.DataFrame:
     paper_rows : sequence of dict
         The ``[paper]`` entries of the vehicle file (name, value, unit, definition), in the
         printed units.
-    vehicle : Vehicle
-        The model in use (SI values); its value is converted back to the printed unit.
+    setup : Setup | None, default None
+        The model (its vehicle's SI values are converted back to the printed unit); ``None`` for the
+        default model.
 
     Returns
     -------
@@ -92,6 +95,7 @@ def vehicle_frame(paper_rows: Sequence[Mapping], vehicle) -> pd.DataFrame:
         same unit), difference (ours - paper) and whether it is the paper's value.  The
         numbers are formatted text (thousands separators, no exponent notation).
     """
+    vehicle = models.resolve(setup).vehicle
     rows = []
     for r in paper_rows:
         name, unit, paper = r["name"], r["unit"], float(r["value"])

@@ -21,8 +21,9 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.patches import Circle, Rectangle
 
+from ..analysis import models
+from ..analysis.models import Setup
 from ..model.car import Body, Model, build_model
-from ..model.vehicle import Vehicle
 from .plots import style
 
 #: drawing margins and symbol sizes [m]: schematic only, not model values
@@ -168,15 +169,15 @@ def element_direction(g: np.ndarray, a: Body, b: Body, point: tuple[float, float
                      f"{b.name} at {point}")
 
 
-def model_layout(vehicle: Vehicle, model: Model | None = None) -> ModelLayout:
+def model_layout(setup: Setup | None = None, model: Model | None = None) -> ModelLayout:
     """Place the seven bodies and every element of the model (Section 2.1, Fig. 1).
 
     Parameters
     ----------
-    vehicle : Vehicle
-        The vehicle (SI), e.g. ``setup.vehicle`` of a :class:`robusthunt.models.Setup`.
+    setup : Setup | None, default None
+        The model (:class:`robusthunt.models.Setup`; its vehicle is assembled); ``None`` for the default model.
     model : robusthunt.model.car.Model, optional
-        The assembled model; default ``build_model(vehicle)``.
+        The assembled model; default ``build_model(setup.vehicle)``.
 
     Returns
     -------
@@ -186,6 +187,7 @@ def model_layout(vehicle: Vehicle, model: Model | None = None) -> ModelLayout:
         elongation at its recorded point reproduces its elongation form ``g``
         (:func:`element_direction`), so the drawing shows where the matrices act.
     """
+    vehicle = models.resolve(setup).vehicle
     model = model if model is not None else build_model(vehicle)
     bodies = {bd.name: bd for bd in model.bodies}
     placed: list[ElementPlacement] = []
