@@ -39,7 +39,7 @@ def inside(series: pd.Series, lo: float, hi: float) -> pd.Series:
 
 # ------------------------------------------------------------------ 1. funnel
 def test_funnel_equals_stage_counts_and_a_plain_pandas_recount(search, table1):
-    f = forensics.funnel(search, order=ORDER, n_par=SMALL.n_par)
+    f = forensics.funnel(search, load_thresholds(), order=ORDER, n_par=SMALL.n_par)
     s = discrete.stage_counts(search, ORDER)
     assert f["stage"].tolist() == s["stage"].tolist() == list(ORDER)
     for col in ("reached", "passed", "pass_fraction"):
@@ -71,8 +71,8 @@ def test_funnel_quantiles_of_every_stored_index(search):
 
 def test_quantiles_below_exact_up_to_equal_those_of_a_run_without_early_rejection(search):
     full = doe.run(n_sets=300, seed=31, settings=SMALL, progress=False, chunk_size=300, early_reject=False)
-    a = forensics.funnel(search, order=ORDER, n_par=SMALL.n_par).set_index("stage").loc["std_par"]
-    b = forensics.funnel(full, order=ORDER, n_par=SMALL.n_par).set_index("stage").loc["std_par"]
+    a = forensics.funnel(search, load_thresholds(), order=ORDER, n_par=SMALL.n_par).set_index("stage").loc["std_par"]
+    b = forensics.funnel(full, load_thresholds(), order=ORDER, n_par=SMALL.n_par).set_index("stage").loc["std_par"]
     assert a["n_lower_bound"] > 0 and b["n_lower_bound"] == 0 and b["exact_up_to"] == 1.0
     for q in forensics.QUANTILES:
         col = f"q{round(100 * q):02d}"
@@ -115,7 +115,7 @@ def test_count_thresholds_reproduce_the_counts_asked_for(search):
     want = np.maximum(got // 2, 1)  # counts among our 300 designs; the paper's are per 50,000 (the criteria's)
     paper = pd.DataFrame({"condition": [c.number for c in conditions],
                           "paper_count": np.round(want * 50_000 / len(search)).astype(int)})
-    t = forensics.count_thresholds(search, ours, published, conditions=conditions, paper_counts=paper)
+    t = forensics.count_thresholds(search, ours, published, load_thresholds(), conditions=conditions, paper_counts=paper)
     passed = search[search["passed"]]
     for _, r in t.iterrows():
         c = conditions[int(r["condition"]) - 1]
@@ -138,7 +138,7 @@ def test_offset_reproduces_the_count(search, table1):
         ok = np.logical_and.reduce([inside(search[i], *table1[i]) for i in others]) & passed_others
         base = int((ok & (search[index] <= hi)).sum())
         target = max(base // 3, 1)
-        r = forensics.offset_for_count(search, index, target, -math.inf, hi, order=ORDER, n_par=SMALL.n_par)
+        r = forensics.offset_for_count(search, index, target, -math.inf, hi, load_thresholds(), order=ORDER, n_par=SMALL.n_par)
         recount = int((ok & (search[index] + r["delta"] <= hi)).sum())
         assert recount == target == r["count"], index
         assert r["delta"] > 0 and r["from"] < r["delta"] < r["to"]
@@ -176,7 +176,7 @@ def test_implied_sample_sizes_hand_case():
 
 # ------------------------------------------------------------------ 7. robustness
 def test_every_order_gives_the_stored_passing_set(search):
-    orders, summary = forensics.order_check(search, order=ORDER, n_par=SMALL.n_par)
+    orders, summary = forensics.order_check(search, load_thresholds(), order=ORDER, n_par=SMALL.n_par)
     assert len(orders) == summary["n_orders"] == 24
     assert summary["same"] and summary["n_distinct_passing_sets"] == 1
     complete = search[list(INDEX_NAMES)].notna().all(axis=1)
@@ -216,7 +216,7 @@ def test_analyse_macros_and_tables_quote_the_computed_numbers(search):
     from robusthunt.paper import forensics_tex, latex
     ours = search[search["passed"]][list(INDEX_NAMES)].iloc[:6].reset_index(drop=True)
     published = ours.assign(set=[f"s{k}" for k in range(1, 7)])
-    fx = forensics.analyse(search, ours, published, order=ORDER, n_par=SMALL.n_par)
+    fx = forensics.analyse(search, ours, published, load_thresholds(), order=ORDER, n_par=SMALL.n_par)
     m = forensics_tex.macros(fx)
     s = discrete.stage_counts(search, ORDER).set_index("stage")
     assert m["fxPassedStdPar"] == latex.fmt(int(s.loc["std_par", "passed"]))

@@ -42,7 +42,7 @@ BEFORE = {"_before", "_i3", "In", "np"}
 # ---------------------------------------------------------------------------- parameters
 def test_defaults_validate_and_resolve_to_data():
     p = parameters.check_parameters(namespace(), "03_matching_rules", before=BEFORE)
-    th = parameters.search_thresholds(p)
+    th = parameters.search_thresholds(p, load_thresholds())
     base = load_thresholds()
     assert all((th[i].min, th[i].max) == (base[i].min, base[i].max) for i in names.INDEX_NAMES)
     assert [(c.min, c.max) for c in parameters.condition_list(p)] == [(c.min, c.max) for c in load_conditions()]
@@ -100,7 +100,7 @@ def test_papermill_style_strings_are_converted():
 
 
 def test_threshold_override_only_changes_what_is_given():
-    th = parameters.search_thresholds({"zeta_low_max": -0.30, "std_par_max": 0.04})
+    th = parameters.search_thresholds({"zeta_low_max": -0.30, "std_par_max": 0.04}, load_thresholds())
     base = load_thresholds()
     assert (th["zeta_low"].min, th["zeta_low"].max) == (base["zeta_low"].min, -0.30)
     assert th["std_par"].max == 0.04 and th["zeta_norm"] == base["zeta_norm"]

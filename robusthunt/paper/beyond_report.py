@@ -144,9 +144,12 @@ def run_table(runs: Mapping[str, pd.DataFrame], seconds: Mapping[str, float],
     pd.DataFrame
         One row per run.
     """
+    def n_found(h, c):
+        return int(moo_compare.found_curve(h, c, thresholds)["n_found"].iloc[-1])
+
     return pd.DataFrame([{"run": label, "evaluations": len(h), "eigen_solves": int(h["n_solves"].sum()),
-                          "distinct_feasible": int(moo_compare.found_curve(h, None, thresholds)["n_found"].iloc[-1]),
-                          **{c.name: int(moo_compare.found_curve(h, c, thresholds)["n_found"].iloc[-1]) for c in conditions},
+                          "distinct_feasible": n_found(h, None),
+                          **{c.name: n_found(h, c) for c in conditions},
                           "seconds": round(seconds[label], 1)} for label, h in runs.items()])
 
 
@@ -390,7 +393,8 @@ def macros(*, sizes: Mapping[str, Any], gsa_seed: int, gsa_resamples: int, conf_
             s = etk_summary[c.name][m]
             numbers[key("evalsToK", condition_word(c), tag)] = etk_text(s["median"])
             numbers[key("reachedK", condition_word(c), tag)] = f"{s['n_reached']} of {s['n_runs']}"
-            found = [int(moo_compare.found_curve(runs[lab], c, thresholds)["n_found"].iloc[-1]) for lab in of_method(methods, m)]
+            found = [int(moo_compare.found_curve(runs[lab], c, thresholds)["n_found"].iloc[-1])
+                     for lab in of_method(methods, m)]
             numbers[key("found", condition_word(c), tag)] = fmt(int(np.median(found)))
     for m, tag in METHODS.items():
         labels = of_method(methods, m)

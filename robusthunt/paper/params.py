@@ -217,7 +217,7 @@ def check_parameters(namespace: Mapping[str, Any], notebook: str, before: Iterab
         raise ParameterError(f"notebook {notebook}: parameter {missing[0]!r} is not defined in its parameters cell")
     out = {n: _convert(n, kind, namespace[n]) for n, kind in spec.items()}
     if any(k in out for k in THRESHOLD_PARAMETERS):
-        search_thresholds(out)
+        search_thresholds(out, model_setup(out).thresholds)
     if any(k in out for k in CONDITION_PARAMETERS):
         condition_list(out)
     for lo, hi in (("locus_speed_min_kmh", "locus_speed_max_kmh"), ("locus_conicity_min", "locus_conicity_max"),
