@@ -93,6 +93,18 @@ def hunting_zeta(designs, speed_kmh: float, conicity: float, *, setup: Setup | N
         kernel (:func:`hunting_zeta_reference` is the plain path).
     freq_hz : float or numpy.ndarray
         Only with ``return_frequency``: the hunting frequency, Hz, same shape.
+
+    Examples
+    --------
+    Set s1 of Table 3 at the ζ_norm condition of Table 1, default model and another one:
+
+    >>> import robusthunt as rh
+    >>> s1 = [88.4, 5.92, 4009, 43.6, 6.67, 15.4]
+    >>> z, f = rh.hunting_zeta(s1, 350, 0.17, return_frequency=True)
+    >>> round(z, 3), round(f, 2)
+    (-0.243, 4.74)
+    >>> round(rh.hunting_zeta(s1, 350, 0.17, setup=rh.load("handbook")), 3)
+    -0.3
     """
     setup = resolve(setup)
     d, single = as_designs(designs)
@@ -233,6 +245,13 @@ def critical_speed(designs, conicity: float, *, setup: Setup | None = None, mode
     float or np.ndarray
         Critical speed, km/h, shape (n,) (a float for one design); ``inf`` if stable up to ``v_max_kmh``,
         NaN if unstable at ``v_min_kmh``.
+
+    Examples
+    --------
+    >>> import robusthunt as rh
+    >>> s1 = [88.4, 5.92, 4009, 43.6, 6.67, 15.4]
+    >>> round(rh.critical_speed(s1, 0.30), 1)
+    451.7
     """
     if mode not in ("hunting", "any"):
         raise ValueError(f"mode must be 'hunting' or 'any', got {mode!r}")
@@ -322,6 +341,17 @@ def root_locus_speed(design, conicity: float, speeds_kmh, *, setup: Setup | None
     -------
     pd.DataFrame
         The long table described above, one row per oscillatory eigenvalue and speed.
+
+    Examples
+    --------
+    The hunting mode of set s1 at λ = 0.17 (its frequency rises and ζ grows towards 0 with speed):
+
+    >>> from robusthunt.model import stability
+    >>> s1 = [88.4, 5.92, 4009, 43.6, 6.67, 15.4]
+    >>> loc = stability.root_locus_speed(s1, 0.17, [200, 300, 400])
+    >>> hunt = loc[loc["hunting"]]
+    >>> [(v, round(f, 2), round(z, 3)) for v, f, z in zip(hunt["speed_kmh"], hunt["freq_hz"], hunt["zeta"])]
+    [(200.0, 2.62, -0.452), (300.0, 4.1, -0.318), (400.0, 5.26, -0.172)]
     """
     return _locus(design, [(float(v), float(conicity)) for v in speeds_kmh], setup)
 
@@ -344,6 +374,15 @@ def root_locus_conicity(design, speed_kmh: float, conicities, *, setup: Setup | 
     -------
     pd.DataFrame
         The long table of :func:`root_locus_speed`, one row per oscillatory eigenvalue and conicity.
+
+    Examples
+    --------
+    >>> from robusthunt.model import stability
+    >>> s1 = [88.4, 5.92, 4009, 43.6, 6.67, 15.4]
+    >>> loc = stability.root_locus_conicity(s1, 350, [0.05, 0.17, 0.30])
+    >>> hunt = loc[loc["hunting"]]
+    >>> [(c, round(f, 2), round(z, 3)) for c, f, z in zip(hunt["conicity"], hunt["freq_hz"], hunt["zeta"])]
+    [(0.05, 1.41, -0.334), (0.17, 4.74, -0.243), (0.3, 6.45, -0.133)]
     """
     return _locus(design, [(float(speed_kmh), float(c)) for c in conicities], setup)
 

@@ -265,6 +265,18 @@ def run(n_sets: int = PAPER_N_SETS, seed: int = PAPER_SEED, out: str | Path | No
         configuration.  The rows are the same bit for bit whatever ``workers`` and
         ``chunk_size``, with or without interruptions and resumes, locally or on Dask.
         An existing results file ``out`` is replaced (atomically) by a fresh run.
+
+    Examples
+    --------
+    A small search of the default model (200 designs, 50 perturbations for std(ζ_par)):
+
+    >>> import robusthunt as rh
+    >>> from robusthunt.search import doe
+    >>> setup = rh.load()
+    >>> setup = setup.replace(settings=setup.settings.replace(n_par=50))
+    >>> res = doe.run(n_sets=200, seed=1, setup=setup, progress=False)
+    >>> int(res["passed"].sum()), res["failed_at"].value_counts().to_dict()
+    (47, {'zeta_norm': 132, '': 47, 'std_par': 19, 'std_lambda': 2})
     """
     if scheduler is not None and dask_local:
         raise DoeError("scheduler and dask_local: give one or the other")
