@@ -21,5 +21,5 @@ from .model.stability import critical_speed, hunting_zeta, wheelset_critical_spe
 from .model.vehicle import Vehicle, VehicleFileError, load_vehicle
 
 __version__ = "0.1.0"
-__all__ = ["load", "Setup", "load_vehicle", "hunting_zeta", "robust_indices", "critical_speed", "wheelset_critical_speed",
-           "Vehicle", "VehicleFileError", "__version__"]
+__all__ = ["load", "Setup", "load_vehicle", "hunting_zeta", "robust_indices", "critical_speed",
+           "wheelset_critical_speed", "Vehicle", "VehicleFileError", "__version__"]

@@ -7,10 +7,13 @@ The rule, checked over the signature of every public callable of the package:
   in that module (``__module__`` is the module: re-exports are checked where they are defined),
   unwrapping decorators (``functools.lru_cache``, ...): functions, classes (their constructor
   signature) and the public methods, properties excluded, of those classes;
-* **no** such callable has a parameter named ``vehicle`` together with one named ``rule``;
-* a callable with a parameter named ``vehicle`` also has one named ``setup``;
+* a *vehicle parameter* is one named ``vehicle`` or annotated with ``Vehicle``; a *rule
+  parameter* is one named ``rule`` or annotated with ``HuntingRule`` (so a rename cannot hide one);
+* **no** such callable has a vehicle parameter together with a rule parameter;
+* a callable with a vehicle parameter also has a parameter named ``setup``;
 * the only exceptions are the constructors and loaders of :data:`EXCEPTIONS`, each with its
-  reason: the model object itself and what is assembled from a vehicle before any model exists.
+  reason: the model object itself and what is assembled from a vehicle before any model exists
+  (loaders take a file: ``load_vehicle(path)``, and pass the rule as it stands).
 
 A second test checks that the default model is loaded in one place only: no module but
 ``robusthunt/model/setup.py`` names ``DEFAULT_MODEL``/``DEFAULT`` to load a model or calls
@@ -33,6 +36,8 @@ EXCEPTIONS = {
     "robusthunt.model.statespace.SystemParts": "a constructor: the design-independent matrices of one vehicle",
     "robusthunt.model.statespace.system_parts": "a constructor of SystemParts from a vehicle (below the model "
                                                 "object: the hunting rule plays no part in it)",
+    "robusthunt.model.car.build_model": "a constructor: the car (coordinates, bodies, elements) of a vehicle",
+    "robusthunt.model.car.vehicle_values": "a constructor: the symbol -> value table of a vehicle for the assembly",
 }
 
 
@@ -61,10 +66,20 @@ def _public_callables():
 
 
 def _parameters(obj) -> set[str]:
+    """Parameter names, with ``vehicle`` / ``rule`` standing for any parameter annotated Vehicle / HuntingRule."""
     try:
-        return set(inspect.signature(obj).parameters)
+        params = inspect.signature(obj).parameters
     except (TypeError, ValueError):
         return set()
+    out = set()
+    for name, p in params.items():
+        note = str(p.annotation)
+        out.add(name)
+        if re.search(r"\bVehicle\b", note):
+            out.add("vehicle")
+        if re.search(r"\bHuntingRule\b", note):
+            out.add("rule")
+    return out
 
 
 def test_the_walk_finds_the_compute_functions():
@@ -95,12 +110,19 @@ def test_the_exceptions_are_still_needed():
         assert qual in found and "vehicle" in _parameters(found[qual]), f"{qual}: no longer an exception"
 
 
-def test_the_rule_catches_a_vehicle_rule_pair():
-    """The check above, applied to a function written the old way, fails it."""
+def test_the_rule_catches_a_vehicle_rule_pair_and_a_renamed_vehicle():
+    """The check above, applied to functions written the old way, fails them."""
+    from robusthunt.model.modes import HuntingRule
+    from robusthunt.model.vehicle import Vehicle
+
     def old(designs, speed_kmh, conicity, vehicle=None, rule=None):
         return designs
 
+    def renamed(designs, v: Vehicle, r: HuntingRule | None = None):
+        return designs
+
     assert {"vehicle", "rule"} <= _parameters(old)
+    assert {"vehicle", "rule"} <= _parameters(renamed) and "setup" not in _parameters(renamed)
 
 
 def test_the_default_model_is_loaded_in_one_place():

@@ -115,7 +115,8 @@ def test_count_thresholds_reproduce_the_counts_asked_for(search):
     want = np.maximum(got // 2, 1)  # counts among our 300 designs; the paper's are per 50,000 (the criteria's)
     paper = pd.DataFrame({"condition": [c.number for c in conditions],
                           "paper_count": np.round(want * 50_000 / len(search)).astype(int)})
-    t = forensics.count_thresholds(search, ours, published, load_thresholds(), conditions=conditions, paper_counts=paper)
+    t = forensics.count_thresholds(search, ours, published, load_thresholds(), conditions=conditions,
+                                   paper_counts=paper)
     passed = search[search["passed"]]
     for _, r in t.iterrows():
         c = conditions[int(r["condition"]) - 1]
@@ -138,7 +139,8 @@ def test_offset_reproduces_the_count(search, table1):
         ok = np.logical_and.reduce([inside(search[i], *table1[i]) for i in others]) & passed_others
         base = int((ok & (search[index] <= hi)).sum())
         target = max(base // 3, 1)
-        r = forensics.offset_for_count(search, index, target, -math.inf, hi, load_thresholds(), order=ORDER, n_par=SMALL.n_par)
+        r = forensics.offset_for_count(search, index, target, -math.inf, hi, load_thresholds(), order=ORDER,
+                                       n_par=SMALL.n_par)
         recount = int((ok & (search[index] + r["delta"] <= hi)).sum())
         assert recount == target == r["count"], index
         assert r["delta"] > 0 and r["from"] < r["delta"] < r["to"]

@@ -63,8 +63,8 @@ def test_evaluate_counts_the_sets_passing_table1(published):
     """fit.Context.evaluate: the loss of :meth:`losses` and the sets passing all four thresholds,
     counted here from robust_indices with the same perturbations (the screening's first rows)."""
     ctx = fit.Context(identify.load_candidates(paths.PHYSICAL / "model_candidates.toml"), identify.load_evidence())
-    loss, passing = ctx.evaluate(ctx.base.vehicle, [{}], [{}], 50)
-    np.testing.assert_array_equal(loss, ctx.losses(ctx.base.vehicle, [{}], [{}], 50))
+    loss, passing = ctx.evaluate(ctx.base, [{}], [{}], 50)
+    np.testing.assert_array_equal(loss, ctx.losses(ctx.base, [{}], [{}], 50))
     setup = ctx.base.replace(settings=dataclasses.replace(ctx.base.settings, n_par=50))
     ref = indices.robust_indices(ctx.targets.designs, setup)
     th = load_thresholds()

@@ -107,7 +107,7 @@ def full_sample_refinement(result: dict, candidates_path: str | Path | None = No
         x = np.asarray(x, float)
         if x.tobytes() not in seen:
             veh = apply_choice(ctx.base, {**chosen, **dict(zip(fields, (float(v) for v in x)))}, cands).vehicle
-            loss, passing = ctx.evaluate(veh, rules, settings, None)
+            loss, passing = ctx.evaluate(ctx.base.replace(vehicle=veh), rules, settings, None)
             seen[x.tobytes()] = (float(loss[0, 0].sum()), int(passing[0, 0]))
         return seen[x.tobytes()]
 

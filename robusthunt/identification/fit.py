@@ -27,7 +27,7 @@ from ..analysis.thresholds import load_conditions
 from ..model import batch_kernels, modes, statespace, units
 from ..model.setup import from_files
 from ..model.stability import kernel_inputs
-from ..model.vehicle import FIELDS, Vehicle
+from ..model.vehicle import FIELDS
 from .evidence import (
     SETTINGS_FIELDS,
     Candidates,
@@ -262,17 +262,17 @@ class Context:
         self.scale = float(st["loss_scale"])
         self.n_screen = int(st["screen_n_par"])
 
-    def losses(self, model_vehicle: Vehicle, rules: list[dict], settings: list[dict], n_par: int | None) -> np.ndarray:
-        """Set losses of one vehicle under each rule and settings choice.
+    def losses(self, setup: Setup, rules: list[dict], settings: list[dict], n_par: int | None) -> np.ndarray:
+        """Set losses of one model under each rule and settings choice.
 
         Parameters
         ----------
-        model_vehicle : Vehicle
-            The vehicle, SI.
+        setup : Setup
+            The model (e.g. ``ctx.base.replace(vehicle=...)``): its vehicle and Table 1.
         rules : list[dict]
-            Rule field changes, one dict per rule.
+            Rule field changes of ``setup.rule``, one dict per rule.
         settings : list[dict]
-            Index-setting changes, one dict per variant.
+            Index-setting changes of ``setup.settings``, one dict per variant.
         n_par : int | None
             Perturbation rows of std(ζ_par) (``None``: the settings').
 
@@ -281,20 +281,20 @@ class Context:
         np.ndarray
             Shape (n_rules, n_settings, n_sets), dimensionless.
         """
-        return self.evaluate(model_vehicle, rules, settings, n_par)[0]
+        return self.evaluate(setup, rules, settings, n_par)[0]
 
-    def evaluate(self, model_vehicle: Vehicle, rules: list[dict], settings: list[dict],
+    def evaluate(self, setup: Setup, rules: list[dict], settings: list[dict],
                  n_par: int | None) -> tuple[np.ndarray, np.ndarray]:
-        """Set losses of one vehicle (:meth:`losses`) and how many sets pass all of Table 1.
+        """Set losses of one model (:meth:`losses`) and how many sets pass all of Table 1.
 
         Parameters
         ----------
-        model_vehicle : Vehicle
-            The vehicle, SI.
+        setup : Setup
+            The model (e.g. ``ctx.base.replace(vehicle=...)``): its vehicle and Table 1.
         rules : list[dict]
-            Rule field changes, one dict per rule.
+            Rule field changes of ``setup.rule``, one dict per rule.
         settings : list[dict]
-            Index-setting changes, one dict per variant.
+            Index-setting changes of ``setup.settings``, one dict per variant.
         n_par : int | None
             Perturbation rows of std(ζ_par) (``None``: the settings').
 
@@ -305,10 +305,10 @@ class Context:
         passing : np.ndarray
             Sets passing the four thresholds of Table 1, shape (n_rules, n_settings), int.
         """
-        rr = [dataclasses.replace(self.base.rule, **{k: float(x) for k, x in r.items()}) for r in rules]
-        ss = [dataclasses.replace(self.base.settings,
+        rr = [dataclasses.replace(setup.rule, **{k: float(x) for k, x in r.items()}) for r in rules]
+        ss = [dataclasses.replace(setup.settings,
                                   **{SETTINGS_FIELDS[k]: int(x) for k, x in s.items()}) for s in settings]
-        return self.score(predict(self.targets.designs, rr, ss, n_par, setup=self.base.replace(vehicle=model_vehicle)))
+        return self.score(predict(self.targets.designs, rr, ss, n_par, setup=setup))
 
     def score(self, pred: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Set losses of predicted indices and how many sets pass all of Table 1.
@@ -358,7 +358,7 @@ def search_grid(ctx: Context, progress: bool = True) -> Grid:
     for a, st in enumerate(structs):
         for g, pt in enumerate(points):
             veh = apply_choice(ctx.base, {**st, **pt}, c).vehicle
-            loss[a, g], passing[a, g] = ctx.evaluate(veh, rules, settings, ctx.n_screen)
+            loss[a, g], passing[a, g] = ctx.evaluate(ctx.base.replace(vehicle=veh), rules, settings, ctx.n_screen)
             if progress:
                 k = a * len(points) + g + 1
                 print(f"\ridentify: grid {k}/{total} ({time.perf_counter() - t0:.0f} s)", end="", file=sys.stderr,
@@ -435,7 +435,8 @@ def refine(ctx: Context, grid: Grid, idx, sets: np.ndarray) -> tuple[dict, float
     def fun(x):
         count[0] += 1
         veh = apply_choice(ctx.base, {**grid.structs[s], **dict(zip(fields, x))}, c).vehicle
-        return float(ctx.losses(veh, [grid.rules[r]], [grid.settings[k]], ctx.n_screen)[0, 0, sets].sum())
+        return float(ctx.losses(ctx.base.replace(vehicle=veh), [grid.rules[r]], [grid.settings[k]],
+                                ctx.n_screen)[0, 0, sets].sum())
 
     f0 = float(grid.loss[idx][sets].sum())
     res = minimize_continuous(c, fun, x0)

@@ -138,7 +138,8 @@ def profiles(ctx: Context, grid: Grid, idx, chosen: dict, s2: float, n_points: i
 
     def loss_at(values: dict) -> float:
         veh = apply_choice(ctx.base, {**grid.structs[s], **values}, c).vehicle
-        return float(ctx.losses(veh, [grid.rules[r]], [grid.settings[k]], ctx.n_screen)[0, 0].sum())
+        return float(ctx.losses(ctx.base.replace(vehicle=veh), [grid.rules[r]], [grid.settings[k]],
+                                ctx.n_screen)[0, 0].sum())
 
     for x in c.continuous:
         others = [y for y in c.continuous if y.field != x.field]
@@ -285,7 +286,8 @@ def identify(candidates_path: str | Path | None = None, evidence_path: str | Pat
     held = {}
     for h in cands.held:
         vals = np.linspace(float(h["min"]), float(h["max"]), 5) * units.factor(h["unit"])
-        losses = [float(ctx.losses(model.vehicle.replace(**{h["field"]: float(v)}), [grid.rules[idx[2]]],
+        losses = [float(ctx.losses(ctx.base.replace(vehicle=model.vehicle.replace(**{h["field"]: float(v)})),
+                                   [grid.rules[idx[2]]],
                                    [grid.settings[idx[3]]], ctx.n_screen)[0, 0].sum()) for v in vals]
         held[h["field"]] = {"values": vals.tolist(), "loss": losses, "kept": getattr(model.vehicle, h["field"])}
     # per-candidate table: the best combination with each discrete value fixed
