@@ -2,13 +2,14 @@
 
 Notebook 05 (Sobol' indices, NSGA-II and DOE runs) computes tables that take minutes.  Each
 is identified by a name, a specification (every parameter it depends on) and the model
-(:func:`robusthunt.artefacts.shipped.paper_key`: vehicle, rule, index settings, thresholds, design
-space, version); :func:`cached_table` finds it, in this order,
+(the values of its paper-size search: vehicle, rule, index settings, Table 1, design space,
+solver), hashed by :func:`robusthunt.key.artefact_key` (:func:`table_key`);
+:func:`cached_table` finds it, in this order,
 
-1. in ``data/shipped/`` (committed; used only when listed in the manifest with this key and
-   its sha256 verifies, :func:`robusthunt.artefacts.shipped.lookup`);
-2. in ``data/results/`` (an earlier run on this machine);
-3. otherwise it computes it and stores it in ``data/results/`` (atomically).
+1. in ``data/results/`` (an earlier run on this machine), or in ``data/shipped/`` (committed;
+   used only when listed in the manifest with this key and its sha256 verifies), both by
+   :func:`find`, the file convention the design search shares;
+2. otherwise it computes it and stores it in ``data/results/`` (atomically).
 
 ``python -m robusthunt.cli.computed ship`` copies the tables of ``data/results/`` into
 ``data/shipped/`` and lists them in the manifest, so that a fresh clone reads them.
@@ -30,7 +31,8 @@ import pyarrow.parquet as pq
 from .. import paths
 from ..analysis import models
 from ..analysis.models import Setup
-from ..store import atomic_write, config_hash, make_dir, sha256_file
+from ..key import artefact_key
+from ..store import atomic_write, make_dir, sha256_file
 from . import shipped
 
 METADATA_KEY = b"robusthunt_table"
@@ -44,18 +46,51 @@ def table_key(name: str, spec: Mapping[str, Any], setup: Setup | None = None) ->
     name : str
         The table's name.
     spec : Mapping[str, Any]
-        Its specification (JSON-able; other values by their ``str``).
+        Its specification (numbers, strings, lists: :func:`robusthunt.key.canonical`).
     setup : robusthunt.models.Setup or None, default None
-        The model the table is computed with (default the default model); it enters through
-        its paper-size search key (:func:`robusthunt.artefacts.shipped.paper_key`).
+        The model the table is computed with (default the default model); it enters by the
+        values of its paper-size search (:func:`robusthunt.search.searchsetup.search_values`).
 
     Returns
     -------
     str
         16 hexadecimal digits.
     """
-    data = {"name": name, "spec": spec, "model": shipped.paper_key(setup)}
-    return config_hash(data, default=str)
+    from ..search import searchsetup
+    model = searchsetup.search_values(shipped.paper_search(setup).config())
+    return artefact_key("table", {"name": name, "spec": spec, "model": model})
+
+
+def find(name: str, key: str, results_dir: str | Path | None = None,
+         directory: str | Path | None = None) -> tuple[Path, str] | None:
+    """The stored parquet artefact ``<name>-<key>.parquet``: computed here before, or shipped.
+
+    The one file convention of the parquet caches (design searches, ``name`` ``"doe"``;
+    computed tables): first ``results_dir/<name>-<key>.parquet`` (an earlier run on this
+    machine, e.g. one recomputed because its shipped file was corrupt), then the shipped
+    file of ``key`` (:func:`robusthunt.artefacts.shipped.lookup`: listed in the manifest, sha256 verified).
+
+    Parameters
+    ----------
+    name : str
+        The artefact's name (the file's prefix).
+    key : str
+        Its key (:func:`robusthunt.key.artefact_key`).
+    results_dir : str | Path | None, default None
+        The local cache folder; ``None`` for ``data/results/``.
+    directory : str | Path | None, default None
+        The shipped folder; ``None`` for ``data/shipped/``.
+
+    Returns
+    -------
+    tuple[Path, str] | None
+        ``(path, "cache")``, ``(path, "shipped")`` or ``None``.
+    """
+    local = Path(results_dir if results_dir is not None else paths.RESULTS) / f"{name}-{key}.parquet"
+    if local.exists():
+        return local, "cache"
+    found = shipped.lookup(key, directory)
+    return (found, "shipped") if found is not None else None
 
 
 def _read(path: Path) -> tuple[pd.DataFrame, dict]:
@@ -96,15 +131,12 @@ def cached_table(name: str, spec: Mapping[str, Any], compute: Callable[[], pd.Da
         ``source``, ``seconds``, ``key``, ``path`` (and ``name``, ``spec``).
     """
     key = table_key(name, spec, setup)
-    found = shipped.lookup(key)
-    if found is not None:
-        df, meta = _read(found)
-        return df, {**meta, "source": "shipped", "path": str(found)}
     results_dir = Path(results_dir) if results_dir is not None else paths.RESULTS
+    found = find(name, key, results_dir)
+    if found is not None:
+        df, meta = _read(found[0])
+        return df, {**meta, "source": found[1], "path": str(found[0])}
     path = results_dir / f"{name}-{key}.parquet"
-    if path.exists():
-        df, meta = _read(path)
-        return df, {**meta, "source": "cache", "path": str(path)}
     t0 = time.perf_counter()
     df = compute()
     meta = {"name": name, "spec": spec, "key": key, "seconds": time.perf_counter() - t0,

@@ -18,7 +18,7 @@ from ..analysis import models
 from ..analysis.thresholds import SingleIndexCondition, Thresholds, in_range, load_conditions
 from ..identification.evidence import load_evidence
 from ..names import INDEX_NAMES
-from ..search import discrete
+from ..search import discrete, sequential
 
 QUANTILES: tuple[float, ...] = (0.05, 0.25, 0.50, 0.75, 0.95)
 
@@ -28,7 +28,7 @@ def _qname(q: float) -> str:
 
 
 def _order(order) -> tuple[str, ...]:
-    return discrete.check_order(order)
+    return sequential.check_order(order)
 
 
 def reached(results: pd.DataFrame, order: Sequence[str] | None = None) -> dict[str, np.ndarray]:
@@ -269,9 +269,7 @@ def target_count(paper_count: int, n_sets: int) -> int:
 def _sets_in(values: pd.DataFrame, thresholds: Thresholds, cond_index: str | None = None,
              lo: float = -math.inf, hi: float = math.inf) -> np.ndarray:
     """Rows of a table of indices that pass Table 1 and (optionally) ``lo <= index <= hi``."""
-    ok = np.ones(len(values), bool)
-    for i in INDEX_NAMES:
-        ok &= thresholds[i].passes(values[i].to_numpy(float))
+    ok = thresholds.passes_all(values[list(INDEX_NAMES)].to_numpy(float))
     if cond_index is not None:
         ok &= in_range(values[cond_index].to_numpy(float), lo, hi)
     return ok

@@ -18,7 +18,6 @@ The picks use the numba kernel (:func:`robusthunt.model.batch_kernels.hunting_pi
 from __future__ import annotations
 
 import dataclasses
-import json
 import tomllib
 from pathlib import Path
 
@@ -29,11 +28,12 @@ from .. import paths
 from ..analysis.models import Setup, load, resolve
 from ..datafiles import read_csv
 from ..errors import RobusthuntError
+from ..key import artefact_key
 from ..model import batch_kernels, statespace, units
 from ..model.modes import HuntingRule
 from ..model.stability import kernel_inputs
 from ..names import PARAMETER_NAMES
-from ..store import short_hash, write_text_atomic
+from ..store import cached_json
 
 SPEC = paths.DATA / "population.toml"
 
@@ -255,27 +255,26 @@ def check(pop: Population | None = None, *, setup: Setup | None = None) -> dict:
 
 
 def report_key(spec: str | Path | None = None, *, setup: Setup | None = None) -> str:
-    """Key of a population check: the model, the population file and its designs.
+    """Key of a population check: the model's values, Table 1's conditions and the population's.
 
     Parameters
     ----------
     spec : str | Path | None, default None
-        The population file; ``None`` for ``data/population.toml``.
+        The population file; ``None`` for ``data/population.toml`` (its parsed values and
+        designs enter the key, not its bytes).
     setup : Setup | None, default None
-        The model (its vehicle file's SHA-256, rule and index settings enter the key); ``None`` for the
-        default model.
+        The model (its vehicle's field values, rule, index settings and Table 1 enter the key, not
+        its files); ``None`` for the default model.
 
     Returns
     -------
     str
-        16 hexadecimal digits.
+        16 hexadecimal digits (:func:`robusthunt.key.artefact_key`).
     """
-    spec = Path(spec) if spec is not None else SPEC
     setup = resolve(setup)
-    vehicle, rule, settings = setup.vehicle, setup.rule, setup.settings
-    model = {"vehicle": vehicle.sha256, "rule": dataclasses.asdict(rule), "settings": dataclasses.asdict(settings)}
-    designs = spec.parent / tomllib.loads(spec.read_text(encoding="utf-8"))["population"]["designs"]
-    return short_hash(json.dumps(model, sort_keys=True), spec.read_bytes(), designs.read_bytes())
+    return artefact_key("population", {"vehicle": setup.vehicle, "rule": setup.rule, "settings": setup.settings,
+                                       "thresholds": setup.thresholds.as_dict(),
+                                       "population": load_population(spec)})
 
 
 def cached_check(path: str | Path, force: bool = False, *, setup: Setup | None = None) -> dict:
@@ -295,19 +294,9 @@ def cached_check(path: str | Path, force: bool = False, *, setup: Setup | None =
     dict
         The report of :func:`check` with its ``key``.
     """
-    path = Path(path)
     setup = resolve(setup)
-    key = report_key(setup=setup)
-    if not force and path.exists():
-        try:
-            stored = json.loads(path.read_text(encoding="utf-8"))
-        except (OSError, json.JSONDecodeError) as exc:
-            raise PopulationError(f"{path}: corrupt population report ({exc}); delete it to recompute") from None
-        if stored.get("key") == key:
-            return stored
-    rep = {"key": key, **check(setup=setup)}
-    write_text_atomic(path, json.dumps(rep, indent=1, sort_keys=True) + "\n")
-    return rep
+    return cached_json(path, report_key(setup=setup), lambda: check(setup=setup), force,
+                       PopulationError, "population report")
 
 
 def report_path(model: str) -> Path:
