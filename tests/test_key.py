@@ -90,8 +90,7 @@ def test_a_value_changed_in_memory_changes_the_key_and_nothing_shipped_is_served
                     default.replace(settings=dataclasses.replace(default.settings, n_par=999))):
         assert shipped.paper_key(changed) != shipped.paper_key(default)
         assert shipped.lookup(shipped.paper_key(changed)) is None
-    assert population.report_key(heavy.vehicle, heavy.rule, heavy.settings) != population.report_key(
-        default.vehicle, default.rule, default.settings)
+    assert population.report_key(setup=heavy) != population.report_key(setup=default)
     assert computed.table_key("t", {"n": 1}, heavy) != computed.table_key("t", {"n": 1}, default)
 
 
@@ -135,8 +134,7 @@ def test_a_comment_edit_in_a_copy_of_a_data_file_keeps_the_key(tmp_path, default
     spec = _with_comments(population.SPEC, tmp_path / "population.toml")
     designs = tomllib.loads(spec.read_text())["population"]["designs"]
     shutil.copyfile(population.SPEC.parent / designs, tmp_path / designs)
-    assert population.report_key(default.vehicle, default.rule, default.settings, spec) == population.report_key(
-        default.vehicle, default.rule, default.settings)
+    assert population.report_key(spec, setup=default) == population.report_key(setup=default)
     # the identification: the candidates copied with comments, its base files named by absolute paths
     cands_file = identify.IDENTIFICATIONS["physical"][0]
     text = _with_comments(cands_file, tmp_path / "c.toml").read_text()
@@ -165,7 +163,7 @@ def test_the_stored_caches_are_current():
     for name in models.names():
         s, p = models.load(name), population.report_path(name)
         if p.exists():
-            assert json.loads(p.read_text())["key"] == population.report_key(s.vehicle, s.rule, s.settings), name
+            assert json.loads(p.read_text())["key"] == population.report_key(setup=s), name
 
 
 # --------------------------------------------------------------- every front end goes through the one function
@@ -191,9 +189,9 @@ def test_every_cached_front_end_goes_through_the_one_key_function(tmp_path, monk
     assert "table" in kinds
     # the population report: a stored report of the right key is read back, not recomputed
     kinds.clear()
-    rk = population.report_key(small.vehicle, small.rule, small.settings)
+    rk = population.report_key(setup=small)
     (tmp_path / "pop.json").write_text(json.dumps({"key": rk, "stored": True}))
-    assert population.cached_check(small.vehicle, small.rule, small.settings, tmp_path / "pop.json")["stored"]
+    assert population.cached_check(tmp_path / "pop.json", setup=small)["stored"]
     assert kinds.count("population") == 2
     # the identification: likewise
     kinds.clear()
