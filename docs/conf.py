@@ -161,9 +161,9 @@ def data_substitutions() -> dict[str, str]:
 
     ``default_model``: its name; ``hunting_rule``: every value of its rule file as ``key = value`` (whatever
     keys the rule has now) and ``std_par_*`` / ``std_lambda_*``: the default model's rule and index
-    settings (``paths.model_files(paths.DEFAULT_MODEL)``, ``data/physical/`` now);
-    ``<index>_speed`` / ``<index>_conicity`` / ``<index>_range``: data/thresholds.csv;
-    ``conditions``: data/single_index_conditions.csv.
+    settings (``paths.model_files(paths.DEFAULT_MODEL)``, ``robusthunt/data/models/physical/`` now);
+    ``<index>_speed`` / ``<index>_conicity`` / ``<index>_range``: robusthunt/data/paper/thresholds.csv;
+    ``conditions``: robusthunt/data/paper/single_index_conditions.csv.
     """
     _, rule_file, settings_file = paths.model_files(paths.DEFAULT_MODEL)
     rule = _toml(rule_file)
@@ -177,8 +177,8 @@ def data_substitutions() -> dict[str, str]:
                 flat.append(f"`{prefix}{k} = {_fmt(v)}`")
     walk(rule)
     s = {"hunting_rule": ", ".join(flat), "default_model": paths.DEFAULT_MODEL,
-         "rule_file": f"`data/{rule_file.relative_to(paths.DATA).as_posix()}`",
-         "settings_file": f"`data/{settings_file.relative_to(paths.DATA).as_posix()}`"}
+         "rule_file": f"`{rule_file.relative_to(paths.ROOT).as_posix()}`",
+         "settings_file": f"`{settings_file.relative_to(paths.ROOT).as_posix()}`"}
     settings = _toml(settings_file)
     for key in ("std_par.n_samples", "std_par.relative_range", "std_par.ddof", "std_lambda.conicity_min",
                 "std_lambda.conicity_max", "std_lambda.n_conicities", "std_lambda.ddof"):

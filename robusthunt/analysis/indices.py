@@ -7,7 +7,7 @@
 * ``std_lambda`` — std of ζ at 350 km/h over λ evenly spread on 0.05–0.30 (conicity
   robustness).
 
-Speeds and conicities come from Table 1 (``setup.thresholds``, ``data/thresholds.csv``); sample
+Speeds and conicities come from Table 1 (``setup.thresholds``, ``robusthunt/data/paper/thresholds.csv``); sample
 sizes, seed and ddof from the model's index settings (``setup.settings``,
 :mod:`robusthunt.model.index_settings`, re-exported here).  Every function takes the model as
 ``setup`` (default the default model, :func:`robusthunt.model.setup.resolve`).

@@ -1,4 +1,4 @@
-"""The Section 3.2 single-index conditions (``data/single_index_conditions.csv``), and Table 1.
+"""The Section 3.2 single-index conditions (``robusthunt/data/paper/single_index_conditions.csv``), and Table 1.
 
 Table 1 (:class:`Thresholds`, :func:`load_thresholds`) is part of the model object and lives in
 :mod:`robusthunt.model.table1`; its names are re-exported here.  A condition is a closed range
@@ -61,12 +61,12 @@ class SingleIndexCondition:
 
 
 def load_conditions(path: str | Path | None = None) -> list[SingleIndexCondition]:
-    """Read ``data/single_index_conditions.csv``.
+    """Read ``robusthunt/data/paper/single_index_conditions.csv``.
 
     Parameters
     ----------
     path : str | Path | None, default None
-        The CSV file; ``None`` for ``data/single_index_conditions.csv``.
+        The CSV file; ``None`` for ``robusthunt/data/paper/single_index_conditions.csv``.
 
     Returns
     -------

@@ -298,9 +298,9 @@ def count_thresholds(results: pd.DataFrame, ours: pd.DataFrame, published: pd.Da
     thresholds : Thresholds
         Table 1 (e.g. ``setup.thresholds``).
     conditions : Sequence[SingleIndexCondition] | None, default None
-        The Section 3.2 conditions; ``None`` for ``data/single_index_conditions.csv``.
+        The Section 3.2 conditions; ``None`` for ``robusthunt/data/paper/single_index_conditions.csv``.
     paper_counts : pd.DataFrame | None, default None
-        The published counts; ``None`` for ``data/paper_counts.csv``.
+        The published counts; ``None`` for ``robusthunt/data/paper/counts.csv``.
 
     Returns
     -------

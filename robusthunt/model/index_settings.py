@@ -21,7 +21,7 @@ class IndexSettingsError(RobusthuntError):
 
 @dataclasses.dataclass(frozen=True)
 class IndexSettings:
-    """Sampling choices of the two robustness indices (see ``data/index_settings.toml``).
+    """Sampling choices of the two robustness indices (a model's ``index_settings.toml``).
 
     Parameters
     ----------

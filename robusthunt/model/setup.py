@@ -58,7 +58,7 @@ class Setup:
         Sampling of std(ζ_par) and std(ζ_λ) (:mod:`robusthunt.model.index_settings`).
     thresholds : Thresholds
         Table 1: the speed, conicity and accepted range of each index (:mod:`robusthunt.model.table1`);
-        every model is loaded with the paper's ``data/thresholds.csv``.
+        every model is loaded with the paper's ``robusthunt/data/paper/thresholds.csv``.
 
     Examples
     --------
@@ -129,7 +129,7 @@ def load(name: str = DEFAULT) -> Setup:
 
 
 def from_files(name: str, vehicle_file: str | Path, rule_file: str | Path, settings_file: str | Path) -> Setup:
-    """A model read from its three files, with the paper's Table 1 (``data/thresholds.csv``).
+    """A model read from its three files, with the paper's Table 1 (``robusthunt/data/paper/thresholds.csv``).
 
     Parameters
     ----------

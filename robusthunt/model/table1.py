@@ -1,4 +1,4 @@
-"""Table 1: where each robust index is computed and its accepted range (``data/thresholds.csv``).
+"""Table 1: where each robust index is computed and its accepted range (``robusthunt/data/paper/thresholds.csv``).
 
 A threshold is a closed range ``[min, max]`` on one index; an empty bound is unbounded.
 A value passes when ``min <= value <= max``; NaN never passes.
@@ -225,12 +225,12 @@ def in_range(values, lo: float, hi: float) -> np.ndarray:
 
 
 def load_thresholds(path: str | Path | None = None) -> Thresholds:
-    """Read and validate Table 1 (``data/thresholds.csv``).
+    """Read and validate Table 1 (``robusthunt/data/paper/thresholds.csv``).
 
     Parameters
     ----------
     path : str | Path | None, default None
-        The CSV file; ``None`` for ``data/thresholds.csv``.
+        The CSV file; ``None`` for ``robusthunt/data/paper/thresholds.csv``.
 
     Returns
     -------

@@ -281,7 +281,7 @@ def search_thresholds(params: Mapping[str, Any], base: Thresholds) -> Thresholds
         lo, hi = _bounds(params, idx, base[idx].min, base[idx].max, bound_of)
         if lo > hi:
             raise ParameterError(f"threshold range of {idx} is upside down: min {lo} > max {hi} "
-                                 f"(parameters {', '.join(bound_of)}; data/thresholds.csv gives "
+                                 f"(parameters {', '.join(bound_of)}; robusthunt/data/paper/thresholds.csv gives "
                                  f"[{base[idx].min}, {base[idx].max}])")
         if (lo, hi) != (base[idx].min, base[idx].max):
             ranges[idx] = (lo, hi)
@@ -290,7 +290,7 @@ def search_thresholds(params: Mapping[str, Any], base: Thresholds) -> Thresholds
 
 def condition_list(params: Mapping[str, Any],
                    base: Sequence[SingleIndexCondition] | None = None) -> list[SingleIndexCondition]:
-    """The Section 3.2 conditions (``data/single_index_conditions.csv``) with the
+    """The Section 3.2 conditions (``robusthunt/data/paper/single_index_conditions.csv``) with the
     notebook's ``cond*`` parameters applied (``None`` keeps the value of ``data/``).
 
     Raises :class:`ParameterError` as :func:`search_thresholds` does.
@@ -300,7 +300,7 @@ def condition_list(params: Mapping[str, Any],
     params : Mapping[str, Any]
         The checked parameters.
     base : Sequence[SingleIndexCondition] | None, default None
-        The conditions to start from; ``None`` for ``data/single_index_conditions.csv``.
+        The conditions to start from; ``None`` for ``robusthunt/data/paper/single_index_conditions.csv``.
 
     Returns
     -------
@@ -341,7 +341,7 @@ def stored_search_size(params: Mapping[str, Any]) -> tuple[int, int]:
     """The designs and seed of the search run by ``make paper`` in this notebook's mode.
 
     For a notebook without search parameters (04): the quick run's ``quick_n_sets`` designs
-    when ``quick``, else the paper's (``data/paper_search.toml``), both with the paper-size
+    when ``quick``, else the paper's (``robusthunt/data/paper/search.toml``), both with the paper-size
     seed.
 
     Parameters

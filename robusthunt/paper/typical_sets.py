@@ -293,12 +293,12 @@ def sets_by_condition(set_conditions: Mapping[str, int]) -> dict[int, tuple[str,
 
 
 #: the run sizes of notebook 04's quick mode, in ``[quick_stability]`` of this file
-QUICK_STABILITY_FILE = paths.DATA / "paper_search.toml"
+QUICK_STABILITY_FILE = paths.PAPER_SEARCH
 _QUICK_STABILITY = {"map_n_speeds": 2, "map_n_conicities": 2, "sensitivity_n_par": 2}
 
 
 def load_quick_stability(path: str | Path | None = None) -> dict[str, int]:
-    """Notebook 04's quick-mode run sizes (``[quick_stability]`` of ``data/paper_search.toml``).
+    """Notebook 04's quick-mode run sizes (``[quick_stability]`` of ``robusthunt/data/paper/search.toml``).
 
     Parameters
     ----------
