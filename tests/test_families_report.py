@@ -31,7 +31,7 @@ def setup():
 @pytest.fixture(scope="module")
 def small(setup):
     designs = load_population().designs[:N]
-    table = ff.population_modes(setup.vehicle, designs, CONDS)
+    table = ff.population_modes(designs, CONDS, setup=setup)
     families = fam.classify(table, fam.load_thresholds())
     return designs, table, families
 
@@ -81,7 +81,7 @@ def test_plausible_ranges_are_the_shares_of_rigid_motions(setup):
     model = parts.model
     groups = group_index(model)
     rspec = ff.load_report_spec()
-    r = ff.plausible_ranges(v, CONDS, rspec)
+    r = ff.plausible_ranges(CONDS, rspec, setup=setup)
     # every body sideways by the same amount: the wheelset share is the upper end of min_wheelset_share
     lateral = np.array([1.0 if n.startswith("y_") else 0.0 for n in model.dof_names])
     w = energy_shares(lateral[:, None], model.mass, groups)[0, GROUPS.index("wheelset")]

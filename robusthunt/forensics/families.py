@@ -31,9 +31,9 @@ import pandas as pd
 from ..analysis import families as fam
 from ..analysis.indices import IndexSettings
 from ..analysis.mode_physics import condition_modes, klingel_frequency
+from ..analysis.models import Setup, resolve
 from ..model import statespace, units
 from ..model.modes import HuntingRule, HuntingRuleError
-from ..model.vehicle import Vehicle
 from ..search.population import conditions as population_conditions
 
 NO_PICK = "none"
@@ -119,24 +119,25 @@ def index_conditions(settings: IndexSettings) -> list[tuple[float, float]]:
     return out
 
 
-def population_modes(vehicle: Vehicle, designs: np.ndarray, conds: list[tuple[float, float]]) -> pd.DataFrame:
+def population_modes(designs: np.ndarray, conds: list[tuple[float, float]], *,
+                     setup: Setup | None = None) -> pd.DataFrame:
     """Every oscillatory mode of every design at every condition (:func:`condition_modes`).
 
     Parameters
     ----------
-    vehicle : Vehicle
-        The vehicle, SI.
     designs : np.ndarray
         Designs, shape (n, 6), paper units.
     conds : list[tuple[float, float]]
         (speed [km/h], conicity) of each condition.
+    setup : Setup | None, default None
+        The model (its vehicle, SI); ``None`` for the default model.
 
     Returns
     -------
     DataFrame
         The modes with ``cond`` (index into ``conds``), ``speed_kmh`` and ``conicity`` in front.
     """
-    parts = statespace.system_parts(vehicle)
+    parts = statespace.system_parts(resolve(setup).vehicle)
     frames = []
     for k, (kmh, lam) in enumerate(conds):
         t = condition_modes(parts, designs, kmh, lam)
@@ -284,17 +285,17 @@ def switching(pf: np.ndarray, conds: list[tuple[float, float]], speed_kmh: float
             "non_hunting": int(bad.sum())}
 
 
-def plausible_ranges(vehicle: Vehicle, conds: list[tuple[float, float]], spec: ReportSpec) -> dict:
+def plausible_ranges(conds: list[tuple[float, float]], spec: ReportSpec, *, setup: Setup | None = None) -> dict:
     """Each rule value's physically plausible range (reasons in ``data/families.toml``, ``[ranges]``).
 
     Parameters
     ----------
-    vehicle : Vehicle
-        The vehicle, SI.
     conds : list[tuple[float, float]]
         The index conditions (speed [km/h], conicity).
     spec : ReportSpec
         The report's inputs (``f_min_hz``'s range).
+    setup : Setup | None, default None
+        The model (its vehicle, SI); ``None`` for the default model.
 
     Returns
     -------
@@ -303,7 +304,7 @@ def plausible_ranges(vehicle: Vehicle, conds: list[tuple[float, float]], spec: R
         ``max_frame_share`` [rigid-bogie frame share, 1], ``f_max_hz`` [rigid-bogie, free
         wheelset kinematic frequency at the fastest, most conical condition], ``f_min_hz`` from the file.
     """
-    v = vehicle
+    v = resolve(setup).vehicle
     total = 4 * v.m_w + 2 * v.m_f + v.m_c
     lateral = v.m_f / (v.m_f + 2 * v.m_w)
     yaw = v.I_fz / (v.I_fz + 2 * (v.m_w * v.b ** 2 + v.I_wz))

@@ -141,7 +141,7 @@ def build(setup: models.Setup | None = None, designs: np.ndarray | None = None,
         designs = load_population(rspec.population).designs[:rspec.n_designs]
     conds = ff.index_conditions(setup.settings)
     t0 = time.perf_counter()
-    table = ff.population_modes(setup.vehicle, designs, conds)
+    table = ff.population_modes(designs, conds, setup=setup)
     key = report_key(setup, designs, conds, spec, rspec)
     if thresholds is None:
         thresholds, record = fam.derive_thresholds(table, spec)
@@ -168,7 +168,7 @@ def build(setup: models.Setup | None = None, designs: np.ndarray | None = None,
     th = setup.settings
     sw_speed = conds[-1][0]
     switch = {name: ff.switching(pf[name], conds, sw_speed, th.conicities()) for name in picks}
-    ranges = ff.plausible_ranges(setup.vehicle, conds, rspec)
+    ranges = ff.plausible_ranges(conds, rspec, setup=setup)
     changes = ff.range_changes(table, setup.rule, ranges, rspec.n_points)
     checks = {name: ff.family_check(p, families, rspec.max_non_hunting_picks) for name, p in picks.items()}
     smoothing = {}

@@ -118,15 +118,15 @@ def identified_text(result: Mapping, candidates: Candidates, result_file: str) -
     return "\n".join(header) + "\n\n" + identified_section(result, candidates, result_file)
 
 
-def write_identified(vehicle: str | Path, result: Mapping, candidates: Candidates, result_file: str) -> Path:
-    """Write :func:`identified_text` as the ``identified.toml`` beside the vehicle file ``vehicle``.
+def write_identified(vehicle_file: str | Path, result: Mapping, candidates: Candidates, result_file: str) -> Path:
+    """Write :func:`identified_text` as the ``identified.toml`` beside the vehicle file ``vehicle_file``.
 
     The hand-edited vehicle file is not touched; its ``[assumed]`` section must not hold the
     identified fields (the loader rejects a field given twice).
 
     Parameters
     ----------
-    vehicle : str | Path
+    vehicle_file : str | Path
         The model's hand-edited vehicle file.
     result : Mapping
         An identification result.
@@ -140,6 +140,6 @@ def write_identified(vehicle: str | Path, result: Mapping, candidates: Candidate
     Path
         The file written.
     """
-    out = Path(vehicle).with_name(paths.IDENTIFIED_FILE)
+    out = Path(vehicle_file).with_name(paths.IDENTIFIED_FILE)
     write_text_atomic(out, identified_text(result, candidates, result_file))
     return out

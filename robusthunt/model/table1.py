@@ -92,11 +92,12 @@ class Thresholds(Mapping):
     conditions : tuple[Condition, ...]
         One condition per index, in the file's order.
     source : str, default ''
-        Where they were read from (a path, with `` (overridden)`` after :meth:`override`).
+        Where they were read from (a path, with `` (overridden)`` after :meth:`override`); not
+        compared and not shown (a :class:`~robusthunt.model.setup.Setup` is compared by values).
     """
 
     conditions: tuple[Condition, ...]
-    source: str = ""
+    source: str = dataclasses.field(default="", compare=False, repr=False)
 
     def __getitem__(self, key: str) -> Condition:
         for c in self.conditions:
