@@ -10,6 +10,7 @@ import pytest
 
 from robusthunt import models, paths
 from robusthunt.analysis.indices import load_index_settings
+from robusthunt.analysis.thresholds import load_thresholds
 from robusthunt.identification import evidence, identify, vehicle_file
 from robusthunt.model.modes import load_hunting_rule
 from robusthunt.model.vehicle import HAND_SECTIONS, load_vehicle, parse_vehicle
@@ -39,8 +40,10 @@ def test_every_model_loads_as_before_the_move(tmp_path, name):
     vehicle_file_, rule_file, settings_file = OLD_FILES[name]
     (tmp_path / "rule.toml").write_text(_old(rule_file), encoding="utf-8")
     (tmp_path / "settings.toml").write_text(_old(settings_file), encoding="utf-8")
+    (tmp_path / "thresholds.csv").write_text(_old("data/thresholds.csv"), encoding="utf-8")
     before = models.Setup(name, parse_vehicle(tomllib.loads(_old(vehicle_file_))),
-                          load_hunting_rule(tmp_path / "rule.toml"), load_index_settings(tmp_path / "settings.toml"))
+                          load_hunting_rule(tmp_path / "rule.toml"), load_index_settings(tmp_path / "settings.toml"),
+                          load_thresholds(tmp_path / "thresholds.csv"))
     now = models.load(name)
     assert now == before
     for field in now.vehicle.__dataclass_fields__:

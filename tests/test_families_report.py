@@ -61,7 +61,7 @@ def test_rule_picks_from_the_eigenvectors_agree_with_the_kernel(setup, small):
     designs, table, _ = small
     picks = ff.rule_picks(table, setup.rule)
     for k, (kmh, lam) in enumerate(CONDS):
-        z_kernel = hunting_zeta(designs, kmh, lam, setup.vehicle, setup.rule)
+        z_kernel = hunting_zeta(designs, kmh, lam, setup=setup)
         z_table = table["zeta"].to_numpy()[picks[k]]
         assert np.sum(np.abs(z_kernel - z_table) < 1e-6) >= N - 1, (kmh, lam)
 
@@ -119,7 +119,7 @@ def test_shipped_thresholds_are_current_and_rederive_on_a_small_population(setup
     derived = json.loads(fam.DERIVED.read_text(encoding="utf-8"))
     spec, rspec = fam.load_spec(), ff.load_report_spec()
     designs = load_population(rspec.population).designs[:rspec.n_designs]
-    conds = ff.index_conditions(setup.settings)
+    conds = ff.index_conditions(setup)
     assert derived["key"] == fr.report_key(setup, designs, conds, spec, rspec)
     assert json.loads(fr.REPORT.read_text(encoding="utf-8"))["key"] == derived["key"]
     assert derived["inputs"]["n_designs"] >= 2000

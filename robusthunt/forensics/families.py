@@ -29,7 +29,6 @@ import numpy as np
 import pandas as pd
 
 from ..analysis import families as fam
-from ..analysis.indices import IndexSettings
 from ..analysis.mode_physics import condition_modes, klingel_frequency
 from ..analysis.models import Setup, resolve
 from ..model import statespace, units
@@ -98,13 +97,14 @@ def load_report_spec(path: str | Path | None = None) -> ReportSpec:
     return out
 
 
-def index_conditions(settings: IndexSettings) -> list[tuple[float, float]]:
+def index_conditions(setup: Setup | None = None) -> list[tuple[float, float]]:
     """The distinct unperturbed index conditions (speed [km/h], conicity), ζ_low's first.
 
     Parameters
     ----------
-    settings : IndexSettings
-        The index settings (the conicities of std(ζ_λ)).
+    setup : Setup | None, default None
+        The model: its Table 1 and index settings (the conicities of std(ζ_λ)); ``None`` for the
+        default model.
 
     Returns
     -------
@@ -112,7 +112,7 @@ def index_conditions(settings: IndexSettings) -> list[tuple[float, float]]:
         ζ_low's, then std(ζ_λ)'s conicities (ζ_norm's 0.17 among them when on the grid, else added).
     """
     out: list[tuple[float, float]] = []
-    for index, kmh, lam in population_conditions(settings):
+    for index, kmh, lam in population_conditions(setup):
         key = (float(kmh), round(float(lam), 12))
         if index != "std_par" and key not in out:
             out.append(key)

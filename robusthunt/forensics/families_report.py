@@ -139,7 +139,7 @@ def build(setup: models.Setup | None = None, designs: np.ndarray | None = None,
     setup = setup or models.load(rspec.model)
     if designs is None:
         designs = load_population(rspec.population).designs[:rspec.n_designs]
-    conds = ff.index_conditions(setup.settings)
+    conds = ff.index_conditions(setup)
     t0 = time.perf_counter()
     table = ff.population_modes(designs, conds, setup=setup)
     key = report_key(setup, designs, conds, spec, rspec)
