@@ -55,8 +55,7 @@ def screen_against_full(result: dict, candidates_path: str | Path | None = None,
     model = apply_choice(ctx.base, result["chosen"], cands)
     out: dict[str, Any] = {}
     for label, n_par in (("screen", ctx.n_screen), ("full", model.settings.n_par)):
-        pred = predict(model.vehicle, [model.rule], [model.settings], ctx.targets.designs, ctx.thresholds,
-                       n_par)[0, 0]
+        pred = predict(ctx.targets.designs, [model.rule], [model.settings], n_par, setup=model)[0, 0]
         ok = ctx.thresholds.passes_all(pred)
         out.update({f"{label}_n_par": int(n_par), f"passing_{label}": int(ok.sum()),
                     f"passes_{label}": [bool(x) for x in ok],
@@ -107,7 +106,7 @@ def full_sample_refinement(result: dict, candidates_path: str | Path | None = No
         x = np.asarray(x, float)
         if x.tobytes() not in seen:
             veh = apply_choice(ctx.base, {**chosen, **dict(zip(fields, (float(v) for v in x)))}, cands).vehicle
-            loss, passing = ctx.evaluate(veh, rules, settings, None)
+            loss, passing = ctx.evaluate(ctx.base.replace(vehicle=veh), rules, settings, None)
             seen[x.tobytes()] = (float(loss[0, 0].sum()), int(passing[0, 0]))
         return seen[x.tobytes()]
 

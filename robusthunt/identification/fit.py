@@ -21,12 +21,13 @@ import numpy as np
 import pandas as pd
 import scipy.optimize
 
-from ..analysis.indices import INDEX_NAMES, IndexSettings, load_index_settings
-from ..analysis.models import Setup
-from ..analysis.thresholds import Thresholds, load_conditions, load_thresholds
+from ..analysis.indices import INDEX_NAMES, IndexSettings
+from ..analysis.models import Setup, resolve
+from ..analysis.thresholds import load_conditions
 from ..model import batch_kernels, modes, statespace, units
+from ..model.setup import from_files
 from ..model.stability import kernel_inputs
-from ..model.vehicle import FIELDS, Vehicle, load_vehicle
+from ..model.vehicle import FIELDS
 from .evidence import (
     SETTINGS_FIELDS,
     Candidates,
@@ -65,14 +66,15 @@ def apply_choice(base: Setup, choice: Mapping[str, Any], candidates: Candidates)
             rule[field] = float(value)
         else:
             sett[SETTINGS_FIELDS[field]] = int(value)
-    return Setup("identified", base.vehicle.replace(**veh), dataclasses.replace(base.rule, **rule),
-                 dataclasses.replace(base.settings, **sett))
+    return base.replace(name="identified", vehicle=base.vehicle.replace(**veh),
+                        rule=dataclasses.replace(base.rule, **rule),
+                        settings=dataclasses.replace(base.settings, **sett))
 
 
 # ----------------------------------------------------------------------------- predictions and loss
 
-def predict(vehicle: Vehicle, rules: Sequence[modes.HuntingRule], settings: Sequence[IndexSettings],
-            designs: np.ndarray, thresholds: Thresholds, n_par: int | None = None) -> np.ndarray:
+def predict(designs: np.ndarray, rules: Sequence[modes.HuntingRule], settings: Sequence[IndexSettings],
+            n_par: int | None = None, *, setup: Setup | None = None) -> np.ndarray:
     """The four indices of each design under each rule and each settings variant.
 
     Returns (n_rules, n_settings, n_designs, 4), columns in the order of INDEX_NAMES.  One
@@ -82,25 +84,26 @@ def predict(vehicle: Vehicle, rules: Sequence[modes.HuntingRule], settings: Sequ
 
     Parameters
     ----------
-    vehicle : Vehicle
-        The vehicle, SI.
-    rules : Sequence[modes.HuntingRule]
-        The hunting-mode rules to evaluate.
-    settings : Sequence[IndexSettings]
-        The index-settings variants (same seed and range).
     designs : np.ndarray
         Designs, shape (n_designs, 6), paper units.
-    thresholds : Thresholds
-        Table 1 (speeds and conicities).
+    rules : Sequence[modes.HuntingRule]
+        The hunting-mode rules to evaluate (in place of ``setup.rule``).
+    settings : Sequence[IndexSettings]
+        The index-settings variants (same seed and range; in place of ``setup.settings``).
     n_par : int | None, default None
         Perturbation rows of std(ζ_par); ``None`` for each variant's ``n_par``.
+    setup : Setup | None, default None
+        The model whose vehicle and Table 1 (speeds and conicities, ``setup.thresholds``) are used;
+        ``None`` for the default model.
 
     Returns
     -------
     np.ndarray
         Shape (n_rules, n_settings, n_designs, 4), dimensionless.
     """
-    parts = statespace.system_parts(vehicle)
+    setup = resolve(setup)
+    thresholds = setup.thresholds
+    parts = statespace.system_parts(setup.vehicle)
     mass, groups = kernel_inputs(parts, rules[0])[:2]
     R = np.array([r.as_row() for r in rules])
     si = units.design_to_si(designs)
@@ -252,24 +255,24 @@ class Context:
         self.candidates = candidates
         self.targets = fit_targets(evidence)
         v, r, s = candidates.base_files()
-        self.base = Setup("base", load_vehicle(v), modes.load_hunting_rule(r), load_index_settings(s))
-        self.thresholds = load_thresholds()
+        self.base = from_files("base", v, r, s)
+        self.thresholds = self.base.thresholds
         self.conditions = load_conditions()
         st = candidates.settings
         self.scale = float(st["loss_scale"])
         self.n_screen = int(st["screen_n_par"])
 
-    def losses(self, model_vehicle: Vehicle, rules: list[dict], settings: list[dict], n_par: int | None) -> np.ndarray:
-        """Set losses of one vehicle under each rule and settings choice.
+    def losses(self, setup: Setup, rules: list[dict], settings: list[dict], n_par: int | None) -> np.ndarray:
+        """Set losses of one model under each rule and settings choice.
 
         Parameters
         ----------
-        model_vehicle : Vehicle
-            The vehicle, SI.
+        setup : Setup
+            The model (e.g. ``ctx.base.replace(vehicle=...)``): its vehicle and Table 1.
         rules : list[dict]
-            Rule field changes, one dict per rule.
+            Rule field changes of ``setup.rule``, one dict per rule.
         settings : list[dict]
-            Index-setting changes, one dict per variant.
+            Index-setting changes of ``setup.settings``, one dict per variant.
         n_par : int | None
             Perturbation rows of std(ζ_par) (``None``: the settings').
 
@@ -278,20 +281,20 @@ class Context:
         np.ndarray
             Shape (n_rules, n_settings, n_sets), dimensionless.
         """
-        return self.evaluate(model_vehicle, rules, settings, n_par)[0]
+        return self.evaluate(setup, rules, settings, n_par)[0]
 
-    def evaluate(self, model_vehicle: Vehicle, rules: list[dict], settings: list[dict],
+    def evaluate(self, setup: Setup, rules: list[dict], settings: list[dict],
                  n_par: int | None) -> tuple[np.ndarray, np.ndarray]:
-        """Set losses of one vehicle (:meth:`losses`) and how many sets pass all of Table 1.
+        """Set losses of one model (:meth:`losses`) and how many sets pass all of Table 1.
 
         Parameters
         ----------
-        model_vehicle : Vehicle
-            The vehicle, SI.
+        setup : Setup
+            The model (e.g. ``ctx.base.replace(vehicle=...)``): its vehicle and Table 1.
         rules : list[dict]
-            Rule field changes, one dict per rule.
+            Rule field changes of ``setup.rule``, one dict per rule.
         settings : list[dict]
-            Index-setting changes, one dict per variant.
+            Index-setting changes of ``setup.settings``, one dict per variant.
         n_par : int | None
             Perturbation rows of std(ζ_par) (``None``: the settings').
 
@@ -302,10 +305,10 @@ class Context:
         passing : np.ndarray
             Sets passing the four thresholds of Table 1, shape (n_rules, n_settings), int.
         """
-        rr = [dataclasses.replace(self.base.rule, **{k: float(x) for k, x in r.items()}) for r in rules]
-        ss = [dataclasses.replace(self.base.settings,
+        rr = [dataclasses.replace(setup.rule, **{k: float(x) for k, x in r.items()}) for r in rules]
+        ss = [dataclasses.replace(setup.settings,
                                   **{SETTINGS_FIELDS[k]: int(x) for k, x in s.items()}) for s in settings]
-        return self.score(predict(model_vehicle, rr, ss, self.targets.designs, self.thresholds, n_par))
+        return self.score(predict(self.targets.designs, rr, ss, n_par, setup=setup))
 
     def score(self, pred: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Set losses of predicted indices and how many sets pass all of Table 1.
@@ -355,7 +358,7 @@ def search_grid(ctx: Context, progress: bool = True) -> Grid:
     for a, st in enumerate(structs):
         for g, pt in enumerate(points):
             veh = apply_choice(ctx.base, {**st, **pt}, c).vehicle
-            loss[a, g], passing[a, g] = ctx.evaluate(veh, rules, settings, ctx.n_screen)
+            loss[a, g], passing[a, g] = ctx.evaluate(ctx.base.replace(vehicle=veh), rules, settings, ctx.n_screen)
             if progress:
                 k = a * len(points) + g + 1
                 print(f"\ridentify: grid {k}/{total} ({time.perf_counter() - t0:.0f} s)", end="", file=sys.stderr,
@@ -432,7 +435,8 @@ def refine(ctx: Context, grid: Grid, idx, sets: np.ndarray) -> tuple[dict, float
     def fun(x):
         count[0] += 1
         veh = apply_choice(ctx.base, {**grid.structs[s], **dict(zip(fields, x))}, c).vehicle
-        return float(ctx.losses(veh, [grid.rules[r]], [grid.settings[k]], ctx.n_screen)[0, 0, sets].sum())
+        return float(ctx.losses(ctx.base.replace(vehicle=veh), [grid.rules[r]], [grid.settings[k]],
+                                ctx.n_screen)[0, 0, sets].sum())
 
     f0 = float(grid.loss[idx][sets].sum())
     res = minimize_continuous(c, fun, x0)

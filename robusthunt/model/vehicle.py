@@ -404,53 +404,56 @@ def _read(path: Path) -> tuple[list[bytes], dict, Path | None]:
     return [raw, raw_id], {**data, **ident}, extra
 
 
-def load_vehicle(path: str | Path | None = None) -> Vehicle:
+def load_vehicle(path: str | Path) -> Vehicle:
     """Load and validate a vehicle file, merged with its generated ``identified.toml``; SI values.
+
+    A loader: it takes a file (a named model's vehicle is ``rh.load(name).vehicle``,
+    :func:`robusthunt.model.setup.load`).
 
     Parameters
     ----------
-    path : str | Path | None, default None
-        The vehicle TOML file; ``None`` for the default model's (:data:`robusthunt.paths.DEFAULT_MODEL`).
-        Its identified values, where it has any, are read from ``identified.toml`` beside it.
+    path : str | Path
+        The vehicle TOML file.  Its identified values, where it has any, are read from
+        ``identified.toml`` beside it.
 
     Returns
     -------
     Vehicle
         The validated parameters, SI, with the file's name and the SHA-256 of the bytes read.
     """
-    path = Path(path) if path is not None else paths.model_files(paths.DEFAULT_MODEL)[0]
+    path = Path(path)
     raws, data, extra = _read(path)
     vehicle = parse_vehicle(data, path, extra)
     return dataclasses.replace(vehicle, source=str(path), sha256=hashlib.sha256(b"".join(raws)).hexdigest())
 
 
-def section_table(section: str, path: str | Path | None = None) -> list[dict]:
+def section_table(section: str, path: str | Path) -> list[dict]:
     """The entries of one section of a vehicle file (with its ``identified.toml``) as rows.
 
     Parameters
     ----------
     section : str
         ``"paper"``, ``"assumed"``, ``"identified"`` (from the generated file) or ``"notes"``.
-    path : str | Path | None, default None
-        The vehicle TOML file; ``None`` for the default model's.
+    path : str | Path
+        The vehicle TOML file (e.g. ``setup.vehicle.source``).
 
     Returns
     -------
     list[dict]
         One row per entry: ``{"name": ..., **entry}`` with the values as written (paper units).
     """
-    path = Path(path) if path is not None else paths.model_files(paths.DEFAULT_MODEL)[0]
+    path = Path(path)
     data = _read(path)[1]
     return [{"name": k, **v} for k, v in data.get(section, {}).items()]
 
 
-def assumed_table(path: str | Path | None = None) -> list[dict]:
+def assumed_table(path: str | Path) -> list[dict]:
     """The ``[assumed]`` entries (name, value, unit, reason, source).
 
     Parameters
     ----------
-    path : str | Path | None, default None
-        The vehicle TOML file; ``None`` for the default model's.
+    path : str | Path
+        The vehicle TOML file (e.g. ``setup.vehicle.source``).
 
     Returns
     -------
@@ -460,13 +463,13 @@ def assumed_table(path: str | Path | None = None) -> list[dict]:
     return section_table("assumed", path)
 
 
-def identified_table(path: str | Path | None = None) -> list[dict]:
+def identified_table(path: str | Path) -> list[dict]:
     """The ``[identified]`` entries of the generated ``identified.toml`` (name, value, unit, prior, range, ...).
 
     Parameters
     ----------
-    path : str | Path | None, default None
-        The vehicle TOML file; ``None`` for the default model's.
+    path : str | Path
+        The vehicle TOML file (e.g. ``setup.vehicle.source``).
 
     Returns
     -------
@@ -476,13 +479,13 @@ def identified_table(path: str | Path | None = None) -> list[dict]:
     return section_table("identified", path)
 
 
-def paper_table(path: str | Path | None = None) -> list[dict]:
+def paper_table(path: str | Path) -> list[dict]:
     """The ``[paper]`` entries (name, value, unit, definition).
 
     Parameters
     ----------
-    path : str | Path | None, default None
-        The vehicle TOML file; ``None`` for the default model's.
+    path : str | Path
+        The vehicle TOML file (e.g. ``setup.vehicle.source``).
 
     Returns
     -------
