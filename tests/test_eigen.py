@@ -135,7 +135,8 @@ def test_small_search_same_with_both_solvers():
     for col in searchsetup.INDEX_COLUMNS:
         np.testing.assert_allclose(b[col], a[col], rtol=0, atol=1e-11)
     assert doe.stage_counts(a).equals(doe.stage_counts(b))
-    assert "eigen_solver" not in a.attrs["robusthunt"] and b.attrs["robusthunt"]["eigen_solver"] == "hqr"
+    # the solver is always recorded (and keyed): the rows of the two solvers differ in the last bits
+    assert a.attrs["robusthunt"]["eigen_solver"] == "lapack" and b.attrs["robusthunt"]["eigen_solver"] == "hqr"
 
 
 def test_cuda_variant_in_the_simulator():

@@ -47,8 +47,8 @@ def test_defaults_validate_and_resolve_to_data():
     base = load_thresholds()
     assert all((th[i].min, th[i].max) == (base[i].min, base[i].max) for i in names.INDEX_NAMES)
     assert [(c.min, c.max) for c in parameters.condition_list(p)] == [(c.min, c.max) for c in load_conditions()]
-    # seed, quick_n_sets and the paper's size come from data/paper_search.toml (read here with tomllib)
-    paper = tomllib.loads((paths.DATA / "paper_search.toml").read_text(encoding="utf-8"))
+    # seed, quick_n_sets and the paper's size come from the paper's search file (read here with tomllib)
+    paper = tomllib.loads(paths.PAPER_SEARCH.read_text(encoding="utf-8"))
     assert (p["seed"], p["quick_n_sets"]) == (paper["seed"], paper["quick_n_sets"])
     assert parameters.effective_n_sets(p) == paper["n_sets"] == 50_000
     assert parameters.effective_n_sets({**p, "quick": True}) == paper["quick_n_sets"]

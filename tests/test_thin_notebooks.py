@@ -60,7 +60,7 @@ def test_the_parameters_reader_sees_each_assignment():
 
 @pytest.mark.parametrize("name", ["02_design_process", "03_matching_rules"])
 def test_search_seed_and_sizes_are_not_repeated_in_the_notebooks(name):
-    """seed, quick_n_sets and n_sets are None: data/paper_search.toml holds them (robusthunt.paper.params)."""
+    """seed, quick_n_sets and n_sets are None: robusthunt/data/paper/search.toml holds them (paper.params)."""
     p = literal_parameters(name)
     assert {k: p[k] for k in ("seed", "quick_n_sets", "n_sets")} == {"seed": None, "quick_n_sets": None,
                                                                       "n_sets": None}

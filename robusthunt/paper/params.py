@@ -49,7 +49,7 @@ _SEARCH = {**{k: "optional_float" for k in THRESHOLD_PARAMETERS},
            "n_sets": "optional_positive_int", "quick_n_sets": "optional_positive_int",
            "seed": "optional_nonnegative_int",
            "method": "method", "results_dir": "path", "workers": "optional_positive_int", "progress": "bool"}
-#: search parameters that a notebook leaves None to take the value of ``data/paper_search.toml``
+#: search parameters that a notebook leaves None to take the value of ``robusthunt/data/paper/search.toml``
 #: (:func:`robusthunt.analysis.designspace.load_paper_search`); :func:`check_parameters` fills them in
 SEARCH_DEFAULTS = {"quick_n_sets": QUICK_N_SETS, "seed": PAPER_SEED}
 _COMMON = {"quick": "bool", "output_dir": "path"}
@@ -187,7 +187,7 @@ def check_parameters(namespace: Mapping[str, Any], notebook: str, before: Iterab
     Raises :class:`ParameterError` for an unknown name, a missing parameter, a value of
     the wrong type, or a range with min > max (after the defaults of ``data/`` are
     filled in, see :func:`search_thresholds` and :func:`condition_list`).  ``seed`` and
-    ``quick_n_sets`` left None become the values of ``data/paper_search.toml``
+    ``quick_n_sets`` left None become the values of ``robusthunt/data/paper/search.toml``
     (:data:`SEARCH_DEFAULTS`).
 
     Parameters
