@@ -15,6 +15,9 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+#: the tolerance of issue 23: every index of the two solvers' searches within 1e-11 (the HQR
+#: eigenvalues agree with LAPACK to ~1e-10 relative; ζ and its standard deviations to ~2e-12)
+AGREEMENT_ATOL = 1e-11
 #: the robust indices compared (Table 1), in the search's column names
 INDEX_COLUMNS = ("zeta_low", "zeta_norm", "std_lambda", "std_par")
 

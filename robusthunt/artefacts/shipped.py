@@ -125,13 +125,15 @@ def config_key(config: Any) -> str:
     return searchsetup.search_key(config)
 
 
-def paper_search(setup=None):
+def paper_search(setup=None, solver: str | None = None):
     """The paper-size search of a model: ``searchsetup.make_setup(n_sets=50000, seed=2023, setup=setup)``.
 
     Parameters
     ----------
     setup : Setup or None
         The model; ``None`` for the default model.
+    solver : str or None
+        The eigenvalue solver (:data:`robusthunt.model.eigen.SOLVERS`); ``None`` for the default.
 
     Returns
     -------
@@ -139,11 +141,12 @@ def paper_search(setup=None):
         Its configuration (the default solver, thresholds, order and design space).
     """
     from ..search import searchsetup
-    return searchsetup.make_setup(n_sets=PAPER_N_SETS, seed=PAPER_SEED, setup=setup)
+    extra = {} if solver is None else {"solver": solver}
+    return searchsetup.make_setup(n_sets=PAPER_N_SETS, seed=PAPER_SEED, setup=setup, **extra)
 
 
-def paper_key(setup=None) -> str:
-    """The key of the paper-size search, ``paper_search(setup).key()``.
+def paper_key(setup=None, solver: str | None = None) -> str:
+    """The key of the paper-size search, ``paper_search(setup, solver).key()``.
 
     ``setup`` (:class:`robusthunt.models.Setup`) is the model, default the default model.
 
@@ -151,13 +154,15 @@ def paper_key(setup=None) -> str:
     ----------
     setup : Setup or None
         The model; ``None`` for the default model.
+    solver : str or None
+        The eigenvalue solver; ``None`` for the default (:data:`robusthunt.model.eigen.DEFAULT_SOLVER`).
 
     Returns
     -------
     str
         16 hexadecimal digits.
     """
-    return paper_search(setup).key()
+    return paper_search(setup, solver).key()
 
 
 def _file_metadata(path: Path) -> tuple[dict, dict]:

@@ -10,6 +10,7 @@ from pathlib import Path
 
 from ..analysis import models
 from ..artefacts import shipped as _module
+from ..artefacts.agreement import AGREEMENT_ATOL, agreement, agrees
 from ..artefacts.rekey import SAMPLE_SIZE, rekey
 from ..artefacts.shipped import MANIFEST_NAME, REPRODUCE_OUT, SHIPPED, lookup, paper_key, read_manifest, reproduce, ship
 from .errors import side_main
@@ -33,7 +34,11 @@ def _arguments(parser: argparse.ArgumentParser) -> None:
                                      "after recomputing a sample of its rows bit for bit; writes data/shipped/")
     p.add_argument("path", type=Path)
     p.add_argument("--sample", type=int, default=SAMPLE_SIZE, help=f"designs recomputed (default {SAMPLE_SIZE})")
-    for name in ("reproduce", "current", "key", "rekey"):
+    p = sub.add_parser("agree", help="compare the shipped paper-size searches of the two eigenvalue solvers "
+                                     "(verdicts, failure stages, counts, every index within --atol)")
+    p.add_argument("--atol", type=float, default=AGREEMENT_ATOL,
+                   help=f"largest |difference| allowed in an index (default {AGREEMENT_ATOL:g})")
+    for name in ("reproduce", "current", "key", "rekey", "agree"):
         sub.choices[name].add_argument("--model", choices=models.names(), default=None,
                                        help=f"the model (default {models.DEFAULT})")
 
@@ -61,6 +66,8 @@ def _body(args: argparse.Namespace) -> int:
     if args.command == "key":
         print(paper_key(setup))
         return 0
+    if args.command == "agree":
+        return _agree(setup, args.atol)
     if args.command == "current":
         key = paper_key(setup)
         found = lookup(key)
@@ -75,8 +82,30 @@ def _body(args: argparse.Namespace) -> int:
     return 0
 
 
+def _agree(setup, atol: float) -> int:
+    import pandas as pd
+
+    files = {}
+    for solver in ("lapack", "hqr"):
+        key = paper_key(setup, solver)
+        files[solver] = lookup(key)
+        if files[solver] is None:
+            print(f"no shipped paper-size search with solver {solver} (key {key})")
+            return 1
+    report = agreement(pd.read_parquet(files["lapack"]), pd.read_parquet(files["hqr"]))
+    print(f"lapack: {files['lapack'].name}; hqr: {files['hqr'].name}")
+    for k, v in report.items():
+        print(f"  {k} = {v!r}")
+    msgs = agrees(report, atol)
+    for m in msgs:
+        print("  disagrees: " + m)
+    print("agree" if not msgs else "disagree", f"(atol {atol:g})")
+    return 0 if not msgs else 1
+
+
 main = side_main("robusthunt.cli.shipped", _module.__doc__, _arguments, _body,
-                 "0; 1 for differences (``reproduce``) or nothing shipped (``current``)")
+                 "0; 1 for differences (``reproduce``), nothing shipped (``current``) or solvers that "
+                 "disagree (``agree``)")
 
 if __name__ == "__main__":
     sys.exit(main())
