@@ -36,7 +36,8 @@ LOCK_CMD   = $(UV) pip compile pyproject.toml --all-extras --generate-hashes \
 venv: $(VENV)/.installed
 
 # (Re)create the venv from scratch whenever it is missing or older than the
-# lock / pyproject.toml. --no-deps + --require-hashes: exactly the locked set.
+# lock / pyproject.toml. --no-deps + --require-hashes: exactly the locked set. --no-compile: no
+# byte-compiling of every installed module up front (Python compiles what is imported, once).
 $(VENV)/.installed: environment.lock pyproject.toml
 	@command -v $(PYTHON) >/dev/null 2>&1 || { \
 	  echo "error: PYTHON=$(PYTHON) not found; robusthunt needs Python 3.11." >&2; exit 1; }
@@ -46,7 +47,7 @@ $(VENV)/.installed: environment.lock pyproject.toml
 	  exit 1; }
 	rm -rf $(VENV)
 	$(PYTHON) -m venv $(VENV)
-	$(VENV)/bin/python -m pip install --require-hashes --no-deps -r environment.lock
+	$(VENV)/bin/python -m pip install --require-hashes --no-deps --no-compile -r environment.lock
 	$(VENV)/bin/python -m pip install --no-deps --no-build-isolation -e .
 	touch $@
 
