@@ -51,3 +51,29 @@ def _one_numba_thread_per_xdist_worker(request):
     numba.set_num_threads(numba.config.NUMBA_NUM_THREADS if request.node.get_closest_marker("numba_threads")
                           else 1)
     yield
+
+
+def pytest_configure(config):
+    """Before the xdist workers start (in the controller of ``-n 2`` and more): compile the numba
+    kernels once, in two processes side by side (``tests/numba_warmup.py``), so that the workers
+    load them from numba's on-disk cache instead of both compiling the same kernels at once.
+    ``ROBUSTHUNT_NO_WARMUP=1`` skips it; a failed warm-up only warns (the tests compile themselves)."""
+    import subprocess
+    import sys
+    import time
+    from pathlib import Path
+
+    workers = getattr(config.option, "numprocesses", None)
+    if (hasattr(config, "workerinput") or not isinstance(workers, int) or workers < 2
+            or os.environ.get("ROBUSTHUNT_NO_WARMUP")):
+        return
+    script = Path(__file__).with_name("numba_warmup.py")
+    env = {**os.environ, "NUMBA_NUM_THREADS": "1"}
+    t = time.perf_counter()
+    procs = [subprocess.Popen([sys.executable, str(script), str(part)], env=env, stdout=subprocess.PIPE,
+                              stderr=subprocess.STDOUT, text=True) for part in (0, 1)]
+    for p in procs:
+        out, _ = p.communicate()
+        if p.returncode != 0:
+            print(f"warning: numba warm-up failed (the tests compile the kernels themselves):\n{out[-2000:]}")
+    print(f"numba kernels compiled in {time.perf_counter() - t:.0f} s before the workers start")
