@@ -118,8 +118,8 @@ def add_commands(subparsers) -> None:
     p.add_argument("--index-settings", metavar="TOML", help="index sampling settings (default: those of --model)")
     p.add_argument("--vehicle", metavar="TOML", help="vehicle file (default: the vehicle of --model)")
     p.add_argument("--solver", choices=eigen.SOLVERS, default=eigen.DEFAULT_SOLVER,
-                   help=f"eigenvalue solver (default {eigen.DEFAULT_SOLVER}: LAPACK dgeev, the reference; hqr: "
-                        "robusthunt.model.eigen, recorded in the run's configuration)")
+                   help=f"eigenvalue solver (default {eigen.DEFAULT_SOLVER}; lapack: LAPACK dgeev, the reference; "
+                        "hqr: robusthunt.model.eigen; recorded in the run's configuration and its key)")
     p.set_defaults(func=cmd_doe)
 
     s = subparsers.add_parser("stats", help="pass counts, single-index conditions and polylines of a search")

@@ -156,7 +156,7 @@ class SearchSetup:
     chunk_size: int
     model: Setup
     space: DesignSpace
-    solver: str = "lapack"
+    solver: str = eigen.DEFAULT_SOLVER
 
     @property
     def vehicle(self) -> Vehicle:
