@@ -9,6 +9,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
+from robusthunt import paths
 from robusthunt.errors import RobusthuntError
 
 PACKAGE = Path(__file__).resolve().parent.parent / "robusthunt"
@@ -152,7 +153,7 @@ def _takes(*names):
 
 #: module, name, a small call of it (or a check of its kind) that must hold
 PUBLIC = [
-    ("robusthunt", "load_vehicle", lambda f: f().m_w > 0),
+    ("robusthunt", "load_vehicle", lambda f: f(paths.model_files(paths.DEFAULT_MODEL)[0]).m_w > 0),
     ("robusthunt", "hunting_zeta", lambda f: -1 < float(f([S1], 350, 0.17)[0]) < 0),
     ("robusthunt", "robust_indices", _indices_of_s1),
     ("robusthunt", "critical_speed", lambda f: 20 < float(f(S1, 0.17)) < 800),

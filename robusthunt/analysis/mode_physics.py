@@ -286,7 +286,7 @@ def condition_modes(parts: statespace.SystemParts, designs: np.ndarray, speed_km
     Returns
     -------
     DataFrame
-        One row per oscillatory mode (Im s > ``OSCILLATORY_TOL`` |s|) with :data:`COLUMNS`, a
+        One row per oscillatory mode (``Im s > OSCILLATORY_TOL * abs(s)``) with :data:`COLUMNS`, a
         ``design`` column (row index into ``designs``) and ``mode`` (0 = the design's least
         damped oscillatory mode), sorted by design, then ζ from the largest.
     """
