@@ -15,11 +15,13 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from ..names import INDEX_ORDER, PARAMETER_NAMES
+
 #: the tolerance of issue 23: every index of the two solvers' searches within 1e-11 (the HQR
 #: eigenvalues agree with LAPACK to ~1e-10 relative; ζ and its standard deviations to ~2e-12)
 AGREEMENT_ATOL = 1e-11
 #: the robust indices compared (Table 1), in the search's column names
-INDEX_COLUMNS = ("zeta_low", "zeta_norm", "std_lambda", "std_par")
+INDEX_COLUMNS = INDEX_ORDER
 
 
 def agreement(a: pd.DataFrame, b: pd.DataFrame) -> dict:
@@ -48,7 +50,7 @@ def agreement(a: pd.DataFrame, b: pd.DataFrame) -> dict:
     """
     if len(a) != len(b) or not np.array_equal(a["design_id"].to_numpy(), b["design_id"].to_numpy()):
         raise ValueError("agreement: the two results tables do not hold the same designs (design_id)")
-    params = ["kpx", "kpy", "csx", "csy", "kncsx", "kncsy"]
+    params = list(PARAMETER_NAMES)
     out: dict = {
         "n": int(len(a)),
         "same_design_params": bool(np.array_equal(a[params].to_numpy(), b[params].to_numpy())),

@@ -46,6 +46,10 @@ class RekeyError(shipped.ShippedError):
     """A results file that cannot be re-keyed: its values differ from the model's, or its rows do not recompute."""
 
 
+#: the solver of a results file whose metadata names none: the format before key schema 1 recorded
+#: the solver only when it was not LAPACK (not eigen.DEFAULT_SOLVER, whatever that is now)
+OLD_FORMAT_SOLVER = "lapack"
+
 def _stored_rule(config: dict) -> dict:
     # the old format left out max_frame_share at its neutral value 1
     return {"max_frame_share": 1.0, **config.get("hunting_rule", {})}
@@ -76,7 +80,7 @@ def search_of(config: dict, setup: Setup | None = None):
             n_sets=config["n_sets"], seed=config["seed"], thresholds=ranges, order=config["order"],
             method=config["method"], early_reject=config["std_par_early_reject"],
             chunk_size=config.get("chunk_size", searchsetup.DEFAULT_CHUNK), setup=setup,
-            space=load_design_space(), solver=config.get("eigen_solver", "lapack"))
+            space=load_design_space(), solver=config.get("eigen_solver", OLD_FORMAT_SOLVER))
     except KeyError as exc:
         raise RekeyError(f"configuration: field {exc.args[0]!r}: missing") from None
     new = search.config()

@@ -13,6 +13,7 @@ from ..artefacts import shipped as _module
 from ..artefacts.agreement import AGREEMENT_ATOL, agreement, agrees
 from ..artefacts.rekey import SAMPLE_SIZE, rekey
 from ..artefacts.shipped import MANIFEST_NAME, REPRODUCE_OUT, SHIPPED, lookup, paper_key, read_manifest, reproduce, ship
+from ..model import eigen
 from .errors import side_main
 
 
@@ -86,7 +87,7 @@ def _agree(setup, atol: float) -> int:
     import pandas as pd
 
     files = {}
-    for solver in ("lapack", "hqr"):
+    for solver in eigen.SOLVERS:
         key = paper_key(setup, solver)
         files[solver] = lookup(key)
         if files[solver] is None:

@@ -144,7 +144,7 @@ class SearchSetup:
         :attr:`thresholds` are its parts.
     space : DesignSpace
         The design space (Table 2).
-    solver : str, default 'lapack'
+    solver : str, default eigen.DEFAULT_SOLVER
         Eigenvalue solver of the kernels (:data:`robusthunt.model.eigen.SOLVERS`).
     """
 
