@@ -20,6 +20,7 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 import pytest
 
+from edits import replaced
 from robusthunt import key, paths
 from robusthunt.analysis import models
 from robusthunt.analysis.indices import IndexSettings
@@ -167,6 +168,39 @@ def test_the_stored_caches_are_current():
         s, p = models.load(name), population.report_path(name)
         if p.exists():
             assert json.loads(p.read_text())["key"] == population.report_key(setup=s), name
+
+
+def test_the_solver_enters_every_key_computed_with_it(monkeypatch, default, tmp_path):
+    """The population report is computed with the default solver, the identification with its
+    candidates file's: each key changes with that solver, nothing else changed."""
+    from robusthunt.model import eigen
+    pop = population.report_key(setup=default)
+    monkeypatch.setattr(eigen, "DEFAULT_SOLVER", "lapack")
+    assert population.report_key(setup=default) != pop
+    monkeypatch.undo()
+    assert population.report_key(setup=default) == pop
+    cands_path, _, _ = identify.IDENTIFICATIONS["physical"]
+    models_dir = cands_path.parent.parent
+    for name in ("physical", "handbook"):
+        shutil.copytree(models_dir / name, tmp_path / name)
+    other = tmp_path / "physical" / cands_path.name
+    text = other.read_text(encoding="utf-8")
+    other.write_text(replaced(text, 'solver = "lapack"', 'solver = "hqr"'), encoding="utf-8")
+    ev = identify.load_evidence()
+    assert (identify.config_key(identify.load_candidates(other), ev)
+            != identify.config_key(identify.load_candidates(cands_path), ev))
+
+
+def test_a_candidates_file_without_a_valid_solver_is_refused(tmp_path):
+    cands_path, _, _ = identify.IDENTIFICATIONS["physical"]
+    text = cands_path.read_text(encoding="utf-8")
+    bad = tmp_path / "model_candidates.toml"
+    bad.write_text(replaced(text, 'solver = "lapack"', 'solver = "eispack"'), encoding="utf-8")
+    with pytest.raises(identify.IdentificationError, match=r"model_candidates.toml: field 'settings.solver'"):
+        identify.load_candidates(bad)
+    bad.write_text(replaced(text, 'solver = "lapack"\n', ''), encoding="utf-8")
+    with pytest.raises(identify.IdentificationError, match="solver"):
+        identify.load_candidates(bad)
 
 
 # --------------------------------------------------------------- every front end goes through the one function

@@ -241,7 +241,7 @@ def evaluator(setup: Setup | None = None, solver: str = eigen.DEFAULT_SOLVER, *,
 
 
 def robust_indices(designs, setup: Setup | None = None, index: list[str] | None = None, *,
-                   settings: IndexSettings | None = None) -> pd.DataFrame:
+                   settings: IndexSettings | None = None, solver: str = eigen.DEFAULT_SOLVER) -> pd.DataFrame:
     """The four indices of Table 1 for each design → DataFrame (zeta_low, zeta_norm, std_par, std_lambda).
 
     Parameters
@@ -255,6 +255,8 @@ def robust_indices(designs, setup: Setup | None = None, index: list[str] | None 
         Row labels of the result.
     settings : IndexSettings, optional
         Replaces ``setup.settings``.
+    solver : str, default eigen.DEFAULT_SOLVER
+        Eigenvalue solver of the kernels (:data:`robusthunt.model.eigen.SOLVERS`).
 
     Returns
     -------
@@ -275,5 +277,5 @@ def robust_indices(designs, setup: Setup | None = None, index: list[str] | None 
     s1    -0.247     -0.243    0.043       0.097
     """
     d, _ = as_designs(designs)
-    ev = evaluator(setup, settings=settings)
+    ev = evaluator(setup, solver, settings=settings)
     return pd.DataFrame({name: ev.compute(name, d) for name in INDEX_NAMES}, index=index)

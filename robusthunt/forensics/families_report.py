@@ -31,6 +31,7 @@ from .. import paths
 from ..analysis import families as fam
 from ..analysis import models
 from ..key import artefact_key
+from ..model import eigen
 from ..search.population import load_population
 from ..store import jsonable, write_text_atomic
 from . import families as ff
@@ -64,7 +65,7 @@ def report_key(setup: models.Setup, designs: np.ndarray, conds, spec: fam.Family
     return artefact_key("families", {"vehicle": setup.vehicle, "rule": setup.rule,
                                      "designs": np.asarray(designs, float), "conditions": conds, "spec": spec,
                                      "ranges": [rspec.n_points, list(rspec.f_min_range)],
-                                     "check": rspec.max_non_hunting_picks})
+                                     "check": rspec.max_non_hunting_picks, "solver": eigen.DEFAULT_SOLVER})
 
 
 def _shares(pf_row: np.ndarray) -> dict:

@@ -55,7 +55,8 @@ def screen_against_full(result: dict, candidates_path: str | Path | None = None,
     model = apply_choice(ctx.base, result["chosen"], cands)
     out: dict[str, Any] = {}
     for label, n_par in (("screen", ctx.n_screen), ("full", model.settings.n_par)):
-        pred = predict(ctx.targets.designs, [model.rule], [model.settings], n_par, setup=model)[0, 0]
+        pred = predict(ctx.targets.designs, [model.rule], [model.settings], n_par, setup=model,
+                       solver=ctx.solver)[0, 0]
         ok = ctx.thresholds.passes_all(pred)
         out.update({f"{label}_n_par": int(n_par), f"passing_{label}": int(ok.sum()),
                     f"passes_{label}": [bool(x) for x in ok],

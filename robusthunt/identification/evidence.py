@@ -30,7 +30,7 @@ from ..analysis.indices import INDEX_NAMES
 from ..analysis.thresholds import Thresholds
 from ..datafiles import read_csv
 from ..errors import RobusthuntError
-from ..model import units
+from ..model import eigen, units
 from ..model.vehicle import IDENTIFIABLE
 
 #: index-setting keys of the candidates file → IndexSettings field
@@ -212,8 +212,11 @@ def load_candidates(path: str | Path | None = None) -> Candidates:
         raise IdentificationError(f"{path}: cannot read candidates: {exc}") from None
     settings = dict(_need(data, "settings", path, "file"))
     for key in ("base_vehicle", "base_rule", "base_settings", "screen_n_par", "refine_method", "refine_maxfev",
-                "profile_delta", "bound_flag_fraction", "holdout_n_sets", "holdout_seed", "loss_scale"):
+                "profile_delta", "bound_flag_fraction", "holdout_n_sets", "holdout_seed", "loss_scale", "solver"):
         _need(settings, key, path, "settings")
+    if settings["solver"] not in eigen.SOLVERS:
+        raise IdentificationError(f"{path}: field 'settings.solver': must be one of {', '.join(eigen.SOLVERS)}, "
+                                  f"got {settings['solver']!r}")
     cont = []
     for i, c in enumerate(data.get("continuous", [])):
         where = f"continuous[{i}]"

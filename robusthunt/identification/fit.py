@@ -24,7 +24,7 @@ import scipy.optimize
 from ..analysis.indices import INDEX_NAMES, IndexSettings
 from ..analysis.models import Setup, resolve
 from ..analysis.thresholds import load_conditions
-from ..model import batch_kernels, modes, statespace, units
+from ..model import batch_kernels, eigen, modes, statespace, units
 from ..model.setup import from_files
 from ..model.stability import kernel_inputs
 from ..model.vehicle import FIELDS
@@ -74,7 +74,7 @@ def apply_choice(base: Setup, choice: Mapping[str, Any], candidates: Candidates)
 # ----------------------------------------------------------------------------- predictions and loss
 
 def predict(designs: np.ndarray, rules: Sequence[modes.HuntingRule], settings: Sequence[IndexSettings],
-            n_par: int | None = None, *, setup: Setup | None = None) -> np.ndarray:
+            n_par: int | None = None, *, setup: Setup | None = None, solver: str = eigen.DEFAULT_SOLVER) -> np.ndarray:
     """The four indices of each design under each rule and each settings variant.
 
     Returns (n_rules, n_settings, n_designs, 4), columns in the order of INDEX_NAMES.  One
@@ -95,6 +95,8 @@ def predict(designs: np.ndarray, rules: Sequence[modes.HuntingRule], settings: S
     setup : Setup | None, default None
         The model whose vehicle and Table 1 (speeds and conicities, ``setup.thresholds``) are used;
         ``None`` for the default model.
+    solver : str, default eigen.DEFAULT_SOLVER
+        Eigenvalue solver of the kernels (:data:`robusthunt.model.eigen.SOLVERS`).
 
     Returns
     -------
@@ -106,13 +108,14 @@ def predict(designs: np.ndarray, rules: Sequence[modes.HuntingRule], settings: S
     parts = statespace.system_parts(setup.vehicle)
     mass, groups = kernel_inputs(parts, rules[0])[:2]
     R = np.array([r.as_row() for r in rules])
+    code = eigen.solver_code(solver)
     si = units.design_to_si(designs)
     theta = statespace.design_coefficients(si)
 
     def zetas(speed_kmh, conicities, th):
         bases = np.array([statespace.affine_basis(parts, float(units.kmh_to_ms(speed_kmh)),
                                                   float(c)) for c in conicities])
-        return batch_kernels.hunting_zeta_rules(bases, th, mass, groups, R)        # (n, nb, r)
+        return batch_kernels.hunting_zeta_rules(bases, th, mass, groups, R, code)  # (n, nb, r)
 
     low, norm, lam, par = (thresholds[k] for k in INDEX_NAMES[:2] + ("std_lambda", "std_par"))
     z_low = zetas(low.speed_kmh, [low.conicity], theta)[:, 0]
@@ -261,6 +264,10 @@ class Context:
         st = candidates.settings
         self.scale = float(st["loss_scale"])
         self.n_screen = int(st["screen_n_par"])
+        #: the eigenvalue solver of every evaluation of the identification (the candidates file's
+        #: ``solver``; required: the fitted values are the model's inputs, so the solver they were
+        #: computed with is part of their record and of the identification's key)
+        self.solver = str(st["solver"])
 
     def losses(self, setup: Setup, rules: list[dict], settings: list[dict], n_par: int | None) -> np.ndarray:
         """Set losses of one model under each rule and settings choice.
@@ -308,7 +315,7 @@ class Context:
         rr = [dataclasses.replace(setup.rule, **{k: float(x) for k, x in r.items()}) for r in rules]
         ss = [dataclasses.replace(setup.settings,
                                   **{SETTINGS_FIELDS[k]: int(x) for k, x in s.items()}) for s in settings]
-        return self.score(predict(self.targets.designs, rr, ss, n_par, setup=setup))
+        return self.score(predict(self.targets.designs, rr, ss, n_par, setup=setup, solver=self.solver))
 
     def score(self, pred: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Set losses of predicted indices and how many sets pass all of Table 1.

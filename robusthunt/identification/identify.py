@@ -69,7 +69,7 @@ def _mae(pred: np.ndarray, targets: FitTargets) -> dict[str, float]:
     return {name: float(np.nanmean(d[:, j])) for j, name in enumerate(INDEX_NAMES)}
 
 
-def full_indices(model: Setup, designs: np.ndarray) -> np.ndarray:
+def full_indices(model: Setup, designs: np.ndarray, solver: str) -> np.ndarray:
     """The four indices with the model's full settings (the production path) → (n, 4).
 
     Parameters
@@ -78,13 +78,15 @@ def full_indices(model: Setup, designs: np.ndarray) -> np.ndarray:
         The model.
     designs : np.ndarray
         Designs, shape (n, 6), paper units.
+    solver : str
+        Eigenvalue solver (the identification's, :attr:`robusthunt.identification.fit.Context.solver`).
 
     Returns
     -------
     np.ndarray
         Shape (n, 4), dimensionless, columns in the order of INDEX_NAMES.
     """
-    df = robust_indices(designs, model)
+    df = robust_indices(designs, model, solver=solver)
     return df[list(INDEX_NAMES)].to_numpy(float)
 
 
@@ -178,7 +180,7 @@ def profiles(ctx: Context, grid: Grid, idx, chosen: dict, s2: float, n_points: i
     return out
 
 
-def holdout_screen(model: Setup, n_sets: int, seed: int, n_par: int) -> dict:
+def holdout_screen(model: Setup, n_sets: int, seed: int, n_par: int, solver: str) -> dict:
     """Hold-out screening of one model (never used to choose): a small random search.
 
     ``n_sets`` designs of the Table 2 box (seed ``seed``), the Fig. 2 filter with
@@ -195,6 +197,8 @@ def holdout_screen(model: Setup, n_sets: int, seed: int, n_par: int) -> dict:
         Seed of the designs.
     n_par : int
         Perturbations per std(ζ_par).
+    solver : str
+        Eigenvalue solver (the identification's).
 
     Returns
     -------
@@ -203,7 +207,7 @@ def holdout_screen(model: Setup, n_sets: int, seed: int, n_par: int) -> dict:
     """
     from ..search import doe, searchsetup  # the search pulls in pyarrow
     settings = dataclasses.replace(model.settings, n_par=n_par)
-    setup = searchsetup.make_setup(n_sets=n_sets, seed=seed, setup=model, settings=settings)
+    setup = searchsetup.make_setup(n_sets=n_sets, seed=seed, setup=model, settings=settings, solver=solver)
     df = doe.filter_designs(setup.designs(), setup)
     counts = doe.condition_results(df)
     return {"n_sets": n_sets, "seed": seed, "n_par": n_par, "passed": int(df["passed"].sum()),
@@ -287,9 +291,9 @@ def identify(candidates_path: str | Path | None = None, evidence_path: str | Pat
     idx, grid_loss = grid.best(everything)
     chosen, loss, nfev, converged = refine(ctx, grid, idx, everything)
     model = apply_choice(ctx.base, chosen, cands)
-    pred = full_indices(model, ctx.targets.designs)
+    pred = full_indices(model, ctx.targets.designs, ctx.solver)
     prior_choice = {**{x.field: x.prior for x in cands.continuous}, **{d.field: d.prior for d in cands.discrete}}
-    prior_pred = full_indices(ctx.base, ctx.targets.designs)
+    prior_pred = full_indices(ctx.base, ctx.targets.designs, ctx.solver)
     # leave one set out: the whole choice is made again on five sets
     cv_pred = np.empty_like(pred)
     folds = []
@@ -298,7 +302,7 @@ def identify(candidates_path: str | Path | None = None, evidence_path: str | Pat
         train[k] = False
         fidx, _ = grid.best(train)
         fchoice, floss, _, _ = refine(ctx, grid, fidx, train)
-        cv_pred[k] = full_indices(apply_choice(ctx.base, fchoice, cands), ctx.targets.designs[k:k + 1])[0]
+        cv_pred[k] = full_indices(apply_choice(ctx.base, fchoice, cands), ctx.targets.designs[k:k + 1], ctx.solver)[0]
         folds.append({"left_out": ctx.targets.sets[k], "choice": fchoice, "train_loss": floss})
         if progress:
             print(f"identify: fold {k + 1}/{n} done ({time.perf_counter() - t0:.0f} s)", file=sys.stderr, flush=True)
@@ -340,7 +344,7 @@ def identify(candidates_path: str | Path | None = None, evidence_path: str | Pat
     }
     if holdout:
         st = cands.settings
-        args = (int(st["holdout_n_sets"]), int(st["holdout_seed"]), int(st["screen_n_par"]))
+        args = (int(st["holdout_n_sets"]), int(st["holdout_seed"]), int(st["screen_n_par"]), ctx.solver)
         seen: dict[str, dict] = {}
         for row in table:
             k = json.dumps(jsonable(row["choice"]), sort_keys=True)

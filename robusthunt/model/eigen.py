@@ -36,9 +36,11 @@ SOLVERS: tuple[str, ...] = ("lapack", "hqr")
 LAPACK = 0
 HQR = 1
 #: the solver every kernel, evaluator, search and command line uses unless told otherwise: the one
-#: place to change it (issue 23: "hqr" once the paper-size HQR search is shipped; LAPACK stays
-#: the reference, selectable as ``solver="lapack"``)
-DEFAULT_SOLVER = "lapack"
+#: place to change it.  HQR: its paper-size search equals the LAPACK search in every verdict, stage
+#: and count, every index within 1e-11 (``python -m robusthunt.cli.shipped agree``, recorded in
+#: data/measurements.toml); LAPACK stays the reference, selectable as ``solver="lapack"``.  Every
+#: cached artefact computed with the default solver keys it (:mod:`robusthunt.key`).
+DEFAULT_SOLVER = "hqr"
 DEFAULT_CODE = SOLVERS.index(DEFAULT_SOLVER)
 #: the matrix size the kernel is specialised for at compile time (the state size 2·17 + 8 of
 #: :mod:`robusthunt.model.statespace` for the default vehicle); any other size takes the general path
@@ -99,13 +101,15 @@ balance = CPU["balance"]
 hessenberg = CPU["hessenberg"]
 hqr = CPU["hqr"]
 
-@nb.njit(cache=True, nogil=True, fastmath=FASTMATH | {"reassoc"})
+@nb.njit(cache=True, nogil=True, fastmath=FASTMATH)
 def _hessenberg_fixed(H, v, w):
-    """``hessenberg`` for n = :data:`FIXED_N` with its sums free to be reassociated, so that the dot
-    products of the reflectors vectorise (measured 1.06-1.11x per solve, interleaved, thread CPU
-    time; largest relative error against LAPACK 1.1e-12 where the strict order gives 1.5e-12,
-    200 matrices).  Only the Hessenberg reduction: the QR iteration's deflation and shift tests
-    keep their order."""
+    """``hessenberg`` for n = :data:`FIXED_N`, a compile-time constant.
+
+    No reassociation of its sums: a vectorised dot product adds in an order that depends on the
+    CPU's vector width, and so would the eigenvalues' last bits.  Measured: the HQR search
+    computed on an AVX-512 machine with reassociated dot products did not reproduce bit for bit on
+    an AVX2 one (differences of 1e-14 in ζ); without it every x86-64 CPU with FMA computes the
+    same bits, and the Hessenberg step is about 2 % of a solve."""
     hessenberg(H, FIXED_N, v, w)
 
 

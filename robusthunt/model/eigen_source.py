@@ -375,27 +375,36 @@ def _sweep(H, l, i, m, v0, v1, v2):
         elif m > l:
             H[k, k - 1] *= 1.0 - t1
         t2 = t1 * v1
+        # The updates index by unsigned integers (``np.uint64``): then numba emits no negative-index
+        # wraparound, the addresses are affine in the loop counter and the compiler vectorises the
+        # row updates (contiguous in j).  The arithmetic of every element is unchanged: the
+        # eigenvalues are bit for bit those of the signed loops (tests/test_eigen.py).
+        uk = np.uint64(k)
         if three:
             t3 = t1 * v2
-            for j in range(k, i + 1):
-                sm = H[k, j] + v1 * H[k + 1, j] + v2 * H[k + 2, j]
-                H[k, j] -= sm * t1
-                H[k + 1, j] -= sm * t2
-                H[k + 2, j] -= sm * t3
-            for j in range(l, min(k + 3, i) + 1):
-                sm = H[j, k] + v1 * H[j, k + 1] + v2 * H[j, k + 2]
-                H[j, k] -= sm * t1
-                H[j, k + 1] -= sm * t2
-                H[j, k + 2] -= sm * t3
+            for jj in range(i + 1 - k):
+                j = uk + np.uint64(jj)
+                sm = H[uk, j] + v1 * H[uk + 1, j] + v2 * H[uk + 2, j]
+                H[uk, j] -= sm * t1
+                H[uk + 1, j] -= sm * t2
+                H[uk + 2, j] -= sm * t3
+            for jj in range(min(k + 3, i) + 1 - l):
+                j = np.uint64(l + jj)
+                sm = H[j, uk] + v1 * H[j, uk + 1] + v2 * H[j, uk + 2]
+                H[j, uk] -= sm * t1
+                H[j, uk + 1] -= sm * t2
+                H[j, uk + 2] -= sm * t3
         else:
-            for j in range(k, i + 1):
-                sm = H[k, j] + v1 * H[k + 1, j]
-                H[k, j] -= sm * t1
-                H[k + 1, j] -= sm * t2
-            for j in range(l, i + 1):
-                sm = H[j, k] + v1 * H[j, k + 1]
-                H[j, k] -= sm * t1
-                H[j, k + 1] -= sm * t2
+            for jj in range(i + 1 - k):
+                j = uk + np.uint64(jj)
+                sm = H[uk, j] + v1 * H[uk + 1, j]
+                H[uk, j] -= sm * t1
+                H[uk + 1, j] -= sm * t2
+            for jj in range(i + 1 - l):
+                j = np.uint64(l + jj)
+                sm = H[j, uk] + v1 * H[j, uk + 1]
+                H[j, uk] -= sm * t1
+                H[j, uk + 1] -= sm * t2
 
 
 def _store(H, l, i, wr, wi):

@@ -29,7 +29,7 @@ from ..analysis.models import Setup, load, resolve
 from ..datafiles import read_csv
 from ..errors import RobusthuntError
 from ..key import artefact_key
-from ..model import batch_kernels, statespace, units
+from ..model import batch_kernels, eigen, statespace, units
 from ..model.modes import HuntingRule
 from ..model.stability import kernel_inputs
 from ..names import PARAMETER_NAMES
@@ -274,7 +274,7 @@ def report_key(spec: str | Path | None = None, *, setup: Setup | None = None) ->
     setup = resolve(setup)
     return artefact_key("population", {"vehicle": setup.vehicle, "rule": setup.rule, "settings": setup.settings,
                                        "thresholds": setup.thresholds.as_dict(),
-                                       "population": load_population(spec)})
+                                       "population": load_population(spec), "solver": eigen.DEFAULT_SOLVER})
 
 
 def cached_check(path: str | Path, force: bool = False, *, setup: Setup | None = None) -> dict:
