@@ -150,3 +150,46 @@ def test_cuda_variant_in_the_simulator():
                     "the CUDA variant needs numba's CUDA target (numba <= 0.60 built in, else the numba-cuda package)")
     out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, cwd=ROOT, timeout=600)
     assert out.returncode == 0, out.stdout + out.stderr
+
+
+def test_unsigned_indices_change_no_bit():
+    """The sweep indexes by ``np.uint64`` so that its row updates vectorise; built with signed
+    indices instead (``np.uint64`` → ``np.int64``), every eigenvalue is the same bit for bit."""
+    import types
+
+    import numba as nb
+
+    from robusthunt.model import eigen_source
+    signed_np = types.ModuleType("signed_numpy")
+    signed_np.uint64 = np.int64
+    signed = eigen_source.build(eigen._cpu, np=signed_np)
+    hqr_signed, hqr = signed["hqr"], eigen.hqr
+    n = eigen.FIXED_N
+
+    @nb.njit
+    def both(Hs, a, b):
+        wr = np.empty(n)
+        wi = np.empty(n)
+        for k in range(Hs.shape[0]):
+            H = Hs[k].copy()
+            hqr(H, n, wr, wi)
+            a[k, :, 0], a[k, :, 1] = wr, wi
+            H = Hs[k].copy()
+            hqr_signed(H, n, wr, wi)
+            b[k, :, 0], b[k, :, 1] = wr, wi
+
+    ev = indices.evaluator()
+    Hs = []
+    for kmh, lam in ((200, 0.05), (350, 0.17), (350, 0.30)):
+        basis = ev.basis(kmh, lam)
+        for t in ev._theta(eigen_check.designs(20, 0, 11)):
+            H = kernels.assemble(basis, t)
+            v, w = np.empty(n), np.empty(n)
+            eigen.balance(H, n, v)
+            eigen.hessenberg(H, n, v, w)
+            Hs.append(H)
+    Hs = np.array(Hs)
+    a, b = np.empty((len(Hs), n, 2)), np.empty((len(Hs), n, 2))
+    both(Hs, a, b)
+    assert np.isfinite(a).all()
+    assert np.array_equal(a.view(np.uint64), b.view(np.uint64))

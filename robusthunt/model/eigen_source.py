@@ -466,7 +466,7 @@ FUNCTIONS = (_scale_factor, balance, hessenberg, lanv2, _clear_below, _deflation
              _reflector, _sweep, _store, hqr)
 
 
-def build(decorate) -> dict:
+def build(decorate, **names) -> dict:
     """Compile :data:`FUNCTIONS` with ``decorate``; calls between them go to the compiled ones.
 
     Parameters
@@ -474,13 +474,16 @@ def build(decorate) -> dict:
     decorate : callable
         ``decorate(function) -> compiled``, e.g. ``numba.njit(...)`` or
         ``numba.cuda.jit(device=True)``; it may read ``function.__name__`` to choose options.
+    **names
+        Globals of this module replaced in the build (a test builds the sweep with signed
+        indices by replacing ``np`` with a module whose ``uint64`` is ``np.int64``).
 
     Returns
     -------
     dict
         ``{name: compiled function}`` for each of :data:`FUNCTIONS`.
     """
-    namespace = dict(globals())
+    namespace = {**globals(), **names}
     built = {}
     for f in FUNCTIONS:
         g = types.FunctionType(f.__code__, namespace, f.__name__, f.__defaults__, f.__closure__)
