@@ -2,7 +2,9 @@
 
 * ``timings`` — the newest measured wall times (:func:`robusthunt.artefacts.measurements.markdown_table`);
 * ``scorecard`` — the scorecard of the paper-size run (``paper/generated/scorecard.md``,
-  written by notebook 04 through :func:`robusthunt.paper.scorecard.write`).
+  written by notebook 04 through :func:`robusthunt.paper.scorecard.write`), its references
+  to our tables and figures resolved to their numbers in the built manuscript
+  (``paper/main.aux``, :func:`robusthunt.paper.scorecard.resolve`).
 
 ``python -m robusthunt.cli.readme`` rewrites both (``make paper`` runs it after the notebooks).
 """
@@ -13,6 +15,7 @@ from pathlib import Path
 
 from .. import paths
 from ..errors import RobusthuntError
+from ..paper import scorecard
 from ..store import write_text_atomic
 from . import measurements
 
@@ -70,7 +73,8 @@ def splice(text: str, name: str, content: str) -> str:
     return _pattern(name).sub(lambda m: m.group(1) + content.strip() + "\n" + m.group(3), text)
 
 
-def update(path: str | Path | None = None, scorecard_md: str | Path | None = None) -> Path:
+def update(path: str | Path | None = None, scorecard_md: str | Path | None = None,
+           aux: str | Path | None = None) -> Path:
     """Rewrite the generated blocks of the README (the scorecard only if its Markdown exists).
 
     Parameters
@@ -79,6 +83,9 @@ def update(path: str | Path | None = None, scorecard_md: str | Path | None = Non
         The README; ``None`` for the repository's.
     scorecard_md : str | Path | None, default None
         The scorecard's Markdown; ``None`` for the default file.
+    aux : str | Path | None, default None
+        The ``.aux`` of the built manuscript that numbers the scorecard's references;
+        ``None`` for ``paper/main.aux``.
 
     Returns
     -------
@@ -89,5 +96,6 @@ def update(path: str | Path | None = None, scorecard_md: str | Path | None = Non
     text = splice(path.read_text(encoding="utf-8"), "timings", measurements.markdown_table())
     md = Path(scorecard_md) if scorecard_md is not None else SCORECARD_MD
     if md.exists():
-        text = splice(text, "scorecard", md.read_text(encoding="utf-8"))
+        text = splice(text, "scorecard", scorecard.resolve(md.read_text(encoding="utf-8"),
+                                                           scorecard.aux_numbers(aux)))
     return write_text_atomic(path, text)

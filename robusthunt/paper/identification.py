@@ -20,7 +20,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from .. import names
+from .. import names, paths
 from ..identification import acceptance, identify
 from ..names import INDEX_NAMES
 from . import identification_checks, latex
@@ -293,7 +293,8 @@ def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidate
         :func:`model_macros` of both identifications (``ident…``, ``phys…``), the population
         check of the three rules (``physFramePicks…``), the physical model's misses
         (``physMisses…``: how many, how many within its Table 3 MAE, the largest distance
-        beyond a bound [-]), the acceptance bounds, the hold-out screening, and what passing more
+        beyond a bound [-]), the acceptance bounds, the hold-out screening, the files the text
+        names (``physRuleFile``, ``physCandidatesFile``, ``evidenceFile``), and what passing more
         sets costs on the physical model's candidate grid and its checks against the full std(ζ_par)
         sample (:func:`robusthunt.paper.identification_checks.macros`).
     """
@@ -316,6 +317,11 @@ def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidate
         "physMaxChangedDesigns": latex.fmt(100 * max(pop["physical"]["changed_designs"].values()), 1),
         "physMaxFrameShare": latex.fmt(pop["physical"]["max_frame_share"], 2),
         "physFrameModeShare": latex.fmt(pop["physical"]["criteria"]["frame_mode_share"], 1),
+        "physThresholdMove": latex.fmt(100 * pop["physical"]["criteria"]["move"], 0),
+        # the files the manuscript names, from the package's own paths (never typed in main.tex)
+        "physRuleFile": latex.path_tex(paths.model_files("physical")[1]),
+        "physCandidatesFile": latex.path_tex(paths.PHYSICAL / "model_candidates.toml"),
+        "evidenceFile": latex.path_tex(paths.EVIDENCE),
         **{latex.macro_key("identAccMae", n): latex.fmt(accepted["table3_mae_max"][n], 3) for n in INDEX_NAMES},
         **{latex.macro_key("identHoldPrior", k): latex.fmt(v, 0) for k, v in
            zip(("passed", "one", "two", "three"), hold["handbook"])},
@@ -412,7 +418,8 @@ def population(reports: Mapping[str, Mapping]) -> pd.DataFrame:
     """
     return pd.DataFrame({m: {"evaluations": r["n_evaluations"], "frame modes reported as hunting": r["frame_picks"],
                              "largest frame share of a reported mode": round(r["max_frame_share"], 3),
-                             "picks changed by the worst 10 % move [%]": round(100 * r["max_changed"], 3),
+                             f"picks changed by the worst {100 * r['criteria']['move']:g} % move [%]":
+                                 round(100 * r["max_changed"], 3),
                              "designs with a changed pick, worst move [%]":
                                  round(100 * max(r["changed_designs"].values()), 2),
                              "passes": r["passes"]} for m, r in reports.items()})

@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .. import paths
 from ..analysis.indices import IndexSettings
 from ..analysis.thresholds import SingleIndexCondition, Thresholds
 from ..names import INDEX_NAMES
@@ -224,6 +225,29 @@ def tex_escape(text) -> str:
     return "".join(_TEX_SPECIAL.get(ch, ch) for ch in str(text))
 
 
+def path_tex(path: str | Path) -> str:
+    """A file's path as the manuscript shows it: relative to the repository root, in
+    ``\\texttt``, breakable after each ``/``.
+
+    Parameters
+    ----------
+    path : str | Path
+        The file (absolute, or relative to the repository root).
+
+    Returns
+    -------
+    str
+        The LaTeX text, e.g. ``\\texttt{robusthunt/\\allowbreak data/...}``; a path outside the
+        repository is shown whole.
+    """
+    p = Path(path)
+    try:
+        p = p.resolve().relative_to(paths.ROOT)
+    except ValueError:
+        pass
+    return r"\texttt{" + r"/\allowbreak ".join(tex_escape(part) for part in p.as_posix().split("/")) + "}"
+
+
 def latex_table(header: Sequence[str] | Sequence[Sequence[str]], rows: Sequence[Sequence[str]], colspec: str,
                 caption: str | None = None, label: str | None = None, notes: str | None = None,
                 long: bool = False, size: str = r"\small", midrules_after: Iterable[int] = ()) -> str:
@@ -399,7 +423,8 @@ def index_settings_macros(st: IndexSettings) -> dict[str, str]:
         Macro name → LaTeX text.
     """
     return {"nParSamples": fmt(st.n_par), "parRangePercent": fmt(100 * st.relative_range, 0),
-            "lambdaRange": f"{fmt(st.conicity_min, 2)}--{fmt(st.conicity_max, 2)}", "nLambda": fmt(st.n_conicities)}
+            "lambdaRange": f"{fmt(st.conicity_min, 2)}--{fmt(st.conicity_max, 2)}", "nLambda": fmt(st.n_conicities),
+            "lambdaStep": fmt((st.conicity_max - st.conicity_min) / max(st.n_conicities - 1, 1), 2)}
 
 
 def condition_macros(conditions: Sequence[SingleIndexCondition]) -> dict[str, str]:
@@ -417,3 +442,38 @@ def condition_macros(conditions: Sequence[SingleIndexCondition]) -> dict[str, st
     """
     return {macro_key("cond", c.number): threshold_text(c.min, c.max) for c in conditions}
 
+
+
+#: an overfull box in a LaTeX log: ``Overfull \hbox (37.0pt too wide) in paragraph at lines 3--4``
+_OVERFULL = re.compile(r"^Overfull \\([hv])box \((-?[\d.]+)pt too (?:wide|high)\) (.*)$", re.M)
+
+
+def overfull_boxes(log: str, hbox_tolerance_pt: float = 1.0) -> list[tuple[str, float, str]]:
+    """The overfull boxes of a LaTeX log that a reader would see.
+
+    Every overfull ``\\vbox`` counts (material below the page's bottom edge); an overfull
+    ``\\hbox`` counts when it sticks out by more than ``hbox_tolerance_pt`` (TeX reports
+    boxes a fraction of a point too wide that no reader can see).
+
+    Parameters
+    ----------
+    log : str
+        The text of a ``.log`` file of pdfLaTeX.
+    hbox_tolerance_pt : float, default 1.0
+        How far an ``\\hbox`` may stick out, in pt.
+
+    Returns
+    -------
+    list of (str, float, str)
+        ``(kind, amount_pt, where)``: ``"hbox"`` or ``"vbox"``, how far it sticks out, the
+        rest of the log line (e.g. ``"in paragraph at lines 12--14"``, ``"has occurred while
+        \\output is active"``); empty when the build fits its pages.
+
+    Examples
+    --------
+    >>> overfull_boxes("Overfull \\\\hbox (0.5pt too wide) in paragraph at lines 1--2\\n"
+    ...                "Overfull \\\\vbox (3.0pt too high) has occurred while \\\\output is active\\n")
+    [('vbox', 3.0, 'has occurred while \\\\output is active')]
+    """
+    found = [(f"{m.group(1)}box", float(m.group(2)), m.group(3).strip()) for m in _OVERFULL.finditer(log)]
+    return [f for f in found if f[0] == "vbox" or f[1] > hbox_tolerance_pt]

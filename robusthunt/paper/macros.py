@@ -14,12 +14,13 @@ from typing import Any
 
 import pandas as pd
 
+from .. import paths
 from ..analysis import verdicts
 from ..analysis.indices import IndexSettings
 from ..analysis.thresholds import SingleIndexCondition, Thresholds
 from ..names import INDEX_NAMES, PARAMETER_NAMES
 from .cache import SearchResult
-from .latex import condition_macros, fmt, index_settings_macros, macro_key, tex_escape, threshold_macros
+from .latex import condition_macros, fmt, index_settings_macros, macro_key, path_tex, tex_escape, threshold_macros
 
 
 def condition_word(condition: SingleIndexCondition) -> str:
@@ -150,6 +151,7 @@ def matching_macros(passed: pd.DataFrame, polylines: pd.DataFrame, conditions: S
         "hbRulesSearchReproduced": fmt(handbook["rules_search"]["reproduced"]),
         "hbRulesSearchTotal": fmt(handbook["rules_search"]["total"]),
         "hbCommit": handbook["run"]["commit"],
+        "hbRecordFile": path_tex(paths.DATA / "handbook_search_record.toml"),
         "nRulesSearch": fmt(len(rules)),
         "nRulesSearchReproduced": fmt(vc[verdicts.REPRODUCED]),
         "nRulesSearchPartly": fmt(vc[verdicts.PARTLY]),

@@ -35,14 +35,16 @@ from ..analysis.models import Setup
 from ..analysis.thresholds import Thresholds, load_conditions
 from ..artefacts import shipped
 from ..identification import evidence
+from ..model.setup import load as load_setup
 from ..search import discrete, doe, searchsetup
 from . import outputs, rules
 from .latex import latex_table, tex_escape
 
 NOT_DRAWN = "not drawn"
 """Verdict of a paper figure or table we have no file for."""
-NO_VERDICT = "drawn, no verdict"
-"""Verdict of a figure of ours no rule or count refers to."""
+NO_VERDICT = "drawn; states no claim"
+"""Verdict of a figure of ours no rule or count refers to (a figure that shows the model or
+the method, e.g. Figs. 1-3: drawn, with nothing in it to reproduce or not)."""
 INPUT = "input, used as given"
 """Verdict of a table the reproduction takes from the paper (Tables 1 and 2)."""
 NOT_RECORDED = "not recorded"
@@ -50,6 +52,20 @@ NOT_RECORDED = "not recorded"
 NOT_APPLICABLE = "does not apply"
 """Verdict of a rule whose check found nothing to judge in this data."""
 ROLE_NONE = "none"
+
+#: rules that only stand for others (their check gives a verdict only when the rules they stand
+#: for cannot be judged, e.g. a condition without designs): without a verdict of their own,
+#: their row is left out and the rules they stand for carry the verdict (and the figure row
+#: that combines them)
+STANDS_FOR = {"conditionsCompared": ("firstMostStable", "firstLeastRobust", "thirdMostRobust", "secondVsThird")}
+
+#: the paper's appendix table of vehicle data (Appendix Table 1) and ours (tables/<name>.tex)
+APPENDIX_TABLE = ("Appendix Table 1", ("appendix_vehicle", "assumptions_model"))
+INPUT_CHANGED = "input, partly replaced"
+"""Verdict of Appendix Table 1 when the model does not use every printed value as printed."""
+
+#: the word before a reference, by the label's prefix (main.tex's labels: tab:, fig:, sec:, app:)
+REF_WORDS = {"tab": ("Table", "Table~"), "fig": ("Fig.", "Fig.~"), "sec": ("§", r"\S"), "app": ("§", r"\S")}
 
 #: report rules that state the same as a kind of fact of ``data/evidence.toml`` (its
 #: comment: "The report's rule 'setsPass' ... is the same statement as the facts passes.s1-s6")
@@ -148,14 +164,158 @@ def search_verdicts(results: pd.DataFrame, conditions=None) -> tuple[list, list[
     return rules.rule_checks_search(passed, conditions, load_design_space()), counts
 
 
+def labels(folder: str | Path | None = None, main_tex: str | Path | None = None) -> dict[str, str]:
+    """Our artefacts' LaTeX labels: ``figures/<name>.pdf`` and ``tables/<name>.tex`` → label.
+
+    A figure's label is the ``\\label`` of the figure environment of ``main.tex`` that
+    includes it; a table's is the ``\\label`` in its generated file (the generator sets it).
+
+    Parameters
+    ----------
+    folder : str | Path, optional
+        The output folder with ``tables/`` (default ``paper/``).
+    main_tex : str | Path, optional
+        The manuscript (default ``paper/main.tex``).
+
+    Returns
+    -------
+    dict of str to str
+        Artefact path (as in the scorecard's ``artefact`` column) → label; an artefact
+        without a label (its table not written yet) is missing.
+    """
+    folder = Path(folder) if folder is not None else paths.PAPER
+    tex = Path(main_tex if main_tex is not None else paths.PAPER / "main.tex").read_text(encoding="utf-8")
+    out = {}
+    for env in re.findall(r"\\begin\{figure\}(.*?)\\end\{figure\}", tex, re.S):
+        graphic = re.search(r"\\includegraphics(?:\[[^]]*\])?\{([^}]+)\}", env)
+        label = re.search(r"\\label\{([^}]+)\}", env)
+        if graphic and label:
+            out[f"figures/{graphic.group(1)}.pdf"] = label.group(1)
+    for name in outputs.TABLES:
+        path = folder / "tables" / f"{name}.tex"
+        label = re.search(r"\\label\{([^}]+)\}", path.read_text(encoding="utf-8")) if path.exists() else None
+        if label:
+            out[f"tables/{name}.tex"] = label.group(1)
+    return out
+
+
+def aux_numbers(aux: str | Path | None = None) -> dict[str, str]:
+    """What each label prints, from a LaTeX ``.aux`` file: label → number (``"3"``, ``"B.4"``).
+
+    Parameters
+    ----------
+    aux : str | Path, optional
+        The ``.aux`` of the manuscript's build (default ``paper/main.aux``).
+
+    Returns
+    -------
+    dict of str to str
+        Empty when the file is not there (no build yet).
+    """
+    path = Path(aux) if aux is not None else paths.PAPER / "main.aux"
+    if not path.exists():
+        return {}
+    return dict(re.findall(r"^\\newlabel\{([^}]+)\}\{\{([^}]*)\}", path.read_text(encoding="utf-8", errors="replace"),
+                           re.M))
+
+
+def ref_tex(label: str) -> str:
+    """A hyperlinked reference to one of our labels, e.g. ``Table~\\ref{tab:sets}``.
+
+    Parameters
+    ----------
+    label : str
+        A label of main.tex (prefix ``tab:``, ``fig:``, ``sec:`` or ``app:``).
+
+    Returns
+    -------
+    str
+        LaTeX (hyperref makes ``\\ref`` a link).
+    """
+    return REF_WORDS[label.split(":", 1)[0]][1] + rf"\ref{{{label}}}"
+
+
+def ref_text(label: str, numbers: Mapping[str, str]) -> str:
+    """A reference as plain text, e.g. ``Table 3``, from the numbers of a build (:func:`aux_numbers`).
+
+    Parameters
+    ----------
+    label : str
+        A label of main.tex.
+    numbers : Mapping[str, str]
+        Label → its number.
+
+    Returns
+    -------
+    str
+        ``"<word> <number>"``; ``"<word> [label]"`` where the build does not know it.
+    """
+    word = REF_WORDS[label.split(":", 1)[0]][0]
+    number = numbers.get(label)
+    return f"{word}{'' if word == '§' else ' '}{number}" if number else f"{word} [{label}]"
+
+
+#: a reference in the Markdown that is resolved later (:func:`resolve`): ``[[ref:tab:sets]]``
+_REF_TOKEN = re.compile(r"\[\[ref:([^\]]+)\]\]")
+
+
+def resolve(md: str, numbers: Mapping[str, str] | None = None) -> str:
+    """The Markdown with its reference tokens replaced by text (:func:`ref_text`).
+
+    Parameters
+    ----------
+    md : str
+        Markdown of :func:`markdown` (``numbers=None``), e.g. ``generated/scorecard.md``.
+    numbers : Mapping[str, str], optional
+        Label → number (default :func:`aux_numbers` of ``paper/main.aux``).
+
+    Returns
+    -------
+    str
+        The Markdown.
+    """
+    numbers = aux_numbers() if numbers is None else numbers
+    return _REF_TOKEN.sub(lambda m: ref_text(m.group(1), numbers), md)
+
+
+def _ours_labels(artefact: str, known: Mapping[str, str]) -> list[str]:
+    return [known[a] for a in artefact.split(", ") if a in known]
+
+
 def _row(item, kind, where, claim, artefact, ours, verdict, keys=(), facts=None) -> dict:
     return {"item": item, "kind": kind, "where": where, "claim": claim, "artefact": artefact, "ours": ours,
             "verdict": verdict, "role": _roles(keys, facts), "evidence": tuple(keys)}
 
 
+def printed_as_used(setup: Setup) -> list[str]:
+    """The values of Appendix Table 1 that the model does not use as printed.
+
+    Parameters
+    ----------
+    setup : robusthunt.models.Setup
+        The model.
+
+    Returns
+    -------
+    list of str
+        Plain-text notes (e.g. ``"I_cx (roll inertia 1.46e+05 kg m2, identified)"``); empty
+        when every printed value is used as printed.  Checked: the carbody inertias (exchanged,
+        or a roll inertia of their own) and the creep coefficients (a factor other than 1).
+    """
+    v = setup.vehicle
+    out = []
+    if v.I_c_roll != v.I_cx:
+        out.append(f"I_cx (roll inertia {v.I_c_roll:.3g} kg m2)")
+    if v.I_c_yaw != v.I_cz:
+        out.append(f"I_cy (yaw inertia {v.I_c_yaw:.3g} kg m2)")
+    if v.creep_factor != 1:
+        out.append(f"f_11, f_22 (times {v.creep_factor:.4g})")
+    return out
+
+
 def build(table3_frame: pd.DataFrame, ours: pd.DataFrame, sets_checks: Sequence | None,
           search_checks: Sequence | None = None, count_rows: Sequence[Mapping] | None = None,
-          facts: pd.DataFrame | None = None) -> pd.DataFrame:
+          facts: pd.DataFrame | None = None, setup: Setup | None = None) -> pd.DataFrame:
     """The scorecard (one row per item of the paper; columns :data:`COLUMNS`).
 
     Parameters
@@ -173,6 +333,9 @@ def build(table3_frame: pd.DataFrame, ours: pd.DataFrame, sets_checks: Sequence 
         ratio, verdict).
     facts : DataFrame, optional
         The evidence catalogue (default :func:`robusthunt.identification.evidence.load_evidence`).
+    setup : robusthunt.models.Setup, optional
+        The model (default: the default model read from its files now); Appendix Table 1's
+        verdict says whether it uses every printed value as printed (:func:`printed_as_used`).
 
     Returns
     -------
@@ -198,6 +361,11 @@ def build(table3_frame: pd.DataFrame, ours: pd.DataFrame, sets_checks: Sequence 
                              combine(table3_frame["verdict"]), t3_keys, facts))
         else:
             rows.append(_row(f"Table {n}", "table", f"Table {n}", "", art, "", INPUT if art else NOT_DRAWN, (), facts))
+    changed = printed_as_used(setup if setup is not None else load_setup())
+    rows.append(_row(APPENDIX_TABLE[0], "table", APPENDIX_TABLE[0], "the vehicle data",
+                     ", ".join(f"tables/{t}.tex" for t in APPENDIX_TABLE[1]),
+                     ("not used as printed: " + ", ".join(changed)) if changed else "every value used as printed",
+                     INPUT_CHANGED if changed else INPUT, (), facts))
     # --- the typical sets' own conditions (Sections 3.3-3.5)
     conds = {c.number: c for c in load_conditions()}
     cfacts = facts[facts["kind"] == "condition"]
@@ -225,6 +393,8 @@ def build(table3_frame: pd.DataFrame, ours: pd.DataFrame, sets_checks: Sequence 
     given = {"search": search_checks is not None, "sets": sets_checks is not None}
     for key, rule in rules.REGISTRY.items():
         c = checks.get(key)
+        if c is None and key in STANDS_FOR:
+            continue
         verdict = c.verdict if c else NOT_APPLICABLE if given.get(rule.group) else NOT_RECORDED
         claim = c.statement if c else rule.statement if isinstance(rule.statement, str) else rule.criterion
         if key in SAME_AS_FACTS:
@@ -253,48 +423,65 @@ def _verdict_cell(v: str) -> str:
     return verdicts.verdict_tex(v) if v in (verdicts.REPRODUCED, verdicts.PARTLY, verdicts.NOT) else tex_escape(v)
 
 
-def latex_tex(card: pd.DataFrame) -> str:
+def _ours(r, known: Mapping[str, str], ref) -> str:
+    """The "ours" cell: each artefact as a reference (``ref(label)``), else its file name."""
+    refs = _ours_labels(r["artefact"], known)
+    missing = [a for a in r["artefact"].split(", ") if a and a not in known]
+    return ", ".join([ref(x) for x in refs] + missing)
+
+
+def latex_tex(card: pd.DataFrame, folder: str | Path | None = None) -> str:
     """The scorecard as a LaTeX longtable (``\\input{tables/scorecard.tex}``).
 
     Parameters
     ----------
     card : DataFrame
         :func:`build`.
+    folder : str | Path, optional
+        The output folder whose tables give the labels (:func:`labels`; default ``paper/``).
 
     Returns
     -------
     str
-        Columns: the paper's item (where, and the claim for rules and statements), our
-        artefact, verdict, evidence role.
+        Columns: the paper's item (where, and the claim for rules and statements), ours (a
+        hyperlinked reference to our table or figure: :func:`ref_tex`), verdict, evidence role.
     """
+    known = labels(folder)
     body, mids = [], []
     for i, r in card.iterrows():
         item = tex_escape(r["item"]) if r["kind"] in ("table", "figure", "count") else rf"{r['where']}: {r['claim']}"
         if r["kind"] in ("table", "count") and r["claim"]:
             item += rf" ({r['claim']})"
-        art = r["artefact"].replace("_", r"\_").replace(", ", r", \allowbreak ") or "---"
-        body.append([item, rf"\texttt{{\footnotesize {art}}}", _verdict_cell(r["verdict"]), r["role"]])
+        ours = _ours(r, known, ref_tex).replace("_", r"\_") or "---"
+        body.append([item, ours, _verdict_cell(r["verdict"]), r["role"]])
         if i + 1 < len(card) and card["kind"].iloc[i + 1] != r["kind"]:
             mids.append(i)
     items = card[card["kind"] != "figure"]
     n = verdicts.verdict_counts(items["verdict"])
-    caption = (rf"Scorecard: every table, figure, count, rule and statement of the paper, our artefact (under "
-               rf"\texttt{{paper/}}), its verdict and the role of its evidence (fit: the identification may have "
-               rf"used it; holdout: it only judges the result). A figure's verdict combines those of the rules and "
+    caption = (r"Scorecard: every table, figure, count, rule and statement of the paper, where ours is (linked), "
+               r"its verdict and the role of its evidence (fit: the identification may have "
+               r"used it; holdout: it only judges the result). A figure's verdict combines those of the rules and "
                rf"counts that cite it. Of the {len(items)} tables, counts, rules and statements, "
                rf"{n[verdicts.REPRODUCED]} are reproduced, {n[verdicts.PARTLY]} partly, {n[verdicts.NOT]} not.")
     return latex_table(["The paper", "Ours", "Verdict", "Role"], body,
-                       r"p{0.47\linewidth} p{0.27\linewidth} l l", caption=caption, label="tab:scorecard",
+                       r"p{0.55\linewidth} >{\raggedright\arraybackslash}p{0.17\linewidth} "
+                       r">{\raggedright\arraybackslash}p{0.1\linewidth} l", caption=caption, label="tab:scorecard",
                        long=True, size=r"\footnotesize", midrules_after=mids)
 
 
-def markdown(card: pd.DataFrame) -> str:
+def markdown(card: pd.DataFrame, folder: str | Path | None = None, numbers: Mapping[str, str] | None = None) -> str:
     """The scorecard as a Markdown table (for the README): item, where, ours, verdict, role.
 
     Parameters
     ----------
     card : pd.DataFrame
         The scorecard (one row per item).
+    folder : str | Path, optional
+        The output folder whose tables give the labels (:func:`labels`; default ``paper/``).
+    numbers : Mapping[str, str], optional
+        Label → number of a build (:func:`aux_numbers`): "ours" reads "Table 3", "Fig. 10".
+        None: each reference is left as a token ``[[ref:<label>]]`` that :func:`resolve`
+        replaces once the manuscript is built (``python -m robusthunt.cli.readme`` does).
 
     Returns
     -------
@@ -305,16 +492,21 @@ def markdown(card: pd.DataFrame) -> str:
         for a, b in ((r"\,\%", " %"), (r"\%", "%"), (r"\,", " "), ("--", "–"), ("|", r"\|")):
             s = s.replace(a, b)
         return s
+    known = labels(folder)
+    ref = (lambda x: f"[[ref:{x}]]") if numbers is None else (lambda x: ref_text(x, numbers))
     lines = ["| the paper | ours | verdict | role |", "|---|---|---|---|"]
     for _, r in card.iterrows():
         item = r["item"] if r["kind"] in ("table", "figure", "count") else f"{r['where']}: {text(r['claim'])}"
-        art = ", ".join(f"`{a}`" for a in r["artefact"].split(", ") if a) or "—"
-        lines.append(f"| {item} | {art} | **{r['verdict']}** | {r['role']} |")
+        lines.append(f"| {item} | {_ours(r, known, ref) or '—'} | **{r['verdict']}** | {r['role']} |")
     return "\n".join(lines) + "\n"
 
 
 def write(folder: str | Path, card: pd.DataFrame) -> list[Path]:
     """Write ``<folder>/tables/scorecard.tex`` and ``<folder>/generated/scorecard.md``; returns the paths.
+
+    The Markdown keeps its references as tokens (:func:`markdown` with ``numbers=None``):
+    their numbers are known only once LaTeX has run, when the README generator resolves
+    them (:func:`resolve`).
 
     Parameters
     ----------
@@ -330,8 +522,8 @@ def write(folder: str | Path, card: pd.DataFrame) -> list[Path]:
     """
     folder = Path(folder)
     out = []
-    for sub, name, text in (("tables", f"{SCORECARD}.tex", latex_tex(card)), ("generated", f"{SCORECARD}.md",
-                                                                               markdown(card))):
+    for sub, name, text in (("tables", f"{SCORECARD}.tex", latex_tex(card, folder)),
+                            ("generated", f"{SCORECARD}.md", markdown(card, folder))):
         (folder / sub).mkdir(parents=True, exist_ok=True)
         (folder / sub / name).write_text(text, encoding="utf-8")
         out.append(folder / sub / name)

@@ -17,8 +17,9 @@ from .. import paths
 from ..analysis.models import Setup
 from ..analysis.thresholds import Thresholds
 from ..analysis.verdicts import verdict_tex
+from ..model import vehicle as vehicle_data
 from ..names import INDEX_NAMES, INDEX_TEX, LEVELS, PARAMETER_NAMES, PARAMETER_TEX, UNIT_TEX
-from .latex import fmt, latex_table, tex_escape, threshold_text
+from .latex import fmt, latex_table, path_tex, tex_escape, threshold_text
 
 
 def stages_tex(stages: pd.DataFrame, thresholds: Thresholds) -> str:
@@ -292,10 +293,83 @@ def modes_tex(table: pd.DataFrame, design, speed_kmh: float, conicity: float) ->
                        "and the kinetic-energy share of each body group.", label="tab:modes", size=r"\footnotesize")
 
 
+#: ``[notes]`` entries of a vehicle file that this module states from the model's values
+#: instead (:func:`carbody_inertias_text`): a hand-written note on them can go stale when the
+#: identification sets them (the physical model's note says "used as printed" while its
+#: ``identified.toml`` sets the roll inertia), so the table never prints it.
+GENERATED_NOTES = frozenset({"inertias"})
+
+
+def carbody_inertias_text(vehicle) -> str:
+    """How the model uses the carbody inertias of Appendix Table 1, stated from its values.
+
+    Parameters
+    ----------
+    vehicle : robusthunt.model.vehicle.Vehicle
+        The model's vehicle (printed ``I_cx``, ``I_cz``; ``carbody_inertias_exchanged``,
+        ``carbody_roll_inertia``; ``source``, its vehicle file).
+
+    Returns
+    -------
+    str
+        LaTeX (no final full stop): the printed values, the values used and where each comes
+        from (as printed, exchanged, or identified in the model's ``identified.toml``).
+    """
+    identified = {r["name"] for r in (vehicle_data.identified_table(vehicle.source) if vehicle.source else ())}
+    exchanged = bool(vehicle.carbody_inertias_exchanged)
+    if vehicle.carbody_roll_inertia is not None:
+        where = "identified" if "carbody_roll_inertia" in identified else "assumed"
+        roll = rf"{fmt_sci(vehicle.I_c_roll)} ({where}, field carbody\_roll\_inertia)"
+    else:
+        roll = rf"{fmt_sci(vehicle.I_c_roll)} ({'the printed $I_{cz}$: exchanged' if exchanged else 'as printed'})"
+    yaw = rf"{fmt_sci(vehicle.I_c_yaw)} ({'the printed $I_{cx}$: exchanged' if exchanged else 'as printed'})"
+    return (rf"Printed: $I_{{cx}}$ = {fmt_sci(vehicle.I_cx)} (roll), $I_{{cy}}$ = {fmt_sci(vehicle.I_cz)} "
+            rf"(yaw)\,kg\,m$^2$. Used: roll {roll}, yaw {yaw}\,kg\,m$^2$")
+
+
+def fmt_sci(x: float) -> str:
+    """A value as LaTeX in scientific notation with three significant digits, e.g. ``1.46\\times10^{5}``.
+
+    Parameters
+    ----------
+    x : float
+        The value.
+
+    Returns
+    -------
+    str
+        LaTeX (math mode included).
+    """
+    mant, exp = f"{x:.2e}".split("e")
+    return rf"${mant}\times10^{{{int(exp)}}}$"
+
+
+def hunting_rule_text(rule) -> str:
+    """The hunting-mode rule in words, every clause from its fields (the frame clause included).
+
+    Parameters
+    ----------
+    rule : robusthunt.model.modes.HuntingRule
+        The model's rule.
+
+    Returns
+    -------
+    str
+        LaTeX (no final full stop).
+    """
+    frame = (rf" and whose bogie-frame share is $\leq$ {fmt(rule.max_frame_share, 2)}"
+             if rule.max_frame_share < 1 else "")
+    return (rf"Among oscillatory modes with {fmt(rule.f_min_hz, 1)}\,Hz $\leq f \leq$ {fmt(rule.f_max_hz, 1)}\,Hz "
+            rf"whose wheelset kinetic-energy share is $\geq$ {fmt(rule.min_wheelset_share, 2)}{frame}, "
+            r"the hunting mode is the least damped one (largest $\zeta$); none: $\zeta$ undefined")
+
+
 def model_assumptions_tex(setup: Setup) -> str:
     """Every modelling choice of the model ``setup`` that is not in the paper, besides the
     vehicle's [assumed] values: how printed values are used (the ``[notes]`` of its vehicle
-    file), the hunting-mode rule, the index settings.
+    file, except :data:`GENERATED_NOTES`, stated from the values by
+    :func:`carbody_inertias_text`), the hunting-mode rule (:func:`hunting_rule_text`), the
+    index settings; each row names the model's own file it comes from.
 
     Parameters
     ----------
@@ -310,21 +384,21 @@ def model_assumptions_tex(setup: Setup) -> str:
     import tomllib
     from pathlib import Path
 
-    source = Path(setup.vehicle.source) if setup.vehicle.source else paths.model_files(setup.name)[0]
+    vehicle_file, rule_file, settings_file = paths.model_files(setup.name)
+    source = Path(setup.vehicle.source) if setup.vehicle.source else vehicle_file
     notes = tomllib.loads(source.read_text(encoding="utf-8")).get("notes", {})
     rule, st = setup.rule, setup.settings
-    rows = [[tex_escape(f"vehicle note: {k}"), tex_escape(v)] for k, v in notes.items()]
+    identified = source.parent / paths.IDENTIFIED_FILE
+    rows = [["carbody inertias", carbody_inertias_text(setup.vehicle) + rf" ({path_tex(source)}"
+             + (rf", {path_tex(identified)}" if identified.exists() else "") + ")."]]
+    rows += [[tex_escape(f"vehicle note: {k}"), tex_escape(v)] for k, v in notes.items() if k not in GENERATED_NOTES]
     rows += [
-        ["hunting-mode rule", rf"Among oscillatory modes with {fmt(rule.f_min_hz, 1)}\,Hz $\leq f \leq$ "
-         rf"{fmt(rule.f_max_hz, 1)}\,Hz whose wheelset kinetic-energy share is $\geq$ "
-         rf"{fmt(rule.min_wheelset_share, 2)}, "
-         r"the hunting mode is the least damped one (largest $\zeta$); none: $\zeta$ undefined "
-         r"(the model's hunting\_rule.toml)."],
+        ["hunting-mode rule", hunting_rule_text(rule) + rf" ({path_tex(rule_file)})."],
         [r"$\mathrm{std}(\zeta_{par})$",
          rf"{st.n_par} perturbed designs, each of the six parameters times an independent factor "
          rf"U({fmt(1 - st.relative_range, 2)}, {fmt(1 + st.relative_range, 2)}); "
          rf"the same factors (seed {st.seed}) for every "
-         rf"design; ddof = {st.ddof_par}."],
+         rf"design; ddof = {st.ddof_par} ({path_tex(settings_file)})."],
         [r"$\mathrm{std}(\zeta_\lambda)$", rf"{st.n_conicities} evenly spaced conicities {fmt(st.conicity_min, 2)}--"
          rf"{fmt(st.conicity_max, 2)} at the speed of Table 1; ddof = {st.ddof_lambda}."],
         ["Fig. 11 conicity", r"The paper does not state the conicity of the speed root loci; we use the normal "
@@ -334,8 +408,8 @@ def model_assumptions_tex(setup: Setup) -> str:
         ["typical sets", r"$s_1$--$s_6$ are the published parameter values of Table 3, not designs of our own search."],
     ]
     return latex_table(["Item", "Assumption"], rows, r"p{0.2\linewidth} p{0.74\linewidth}",
-                       caption="Modelling and analysis choices the paper leaves open.", label="tab:assumptions",
-                       long=True, size=r"\footnotesize")
+                       caption=f"Modelling and analysis choices the paper leaves open (the {tex_escape(setup.name)} "
+                       "model).", label="tab:assumptions", long=True, size=r"\footnotesize")
 
 
 def polylines_tex(poly: pd.DataFrame, top: int = 10) -> str:

@@ -1,0 +1,66 @@
+"""No number typed by hand in the manuscript's prose (robusthunt.paper.prose).
+
+Scanned: paper/main.tex and paper/forensics_section.tex, the whole prose (captions included);
+left out: displayed equations and tabulars (their cells are generated or structural), the
+arguments of references, citations, labels, inputs and \\texttt names, and every macro
+(its number is written by code into generated/numbers.tex).  What may stay is explained
+by the allow-list robusthunt.paper.prose.ALLOWED (cross-references by number, subscripts,
+powers, 2-D) and by MANUSCRIPT_ALLOWED below, each entry with its reason.
+"""
+import pytest
+
+from robusthunt import paths
+from robusthunt.paper import prose
+
+#: numbers of the manuscript's prose that are neither computed nor counts, with the reason
+MANUSCRIPT_ALLOWED = (
+    prose.Allowed(r"Sections~?\s*3\.3--3\.5", "the paper's section numbers (a cross-reference)"),
+)
+SOURCES = ("main.tex", "forensics_section.tex")
+
+
+def scan(text: str) -> list[str]:
+    return [t.number for t in prose.typed_numbers(text, MANUSCRIPT_ALLOWED)]
+
+
+def doc(body: str) -> str:
+    return "\\begin{document}\n" + body + "\n\\end{document}"
+
+
+def test_a_typed_count_is_found_and_a_macro_is_not():
+    assert scan(doc(r"Of the 24 values, \nValues{} are listed.")) == ["24"]
+    assert scan(doc(r"Of the \nValues{} values, \nValuesReproduced{} agree.")) == []
+    assert scan(doc(r"moving it by 10\,\% changes \physMaxChanged\,\%")) == ["10"]
+
+
+def test_what_is_not_prose_is_left_out():
+    text = doc("\n".join([
+        r"See Table~\ref{tab:sets}, Section~5 and Figs.~7--9 of the paper, Eq.~(3), notebook~00.",
+        r"$s_1$--$s_6$, $I_{cx}$, kg\,m$^2$, \physRollInertia${}\times10^5$, $f = \omega/2\pi$, $n-1$.",
+        r"\begin{equation} A = 2 B + 3 \end{equation}",
+        r"\begin{tabular}{lr} a & 12 \\ \end{tabular}",
+        r"\texttt{robusthunt/data/models/physical/vehicle.toml} \citep[p.~12]{paper} 3-D histograms",
+        r"\includegraphics[width=0.6\textwidth]{fig01_model} % a comment with 42",
+    ]))
+    assert scan(text) == []
+
+
+def test_markdown_code_is_left_out():
+    md = "Run `make paper QUICK=1` (about 2 min):\n```sh\nmake -j 4\n```\n"
+    assert [t.number for t in prose.typed_numbers(md, markdown=True)] == ["2"]
+
+
+def test_the_line_is_reported():
+    found = prose.typed_numbers(doc("first line\nsecond, with 7 items"))
+    assert [(t.line, t.number) for t in found] == [(3, "7")]
+    assert "7 items" in prose.report(found, "x.tex")
+
+
+@pytest.mark.parametrize("name", SOURCES)
+def test_manuscript_prose_has_no_typed_number(name):
+    text = (paths.PAPER / name).read_text(encoding="utf-8")
+    if r"\begin{document}" not in text:       # an \input fragment: all of it is body
+        text = doc(text)
+    found = prose.typed_numbers(text, MANUSCRIPT_ALLOWED)
+    assert not found, "numbers typed by hand (make them macros, or allow them with a reason):\n" + prose.report(
+        found, name)
