@@ -111,7 +111,7 @@ def test_missing_evidence_is_said_so():
     card = scorecard.build(frame, ours, some, None, None).set_index("item")
     first_sets = next(k for k, r in rules.REGISTRY.items() if r.group == "sets")
     assert card.loc[first_sets, "verdict"] == scorecard.NOT_APPLICABLE
-    search = [k for k, r in rules.REGISTRY.items() if r.group == "search"]
+    search = [k for k, r in rules.REGISTRY.items() if r.group == "search" and k not in scorecard.STANDS_FOR]
     assert {card.loc[k, "verdict"] for k in search} == {scorecard.NOT_RECORDED}
     assert card.loc["Count, condition 1", "verdict"] == scorecard.NOT_RECORDED
 
@@ -167,3 +167,50 @@ def test_search_verdicts_count_the_stored_search():
         ours = int((passed & (x >= lo) & (x <= hi)).sum())
         assert row["ours"] == ours and row["n_sets"] == 50_000 and row["published"] == paper[c["condition"]]
         assert math.isclose(row["ratio"], ours / paper[c["condition"]])
+
+
+def test_a_stand_in_rule_without_a_verdict_is_no_row():
+    """A rule that stands for others (a condition without designs) is a row only with a verdict."""
+    frame, ours = published_as_ours()
+    key, stands_for = next(iter(scorecard.STANDS_FOR.items()))
+    assert set(stands_for) <= set(rules.REGISTRY) and rules.REGISTRY[key].group == "search"
+    without = [c for c in fake_checks("search") if c.key != key]
+    card = scorecard.build(frame, ours, fake_checks("sets"), without).set_index("item")
+    assert key not in card.index and set(stands_for) <= set(card.index)
+    assert scorecard.NOT_APPLICABLE not in set(card["verdict"])
+    with_it = scorecard.build(frame, ours, fake_checks("sets"), fake_checks("search")).set_index("item")
+    assert key in with_it.index
+
+
+def test_appendix_table_1_is_a_row_with_what_the_model_changes():
+    import robusthunt as rh
+    frame, ours = published_as_ours()
+    setup = rh.load()
+    row = scorecard.build(frame, ours, None, setup=setup).set_index("item").loc[scorecard.APPENDIX_TABLE[0]]
+    v = setup.vehicle
+    changed = v.I_c_roll != v.I_cx or v.I_c_yaw != v.I_cz or v.creep_factor != 1
+    assert row["verdict"] == (scorecard.INPUT_CHANGED if changed else scorecard.INPUT)
+    assert row["artefact"] == "tables/appendix_vehicle.tex, tables/assumptions_model.tex"
+    as_printed = setup.replace(vehicle=v.replace(carbody_roll_inertia=None, carbody_inertias_exchanged=0,
+                                                 creep_factor=1.0))
+    row = scorecard.build(frame, ours, None, setup=as_printed).set_index("item").loc[scorecard.APPENDIX_TABLE[0]]
+    assert row["verdict"] == scorecard.INPUT and row["ours"] == "every value used as printed"
+
+
+def test_ours_names_our_table_or_figure(card, tmp_path):
+    """LaTeX: a hyperlinked \\ref per artefact; Markdown: tokens that the build's numbers resolve."""
+    (tmp_path / "tables").mkdir()
+    (tmp_path / "tables" / "table3.tex").write_text("\\caption{x}\\label{tab:sets}\n")
+    tex = scorecard.latex_tex(card, tmp_path)
+    row = next(line for line in tex.splitlines() if line.startswith("Table 3"))
+    assert "Table~\\ref{tab:sets}" in row and "tables/repro" in row.replace("\\_", "_")  # no label: the file
+    assert "Fig.~\\ref{fig:third3d}" in tex                                       # from main.tex's figures
+    md = scorecard.markdown(card, tmp_path)
+    assert "[[ref:tab:sets]]" in md
+    resolved = scorecard.resolve(md, {"tab:sets": "3", "fig:third3d": "10"})
+    assert "| Table 3 | Table 3, tables/repro_table3.tex |" in resolved and "| Fig. 10 | Fig. 10 |" in resolved
+    aux = tmp_path / "main.aux"
+    aux.write_text("\\newlabel{tab:sets}{{3}{12}{x}{table.3}{}}\n\\newlabel{sec:forensics}{{B.4}{20}{}{}{}}\n")
+    assert scorecard.aux_numbers(aux) == {"tab:sets": "3", "sec:forensics": "B.4"}
+    assert scorecard.ref_text("sec:forensics", scorecard.aux_numbers(aux)) == "§B.4"
+    assert scorecard.ref_text("tab:nothing", {}) == "Table [tab:nothing]"
