@@ -92,6 +92,22 @@ def test_condition_designs_counts_grid():
     with pytest.raises(ValueError):
         plots.condition_designs(norm, bins[:2])
     plots.condition_designs(np.zeros((0, 6)), np.zeros((0, 6), int))   # empty condition draws
+    assert fig.axes[0].get_title() == "(a) 3 designs: x"                  # names no condition: no paper count
+
+
+def test_condition_designs_title_carries_the_papers_count():
+    """Figs. 7-9: our count beside the paper's, read from robusthunt/data/paper/counts.csv here."""
+    import pandas as pd
+
+    from robusthunt import paths
+    counts = pd.read_csv(paths.PAPER_COUNTS, comment="#").set_index("condition")["count"]
+    names = pd.read_csv(paths.CONDITIONS, comment="#").set_index("condition")["name"]
+    norm, bins = np.full((2, 6), 0.5), np.ones((2, 6), int)
+    for k in counts.index:
+        fig = plots.condition_designs(norm, bins, title=f"{names[k]}, index")
+        assert fig.axes[0].get_title() == f"(a) 2 designs (paper: {counts[k]:,}): {names[k]}, index"
+    fig = plots.condition_designs(norm, bins, title="any", published=7)
+    assert fig.axes[0].get_title() == "(a) 2 designs (paper: 7): any"
 
 
 def _locus(by, values):

@@ -24,11 +24,13 @@ from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
 
 from .. import paths
+from ..analysis.thresholds import load_conditions
 from ..names import INDEX_TEX as INDEX_SYMBOLS
 from ..names import LEVELS
 from ..names import PARAMETER_NAMES as PARAMS
 from ..names import PARAMETER_TEX as SYMBOLS
 from ..names import PARAMETER_UNIT as UNITS
+from ..search.discrete import load_paper_counts
 
 HUNTING_COLOUR = "#D55E00"
 OTHER_COLOUR = "#0072B2"
@@ -368,11 +370,34 @@ def index_boxplots(groups: Mapping[str, pd.DataFrame],
 
 
 # ----------------------------------------------------------------------------- Figs. 7-9
+def paper_count(title: str) -> int | None:
+    """The paper's count of designs of the single-index condition a title names first.
+
+    Parameters
+    ----------
+    title : str
+        A figure title that starts with a condition's name (``"First Condition, ..."``,
+        the names of ``robusthunt/data/paper/single_index_conditions.csv``).
+
+    Returns
+    -------
+    int or None
+        Its published count (``robusthunt/data/paper/counts.csv``); None when the title names
+        no condition.
+    """
+    counts = load_paper_counts().set_index("condition")["paper_count"]
+    for c in load_conditions():
+        if title.startswith(c.name) and c.number in counts.index:
+            return int(counts[c.number])
+    return None
+
+
 def condition_designs(normalised, bins, highlight: Mapping[str, Sequence[float]] | None = None,
-                      title: str = "") -> Figure:
+                      title: str = "", published: int | None = None) -> Figure:
     """Figs. 7-9: the passing designs of one single-index condition and their distribution.
 
-    (a) polylines; (b) number of designs per interval of each parameter (a 5 × 6 grid).
+    (a) polylines, titled with our count and the paper's ("691 designs (paper: 39)");
+    (b) number of designs per interval of each parameter (a 5 × 6 grid).
 
     Parameters
     ----------
@@ -384,6 +409,9 @@ def condition_designs(normalised, bins, highlight: Mapping[str, Sequence[float]]
         name -> normalised 6-vector drawn in black (the paper's typical sets).
     title : str, default ''
         Figure title.
+    published : int, optional
+        The paper's count of the condition; default :func:`paper_count` of ``title`` (none
+        shown when the title names no condition).
 
     Returns
     -------
@@ -392,6 +420,7 @@ def condition_designs(normalised, bins, highlight: Mapping[str, Sequence[float]]
     """
     values = _check_rows(normalised, 6, "normalised")
     b = np.asarray(bins, int).reshape(-1, 6)
+    published = published if published is not None else paper_count(title)
     if len(b) != len(values):
         raise ValueError("normalised and bins must have the same number of rows")
     grid = np.array([[np.sum(b[:, p] == k) for p in range(6)] for k in range(1, 6)])
@@ -399,7 +428,8 @@ def condition_designs(normalised, bins, highlight: Mapping[str, Sequence[float]]
         fig, (a, h) = plt.subplots(1, 2, figsize=(6.5, 2.7), width_ratios=(1.15, 1))
         _parallel(a, values, highlight=highlight, lw=0.8, colour="#56B4E9")
         a.set_ylabel("normalised value (0 = min, 1 = max of range)")
-        a.set_title(f"(a) {len(values)} designs{': ' + title if title else ''}")
+        paper = f" (paper: {published:,})" if published is not None else ""
+        a.set_title(f"(a) {len(values):,} designs{paper}{': ' + title if title else ''}")
         im = h.imshow(grid, origin="lower", cmap="Blues", aspect="auto", vmin=0, vmax=max(grid.max(), 1),
                       extent=(-0.5, 5.5, 0.5, 5.5))
         for k in range(5):
