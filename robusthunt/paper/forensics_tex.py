@@ -115,11 +115,53 @@ def macros(f: Forensics) -> dict[str, str]:
         m[macro_key(*k, "bindingIndex")] = INDEX_TEX[r["binding_index"]]
         for col in ("count_at_one", "count_at_min", "count_envelope"):
             m[macro_key(*k, col)] = fmt(r[col], 0)
+    m[macro_key(PREFIX, "tightening")] = tightening_text(f)
     c = f.conclusion
     m[macro_key(PREFIX, "conclusion")] = " ".join(tex_escape(s) for s in c["sentences"])
     m[macro_key(PREFIX, "conclusionFinal")] = tex_escape(c["sentences"][-1])
     m[macro_key(PREFIX, "singleExplanation")] = fmt(bool(c["any_single_explanation"]))
     return m
+
+
+def tightening_text(f: Forensics) -> str:
+    """The paragraph on the shared tightening, as the forensics found it (LaTeX, macro ``fxTightening``).
+
+    The tightening keeps every typical set passing Table 1 (:func:`robusthunt.forensics.population.tightening`);
+    where our indices already fail a set, no tightening can, and the text says so with the
+    sets that fail instead of quoting factors that were not computed.
+
+    Parameters
+    ----------
+    f : Forensics
+        The forensics.
+
+    Returns
+    -------
+    str
+        LaTeX sentences.
+    """
+    n_sets = len(f.membership)
+    failing = f.membership.loc[~f.membership["table1"].astype(bool), "set"]
+    t = f.tightening.set_index("name")
+    head = (r"One shared extra tightening of the other three Table~1 ranges (two-sided ranges shrunk about "
+            r"their middle, upper bounds scaled)")
+    if len(failing) or not t["factor_min"].map(math.isfinite).all():
+        listed = ", ".join(rf"$s_{{{str(x).lstrip('s')}}}$" for x in failing) or "none"
+        return (rf"{head} cannot keep all {fmt(n_sets)} typical sets passing: by our indices "
+                rf"{fmt(n_sets - len(failing))} of them pass Table~1 without it (failing: {listed}), so the counts it "
+                r"would leave are not computed.")
+    by = t["count_at_min"].idxmax()  # the condition whose count stays largest
+    others = [n for n in t.index if n != by]
+    r = t.loc[by]
+    return (rf"{head} keeps all {fmt(n_sets)} typical sets passing down to a factor of {fmt(r['factor_min'], 3)} "
+            rf"for the {tex_escape(by)} (bound by $s_{{{str(r['binding_set']).lstrip('s')}}}$'s "
+            rf"{INDEX_TEX[r['binding_index']]}), where {fmt(r['count_at_min'], 0)} designs remain; the "
+            + " and ".join(tex_escape(label(n)) for n in others) + " counts reach "
+            + " and ".join(fmt(t.loc[n, "count_at_min"], 0) for n in others) + " (factors "
+            + ", ".join(fmt(t.loc[n, "factor_min"], 3) for n in others) + "). Even cutting each other range to "
+            rf"the span of the {fmt(n_sets)} sets' values leaves "
+            + ", ".join(fmt(t.loc[n, "count_envelope"], 0) for n in t.index) + " designs ("
+            + ", ".join(tex_escape(label(n)) for n in t.index) + ").")
 
 
 def _tuple(t) -> str:
