@@ -205,8 +205,12 @@ def test_ours_names_our_table_or_figure(card, tmp_path):
     row = next(line for line in tex.splitlines() if line.startswith("Table 3"))
     assert "Table~\\ref{tab:sets}" in row and "tables/repro" in row.replace("\\_", "_")  # no label: the file
     assert "Fig.~\\ref{fig:third3d}" in tex                                       # from main.tex's figures
-    md = scorecard.markdown(card, tmp_path)
+    md = scorecard.markdown(card, tmp_path, tokens=True)
     assert "[[ref:tab:sets]]" in md
+    shown = scorecard.markdown(card, tmp_path, numbers={})                      # no build: the label
+    assert "| Table 3 | Table [tab:sets], tables/repro_table3.tex |" in shown
+    # before any build, the paper's own numbers are known (ours keep them)
+    assert scorecard.ref_numbers(tmp_path, aux=tmp_path / "none.aux")["tab:sets"] == "3"
     resolved = scorecard.resolve(md, {"tab:sets": "3", "fig:third3d": "10"})
     assert "| Table 3 | Table 3, tables/repro_table3.tex |" in resolved and "| Fig. 10 | Fig. 10 |" in resolved
     aux = tmp_path / "main.aux"
@@ -214,3 +218,17 @@ def test_ours_names_our_table_or_figure(card, tmp_path):
     assert scorecard.aux_numbers(aux) == {"tab:sets": "3", "sec:forensics": "B.4"}
     assert scorecard.ref_text("sec:forensics", scorecard.aux_numbers(aux)) == "§B.4"
     assert scorecard.ref_text("tab:nothing", {}) == "Table [tab:nothing]"
+
+
+def test_the_readme_gets_the_numbers_of_the_build(tmp_path):
+    """robusthunt.artefacts.readme.update resolves the scorecard's references from the .aux."""
+    from robusthunt.artefacts import readme
+    path = tmp_path / "README.md"
+    path.write_text("x\n<!-- timings:start -->\n<!-- timings:end -->\n<!-- scorecard:start -->\nold\n"
+                    "<!-- scorecard:end -->\n")
+    md = tmp_path / "scorecard.md"
+    md.write_text("| Table 3 | [[ref:tab:sets]], [[ref:tab:repro-table3]] |\n")
+    aux = tmp_path / "main.aux"
+    aux.write_text("\\newlabel{tab:repro-table3}{{B.2}{30}{}{table.B.2}{}}\n")
+    readme.update(path, md, aux)
+    assert readme.block(path.read_text(), "scorecard") == "| Table 3 | Table 3, Table B.2 |"

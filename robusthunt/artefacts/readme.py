@@ -97,5 +97,5 @@ def update(path: str | Path | None = None, scorecard_md: str | Path | None = Non
     md = Path(scorecard_md) if scorecard_md is not None else SCORECARD_MD
     if md.exists():
         text = splice(text, "scorecard", scorecard.resolve(md.read_text(encoding="utf-8"),
-                                                           scorecard.aux_numbers(aux)))
+                                                           scorecard.ref_numbers(aux=aux)))
     return write_text_atomic(path, text)

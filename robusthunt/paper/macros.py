@@ -216,6 +216,7 @@ def stability_macros(*, ours: pd.DataFrame, mae: Mapping[str, float], frame: pd.
     vc_values = verdicts.verdict_counts(frame["verdict"])
     tol = verdicts.table3_tolerance()
     return {
+        "nTypicalSets": fmt(len(sets)),
         **{macro_key("ours", i, s): fmt(ours.loc[s, i], 3) for s in sets for i in INDEX_NAMES},
         **{macro_key("mae", i): fmt(mae[i], 3) for i in INDEX_NAMES},
         **{macro_key("tol", i): fmt(tol[i], 2) for i in INDEX_NAMES},

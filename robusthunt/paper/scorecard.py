@@ -219,6 +219,32 @@ def aux_numbers(aux: str | Path | None = None) -> dict[str, str]:
                            re.M))
 
 
+def ref_numbers(folder: str | Path | None = None, aux: str | Path | None = None) -> dict[str, str]:
+    """What each of our labels prints: the build's numbers (:func:`aux_numbers`) over the numbers
+    that are known before any build (the paper's Tables 1-3 and Figs. 1-13 keep the paper's
+    numbers: :data:`robusthunt.paper.outputs.PAPER_NUMBERS`).
+
+    Parameters
+    ----------
+    folder : str | Path, optional
+        The output folder whose tables give the labels (:func:`labels`; default ``paper/``).
+    aux : str | Path, optional
+        The build's ``.aux`` (default ``paper/main.aux``).
+
+    Returns
+    -------
+    dict of str to str
+        Label → number.
+    """
+    known = labels(folder)
+    fixed = {}
+    for name, number in outputs.PAPER_NUMBERS.items():
+        for artefact in (f"figures/{name}.pdf", f"tables/{name}.tex"):
+            if artefact in known:
+                fixed[known[artefact]] = number.split()[-1]
+    return {**fixed, **aux_numbers(aux)}
+
+
 def ref_tex(label: str) -> str:
     """A hyperlinked reference to one of our labels, e.g. ``Table~\\ref{tab:sets}``.
 
@@ -265,16 +291,16 @@ def resolve(md: str, numbers: Mapping[str, str] | None = None) -> str:
     Parameters
     ----------
     md : str
-        Markdown of :func:`markdown` (``numbers=None``), e.g. ``generated/scorecard.md``.
+        Markdown of :func:`markdown` (``tokens=True``), e.g. ``generated/scorecard.md``.
     numbers : Mapping[str, str], optional
-        Label → number (default :func:`aux_numbers` of ``paper/main.aux``).
+        Label → number (default :func:`ref_numbers`: ``paper/main.aux`` over the paper's numbers).
 
     Returns
     -------
     str
         The Markdown.
     """
-    numbers = aux_numbers() if numbers is None else numbers
+    numbers = ref_numbers() if numbers is None else numbers
     return _REF_TOKEN.sub(lambda m: ref_text(m.group(1), numbers), md)
 
 
@@ -469,7 +495,8 @@ def latex_tex(card: pd.DataFrame, folder: str | Path | None = None) -> str:
                        long=True, size=r"\footnotesize", midrules_after=mids)
 
 
-def markdown(card: pd.DataFrame, folder: str | Path | None = None, numbers: Mapping[str, str] | None = None) -> str:
+def markdown(card: pd.DataFrame, folder: str | Path | None = None, numbers: Mapping[str, str] | None = None,
+             tokens: bool = False) -> str:
     """The scorecard as a Markdown table (for the README): item, where, ours, verdict, role.
 
     Parameters
@@ -479,9 +506,12 @@ def markdown(card: pd.DataFrame, folder: str | Path | None = None, numbers: Mapp
     folder : str | Path, optional
         The output folder whose tables give the labels (:func:`labels`; default ``paper/``).
     numbers : Mapping[str, str], optional
-        Label → number of a build (:func:`aux_numbers`): "ours" reads "Table 3", "Fig. 10".
-        None: each reference is left as a token ``[[ref:<label>]]`` that :func:`resolve`
-        replaces once the manuscript is built (``python -m robusthunt.cli.readme`` does).
+        Label → number: "ours" reads "Table 3", "Fig. 10" (default :func:`ref_numbers`, the
+        last build's numbers where there is one).
+    tokens : bool, default False
+        Leave each reference as a token ``[[ref:<label>]]`` that :func:`resolve` replaces
+        once the manuscript is built (``python -m robusthunt.cli.readme`` does; :func:`write`
+        writes the Markdown so).
 
     Returns
     -------
@@ -493,7 +523,14 @@ def markdown(card: pd.DataFrame, folder: str | Path | None = None, numbers: Mapp
             s = s.replace(a, b)
         return s
     known = labels(folder)
-    ref = (lambda x: f"[[ref:{x}]]") if numbers is None else (lambda x: ref_text(x, numbers))
+    if tokens:
+        def ref(x: str) -> str:
+            return f"[[ref:{x}]]"
+    else:
+        numbers = ref_numbers(folder) if numbers is None else numbers
+
+        def ref(x: str) -> str:
+            return ref_text(x, numbers)
     lines = ["| the paper | ours | verdict | role |", "|---|---|---|---|"]
     for _, r in card.iterrows():
         item = r["item"] if r["kind"] in ("table", "figure", "count") else f"{r['where']}: {text(r['claim'])}"
@@ -523,7 +560,7 @@ def write(folder: str | Path, card: pd.DataFrame) -> list[Path]:
     folder = Path(folder)
     out = []
     for sub, name, text in (("tables", f"{SCORECARD}.tex", latex_tex(card, folder)),
-                            ("generated", f"{SCORECARD}.md", markdown(card, folder))):
+                            ("generated", f"{SCORECARD}.md", markdown(card, folder, tokens=True))):
         (folder / sub).mkdir(parents=True, exist_ok=True)
         (folder / sub / name).write_text(text, encoding="utf-8")
         out.append(folder / sub / name)
