@@ -150,16 +150,22 @@ def table3(result: Mapping, accepted_mae: Mapping[str, float],
     mae = pd.DataFrame({"handbook": result["prior_mae"], "identified": result["mae"], "left out": result["cv_mae"],
                         "ratio left out / in sample": result["cv_ratio"],
                         "accepted MAE": accepted_mae}).loc[list(INDEX_NAMES)]
-    rows = []
+    # one row per set and model (the four values of one index side by side would be wider than the page)
+    labels = {"published": "published", "handbook": prior_label.replace(" model", ""), "identified": "identified",
+              "left out": "left out"}
+    rows, mids = [], []
     for i, s in enumerate(sets):
-        rows.append([f"$s_{s[1:]}$", *[" / ".join(latex.fmt(c[i, j], 3) for c in (pub, *cols.values()))
-                                       for j in range(len(INDEX_NAMES))]])
-    rows.append(["MAE", *[" / ".join(["--"] + [latex.fmt(mae.loc[n, k], 3) for k in cols]) for n in INDEX_NAMES]])
+        for k, (name, c) in enumerate({"published": pub, **cols}.items()):
+            rows.append([f"$s_{s[1:]}$" if k == 0 else "", labels[name],
+                         *[latex.fmt(c[i, j], 3) for j in range(len(INDEX_NAMES))]])
+        mids.append(len(rows) - 1)
+    for k, name in enumerate(cols):
+        rows.append(["MAE" if k == 0 else "", labels[name], *[latex.fmt(mae.loc[n, name], 3) for n in INDEX_NAMES]])
     tex = latex.latex_table(
-        ["Set", *[names.INDEX_TEX[n] for n in INDEX_NAMES]], rows, "l" + "c" * len(INDEX_NAMES),
-        caption=f"Index values of the typical sets (Table 3), published / {prior_label} / identified model / left "
-                "out (predicted by the model identified on the other five sets).",
-        label="tab:ident-table3")
+        ["Set", "Values", *[names.INDEX_TEX[n] for n in INDEX_NAMES]], rows, "ll" + "r" * len(INDEX_NAMES),
+        caption=f"Index values of the typical sets (Table 3): published, {prior_label}, identified model and left "
+                "out (predicted by the model identified on the other five sets); last rows: mean absolute error.",
+        label="tab:ident-table3", size=r"\footnotesize", midrules_after=mids)
     return mae, tex
 
 

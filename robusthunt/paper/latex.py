@@ -245,7 +245,24 @@ def path_tex(path: str | Path) -> str:
         p = p.resolve().relative_to(paths.ROOT)
     except ValueError:
         pass
-    return r"\texttt{" + r"/\allowbreak ".join(tex_escape(part) for part in p.as_posix().split("/")) + "}"
+    return r"\texttt{" + breakable(p.as_posix()) + "}"
+
+
+def breakable(text) -> str:
+    """Plain text → LaTeX (:func:`~robusthunt.paper.latex.tex_escape`) that may break after each ``/``
+    (a file path in a narrow column).
+
+    Parameters
+    ----------
+    text : str
+        Plain text.
+
+    Returns
+    -------
+    str
+        The LaTeX text.
+    """
+    return tex_escape(text).replace("/", r"/\allowbreak ")
 
 
 def latex_table(header: Sequence[str] | Sequence[Sequence[str]], rows: Sequence[Sequence[str]], colspec: str,

@@ -19,7 +19,7 @@ from ..analysis.thresholds import Thresholds
 from ..analysis.verdicts import verdict_tex
 from ..model import vehicle as vehicle_data
 from ..names import INDEX_NAMES, INDEX_TEX, LEVELS, PARAMETER_NAMES, PARAMETER_TEX, UNIT_TEX
-from .latex import fmt, latex_table, path_tex, tex_escape, threshold_text
+from .latex import breakable, fmt, latex_table, path_tex, tex_escape, threshold_text
 
 
 def stages_tex(stages: pd.DataFrame, thresholds: Thresholds) -> str:
@@ -126,16 +126,16 @@ def appendix_table_tex(paper_rows: Sequence[Mapping], assumed_rows: Sequence[Map
     n_paper = len(rows)
     for r in assumed_rows:
         rows.append([tex_escape(r["name"]), f"{r['value']:g}", tex_escape(r["unit"]),
-                     tex_escape(r.get("reason", "")) + r" \emph{Source:} " + tex_escape(r.get("source", "")),
+                     tex_escape(r.get("reason", "")) + r" \emph{Source:} " + breakable(r.get("source", "")),
                      r"\textbf{assumed}"])
     n_assumed = len(rows)
     for r in identified_rows:
         rows.append([tex_escape(r["name"]), f"{r['value']:g}", tex_escape(r["unit"]),
                      f"handbook value "
                      f"{r.get('prior', '')!s}" + (" (at the bound of its range)" if r.get("at_bound") else "")
-                     + r"; \emph{Source:} " + tex_escape(r.get("source", "")), r"\textbf{identified}"])
+                     + r"; \emph{Source:} " + breakable(r.get("source", "")), r"\textbf{identified}"])
     return latex_table(["Field", "Value", "Unit", "Definition / reason", "Origin"], rows,
-                       r"l r l p{0.56\linewidth} l", caption="Vehicle model parameters: Appendix Table 1 of the "
+                       r"l r l p{0.46\linewidth} l", caption="Vehicle model parameters: Appendix Table 1 of the "
                        "paper as printed, then every value taken from handbooks (assumed) and every value identified "
                        "from the paper's evidence (the model's identified.toml, Section~\\ref{sec:identification}).",
                        label="tab:vehicle", long=True, size=r"\footnotesize",
