@@ -7,6 +7,8 @@ arguments of references, citations, labels, inputs and \\texttt names, and every
 by the allow-list robusthunt.paper.prose.ALLOWED (cross-references by number, subscripts,
 powers, 2-D) and by MANUSCRIPT_ALLOWED below, each entry with its reason.
 """
+import re
+
 import pytest
 
 from robusthunt import paths
@@ -64,3 +66,30 @@ def test_manuscript_prose_has_no_typed_number(name):
     found = prose.typed_numbers(text, MANUSCRIPT_ALLOWED)
     assert not found, "numbers typed by hand (make them macros, or allow them with a reason):\n" + prose.report(
         found, name)
+
+
+FILE = r"(?<![\w/])(?:robusthunt/)?(?:data|notebooks|docs)/[\w/.\-]*[\w/]"
+
+
+def named_files(text: str) -> set[str]:
+    """The repository files a LaTeX text names (``robusthunt/data/...``, ``data/...``), as paths."""
+    plain = re.sub(r"\\allowbreak\s*", "", text).replace(r"\_", "_")
+    return {m.rstrip(".") for m in re.findall(FILE, plain)}
+
+
+def test_named_files_are_found():
+    text = (r"(\texttt{robusthunt/\allowbreak data/\allowbreak models/\allowbreak physical/\allowbreak "
+            r"hunting\_rule.toml}) and \texttt{data/\allowbreak physical/\allowbreak hunting\_rule.toml}.")
+    found = named_files(text)
+    assert found == {"robusthunt/data/models/physical/hunting_rule.toml", "data/physical/hunting_rule.toml"}
+    assert [(paths.ROOT / f).exists() for f in sorted(found)] == [False, True]   # the old path is stale
+
+
+def test_every_file_the_manuscript_names_exists():
+    """main.tex, the forensics section and what the notebooks generated (macros, tables) name
+    only files that exist (a stale path such as data/hunting_rule.toml fails)."""
+    texts = {name: (paths.PAPER / name).read_text(encoding="utf-8") for name in SOURCES}
+    generated = [paths.GENERATED / "numbers.tex", *sorted(paths.TABLES.glob("*.tex"))]
+    texts.update({p.name: p.read_text(encoding="utf-8") for p in generated if p.exists()})
+    missing = {(name, f) for name, text in texts.items() for f in named_files(text) if not (paths.ROOT / f).exists()}
+    assert not missing, sorted(missing)
