@@ -490,8 +490,8 @@ def latex_tex(card: pd.DataFrame, folder: str | Path | None = None) -> str:
                rf"counts that cite it. Of the {len(items)} tables, counts, rules and statements, "
                rf"{n[verdicts.REPRODUCED]} are reproduced, {n[verdicts.PARTLY]} partly, {n[verdicts.NOT]} not.")
     return latex_table(["The paper", "Ours", "Verdict", "Role"], body,
-                       r"p{0.52\linewidth} >{\raggedright\arraybackslash}p{0.17\linewidth} "
-                       r">{\raggedright\arraybackslash}p{0.1\linewidth} l", caption=caption, label="tab:scorecard",
+                       r"p{0.5\linewidth} >{\raggedright\arraybackslash}p{0.17\linewidth} "
+                       r">{\raggedright\arraybackslash}p{0.12\linewidth} l", caption=caption, label="tab:scorecard",
                        long=True, size=r"\footnotesize", midrules_after=mids)
 
 

@@ -130,9 +130,10 @@ def appendix_table_tex(paper_rows: Sequence[Mapping], assumed_rows: Sequence[Map
                      r"\textbf{assumed}"])
     n_assumed = len(rows)
     for r in identified_rows:
+        prior = r.get("prior", "")
         rows.append([tex_escape(r["name"]), f"{r['value']:g}", tex_escape(r["unit"]),
-                     f"handbook value "
-                     f"{r.get('prior', '')!s}" + (" (at the bound of its range)" if r.get("at_bound") else "")
+                     (f"handbook value {prior:g}" if isinstance(prior, (int, float)) else f"handbook value {prior}")
+                     + (" (at the bound of its range)" if r.get("at_bound") else "")
                      + r"; \emph{Source:} " + breakable(r.get("source", "")), r"\textbf{identified}"])
     return latex_table(["Field", "Value", "Unit", "Definition / reason", "Origin"], rows,
                        r"l r l p{0.46\linewidth} l", caption="Vehicle model parameters: Appendix Table 1 of the "
