@@ -26,6 +26,8 @@ ALLOWED = {
     "parse_numbers": "reads generated/numbers.tex back (the tests; a user checking a macro)",
     "self_check": "robusthunt.search.eigen_cuda's check, run by hand on a machine with a GPU",
     "wheelset_share": "the single-matrix reference of the batched wheelset energy share (tested against it)",
+    "overfull_boxes": "reads a LaTeX log for boxes off the page (tests/test_paper_log.py, a user checking a build)",
+    "typed_numbers": "the prose-number scanner, for the manuscript's test and the notebooks' Markdown (reused there)",
     "COEFFICIENTS": "documents the order of robusthunt.model.statespace's affine coefficients (its docstrings cite it)",
 }
 

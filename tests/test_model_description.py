@@ -46,9 +46,9 @@ def test_table_a2_states_the_inertias_as_the_model_uses_them():
 def test_a_printed_reading_says_so():
     setup = rh.load()
     as_printed = setup.vehicle.replace(carbody_roll_inertia=None, carbody_inertias_exchanged=0)
-    text = tables.carbody_inertias_text(as_printed)
+    text = tables.carbody_inertias_text(setup.replace(vehicle=as_printed))
     assert text.count("(as printed)") == 2 and "identified" not in text
-    exchanged = tables.carbody_inertias_text(as_printed.replace(carbody_inertias_exchanged=1))
+    exchanged = tables.carbody_inertias_text(setup.replace(vehicle=as_printed.replace(carbody_inertias_exchanged=1)))
     assert exchanged.count("exchanged") == 2
 
 

@@ -14,6 +14,7 @@ import pytest
 
 from robusthunt import paths
 from robusthunt.analysis import table3, verdicts
+from robusthunt.artefacts import readme
 from robusthunt.names import INDEX_NAMES
 from robusthunt.paper import outputs, rules, scorecard
 from robusthunt.paper.rules import RuleCheck
@@ -211,24 +212,23 @@ def test_ours_names_our_table_or_figure(card, tmp_path):
     assert "| Table 3 | Table [tab:sets], tables/repro_table3.tex |" in shown
     # before any build, the paper's own numbers are known (ours keep them)
     assert scorecard.ref_numbers(tmp_path, aux=tmp_path / "none.aux")["tab:sets"] == "3"
-    resolved = scorecard.resolve(md, {"tab:sets": "3", "fig:third3d": "10"})
+    resolved = readme.resolve(md, {"tab:sets": "3", "fig:third3d": "10"})
     assert "| Table 3 | Table 3, tables/repro_table3.tex |" in resolved and "| Fig. 10 | Fig. 10 |" in resolved
     aux = tmp_path / "main.aux"
     aux.write_text("\\newlabel{tab:sets}{{3}{12}{x}{table.3}{}}\n\\newlabel{sec:forensics}{{B.4}{20}{}{}{}}\n")
-    assert scorecard.aux_numbers(aux) == {"tab:sets": "3", "sec:forensics": "B.4"}
-    assert scorecard.ref_text("sec:forensics", scorecard.aux_numbers(aux)) == "§B.4"
-    assert scorecard.ref_text("tab:nothing", {}) == "Table [tab:nothing]"
+    assert readme.aux_numbers(aux) == {"tab:sets": "3", "sec:forensics": "B.4"}
+    assert readme.ref_text("sec:forensics", readme.aux_numbers(aux)) == "§B.4"
+    assert readme.ref_text("tab:nothing", {}) == "Table [tab:nothing]"
 
 
 def test_the_readme_gets_the_numbers_of_the_build(tmp_path):
     """robusthunt.artefacts.readme.update resolves the scorecard's references from the .aux."""
-    from robusthunt.artefacts import readme
     path = tmp_path / "README.md"
     path.write_text("x\n<!-- timings:start -->\n<!-- timings:end -->\n<!-- scorecard:start -->\nold\n"
                     "<!-- scorecard:end -->\n")
     md = tmp_path / "scorecard.md"
     md.write_text("| Table 3 | [[ref:tab:sets]], [[ref:tab:repro-table3]] |\n")
     aux = tmp_path / "main.aux"
-    aux.write_text("\\newlabel{tab:repro-table3}{{B.2}{30}{}{table.B.2}{}}\n")
+    aux.write_text("\\newlabel{tab:sets}{{3}{12}{}{table.3}{}}\n\\newlabel{tab:repro-table3}{{B.2}{30}{}{table.B.2}{}}\n")
     readme.update(path, md, aux)
     assert readme.block(path.read_text(), "scorecard") == "| Table 3 | Table 3, Table B.2 |"

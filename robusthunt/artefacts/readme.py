@@ -4,23 +4,92 @@
 * ``scorecard`` — the scorecard of the paper-size run (``paper/generated/scorecard.md``,
   written by notebook 04 through :func:`robusthunt.paper.scorecard.write`), its references
   to our tables and figures resolved to their numbers in the built manuscript
-  (``paper/main.aux``, :func:`robusthunt.paper.scorecard.resolve`).
+  (``paper/main.aux``, :func:`resolve`; the references are written as tokens by
+  :func:`robusthunt.paper.scorecard.write`).
 
 ``python -m robusthunt.cli.readme`` rewrites both (``make paper`` runs it after the notebooks).
 """
 from __future__ import annotations
 
 import re
+from collections.abc import Mapping
 from pathlib import Path
 
 from .. import paths
 from ..errors import RobusthuntError
-from ..paper import scorecard
 from ..store import write_text_atomic
 from . import measurements
 
 README = paths.ROOT / "README.md"
 SCORECARD_MD = paths.GENERATED / "scorecard.md"
+
+
+#: the word before a reference, by the label's prefix (main.tex's labels: tab:, fig:, sec:, app:)
+REF_WORDS = {"tab": ("Table", "Table~"), "fig": ("Fig.", "Fig.~"), "sec": ("§", r"\S"), "app": ("§", r"\S")}
+
+
+def aux_numbers(aux: str | Path | None = None) -> dict[str, str]:
+    """What each label prints, from a LaTeX ``.aux`` file: label → number (``"3"``, ``"B.4"``).
+
+    Parameters
+    ----------
+    aux : str | Path, optional
+        The ``.aux`` of the manuscript's build (default ``paper/main.aux``).
+
+    Returns
+    -------
+    dict of str to str
+        Empty when the file is not there (no build yet).
+    """
+    path = Path(aux) if aux is not None else paths.PAPER / "main.aux"
+    if not path.exists():
+        return {}
+    return dict(re.findall(r"^\\newlabel\{([^}]+)\}\{\{([^}]*)\}", path.read_text(encoding="utf-8", errors="replace"),
+                           re.M))
+
+
+def ref_text(label: str, numbers: Mapping[str, str]) -> str:
+    """A reference as plain text, e.g. ``Table 3``, from the numbers of a build (:func:`aux_numbers`).
+
+    Parameters
+    ----------
+    label : str
+        A label of main.tex.
+    numbers : Mapping[str, str]
+        Label → its number.
+
+    Returns
+    -------
+    str
+        ``"<word> <number>"``; ``"<word> [label]"`` where the build does not know it.
+    """
+    word = REF_WORDS[label.split(":", 1)[0]][0]
+    number = numbers.get(label)
+    return f"{word}{'' if word == '§' else ' '}{number}" if number else f"{word} [{label}]"
+
+
+#: a reference in the Markdown that is resolved later (:func:`resolve`): ``[[ref:tab:sets]]``
+_REF_TOKEN = re.compile(r"\[\[ref:([^\]]+)\]\]")
+
+
+def resolve(md: str, numbers: Mapping[str, str] | None = None) -> str:
+    """The Markdown with its reference tokens replaced by text (:func:`ref_text`).
+
+    Parameters
+    ----------
+    md : str
+        Markdown of :func:`robusthunt.paper.scorecard.markdown` (``tokens=True``), e.g.
+        ``generated/scorecard.md``.
+    numbers : Mapping[str, str], optional
+        Label → number (default :func:`aux_numbers` of ``paper/main.aux``).
+
+    Returns
+    -------
+    str
+        The Markdown.
+    """
+    numbers = aux_numbers() if numbers is None else numbers
+    return _REF_TOKEN.sub(lambda m: ref_text(m.group(1), numbers), md)
 
 
 class ReadmeError(RobusthuntError):
@@ -96,6 +165,5 @@ def update(path: str | Path | None = None, scorecard_md: str | Path | None = Non
     text = splice(path.read_text(encoding="utf-8"), "timings", measurements.markdown_table())
     md = Path(scorecard_md) if scorecard_md is not None else SCORECARD_MD
     if md.exists():
-        text = splice(text, "scorecard", scorecard.resolve(md.read_text(encoding="utf-8"),
-                                                           scorecard.ref_numbers(aux=aux)))
+        text = splice(text, "scorecard", resolve(md.read_text(encoding="utf-8"), aux_numbers(aux)))
     return write_text_atomic(path, text)

@@ -299,8 +299,7 @@ def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidate
         :func:`model_macros` of both identifications (``ident…``, ``phys…``), the population
         check of the three rules (``physFramePicks…``), the physical model's misses
         (``physMisses…``: how many, how many within its Table 3 MAE, the largest distance
-        beyond a bound [-]), the acceptance bounds, the hold-out screening, the files the text
-        names (``physRuleFile``, ``physCandidatesFile``, ``evidenceFile``), and what passing more
+        beyond a bound [-]), the acceptance bounds, the hold-out screening, files (``…File``), what passing more
         sets costs on the physical model's candidate grid and its checks against the full std(ζ_par)
         sample (:func:`robusthunt.paper.identification_checks.macros`).
     """
@@ -324,10 +323,8 @@ def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidate
         "physMaxFrameShare": latex.fmt(pop["physical"]["max_frame_share"], 2),
         "physFrameModeShare": latex.fmt(pop["physical"]["criteria"]["frame_mode_share"], 1),
         "physThresholdMove": latex.fmt(100 * pop["physical"]["criteria"]["move"], 0),
-        # the files the manuscript names, from the package's own paths (never typed in main.tex)
-        "physRuleFile": latex.path_tex(paths.model_files("physical")[1]),
-        "physCandidatesFile": latex.path_tex(paths.PHYSICAL / "model_candidates.toml"),
-        "evidenceFile": latex.path_tex(paths.EVIDENCE),
+        **{k: latex.path_tex(p) for k, p in (("physRuleFile", paths.PHYSICAL / "hunting_rule.toml"),
+           ("physCandidatesFile", paths.PHYSICAL / "model_candidates.toml"), ("evidenceFile", paths.EVIDENCE))},
         **{latex.macro_key("identAccMae", n): latex.fmt(accepted["table3_mae_max"][n], 3) for n in INDEX_NAMES},
         **{latex.macro_key("identHoldPrior", k): latex.fmt(v, 0) for k, v in
            zip(("passed", "one", "two", "three"), hold["handbook"])},

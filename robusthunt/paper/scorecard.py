@@ -34,6 +34,7 @@ from ..analysis.designspace import load_design_space
 from ..analysis.models import Setup
 from ..analysis.thresholds import Thresholds, load_conditions
 from ..artefacts import shipped
+from ..artefacts.readme import REF_WORDS, aux_numbers, ref_text
 from ..identification import evidence
 from ..model.setup import load as load_setup
 from ..search import discrete, doe, searchsetup
@@ -53,19 +54,14 @@ NOT_APPLICABLE = "does not apply"
 """Verdict of a rule whose check found nothing to judge in this data."""
 ROLE_NONE = "none"
 
-#: rules that only stand for others (their check gives a verdict only when the rules they stand
-#: for cannot be judged, e.g. a condition without designs): without a verdict of their own,
-#: their row is left out and the rules they stand for carry the verdict (and the figure row
-#: that combines them)
+#: rules that stand for others (a verdict only when those cannot be judged, e.g. a condition
+#: without designs): without a verdict their row is left out; the rules they stand for carry it
 STANDS_FOR = {"conditionsCompared": ("firstMostStable", "firstLeastRobust", "thirdMostRobust", "secondVsThird")}
 
 #: the paper's appendix table of vehicle data (Appendix Table 1) and ours (tables/<name>.tex)
 APPENDIX_TABLE = ("Appendix Table 1", ("appendix_vehicle", "assumptions_model"))
 INPUT_CHANGED = "input, partly replaced"
 """Verdict of Appendix Table 1 when the model does not use every printed value as printed."""
-
-#: the word before a reference, by the label's prefix (main.tex's labels: tab:, fig:, sec:, app:)
-REF_WORDS = {"tab": ("Table", "Table~"), "fig": ("Fig.", "Fig.~"), "sec": ("§", r"\S"), "app": ("§", r"\S")}
 
 #: report rules that state the same as a kind of fact of ``data/evidence.toml`` (its
 #: comment: "The report's rule 'setsPass' ... is the same statement as the facts passes.s1-s6")
@@ -199,26 +195,6 @@ def labels(folder: str | Path | None = None, main_tex: str | Path | None = None)
     return out
 
 
-def aux_numbers(aux: str | Path | None = None) -> dict[str, str]:
-    """What each label prints, from a LaTeX ``.aux`` file: label → number (``"3"``, ``"B.4"``).
-
-    Parameters
-    ----------
-    aux : str | Path, optional
-        The ``.aux`` of the manuscript's build (default ``paper/main.aux``).
-
-    Returns
-    -------
-    dict of str to str
-        Empty when the file is not there (no build yet).
-    """
-    path = Path(aux) if aux is not None else paths.PAPER / "main.aux"
-    if not path.exists():
-        return {}
-    return dict(re.findall(r"^\\newlabel\{([^}]+)\}\{\{([^}]*)\}", path.read_text(encoding="utf-8", errors="replace"),
-                           re.M))
-
-
 def ref_numbers(folder: str | Path | None = None, aux: str | Path | None = None) -> dict[str, str]:
     """What each of our labels prints: the build's numbers (:func:`aux_numbers`) over the numbers
     that are known before any build (the paper's Tables 1-3 and Figs. 1-13 keep the paper's
@@ -259,53 +235,6 @@ def ref_tex(label: str) -> str:
         LaTeX (hyperref makes ``\\ref`` a link).
     """
     return REF_WORDS[label.split(":", 1)[0]][1] + rf"\ref{{{label}}}"
-
-
-def ref_text(label: str, numbers: Mapping[str, str]) -> str:
-    """A reference as plain text, e.g. ``Table 3``, from the numbers of a build (:func:`aux_numbers`).
-
-    Parameters
-    ----------
-    label : str
-        A label of main.tex.
-    numbers : Mapping[str, str]
-        Label → its number.
-
-    Returns
-    -------
-    str
-        ``"<word> <number>"``; ``"<word> [label]"`` where the build does not know it.
-    """
-    word = REF_WORDS[label.split(":", 1)[0]][0]
-    number = numbers.get(label)
-    return f"{word}{'' if word == '§' else ' '}{number}" if number else f"{word} [{label}]"
-
-
-#: a reference in the Markdown that is resolved later (:func:`resolve`): ``[[ref:tab:sets]]``
-_REF_TOKEN = re.compile(r"\[\[ref:([^\]]+)\]\]")
-
-
-def resolve(md: str, numbers: Mapping[str, str] | None = None) -> str:
-    """The Markdown with its reference tokens replaced by text (:func:`ref_text`).
-
-    Parameters
-    ----------
-    md : str
-        Markdown of :func:`markdown` (``tokens=True``), e.g. ``generated/scorecard.md``.
-    numbers : Mapping[str, str], optional
-        Label → number (default :func:`ref_numbers`: ``paper/main.aux`` over the paper's numbers).
-
-    Returns
-    -------
-    str
-        The Markdown.
-    """
-    numbers = ref_numbers() if numbers is None else numbers
-    return _REF_TOKEN.sub(lambda m: ref_text(m.group(1), numbers), md)
-
-
-def _ours_labels(artefact: str, known: Mapping[str, str]) -> list[str]:
-    return [known[a] for a in artefact.split(", ") if a in known]
 
 
 def _row(item, kind, where, claim, artefact, ours, verdict, keys=(), facts=None) -> dict:
@@ -451,7 +380,7 @@ def _verdict_cell(v: str) -> str:
 
 def _ours(r, known: Mapping[str, str], ref) -> str:
     """The "ours" cell: each artefact as a reference (``ref(label)``), else its file name."""
-    refs = _ours_labels(r["artefact"], known)
+    refs = [known[a] for a in r["artefact"].split(", ") if a in known]
     missing = [a for a in r["artefact"].split(", ") if a and a not in known]
     return ", ".join([ref(x) for x in refs] + missing)
 
@@ -509,7 +438,8 @@ def markdown(card: pd.DataFrame, folder: str | Path | None = None, numbers: Mapp
         Label → number: "ours" reads "Table 3", "Fig. 10" (default :func:`ref_numbers`, the
         last build's numbers where there is one).
     tokens : bool, default False
-        Leave each reference as a token ``[[ref:<label>]]`` that :func:`resolve` replaces
+        Leave each reference as a token ``[[ref:<label>]]`` that
+        :func:`robusthunt.artefacts.readme.resolve` replaces
         once the manuscript is built (``python -m robusthunt.cli.readme`` does; :func:`write`
         writes the Markdown so).
 
@@ -542,8 +472,7 @@ def write(folder: str | Path, card: pd.DataFrame) -> list[Path]:
     """Write ``<folder>/tables/scorecard.tex`` and ``<folder>/generated/scorecard.md``; returns the paths.
 
     The Markdown keeps its references as tokens (:func:`markdown` with ``numbers=None``):
-    their numbers are known only once LaTeX has run, when the README generator resolves
-    them (:func:`resolve`).
+    their numbers are known once LaTeX has run (:func:`robusthunt.artefacts.readme.resolve`).
 
     Parameters
     ----------

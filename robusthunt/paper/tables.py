@@ -301,14 +301,14 @@ def modes_tex(table: pd.DataFrame, design, speed_kmh: float, conicity: float) ->
 GENERATED_NOTES = frozenset({"inertias"})
 
 
-def carbody_inertias_text(vehicle) -> str:
+def carbody_inertias_text(setup: Setup) -> str:
     """How the model uses the carbody inertias of Appendix Table 1, stated from its values.
 
     Parameters
     ----------
-    vehicle : robusthunt.model.vehicle.Vehicle
-        The model's vehicle (printed ``I_cx``, ``I_cz``; ``carbody_inertias_exchanged``,
-        ``carbody_roll_inertia``; ``source``, its vehicle file).
+    setup : Setup
+        The model; its vehicle's printed ``I_cx``, ``I_cz``, ``carbody_inertias_exchanged``,
+        ``carbody_roll_inertia`` and ``source`` (its vehicle file).
 
     Returns
     -------
@@ -316,6 +316,7 @@ def carbody_inertias_text(vehicle) -> str:
         LaTeX (no final full stop): the printed values, the values used and where each comes
         from (as printed, exchanged, or identified in the model's ``identified.toml``).
     """
+    vehicle = setup.vehicle
     identified = {r["name"] for r in (vehicle_data.identified_table(vehicle.source) if vehicle.source else ())}
     exchanged = bool(vehicle.carbody_inertias_exchanged)
     if vehicle.carbody_roll_inertia is not None:
@@ -390,7 +391,7 @@ def model_assumptions_tex(setup: Setup) -> str:
     notes = tomllib.loads(source.read_text(encoding="utf-8")).get("notes", {})
     rule, st = setup.rule, setup.settings
     identified = source.parent / paths.IDENTIFIED_FILE
-    rows = [["carbody inertias", carbody_inertias_text(setup.vehicle) + rf" ({path_tex(source)}"
+    rows = [["carbody inertias", carbody_inertias_text(setup) + rf" ({path_tex(source)}"
              + (rf", {path_tex(identified)}" if identified.exists() else "") + ")."]]
     rows += [[tex_escape(f"vehicle note: {k}"), tex_escape(v)] for k, v in notes.items() if k not in GENERATED_NOTES]
     rows += [
