@@ -20,7 +20,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from .. import names
+from .. import names, paths
 from ..identification import acceptance, identify
 from ..names import INDEX_NAMES
 from . import identification_checks, latex
@@ -150,16 +150,22 @@ def table3(result: Mapping, accepted_mae: Mapping[str, float],
     mae = pd.DataFrame({"handbook": result["prior_mae"], "identified": result["mae"], "left out": result["cv_mae"],
                         "ratio left out / in sample": result["cv_ratio"],
                         "accepted MAE": accepted_mae}).loc[list(INDEX_NAMES)]
-    rows = []
+    # one row per set and model (the four values of one index side by side would be wider than the page)
+    labels = {"published": "published", "handbook": prior_label.replace(" model", ""), "identified": "identified",
+              "left out": "left out"}
+    rows, mids = [], []
     for i, s in enumerate(sets):
-        rows.append([f"$s_{s[1:]}$", *[" / ".join(latex.fmt(c[i, j], 3) for c in (pub, *cols.values()))
-                                       for j in range(len(INDEX_NAMES))]])
-    rows.append(["MAE", *[" / ".join(["--"] + [latex.fmt(mae.loc[n, k], 3) for k in cols]) for n in INDEX_NAMES]])
+        for k, (name, c) in enumerate({"published": pub, **cols}.items()):
+            rows.append([f"$s_{s[1:]}$" if k == 0 else "", labels[name],
+                         *[latex.fmt(c[i, j], 3) for j in range(len(INDEX_NAMES))]])
+        mids.append(len(rows) - 1)
+    for k, name in enumerate(cols):
+        rows.append(["MAE" if k == 0 else "", labels[name], *[latex.fmt(mae.loc[n, name], 3) for n in INDEX_NAMES]])
     tex = latex.latex_table(
-        ["Set", *[names.INDEX_TEX[n] for n in INDEX_NAMES]], rows, "l" + "c" * len(INDEX_NAMES),
-        caption=f"Index values of the typical sets (Table 3), published / {prior_label} / identified model / left "
-                "out (predicted by the model identified on the other five sets).",
-        label="tab:ident-table3")
+        ["Set", "Values", *[names.INDEX_TEX[n] for n in INDEX_NAMES]], rows, "ll" + "r" * len(INDEX_NAMES),
+        caption=f"Index values of the typical sets (Table 3): published, {prior_label}, identified model and left "
+                "out (predicted by the model identified on the other five sets); last rows: mean absolute error.",
+        label="tab:ident-table3", size=r"\footnotesize", midrules_after=mids)
     return mae, tex
 
 
@@ -293,7 +299,7 @@ def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidate
         :func:`model_macros` of both identifications (``ident…``, ``phys…``), the population
         check of the three rules (``physFramePicks…``), the physical model's misses
         (``physMisses…``: how many, how many within its Table 3 MAE, the largest distance
-        beyond a bound [-]), the acceptance bounds, the hold-out screening, and what passing more
+        beyond a bound [-]), the acceptance bounds, the hold-out screening, files (``…File``), what passing more
         sets costs on the physical model's candidate grid and its checks against the full std(ζ_par)
         sample (:func:`robusthunt.paper.identification_checks.macros`).
     """
@@ -316,6 +322,9 @@ def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidate
         "physMaxChangedDesigns": latex.fmt(100 * max(pop["physical"]["changed_designs"].values()), 1),
         "physMaxFrameShare": latex.fmt(pop["physical"]["max_frame_share"], 2),
         "physFrameModeShare": latex.fmt(pop["physical"]["criteria"]["frame_mode_share"], 1),
+        "physThresholdMove": latex.fmt(100 * pop["physical"]["criteria"]["move"], 0),
+        **{k: latex.path_tex(p) for k, p in (("physRuleFile", paths.PHYSICAL / "hunting_rule.toml"),
+           ("physCandidatesFile", paths.PHYSICAL / "model_candidates.toml"), ("evidenceFile", paths.EVIDENCE))},
         **{latex.macro_key("identAccMae", n): latex.fmt(accepted["table3_mae_max"][n], 3) for n in INDEX_NAMES},
         **{latex.macro_key("identHoldPrior", k): latex.fmt(v, 0) for k, v in
            zip(("passed", "one", "two", "three"), hold["handbook"])},
@@ -412,7 +421,8 @@ def population(reports: Mapping[str, Mapping]) -> pd.DataFrame:
     """
     return pd.DataFrame({m: {"evaluations": r["n_evaluations"], "frame modes reported as hunting": r["frame_picks"],
                              "largest frame share of a reported mode": round(r["max_frame_share"], 3),
-                             "picks changed by the worst 10 % move [%]": round(100 * r["max_changed"], 3),
+                             f"picks changed by the worst {100 * r['criteria']['move']:g} % move [%]":
+                                 round(100 * r["max_changed"], 3),
                              "designs with a changed pick, worst move [%]":
                                  round(100 * max(r["changed_designs"].values()), 2),
                              "passes": r["passes"]} for m, r in reports.items()})
