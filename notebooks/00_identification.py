@@ -14,25 +14,17 @@
 # %% [markdown]
 # # 0 · Identifying what the paper leaves out (Section 2.1, Appendix Table 1)
 #
-# The paper prints the vehicle (Appendix Table 1) but not everything a 25-DOF model needs:
+# The paper prints the vehicle (Appendix Table 1) but not everything the model needs:
 # heights, the yaw-damper lever arm, damper counts, the direction of the rotating arm, how
 # the hunting mode is picked, how the two robustness indices are sampled.  Three models are
-# selectable by name (`--model`, the notebooks' `model_name`):
-#
-# * **physical** (the default, `robusthunt/data/models/physical/`): the hunting-mode rule is fixed by the
-#   physics *before any fit* — the wheelsets take part (kinetic-energy share ≥ 0.02) **and**
-#   the bogie frames carry at most 0.8 of the mode's energy, so a frame roll mode is never
-#   called hunting; the sampling conventions are read from the text (26 conicities, ddof 1);
-#   the vehicle values the paper leaves out are identified under these constraints;
-# * **identified** (`robusthunt/data/models/identified/vehicle.toml`, …): the first identification, whose rule looks at
-#   the wheelset share alone (fitted to 0.02) and whose std(ζ_λ) grid was fitted;
-# * **handbook** (`robusthunt/data/models/handbook/`): nothing fitted.
+# selectable by name (`--model`, the notebooks' `model_name`); each is described below from
+# its own files (its rule, its sampling of the indices), after the parameters.
 #
 # Every identification follows one protocol:
 #
 # 1. the candidates and their physical ranges were written down first
 #    (`robusthunt/data/models/physical/model_candidates.toml`, `robusthunt/data/models/identified/model_candidates.toml`);
-# 2. every published fact is catalogued with its role (`data/evidence.toml`): the 24 Table 3
+# 2. every published fact is catalogued with its role (`data/evidence.toml`): the Table 3
 #    values and the statement that s1–s6 pass Table 1 and their own condition are **fit**
 #    evidence; the three counts, the matching rules of Sections 3.1–3.5 and the statements
 #    of Sections 4–5 are **hold-out** evidence, which never chooses a value;
@@ -40,7 +32,8 @@
 #    ones, the best is refined with bounded `scipy.optimize` (`robusthunt.identification.identify`);
 # 4. leave-one-set-out cross-validation repeats the whole choice on five sets and predicts
 #    the sixth; a value is adopted only if, for every index, the left-out error is within
-#    1.5× the in-sample error **and** no worse than the unfitted model's.
+#    `cv_ratio_max` (`data/evidence.toml`) times the in-sample error **and** no worse than
+#    the unfitted model's.
 #
 # The results are cached (`data/generated/physical/identification.json`, `data/generated/identified/identification.json`;
 # recomputed when the candidates, the fit evidence or the unfitted model change:
@@ -50,6 +43,7 @@
 import pandas as pd
 
 from robusthunt import paths
+from robusthunt.analysis import models
 from robusthunt.analysis.indices import load_index_settings
 from robusthunt.analysis.thresholds import load_conditions, load_thresholds
 from robusthunt.identification import checks, identify
@@ -80,24 +74,27 @@ paper_counts = pd.read_csv(paths.PAPER_COUNTS, comment="#")["count"].tolist()
 for name, r in (("physical", phys), ("identified", result)):
     print(f"{name}: identification key {r['key']}: {r['n_combinations']} discrete combinations x "
           f"{r['n_grid_points']} grid points, {r['seconds']:.0f} s")
+display.models_markdown({name: models.load(name) for name in ("physical", "identified", "handbook")})
 
 # %% [markdown]
 # ## The evidence and its roles
 
 # %%
-evidence.groupby(["role", "kind"]).size().rename("facts").to_frame()
+display.Table(evidence.groupby(["role", "kind"]).size().rename("facts (facts)").reset_index(),
+              "The published facts of data/evidence.toml by role and kind.")
 
 # %% [markdown]
 # ## The hunting-mode rule, checked on a population before any fit
-# Each model's rule over 2,000 random designs of the Table 2 box at every condition the
+# Each model's rule over random designs of the Table 2 box at every condition the
 # indices use (`data/population.toml`, `data/population_designs.csv`): frame modes
-# (frame kinetic-energy share ≥ 0.9) reported as hunting, and the largest share of picks and
-# of designs whose pick changes when a threshold of the rule moves by 10 % toward or away
-# from the modes it separates (limit: 2 % of the designs).
+# (frame kinetic-energy share at least `frame_mode_share`) reported as hunting, and the
+# largest share of picks and of designs whose pick changes when a threshold of the rule
+# moves by `move` toward or away from the modes it separates (limit: `max_changed` of the
+# designs; all three in `[criteria]` of `data/population.toml`).
 
 # %%
 pop = {m: population.model_report(m) for m in ("handbook", "identified", "physical")}
-tables.population(pop)
+display.Table(tables.population(pop), "Each model's hunting rule on the population.", index=True)
 
 # %% [markdown]
 # ## The adopted model (physical): the candidates and their fit loss
@@ -106,12 +103,12 @@ tables.population(pop)
 # %%
 cand_table, tex = tables.candidates(phys, paper_counts)
 latex.write_tex(out.tables, "ident_candidates", tex)
-cand_table.round(1)
+display.Table(cand_table, "Adopted model: each discrete alternative and the least fit loss with it fixed.")
 
 # %%
 chosen, tex = tables.chosen(phys)
 latex.write_tex(out.tables, "ident_chosen", tex)
-chosen
+display.Table(chosen, "Adopted model: the identified values beside their priors.")
 
 # %%
 fig = plots_identify.identification_profiles(phys)
@@ -120,20 +117,20 @@ plots.finish(fig, out.figures, "ident_profiles")
 # %% [markdown]
 # ## Table 3: unfitted, identified and cross-validated
 # In sample: the identified model; leave-one-set-out: each set predicted by the model
-# identified on the other five; unfitted: the handbook values with the same rule and
+# identified on the other sets; unfitted: the handbook values with the same rule and
 # conventions.  The verdict of each index is *predictive* when the left-out error is within
-# 1.5× the in-sample error and no worse than the unfitted model's.
+# `cv_ratio_max` times the in-sample error and no worse than the unfitted model's.
 
 # %%
 mae, tex = tables.table3(phys, acc["table3_mae_max"], prior_label="unfitted model")
 latex.write_tex(out.tables, "ident_table3", tex)
-mae
+display.Table(mae, "Table 3 mean absolute error per index (-).", digits=3, index=True)
 
 # %%
-tables.predictive(phys)
+display.Table(tables.predictive(phys), "Cross-validation verdict per index (MAE, -).", digits=3, index=True)
 
 # %%
-tables.set_verdicts(phys)
+display.Table(tables.set_verdicts(phys), "The typical sets: Table 1 and their own condition.", index=True)
 
 # %% [markdown]
 # ### Where the typical sets miss, against the model's own error
@@ -145,7 +142,7 @@ tables.set_verdicts(phys)
 # %%
 phys_misses = tables.misses(phys, evidence, load_thresholds(), load_conditions(),
                             load_index_settings(paths.PHYSICAL / "index_settings.toml").n_par)
-phys_misses.round(4)
+display.Table(phys_misses, "Every miss of a bound by a typical set, against the model's error (-).", digits=4)
 
 # %% [markdown]
 # The fit screens std(ζ_par) on its first perturbations (`screen_n_par` of the candidates file);
@@ -156,10 +153,11 @@ phys_misses.round(4)
 
 # %%
 phys_screen = checks.screen_against_full(phys, paths.PHYSICAL / "model_candidates.toml")
-check_tables.screen(phys_screen, phys, load_thresholds()["std_par"].max).round(4)
+display.Table(check_tables.screen(phys_screen, phys, load_thresholds()["std_par"].max),
+              "std(ζ_par) of each set, screened and full (-), and the sets passing Table 1.", index=True)
 
 # %%
-check_tables.grid_passing(phys).round(1)
+display.Table(check_tables.grid_passing(phys), "The grid's least loss with at least k sets passing.", index=True)
 
 # %% [markdown]
 # A check, not part of the fit: the chosen continuous values refined again on the full
@@ -169,7 +167,7 @@ check_tables.grid_passing(phys).round(1)
 
 # %%
 phys_full = checks.cached_full_sample_refinement("physical")
-check_tables.full_sample(phys_full).round(4)
+display.Table(check_tables.full_sample(phys_full), "The chosen values refined on the full sample.", index=True)
 
 # %% [markdown]
 # ### The held heights, justified by their profiles
@@ -179,31 +177,34 @@ check_tables.full_sample(phys_full).round(4)
 # best one in the range, so fitting it would fit noise.
 
 # %%
-tables.held_verdicts(phys)
+display.Table(tables.held_verdicts(phys), "The held heights (m) and their profile gains.", index=True)
 
 # %%
-tables.folds(phys)
+display.Table(tables.folds(phys), "The values identified with each set left out.")
 
 # %% [markdown]
 # ## The first identification (model `identified`), kept beside it
 # Its rule picks by the wheelset share alone and reports frame roll modes as hunting (the
 # population table above); its fit does not predict std(ζ_λ) and std(ζ_par).  It stays
 # selectable and is reported here and in the manuscript's appendix, never adopted.  Its
-# candidates carry a small hold-out screening (1,000 designs, counts scaled to 50,000),
+# candidates carry a small hold-out screening (counts scaled to the paper's sample),
 # shown and never used to choose; the paper's counts are 39, 49 and 137.
 
 # %%
-tables.candidates(result, paper_counts)[0].round(1)
+display.Table(tables.candidates(result, paper_counts)[0],
+              "First identification: each discrete alternative, its fit loss and its hold-out screening (designs).")
 
 # %%
-tables.predictive(result)
+display.Table(tables.predictive(result), "First identification: cross-validation verdict per index (MAE, -).",
+              digits=3, index=True)
 
 # %%
 hold = tables.holdout(result, paper_counts)
-hold
+display.Table(hold, "First identification: designs passing, scaled to the paper's sample (designs).", index=True)
 
 # %%
-tables.three_models(result, phys, acc["table3_mae_max"]).round(4)
+display.Table(tables.three_models(result, phys, acc["table3_mae_max"]),
+              "Table 3 MAE of the three models (-).", digits=3, index=True)
 
 # %%
 numbers = tables.macros(result, phys, pop, cands.settings, evidence, acc, hold, phys_misses, phys_screen,
@@ -211,3 +212,10 @@ numbers = tables.macros(result, phys, pop, cands.settings, evidence, acc, hold, 
 latex.update_numbers(out.generated, "00", numbers)
 out.check(outputs.files("00_identification"))
 display.macros_line(numbers, out.generated, "00")
+
+# %% [markdown]
+# ## Summary
+# What the identification adopted and how well it predicts, from the tables above.
+
+# %%
+display.identification_summary(phys, cand_table)

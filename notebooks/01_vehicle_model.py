@@ -14,7 +14,7 @@
 # %% [markdown]
 # # 1 · The vehicle model (Section 2.1)
 #
-# The paper's car is a 25-coordinate linear lateral model: four wheelsets (lateral, yaw),
+# The paper's car is a linear lateral model: four wheelsets (lateral, yaw),
 # two bogie frames and the carbody (lateral, yaw, roll), and the series nodes of the
 # Maxwell yaw dampers and secondary lateral dampers.  This notebook lists the coordinates,
 # writes Appendix Table 1 together with every value we had to assume, and shows the modes
@@ -28,6 +28,7 @@
 # %% tags=["remove-input"]
 import numpy as np
 import pandas as pd
+from IPython.display import Markdown, display
 
 from robusthunt.analysis.designspace import load_design_space
 from robusthunt.model import car, modes, statespace, units, vehicle
@@ -51,13 +52,12 @@ nominal_conicity = 0.17       # equivalent conicity of the modal analysis [-]
 params = parameters.check_parameters(globals(), "01_vehicle_model", before=_before)
 setup = parameters.model_setup(params)       # the model (vehicle, rule, settings) every call below is given
 out = parameters.OutputFolders(params["output_dir"])
-parameters.parameter_table(params)
+show.parameters_markdown(params, globals())
 
 # %% [markdown]
 # ## Coordinates
-# 17 body coordinates plus one massless node per Maxwell damper.  The nodes are kept as
-# first-order states (the dashpot elongations), so the state vector has 2·17 + 8 = 42
-# entries although the paper's Eq. (3) is written for 25 second-order coordinates.
+# The body coordinates and one massless node per Maxwell damper; the paper's Eq. (3) is
+# written for the coordinates as second-order ones.
 
 # %%
 veh = setup.vehicle
@@ -66,8 +66,8 @@ parts = statespace.system_parts(veh)
 dofs = pd.DataFrame({"coordinate": list(mdl.dof_names) + list(mdl.node_names),
                      "kind": ["body"] * mdl.ndof + ["Maxwell damper node"] * len(mdl.node_names),
                      "group": list(mdl.group) + ["damper"] * len(mdl.node_names)})
-print(f"{len(dofs)} coordinates: {mdl.ndof} body + {len(mdl.node_names)} damper nodes; {parts.nstate} first-order states")
-dofs
+display(show.coordinates_markdown(mdl, parts))
+show.Table(dofs, "The coordinates of the model.")
 
 # %% [markdown]
 # ## The model drawn (the paper's Fig. 1)
@@ -80,17 +80,16 @@ dofs
 layout = plots_model.model_layout(setup, mdl)
 fig = plots_model.model_figure(layout)
 plots.finish(fig, out.figures, "fig01_model")
-pd.DataFrame([{"element": e.name, "kind": e.kind, "direction": e.direction, "from": e.bodies[0], "to": e.bodies[1],
-               "x (m)": round(e.point[0], 3), "y (m)": round(e.point[1], 3), "z (m)": round(e.point[2], 3)}
-              for e in layout.elements]).groupby(["kind", "direction"]).size().rename("elements").to_frame()
+show.Table(pd.DataFrame([{"kind": e.kind, "direction": e.direction} for e in layout.elements])
+           .groupby(["kind", "direction"]).size().rename("elements").reset_index(), "The suspension elements drawn.")
 
 # %% [markdown]
 # ## Appendix Table 1, our assumptions and the identified values
 # The paper's values (the `[paper]` section of the model's `vehicle.toml`, in the paper's units) beside the values
 # our model uses, then the values the paper does not give: handbook values (`[assumed]`,
 # each with its reason and source) and values identified from the paper's evidence
-# (`[identified]`, notebook 00).  The identification found the carbody's roll and yaw
-# inertias exchanged, so the model uses the paper's two values the other way round.
+# (`[identified]`, notebook 00).  Which printed values the model changes, and why, is said
+# below the table, from the table.
 
 # %%
 paper_rows = vehicle.paper_table(veh.source)
@@ -99,16 +98,17 @@ identified_rows = vehicle.identified_table(veh.source)
 latex.write_tex(out.tables, "appendix_vehicle", tables.appendix_table_tex(paper_rows, assumed_rows, identified_rows))
 latex.write_tex(out.tables, "assumptions_model", tables.model_assumptions_tex(setup))
 vehicle_table = show.vehicle_frame(paper_rows, setup)
-display(vehicle_table)
-display(pd.DataFrame(assumed_rows))
-show.identified_frame(identified_rows)
+display(show.Table(vehicle_table, "Appendix Table 1: the paper's values and those the model uses."))
+display(show.vehicle_markdown(vehicle_table))
+display(show.Table(pd.DataFrame(assumed_rows), "Values the paper does not give: handbook values."))
+show.Table(show.identified_frame(identified_rows), "Values the paper does not give: identified (notebook 00).")
 
 # %% [markdown]
 # ## Modes of a nominal design
 # Eigen-analysis of the state matrix A (Eq. 3) at the given speed and conicity:
 # damped frequency, ζ = Re(s)/|s| and the share of kinetic energy in the wheelsets,
 # frames and carbody of every oscillatory mode.  The hunting mode is picked by the rule of
-# the model's `hunting_rule.toml` (frequency band and wheelset share).
+# the model's `hunting_rule.toml`, stated below from that file.
 
 # %%
 space = load_design_space()
@@ -125,7 +125,8 @@ latex.write_tex(out.tables, "modes_nominal", tables.modes_tex(table_shown, desig
 fig = plots_stability.mode_shares(table_shown, title=f"nominal design at {params['nominal_speed_kmh']:g} km/h, "
                         f"conicity {params['nominal_conicity']:g}")
 plots.finish(fig, out.figures, "fig_modes_nominal")
-show.rounded(table_shown)
+display(Markdown(f"The hunting mode: {show.rule_text(rule)} (`{setup.name}` model)."))
+show.Table(table_shown, "The oscillatory modes of the nominal design (frequency in Hz, ζ and shares -).")
 
 # %% tags=["remove-input"]
 hunt = table[table["hunting"]].iloc[0] if table["hunting"].any() else None

@@ -56,7 +56,7 @@ setup = parameters.model_setup(params)       # the model (vehicle, rule, setting
 out = parameters.OutputFolders(params["output_dir"])
 thresholds = parameters.search_thresholds(params, setup.thresholds)
 n = parameters.effective_n_sets(params)
-parameters.parameter_table(params)
+show.parameters_markdown(params, globals())
 
 # %% [markdown]
 # ## Table 1 — indices, conditions, thresholds
@@ -67,7 +67,7 @@ parameters.parameter_table(params)
 paper_thresholds = load_thresholds()
 latex.write_tex(out.tables, "table1", tables.table1_tex(thresholds, paper=paper_thresholds))
 threshold_table = show.thresholds_frame(thresholds, paper_thresholds)
-threshold_table
+show.Table(threshold_table, "Table 1: the paper's thresholds and this run's.")
 
 # %% [markdown]
 # ## Table 2 — ranges and intervals of the design parameters
@@ -75,12 +75,12 @@ threshold_table
 # %%
 space = load_design_space()
 latex.write_tex(out.tables, "table2", tables.table2_tex(space))
-space.table()
+show.Table(space.table(), "Table 2: the five intervals of each design parameter.", index=True)
 
 # %% [markdown]
 # ## The design search (Fig. 2)
 # Designs are drawn uniformly in the Table 2 box; ζ_low and ζ_norm (one eigen-solve each)
-# go first, then std(ζ_λ) (26 solves) and std(ζ_par) (1000 solves).  The set of passing
+# go first, then std(ζ_λ) (one per conicity) and std(ζ_par) (one per perturbation).  The set of passing
 # designs does not depend on that order.
 
 # %%
@@ -89,8 +89,9 @@ search = cache.cached_search(n, params["seed"], thresholds, params["results_dir"
 df = search.results
 stages = discrete.stage_counts(df)
 print(f"{search.source}: {search.path.name}")
-display(show.search_size_frame(len(df), parameters.PAPER_N_SETS, int(df["passed"].sum())))
-stages
+display(show.Table(show.search_size_frame(len(df), parameters.PAPER_N_SETS, int(df["passed"].sum())),
+                   "Designs drawn and passing."))
+show.Table(stages, "The search stage by stage (designs).")
 
 # %%
 latex.write_tex(out.tables, "stages", tables.stages_tex(stages, thresholds))

@@ -80,7 +80,7 @@ out = parameters.OutputFolders(params["output_dir"])
 thresholds = parameters.search_thresholds(params, setup.thresholds)
 conditions = parameters.condition_list(params)
 n = parameters.effective_n_sets(params)
-parameters.parameter_table(params)
+show.parameters_markdown(params, globals())
 
 # %%
 search = cache.cached_search(n, params["seed"], thresholds, params["results_dir"], method=params["method"],
@@ -101,7 +101,8 @@ fig = plots.design_results(space.normalise(passed[cols].to_numpy(float)), poly, 
                            colour_label=f"{names.INDEX_TEX['zeta_norm']} (-)")
 plots.finish(fig, out.figures, "fig03_design_results")
 latex.write_tex(out.tables, "polylines", tables.polylines_tex(poly, top=10))
-poly.head(10)
+show.Table(poly.head(10), "The ten most frequent discrete polylines of the passing designs (interval 1–5 of "
+           "each parameter, Table 2).")
 
 # %%
 fig = plots.bar3d_counts(rulebook.interval_counts(passed, "kpx", "csx", "kncsx", space), "kpx", "csx", "kncsx")
@@ -118,7 +119,8 @@ labels = {c.number: macros.condition_word(c) for c in conditions}
 fig = plots.index_boxplots({"Table 1": passed, **{labels[k]: g for k, g in groups.items()}},
                            thresholds={i: (thresholds[i].min, thresholds[i].max) for i in names.INDEX_NAMES})
 plots.finish(fig, out.figures, "fig06_index_boxplots")
-pd.DataFrame({labels[k]: g[list(names.INDEX_NAMES)].median() for k, g in groups.items()}).round(3)
+show.Table(pd.DataFrame({labels[k]: g[list(names.INDEX_NAMES)].median() for k, g in groups.items()}),
+           "Median of each index in each condition (-).", digits=3, index=True)
 
 # %% [markdown]
 # ## 3.3–3.5 Designs of each condition — Figs. 7, 8, 9 and 10
@@ -151,20 +153,24 @@ latex.write_tex(out.tables, "repro_counts", tables.counts_report_tex(count_rows)
 rules = rulebook.rule_checks_search(passed, conditions, space)
 latex.write_tex(out.tables, "repro_rules_search", tables.rules_report_tex(
     rules, "Matching rules of Section 3 checked on our passing designs.", "tab:repro-rules-search"))
-display(show.conditions_frame(conditions, load_conditions()))
-display(show.counts_frame(count_rows, parameters.PAPER_N_SETS))
-show.checks_frame(rules)
+display(show.Table(show.conditions_frame(conditions, load_conditions()), "The condition bounds: the paper's and "
+                   "this run's."))
+display(show.Table(show.counts_frame(count_rows, parameters.PAPER_N_SETS), "Designs per condition: the paper's count "
+                   "and ours."))
+show.checks_table(rules, "The matching rules of Section 3 checked on our passing designs.")
 
 # %% [markdown]
 # ## Count forensics
 # Why our counts differ from the paper's, computed from the search results and the model in
-# use (`robusthunt.forensics`): the filter stage by stage with the quantiles of each index;
-# the threshold and the offset of each condition's index that would give the paper's count,
-# and what the offset does to Table 3; distinct discrete polylines; the sample sizes the
-# counts imply; where s1–s6 sit among the passing designs; the 24 stage orders; one shared
-# extra tightening of the other thresholds.  The counts stay hold-out evidence: judged here,
-# never used to choose anything.  Values the filter did not compute (a design stops at the
-# first stage it fails) are NaN; a `std_par` that stopped early is a lower bound, marked.
+# use (`robusthunt.forensics`).  Two tables: the filter stage by stage, and per condition what
+# would give the paper's count (its bound, an offset of its index and what that offset does
+# to Table 3, distinct discrete polylines, the sample size the count implies).  The plot: one
+# shared extra tightening of the other thresholds, the count it leaves and the typical sets
+# still passing.  Then the conclusions, each drawn from the analysis (which also holds the
+# positions of s1–s6 among the passing designs and every order of the stages: the fields
+# `positions` and `orders` of `robusthunt.forensics.Forensics`).  The counts
+# stay hold-out evidence: judged here, never used to choose anything.  A design stops at the
+# first stage it fails, so a `std_par` that stopped early is a lower bound (counted).
 
 # %%
 ours = table3.compute(published, setup)
@@ -173,11 +179,10 @@ fx = forensics.analyse(search.results, ours, published, thresholds, conditions, 
 for name, text in forensics_tex.tables(fx, thresholds).items():
     latex.write_tex(out.tables, name, text)
 latex.update_numbers(out.generated, "forensics", forensics_tex.macros(fx))
-display(fx.funnel, fx.funnel_quantiles, fx.thresholds, fx.offsets, fx.polylines, fx.implied, pd.Series(fx.spread, name="implied n"))
+display(*show.forensics_tables(fx))
+show.show_tightening(fx)
 
 # %%
-display(fx.positions.pivot(index="set", columns="index", values=["pct_ours", "pct_published"]), fx.membership)
-display(fx.orders.head(), pd.Series(fx.orders_summary, name="orders"), fx.tightening, fx.tightening_scan)
 display(Markdown("\n".join(f"- {s}" for s in fx.conclusion["sentences"])))
 
 # %% tags=["remove-input"]
@@ -194,4 +199,4 @@ show.macros_line(numbers, out.generated, "03")
 
 # %%
 show.summary_markdown({"Counts per single-index condition": show.verdicts_of(count_rows),
-                       "Matching rules of Section 3": show.verdicts_of(rules)})
+                       "Matching rules of Section 3": show.statement_verdicts(rules)})

@@ -22,7 +22,7 @@
 
 # %% tags=["remove-input"]
 import pandas as pd
-from IPython.display import Markdown, display
+from IPython.display import display
 
 from robusthunt.analysis import assumptions as sensitivity
 from robusthunt.analysis import models, table3
@@ -69,7 +69,7 @@ out = parameters.OutputFolders(params["output_dir"])
 thresholds = parameters.search_thresholds(params, setup.thresholds)
 sizes = typical_sets.stability_sizes(params, setup.settings.n_par)   # quick mode: robusthunt/data/paper/search.toml
 grid = typical_sets.grids(params, sizes["map_n_speeds"], sizes["map_n_conicities"])
-parameters.parameter_table(params)
+show.parameters_markdown(params, globals())
 
 # %% [markdown]
 # ## Table 3 — the typical sets and their indices
@@ -86,9 +86,9 @@ frame = table3.compare(ours, published)
 latex.write_tex(out.tables, "table3", tables.table3_tex(published, ours))
 latex.write_tex(out.tables, "repro_table3", tables.table3_report_tex(frame))
 mae = table3.mae(frame)
-display(show.table3_frame(frame))
-display(show.table3_verdicts(frame))
-mae.round(3).rename("mean |ours - paper| (-)").to_frame()
+display(show.Table(show.table3_frame(frame), "Table 3: the paper's indices of s1–s6 and ours.", digits=3, index=True))
+display(show.Table(show.table3_verdicts(frame), "The verdict of each Table 3 value.", index=True))
+show.Table(mae.rename("mean |ours − paper| (-)").reset_index(), "Mean absolute difference per index.", digits=3)
 
 # %% [markdown]
 # ## How much Table 3 depends on single unstated values
@@ -96,24 +96,26 @@ mae.round(3).rename("mean |ours - paper| (-)").to_frame()
 # from the model in use; the mean absolute difference from the published Table 3 is
 # recomputed for each.  This is a one-at-a-time view only: the values are chosen by the
 # identification (notebook 00), which searches every combination of its candidates on the
-# fit evidence.  Quick runs use 100 perturbations for std(ζ_par) (`[quick_stability]` of
+# fit evidence.  Quick runs use fewer perturbations for std(ζ_par) (`[quick_stability]` of
 # `robusthunt/data/paper/search.toml`, which also gives their coarser grid of Fig. 13).
 
 # %%
 sens = sensitivity.assumption_sensitivity(typical_sets.sensitivity_setup(setup, sizes["sensitivity_n_par"]))
 latex.write_tex(out.tables, "repro_sensitivity", tables.sensitivity_tex(sens))
-sens.round(3)
+show.Table(sens, "Table 3 MAE per index with one unstated value changed (-).", digits=3)
 
 # %% [markdown]
 # ## Critical speeds
 # The lowest speed at which the hunting mode (and, separately, any mode) becomes unstable,
-# scanned from 20 to 800 km/h (km/h; the paper gives no critical speeds).
+# scanned over the speed range of the root loci (`locus_speed_min_kmh` to `locus_speed_max_kmh`;
+# the paper gives no critical speeds).
 
 # %%
 lam_norm = thresholds["zeta_norm"].conicity          # the critical speeds quoted in the text are at this conicity
 crit = typical_sets.critical_speeds(sets, designs, [*params["critical_conicities"], lam_norm], setup)
 latex.write_tex(out.tables, "critical_speeds", tables.critical_speeds_tex(crit))
-crit.round(0)
+show.Table(crit, "Critical speeds (km/h) at each conicity (-); ∞: stable over the whole scan.", digits=0,
+           index=True)
 
 # %% [markdown]
 # ## Fig. 11 — root loci over speed; Fig. 12 — over conicity
@@ -142,7 +144,7 @@ rules = rulebook.rule_checks_sets(ours, published, thresholds, speed_loci, conic
                                   grid.map_conicities, setup)
 latex.write_tex(out.tables, "repro_rules_sets", tables.rules_report_tex(
     rules, "Statements of Section 4 and of the conclusions checked on the typical sets.", "tab:repro-rules-sets"))
-show.checks_frame(rules)
+show.checks_table(rules, "The statements of Section 4 and of the conclusions checked on the typical sets.")
 
 # %% [markdown]
 # ## The other models beside it
@@ -156,9 +158,9 @@ beside = {name: typical_sets.model_statements(models.load(name), published, thre
           for name in models.names() if name != setup.name}
 alt_ours, alt_rules = beside[other].ours, beside[other].rules
 alt_mae = table3.mae(table3.compare(alt_ours, published))
-side = pd.DataFrame({setup.name: [r.verdict for r in rules], **{n: [r.verdict for r in b.rules] for n, b in beside.items()}},
-                    index=[r.key for r in rules])
-side
+side = pd.DataFrame({"the paper states": [r.statement for r in rules], setup.name: [r.verdict for r in rules],
+                     **{n: [r.verdict for r in b.rules] for n, b in beside.items()}})
+show.Table(side, "The verdict of each statement with each model.")
 
 # %% [markdown]
 # ## The scorecard
@@ -169,7 +171,7 @@ side
 stored = scorecard.stored_search(*parameters.stored_search_size(params), thresholds, setup=setup)
 card = scorecard.build(frame, ours, rules, *(scorecard.search_verdicts(stored) if stored is not None else (None, None)))
 scorecard.write(out.root, card)
-display(Markdown(scorecard.markdown(card)))
+show.scorecard_table(card, "The scorecard: every item of the paper, our result and its verdict.")
 
 # %% tags=["remove-input"]
 numbers = macros.stability_macros(ours=ours, mae=mae, frame=frame, critical=crit, critical_conicity=lam_norm,
@@ -189,7 +191,7 @@ show.macros_line(numbers, out.generated, "04")
 
 # %%
 show.summary_markdown({"Table 3 values": show.verdicts_of(frame),
-                       f"Statements of Section 4 ({setup.name} model)": show.verdicts_of(rules),
-                       f"Statements of Section 4 ({other} model)": show.verdicts_of(alt_rules)},
+                       f"Statements of Section 4 ({setup.name} model)": show.statement_verdicts(rules),
+                       f"Statements of Section 4 ({other} model)": show.statement_verdicts(alt_rules)},
                       [show.difference_note(f"Mean |ours - paper| of Table 3 per index ({setup.name} model)", mae),
                        show.difference_note(f"Mean |ours - paper| of Table 3 per index ({other} model)", alt_mae)])

@@ -30,9 +30,9 @@
 #    front, and the Table 2 interval shares and rank correlations of the designs found.
 #
 # std($\zeta_{par}$) costs one eigen-solve per perturbed design; here it uses fewer than
-# the paper's 1000 perturbations (parameters `gsa_std_par_samples`, `moo_std_par_samples`;
-# the reduced samples are the first rows of the full 1000).  The effect is measured on a
-# subset against the full 1000.
+# the paper's perturbations (parameters `gsa_std_par_samples`, `moo_std_par_samples`;
+# the reduced samples are the first rows of the full sample).  The effect is measured on a
+# subset against the full sample.
 
 # %% tags=["remove-input"]
 import dataclasses
@@ -80,7 +80,7 @@ out = parameters.OutputFolders(params["output_dir"])
 setup = parameters.model_setup(params)   # the default model (vehicle, rule, settings, Table 1), passed to every call
 thresholds = setup.thresholds
 base_settings = setup.settings
-report.sizes_frame(sizes)
+show.Table(report.sizes_frame(sizes), "The sizes of this run.", index=True)
 
 # %% [markdown]
 # ## 1 · Sobol' indices of the four robust indices over the Table 2 box
@@ -105,24 +105,24 @@ latex.write_tex(out.tables, "beyond_sobol", beyond.sobol_tex(sobol, conf_level))
 top = gsa.dominant_parameters(sobol)
 n_nan = sobol.groupby("output")["n_nan"].first()
 print(f"{sobol.attrs['n_designs']} designs in {gsa_seconds:.0f} s; NaN replaced: {n_nan.to_dict()}")
-top
+show.Table(top, "The dominant parameters of each index (total-order Sobol' index S_T).")
 
 # %% [markdown]
 # **Beside the paper's rules.**  Third Condition (Section 3.5): conicity robustness needs
 # $c_{sx}$ in Min — then $c_{sx}$ should dominate std($\zeta_\lambda$).  First Condition
-# (3.3): low-conicity stability needs a larger $c_{sy}$ and a smaller $k_{ncsx}$ — then
+# (Section 3.3): low-conicity stability needs a larger $c_{sy}$ and a smaller $k_{ncsx}$ — then
 # these two should carry most of the variance of $\zeta_{low}$.  A verdict is
 # *consistent* only when the $S_T$ intervals separate (`data/verdict_criteria.toml`,
 # `[beyond]`); overlapping intervals are *inconclusive*.
 
 # %%
 gsa_rules = beyond.gsa_checks(sobol)
-show.checks_frame(gsa_rules)
+show.checks_table(gsa_rules, "The paper's rules beside the Sobol' indices.")
 
 # %% [markdown]
 # ## 2 · Reduced vs full std($\zeta_{par}$) on a subset
 # The same designs (the first `check_n_designs` of a random DOE sample, seed `gsa_seed`)
-# with the GSA's and the MOO's reduced samples against the paper's 1000; verdicts compared
+# with the GSA's and the MOO's reduced samples against the paper's full sample; verdicts compared
 # at the Table 1 maximum and at the Second Condition's.
 
 # %%
@@ -135,7 +135,8 @@ fig = plots_beyond.std_par_check({n: f for n, (f, _) in checks.items()}, base_se
 plots.finish(fig, out.figures, "fig_beyond_std_par_check")
 latex.write_tex(out.tables, "beyond_std_par_check",
                 beyond.std_par_check_tex({n: s for n, (_, s) in checks.items()}, cut, sizes["check_n_designs"]))
-pd.DataFrame({n: s for n, (_, s) in checks.items()}).round(3)
+show.Table(pd.DataFrame({n: s for n, (_, s) in checks.items()}), "Reduced against full std(ζ_par), per reduced "
+           "sample size (perturbations).", digits=3, index=True)
 
 # %% [markdown]
 # ## 3 · NSGA-II vs DOE on the same evaluation budget
@@ -164,7 +165,7 @@ for s in sizes["doe_seeds"]:
 assert all(len(h) == budget for h in runs.values()), {k: len(h) for k, h in runs.items()}
 run_table = report.run_table(runs, seconds, conditions, thresholds)
 latex.write_tex(out.tables, "beyond_runs", beyond.runs_tex(run_table, [c.name for c in conditions]))
-run_table
+show.Table(run_table, "Each run: evaluations, eigen-solves, feasible designs and designs per condition.")
 
 # %% [markdown]
 # ### Evaluations to the first K designs of each condition
@@ -175,7 +176,8 @@ run_table
 curves, etk_summary = report.evaluations_to_k(runs, methods, conditions, sizes["ks"], thresholds)
 fig = plots_beyond.found_curves(curves, {f"{c.name} (K = {k})": k for c, k in zip(conditions, sizes["ks"])})
 plots.finish(fig, out.figures, "fig_beyond_evaluations_to_k")
-pd.DataFrame({(c, m): s for c, d in etk_summary.items() for m, s in d.items()}).T
+show.Table(pd.DataFrame({(c, m): s for c, d in etk_summary.items() for m, s in d.items()}).T,
+           "Evaluations to the first K designs of each condition (evaluations; ∞: not reached).", index=True)
 
 # %% [markdown]
 # ### Hypervolume of the feasible designs found so far
@@ -189,7 +191,7 @@ hv = {label: moo_compare.hypervolume_curve(h, thresholds=thresholds) for label, 
 fig = plots_beyond.hypervolume_curves(hv)
 plots.finish(fig, out.figures, "fig_beyond_hypervolume")
 hv_summary = report.hypervolumes(hv, methods, budget)
-pd.DataFrame(hv_summary)
+show.hypervolume_table(hv_summary, methods)
 
 # %% [markdown]
 # ### Pareto front: NSGA-II's non-dominated designs and the DOE's feasible designs
@@ -201,7 +203,7 @@ ga_front = moo.pareto_front(ga_feasible)
 doe_front = moo.pareto_front(doe_feasible)
 fig = plots_beyond.pareto_front({"DOE feasible": doe_feasible, "NSGA-II front": ga_front})
 plots.finish(fig, out.figures, "fig_beyond_pareto")
-len(ga_front), len(doe_front)
+show.front_sizes(len(ga_front), len(doe_front))
 
 # %% [markdown]
 # ### Matching tendencies: do the GA's feasible designs look like the DOE's?
@@ -220,10 +222,11 @@ third_condition = [c for c in conditions if c.index == "std_lambda"][0]
 space = load_design_space()
 third = {"DOE": report.csx_min_share(doe_feasible, third_condition, space, thresholds),
          "NSGA-II": report.csx_min_share(ga_feasible, third_condition, space, thresholds)}
-display(match["distance"])
-display(sig)
-pd.DataFrame({"set": list(third), "Third-Condition designs": [n for _, n in third.values()],
-              "share with csx in Min": [share for share, _ in third.values()]})
+display(show.Table(match["distance"], "Table 2 interval shares: total-variation distance and modal interval."))
+display(show.Table(sig, "Rank correlations of the parameter pairs significant in the DOE."))
+show.Table(pd.DataFrame({"set": list(third), "Third-Condition designs (designs)": [n for _, n in third.values()],
+                         "share with csx in Min": [share for share, _ in third.values()]}),
+           "Third-Condition designs found and their share with csx in Min.")
 
 # %% [markdown]
 # ## The paper's statements beside these results
@@ -235,7 +238,7 @@ ga_rules = beyond.ga_checks(etk_summary, corr, budget)
 statements = gsa_rules + ga_rules
 latex.write_tex(out.tables, "beyond_statements", tables.rules_report_tex(
     statements, "The paper's statements beside the Sobol' indices and NSGA-II (notebook 05).", "tab:beyond-statements"))
-show.checks_frame(statements)
+show.checks_table(statements, "The paper's statements beside the Sobol' indices and NSGA-II.")
 
 # %% [markdown]
 # ## Numbers for the manuscript
@@ -256,4 +259,5 @@ show.macros_line(numbers, out.generated, "05")
 # The paper's statements beside the Sobol' indices and NSGA-II, from the verdicts above.
 
 # %%
-show.summary_markdown({"The paper's statements beside the Sobol' indices and NSGA-II": show.verdicts_of(statements)})
+show.summary_markdown({"The paper's statements beside the Sobol' indices and NSGA-II":
+                       show.statement_verdicts(statements)})
