@@ -26,7 +26,7 @@ from ..analysis import models
 from ..analysis.models import Setup
 from ..model import units
 from ..names import INDEX_NAMES, INDEX_TEX, PARAMETER_TEX
-from .rules.registry import RuleCheck, _markdown_text
+from .rules.registry import RuleCheck
 
 if TYPE_CHECKING:
     from IPython.display import Markdown
@@ -137,27 +137,6 @@ def identified_frame(rows: Sequence[Mapping]) -> pd.DataFrame:
                     "range or candidates": ", ".join(plain(c) for c in cands) if cands is not None else "",
                     "at a bound": {True: "yes", False: "no"}.get(r.get("at_bound"), ""), "source": r.get("source", "")})
     return pd.DataFrame(out)
-
-
-#: Decimals of the columns of the notebooks' frames, by the start of the column name.
-ROUNDING = (("freq", 2), ("zeta", 3), ("std", 3), ("share", 3), ("speed", 0), ("real", 2), ("imag", 2))
-
-
-def rounded(frame: pd.DataFrame) -> pd.DataFrame:
-    """A copy with sensible decimals per column: frequencies 2, ζ and std 3, shares 3, speeds 0.
-
-    Parameters
-    ----------
-    frame : pd.DataFrame
-        A table with some of those columns.
-
-    Returns
-    -------
-    pd.DataFrame
-        The rounded copy.
-    """
-    dec = {c: d for c in frame.columns for p, d in ROUNDING if isinstance(c, str) and c.startswith(p)}
-    return frame.round(dec)
 
 
 def thresholds_frame(ours, paper) -> pd.DataFrame:
@@ -291,23 +270,6 @@ def table3_verdicts(frame: pd.DataFrame) -> pd.DataFrame:
         One row per set, one column per index.
     """
     return frame.pivot(index="set", columns="index", values="verdict")[list(INDEX_NAMES)]
-
-
-def checks_frame(checks: Sequence[RuleCheck]) -> pd.DataFrame:
-    """Rule checks as a table: rule, where, the paper states, our evidence, verdict.
-
-    Parameters
-    ----------
-    checks : Sequence[RuleCheck]
-        The rule checks.
-
-    Returns
-    -------
-    pd.DataFrame
-        One row per check.
-    """
-    return pd.DataFrame([{"rule": c.key, "where": c.where, "the paper states": _markdown_text(c.statement),
-                          "our evidence": _markdown_text(c.evidence), "verdict": c.verdict} for c in checks])
 
 
 def verdicts_of(items) -> dict[str, str]:
@@ -1104,7 +1066,7 @@ def front_sizes(n_ga: int, n_doe: int) -> Markdown:
 
 
 __all__ = ["plain", "vehicle_frame", "thresholds_frame", "conditions_frame", "search_size_frame", "counts_frame",
-           "identified_frame", "rounded", "table3_frame", "table3_verdicts", "checks_frame", "verdicts_of",
+           "identified_frame", "table3_frame", "table3_verdicts", "verdicts_of",
            "summary_markdown",
            "difference_note", "vehicle_summary", "search_summary", "macros_line", "SAME", "CHANGED", "tex_text",
            "symbol",

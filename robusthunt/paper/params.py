@@ -17,7 +17,6 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import pandas as pd
 
 from .. import paths
 from ..analysis import models
@@ -373,22 +372,6 @@ def model_setup(params: Mapping[str, Any]) -> Setup:
     robusthunt.models.Setup
     """
     return models.load(params.get("model_name", models.DEFAULT))
-
-
-def parameter_table(params: Mapping[str, Any]) -> pd.DataFrame:
-    """The validated parameters as a two-column table (for the notebooks).
-
-    Parameters
-    ----------
-    params : Mapping[str, Any]
-        The checked parameters.
-
-    Returns
-    -------
-    pd.DataFrame
-        Columns parameter, value.
-    """
-    return pd.DataFrame({"parameter": list(params), "value": [str(v) for v in params.values()]})
 
 
 @dataclasses.dataclass(frozen=True)
