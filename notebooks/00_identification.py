@@ -80,7 +80,7 @@ display.models_markdown({name: models.load(name) for name in ("physical", "ident
 # ## The evidence and its roles
 
 # %%
-display.Table(evidence.groupby(["role", "kind"]).size().rename("facts (facts)").reset_index(),
+display.Table(evidence.groupby(["role", "kind"]).size().rename("facts").reset_index(),
               "The published facts of data/evidence.toml by role and kind.")
 
 # %% [markdown]
@@ -112,7 +112,7 @@ display.Table(chosen, "Adopted model: the identified values beside their priors.
 
 # %%
 fig = plots_identify.identification_profiles(phys)
-plots.finish(fig, out.figures, "ident_profiles")
+_ = plots.finish(fig, out.figures, "ident_profiles")
 
 # %% [markdown]
 # ## Table 3: unfitted, identified and cross-validated

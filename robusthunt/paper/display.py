@@ -25,6 +25,7 @@ from .. import paths
 from ..analysis import models
 from ..analysis.models import Setup
 from ..model import units
+from ..model import vehicle as vehicle_mod
 from ..names import INDEX_NAMES, INDEX_TEX, PARAMETER_TEX
 from .rules.registry import RuleCheck
 
@@ -98,6 +99,9 @@ def vehicle_frame(paper_rows: Sequence[Mapping], setup: Setup | None = None) -> 
         numbers are formatted text (thousands separators, no exponent notation).
     """
     vehicle = models.resolve(setup).vehicle
+    # an identified value (notebook 00) that replaces a printed one: same unit, same value as ours
+    identified = [i for i in (vehicle_mod.identified_table(vehicle.source) if getattr(vehicle, "source", None) else [])
+                  if isinstance(i.get("value"), float)]
     rows = []
     for r in paper_rows:
         name, unit, paper = r["name"], r["unit"], float(r["value"])
@@ -109,6 +113,9 @@ def vehicle_frame(paper_rows: Sequence[Mapping], setup: Setup | None = None) -> 
             note = "exchanged (identified)"
         if name in ("f_11", "f_22") and not same:
             note = "× creep factor (identified)"
+        by = [i["name"] for i in identified if i.get("unit") == unit and np.isclose(float(i["value"]), ours, rtol=1e-9)]
+        if by and not same:
+            note = f"identified ({by[0]})"
         rows.append({"symbol": name, "definition": _clean_definition(str(r.get("definition", ""))), "unit": unit,
                      "paper": plain(paper), "ours": plain(ours),
                      "difference": plain(ours - paper) if not same else "0", "status": note})
@@ -389,7 +396,7 @@ def search_summary(threshold_table: pd.DataFrame, n_sets: int, n_paper: int, n_p
     IPython.display.Markdown
         The summary (:func:`summary_markdown`).
     """
-    items = {f"{r['index']} {r['bound']}": SAME if r["difference (-)"] == 0 else CHANGED
+    items = {f"{symbol(r['index'])} {r['bound']}": SAME if r["difference (-)"] == 0 else CHANGED
              for _, r in threshold_table.iterrows()}
     notes = [f"{n_sets:,} designs drawn ({'as in the paper' if n_sets == n_paper else f'the paper drew {n_paper:,}'});"
              f" {n_passed:,} pass all four indices ({100 * n_passed / n_sets:.1f} %). The paper gives no count of "
@@ -541,8 +548,9 @@ def symbol(name: str, html: bool = True) -> str:
 
 
 #: Decimals of a table column by what it holds (the first pattern found in the lower-cased column
-#: name wins): ζ and standard deviations 3, shares and ratios 2, frequencies 2, speeds and seconds 0.
-DECIMALS = (("share", 2), ("fraction", 2), ("ratio", 2), ("tv_distance", 2), ("rho", 2), ("hypervolume", 3),
+#: name wins): conicities 2, ζ and standard deviations 3, shares and ratios 2, frequencies 2, speeds and
+#: seconds 0.
+DECIMALS = (("conicit", 2), ("share", 2), ("fraction", 2), ("ratio", 2), ("tv_distance", 2), ("rho", 2), ("hypervolume", 3),
             ("freq", 2), ("hz", 2), ("speed", 0), ("km/h", 0), ("seconds", 0), ("(s)", 0), ("percentile", 1),
             ("[%]", 1), ("(%)", 1), ("zeta", 3), ("ζ", 3), ("std", 3), ("mae", 3), ("(-)", 3), ("real", 2),
             ("imag", 2), ("loss", 1))
@@ -609,6 +617,11 @@ def cell_text(value, digits: int | None = None, html: bool = False) -> str:
     return tex_text(text, html)
 
 
+def _is_count(v) -> bool:
+    """A float that is a whole number of at least 1 (a count in a column of ζ-like values)."""
+    return isinstance(v, (float, np.floating)) and math.isfinite(v) and abs(v) >= 1 and float(v).is_integer()
+
+
 class Table:
     """A table for a notebook: every row and column shown (no truncation), numbers formatted by
     what they are (:func:`column_decimals`, or ``digits``), LaTeX as readable text, a caption.
@@ -661,8 +674,10 @@ class Table:
             col = f.iloc[:, j]
             integral = d is None and col.dtype.kind == "f" and bool(
                 np.all(np.isnan(col.to_numpy(float)) | (col.to_numpy(float) == np.round(col.to_numpy(float)))))
-            cols[j] = [cell_text(int(v) if integral and not (isinstance(v, float) and not math.isfinite(v)) else v,
-                                 d, html) for v in col]
+            auto = d is not None and d >= 3 and not isinstance(self.digits, int) and not (
+                isinstance(self.digits, Mapping) and c in self.digits)
+            cols[j] = [cell_text(int(v) if (integral or (auto and _is_count(v))) and not (
+                isinstance(v, float) and not math.isfinite(v)) else v, d, html) for v in col]
         out = pd.DataFrame({j: v for j, v in cols.items()}, index=range(len(f)))
 
         def label(x):
