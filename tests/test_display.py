@@ -43,7 +43,7 @@ def test_table_shows_every_row_and_every_character():
     assert long in repr(t) and long in t._repr_html_()
     assert repr(t).count("\n") == 81                      # caption, header, 80 rows
     assert t._repr_html_().count("<tr") == 81 and "..." not in t._repr_html_() + repr(t)
-    assert "<caption>caption</caption>" in t._repr_html_()
+    assert ">caption</caption>" in t._repr_html_()
 
 
 def test_table_formats_numbers_by_what_they_are():
@@ -54,6 +54,10 @@ def test_table_formats_numbers_by_what_they_are():
     assert list(cells.iloc[1]) == ["0.100", "12,000", "0.50", "4.00", "no", "∞"]
     assert list(cells.columns) == ["ζ_low", "count", "pass share", "freq_hz", "flag", "x"]
     assert show.Table(frame, digits={"zeta_low": 1}).text_frame().iloc[0, 0] == "−0.3"
+
+
+def test_plain_keeps_the_zeros_of_an_integer_part():
+    assert show.plain(136189.97) == "136,190" and show.plain(0.25) == "0.25" and show.plain(1.5e-5) == "1.5e-05"
 
 
 def test_table_keeps_multiindex_columns_and_row_labels():

@@ -68,7 +68,8 @@ def plain(x, digits: int | None = None) -> str:
         return f"{int(round(xf)):,}"
     if 1e-4 <= abs(xf) < 1e9:
         decimals = max(0, 3 - int(math.floor(math.log10(abs(xf)))))
-        return f"{xf:,.{decimals}f}".rstrip("0").rstrip(".")
+        text = f"{xf:,.{decimals}f}"
+        return text.rstrip("0").rstrip(".") if decimals else text      # 136,190 keeps its zero
     return f"{xf:.4g}"
 
 
@@ -550,7 +551,8 @@ def symbol(name: str, html: bool = True) -> str:
 #: Decimals of a table column by what it holds (the first pattern found in the lower-cased column
 #: name wins): conicities 2, ζ and standard deviations 3, shares and ratios 2, frequencies 2, speeds and
 #: seconds 0.
-DECIMALS = (("conicit", 2), ("share", 2), ("fraction", 2), ("ratio", 2), ("tv_distance", 2), ("rho", 2), ("hypervolume", 3),
+DECIMALS = (("conicit", 2), ("share", 2), ("fraction", 2), ("ratio", 2), ("tv_distance", 2), ("rho", 2),
+            ("hypervolume", 3),
             ("freq", 2), ("hz", 2), ("speed", 0), ("km/h", 0), ("seconds", 0), ("(s)", 0), ("percentile", 1),
             ("[%]", 1), ("(%)", 1), ("zeta", 3), ("ζ", 3), ("std", 3), ("mae", 3), ("(-)", 3), ("real", 2),
             ("imag", 2), ("loss", 1))
@@ -608,8 +610,8 @@ def cell_text(value, digits: int | None = None, html: bool = False) -> str:
         v = float(value)
         if math.isinf(v):
             return "∞" if v > 0 else "−∞"
-        if digits is None:
-            return plain(v).replace("-", "−")
+        if digits is None:                 # a small value (a p-value): three significant digits
+            return (f"{v:.2e}" if 0 < abs(v) < 1e-2 else plain(v)).replace("-", "−")
         return f"{v:,.{digits}f}".replace("-", "−")
     text = str(value)
     if text in INDEX_TEX or text in PARAMETER_TEX:
@@ -694,7 +696,8 @@ class Table:
         body = self.text_frame(html=True).to_html(escape=False, index=self.index, border=0, na_rep="–",
                                                   classes="robusthunt-table", max_rows=None, max_cols=None)
         if self.caption:
-            body = body.replace("<thead>", f"<caption>{htmllib.escape(self.caption)}</caption>\n<thead>", 1)
+            caption = f'<caption style="text-align: left">{htmllib.escape(self.caption)}</caption>'
+            body = body.replace("<thead>", f"{caption}\n<thead>", 1)
         return body
 
     def __repr__(self) -> str:
