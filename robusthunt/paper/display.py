@@ -619,6 +619,10 @@ def cell_text(value, digits: int | None = None, html: bool = False) -> str:
     return tex_text(text, html)
 
 
+#: a text column with a cell longer than this (characters) is left-aligned in HTML (statements, evidence)
+TEXT_CELL = 24
+
+
 def _is_count(v) -> bool:
     """A float that is a whole number of at least 1 (a count in a column of ζ-like values)."""
     return isinstance(v, (float, np.floating)) and math.isfinite(v) and abs(v) >= 1 and float(v).is_integer()
@@ -680,6 +684,8 @@ class Table:
                 isinstance(self.digits, Mapping) and c in self.digits)
             cols[j] = [cell_text(int(v) if (integral or (auto and _is_count(v))) and not (
                 isinstance(v, float) and not math.isfinite(v)) else v, d, html) for v in col]
+            if html and col.dtype == object and any(isinstance(v, str) and len(v) > TEXT_CELL for v in col):
+                cols[j] = [f'<div style="text-align: left">{t}</div>' for t in cols[j]]   # prose reads left-aligned
         out = pd.DataFrame({j: v for j, v in cols.items()}, index=range(len(f)))
 
         def label(x):
@@ -1092,4 +1098,4 @@ __all__ = ["plain", "vehicle_frame", "thresholds_frame", "conditions_frame", "se
            "scorecard_table", "forensics_tables", "show_tightening", "rule_text",
            "models_markdown", "coordinates_markdown", "vehicle_markdown", "MODEL_ROLES",
            "identification_summary", "AGREEING",
-           "hypervolume_table", "front_sizes"]
+           "hypervolume_table", "front_sizes", "TEXT_CELL"]
