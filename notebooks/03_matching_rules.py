@@ -90,7 +90,7 @@ space = load_design_space()
 cols = list(names.PARAMETER_NAMES)
 published = table3.load_published()
 pub_norm = {s: space.normalise(published.loc[i, cols].to_numpy(float)) for i, s in enumerate(published["set"])}
-print(f"{search.source}: {search.path.name}; {len(passed)} of {len(search.results)} designs pass Table 1")
+print(f"{search.source}: {search.path.name}; {len(passed):,} of {len(search.results):,} designs pass Table 1")
 
 # %% [markdown]
 # ## 3.1 Design results and discretisation — Figs. 3, 4, 5
@@ -102,7 +102,7 @@ fig = plots.design_results(space.normalise(passed[cols].to_numpy(float)), poly, 
 plots.finish(fig, out.figures, "fig03_design_results")
 latex.write_tex(out.tables, "polylines", tables.polylines_tex(poly, top=10))
 show.Table(poly.head(10), "The ten most frequent discrete polylines of the passing designs (interval 1–5 of "
-           "each parameter, Table 2).")
+           "each parameter, Table 2).", digits={"share": 4})
 
 # %%
 fig = plots.bar3d_counts(rulebook.interval_counts(passed, "kpx", "csx", "kncsx", space), "kpx", "csx", "kncsx")
