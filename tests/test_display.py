@@ -23,6 +23,7 @@ from robusthunt.paper.rules.registry import RuleCheck
     (r"$S_T$ 0.66 $\pm$ 0.10; 5\,\% s1--s6", "S_T 0.66 ± 0.10; 5\u2009% s1–s6",
      "S<sub>T</sub> 0.66 ± 0.10; 5\u2009% s1–s6"),
     (r"$\geq$ 20 $\to$ a < b", "≥ 20 → a < b", "≥ 20 → a &lt; b"),
+    (r"below 2\,Hz, $\left$", "below 2\u2009Hz, left", "below 2\u2009Hz, left"),
 ])
 def test_tex_text_renders_math_without_dollars(tex, plain, html):
     assert show.tex_text(tex) == plain

@@ -5,7 +5,7 @@ site shows their outputs as they are, and the ``.html`` copies are converted fro
 displayed output (``text/plain``, ``text/html``, ``text/markdown`` of display data and
 results; streams are printed logs and are left alone) must be free of
 
-* raw math ``$...$`` (tables and summaries render math as Unicode or HTML,
+* raw math ``$...$`` or a LaTeX command (``\\zeta``, ``\\,``; tables and summaries render math as Unicode or HTML,
   :func:`robusthunt.paper.display.tex_text`);
 * a cell or table cut short: pandas' ``...`` / ``…`` truncation or its ``[n rows x m columns]`` note;
 * numbers printed with five or more decimals (a raw float dump: numbers are formatted by what
@@ -23,7 +23,7 @@ ROOT = Path(__file__).resolve().parents[1]
 RENDERED = sorted((ROOT / "docs" / "notebooks").glob("[0-9][0-9]_*.ipynb"))
 KINDS = ("text/plain", "text/html", "text/markdown")
 
-RAW_MATH = re.compile(r"(?<!\\)\$[^$\n]{1,200}?(?<!\\)\$")
+RAW_MATH = re.compile(r"(?<!\\)\$[^$\n]{1,200}?(?<!\\)\$|\\(?:[A-Za-z]{2,}|[,;%])")
 TRUNCATED = re.compile(r"\.\.\.|…|\[\d+ rows x \d+ columns\]")
 RAW_FLOAT = re.compile(r"(?<![\w.])-?\d+\.\d{5,}(?![\w.])")
 HTML_TAG = re.compile(r"<[^>]+>")
@@ -77,6 +77,7 @@ def offences(kind: str, text: str) -> list[str]:
 
 def test_the_checks_find_each_offence():
     assert offences("text/plain", r"zeta $\zeta_{low}$ $-$0.288") != []
+    assert offences("text/html", r"<td>below 2\,Hz</td>") != []
     assert offences("text/html", "<td>Most passing designs have k in Min; t...</td>") != []
     assert offences("text/plain", "a\n..  ...\n[20 rows x 9 columns]") != []
     assert offences("text/plain", "implied_n 2821.997106") != []

@@ -471,6 +471,12 @@ _WRAPPER_RE = re.compile(r"\\(" + "|".join(_TEX_WRAPPERS) + r")\{([^{}]*)\}")
 _SCRIPT_RE = re.compile(r"([_^])(\{([^{}]*)\}|(\\[A-Za-z]+|\w))")
 
 
+def _command(cmd: str) -> str:
+    """The pattern of a LaTeX command: a word command not followed by a letter (``\\le``, not
+    ``\\left``), a symbol command (``\\,``) as it is."""
+    return re.escape(cmd) + (r"(?![A-Za-z])" if cmd[1:].isalpha() else "")
+
+
 def _tex_math(tex: str, html: bool) -> str:
     """The inside of one ``$...$`` as text (``html``: sub/superscripts as tags)."""
     def script(m: re.Match) -> str:
@@ -480,13 +486,14 @@ def _tex_math(tex: str, html: bool) -> str:
         tag = "sub" if m.group(1) == "_" else "sup"
         return f"<{tag}>{body}</{tag}>"
     for cmd in sorted(TEX_SYMBOLS, key=len, reverse=True):   # \leq before \le
-        tex = re.sub(re.escape(cmd) + r"(?![A-Za-z])", lambda _m, s=TEX_SYMBOLS[cmd]: s, tex)
+        tex = re.sub(_command(cmd), lambda _m, s=TEX_SYMBOLS[cmd]: s, tex)
     prev = None
     while prev != tex:                                        # nested wrappers and scripts, innermost first
         prev = tex
         tex = _WRAPPER_RE.sub(lambda m: _wrap(m.group(2), m.group(1), html), tex)
         tex = _SCRIPT_RE.sub(script, tex)
     tex = re.sub(r"(?<![A-Za-z])-", "−", tex)
+    tex = re.sub(r"\\([A-Za-z]+)", r"\1", tex)          # a command without a symbol: its name
     return tex.replace("{", "").replace("}", "")
 
 
@@ -524,7 +531,7 @@ def tex_text(tex: str, html: bool = False) -> str:
             part = part.replace("---", "—").replace("--", "–")
             part = _WRAPPER_RE.sub(lambda m: _wrap(m.group(2), m.group(1), html), part)
             for cmd in sorted(TEX_SYMBOLS, key=len, reverse=True):
-                part = re.sub(re.escape(cmd) + r"(?![A-Za-z])", lambda _m, s=TEX_SYMBOLS[cmd]: s, part)
+                part = re.sub(_command(cmd), lambda _m, s=TEX_SYMBOLS[cmd]: s, part)
             out.append(part)
     return "".join(out).replace(r"\$", "$")
 
