@@ -136,7 +136,7 @@ plots.finish(fig, out.figures, "fig_beyond_std_par_check")
 latex.write_tex(out.tables, "beyond_std_par_check",
                 beyond.std_par_check_tex({n: s for n, (_, s) in checks.items()}, cut, sizes["check_n_designs"]))
 show.Table(pd.DataFrame({n: s for n, (_, s) in checks.items()}), "Reduced against full std(ζ_par), per reduced "
-           "sample size (perturbations).", digits=3, index=True)
+           "sample size (perturbations).", index=True)
 
 # %% [markdown]
 # ## 3 · NSGA-II vs DOE on the same evaluation budget

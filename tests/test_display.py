@@ -61,6 +61,17 @@ def test_plain_keeps_the_zeros_of_an_integer_part():
     assert show.plain(136189.97) == "136,190" and show.plain(0.25) == "0.25" and show.plain(1.5e-5) == "1.5e-05"
 
 
+def test_small_values_keep_three_significant_digits():
+    assert [show.cell_text(v) for v in (0.006336, 7.24e-219, 0.0463)] == ["0.00634", "7.24e−219", "0.0463"]
+
+
+def test_table_keeps_multiindex_rows():
+    frame = pd.DataFrame({"median": [1003.0, 2922.0]},
+                         index=pd.MultiIndex.from_tuples([("First Condition", "NSGA-II"), ("First Condition", "DOE")]))
+    text = repr(show.Table(frame, index=True))
+    assert "NSGA-II" in text and "(" not in text and "1,003" in text
+
+
 def test_table_keeps_multiindex_columns_and_row_labels():
     frame = pd.DataFrame([[0.25, -0.247]], index=pd.Index(["s1"], name="set"),
                          columns=pd.MultiIndex.from_tuples([("zeta_low", "paper (-)"), ("zeta_low", "ours (-)")]))

@@ -8,7 +8,7 @@ results; streams are printed logs and are left alone) must be free of
 * raw math ``$...$`` or a LaTeX command (``\\zeta``, ``\\,``; tables and summaries render math as Unicode or HTML,
   :func:`robusthunt.paper.display.tex_text`);
 * a cell or table cut short: pandas' ``...`` / ``…`` truncation or its ``[n rows x m columns]`` note;
-* numbers printed with five or more decimals (a raw float dump: numbers are formatted by what
+* numbers printed with six or more decimals (pandas' raw float dump: numbers are formatted by what
   they are, :class:`robusthunt.paper.display.Table`).
 """
 from __future__ import annotations
@@ -25,7 +25,7 @@ KINDS = ("text/plain", "text/html", "text/markdown")
 
 RAW_MATH = re.compile(r"(?<!\\)\$[^$\n]{1,200}?(?<!\\)\$|\\(?:[A-Za-z]{2,}|[,;%])")
 TRUNCATED = re.compile(r"\.\.\.|…|\[\d+ rows x \d+ columns\]")
-RAW_FLOAT = re.compile(r"(?<![\w.])-?\d+\.\d{5,}(?![\w.])")
+RAW_FLOAT = re.compile(r"(?<![\w.])-?\d+\.\d{6,}(?![\w.])")
 HTML_TAG = re.compile(r"<[^>]+>")
 
 

@@ -618,7 +618,8 @@ def cell_text(value, digits: int | None = None, html: bool = False) -> str:
         if math.isinf(v):
             return "∞" if v > 0 else "−∞"
         if digits is None:                 # a small value (a p-value): three significant digits
-            return (f"{v:.2e}" if 0 < abs(v) < 1e-2 else plain(v)).replace("-", "−")
+            small = f"{v:.2e}" if abs(v) < 1e-3 else f"{v:.3g}"
+            return (small if 0 < abs(v) < 1e-2 else plain(v)).replace("-", "−")
         return f"{v:,.{digits}f}".replace("-", "−")
     text = str(value)
     if text in INDEX_TEX or text in PARAMETER_TEX:
@@ -700,7 +701,10 @@ class Table:
                 isinstance(x, str) and x == "") else ""
         out.columns = pd.MultiIndex.from_tuples([label(c) for c in f.columns]) if isinstance(
             f.columns, pd.MultiIndex) else [label(c) for c in f.columns]
-        if self.index:
+        if self.index and isinstance(f.index, pd.MultiIndex):
+            out.index = pd.MultiIndex.from_tuples([label(i) for i in f.index],
+                                                  names=[label(n) if n is not None else None for n in f.index.names])
+        elif self.index:
             out.index = [label(i) for i in f.index]
             out.index.name = label(f.index.name) if f.index.name is not None else None
         return out
