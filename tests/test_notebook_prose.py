@@ -99,3 +99,30 @@ def test_the_scanner_finds_a_stated_count_and_skips_references():
 def test_markdown_states_no_number_that_code_does_not_generate(path):
     stray = [s for cell in markdown_cells(path) for s in stray_numbers(cell)]
     assert stray == [], f"{path.name}: numbers in markdown (generate them in a code cell):\n" + "\n".join(stray)
+
+
+def published_constants() -> set[float]:
+    """The paper's published constants that prose may cite: the counts of Sections 3.3-3.5, the
+    number of designs drawn and the Table 1 bounds (read from the package's data files here,
+    not through the code under test), with 0 (the natural lower end of a standard deviation)."""
+    import csv
+    import tomllib
+
+    data = ROOT / "robusthunt" / "data" / "paper"
+
+    def rows(name):
+        return list(csv.DictReader(line for line in (data / name).read_text().splitlines() if not line.startswith("#")))
+    values = {float(r["count"]) for r in rows("counts.csv")}
+    values |= {float(r[k]) for r in rows("thresholds.csv") for k in ("min", "max") if r[k]}
+    values.add(float(tomllib.loads((data / "search.toml").read_text())["n_sets"]))
+    return values | {0.0}
+
+
+def test_every_cited_constant_is_the_papers():
+    """An allow-listed citation cannot carry a number the paper does not print."""
+    allowed = published_constants()
+    for cited in PAPER_CITED:
+        numbers = [float(n.replace(",", "")) for n in re.findall(r"-?\d[\d,]*(?:\.\d+)?", cited)]
+        assert numbers and all(n in allowed for n in numbers), (cited, numbers)
+        prose = [" ".join(cell.split()) for p in NOTEBOOKS for cell in markdown_cells(p)]
+        assert any(" ".join(cited.split()) in cell for cell in prose), f"allow-list entry cited nowhere: {cited}"
