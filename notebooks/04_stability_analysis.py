@@ -169,7 +169,8 @@ show.Table(side, "The verdict of each statement with each model.")
 
 # %%
 stored = scorecard.stored_search(*parameters.stored_search_size(params), thresholds, setup=setup)
-card = scorecard.build(frame, ours, rules, *(scorecard.search_verdicts(stored) if stored is not None else (None, None)))
+card = scorecard.build(frame, ours, rules, *(scorecard.search_verdicts(stored) if stored is not None else (None, None)),
+                       setup=setup)
 scorecard.write(out.root, card)
 show.scorecard_table(card, "The scorecard: every item of the paper, our result and its verdict.")
 

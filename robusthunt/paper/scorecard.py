@@ -341,7 +341,7 @@ def build(table3_frame: pd.DataFrame, ours: pd.DataFrame, sets_checks: Sequence 
         rows.append(_row(f"Count, condition {int(f['condition'])}", "count", f["where"],
                          f"{int(published[int(f['condition'])]):,} of {n_paper:,} designs",
                          ", ".join(x for x in ("tables/repro_counts.tex", fig) if x),
-                         f"{r['ours']} of {r['n_sets']} (ratio {r['ratio']:.2f})" if r else "",
+                         f"{int(r['ours']):,} of {int(r['n_sets']):,} (ratio {r['ratio']:.2f})" if r else "",
                          r["verdict"] if r else NOT_RECORDED, [f["key"]], facts))
     # --- the rules and statements
     checks = {c.key: c for group in (search_checks, sets_checks) if group for c in group}
