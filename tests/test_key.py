@@ -110,8 +110,9 @@ def test_the_search_cache_serves_nothing_for_a_model_changed_in_memory(tmp_path,
 
 def test_every_key_field_of_the_search_counts():
     base = searchsetup.make_setup(n_sets=10, seed=1)
+    other_solver = next(x for x in eigen.SOLVERS if x != eigen.DEFAULT_SOLVER)
     for change in ({"n_sets": 11}, {"seed": 2}, {"method": "sobol"}, {"early_reject": False},
-                   {"solver": next(x for x in eigen.SOLVERS if x != eigen.DEFAULT_SOLVER)}, {"order": ("zeta_norm", "zeta_low", "std_lambda", "std_par")},
+                   {"solver": other_solver}, {"order": ("zeta_norm", "zeta_low", "std_lambda", "std_par")},
                    {"thresholds": {"zeta_norm": (-0.5, -0.2)}}):
         assert searchsetup.make_setup(**{"n_sets": 10, "seed": 1, **change}).key() != base.key(), change
     assert searchsetup.make_setup(n_sets=10, seed=1, chunk_size=3).key() == base.key()   # not a value of the rows
