@@ -20,7 +20,7 @@ Prints, from one process on this machine, both solvers side by side:
 The searches are timed by the wall clock and by the CPU time of the process (which does not
 count the time the shared machine gave to other work: its ratios are the ones to compare).
 
-``--quick`` skips 2 and 3.  Timings on a shared machine are disturbed by whatever else runs;
+``--quick`` skips 2 and 3, ``--projection-only`` runs 3 alone.  Timings on a shared machine are disturbed by whatever else runs;
 the load average is printed.
 """
 from __future__ import annotations
@@ -78,6 +78,7 @@ def main(argv=None) -> int:
     ap.add_argument("--seed", type=int, default=2023)
     ap.add_argument("--quick", action="store_true", help="per-solve timings only")
     ap.add_argument("--no-projection", action="store_true", help="skip the 400/1,400-design searches")
+    ap.add_argument("--projection-only", action="store_true", help="only the 400/1,400-design searches (3.)")
     args = ap.parse_args(argv)
 
     import numba
@@ -107,6 +108,8 @@ def main(argv=None) -> int:
         for A in As:
             np.linalg.eigvals(A)
 
+    if args.projection_only:
+        return projection(args.seed)
     numba.set_num_threads(1)
     try:
         res = interleaved({
@@ -150,8 +153,14 @@ def main(argv=None) -> int:
     if args.no_projection:
         return 0
 
+    return projection(args.seed)
+
+
+def projection(seed: int) -> int:
+    """3.: the projected paper-size search of each solver, 400/1,400-design searches interleaved."""
+    from robusthunt.model import eigen
     print(f"\n== projected paper-size search ({PAPER_N} designs) from the 400/1,400-design slope ==")
-    ts = {(n, s): timed_search(n, args.seed, s)[:2] for n in (400, 1400) for s in eigen.SOLVERS}  # interleaved
+    ts = {(n, s): timed_search(n, seed, s)[:2] for n in (400, 1400) for s in eigen.SOLVERS}  # interleaved
     proj = {}
     for s in eigen.SOLVERS:
         for j, clock in ((1, "CPU"), (0, "wall")):

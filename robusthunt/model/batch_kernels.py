@@ -33,7 +33,7 @@ def hunting_pick_batch(bases, theta, mass, groups, f_min, f_max, min_share, max_
     mass, groups, f_min, f_max, min_share, max_frame : see hunting_pick_from_matrix
         The masses and groups of the coordinates and the hunting rule.
     solver : int, optional
-        Solver code, LAPACK by default.
+        Solver code; default ``eigen.DEFAULT_CODE`` (:data:`robusthunt.model.eigen.DEFAULT_SOLVER`).
 
     Returns
     -------
@@ -66,7 +66,7 @@ def hunting_zeta_rules(bases, theta, mass, groups, rules, solver=eigen.DEFAULT_C
     rules : np.ndarray, shape (r, 4)
         Rows ``(f_min [Hz], f_max [Hz], min_share, max_frame)``.
     solver : int, optional
-        Solver code, LAPACK by default.
+        Solver code; default ``eigen.DEFAULT_CODE`` (:data:`robusthunt.model.eigen.DEFAULT_SOLVER`).
 
     Returns
     -------
@@ -96,7 +96,7 @@ def hunting_zeta_batch(basis, theta, mass, groups, f_min, f_max, min_share, max_
     mass, groups, f_min, f_max, min_share, max_frame : see hunting_pick_from_matrix
         The masses and groups of the coordinates and the hunting rule.
     solver : int, optional
-        Solver code, LAPACK by default.
+        Solver code; default ``eigen.DEFAULT_CODE`` (:data:`robusthunt.model.eigen.DEFAULT_SOLVER`).
 
     Returns
     -------
@@ -127,7 +127,7 @@ def hunting_zeta_multi(bases, theta, mass, groups, f_min, f_max, min_share, max_
     mass, groups, f_min, f_max, min_share, max_frame : see hunting_pick_from_matrix
         The masses and groups of the coordinates and the hunting rule.
     solver : int, optional
-        Solver code, LAPACK by default.
+        Solver code; default ``eigen.DEFAULT_CODE`` (:data:`robusthunt.model.eigen.DEFAULT_SOLVER`).
 
     Returns
     -------
@@ -171,7 +171,7 @@ def std_par_batch(basis, designs_si, factors, mass, groups, f_min, f_max, min_sh
     reject_above : float
         Stop a design once its std provably exceeds this; ``inf`` to compute all.
     solver : int, optional
-        Solver code, LAPACK by default.
+        Solver code; default ``eigen.DEFAULT_CODE`` (:data:`robusthunt.model.eigen.DEFAULT_SOLVER`).
 
     Returns
     -------

@@ -11,7 +11,7 @@ Each kernel has a plain numpy/scipy reference it is tested against
 * eigenvalues only, by LAPACK ``dgeev`` (called through scipy's Cython LAPACK, since
   numba's own ``eigvals`` refuses real matrices with complex eigenvalues), or by the
   numba Francis QR of :mod:`robusthunt.model.eigen`: every kernel takes a ``solver`` code
-  (:func:`robusthunt.model.eigen.solver_code`, default LAPACK);
+  (:func:`robusthunt.model.eigen.solver_code`, default :data:`robusthunt.model.eigen.DEFAULT_SOLVER`, HQR);
 * the hunting rule of :mod:`robusthunt.model.modes`: candidates in the frequency band are taken
   by decreasing ζ, and the eigenvector — needed only for the wheelset energy share — is
   computed for a candidate alone, by two steps of inverse iteration on the 17 × 17
@@ -265,7 +265,7 @@ def hunting_pick_from_matrix(A, mass, groups, f_min, f_max, min_share, max_frame
     max_frame : float
         Maximum frame kinetic-energy share.
     solver : int, optional
-        Solver code (:func:`robusthunt.model.eigen.solver_code`), LAPACK by default.
+        Solver code (:func:`robusthunt.model.eigen.solver_code`); default ``eigen.DEFAULT_CODE``.
 
     Returns
     -------
@@ -304,7 +304,7 @@ def hunting_from_matrix(A, mass, groups, f_min, f_max, min_share, max_frame, sol
     mass, groups, f_min, f_max, min_share, max_frame : see hunting_pick_from_matrix
         The masses and groups of the coordinates and the hunting rule.
     solver : int, optional
-        Solver code, LAPACK by default.
+        Solver code; default ``eigen.DEFAULT_CODE`` (:data:`robusthunt.model.eigen.DEFAULT_SOLVER`).
 
     Returns
     -------
@@ -333,7 +333,7 @@ def hunting_rules_from_matrix(A, mass, groups, rules, solver=eigen.DEFAULT_CODE)
     rules : np.ndarray, shape (r, 4)
         Rows ``(f_min [Hz], f_max [Hz], min_share, max_frame)``.
     solver : int, optional
-        Solver code, LAPACK by default.
+        Solver code; default ``eigen.DEFAULT_CODE`` (:data:`robusthunt.model.eigen.DEFAULT_SOLVER`).
 
     Returns
     -------
@@ -385,7 +385,7 @@ def max_zeta_from_matrix(A, solver=eigen.DEFAULT_CODE):
     A : np.ndarray, shape (n, n)
         State matrix, 1/s.
     solver : int, optional
-        Solver code, LAPACK by default.
+        Solver code; default ``eigen.DEFAULT_CODE`` (:data:`robusthunt.model.eigen.DEFAULT_SOLVER`).
 
     Returns
     -------
