@@ -129,6 +129,20 @@ display.Table(mae, "Table 3 mean absolute error per index (-).", digits=3, index
 # %%
 display.Table(tables.predictive(phys), "Cross-validation verdict per index (MAE, -).", digits=3, index=True)
 
+# %% [markdown]
+# Set by set: each set's left-out error against the unfitted model's and the naive predictor's (the
+# mean of the other sets' published values).  An index is *predictive* only when it also beats the
+# unfitted model in enough sets (`[prediction_report]` of `data/evidence.toml`); otherwise it is
+# reported as *not shown predictive*, whatever its mean.
+
+# %%
+display.Table(check_tables.prediction_summary(phys), "Leave one set out against the unfitted model and the "
+              "naive predictor, per index (MAE, -).", digits=3, index=True)
+
+# %%
+display.Table(check_tables.prediction_per_set(phys), "Each set's absolute error (-): left out, unfitted, naive.",
+              digits=3, index=True)
+
 # %%
 display.Table(tables.set_verdicts(phys), "The typical sets: Table 1 and their own condition.", index=True)
 

@@ -19,7 +19,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 
 from ..names import INDEX_NAMES
-from .evidence import acceptance
+from .evidence import acceptance, prediction_criteria
 
 
 def per_index_verdicts(in_sample: Mapping[str, float], left_out: Mapping[str, float],
@@ -138,3 +138,86 @@ def held_verdicts(held: Mapping[str, Mapping], delta: float) -> dict[str, dict]:
         out[field] = {"kept": kept, "best": float(vals[k]), "gain": gain, "spread": float(loss.max() - loss.min()),
                       "justified": bool(gain <= delta)}
     return out
+
+
+def naive_predictions(published) -> np.ndarray:
+    """The naive predictor: each set's value is the mean of the other sets' published values.
+
+    Parameters
+    ----------
+    published : array_like, shape (n_sets, n_indices)
+        The published values, dimensionless (NaN where none is published).
+
+    Returns
+    -------
+    np.ndarray, shape (n_sets, n_indices)
+        Per set and index, the mean of the other sets' published values (NaN where none).
+    """
+    pub = np.asarray(published, float)
+    ok = np.isfinite(pub)
+    total = np.where(ok, pub, 0.0).sum(axis=0)
+    count = ok.sum(axis=0)
+    others = count[None, :] - ok
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(others > 0, (total[None, :] - np.where(ok, pub, 0.0)) / others, np.nan)
+
+
+def prediction_report(result: Mapping, criteria: Mapping | None = None, ratio_max: float | None = None) -> dict:
+    """Per index and per set: is a stored identification shown predictive?
+
+    For each index (Section 2 report): the in-sample, left-out (leave one set out), unfitted and
+    naive (:func:`naive_predictions`) MAE against the published Table 3 values, each set's
+    left-out, unfitted and naive error, and how many sets the left-out prediction beats the
+    unfitted model in.  The verdict is ``"predictive"`` when the left-out MAE is at most
+    ``ratio_max`` × in sample, at most the unfitted MAE, below the naive MAE and beats the unfitted
+    model in at least ``min_sets_beating_unfitted`` sets; else ``"not shown predictive"``.
+
+    Parameters
+    ----------
+    result : Mapping
+        An identification result (:func:`robusthunt.identification.identify.identify`): ``sets``,
+        ``published``, ``predicted``, ``cv_predicted``, ``prior_predicted`` (n_sets × 4, in the order of
+        :data:`robusthunt.names.INDEX_NAMES`).
+    criteria : Mapping | None, default None
+        ``min_sets_beating_unfitted``; default :func:`robusthunt.identification.evidence.prediction_criteria`.
+    ratio_max : float | None, default None
+        The cross-validation bound; default ``cv_ratio_max`` of data/evidence.toml.
+
+    Returns
+    -------
+    dict
+        index → ``in_sample``, ``left_out``, ``unfitted``, ``naive`` (MAE), ``ratio``, ``sets`` (rows
+        ``set``, ``left_out``, ``unfitted``, ``naive``, ``beats_unfitted``), ``n_beating_unfitted``,
+        ``n_sets``, the four checks (``ratio_ok``, ``beats_unfitted``, ``beats_naive``, ``enough_sets``)
+        and ``verdict``.
+
+    Examples
+    --------
+    >>> r = {"sets": ["a", "b", "c"], "published": [[1.0] * 4, [2.0] * 4, [3.0] * 4],
+    ...      "predicted": [[1.0] * 4, [2.0] * 4, [3.0] * 4], "cv_predicted": [[1.1] * 4, [2.1] * 4, [2.9] * 4],
+    ...      "prior_predicted": [[1.5] * 4, [2.5] * 4, [3.5] * 4]}
+    >>> prediction_report(r, {"min_sets_beating_unfitted": 2}, 1.5)["zeta_low"]["verdict"]
+    'not shown predictive'
+    """
+    crit = dict(prediction_criteria() if criteria is None else criteria)
+    ratio_max = float(acceptance()["cv_ratio_max"]) if ratio_max is None else float(ratio_max)
+    pub = np.asarray(result["published"], float)
+    errors = {name: np.abs(np.asarray(result[key], float) - pub)
+              for name, key in (("in_sample", "predicted"), ("left_out", "cv_predicted"),
+                                ("unfitted", "prior_predicted"))}
+    errors["naive"] = np.abs(naive_predictions(pub) - pub)
+    out = {}
+    for j, name in enumerate(INDEX_NAMES):
+        mae = {k: float(np.nanmean(e[:, j])) for k, e in errors.items()}
+        rows = [{"set": s, **{k: float(errors[k][i, j]) for k in ("left_out", "unfitted", "naive")},
+                 "beats_unfitted": bool(errors["left_out"][i, j] <= errors["unfitted"][i, j])}
+                for i, s in enumerate(result["sets"]) if np.isfinite(pub[i, j])]
+        n_beat = sum(r["beats_unfitted"] for r in rows)
+        ratio = mae["left_out"] / mae["in_sample"] if mae["in_sample"] > 0 else math.inf
+        checks = {"ratio_ok": bool(ratio <= ratio_max), "beats_unfitted": bool(mae["left_out"] <= mae["unfitted"]),
+                  "beats_naive": bool(mae["left_out"] < mae["naive"]),
+                  "enough_sets": bool(n_beat >= int(crit["min_sets_beating_unfitted"]))}
+        out[name] = {**mae, "ratio": ratio, "sets": rows, "n_beating_unfitted": n_beat, "n_sets": len(rows),
+                     **checks, "verdict": "predictive" if all(checks.values()) else "not shown predictive"}
+    return out
+

@@ -423,3 +423,28 @@ def acceptance(path: str | Path | None = None) -> dict:
         return dict(tomllib.loads(path.read_text(encoding="utf-8"))["acceptance"])
     except KeyError:
         raise IdentificationError(f"{path}: no [acceptance] table") from None
+
+
+def prediction_criteria(path: str | Path | None = None) -> dict:
+    """The per-set prediction criteria (``[prediction_report]`` of data/evidence.toml).
+
+    Parameters
+    ----------
+    path : str | Path | None, default None
+        The TOML file; ``None`` for ``data/evidence.toml``.
+
+    Returns
+    -------
+    dict
+        ``min_sets_beating_unfitted`` (int ≥ 1); :class:`IdentificationError` naming the file and field otherwise.
+    """
+    path = Path(path) if path is not None else paths.EVIDENCE
+    table = tomllib.loads(path.read_text(encoding="utf-8")).get("prediction_report")
+    if table is None:
+        raise IdentificationError(f"{path}: no [prediction_report] table")
+    n = table.get("min_sets_beating_unfitted")
+    if not isinstance(n, int) or isinstance(n, bool) or n < 1:
+        raise IdentificationError(f"{path}: field 'prediction_report.min_sets_beating_unfitted': "
+                                  f"must be an integer >= 1, got {n!r}")
+    return {"min_sets_beating_unfitted": n}
+

@@ -7,6 +7,9 @@ sets pass Table 1 as they do.
   (:func:`robusthunt.identification.checks.screen_against_full`);
 * :func:`full_sample` — the chosen values refined again on the full sample
   (:func:`robusthunt.identification.checks.full_sample_refinement`);
+* :func:`prediction_summary`, :func:`prediction_per_set` — the leave-one-set-out errors against the
+  unfitted model and the naive predictor, per index and per set
+  (:func:`robusthunt.identification.acceptance.prediction_report`);
 * :func:`macros` — their numbers in the manuscript (``physGrid…``, ``physScreen…``, ``physFull…``).
 """
 from __future__ import annotations
@@ -16,6 +19,7 @@ from collections.abc import Mapping, Sequence
 
 import pandas as pd
 
+from ..identification import acceptance
 from . import latex
 
 
@@ -164,3 +168,49 @@ def grid_passing(result: Mapping) -> pd.DataFrame:
                          "least grid loss": [by[k]["least_loss"] if by[k]["least_loss"] is not None else math.nan
                                              for k in by]},
                         index=pd.Index([int(k) for k in by], name="at least k sets passing Table 1"))
+
+
+def prediction_summary(result: Mapping) -> pd.DataFrame:
+    """Per index: the four MAE, the sets beating the unfitted model and the verdict (Section 2 report).
+
+    Built by :func:`robusthunt.identification.acceptance.prediction_report` with the criteria of
+    data/evidence.toml.
+
+    Parameters
+    ----------
+    result : Mapping
+        An identification result.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Index: the four indices; MAE [-] in sample, left out, unfitted and naive, "sets beating
+        the unfitted model" ("k of n") and the verdict.
+    """
+    rep = acceptance.prediction_report(result)
+    return pd.DataFrame({name: {"MAE in sample": r["in_sample"], "MAE left out": r["left_out"],
+                                "MAE unfitted": r["unfitted"], "MAE naive": r["naive"],
+                                "sets beating the unfitted model": f"{r['n_beating_unfitted']} of {r['n_sets']}",
+                                "verdict": r["verdict"]} for name, r in rep.items()}).T
+
+
+def prediction_per_set(result: Mapping) -> pd.DataFrame:
+    """Each set's left-out, unfitted and naive error per index (Section 2 report).
+
+    Parameters
+    ----------
+    result : Mapping
+        An identification result.
+
+    Returns
+    -------
+    pandas.DataFrame
+        A row per index and prediction (left out, unfitted, naive), a column per set: the
+        absolute errors [-].
+    """
+    rep = acceptance.prediction_report(result)
+    label = {"left_out": "left out", "unfitted": "unfitted", "naive": "naive"}
+    first = next(iter(rep.values()))
+    return pd.DataFrame({f"{name} {label[what]}": [row[what] for row in r["sets"]] for name, r in rep.items()
+                         for what in label}, index=[row["set"] for row in first["sets"]]).T
+
