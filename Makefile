@@ -264,11 +264,16 @@ browser:
 
 # One notebook, into a folder of your choice (nothing under paper/ is touched):
 #   make run-notebook NB=03_matching_rules OUT=myrun NB_ARGS='-p quick True -p zeta_low_max -0.30'
+# First robusthunt.cli.rerun checks NB_ARGS (-p/-r parameters) against the notebook's parameters
+# (a bad one: one line, exit 2), prints what the design search will do and how long it should
+# take, refuses a new paper-size search without -p allow_new_search True, runs an allowed new
+# search here with its progress bar, and gives a new OUT folder a .gitignore of '*' (git status
+# stays clean); then papermill runs the notebook.
 run-notebook:
 	@if [ -z "$(NB)" ] || [ -z "$(OUT)" ]; then \
 	  echo "usage: make run-notebook NB=<one of: $(NB_NAMES)> OUT=<folder> [NB_ARGS='-p name value ...']" >&2; exit 2; fi
 	@$(MAKE) --no-print-directory notebooks/$(NB).ipynb
-	@mkdir -p $(OUT)
+	@$(VENV)/bin/python -m robusthunt.cli.rerun $(NB) --out $(OUT) $(NB_ARGS)
 	$(VENV)/bin/papermill --cwd $(CURDIR) notebooks/$(NB).ipynb $(OUT)/$(NB).ipynb -p output_dir $(abspath $(OUT)) $(NB_ARGS)
 
 # The paper's outputs, one path a line (relative to paper/), from the registry.

@@ -23,8 +23,9 @@ from pathlib import Path
 
 import robusthunt
 from robusthunt import paths
+from robusthunt.analysis.designspace import PAPER_N_SETS
 from robusthunt.analysis.thresholds import load_conditions, load_thresholds
-from robusthunt.artefacts import explorer, shipped
+from robusthunt.artefacts import explorer
 
 HERE = Path(__file__).resolve().parent
 API_DIR = HERE / "api"
@@ -91,14 +92,26 @@ html_theme_options = {
     "show_toc_level": 2,
     "header_links_before_dropdown": 7,
 }
-html_sidebars = {"**": ["sidebar-nav-bs"]}
+templates_path = ["_templates"]
+html_css_files = ["robusthunt.css"]   # docs/_static/robusthunt.css: code wraps, outputs scroll in their cell
+
+
+def leaf_pages() -> list[str]:
+    """The top-level pages without a toctree of their own (docs/*.md but the start page).
+
+    Their "Section Navigation" (the theme's ``sidebar-nav-bs``, the current section's child
+    pages) would be empty, so they get the site's navigation instead
+    (``_templates/sidebar-site-nav.html``)."""
+    return sorted(p.stem for p in HERE.glob("*.md") if p.stem != "index"
+                  and "{toctree}" not in p.read_text(encoding="utf-8"))
+
+
+html_sidebars = {"**": ["sidebar-nav-bs"], **{name: ["sidebar-site-nav"] for name in leaf_pages()}}
 html_show_sourcelink = False
 
-# --- design explorer (robusthunt.artefacts.explorer): subsample of the shipped paper-size search
-#: n designs drawn (seed) from those with all four indices computed: 1,500 keep the
-#: page (about 0.15 MB of data plus plotly's 4.8 MB bundle, loaded by that page only) light and its
-#: WebGL drawing quick also without a GPU (tests/test_docs_browser.py: software rendering).
-EXPLORER = {"n": 1500, "seed": 0}
+# --- design explorer (robusthunt.artefacts.explorer): every design of the shipped paper-size search
+# that reached the last stage of the filter (about 3 MB of data plus plotly's 4.8 MB bundle, loaded
+# by that page only; tests/test_docs_browser.py times its redraws in software WebGL)
 
 
 def public_modules() -> list[str]:
@@ -198,19 +211,10 @@ def data_substitutions() -> dict[str, str]:
 
 def write_explorer() -> dict[str, str]:
     """Write the explorer's HTML fragment and plotly.min.js; return its substitutions."""
-    info = explorer.write(GENERATED / "explorer.html", GENERATED / "static", **EXPLORER)
-    try:
-        current = info["config_key"] == shipped.paper_key()
-    except Exception:  # the key needs the model files; the page says it could not tell
-        current = None
-    state = {True: "the configuration of the current model",
-             False: "not the configuration of the current model: the shipped search predates a change of "
-                    "the model or of its settings",
-             None: "whether it is the current configuration could not be determined"}[current]
-    return {"explorer_shown": f"{info['shown']:,}", "explorer_full": f"{info['full']:,}",
-            "explorer_n_sets": f"{info['n_sets']:,}", "explorer_key": info["config_key"],
-            "explorer_seed": str(info["seed"]), "explorer_table1": f"{info['table1']:,}",
-            "explorer_state": state}
+    info = explorer.write(GENERATED / "explorer.html", GENERATED / "static")
+    return {"explorer_shown": f"{info['shown']:,}", "explorer_n_sets": f"{info['n_sets']:,}",
+            "explorer_key": info["config_key"], "explorer_table1": f"{info['table1']:,}",
+            "explorer_model": paths.DEFAULT_MODEL, "paper_n_sets": f"{PAPER_N_SETS:,}"}
 
 
 MODULE_TABLE: list[str] = []  # filled by _generate

@@ -43,6 +43,7 @@ seed = None              # seed of the random designs; None: robusthunt/data/pap
 method = "random"        # "random" (the paper's), "lhs" or "sobol"
 workers = None           # numba threads; None: all cores
 progress = True          # progress bar of the search
+allow_new_search = False  # True: run a new paper-size search when no stored one answers (half an hour or more)
 zeta_low_min = None      # Table 1 thresholds [-]
 zeta_low_max = None
 zeta_norm_min = None

@@ -62,6 +62,7 @@ seed = None              # seed of the random designs; None: robusthunt/data/pap
 method = "random"
 workers = None
 progress = True
+allow_new_search = False  # True: run a new paper-size search when no stored one answers (half an hour or more)
 zeta_low_min = None      # Table 1 thresholds [-]
 zeta_low_max = None
 zeta_norm_min = None
@@ -167,7 +168,7 @@ show.checks_frame(rules)
 # first stage it fails) are NaN; a `std_par` that stopped early is a lower bound, marked.
 
 # %%
-ours = table3.compute(published, setup)
+ours = cache.cached_table3(published, setup)   # computed once, then read (robusthunt.paper.cache)
 fx = forensics.analyse(search.results, ours, published, thresholds, conditions, paper_counts,
                        order=search.config["order"], n_par=search.config["index_settings"]["n_par"], space=space)
 for name, text in forensics_tex.tables(fx, thresholds).items():

@@ -6,9 +6,13 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from robusthunt.analysis import models
 from robusthunt.analysis.thresholds import load_conditions, load_thresholds
 from robusthunt.artefacts import explorer
+from robusthunt.artefacts import shipped as shipped_results
 from robusthunt.names import INDEX_NAMES, PARAMETER_NAMES
+from robusthunt.paper import rules
+from robusthunt.search import discrete
 
 
 @pytest.fixture(scope="module")
@@ -16,58 +20,74 @@ def shipped():
     return explorer.shipped_search()
 
 
-def test_all_fully_evaluated_designs_under_table1_are_the_passing_ones(shipped):
-    """With every fully evaluated design shown, the Table 1 preset keeps exactly the designs the
-    search marked ``passed`` (its sequential filter), and each Section 3.2 preset the designs
-    that pass Table 1 and that condition."""
+def test_the_search_shown_is_the_current_default_models(shipped):
+    _, entry = shipped
+    assert entry["config_key"] == shipped_results.paper_key(models.load(models.DEFAULT))
+
+
+def test_every_design_that_reached_the_last_stage_is_shown(shipped):
+    results, _ = shipped
+    shown = explorer.designs(results)
+    last = results["failed_at"].isin(["", "std_par"]).to_numpy()      # passed, or failed at the last stage
+    assert len(shown) == int(last.sum()) and shown.notna().all().all()
+    assert list(shown.columns) == list(PARAMETER_NAMES + INDEX_NAMES)
+    np.testing.assert_array_equal(shown["kpx"].to_numpy(), results.loc[last, "kpx"].to_numpy())
+
+
+def test_presets_give_the_manuscripts_counts(shipped):
+    """Table 1: the designs the search marked ``passed``; each condition: the designs of
+    notebook 03's condition groups (robusthunt.paper.rules.condition_groups), which the
+    manuscript counts."""
     results, entry = shipped
-    shown, n_full = explorer.designs(results, n=len(results), seed=0)
-    assert len(shown) == n_full == int(results[list(INDEX_NAMES)].notna().all(axis=1).sum())
+    shown = explorer.designs(results)
     presets = explorer.presets(shown)
-    assert explorer.count(shown, presets["Table 1"]) == int(results["passed"].sum())
-    passed = results[results["passed"]]
+    passed = results[results["passed"].astype(bool)]
+    assert explorer.count(shown, presets[explorer.TABLE1]) == len(passed)
+    groups = rules.condition_groups(passed, load_conditions())
+    paper = dict(zip(discrete.load_paper_counts()["condition"], discrete.load_paper_counts()["paper_count"]))
+    rows = {r["name"]: r for r in explorer.preset_rows(shown, int(entry["n_sets"]))}
     for cond in load_conditions():
-        label = next(k for k in presets if k.startswith(cond.name))
-        expected = int(cond.passes(passed[cond.index].to_numpy()).sum())
-        assert explorer.count(shown, presets[label]) == expected, cond.name
+        assert explorer.count(shown, presets[cond.name]) == len(groups[cond.number]), cond.name
+        assert rows[cond.name]["ours"] == len(groups[cond.number]) and rows[cond.name]["paper"] == paper[cond.number]
+    assert rows[explorer.TABLE1]["paper"] is None
 
 
-def test_subsample_is_seeded_and_fully_evaluated(shipped):
+@pytest.mark.parametrize("values, expected", [([10.009, 99.785], (10.0, 100.0)), ([-0.39939, 0.0298], (-0.4, 0.03)),
+                                              ([-0.24999, -0.15002], (-0.25, -0.15)),
+                                              ([0.01775, 0.045249], (0.017, 0.046)), ([301.45, 4999.6], (300, 5000))])
+def test_axis_ends_are_rounded_and_hold_every_value(values, expected):
+    lo, hi, decimals = explorer.axis_range(np.array(values))
+    assert (lo, hi) == pytest.approx(expected, abs=1e-12)
+    assert lo <= min(values) and hi >= max(values)
+    assert decimals <= 3 and all(float(f"{v:.{decimals}f}") == v for v in (lo, hi))  # short labels, exact
+
+
+def test_table1_preset_is_the_thresholds_with_open_sides_at_the_axis_ends(shipped):
     results, _ = shipped
-    a, n_full = explorer.designs(results, n=300, seed=1)
-    b, _ = explorer.designs(results, n=300, seed=1)
-    c, _ = explorer.designs(results, n=300, seed=2)
-    assert len(a) == 300 and a.equals(b) and not a.equals(c)
-    assert list(a.columns) == list(PARAMETER_NAMES + INDEX_NAMES) and a.notna().all().all()
-    full = results[results[list(INDEX_NAMES)].notna().all(axis=1)]
-    # every drawn design is a design of the search, values unchanged
-    for col in ("kpx", "zeta_norm", "std_par"):
-        assert np.isin(a[col].to_numpy(), full[col].to_numpy()).all()
-
-
-def test_table1_preset_is_the_thresholds_with_open_sides_at_the_data(shipped):
-    results, _ = shipped
-    shown, _ = explorer.designs(results, n=500, seed=0)
-    table1 = explorer.presets(shown)["Table 1"]
+    shown = explorer.designs(results)
+    table1 = explorer.presets(shown)[explorer.TABLE1]
     for name, c in load_thresholds().items():
-        lo, hi = table1[name]
-        assert lo == (shown[name].min() if math.isinf(c.min) else c.min)
-        assert hi == (shown[name].max() if math.isinf(c.max) else c.max)
+        lo, hi, _ = explorer.axis_range(shown[name].to_numpy())
+        assert table1[name][0] == (lo if math.isinf(c.min) else c.min)
+        assert table1[name][1] == (hi if math.isinf(c.max) else c.max)
 
 
-def test_page_html_embeds_the_figure_and_no_cdn(shipped, tmp_path):
-    results, _ = shipped
-    shown, _ = explorer.designs(results, n=200, seed=0)
-    html = explorer.page_html(shown)
+def test_page_html_embeds_the_figure_and_no_cdn(shipped):
+    results, entry = shipped
+    shown = explorer.designs(results)
+    html = explorer.page_html(shown, int(entry["n_sets"]))
     assert f'id="{explorer.PLOT_ID}"' in html and 'src="_static/plotly.min.js"' in html and "cdn" not in html
     spec = json.loads(html[html.index("var spec = ") + len("var spec = "):html.index(";\n", html.index("var spec = "))])
     dims = spec["figure"]["data"][0]["dimensions"]
     assert spec["figure"]["data"][0]["type"] == "parcoords" and len(dims) == 10
     assert dims[0]["values"] == shown["kpx"].tolist()
-    n0 = explorer.count(shown, explorer.presets(shown)["Table 1"])
-    assert f">{n0} of 200 designs remain<" in html
+    assert all(d["range"][0] <= min(d["values"]) and d["range"][1] >= max(d["values"]) for d in dims)
+    n0 = explorer.count(shown, explorer.presets(shown)[explorer.TABLE1])
+    assert f">{n0:,} of {len(shown):,} designs remain<" in html
+    for cond in load_conditions():
+        assert f'data-preset="{cond.name}"' in html
 
 
 def test_missing_column_is_named():
     with pytest.raises(ValueError, match="missing columns"):
-        explorer.designs(pd.DataFrame({"kpx": [1.0]}), n=1, seed=0)
+        explorer.designs(pd.DataFrame({"kpx": [1.0]}))

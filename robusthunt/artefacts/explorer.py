@@ -1,21 +1,33 @@
 """The design explorer of the documentation site: a parallel-coordinates view of the designs.
 
-``make docs`` (``docs/conf.py``) calls :func:`write`, which draws a random subsample of the
-designs of the shipped paper-size search (``data/shipped/doe-*.parquet``, read through
-:mod:`robusthunt.artefacts.shipped`), builds a plotly ``parcoords`` figure of the six design parameters
-(Table 2) and the four robust indices (Table 1), and writes an HTML fragment for
-``docs/explorer.md`` plus plotly's JavaScript bundle (from the plotly package, no CDN).
+``make docs`` (``docs/conf.py``) calls :func:`write`, which takes the shipped paper-size search
+of the default model (``data/shipped/doe-<key>.parquet`` of :func:`robusthunt.artefacts.shipped.paper_key`,
+sha256-verified), builds a plotly ``parcoords`` figure of the six design parameters (Table 2)
+and the four robust indices (Table 1), and writes an HTML fragment for ``docs/explorer.md``
+plus plotly's JavaScript bundle (from the plotly package, no CDN).
 
-The initial constraint ranges are the Table 1 thresholds (``robusthunt/data/paper/thresholds.csv``); one preset
-per Section 3.2 single-index condition (``robusthunt/data/paper/single_index_conditions.csv``) adds that
-condition's narrower range to Table 1's.  A few lines of JavaScript count the designs inside
-every constraint range and show "N of M designs remain", after every brush (plotly's
-``plotly_restyle`` event) or preset.  Only designs for which the search computed all four
-indices are shown (the sequential filter of Fig. 2 skips the later indices of a design that
-fails an earlier one, so the others have no values to draw).
+Which designs.  Every design that reached the last stage of the sequential filter (Fig. 2):
+only those have all four indices (a design that fails an earlier stage never gets the later
+ones), and they hold every design that passes Table 1, so the presets count exactly what the
+manuscript counts.  The page states how many that is (``docs/explorer.md``);
+``tests/test_docs_browser.py`` checks that Chromium, with software WebGL, still redraws the
+page after each preset within its time limit.  Values are drawn as computed (never
+rounded: a design at a threshold must stay on its side of it).
+
+Axes.  Each axis spans a rounded range around its values (:func:`axis_range`: two
+significant digits of its span), so its end labels read ``100`` or ``-0.15``, never a raw
+extreme; an unbounded side of a Table 1 range is drawn at that rounded end.
+
+Presets.  One for Table 1 (``robusthunt/data/paper/thresholds.csv``) and one per Section 3.2
+single-index condition (``robusthunt/data/paper/single_index_conditions.csv``), which narrows its own
+index on top of Table 1's ranges, as the paper applies it to the designs that passed Table 1.
+Each preset is listed with our count and the paper's (``robusthunt/data/paper/counts.csv``).  A few
+lines of JavaScript count the designs inside every constraint range and show "N of M designs
+remain" after every brush (plotly's ``plotly_restyle`` event) or preset.
 """
 from __future__ import annotations
 
+import html
 import json
 import math
 from pathlib import Path
@@ -24,9 +36,11 @@ import numpy as np
 import pandas as pd
 
 from ..analysis import models
+from ..analysis.designspace import PAPER_N_SETS
 from ..analysis.models import Setup
 from ..analysis.thresholds import load_conditions
 from ..names import INDEX_NAMES, PARAMETER_NAMES, PARAMETER_UNIT
+from ..search import discrete
 from . import shipped
 
 #: axis label of each robust index (plain text: plotly's axis labels are not LaTeX)
@@ -37,15 +51,20 @@ COLUMNS: tuple[str, ...] = PARAMETER_NAMES + INDEX_NAMES
 PLOT_ID = "explorer-plot"
 COUNT_ID = "explorer-count"
 PLOTLY_JS = "plotly.min.js"
+TABLE1 = "Table 1"
+NO_CONSTRAINT = "No constraint"
 
 
-def shipped_search(directory: str | Path | None = None) -> tuple[pd.DataFrame, dict]:
-    """The shipped paper-size search: (results table, its manifest entry).
+def shipped_search(directory: str | Path | None = None, *, setup: Setup | None = None) -> tuple[pd.DataFrame, dict]:
+    """The shipped paper-size search of a model: (results table, its manifest entry).
 
     Parameters
     ----------
     directory : str or Path, optional
         Folder of the shipped results (default ``data/shipped/``).
+    setup : Setup | None, default None
+        The model (default the default model): its paper-size search's key
+        (:func:`robusthunt.artefacts.shipped.paper_key`) names the file.
 
     Returns
     -------
@@ -58,55 +77,68 @@ def shipped_search(directory: str | Path | None = None) -> tuple[pd.DataFrame, d
     Raises
     ------
     robusthunt.artefacts.shipped.ShippedError
-        When no verified ``doe-*.parquet`` file is shipped (or its sha256 does not verify).
+        When the search of the current configuration is not shipped (or its sha256 does not verify).
     """
     directory = Path(directory if directory is not None else shipped.SHIPPED)
-    entries = [e for e in shipped.read_manifest(directory) if str(e["file"]).startswith("doe-")]
-    if not entries:
-        raise shipped.ShippedError(f"{directory / shipped.MANIFEST_NAME}: no shipped design search (doe-*.parquet)")
-    entry = max(entries, key=lambda e: (int(e.get("n_sets", 0)), str(e.get("date", ""))))
-    path = shipped.lookup(entry["config_key"], directory)  # verifies the sha256
+    key = shipped.paper_key(setup)
+    path = shipped.lookup(key, directory)  # verifies the sha256
+    if path is None:
+        raise shipped.ShippedError(f"{directory / shipped.MANIFEST_NAME}: no shipped design search of the current "
+                                   f"configuration (key {key}); run `make search`, then ship it")
+    entry = next(e for e in shipped.read_manifest(directory) if e["config_key"] == key)
     return pd.read_parquet(path), entry
 
 
-def designs(results: pd.DataFrame, n: int, seed: int) -> tuple[pd.DataFrame, int]:
-    """The designs shown: ``n`` drawn at random from those with all four indices computed.
+def designs(results: pd.DataFrame) -> pd.DataFrame:
+    """The designs shown: every design with all four indices computed (it reached the last stage).
 
     Parameters
     ----------
     results : pandas.DataFrame
         A design search's results (:func:`shipped_search`).
-    n : int
-        Number of designs to show (all of them when fewer are fully evaluated).
-    seed : int
-        Seed of the random subsample (``numpy.random.default_rng``).
 
     Returns
     -------
-    shown : pandas.DataFrame
-        The :data:`COLUMNS` of the drawn designs, in the order of the search, values as
-        computed (not rounded: a design at a threshold must stay on its side of it).
-    n_full : int
-        Number of designs of the search with all four indices computed.
+    pandas.DataFrame
+        The :data:`COLUMNS` of those designs, in the order of the search, values as computed.
     """
     missing = [c for c in COLUMNS if c not in results.columns]
     if missing:
         raise ValueError(f"design search results: missing columns {missing}")
     full = results.loc[results[list(INDEX_NAMES)].notna().all(axis=1), list(COLUMNS)]
-    if n < len(full):
-        rows = np.sort(np.random.default_rng(seed).choice(len(full), size=n, replace=False))
-        full_shown = full.iloc[rows]
-    else:
-        full_shown = full
-    shown = pd.DataFrame({c: full_shown[c].to_numpy(dtype=float) for c in COLUMNS})
-    return shown, len(full)
+    return pd.DataFrame({c: full[c].to_numpy(dtype=float) for c in COLUMNS})
+
+
+def axis_range(values: np.ndarray) -> tuple[float, float, int]:
+    """A rounded range around ``values``: its ends multiples of a step of two significant digits of the span.
+
+    Parameters
+    ----------
+    values : numpy.ndarray
+        The values of one axis (finite).
+
+    Returns
+    -------
+    (float, float, int)
+        Lower end <= every value, upper end >= every value, and the decimals the ends need
+        (0 for a step of 1 or more); the ends are rounded to those decimals.
+    """
+    lo, hi = float(np.min(values)), float(np.max(values))
+    span = hi - lo if hi > lo else max(abs(hi), 1.0)
+    exponent = math.floor(math.log10(span)) - 1
+    step = 10.0 ** exponent
+    decimals = max(0, -exponent)
+    a = round(math.floor(round(lo / step, 6)) * step, decimals)
+    b = round(math.ceil(round(hi / step, 6)) * step, decimals)
+    a = a if a <= lo else round(a - step, decimals)  # never inside the data after rounding
+    b = b if b >= hi else round(b + step, decimals)
+    return a, b, decimals
 
 
 def _span(values: np.ndarray, lo: float, hi: float) -> list[float]:
-    """A constraint range with the infinite sides replaced by the data's extremes."""
-    lo = float(np.min(values)) if math.isinf(lo) else lo
-    hi = float(np.max(values)) if math.isinf(hi) else hi
-    return [lo, hi]
+    """A constraint range with the infinite sides replaced by the axis's rounded ends."""
+    a, b, _ = axis_range(values)
+    return [a if math.isinf(lo) else lo, b if math.isinf(hi) else hi]
 
 
 def presets(shown: pd.DataFrame, *, setup: Setup | None = None) -> dict[str, dict[str, list[float]]]:
@@ -115,7 +147,7 @@ def presets(shown: pd.DataFrame, *, setup: Setup | None = None) -> dict[str, dic
     Parameters
     ----------
     shown : pandas.DataFrame
-        The designs shown (for the extremes that replace an unbounded side).
+        The designs shown (for the axis ends that replace an unbounded side).
     setup : Setup | None, default None
         The model whose Table 1 (``setup.thresholds``) gives the ranges; ``None`` for the default model.
 
@@ -124,22 +156,53 @@ def presets(shown: pd.DataFrame, *, setup: Setup | None = None) -> dict[str, dic
     dict
         ``{label: {column: [min, max]}}``; a column without an entry has no constraint.
         ``"Table 1"`` holds the thresholds of ``setup.thresholds``; each condition of
-        ``robusthunt/data/paper/single_index_conditions.csv`` holds Table 1's ranges with its own index's
-        range narrowed to the condition's.
+        ``robusthunt/data/paper/single_index_conditions.csv`` (label: its name) holds Table 1's
+        ranges with its own index's range narrowed to the condition's.
     """
     table1 = {name: _span(shown[name].to_numpy(), c.min, c.max) for name, c in models.resolve(setup).thresholds.items()}
-    out = {"Table 1": table1}
+    out = {TABLE1: table1}
     for cond in load_conditions():
         ranges = dict(table1)
         lo, hi = table1[cond.index]
         clo, chi = _span(shown[cond.index].to_numpy(), cond.min, cond.max)
         ranges[cond.index] = [max(lo, clo), min(hi, chi)]
-        out[f"{cond.name}: {INDEX_LABELS[cond.index]} in [{_bound(cond.min)}, {_bound(cond.max)}]"] = ranges
+        out[cond.name] = ranges
     return out
 
 
 def _bound(v: float) -> str:
     return "…" if math.isinf(v) else f"{v:g}"
+
+
+def preset_rows(shown: pd.DataFrame, n_sets: int, *, setup: Setup | None = None) -> list[dict]:
+    """What the page lists for each preset: its range, our count and the paper's.
+
+    Parameters
+    ----------
+    shown : pandas.DataFrame
+        The designs (:func:`designs`).
+    n_sets : int
+        Designs drawn by the search (our counts are out of these).
+    setup : Setup | None, default None
+        The model whose Table 1 gives the ranges (:func:`presets`).
+
+    Returns
+    -------
+    list of dict
+        ``name``, ``what`` (the range in words), ``ours`` (:func:`count`), ``paper`` (the
+        published count of ``robusthunt/data/paper/counts.csv``, ``None`` for Table 1, which
+        the paper does not count), ``n_sets``.
+    """
+    ps = presets(shown, setup=setup)
+    paper = dict(zip(discrete.load_paper_counts()["condition"], discrete.load_paper_counts()["paper_count"]))
+    rows = [{"name": TABLE1, "what": "the four ranges of Table 1", "ours": count(shown, ps[TABLE1]),
+             "paper": None, "n_sets": n_sets}]
+    for cond in load_conditions():
+        rows.append({"name": cond.name,
+                     "what": f"Table 1 and {INDEX_LABELS[cond.index]} in [{_bound(cond.min)}, {_bound(cond.max)}]",
+                     "ours": count(shown, ps[cond.name]), "paper": int(paper[cond.number]) if cond.number in paper
+                     else None, "n_sets": n_sets})
+    return rows
 
 
 def count(shown: pd.DataFrame, ranges: dict[str, list[float]]) -> int:
@@ -176,15 +239,17 @@ def figure(shown: pd.DataFrame, ranges: dict[str, list[float]]):
     Returns
     -------
     plotly.graph_objects.Figure
-        Lines coloured by ζ_norm.
+        Lines coloured by ζ_norm; each axis over its :func:`axis_range`, its labels with
+        the decimals of that range.
     """
     import plotly.graph_objects as go
 
     dims = []
     for c in COLUMNS:
         v = shown[c].to_numpy()
+        lo, hi, decimals = axis_range(v)
         label = f"{c} [{PARAMETER_UNIT[c]}]" if c in PARAMETER_UNIT else INDEX_LABELS[c]
-        d = dict(label=label, values=[float(x) for x in v], range=[float(v.min()), float(v.max())])
+        d = dict(label=label, values=[float(x) for x in v], range=[lo, hi], tickformat=f".{decimals}~f")
         if c in ranges:
             d["constraintrange"] = [float(x) for x in ranges[c]]
         dims.append(d)
@@ -213,7 +278,7 @@ _SCRIPT = """
       for (var d = 0; d < dims.length && ok; d++) ok = inside(dims[d].values[r], dims[d].constraintrange);
       if (ok) left++;
     }
-    out.textContent = left + " of " + n + " designs remain";
+    out.textContent = left.toLocaleString("en-US") + " of " + n.toLocaleString("en-US") + " designs remain";
     out.dataset.remaining = left;
     out.dataset.updates = Number(out.dataset.updates || 0) + 1;
   }
@@ -231,13 +296,34 @@ _SCRIPT = """
 """
 
 
-def page_html(shown: pd.DataFrame, static_prefix: str = "_static/", *, setup: Setup | None = None) -> str:
-    """The HTML fragment of the explorer page: buttons, count, plot div and scripts.
+def _preset_table(rows: list[dict], n_shown: int) -> str:
+    """The presets as an HTML table: button, range, our count, the paper's."""
+    def cell(row):
+        return ("not given" if row["paper"] is None else f"{row['paper']:,}")
+    body = "\n".join(
+        f'<tr><td><button type="button" class="btn btn-sm btn-outline-primary" data-preset="{html.escape(r["name"])}">'
+        f'{html.escape(r["name"])}</button></td><td>{html.escape(r["what"])}</td>'
+        f'<td class="text-end" data-ours="{r["ours"]}">{r["ours"]:,}</td>'
+        f'<td class="text-end">{cell(r)}</td></tr>' for r in rows)
+    n_sets = rows[0]["n_sets"]
+    return ('<table class="table rh-explorer-presets">\n'
+            f'<thead><tr><th>preset</th><th>ranges</th><th class="text-end">ours (of {n_sets:,} drawn)</th>'
+            f'<th class="text-end">paper (of {PAPER_N_SETS:,} drawn)</th></tr></thead>\n'
+            f"<tbody>\n{body}\n"
+            f'<tr><td><button type="button" class="btn btn-sm btn-outline-primary" data-preset="{NO_CONSTRAINT}">'
+            f'{NO_CONSTRAINT}</button></td><td>no range</td><td class="text-end">{n_shown:,}</td><td></td></tr>\n'
+            "</tbody></table>")
+
+
+def page_html(shown: pd.DataFrame, n_sets: int, static_prefix: str = "_static/", *, setup: Setup | None = None) -> str:
+    """The HTML fragment of the explorer page: preset table, count, plot div and scripts.
 
     Parameters
     ----------
     shown : pandas.DataFrame
         The designs (:func:`designs`).
+    n_sets : int
+        Designs drawn by the search (:func:`preset_rows`).
     static_prefix : str
         Where the page finds :data:`PLOTLY_JS`, relative to the page.
     setup : Setup | None, default None
@@ -248,23 +334,19 @@ def page_html(shown: pd.DataFrame, static_prefix: str = "_static/", *, setup: Se
     str
         HTML for a ``raw`` block of ``docs/explorer.md``.
     """
-    import html
-
     ps = presets(shown, setup=setup)
-    fig = figure(shown, ps["Table 1"])
+    fig = figure(shown, ps[TABLE1])
     spec = {"plot_id": PLOT_ID, "count_id": COUNT_ID, "columns": list(COLUMNS), "presets": ps,
             "figure": fig.to_plotly_json()}
-    buttons = "\n".join(f'<button type="button" class="btn btn-sm btn-outline-primary" data-preset="{html.escape(k)}">'
-                        f"{html.escape(k)}</button>" for k in [*ps, "No constraint"])
-    n0 = count(shown, ps["Table 1"])
-    return (f'<div class="rh-explorer-presets">{buttons}</div>\n'
-            f'<p><strong id="{COUNT_ID}" data-remaining="{n0}">{n0} of {len(shown)} designs remain</strong></p>\n'
+    n0 = count(shown, ps[TABLE1])
+    return (f"{_preset_table(preset_rows(shown, n_sets, setup=setup), len(shown))}\n"
+            f'<p><strong id="{COUNT_ID}" data-remaining="{n0}">{n0:,} of {len(shown):,} designs remain</strong></p>\n'
             f'<div id="{PLOT_ID}" style="width:100%;min-height:520px"></div>\n'
             f'<script src="{static_prefix}{PLOTLY_JS}"></script>\n'
             f"<script>{_SCRIPT % {'spec': json.dumps(spec, separators=(',', ':'))}}</script>\n")
 
 
-def write(html_path: str | Path, static_dir: str | Path, n: int, seed: int, *, setup: Setup | None = None) -> dict:
+def write(html_path: str | Path, static_dir: str | Path, *, setup: Setup | None = None) -> dict:
     """Write the explorer's HTML fragment and plotly's JavaScript bundle (for ``make docs``).
 
     Files are rewritten only when their content changes (Sphinx then rebuilds nothing).
@@ -275,28 +357,25 @@ def write(html_path: str | Path, static_dir: str | Path, n: int, seed: int, *, s
         The HTML fragment (included by ``docs/explorer.md``).
     static_dir : str or Path
         Folder for :data:`PLOTLY_JS` (a Sphinx ``html_static_path`` entry).
-    n, seed : int
-        Size and seed of the random subsample (:func:`designs`).
     setup : Setup | None, default None
-        The model whose Table 1 gives the first preset (:func:`presets`); ``None`` for the default model.
+        The model (:func:`shipped_search`, :func:`presets`); ``None`` for the default model.
 
     Returns
     -------
     dict
-        What the page states: ``shown``, ``full`` (designs with all four indices),
-        ``n_sets`` and ``config_key`` of the shipped search, ``seed``, ``table1`` (designs
-        inside the Table 1 ranges among those shown).
+        What the page states: ``shown`` (designs that reached the last stage), ``n_sets``
+        and ``config_key`` of the shipped search, ``table1`` (designs inside the Table 1 ranges).
     """
     from plotly.offline import get_plotlyjs
 
-    results, entry = shipped_search()
-    shown, n_full = designs(results, n, seed)
     setup = models.resolve(setup)
-    _write_if_changed(Path(html_path), page_html(shown, setup=setup))
+    results, entry = shipped_search(setup=setup)
+    shown = designs(results)
+    n_sets = int(entry.get("n_sets", len(results)))
+    _write_if_changed(Path(html_path), page_html(shown, n_sets, setup=setup))
     _write_if_changed(Path(static_dir) / PLOTLY_JS, get_plotlyjs())
-    return {"shown": len(shown), "full": n_full, "n_sets": int(entry.get("n_sets", len(results))),
-            "config_key": entry["config_key"], "seed": seed,
-            "table1": count(shown, presets(shown, setup=setup)["Table 1"])}
+    return {"shown": len(shown), "n_sets": n_sets, "config_key": entry["config_key"],
+            "table1": count(shown, presets(shown, setup=setup)[TABLE1])}
 
 
 def _write_if_changed(path: Path, text: str) -> None:

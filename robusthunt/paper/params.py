@@ -48,7 +48,8 @@ CONDITION_PARAMETERS = {"cond1_zeta_low_min": (1, "min"), "cond1_zeta_low_max": 
 _SEARCH = {**{k: "optional_float" for k in THRESHOLD_PARAMETERS},
            "n_sets": "optional_positive_int", "quick_n_sets": "optional_positive_int",
            "seed": "optional_nonnegative_int",
-           "method": "method", "results_dir": "path", "workers": "optional_positive_int", "progress": "bool"}
+           "method": "method", "results_dir": "path", "workers": "optional_positive_int", "progress": "bool",
+           "allow_new_search": "bool"}
 #: search parameters that a notebook leaves None to take the value of ``robusthunt/data/paper/search.toml``
 #: (:func:`robusthunt.analysis.designspace.load_paper_search`); :func:`check_parameters` fills them in
 SEARCH_DEFAULTS = {"quick_n_sets": QUICK_N_SETS, "seed": PAPER_SEED}
@@ -227,11 +228,60 @@ def check_parameters(namespace: Mapping[str, Any], notebook: str, before: Iterab
         search_thresholds(out, model_setup(out).thresholds)
     if any(k in out for k in CONDITION_PARAMETERS):
         condition_list(out)
+    if "allow_new_search" in out:
+        search_guard(out)
     for lo, hi in (("locus_speed_min_kmh", "locus_speed_max_kmh"), ("locus_conicity_min", "locus_conicity_max"),
                    ("map_speed_min_kmh", "map_speed_max_kmh"), ("map_conicity_min", "map_conicity_max")):
         if lo in out and out[lo] >= out[hi]:
             raise ParameterError(f"parameters '{lo}' ({out[lo]}) must be below '{hi}' ({out[hi]})")
     return out
+
+
+def search_plan(params: Mapping[str, Any]):
+    """What the notebook's design search will do (:func:`robusthunt.paper.cache.plan_search`), solving nothing.
+
+    Parameters
+    ----------
+    params : Mapping[str, Any]
+        The checked parameters of a notebook with search parameters (02, 03).
+
+    Returns
+    -------
+    robusthunt.paper.cache.SearchPlan
+        Read the stored search, re-filter a stored one, or run a new one (with its expected time).
+    """
+    from . import cache
+    setup = model_setup(params)
+    return cache.plan_search(effective_n_sets(params), params["seed"], search_thresholds(params, setup.thresholds),
+                             params["results_dir"], params["method"], setup)
+
+
+def search_guard(params: Mapping[str, Any]) -> None:
+    """Refuse a new paper-size search that ``allow_new_search`` does not ask for.
+
+    A threshold wider than the stored search's, another seed or method needs a new search
+    of the paper's 50,000 designs (half an hour or more); it starts only with
+    ``-p allow_new_search True``.  Smaller searches (``quick``, an explicit smaller
+    ``n_sets``) are not guarded: :class:`robusthunt.paper.cache.SearchPlan` states their time.
+
+    Parameters
+    ----------
+    params : Mapping[str, Any]
+        The checked parameters (``allow_new_search`` among them).
+
+    Raises
+    ------
+    ParameterError
+        Naming the search, its expected time and the parameter that allows it.
+    """
+    if params.get("allow_new_search"):
+        return
+    plan = search_plan(params)
+    if plan.needs_permission:
+        when = "" if plan.estimate_s is None else f" (about {round(plan.estimate_s / 60):.0f} min, {plan.basis})"
+        raise ParameterError(f"these parameters need a NEW search of {plan.n_sets:,} designs{when}: no stored "
+                             "search has these designs and thresholds that contain them; add "
+                             "-p allow_new_search True to run it, or keep the thresholds inside Table 1's")
 
 
 def _bounds(params: Mapping[str, Any], index: str, lo: float, hi: float,
