@@ -87,10 +87,15 @@ html_title = f"robusthunt {release}"
 html_static_path = ["_static", "_generated/static"]
 html_favicon = "_static/favicon.svg"
 html_context = {"default_mode": "light"}  # the theme's switch starts from a valid mode
+#: pages whose content wants the width (the notebooks' tables, the explorer's plot): no right-hand
+#: sidebar; their "on this page" contents move below the left one's navigation
+#: (exact page names: a second wildcard pattern beside "**" would be a warning)
+WIDE_PAGES = [*(f"notebooks/{p.stem}" for p in sorted((HERE / "notebooks").glob("[0-9]*.ipynb"))), "explorer"]
 html_theme_options = {
     "navigation_with_keys": False,
     "show_toc_level": 2,
     "header_links_before_dropdown": 7,
+    "secondary_sidebar_items": {"**": ["page-toc"], **{name: [] for name in WIDE_PAGES}},
 }
 templates_path = ["_templates"]
 html_css_files = ["robusthunt.css"]   # docs/_static/robusthunt.css: code wraps, outputs scroll in their cell
@@ -107,6 +112,7 @@ def leaf_pages() -> list[str]:
 
 
 html_sidebars = {"**": ["sidebar-nav-bs"], **{name: ["sidebar-site-nav"] for name in leaf_pages()}}
+html_sidebars.update({name: [*html_sidebars.get(name, ["sidebar-nav-bs"]), "page-toc"] for name in WIDE_PAGES})
 html_show_sourcelink = False
 
 # --- design explorer (robusthunt.artefacts.explorer): every design of the shipped paper-size search

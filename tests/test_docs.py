@@ -126,12 +126,11 @@ def test_explorer_page_states_its_sample(site):
     text = text_of(site / "explorer.html")
     assert "{{" not in text
     n_sets, n_full = shipped_search_counts()
-    m = re.search(r"([\d,]+) designs, drawn at random \(seed \d+\) from the ([\d,]+) designs of the shipped "
-                  r"([\d,]+)-design search", text)
-    assert m, "the explorer page does not state its sample"
-    shown = int(m[1].replace(",", ""))
-    assert 1000 <= shown <= 5000 and m[2] == f"{n_full:,}" and m[3] == f"{n_sets:,}"
-    assert f"of {shown} designs remain" in text
+    m = re.search(r"All ([\d,]+) designs of the shipped ([\d,]+)-design search \(configuration key (\w+)\) that "
+                  r"reached the last stage", text)
+    assert m, "the explorer page does not state which designs it shows"
+    assert m[1] == f"{n_full:,}" and m[2] == f"{n_sets:,}" and m[3] == shipped.paper_key()
+    assert f"of {n_full:,} designs remain" in text
 
 
 def tiny_notebook(title, shown_output):

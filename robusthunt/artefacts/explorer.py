@@ -248,7 +248,7 @@ def figure(shown: pd.DataFrame, ranges: dict[str, list[float]]):
     for c in COLUMNS:
         v = shown[c].to_numpy()
         lo, hi, decimals = axis_range(v)
-        label = f"{c} [{PARAMETER_UNIT[c]}]" if c in PARAMETER_UNIT else INDEX_LABELS[c]
+        label = f"{c}<br>[{PARAMETER_UNIT[c]}]" if c in PARAMETER_UNIT else INDEX_LABELS[c]
         d = dict(label=label, values=[float(x) for x in v], range=[lo, hi], tickformat=f".{decimals}~f")
         if c in ranges:
             d["constraintrange"] = [float(x) for x in ranges[c]]
@@ -287,11 +287,14 @@ _SCRIPT = """
     spec.columns.forEach(function (c, i) { upd["dimensions[" + i + "].constraintrange"] = [ranges[c] || null]; });
     Plotly.restyle(gd, upd);
   }
-  Plotly.newPlot(gd, spec.figure.data, spec.figure.layout, {responsive: true, displaylogo: false})
-    .then(function () { update(); gd.on("plotly_restyle", update); });
-  document.querySelectorAll("button[data-preset]").forEach(function (b) {
-    b.addEventListener("click", function () { apply(b.getAttribute("data-preset")); });
-  });
+  function start() {  // after the page is laid out: the plot takes its column's width
+    Plotly.newPlot(gd, spec.figure.data, spec.figure.layout, {responsive: true, displaylogo: false})
+      .then(function () { update(); gd.on("plotly_restyle", update); });
+    document.querySelectorAll("button[data-preset]").forEach(function (b) {
+      b.addEventListener("click", function () { apply(b.getAttribute("data-preset")); });
+    });
+  }
+  if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", start); else start();
 })();
 """
 
