@@ -180,11 +180,23 @@ class SearchPlan:
 
     @property
     def needs_permission(self) -> bool:
-        """Whether the plan is a new search of the paper's size or more (:data:`PAPER_N_SETS`)."""
+        """Whether the plan is a new search of the paper's size or more (:data:`PAPER_N_SETS`).
+
+        Returns
+        -------
+        bool
+            True when :func:`robusthunt.paper.params.search_guard` asks for ``allow_new_search``.
+        """
         return self.action == NEW and self.n_sets >= PAPER_N_SETS
 
     def message(self) -> str:
-        """The plan in one line, for the terminal and the notebook."""
+        """The plan in one line, for the terminal and the notebook.
+
+        Returns
+        -------
+        str
+            What is read, re-filtered or run, and how long a new search should take.
+        """
         if self.action == STORED:
             where = "shipped results" if self.source == "shipped" else "search cache"
             return (f"design search: reads the stored search of this configuration ({where}: {self.path.name}); "
