@@ -49,12 +49,12 @@ def text_of(path) -> str:
 
 
 def shipped_search_counts() -> tuple[int, int]:
-    """(designs, designs with all four indices) of the shipped paper-size search, read directly."""
+    """(designs, designs that pass Table 1) of the shipped paper-size search, read directly."""
     manifest = tomllib.loads((paths.DATA / "shipped" / "manifest.toml").read_text(encoding="utf-8"))
     # the default model's: several models' paper-size searches may be shipped
     entry = next(e for e in manifest["results"] if e["config_key"] == shipped.paper_key())
     df = pd.read_parquet(paths.DATA / "shipped" / entry["file"])
-    return len(df), int(df[["zeta_low", "zeta_norm", "std_par", "std_lambda"]].notna().all(axis=1).sum())
+    return len(df), int(df["passed"].astype(bool).sum())
 
 
 @pytest.mark.slow
@@ -127,7 +127,7 @@ def test_explorer_page_states_its_sample(site):
     assert "{{" not in text
     n_sets, n_full = shipped_search_counts()
     m = re.search(r"All ([\d,]+) designs of the shipped ([\d,]+)-design search \(configuration key (\w+)\) that "
-                  r"reached the last stage", text)
+                  r"pass Table 1", text)
     assert m, "the explorer page does not state which designs it shows"
     assert m[1] == f"{n_full:,}" and m[2] == f"{n_sets:,}" and m[3] == shipped.paper_key()
     assert f"of {n_full:,} designs remain" in text

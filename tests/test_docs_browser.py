@@ -2,8 +2,8 @@
 installed by ``make browser``) driven by playwright.
 
 The start page, a notebook page and the design explorer load without console errors; the
-explorer draws its parallel-coordinates plot of every design that reached the last stage of
-the shipped search, and each preset's count equals the count of the manuscript computed here
+explorer draws its parallel-coordinates plot of every design of the shipped search that passes
+Table 1, and each preset's count equals the count of the manuscript computed here
 from the shipped search (the designs marked ``passed``; notebook 03's condition groups), after
 a click on its button; a range set through plotly's JavaScript API is counted as numpy counts
 it.  Each redraw takes seconds in software WebGL; the test reports their times.  At 1,400 px
@@ -85,7 +85,7 @@ def open_page(browser, url):
     page.on("pageerror", lambda e: errors.append(f"uncaught: {e}"))
     page.on("requestfailed", lambda r: errors.append(f"request failed: {r.url}"))
     # generous: without a GPU Chromium draws WebGL in software, slowly on a busy machine
-    response = page.goto(url, wait_until="load", timeout=180_000)
+    response = page.goto(url, wait_until="domcontentloaded", timeout=300_000)
     assert response is not None and response.ok, url
     page.wait_for_timeout(300)  # late scripts (theme, MathJax start-up)
     return page, errors
@@ -115,7 +115,7 @@ def updated(page, action) -> None:
     n = page.evaluate("() => Number(document.getElementById('explorer-count').dataset.updates || 0)")
     action()
     page.wait_for_function(f"() => Number(document.getElementById('explorer-count').dataset.updates || 0) > {n}",
-                           timeout=60_000)
+                           timeout=300_000)
 
 
 def shown_count(page) -> int:
@@ -131,12 +131,15 @@ def manuscript_counts() -> dict:
     passed = results[results["passed"].astype(bool)]
     groups = rules.condition_groups(passed, load_conditions())
     return {"Table 1": len(passed), **{c.name: len(groups[c.number]) for c in load_conditions()},
-            "reached": int(results[list(INDEX_NAMES)].notna().all(axis=1).sum())}
+            "shown": len(passed)}
 
 
 def test_explorer_presets_give_the_manuscripts_counts(server, browser):
     page, errors = open_page(browser, f"{server}/explorer.html")
-    page.wait_for_selector("#explorer-plot .parcoords", state="attached", timeout=300_000)
+    t0 = time.perf_counter()
+    page.wait_for_function("() => Number(document.getElementById('explorer-count').dataset.updates || 0) > 0",
+                           timeout=300_000)                 # drawn and counted
+    seconds = {"first drawing": round(time.perf_counter() - t0, 1)}
     assert page.locator("#explorer-plot canvas").count() > 0
     assert page.locator("#explorer-plot svg").count() > 0
     labels = page.evaluate("() => document.getElementById('explorer-plot').data[0].dimensions.map(d => d.label)")
@@ -144,7 +147,7 @@ def test_explorer_presets_give_the_manuscripts_counts(server, browser):
     values = np.array(page.evaluate(
         "() => document.getElementById('explorer-plot').data[0].dimensions.map(d => Array.from(d.values))")).T
     want = manuscript_counts()
-    assert values.shape == (want["reached"], 10)            # every design that reached the last stage
+    assert values.shape == (want["shown"], 10)              # every design that passes Table 1
     assert shown_count(page) == want["Table 1"]              # start: the Table 1 ranges
 
     # the preset table: our counts and the paper's (robusthunt/data/paper/counts.csv)
@@ -162,13 +165,12 @@ def test_explorer_presets_give_the_manuscripts_counts(server, browser):
     assert shown_count(page) == expected_count(values, dict(table1, zeta_low=(-0.40, -0.25)))
 
     # every preset, clicked: the manuscript's count; each redraw timed
-    seconds = {}
     for name in [c.name for c in load_conditions()] + ["Table 1", "No constraint"]:
         t0 = time.perf_counter()
-        updated(page, lambda name=name: page.click(f"button[data-preset='{name}']"))
+        updated(page, lambda name=name: page.click(f"button[data-preset='{name}']", timeout=300_000))
         seconds[name] = round(time.perf_counter() - t0, 1)
-        assert shown_count(page) == (want["reached"] if name == "No constraint" else want[name]), name
-    print(f"explorer: {want['reached']:,} designs; seconds per preset (software WebGL): {seconds}")
+        assert shown_count(page) == (want["shown"] if name == "No constraint" else want[name]), name
+    print(f"explorer: {want['shown']:,} designs; seconds (software WebGL): {seconds}")
     assert not errors, errors
     page.close()
 

@@ -25,13 +25,13 @@ def test_the_search_shown_is_the_current_default_models(shipped):
     assert entry["config_key"] == shipped_results.paper_key(models.load(models.DEFAULT))
 
 
-def test_every_design_that_reached_the_last_stage_is_shown(shipped):
+def test_every_design_that_passes_table1_is_shown(shipped):
     results, _ = shipped
     shown = explorer.designs(results)
-    last = results["failed_at"].isin(["", "std_par"]).to_numpy()      # passed, or failed at the last stage
-    assert len(shown) == int(last.sum()) and shown.notna().all().all()
+    passing = (results["failed_at"] == "").to_numpy()      # failed at no stage of the filter
+    assert len(shown) == int(passing.sum()) and shown.notna().all().all()
     assert list(shown.columns) == list(PARAMETER_NAMES + INDEX_NAMES)
-    np.testing.assert_array_equal(shown["kpx"].to_numpy(), results.loc[last, "kpx"].to_numpy())
+    np.testing.assert_array_equal(shown["kpx"].to_numpy(), results.loc[passing, "kpx"].to_numpy())
 
 
 def test_presets_give_the_manuscripts_counts(shipped):
@@ -91,3 +91,5 @@ def test_page_html_embeds_the_figure_and_no_cdn(shipped):
 def test_missing_column_is_named():
     with pytest.raises(ValueError, match="missing columns"):
         explorer.designs(pd.DataFrame({"kpx": [1.0]}))
+    with pytest.raises(ValueError, match="passed"):
+        explorer.designs(pd.DataFrame({c: [1.0] for c in PARAMETER_NAMES + INDEX_NAMES}))

@@ -6,13 +6,14 @@ sha256-verified), builds a plotly ``parcoords`` figure of the six design paramet
 and the four robust indices (Table 1), and writes an HTML fragment for ``docs/explorer.md``
 plus plotly's JavaScript bundle (from the plotly package, no CDN).
 
-Which designs.  Every design that reached the last stage of the sequential filter (Fig. 2):
-only those have all four indices (a design that fails an earlier stage never gets the later
-ones), and they hold every design that passes Table 1, so the presets count exactly what the
-manuscript counts.  The page states how many that is (``docs/explorer.md``);
-``tests/test_docs_browser.py`` checks that Chromium, with software WebGL, still redraws the
-page after each preset within its time limit.  Values are drawn as computed (never
-rounded: a design at a threshold must stay on its side of it).
+Which designs.  Every design that passes Table 1 (``passed``), none drawn at random, so the
+presets count exactly what the manuscript counts.  Not also those that failed at the last stage
+(std(ζ_par)): they would be the only others with all four indices (a design that fails an
+earlier stage never gets the later ones), but they add half as many lines again, and a
+parallel-coordinates plot drawn in software WebGL (a browser without a GPU) already takes
+tens of seconds for the passing ones; ``tests/test_docs_browser.py`` reports the times.  The
+page states how many designs it shows (``docs/explorer.md``).  Values are drawn as computed
+(never rounded: a design at a threshold must stay on its side of it).
 
 Axes.  Each axis spans a rounded range around its values (:func:`axis_range`: two
 significant digits of its span), so its end labels read ``100`` or ``-0.15``, never a raw
@@ -90,7 +91,7 @@ def shipped_search(directory: str | Path | None = None, *, setup: Setup | None =
 
 
 def designs(results: pd.DataFrame) -> pd.DataFrame:
-    """The designs shown: every design with all four indices computed (it reached the last stage).
+    """The designs shown: every design that passed Table 1 (its four indices all computed).
 
     Parameters
     ----------
@@ -102,11 +103,11 @@ def designs(results: pd.DataFrame) -> pd.DataFrame:
     pandas.DataFrame
         The :data:`COLUMNS` of those designs, in the order of the search, values as computed.
     """
-    missing = [c for c in COLUMNS if c not in results.columns]
+    missing = [c for c in (*COLUMNS, "passed") if c not in results.columns]
     if missing:
         raise ValueError(f"design search results: missing columns {missing}")
-    full = results.loc[results[list(INDEX_NAMES)].notna().all(axis=1), list(COLUMNS)]
-    return pd.DataFrame({c: full[c].to_numpy(dtype=float) for c in COLUMNS})
+    shown = results.loc[results["passed"].astype(bool), list(COLUMNS)]
+    return pd.DataFrame({c: shown[c].to_numpy(dtype=float) for c in COLUMNS})
 
 
 def axis_range(values: np.ndarray) -> tuple[float, float, int]:
@@ -366,7 +367,7 @@ def write(html_path: str | Path, static_dir: str | Path, *, setup: Setup | None 
     Returns
     -------
     dict
-        What the page states: ``shown`` (designs that reached the last stage), ``n_sets``
+        What the page states: ``shown`` (designs that pass Table 1), ``n_sets``
         and ``config_key`` of the shipped search, ``table1`` (designs inside the Table 1 ranges).
     """
     from plotly.offline import get_plotlyjs
