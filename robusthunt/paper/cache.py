@@ -282,7 +282,7 @@ def plan_search(n_sets: int, seed: int, thresholds: Thresholds, results_dir: str
 
 def cached_search(n_sets: int, seed: int, thresholds: Thresholds, results_dir: str | Path | None = None,
                   method: str = "random", workers: int | None = None, progress: bool = True,
-                  setup: Setup | None = None, announce: bool = False) -> SearchResult:
+                  setup: Setup | None = None, announce: bool = True) -> SearchResult:
     """The design search of Section 2.3, from ``results_dir`` if it was run before.
 
     Parameters
@@ -303,8 +303,9 @@ def cached_search(n_sets: int, seed: int, thresholds: Thresholds, results_dir: s
         Passed to :func:`robusthunt.search.doe.run` when the search has to be run.
     setup : robusthunt.models.Setup, optional
         The model searched with; default the default model read from its files now.
-    announce : bool, default False
-        Print the plan (:meth:`SearchPlan.message`) before anything is read or solved.
+    announce : bool, default True
+        Print the plan (:meth:`SearchPlan.message`) before anything is read or solved (a
+        notebook's output says it; ``robusthunt.cli.rerun`` has printed it already).
 
     Returns
     -------
