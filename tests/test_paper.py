@@ -23,7 +23,7 @@ SPEC03 = parameters.PARAMETERS["03_matching_rules"]
 def namespace(notebook="03_matching_rules", **over):
     """A notebook namespace with every parameter at its notebook default, plus overrides."""
     defaults = {"quick": False, "output_dir": "paper", "model_name": "physical", "force": False, "results_dir": None,
-                "n_sets": None, "quick_n_sets": None,
+                "n_sets": None, "quick_n_sets": None, "allow_new_search": False,
                 "seed": None, "method": "random", "workers": None, "progress": True, "nominal_design": None,
                 "nominal_speed_kmh": 350.0, "nominal_conicity": 0.17, "locus_conicity": 0.17,
                 "locus_speed_min_kmh": 20.0, "locus_speed_max_kmh": 800.0, "locus_n_speeds": 40,
@@ -57,13 +57,15 @@ def test_defaults_validate_and_resolve_to_data():
 
 @pytest.mark.parametrize("notebook", ["02_design_process", "03_matching_rules"])
 def test_seed_and_quick_size_left_none_take_the_data_file_and_a_given_value_wins(notebook, monkeypatch):
-    given = parameters.check_parameters(namespace(notebook, seed=7, quick_n_sets="40"), notebook, before=BEFORE)
+    # allow_new_search: another seed is a new paper-size search (refused without it); nothing runs here
+    given = parameters.check_parameters(namespace(notebook, seed=7, quick_n_sets="40", allow_new_search=True), notebook,
+                                        before=BEFORE)
     assert (given["seed"], given["quick_n_sets"]) == (7, 40)
     assert parameters.effective_n_sets({**given, "quick": True}) == 40
     # another data file: the values left None follow it (SEARCH_DEFAULTS is read from data/ at import)
     monkeypatch.setitem(parameters.SEARCH_DEFAULTS, "seed", 11)
     monkeypatch.setitem(parameters.SEARCH_DEFAULTS, "quick_n_sets", 33)
-    p = parameters.check_parameters(namespace(notebook), notebook, before=BEFORE)
+    p = parameters.check_parameters(namespace(notebook, allow_new_search=True), notebook, before=BEFORE)
     assert (p["seed"], p["quick_n_sets"]) == (11, 33)
     with pytest.raises(parameters.ParameterError, match="'quick_n_sets' must be an integer >= 1"):
         parameters.check_parameters(namespace(notebook, quick_n_sets=0), notebook, before=BEFORE)
