@@ -272,8 +272,8 @@ browser:
 run-notebook:
 	@if [ -z "$(NB)" ] || [ -z "$(OUT)" ]; then \
 	  echo "usage: make run-notebook NB=<one of: $(NB_NAMES)> OUT=<folder> [NB_ARGS='-p name value ...']" >&2; exit 2; fi
-	@$(MAKE) --no-print-directory notebooks/$(NB).ipynb
 	@$(VENV)/bin/python -m robusthunt.cli.rerun $(NB) --out $(OUT) $(NB_ARGS)
+	@$(MAKE) --no-print-directory notebooks/$(NB).ipynb
 	$(VENV)/bin/papermill --cwd $(CURDIR) notebooks/$(NB).ipynb $(OUT)/$(NB).ipynb -p output_dir $(abspath $(OUT)) $(NB_ARGS)
 
 # The paper's outputs, one path a line (relative to paper/), from the registry.

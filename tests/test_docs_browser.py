@@ -38,6 +38,7 @@ CHROMIUM = os.environ.get("ROBUSTHUNT_CHROMIUM") or shutil.which("chromium") or 
 ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
         "--disable-component-update", "--disable-sync"]
 COLUMNS = PARAMETER_NAMES + INDEX_NAMES  # the explorer's axes, in order
+WIDTH = 1400  # px, the window the pages must fit
 
 
 @pytest.fixture(scope="module")
@@ -66,20 +67,20 @@ def browser():
         pytest.skip(f"chromium not found ({CHROMIUM}): run `make browser` (as root on Debian: "
                     "apt-get install chromium), or set ROBUSTHUNT_CHROMIUM")
     with sync_api.sync_playwright() as p, tempfile.TemporaryDirectory() as profile:
-        ctx = p.chromium.launch_persistent_context(profile, executable_path=CHROMIUM, headless=True, args=ARGS)
+        ctx = p.chromium.launch_persistent_context(profile, executable_path=CHROMIUM, headless=True, args=ARGS,
+                                                    viewport={"width": WIDTH, "height": 900})
         try:
             yield ctx
         finally:
             ctx.close()
 
 
-WIDTH = 1400  # px, the window the pages must fit
 SCREENSHOTS = paths.ROOT / "build" / "docs-screenshots"
 
 
 def open_page(browser, url):
-    """Open ``url`` in a 1,400 px window; return (page, console errors and uncaught exceptions seen while loading)."""
-    page = browser.new_page(viewport={"width": WIDTH, "height": 900})
+    """Open ``url`` (in the 1,400 px window); return (page, console errors and uncaught exceptions while loading)."""
+    page = browser.new_page()
     errors = []
     page.on("console", lambda m: errors.append(f"console.{m.type}: {m.text}") if m.type == "error" else None)
     page.on("pageerror", lambda e: errors.append(f"uncaught: {e}"))
