@@ -8,7 +8,7 @@ committed (myst-nb, never re-executed).  Generated at build time, never committe
   ``robusthunt`` module found by :func:`pkgutil.walk_packages` whose name has no part
   starting with ``_``), autodoc + numpydoc; :func:`public_modules` is the list;
 * ``docs/_generated/explorer.html`` and ``docs/_generated/static/plotly.min.js``: the design
-  explorer (:mod:`robusthunt.artefacts.explorer`, its settings :data:`EXPLORER` below);
+  explorer (:mod:`robusthunt.artefacts.explorer`: every design of the shipped search that passes Table 1);
 * MyST substitutions (``{{ name }}``) of values read from the data files, so that
   model.md states the values in force (:func:`data_substitutions`).
 """
@@ -116,8 +116,8 @@ html_sidebars.update({name: [*html_sidebars.get(name, ["sidebar-nav-bs"]), "page
 html_show_sourcelink = False
 
 # --- design explorer (robusthunt.artefacts.explorer): every design of the shipped paper-size search
-# that reached the last stage of the filter (about 3 MB of data plus plotly's 4.8 MB bundle, loaded
-# by that page only; tests/test_docs_browser.py times its redraws in software WebGL)
+# that passes Table 1 (about 2 MB of data plus plotly's 4.8 MB bundle, loaded by that page only;
+# tests/test_docs_browser.py times its drawing in software WebGL); written by write_explorer below
 
 
 def public_modules() -> list[str]:
