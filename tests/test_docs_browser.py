@@ -144,7 +144,7 @@ def test_explorer_presets_give_the_manuscripts_counts(server, browser):
     assert page.locator("#explorer-plot canvas").count() > 0
     assert page.locator("#explorer-plot svg").count() > 0
     labels = page.evaluate("() => document.getElementById('explorer-plot').data[0].dimensions.map(d => d.label)")
-    assert [lab.split("<br>")[0] for lab in labels][:6] == list(PARAMETER_NAMES) and len(labels) == 10
+    assert [lab.split(" [")[0] for lab in labels][:6] == list(PARAMETER_NAMES) and len(labels) == 10
     values = np.array(page.evaluate(
         "() => document.getElementById('explorer-plot').data[0].dimensions.map(d => Array.from(d.values))")).T
     want = manuscript_counts()
@@ -212,7 +212,7 @@ OVERFLOW_JS = """() => {
   const tables = [...art.querySelectorAll('div.cell_output table')];
   return {out: out.slice(0, 12), n_out: out.length, column: Math.round(art.getBoundingClientRect().width),
           page: [document.documentElement.scrollWidth, window.innerWidth],
-          wide_tables: tables.filter(t => t.getBoundingClientRect().width > art.clientWidth + 1).length,
+          wide_tables: tables.map(t => Math.round(t.getBoundingClientRect().width)).filter(w => w > art.clientWidth+1),
           tables: tables.length};
 }"""
 
@@ -225,7 +225,8 @@ def site_pages(root) -> list[str]:
 
 def test_pages_fit_their_column_at_1400_px(server, browser, tmp_path_factory):
     """Code wraps inside its box, wide outputs scroll inside their cell, the notebooks' tables
-    fit the column; a screenshot of every page (build/docs-screenshots/)."""
+    fit the column (``wide_tables``: the widths, px, of those that do not); a screenshot of
+    every page (build/docs-screenshots/)."""
     SCREENSHOTS.mkdir(parents=True, exist_ok=True)
     problems = {}
     for path in site_pages(built_site(tmp_path_factory)):

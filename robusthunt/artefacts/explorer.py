@@ -249,7 +249,7 @@ def figure(shown: pd.DataFrame, ranges: dict[str, list[float]]):
     for c in COLUMNS:
         v = shown[c].to_numpy()
         lo, hi, decimals = axis_range(v)
-        label = f"{c}<br>[{PARAMETER_UNIT[c]}]" if c in PARAMETER_UNIT else INDEX_LABELS[c]
+        label = f"{c} [{PARAMETER_UNIT[c]}]" if c in PARAMETER_UNIT else INDEX_LABELS[c]
         d = dict(label=label, values=[float(x) for x in v], range=[lo, hi], tickformat=f".{decimals}~f")
         if c in ranges:
             d["constraintrange"] = [float(x) for x in ranges[c]]
