@@ -26,8 +26,8 @@ from IPython.display import display
 
 from robusthunt.analysis import assumptions as sensitivity
 from robusthunt.analysis import models, table3
+from robusthunt.paper import cache, latex, macros, outputs, plots, plots_stability, scorecard, tables, typical_sets
 from robusthunt.paper import display as show
-from robusthunt.paper import latex, macros, outputs, plots, plots_stability, scorecard, tables, typical_sets
 from robusthunt.paper import params as parameters
 from robusthunt.paper import rules as rulebook
 
@@ -81,7 +81,7 @@ show.parameters_markdown(params, globals())
 published = table3.load_published()
 sets = [str(s) for s in published["set"]]
 designs = table3.designs(published)
-ours = table3.compute(published, setup)
+ours = cache.cached_table3(published, setup)   # computed once, then read (robusthunt.paper.cache)
 frame = table3.compare(ours, published)
 latex.write_tex(out.tables, "table3", tables.table3_tex(published, ours))
 latex.write_tex(out.tables, "repro_table3", tables.table3_report_tex(frame))
