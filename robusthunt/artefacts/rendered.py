@@ -172,8 +172,9 @@ def normalise(nb: dict, output_path: str | Path | None = None, root: str | Path 
     -------
     dict
         ``nb`` without papermill's timestamps and durations (notebook and cells) and
-        Jupyter's ``execution`` cell metadata, with stable cell ids (:func:`cell_id`) and
-        no absolute path (:func:`path_replacements`).
+        Jupyter's ``execution`` cell metadata, with stable cell ids (:func:`cell_id`), papermill's
+        injected-parameters cell tagged ``remove-input`` (the parameters cell above it already shows
+        them) and no absolute path (:func:`path_replacements`).
     """
     meta = nb.setdefault("metadata", {})
     pm = meta.get("papermill")
@@ -188,6 +189,9 @@ def normalise(nb: dict, output_path: str | Path | None = None, root: str | Path 
         if isinstance(cmeta.get("papermill"), dict):
             for key in VOLATILE_CELL_KEYS:
                 cmeta["papermill"].pop(key, None)
+        tags = cmeta.get("tags", [])
+        if "injected-parameters" in tags and "remove-input" not in tags:
+            cmeta["tags"] = [*tags, "remove-input"]     # papermill's copy of the parameters: shown once, not twice
         cell["id"] = cell_id(i, cell)
     if nb.get("nbformat", 4) == 4 and nb.get("nbformat_minor", 5) < 5:
         nb["nbformat_minor"] = 5                     # cell ids need nbformat 4.5

@@ -16,6 +16,12 @@ def _bound_change(rows: pd.DataFrame) -> str:
                      for b, p, t in zip(rows["bound"], rows["paper_value"], rows["threshold"]))
 
 
+def _count(x):
+    """A count as an int, or NaN where there is none (a small search may leave a row empty)."""
+    x = float(x)
+    return math.nan if math.isnan(x) else int(round(x))
+
+
 def _span(lo, hi) -> str:
     """A range of ζ-like values as text, 3 decimals: "a to b", "≤ b" when unbounded below."""
     lo, hi = float(lo), float(hi)
@@ -55,17 +61,17 @@ def forensics_tables(fx) -> list[Table]:
     rows = []
     for c, g in fx.thresholds.groupby("condition", sort=True):
         o = off.loc[c]
-        rows.append({"condition": o["name"], "index": o["index"], "ours (designs)": int(o["our_count"]),
-                     "paper (designs)": int(o["paper_count"]),
+        rows.append({"condition": o["name"], "index": o["index"], "ours (designs)": _count(o["our_count"]),
+                     "paper (designs)": _count(o["paper_count"]),
                      "bound giving the paper's count: paper → needed (-)": _bound_change(g),
                      "or an offset of the index (-)": float(o["delta"]),
                      "Table 3 MAE of the index, before → after (-)":
                          f"{cell_text(float(o['mae_before']), 3)} → {cell_text(float(o['mae_after']), 3)} "
                          f"(tolerance {cell_text(float(o['tolerance']), 3)})",
                      "sets passing Table 1, before → after":
-                         f"{int(o['n_table1_before'])} → {int(o['n_table1_after'])}",
-                     "distinct polylines": int(poly.loc[c, "n_polylines"]),
-                     "implied sample size (designs)": int(round(float(implied.loc[c, "implied_n"])))})
+                         f"{cell_text(_count(o['n_table1_before']))} → {cell_text(_count(o['n_table1_after']))}",
+                     "distinct polylines": _count(poly.loc[c, "n_polylines"]),
+                     "implied sample size (designs)": _count(implied.loc[c, "implied_n"])})
     return [Table(stages, "The filter stage by stage: designs reaching and passing each index, and that index's "
                           "spread among the designs reaching it."),
             Table(pd.DataFrame(rows), "What would give the paper's count of each condition: the condition's bound, "
