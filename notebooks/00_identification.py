@@ -136,6 +136,7 @@ display.Table(tables.predictive(phys), "Cross-validation verdict per index (MAE,
 # reported as *not shown predictive*, whatever its mean.
 
 # %%
+latex.write_tex(out.tables, "ident_prediction", check_tables.prediction_tex(phys))
 display.Table(check_tables.prediction_summary(phys), "Leave one set out against the unfitted model and the "
               "naive predictor, per index (MAE, -).", digits=3, index=True)
 

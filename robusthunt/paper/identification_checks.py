@@ -9,7 +9,7 @@ sets pass Table 1 as they do.
   (:func:`robusthunt.identification.checks.full_sample_refinement`);
 * :func:`prediction_summary`, :func:`prediction_per_set` — the leave-one-set-out errors against the
   unfitted model and the naive predictor, per index and per set
-  (:func:`robusthunt.identification.acceptance.prediction_report`);
+  (:func:`robusthunt.identification.acceptance.prediction_report`), :func:`prediction_tex` in the manuscript;
 * :func:`macros` — their numbers in the manuscript (``physGrid…``, ``physScreen…``, ``physFull…``).
 """
 from __future__ import annotations
@@ -213,4 +213,30 @@ def prediction_per_set(result: Mapping) -> pd.DataFrame:
     first = next(iter(rep.values()))
     return pd.DataFrame({f"{name} {label[what]}": [row[what] for row in r["sets"]] for name, r in rep.items()
                          for what in label}, index=[row["set"] for row in first["sets"]]).T
+
+
+def prediction_tex(result: Mapping) -> str:
+    """:func:`prediction_summary` as the manuscript's table ``tab:ident-prediction`` (LaTeX).
+
+    Parameters
+    ----------
+    result : Mapping
+        An identification result.
+
+    Returns
+    -------
+    str
+        The LaTeX table.
+    """
+    from .. import names
+    rep = acceptance.prediction_report(result)
+    rows = [[names.INDEX_TEX[n], *[latex.fmt(r[k], 4) for k in ("in_sample", "left_out", "unfitted", "naive")],
+             f"{r['n_beating_unfitted']} of {r['n_sets']}", r["verdict"]] for n, r in rep.items()]
+    return latex.latex_table(
+        ["Index", "in sample", "left out", "unfitted", "naive", "sets beating unfitted", "verdict"], rows, "lrrrrrl",
+        caption="Leave one set out against the unfitted model and the naive predictor (each set predicted by the "
+                "mean of the other sets' published values): Table 3 mean absolute errors, the sets whose left-out "
+                "error beats the unfitted model's, and the verdict (predictive only when all of these hold: left "
+                "out within the cross-validation bound of in sample, no worse than unfitted, below naive, and "
+                "enough sets).", label="tab:ident-prediction", size=r"\footnotesize")
 

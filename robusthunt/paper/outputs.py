@@ -62,7 +62,7 @@ class NotebookOutputs:
 #: notebook -> its outputs, in the order of the paper's sections
 REGISTRY: dict[str, NotebookOutputs] = {o.notebook: o for o in (
     NotebookOutputs("00_identification", ("ident_profiles",),
-                    ("ident_candidates", "ident_chosen", "ident_table3"), "00"),
+                    ("ident_candidates", "ident_chosen", "ident_table3", "ident_prediction"), "00"),
     NotebookOutputs("01_vehicle_model", ("fig01_model", "fig_modes_nominal"),
                     ("appendix_vehicle", "assumptions_model", "modes_nominal"), "01"),
     NotebookOutputs("02_design_process", ("fig02_stages",), ("table1", "table2", "stages"), "02"),
