@@ -33,7 +33,7 @@ from IPython.display import Markdown, display
 from robusthunt.analysis.designspace import load_design_space
 from robusthunt.model import car, modes, statespace, units, vehicle
 from robusthunt.paper import display as show
-from robusthunt.paper import latex, outputs, plots, plots_model, plots_stability, tables
+from robusthunt.paper import families_tables, latex, outputs, plots, plots_model, plots_stability, tables
 from robusthunt.paper import params as parameters
 
 plots.use_style()
@@ -128,9 +128,28 @@ plots.finish(fig, out.figures, "fig_modes_nominal")
 display(Markdown(f"The hunting mode: {show.rule_text(rule)} (`{setup.name}` model)."))
 show.Table(table_shown, "The oscillatory modes of the nominal design (frequency in Hz, ζ and shares -).")
 
+# %% [markdown]
+# ## Which family the rule picks, over a population
+# The families report of the default model (`robusthunt.forensics.families_report`, shipped in
+# `data/generated/`): random designs of the Table 2 box at every condition the indices use, each
+# picked mode classified by its own eigenvector (energy shares, the frame's motion relative to its
+# wheelsets, the Klingel ratio), with thresholds derived from the population's own distribution,
+# not the rule's.  ζ_low follows carbody hunting; ζ_norm and std(ζ_λ) mix carbody and bogie hunting,
+# and many designs switch family across the conicities of std(ζ_λ) (the numbers: the table below
+# and the manuscript's Section 2.1).
+
+# %%
+fam = families_tables.load()
+latex.write_tex(out.tables, "families", families_tables.table_tex(fam))
+show.Table(families_tables.conditions_frame(fam), f"The family of the pick per condition ({fam['model']} model, "
+           f"{fam['n_designs']:,} designs; shares -).")
+
 # %% tags=["remove-input"]
 hunt = table[table["hunting"]].iloc[0] if table["hunting"].any() else None
+th = setup.thresholds
 numbers = {
+    **families_tables.macros(fam, (th["zeta_low"].speed_kmh, th["zeta_low"].conicity),
+                             (th["zeta_norm"].speed_kmh, th["zeta_norm"].conicity)),
     "nCoordinates": latex.fmt(len(dofs)),
     "nBodyCoordinates": latex.fmt(mdl.ndof),
     "nDamperNodes": latex.fmt(len(mdl.node_names)),
