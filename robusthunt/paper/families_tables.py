@@ -127,4 +127,4 @@ def table_tex(report: Mapping) -> str:
         caption=f"The family of the hunting-mode pick over {report['n_designs']:,} random designs at every condition "
                 "the indices use: shares of the picks that are carbody hunting and bogie hunting, as an "
                 "independent classification of each mode's eigenvector tells them, and the designs whose pick "
-                "equals that classification's.", label="tab:families", long=True, size=r"\footnotesize")
+                "equals that classification's.", label="tab:families", size=r"\footnotesize")
