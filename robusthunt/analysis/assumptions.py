@@ -56,7 +56,7 @@ def table3_mae(setup: Setup) -> pd.Series:
 
     Parameters
     ----------
-    setup : Setup
+    setup : robusthunt.models.Setup
         The model.
 
     Returns

@@ -40,7 +40,7 @@ class Evaluator:
 
     Parameters
     ----------
-    setup : Setup
+    setup : robusthunt.models.Setup
         The model: vehicle, hunting-mode rule, index settings and Table 1 (the speed and conicity of
         each index).
     solver : str, default eigen.DEFAULT_SOLVER

@@ -63,7 +63,7 @@ def shipped_search(directory: str | Path | None = None, *, setup: Setup | None =
     ----------
     directory : str or Path, optional
         Folder of the shipped results (default ``data/shipped/``).
-    setup : Setup | None, default None
+    setup : robusthunt.models.Setup | None, default None
         The model (default the default model): its paper-size search's key
         (:func:`robusthunt.artefacts.shipped.paper_key`) names the file.
 
@@ -149,7 +149,7 @@ def presets(shown: pd.DataFrame, *, setup: Setup | None = None) -> dict[str, dic
     ----------
     shown : pandas.DataFrame
         The designs shown (for the axis ends that replace an unbounded side).
-    setup : Setup | None, default None
+    setup : robusthunt.models.Setup | None, default None
         The model whose Table 1 (``setup.thresholds``) gives the ranges; ``None`` for the default model.
 
     Returns
@@ -184,7 +184,7 @@ def preset_rows(shown: pd.DataFrame, n_sets: int, *, setup: Setup | None = None)
         The designs (:func:`designs`).
     n_sets : int
         Designs drawn by the search (our counts are out of these).
-    setup : Setup | None, default None
+    setup : robusthunt.models.Setup | None, default None
         The model whose Table 1 gives the ranges (:func:`presets`).
 
     Returns
@@ -330,7 +330,7 @@ def page_html(shown: pd.DataFrame, n_sets: int, static_prefix: str = "_static/",
         Designs drawn by the search (:func:`preset_rows`).
     static_prefix : str
         Where the page finds :data:`PLOTLY_JS`, relative to the page.
-    setup : Setup | None, default None
+    setup : robusthunt.models.Setup | None, default None
         The model whose Table 1 gives the first preset (:func:`presets`); ``None`` for the default model.
 
     Returns
@@ -361,7 +361,7 @@ def write(html_path: str | Path, static_dir: str | Path, *, setup: Setup | None 
         The HTML fragment (included by ``docs/explorer.md``).
     static_dir : str or Path
         Folder for :data:`PLOTLY_JS` (a Sphinx ``html_static_path`` entry).
-    setup : Setup | None, default None
+    setup : robusthunt.models.Setup | None, default None
         The model (:func:`shipped_search`, :func:`presets`); ``None`` for the default model.
 
     Returns

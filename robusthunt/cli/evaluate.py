@@ -23,7 +23,7 @@ def evaluate_design(design, setup: Setup) -> dict:
     ----------
     design : array_like, shape (6,)
         The design, paper units (kN/mm, kN s/m).
-    setup : Setup
+    setup : robusthunt.models.Setup
         The model.
 
     Returns
@@ -68,7 +68,7 @@ def print_table3(setup: Setup, as_json: bool) -> None:
 
     Parameters
     ----------
-    setup : Setup
+    setup : robusthunt.models.Setup
         The model.
     as_json : bool
         Print JSON instead of a table.

@@ -44,7 +44,7 @@ def vehicle_frame(paper_rows: Sequence[Mapping], setup: Setup | None = None) -> 
     paper_rows : sequence of dict
         The ``[paper]`` entries of the vehicle file (name, value, unit, definition), in the
         printed units.
-    setup : Setup | None, default None
+    setup : robusthunt.models.Setup | None, default None
         The model (its vehicle's SI values are converted back to the printed unit); ``None`` for the
         default model.
 

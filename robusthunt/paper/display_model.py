@@ -50,13 +50,13 @@ MODEL_ROLES = {"physical": "the default: its rule was fixed by the physics befor
                "handbook": "nothing fitted: handbook values for what the paper leaves out"}
 
 
-def models_markdown(setups: Mapping[str, Setup]) -> Markdown:
+def models_markdown(setups: Mapping[str, Setup]):  # returns IPython.display.Markdown (imported lazily)
     """The named models, one bullet each, from their own files: folder, hunting rule
     (:func:`rule_text`) and how the two robustness indices are sampled.
 
     Parameters
     ----------
-    setups : Mapping[str, Setup]
+    setups : Mapping[str, robusthunt.models.Setup]
         Model name → its set-up (:func:`robusthunt.analysis.models.load`).
 
     Returns

@@ -306,7 +306,7 @@ def carbody_inertias_text(setup: Setup) -> str:
 
     Parameters
     ----------
-    setup : Setup
+    setup : robusthunt.models.Setup
         The model; its vehicle's printed ``I_cx``, ``I_cz``, ``carbody_inertias_exchanged``,
         ``carbody_roll_inertia`` and ``source`` (its vehicle file).
 
@@ -375,7 +375,7 @@ def model_assumptions_tex(setup: Setup) -> str:
 
     Parameters
     ----------
-    setup : Setup
+    setup : robusthunt.models.Setup
         The model.
 
     Returns

@@ -211,7 +211,7 @@ def model_statements(setup: Setup, published: pd.DataFrame, thresholds: Threshol
 
     Parameters
     ----------
-    setup : Setup
+    setup : robusthunt.models.Setup
         The model.
     published : DataFrame
         The paper's Table 3 (:func:`robusthunt.analysis.table3.load_published`).
