@@ -20,8 +20,8 @@ Prints, from one process on this machine, both solvers side by side:
 The searches are timed by the wall clock and by the CPU time of the process (which does not
 count the time the shared machine gave to other work: its ratios are the ones to compare).
 
-``--quick`` skips 2 and 3, ``--projection-only`` runs 3 alone.  Timings on a shared machine are disturbed by whatever else runs;
-the load average is printed.
+``--quick`` skips 2 and 3, ``--projection-only`` runs 3 alone.  Timings on a shared machine are
+disturbed by whatever else runs; the load average is printed.
 """
 from __future__ import annotations
 
