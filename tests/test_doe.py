@@ -18,7 +18,7 @@ from robusthunt import cli, paths
 from robusthunt.analysis import models
 from robusthunt.analysis.indices import IndexSettings, robust_indices
 from robusthunt.analysis.thresholds import load_thresholds
-from robusthunt.model import units
+from robusthunt.model import eigen, units
 from robusthunt.search import doe, searchsetup
 
 SMALL = IndexSettings(n_par=24, n_conicities=6)
@@ -147,7 +147,7 @@ def test_results_table_columns_and_metadata(tmp_path):
     pd.testing.assert_frame_equal(loaded, df)
     assert cfg["n_sets"] == 12 and cfg["seed"] == 3 and cfg["method"] == "random"
     assert cfg["order"] == list(ORDER)
-    assert cfg["vehicle"]["m_c"] == models.load().vehicle.m_c and cfg["eigen_solver"] == "lapack"
+    assert cfg["vehicle"]["m_c"] == models.load().vehicle.m_c and cfg["eigen_solver"] == eigen.DEFAULT_SOLVER
     assert cfg["provenance"]["vehicle_sha256"] == models.load().vehicle.sha256   # provenance, not keyed
     assert cfg["thresholds"]["std_par"][3] == load_thresholds()["std_par"].max
     assert cfg["index_settings"]["n_par"] == 24

@@ -200,12 +200,17 @@ def test_vehicle_identified_section(tmp_path):
 # ------------------------------------------------------------------ the handbook model stays available
 
 def test_handbook_model_gives_the_table3_numbers_of_before():
-    """Regression: robusthunt/data/models/handbook/ reproduces, bit for bit, the Table 3 indices of commit b7bdee2."""
+    """Regression: robusthunt/data/models/handbook/ reproduces the Table 3 indices of commit b7bdee2 to 1e-11.
+
+    That table was computed with LAPACK on another CPU; the default solver (HQR) agrees with LAPACK
+    to about 1e-12 in these indices, and LAPACK's own last bits depend on the CPU (OpenBLAS chooses
+    its kernels by CPU), so the regression is to 1e-11, not bit for bit."""
     ref = pd.read_csv(DATA / "handbook_table3.csv", comment="#")
     pub = pd.read_csv(paths.PAPER_TABLE3, comment="#")
     m = models.load("handbook")
     ours = indices.robust_indices(pub[list(units.DESIGN_COLUMNS)].to_numpy(float), m)
-    np.testing.assert_array_equal(ours[list(indices.INDEX_NAMES)].to_numpy(), ref[list(indices.INDEX_NAMES)].to_numpy())
+    np.testing.assert_allclose(ours[list(indices.INDEX_NAMES)].to_numpy(), ref[list(indices.INDEX_NAMES)].to_numpy(),
+                               rtol=0, atol=1e-11)
 
 
 # ------------------------------------------------------------------ the adopted result

@@ -84,7 +84,8 @@ def test_handbook_and_identified_alternately_each_get_their_own_numbers(referenc
     # and each agrees with its own stored reference: the handbook regression table of commit
     # b7bdee2, the indices the identification predicted for its chosen model
     hand = pd.read_csv(DATA / "handbook_table3.csv", comment="#").set_index("set").loc[SET]
-    assert [reference["handbook"][i] for i in INDEX_NAMES] == [float(hand[i]) for i in INDEX_NAMES]
+    np.testing.assert_allclose([reference["handbook"][i] for i in INDEX_NAMES], [float(hand[i]) for i in INDEX_NAMES],
+                               rtol=0, atol=1e-11)      # that table is LAPACK's on another CPU; ours is HQR's
     ident = json.loads(paths.IDENTIFICATION.read_text(encoding="utf-8"))["predicted"][0]
     np.testing.assert_allclose([reference["identified"][i] for i in INDEX_NAMES], ident, rtol=0, atol=1e-12)
 
