@@ -8,7 +8,10 @@ identification).  It hashes
   by value (a float by its shortest round-trip ``repr``, so a value read back from JSON
   gives the same key), arrays and tuples as lists, dataclasses by their compared fields
   (a field declared ``compare=False``, such as :attr:`robusthunt.model.vehicle.Vehicle.source`
-  and ``sha256``, is provenance and never enters a key);
+  and ``sha256``, is provenance and never enters a key; a field with the metadata
+  ``key_omit_default`` is left out at its default: a criterion added later, off by default,
+  such as :attr:`robusthunt.model.modes.HuntingRule.max_frame_relative`, keeps the keys of the
+  values without it);
 * the artefact's ``kind`` (``"search"``, ``"table"``, ...);
 * :data:`SCHEMA`, bumped by hand when a file format or the meaning of a result changes.
 
@@ -65,7 +68,8 @@ def canonical(value: Any) -> Any:
     if isinstance(value, float):
         return float(value)
     if dataclasses.is_dataclass(value) and not isinstance(value, type):
-        return {f.name: canonical(getattr(value, f.name)) for f in dataclasses.fields(value) if f.compare}
+        return {f.name: canonical(getattr(value, f.name)) for f in dataclasses.fields(value)
+                if f.compare and not (f.metadata.get("key_omit_default") and getattr(value, f.name) == f.default)}
     if isinstance(value, Mapping):
         return {str(k): canonical(v) for k, v in value.items()}
     if isinstance(value, (list, tuple)):

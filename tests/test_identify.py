@@ -37,18 +37,19 @@ def published() -> pd.DataFrame:
 def test_multi_rule_kernel_equals_single_rule_kernel():
     v = vehicle.load_vehicle(paths.HANDBOOK / "vehicle.toml")
     parts = statespace.system_parts(v)
-    rules = [modes.HuntingRule(0.5, 12.0, 0.05), modes.HuntingRule(1.0, 12.0, 0.02), modes.HuntingRule(0.5, 8.0, 0.2)]
+    rules = [modes.HuntingRule(0.5, 12.0, 0.05), modes.HuntingRule(1.0, 12.0, 0.02), modes.HuntingRule(0.5, 8.0, 0.2),
+             modes.HuntingRule(0.0, 14.0, 0.001, 1.0, 0.6)]
     rng = np.random.default_rng(3)
     d = np.column_stack([rng.uniform(10, 100, 20), rng.uniform(3, 15, 20), rng.uniform(300, 5000, 20),
                          rng.uniform(10, 50, 20), rng.uniform(5, 25, 20), rng.uniform(5, 25, 20)])
     theta = statespace.design_coefficients(units.design_to_si(d))
     bases = np.array([statespace.affine_basis(parts, 350 / 3.6, lam) for lam in (0.05, 0.3)])
     R = np.array([r.as_row() for r in rules])
-    mass, groups = stability.kernel_inputs(parts, rules[0])[:2]
-    multi = batch_kernels.hunting_zeta_rules(bases, theta, mass, groups, R)
+    mass, groups, rel = stability.kernel_inputs(parts, rules[0])[:3]
+    multi = batch_kernels.hunting_zeta_rules(bases, theta, mass, groups, rel, R)
     for j, r in enumerate(rules):
         for b in range(len(bases)):
-            one = batch_kernels.hunting_zeta_batch(bases[b], theta, mass, groups, *r.as_row())[0]
+            one = batch_kernels.hunting_zeta_batch(bases[b], theta, mass, groups, rel, *r.as_row())[0]
             np.testing.assert_array_equal(multi[:, b, j], one)
 
 

@@ -51,6 +51,39 @@ def test_wheelset_share_equals_eigenvector_share(vehicle, rule, table3_designs):
         assert share == pytest.approx(m.shares[k, 0], abs=1e-7)
 
 
+def test_frame_relative_equals_eigenvector_value(vehicle, rule, table3_designs):
+    """The kernel's frames' relative energy against the reference from scipy's eigenvectors."""
+    parts = statespace.system_parts(vehicle)
+    A = statespace.state_matrix_for(parts, units.design_to_si(table3_designs[2]), 350 / 3.6, 0.28)
+    m = modes.modes(A, parts.model, rule)
+    groups = modes.group_index(parts.model)
+    rel = modes.rigid_bogie_map(parts.model)
+    seen = []
+    for k in range(len(m.s)):
+        _, _, fr = kernels.mode_shares(A, m.s[k], parts.model.mass, groups, rel)
+        assert fr == pytest.approx(m.frame_relative[k], abs=1e-6, rel=1e-6)
+        seen.append(fr)
+    assert min(seen) < 0.1 and max(seen) > 0.9      # both bogie-like and frame modes are in the test
+
+
+def test_frame_relative_criterion_picks_like_the_reference(vehicle, table3_designs):
+    """A finite max_frame_relative: the kernel's pick is the scipy reference's (select_hunting)."""
+    parts = statespace.system_parts(vehicle)
+    rel = modes.rigid_bogie_map(parts.model)
+    groups = modes.group_index(parts.model)
+    differs = 0
+    for frel in (0.3, 0.67, np.inf):
+        r = modes.HuntingRule(0.0, 30.0, 0.001, 1.0, frel)
+        for d in table3_designs:
+            A = statespace.state_matrix_for(parts, units.design_to_si(d), 350 / 3.6, 0.28)
+            m = modes.modes(A, parts.model, r)
+            z, _, _, _ = kernels.hunting_pick_from_matrix(A, parts.model.mass, groups, rel, *r.as_row())
+            assert z == pytest.approx(m.zeta[m.hunting], abs=1e-9)
+            unc = modes.modes(A, parts.model, modes.HuntingRule(0.0, 30.0, 0.001, 1.0))
+            differs += int(unc.hunting != m.hunting)
+    assert differs > 0                               # the criterion changes some pick here
+
+
 def test_zeta_multi_equals_single(random_designs):
     ev = indices.evaluator()
     lams = [0.05, 0.2]

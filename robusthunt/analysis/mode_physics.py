@@ -10,7 +10,7 @@ wheelsets have no roll), as shares of the total (:data:`ENERGY_COLUMNS`; the sha
 group are :func:`robusthunt.model.modes.energy_shares`).
 
 **Frames relative to rigid bogies.**  ``frame_relative = Σ_frames m |R φ|² / Σ m |φ|²``
-(:func:`rigid_bogie_map`): the kinetic energy of each frame's motion relative to the line
+(:func:`robusthunt.model.modes.rigid_bogie_map`): the kinetic energy of each frame's motion relative to the line
 through its two wheelsets (and all of its roll), over the mode's kinetic energy; near 0 when
 the bogies move as rigid units or follow the carbody, near 1 when a frame moves on its
 primary suspension (it may exceed 1: the line may move against the frame).
@@ -54,7 +54,7 @@ import pandas as pd
 
 from ..model import creep, statespace, units
 from ..model.car import Model, vehicle_values
-from ..model.modes import OSCILLATORY_TOL
+from ..model.modes import OSCILLATORY_TOL, rigid_bogie_map
 from ..model.units import DESIGN_COLUMNS
 
 #: body group x direction of the kinetic-energy shares, in column order
@@ -111,38 +111,6 @@ def kinematic_ratio(phi: np.ndarray, s: np.ndarray, speed: float, wheelsets) -> 
     npsi = np.sqrt((np.abs(phi[ipsi]) ** 2).sum(axis=0))
     with np.errstate(divide="ignore", invalid="ignore"):
         return speed * npsi / (np.imag(s) * ny)
-
-
-def rigid_bogie_map(model: Model) -> np.ndarray:
-    """Matrix R, shape (ndof, ndof): ``R φ`` keeps of each frame only its motion relative to a rigid bogie.
-
-    A rigid bogie carries its frame along the line through its two wheelsets' lateral
-    displacements: at the frame's centre ``y_r = y_a + (x_f − x_a)(y_a − y_b)/(x_a − x_b)``
-    and ``ψ_r = (y_a − y_b)/(x_a − x_b)``; the frame does not roll (the wheelsets have no roll).
-    ``R φ`` has ``y_f − y_r``, ``ψ_f − ψ_r`` and ``φ_f`` in the frame's rows and zeros elsewhere.
-
-    Parameters
-    ----------
-    model : Model
-        The car.
-
-    Returns
-    -------
-    np.ndarray
-        R, shape (ndof, ndof).
-    """
-    n = model.ndof
-    R = np.zeros((n, n))
-    for f in (b for b in model.bodies if b.group == "frame"):
-        ws = sorted((b for b in model.bodies if b.group == "wheelset"), key=lambda w: abs(w.x - f.x))[:2]
-        a, b = ws
-        dx = a.x - b.x
-        R[f.y_index, f.y_index] = R[f.psi_index, f.psi_index] = R[f.phi_index, f.phi_index] = 1.0
-        R[f.y_index, a.y_index] -= 1.0 + (f.x - a.x) / dx
-        R[f.y_index, b.y_index] -= -(f.x - a.x) / dx
-        R[f.psi_index, a.y_index] -= 1.0 / dx
-        R[f.psi_index, b.y_index] -= -1.0 / dx
-    return R
 
 
 def _directions(model: Model) -> list[tuple[str, list[int]]]:

@@ -183,7 +183,8 @@ def rule_picks(table: pd.DataFrame, rule: HuntingRule) -> np.ndarray:
     """
     f = table["freq_hz"].to_numpy()
     mask = ((f >= rule.f_min_hz) & (f <= rule.f_max_hz) & (table["e_w"].to_numpy() >= rule.min_wheelset_share)
-            & (table["e_f"].to_numpy() <= rule.max_frame_share))
+            & (table["e_f"].to_numpy() <= rule.max_frame_share)
+            & (table["frame_relative"].to_numpy() <= rule.max_frame_relative))
     n, c = _sizes(table)
     return _first(table, mask, n, c)
 

@@ -30,7 +30,7 @@ import numpy as np
 from .. import paths
 from ..analysis import families as fam
 from ..analysis import models
-from ..key import artefact_key
+from ..key import artefact_key, canonical
 from ..model import eigen
 from ..search.population import load_population
 from ..store import jsonable, write_text_atomic
@@ -179,7 +179,7 @@ def build(setup: models.Setup | None = None, designs: np.ndarray | None = None,
         smoothing[f"{factor:g}"] = {"thresholds": dataclasses.asdict(th_f),
                                     "classification_picks_changed": int(np.sum(moved != picks["classification"]))}
     differ = _differences(table, families, conds, picks["default"], picks["classification"])
-    report = {"key": key, "model": setup.name, "rule": dataclasses.asdict(setup.rule),
+    report = {"key": key, "model": setup.name, "rule": canonical(setup.rule),
               "thresholds": dataclasses.asdict(thresholds), "n_designs": int(len(designs)),
               "n_conditions": len(conds), "n_modes": int(len(table)), "families": _family_medians(table, families),
               "smoothing": smoothing, "conditions": per_cond, "default_vs_classification": differ, "switching": switch,

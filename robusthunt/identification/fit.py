@@ -106,7 +106,7 @@ def predict(designs: np.ndarray, rules: Sequence[modes.HuntingRule], settings: S
     setup = resolve(setup)
     thresholds = setup.thresholds
     parts = statespace.system_parts(setup.vehicle)
-    mass, groups = kernel_inputs(parts, rules[0])[:2]
+    mass, groups, rel = kernel_inputs(parts, rules[0])[:3]
     R = np.array([r.as_row() for r in rules])
     code = eigen.solver_code(solver)
     si = units.design_to_si(designs)
@@ -115,7 +115,7 @@ def predict(designs: np.ndarray, rules: Sequence[modes.HuntingRule], settings: S
     def zetas(speed_kmh, conicities, th):
         bases = np.array([statespace.affine_basis(parts, float(units.kmh_to_ms(speed_kmh)),
                                                   float(c)) for c in conicities])
-        return batch_kernels.hunting_zeta_rules(bases, th, mass, groups, R, code)  # (n, nb, r)
+        return batch_kernels.hunting_zeta_rules(bases, th, mass, groups, rel, R, code)  # (n, nb, r)
 
     low, norm, lam, par = (thresholds[k] for k in INDEX_NAMES[:2] + ("std_lambda", "std_par"))
     z_low = zetas(low.speed_kmh, [low.conicity], theta)[:, 0]

@@ -21,7 +21,8 @@ from .kernels import assemble, hunting_from_matrix, hunting_pick_from_matrix, hu
 
 
 @nb.njit(cache=True, parallel=True)
-def hunting_pick_batch(bases, theta, mass, groups, f_min, f_max, min_share, max_frame, solver=eigen.DEFAULT_CODE):
+def hunting_pick_batch(bases, theta, mass, groups, rel, f_min, f_max, min_share, max_frame, max_frel,
+                       solver=eigen.DEFAULT_CODE):
     """(ζ, f [Hz], wheelset share, frame share) of the hunting mode of each design at each basis → (n, nb, 4).
 
     Parameters
@@ -30,8 +31,8 @@ def hunting_pick_batch(bases, theta, mass, groups, f_min, f_max, min_share, max_
         One affine basis per (speed, conicity) condition.
     theta : np.ndarray, shape (n, p)
         θ of each design.
-    mass, groups, f_min, f_max, min_share, max_frame : see hunting_pick_from_matrix
-        The masses and groups of the coordinates and the hunting rule.
+    mass, groups, rel, f_min, f_max, min_share, max_frame, max_frel : see hunting_pick_from_matrix
+        The masses and groups of the coordinates, the rigid-bogie map and the hunting rule.
     solver : int, optional
         Solver code; default ``eigen.DEFAULT_CODE`` (:data:`robusthunt.model.eigen.DEFAULT_SOLVER`).
 
@@ -46,13 +47,13 @@ def hunting_pick_batch(bases, theta, mass, groups, f_min, f_max, min_share, max_
     for k in prange(n * m):
         i = k // m
         j = k % m
-        out[i, j, :] = np.array(hunting_pick_from_matrix(assemble(bases[j], theta[i]), mass, groups, f_min, f_max,
-                                                         min_share, max_frame, solver))
+        out[i, j, :] = np.array(hunting_pick_from_matrix(assemble(bases[j], theta[i]), mass, groups, rel, f_min,
+                                                         f_max, min_share, max_frame, max_frel, solver))
     return out
 
 
 @nb.njit(cache=True, parallel=True)
-def hunting_zeta_rules(bases, theta, mass, groups, rules, solver=eigen.DEFAULT_CODE):
+def hunting_zeta_rules(bases, theta, mass, groups, rel, rules, solver=eigen.DEFAULT_CODE):
     """Hunting ζ of each design (rows of θ) at each basis under each rule → (n, nb, r).
 
     Parameters
@@ -61,10 +62,10 @@ def hunting_zeta_rules(bases, theta, mass, groups, rules, solver=eigen.DEFAULT_C
         One affine basis per condition.
     theta : np.ndarray, shape (n, p)
         θ of each design.
-    mass, groups : see hunting_pick_from_matrix
-        Mass matrix diagonal [kg, kg m²] and group of each coordinate.
-    rules : np.ndarray, shape (r, 4)
-        Rows ``(f_min [Hz], f_max [Hz], min_share, max_frame)``.
+    mass, groups, rel : see hunting_pick_from_matrix
+        Mass matrix diagonal [kg, kg m²], group of each coordinate and the rigid-bogie map.
+    rules : np.ndarray, shape (r, 5)
+        Rows ``(f_min [Hz], f_max [Hz], min_share, max_frame, max_frel)``.
     solver : int, optional
         Solver code; default ``eigen.DEFAULT_CODE`` (:data:`robusthunt.model.eigen.DEFAULT_SOLVER`).
 
@@ -79,12 +80,13 @@ def hunting_zeta_rules(bases, theta, mass, groups, rules, solver=eigen.DEFAULT_C
     for k in prange(n * m):
         i = k // m
         j = k % m
-        out[i, j, :] = hunting_rules_from_matrix(assemble(bases[j], theta[i]), mass, groups, rules, solver)
+        out[i, j, :] = hunting_rules_from_matrix(assemble(bases[j], theta[i]), mass, groups, rel, rules, solver)
     return out
 
 
 @nb.njit(cache=True, parallel=True)
-def hunting_zeta_batch(basis, theta, mass, groups, f_min, f_max, min_share, max_frame, solver=eigen.DEFAULT_CODE):
+def hunting_zeta_batch(basis, theta, mass, groups, rel, f_min, f_max, min_share, max_frame, max_frel,
+                       solver=eigen.DEFAULT_CODE):
     """Hunting ζ and frequency for each row of θ (n, p) at one speed/conicity basis.
 
     Parameters
@@ -93,8 +95,8 @@ def hunting_zeta_batch(basis, theta, mass, groups, f_min, f_max, min_share, max_
         Affine basis at one speed and conicity.
     theta : np.ndarray, shape (n, p)
         θ of each design.
-    mass, groups, f_min, f_max, min_share, max_frame : see hunting_pick_from_matrix
-        The masses and groups of the coordinates and the hunting rule.
+    mass, groups, rel, f_min, f_max, min_share, max_frame, max_frel : see hunting_pick_from_matrix
+        The masses and groups of the coordinates, the rigid-bogie map and the hunting rule.
     solver : int, optional
         Solver code; default ``eigen.DEFAULT_CODE`` (:data:`robusthunt.model.eigen.DEFAULT_SOLVER`).
 
@@ -109,13 +111,14 @@ def hunting_zeta_batch(basis, theta, mass, groups, f_min, f_max, min_share, max_
     z = np.empty(n)
     f = np.empty(n)
     for i in prange(n):
-        z[i], f[i] = hunting_from_matrix(assemble(basis, theta[i]), mass, groups, f_min, f_max, min_share, max_frame,
-                                         solver)
+        z[i], f[i] = hunting_from_matrix(assemble(basis, theta[i]), mass, groups, rel, f_min, f_max, min_share,
+                                         max_frame, max_frel, solver)
     return z, f
 
 
 @nb.njit(cache=True, parallel=True)
-def hunting_zeta_multi(bases, theta, mass, groups, f_min, f_max, min_share, max_frame, solver=eigen.DEFAULT_CODE):
+def hunting_zeta_multi(bases, theta, mass, groups, rel, f_min, f_max, min_share, max_frame, max_frel,
+                       solver=eigen.DEFAULT_CODE):
     """Hunting ζ for each design (rows of θ) at each of several bases → (n, nb).
 
     Parameters
@@ -124,8 +127,8 @@ def hunting_zeta_multi(bases, theta, mass, groups, f_min, f_max, min_share, max_
         One affine basis per condition.
     theta : np.ndarray, shape (n, p)
         θ of each design.
-    mass, groups, f_min, f_max, min_share, max_frame : see hunting_pick_from_matrix
-        The masses and groups of the coordinates and the hunting rule.
+    mass, groups, rel, f_min, f_max, min_share, max_frame, max_frel : see hunting_pick_from_matrix
+        The masses and groups of the coordinates, the rigid-bogie map and the hunting rule.
     solver : int, optional
         Solver code; default ``eigen.DEFAULT_CODE`` (:data:`robusthunt.model.eigen.DEFAULT_SOLVER`).
 
@@ -140,13 +143,14 @@ def hunting_zeta_multi(bases, theta, mass, groups, f_min, f_max, min_share, max_
     for k in prange(n * m):
         i = k // m
         j = k % m
-        out[i, j] = hunting_from_matrix(assemble(bases[j], theta[i]), mass, groups, f_min, f_max, min_share,
-                                        max_frame, solver)[0]
+        out[i, j] = hunting_from_matrix(assemble(bases[j], theta[i]), mass, groups, rel, f_min, f_max, min_share,
+                                        max_frame, max_frel, solver)[0]
     return out
 
 
 @nb.njit(cache=True, parallel=True)
-def std_par_batch(basis, designs_si, factors, mass, groups, f_min, f_max, min_share, max_frame, ddof, reject_above,
+def std_par_batch(basis, designs_si, factors, mass, groups, rel, f_min, f_max, min_share, max_frame, max_frel,
+                  ddof, reject_above,
                   solver=eigen.DEFAULT_CODE):
     """Standard deviation of hunting ζ over the perturbed designs ``design * factors[k]``.
 
@@ -164,8 +168,8 @@ def std_par_batch(basis, designs_si, factors, mass, groups, f_min, f_max, min_sh
         Designs in SI (N/m, N s/m).
     factors : np.ndarray, shape (N, 6)
         Perturbation factors, e.g. uniform in [0.8, 1.2] (Section 2.2).
-    mass, groups, f_min, f_max, min_share, max_frame : see hunting_pick_from_matrix
-        The masses and groups of the coordinates and the hunting rule.
+    mass, groups, rel, f_min, f_max, min_share, max_frame, max_frel : see hunting_pick_from_matrix
+        The masses and groups of the coordinates, the rigid-bogie map and the hunting rule.
     ddof : int
         Delta degrees of freedom of the std (divisor ``N - ddof``).
     reject_above : float
@@ -192,8 +196,8 @@ def std_par_batch(basis, designs_si, factors, mass, groups, f_min, f_max, min_sh
         bad = False
         while k < N:
             d = designs_si[i] * factors[k]
-            z = hunting_from_matrix(assemble(basis, theta_of(d)), mass, groups, f_min, f_max, min_share, max_frame,
-                                    solver)[0]
+            z = hunting_from_matrix(assemble(basis, theta_of(d)), mass, groups, rel, f_min, f_max, min_share,
+                                    max_frame, max_frel, solver)[0]
             k += 1
             if np.isnan(z):
                 bad = True

@@ -169,8 +169,8 @@ def dynamic_matrix(A, s, ndof):
 
 
 @nb.njit(cache=True, nogil=True)
-def mode_shares(A, s, mass, groups):
-    """Kinetic-energy shares (wheelsets, frames) in the mode of eigenvalue ``s``.
+def mode_shares(A, s, mass, groups, rel):
+    """Kinetic-energy shares (wheelsets, frames) and the frames' relative energy in the mode of ``s``.
 
     The displacement shape φ (q-part of the eigenvector) is the null vector of the
     17 × 17 :func:`dynamic_matrix`, found by two steps of inverse iteration with the
@@ -189,6 +189,9 @@ def mode_shares(A, s, mass, groups):
         Mass matrix diagonal, kg or kg m².
     groups : np.ndarray of int, shape (ndof,)
         Group of each coordinate (0 wheelset, 1 frame, 2 carbody).
+    rel : np.ndarray, shape (ndof, ndof)
+        The rigid-bogie map R (:func:`robusthunt.model.modes.rigid_bogie_map`): ``R φ`` is each
+        frame's motion relative to the line through its two wheelsets.
 
     Returns
     -------
@@ -196,6 +199,8 @@ def mode_shares(A, s, mass, groups):
         Kinetic-energy share of the wheelsets (0–1).
     frame : float
         Kinetic-energy share of the frames (0–1).
+    frame_relative : float
+        ``Σ m |R φ|² / Σ m |φ|²`` (:func:`robusthunt.model.modes.frame_relative`, may exceed 1).
     """
     ndof = mass.shape[0]
     T = dynamic_matrix(A, s * (1.0 + 1e-10) + 1e-12, ndof)
@@ -214,9 +219,16 @@ def mode_shares(A, s, mass, groups):
             ew += e
         elif groups[i] == 1:
             ef += e
+    er = 0.0
+    for r in range(ndof):
+        acc = 0.0 + 0.0j
+        for c in range(ndof):
+            if rel[r, c] != 0.0:
+                acc += rel[r, c] * x[c, 0]
+        er += mass[r] * (acc.real ** 2 + acc.imag ** 2)
     if et > 0:
-        return ew / et, ef / et
-    return 0.0, 0.0
+        return ew / et, ef / et, er / et
+    return 0.0, 0.0, 0.0
 
 
 @nb.njit(cache=True, nogil=True)
@@ -239,15 +251,17 @@ def wheelset_share(A, s, mass, groups):
     float
         Kinetic-energy share of the wheelsets (0–1).
     """
-    return mode_shares(A, s, mass, groups)[0]
+    return mode_shares(A, s, mass, groups, np.zeros((mass.shape[0], mass.shape[0])))[0]
 
 
 @nb.njit(cache=True, nogil=True)
-def hunting_pick_from_matrix(A, mass, groups, f_min, f_max, min_share, max_frame, solver=eigen.DEFAULT_CODE):
+def hunting_pick_from_matrix(A, mass, groups, rel, f_min, f_max, min_share, max_frame, max_frel,
+                             solver=eigen.DEFAULT_CODE):
     """(ζ, frequency [Hz], wheelset share, frame share) of the hunting mode of A; NaNs if none.
 
     Candidates in the band are taken by decreasing ζ; the first whose wheelset share is
-    >= ``min_share`` and whose frame share is <= ``max_frame`` is the hunting mode
+    >= ``min_share``, whose frame share is <= ``max_frame`` and whose frames' relative energy is
+    <= ``max_frel`` is the hunting mode
     (:func:`robusthunt.model.modes.select_hunting` is the reference).
 
     Parameters
@@ -258,12 +272,16 @@ def hunting_pick_from_matrix(A, mass, groups, f_min, f_max, min_share, max_frame
         Mass matrix diagonal, kg or kg m².
     groups : np.ndarray of int, shape (ndof,)
         Group of each coordinate (0 wheelset, 1 frame, 2 carbody).
+    rel : np.ndarray, shape (ndof, ndof)
+        The rigid-bogie map (:func:`mode_shares`).
     f_min, f_max : float
         Frequency band of the hunting rule, Hz.
     min_share : float
         Minimum wheelset kinetic-energy share.
     max_frame : float
         Maximum frame kinetic-energy share.
+    max_frel : float
+        Maximum energy of the frames' motion relative to rigid bogies over the mode's (``inf``: none).
     solver : int, optional
         Solver code (:func:`robusthunt.model.eigen.solver_code`); default ``eigen.DEFAULT_CODE``.
 
@@ -287,22 +305,22 @@ def hunting_pick_from_matrix(A, mass, groups, f_min, f_max, min_share, max_frame
         i = order[k]
         if z[i] == -np.inf:
             break
-        ws, fs = mode_shares(A, s[i], mass, groups)
-        if ws >= min_share and fs <= max_frame:
+        ws, fs, fr = mode_shares(A, s[i], mass, groups, rel)
+        if ws >= min_share and fs <= max_frame and fr <= max_frel:
             return z[i], s[i].imag / two_pi, ws, fs
     return np.nan, np.nan, np.nan, np.nan
 
 
 @nb.njit(cache=True, nogil=True)
-def hunting_from_matrix(A, mass, groups, f_min, f_max, min_share, max_frame, solver=eigen.DEFAULT_CODE):
+def hunting_from_matrix(A, mass, groups, rel, f_min, f_max, min_share, max_frame, max_frel, solver=eigen.DEFAULT_CODE):
     """(ζ, frequency [Hz]) of the hunting mode of A by the rule; (NaN, NaN) if none.
 
     Parameters
     ----------
     A : np.ndarray, shape (nstate, nstate)
         State matrix, 1/s.
-    mass, groups, f_min, f_max, min_share, max_frame : see hunting_pick_from_matrix
-        The masses and groups of the coordinates and the hunting rule.
+    mass, groups, rel, f_min, f_max, min_share, max_frame, max_frel : see hunting_pick_from_matrix
+        The masses and groups of the coordinates, the rigid-bogie map and the hunting rule.
     solver : int, optional
         Solver code; default ``eigen.DEFAULT_CODE`` (:data:`robusthunt.model.eigen.DEFAULT_SOLVER`).
 
@@ -311,15 +329,15 @@ def hunting_from_matrix(A, mass, groups, f_min, f_max, min_share, max_frame, sol
     tuple of float
         ``(ζ, f [Hz])`` of the hunting mode; ``(NaN, NaN)`` if none.
     """
-    z, f, _, _ = hunting_pick_from_matrix(A, mass, groups, f_min, f_max, min_share, max_frame, solver)
+    z, f, _, _ = hunting_pick_from_matrix(A, mass, groups, rel, f_min, f_max, min_share, max_frame, max_frel, solver)
     return z, f
 
 
 @nb.njit(cache=True, nogil=True)
-def hunting_rules_from_matrix(A, mass, groups, rules, solver=eigen.DEFAULT_CODE):
+def hunting_rules_from_matrix(A, mass, groups, rel, rules, solver=eigen.DEFAULT_CODE):
     """ζ of the hunting mode of A under each of several rules → (r,); NaN where none.
 
-    ``rules`` is (r, 4): rows (f_min [Hz], f_max [Hz], min_share, max_frame).  One eigen-solve
+    ``rules`` is (r, 5): rows (f_min [Hz], f_max [Hz], min_share, max_frame, max_frel).  One eigen-solve
     serves every rule; a candidate's wheelset share is computed once, when first
     needed.  For one rule the result equals :func:`hunting_from_matrix` bit for bit
     (same ζ arithmetic, same candidate order).
@@ -328,10 +346,10 @@ def hunting_rules_from_matrix(A, mass, groups, rules, solver=eigen.DEFAULT_CODE)
     ----------
     A : np.ndarray, shape (nstate, nstate)
         State matrix, 1/s.
-    mass, groups : see hunting_pick_from_matrix
-        Mass matrix diagonal [kg, kg m²] and group of each coordinate.
-    rules : np.ndarray, shape (r, 4)
-        Rows ``(f_min [Hz], f_max [Hz], min_share, max_frame)``.
+    mass, groups, rel : see hunting_pick_from_matrix
+        Mass matrix diagonal [kg, kg m²], group of each coordinate and the rigid-bogie map.
+    rules : np.ndarray, shape (r, 5)
+        Rows ``(f_min [Hz], f_max [Hz], min_share, max_frame, max_frel)``.
     solver : int, optional
         Solver code; default ``eigen.DEFAULT_CODE`` (:data:`robusthunt.model.eigen.DEFAULT_SOLVER`).
 
@@ -360,6 +378,7 @@ def hunting_rules_from_matrix(A, mass, groups, rules, solver=eigen.DEFAULT_CODE)
     order = np.argsort(-z)
     share = np.full(n, -1.0)
     frame = np.full(n, -1.0)
+    frel = np.full(n, -1.0)
     out = np.full(r, np.nan)
     for j in range(r):
         for k in range(n):
@@ -369,8 +388,8 @@ def hunting_rules_from_matrix(A, mass, groups, rules, solver=eigen.DEFAULT_CODE)
             if f[i] < rules[j, 0] or f[i] > rules[j, 1]:
                 continue
             if share[i] < 0.0:
-                share[i], frame[i] = mode_shares(A, s[i], mass, groups)
-            if share[i] >= rules[j, 2] and frame[i] <= rules[j, 3]:
+                share[i], frame[i], frel[i] = mode_shares(A, s[i], mass, groups, rel)
+            if share[i] >= rules[j, 2] and frame[i] <= rules[j, 3] and frel[i] <= rules[j, 4]:
                 out[j] = z[i]
                 break
     return out

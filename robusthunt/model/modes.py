@@ -23,6 +23,15 @@ kinetic energy, a frame share near 1 means the frame moves on its primary suspen
 alone), the hunting mode is the one with the largest ζ.  A design with no such mode gets
 ζ = NaN.  ``max_frame_share = 1`` switches the frame criterion off (the rule of the
 handbook model and of the first identification).
+
+A rule may instead (or also) test the frames' motion *relative to rigid bogies*,
+``frame_relative = Σ_frames m |R φ|² / Σ m |φ|²`` (:func:`rigid_bogie_map`, :func:`frame_relative`):
+the kinetic energy of each frame's motion relative to the line through its two wheelsets,
+over the mode's.  A bogie hunting in one piece carries its frame along (near 0) however
+large the frame's share of the energy; a frame moving on its primary suspension gives
+near 1.  ``max_frame_relative = inf`` (the default) switches this criterion off; a rule at
+its default leaves the field out of its key (:func:`robusthunt.key.canonical`), so that
+the keys of the rules without it are what they were.
 """
 from __future__ import annotations
 
@@ -60,18 +69,25 @@ class HuntingRule:
         Minimum kinetic-energy share of the four wheelsets (0–1).
     max_frame_share : float, default 1.0
         Maximum kinetic-energy share of the two bogie frames (0–1]; 1 = no frame criterion.
+    max_frame_relative : float, default inf
+        Maximum kinetic energy of the frames' motion relative to rigid bogies over the mode's
+        (:func:`frame_relative`, > 0); ``inf`` = no such criterion.
     """
 
     f_min_hz: float = 0.5
     f_max_hz: float = 12.0
     min_wheelset_share: float = 0.05
     max_frame_share: float = 1.0
+    max_frame_relative: float = dataclasses.field(default=math.inf, metadata={"key_omit_default": True})
 
     def __post_init__(self):
         for name in ("f_min_hz", "f_max_hz", "min_wheelset_share", "max_frame_share"):
             val = getattr(self, name)
             if not isinstance(val, (int, float)) or not math.isfinite(val) or val < 0:
                 raise HuntingRuleError(f"hunting rule: '{name}' must be a finite number >= 0, got {val!r}")
+        frel = self.max_frame_relative
+        if not isinstance(frel, (int, float)) or math.isnan(frel) or not frel > 0:
+            raise HuntingRuleError(f"hunting rule: 'max_frame_relative' must be a number > 0 (inf: none), got {frel!r}")
         if self.f_min_hz >= self.f_max_hz:
             raise HuntingRuleError(f"hunting rule: f_min_hz ({self.f_min_hz}) must be below f_max_hz ({self.f_max_hz})")
         if self.min_wheelset_share > 1:
@@ -79,20 +95,20 @@ class HuntingRule:
         if not 0 < self.max_frame_share <= 1:
             raise HuntingRuleError(f"hunting rule: 'max_frame_share' must be in (0, 1], got {self.max_frame_share}")
 
-    def as_row(self) -> tuple[float, float, float, float]:
-        """(f_min_hz, f_max_hz, min_wheelset_share, max_frame_share), the kernels' rule row.
+    def as_row(self) -> tuple[float, float, float, float, float]:
+        """(f_min_hz, f_max_hz, min_wheelset_share, max_frame_share, max_frame_relative), the kernels' rule row.
 
         Returns
         -------
-        tuple[float, float, float, float]
-            ``(f_min_hz, f_max_hz, min_wheelset_share, max_frame_share)`` as floats [Hz, Hz, -, -].
+        tuple[float, float, float, float, float]
+            The five values as floats [Hz, Hz, -, -, -].
         """
         return (float(self.f_min_hz), float(self.f_max_hz), float(self.min_wheelset_share),
-                float(self.max_frame_share))
+                float(self.max_frame_share), float(self.max_frame_relative))
 
 
-#: keys a rule file may leave out: the frame criterion came later; a file without it has none
-OPTIONAL_KEYS = ("max_frame_share",)
+#: keys a rule file may leave out: the frame criteria came later; a file without one has none
+OPTIONAL_KEYS = ("max_frame_share", "max_frame_relative")
 
 
 def load_hunting_rule(path: str | Path) -> HuntingRule:
@@ -181,6 +197,72 @@ def group_index(model: Model) -> np.ndarray:
     return np.array([GROUPS.index(g) for g in model.group])
 
 
+def rigid_bogie_map(model: Model) -> np.ndarray:
+    """Matrix R, shape (ndof, ndof): ``R φ`` keeps of each frame only its motion relative to a rigid bogie.
+
+    A rigid bogie carries its frame along the line through its two wheelsets' lateral
+    displacements: at the frame's centre ``y_r = y_a + (x_f − x_a)(y_a − y_b)/(x_a − x_b)``
+    and ``ψ_r = (y_a − y_b)/(x_a − x_b)``; the frame does not roll (the wheelsets have no roll).
+    ``R φ`` has ``y_f − y_r``, ``ψ_f − ψ_r`` and ``φ_f`` in the frame's rows and zeros elsewhere.
+
+    Parameters
+    ----------
+    model : Model
+        The car.
+
+    Returns
+    -------
+    np.ndarray
+        R, shape (ndof, ndof).
+
+    Examples
+    --------
+    >>> from robusthunt.model.car import Model
+    >>> import robusthunt as rh
+    >>> R = rigid_bogie_map(Model(rh.load("handbook").vehicle))
+    >>> R.shape, float(abs(R).sum() > 0)
+    ((17, 17), 1.0)
+    """
+    n = model.ndof
+    R = np.zeros((n, n))
+    for f in (b for b in model.bodies if b.group == "frame"):
+        ws = sorted((b for b in model.bodies if b.group == "wheelset"), key=lambda w: abs(w.x - f.x))[:2]
+        a, b = ws
+        dx = a.x - b.x
+        R[f.y_index, f.y_index] = R[f.psi_index, f.psi_index] = R[f.phi_index, f.phi_index] = 1.0
+        R[f.y_index, a.y_index] -= 1.0 + (f.x - a.x) / dx
+        R[f.y_index, b.y_index] -= -(f.x - a.x) / dx
+        R[f.psi_index, a.y_index] -= 1.0 / dx
+        R[f.psi_index, b.y_index] -= -1.0 / dx
+    return R
+
+
+def frame_relative(phi: np.ndarray, mass: np.ndarray, rel: np.ndarray) -> np.ndarray:
+    """Kinetic energy of the frames' motion relative to rigid bogies over the mode's; phi (ndof, k) → (k,).
+
+    ``Σ_i m_i |(R φ)_i|² / Σ_i m_i |φ_i|²`` with R of :func:`rigid_bogie_map` (the same factor
+    ½|s|² cancels); near 0 for a bogie moving in one piece, near 1 for a frame moving on its
+    primary suspension (it may exceed 1).
+
+    Parameters
+    ----------
+    phi : np.ndarray
+        Displacement shapes, shape (ndof, k), complex.
+    mass : np.ndarray
+        Mass matrix diagonal, shape (ndof,) [kg, kg m²].
+    rel : np.ndarray
+        R, shape (ndof, ndof).
+
+    Returns
+    -------
+    np.ndarray
+        Shape (k,), dimensionless (0 for a zero shape).
+    """
+    total = (mass[:, None] * np.abs(phi) ** 2).sum(axis=0)
+    num = (mass[:, None] * np.abs(rel @ phi) ** 2).sum(axis=0)
+    return num / np.where(total > 0, total, 1.0)
+
+
 def energy_shares(phi: np.ndarray, mass: np.ndarray, groups: np.ndarray) -> np.ndarray:
     """Kinetic-energy share of each body group; phi (ndof, k) → (k, len(GROUPS)).
 
@@ -219,6 +301,8 @@ class Modes:
         Stability indices ζ = ``Re(s)/|s|``.
     shares : np.ndarray
         Kinetic-energy shares, shape (k, 3): wheelset, frame, carbody.
+    frame_relative : np.ndarray
+        The frames' energy relative to rigid bogies over the mode's (:func:`frame_relative`), shape (k,).
     vectors : np.ndarray
         Eigenvectors as columns, shape (nstate, k).
     hunting : int
@@ -229,6 +313,7 @@ class Modes:
     freq_hz: np.ndarray
     zeta: np.ndarray
     shares: np.ndarray       # (k, 3): wheelset, frame, carbody kinetic-energy shares
+    frame_relative: np.ndarray
     vectors: np.ndarray      # (nstate, k) eigenvectors
     hunting: int             # index of the hunting mode (-1 if none)
 
@@ -262,10 +347,11 @@ def modes(A: np.ndarray, model: Model, rule: HuntingRule, oscillatory_only: bool
     order = np.argsort(-zeta(s))
     s, X = s[order], X[:, order]
     shares = energy_shares(X[:model.ndof], model.mass, group_index(model))
-    return Modes(s, frequency_hz(s), zeta(s), shares, X, select_hunting(s, shares, rule))
+    frel = frame_relative(X[:model.ndof], model.mass, rigid_bogie_map(model))
+    return Modes(s, frequency_hz(s), zeta(s), shares, frel, X, select_hunting(s, shares, rule, frel))
 
 
-def select_hunting(s: np.ndarray, shares: np.ndarray, rule: HuntingRule) -> int:
+def select_hunting(s: np.ndarray, shares: np.ndarray, rule: HuntingRule, frame_rel: np.ndarray | None = None) -> int:
     """Index of the hunting mode among eigenvalues ``s`` (-1 if none), by the rule.
 
     Parameters
@@ -276,6 +362,9 @@ def select_hunting(s: np.ndarray, shares: np.ndarray, rule: HuntingRule) -> int:
         Kinetic-energy shares, shape (len(s), 3).
     rule : HuntingRule
         The hunting-mode rule.
+    frame_rel : np.ndarray | None, default None
+        :func:`frame_relative` of each mode, shape (len(s),); needed when the rule's
+        ``max_frame_relative`` is finite.
 
     Returns
     -------
@@ -285,6 +374,10 @@ def select_hunting(s: np.ndarray, shares: np.ndarray, rule: HuntingRule) -> int:
     f = frequency_hz(s)
     ok = ((f >= rule.f_min_hz) & (f <= rule.f_max_hz) & (shares[:, 0] >= rule.min_wheelset_share)
           & (shares[:, 1] <= rule.max_frame_share))
+    if math.isfinite(rule.max_frame_relative):
+        if frame_rel is None:
+            raise HuntingRuleError("select_hunting: the rule tests max_frame_relative; give frame_rel")
+        ok &= np.asarray(frame_rel) <= rule.max_frame_relative
     if not ok.any():
         return -1
     z = np.where(ok, zeta(s), -np.inf)

@@ -49,7 +49,7 @@ def as_designs(designs) -> tuple[np.ndarray, bool]:
 
 
 def kernel_inputs(parts: statespace.SystemParts, rule: modes.HuntingRule):
-    """(mass, groups, f_min, f_max, min_share, max_frame) as the kernels take them.
+    """(mass, groups, rel, f_min, f_max, min_share, max_frame, max_frel) as the kernels take them.
 
     Parameters
     ----------
@@ -61,10 +61,11 @@ def kernel_inputs(parts: statespace.SystemParts, rule: modes.HuntingRule):
     Returns
     -------
     tuple
-        ``(mass [kg, kg m²], groups (int64), f_min [Hz], f_max [Hz], min_share, max_frame)``, the shared
-        arguments of :mod:`robusthunt.model.kernels`.
+        ``(mass [kg, kg m²], groups (int64), rel (the rigid-bogie map), f_min [Hz], f_max [Hz], min_share,
+        max_frame, max_frel)``, the shared arguments of :mod:`robusthunt.model.kernels`.
     """
-    return (parts.model.mass, modes.group_index(parts.model).astype(np.int64), *rule.as_row())
+    return (parts.model.mass, modes.group_index(parts.model).astype(np.int64), modes.rigid_bogie_map(parts.model),
+            *rule.as_row())
 
 
 def hunting_zeta(designs, speed_kmh: float, conicity: float, *, setup: Setup | None = None,

@@ -4,6 +4,8 @@ words, the named models, the coordinates and states, and which Appendix Table 1 
 
 from __future__ import annotations
 
+import math
+
 import os
 from collections.abc import Mapping
 from pathlib import Path
@@ -40,6 +42,9 @@ def rule_text(rule) -> str:
             f"share of at least {plain(rule.min_wheelset_share)}")
     if rule.max_frame_share < 1.0:
         text += f" and whose bogie frames carry at most {plain(rule.max_frame_share)} of it"
+    if math.isfinite(rule.max_frame_relative):
+        text += (f" and whose frames' motion relative to rigid bogies carries at most {plain(rule.max_frame_relative)}"
+                 " of it")
     return text
 
 

@@ -179,7 +179,7 @@ def picks(designs: np.ndarray, n_perturbations: int, others: tuple[HuntingRule, 
                            "perturbation": pert, "zeta": out[:, 0], "freq_hz": out[:, 1],
                            "wheelset_share": out[:, 2], "frame_share": out[:, 3]})
         if R is not None:
-            z = batch_kernels.hunting_zeta_rules(basis, theta, kin[0], kin[1], R)[:, 0, :]
+            z = batch_kernels.hunting_zeta_rules(basis, theta, kin[0], kin[1], kin[2], R)[:, 0, :]
             for k in range(len(others)):
                 df[f"zeta_{k + 1}"] = z[:, k]
         rows.append(df)

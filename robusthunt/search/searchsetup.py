@@ -202,7 +202,7 @@ class SearchSetup:
             "thresholds": self.thresholds.as_dict(),
             "std_par_early_reject": self.early_reject,
             "vehicle": canonical(self.vehicle),
-            "hunting_rule": dataclasses.asdict(self.rule),
+            "hunting_rule": canonical(self.rule),
             "index_settings": dataclasses.asdict(self.settings),
             "design_space": self.space.edges.tolist(),
             "eigen_solver": self.solver,
