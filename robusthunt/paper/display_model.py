@@ -5,7 +5,6 @@ words, the named models, the coordinates and states, and which Appendix Table 1 
 from __future__ import annotations
 
 import math
-
 import os
 from collections.abc import Mapping
 from pathlib import Path
