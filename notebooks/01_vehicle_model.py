@@ -31,6 +31,7 @@ import pandas as pd
 from IPython.display import Markdown, display
 
 from robusthunt.analysis.designspace import load_design_space
+from robusthunt.forensics import rule_derivation
 from robusthunt.model import car, modes, statespace, units, vehicle
 from robusthunt.paper import display as show
 from robusthunt.paper import families_tables, latex, outputs, plots, plots_model, plots_stability, tables
@@ -133,10 +134,24 @@ show.Table(table_shown, "The oscillatory modes of the nominal design (frequency 
 # The families report of the default model (`robusthunt.forensics.families_report`, shipped in
 # `data/generated/`): random designs of the Table 2 box at every condition the indices use, each
 # picked mode classified by its own eigenvector (energy shares, the frame's motion relative to its
-# wheelsets, the Klingel ratio), with thresholds derived from the population's own distribution,
-# not the rule's.  ζ_low follows carbody hunting; ζ_norm and std(ζ_λ) mix carbody and bogie hunting,
+# wheelsets, the Klingel ratio), with thresholds derived from the fitted model's own population,
+# not the rule's (which come from the model before its fit).  ζ_low follows carbody hunting; ζ_norm and std(ζ_λ) mix carbody and bogie hunting,
 # and many designs switch family across the conicities of std(ζ_λ) (the numbers: the table below
 # and the manuscript's Section 2.1).
+
+# %% [markdown]
+# ## How the rule was derived
+# Every value of the default model's rule is computed, none chosen
+# (`robusthunt.forensics.rule_derivation`, inputs and reasons in `data/rule_derivation.toml`):
+# the band's top from the physics (Klingel's kinematic frequency), the two thresholds as the gaps
+# (antimodes) of the frames' relative energy and of the wheelset share over the modes of the
+# physical model *before its fit* (every identification candidate at its prior), so that no fitted
+# value enters the rule.  The table gives the record of the generated derivation.
+
+# %%
+derived = rule_derivation.load_derived()
+show.Table(families_tables.derivation_frame(derived), f"The rule's values and how each is derived "
+           f"({derived['n_designs']:,} designs, {derived['n_conditions']} conditions, {derived['n_modes']:,} modes).")
 
 # %%
 fam = families_tables.load()
@@ -150,6 +165,7 @@ th = setup.thresholds
 numbers = {
     **families_tables.macros(fam, (th["zeta_low"].speed_kmh, th["zeta_low"].conicity),
                              (th["zeta_norm"].speed_kmh, th["zeta_norm"].conicity)),
+    **families_tables.derivation_macros(derived),
     "nCoordinates": latex.fmt(len(dofs)),
     "nBodyCoordinates": latex.fmt(mdl.ndof),
     "nDamperNodes": latex.fmt(len(mdl.node_names)),
@@ -167,8 +183,9 @@ numbers = {
     "nModesShown": latex.fmt(len(table_shown)),
     "ruleFmin": latex.fmt(rule.f_min_hz, 1),
     "ruleFmax": latex.fmt(rule.f_max_hz, 1),
-    "ruleShare": latex.fmt(rule.min_wheelset_share, 2),
+    "ruleShare": f"{rule.min_wheelset_share:.3g}",
     "ruleMaxFrame": latex.fmt(rule.max_frame_share, 2),
+    "ruleMaxFrameRel": f"{rule.max_frame_relative:.3g}",
 }
 latex.update_numbers(out.generated, "01", numbers)
 out.check(outputs.files("01_vehicle_model"))

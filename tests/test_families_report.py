@@ -38,14 +38,15 @@ def small(setup):
 
 def test_the_check_fails_for_the_share_only_rule(setup, small):
     _, table, families = small
-    share_only = dataclasses.replace(setup.rule, max_frame_share=1.0)
+    share_only = ff.share_only(setup.rule)
+    assert share_only.min_wheelset_share == setup.rule.min_wheelset_share
     c = ff.family_check(ff.rule_picks(table, share_only), families, 0)
     assert not c["passes"] and c["counts"]["frame"] > 0
 
 
 def test_the_check_fails_for_a_rule_that_admits_frame_modes(setup, small):
     _, table, families = small
-    loose = dataclasses.replace(setup.rule, min_wheelset_share=0.0, max_frame_share=1.0)
+    loose = dataclasses.replace(ff.share_only(setup.rule), min_wheelset_share=0.0)
     c = ff.family_check(ff.rule_picks(table, loose), families, 0)
     assert not c["passes"] and c["non_hunting"] == c["counts"]["frame"] + c["counts"]["other"] > 0
 

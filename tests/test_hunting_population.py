@@ -55,7 +55,10 @@ def _no_frame_mode(report, n_designs):
 
 
 def _not_by_a_hair(report):
-    assert len(report["changed"]) == 8
+    # each finite criterion of the physical rule moved both ways: the wheelset share, the band's top and
+    # the frames' relative energy (no lower end to move, no frame-share cap)
+    assert sorted(report["changed"]) == sorted(f"{f} x{k:g}" for f in ("min_wheelset_share", "f_max_hz",
+                                                                        "max_frame_relative") for k in (0.9, 1.1))
     for name, frac in report["changed"].items():
         assert frac <= report["criteria"]["max_changed"], name
     assert report["passes"]
@@ -86,7 +89,7 @@ def test_pick_not_decided_by_a_hair(report):
 def test_share_rule_alone_fails_the_frame_criterion(physical, small_population):
     """The check can fail: without the frame criterion (the first identification's rule,
     share 0.02) frame modes are reported as hunting for the same designs."""
-    old = dataclasses.replace(physical.rule, max_frame_share=1.0)
+    old = dataclasses.replace(physical.rule, max_frame_share=1.0, max_frame_relative=float("inf"))
     rep = population.check(small_population, setup=physical.replace(rule=old))
     assert rep["frame_picks"] > 0 and not rep["passes"]
 

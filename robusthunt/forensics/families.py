@@ -54,6 +54,8 @@ class ReportSpec:
         Points of each plausible-range sweep.
     f_min_range : tuple[float, float]
         Plausible range of ``f_min_hz``, Hz.
+    frame_relative_range : tuple[float, float]
+        Plausible range of ``max_frame_relative``.
     max_non_hunting_picks : int
         Most picks outside the hunting families that :func:`family_check` lets pass.
     """
@@ -64,6 +66,7 @@ class ReportSpec:
     n_points: int
     f_min_range: tuple[float, float]
     max_non_hunting_picks: int
+    frame_relative_range: tuple[float, float] = (0.35, 1.0)
 
 
 def load_report_spec(path: str | Path | None = None) -> ReportSpec:
@@ -83,9 +86,10 @@ def load_report_spec(path: str | Path | None = None) -> ReportSpec:
     try:
         d = tomllib.loads(path.read_text(encoding="utf-8"))
         lo, hi = (float(x) for x in d["ranges"]["f_min_hz"])
+        rlo, rhi = (float(x) for x in d["ranges"]["max_frame_relative"])
         out = ReportSpec(path.parent / d["population"]["population"], int(d["population"]["n_designs"]),
                          str(d["population"]["model"]), int(d["ranges"]["n_points"]), (lo, hi),
-                         int(d["check"]["max_non_hunting_picks"]))
+                         int(d["check"]["max_non_hunting_picks"]), (rlo, rhi))
     except (OSError, tomllib.TOMLDecodeError) as exc:
         raise fam.FamiliesError(f"{path}: cannot read: {exc}") from None
     except KeyError as exc:
@@ -94,6 +98,8 @@ def load_report_spec(path: str | Path | None = None) -> ReportSpec:
         raise fam.FamiliesError(f"{path}: field 'ranges.f_min_hz': {exc}") from None
     if out.n_points < 2 or not 0 <= lo < hi:
         raise fam.FamiliesError(f"{path}: field 'ranges': n_points >= 2 and 0 <= f_min_hz[0] < f_min_hz[1] needed")
+    if not 0 < rlo < rhi:
+        raise fam.FamiliesError(f"{path}: field 'ranges.max_frame_relative': 0 < low < high needed")
     return out
 
 
@@ -187,6 +193,22 @@ def rule_picks(table: pd.DataFrame, rule: HuntingRule) -> np.ndarray:
             & (table["frame_relative"].to_numpy() <= rule.max_frame_relative))
     n, c = _sizes(table)
     return _first(table, mask, n, c)
+
+
+def share_only(rule: HuntingRule) -> HuntingRule:
+    """``rule`` without its frame criteria (no frame-share cap, no frames-relative cap): a wheelset share alone.
+
+    Parameters
+    ----------
+    rule : HuntingRule
+        The rule.
+
+    Returns
+    -------
+    HuntingRule
+        The same band and wheelset share, ``max_frame_share = 1`` and ``max_frame_relative = inf``.
+    """
+    return dataclasses.replace(rule, max_frame_share=1.0, max_frame_relative=math.inf)
 
 
 def classification_picks(table: pd.DataFrame, families: np.ndarray) -> np.ndarray:
@@ -303,7 +325,8 @@ def plausible_ranges(conds: list[tuple[float, float]], spec: ReportSpec, *, setu
     dict
         Rule field → ``(low, high)``: ``min_wheelset_share`` [0, 4 m_w / m_total],
         ``max_frame_share`` [rigid-bogie frame share, 1], ``f_max_hz`` [rigid-bogie, free
-        wheelset kinematic frequency at the fastest, most conical condition], ``f_min_hz`` from the file.
+        wheelset kinematic frequency at the fastest, most conical condition], ``f_min_hz`` and
+        ``max_frame_relative`` from the file.
     """
     v = resolve(setup).vehicle
     total = 4 * v.m_w + 2 * v.m_f + v.m_c
@@ -312,7 +335,8 @@ def plausible_ranges(conds: list[tuple[float, float]], spec: ReportSpec, *, setu
     wk = max(klingel_frequency(float(units.kmh_to_ms(kmh)), lam, v.r_0, v.l0) for kmh, lam in conds)
     bogie = wk / math.sqrt(1 + (v.b / v.l0) ** 2)
     return {"min_wheelset_share": (0.0, 4 * v.m_w / total), "max_frame_share": (max(lateral, yaw), 1.0),
-            "f_max_hz": (bogie / (2 * math.pi), wk / (2 * math.pi)), "f_min_hz": spec.f_min_range}
+            "f_max_hz": (bogie / (2 * math.pi), wk / (2 * math.pi)), "f_min_hz": spec.f_min_range,
+            "max_frame_relative": spec.frame_relative_range}
 
 
 def range_changes(table: pd.DataFrame, rule: HuntingRule, ranges: dict, n_points: int) -> dict:

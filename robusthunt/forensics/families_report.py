@@ -152,7 +152,7 @@ def build(setup: models.Setup | None = None, designs: np.ndarray | None = None,
                "inputs": {"n_designs": int(len(designs)), "conditions": conds, "n_modes": int(len(table)),
                           "model": setup.name, "steps": [dataclasses.asdict(s) for s in spec.steps]}}
     families = fam.classify(table, thresholds, spec)
-    rules = {"share_only": dataclasses.replace(setup.rule, max_frame_share=1.0), "default": setup.rule}
+    rules = {"share_only": ff.share_only(setup.rule), "default": setup.rule}
     picks = {name: ff.rule_picks(table, r) for name, r in rules.items()}
     picks["classification"] = ff.classification_picks(table, families)
     pf = {name: ff.pick_families(p, families) for name, p in picks.items()}

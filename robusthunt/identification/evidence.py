@@ -72,6 +72,12 @@ class Continuous:
         Why it is a candidate.
     source : str, default ''
         Where the range comes from.
+    physical_limit : str, default ''
+        ``"min"`` or ``"max"``: that end of the range is a physical limit (a value may be adopted
+        there); ``""``: neither end is (an adopted value within ``bound_flag_fraction`` of an end
+        is at a bound).  Left out of the key when empty.
+    physical_limit_source : str, default ''
+        Why that end is a physical limit (required with ``physical_limit``; descriptive).
     """
 
     field: str
@@ -83,6 +89,8 @@ class Continuous:
     prior: float
     reason: str = ""
     source: str = ""
+    physical_limit: str = dataclasses.field(default="", metadata={"key_omit_default": True})
+    physical_limit_source: str = ""
 
     def values(self) -> np.ndarray:
         """The grid points; ``grid = 1``: the prior alone (the value is refined, not gridded).
@@ -214,6 +222,8 @@ def load_candidates(path: str | Path | None = None) -> Candidates:
     for key in ("base_vehicle", "base_rule", "base_settings", "screen_n_par", "refine_method", "refine_maxfev",
                 "profile_delta", "bound_flag_fraction", "holdout_n_sets", "holdout_seed", "loss_scale", "solver"):
         _need(settings, key, path, "settings")
+    if int(settings.get("refine_restarts", 1)) < 1:
+        raise IdentificationError(f"{path}: field 'settings.refine_restarts': must be >= 1")
     if settings["solver"] not in eigen.SOLVERS:
         raise IdentificationError(f"{path}: field 'settings.solver': must be one of {', '.join(eigen.SOLVERS)}, "
                                   f"got {settings['solver']!r}")
@@ -232,8 +242,14 @@ def load_candidates(path: str | Path | None = None) -> Candidates:
         grid = int(_need(c, "grid", path, where))
         if grid < 1:
             raise IdentificationError(f"{path}: field '{where}.grid': must be >= 1 (1: refined from the prior only)")
+        limit = str(c.get("physical_limit", ""))
+        if limit not in ("", "min", "max"):
+            raise IdentificationError(f"{path}: field '{where}.physical_limit': must be 'min' or 'max', got {limit!r}")
+        if limit and not str(c.get("physical_limit_source", "")).strip():
+            raise IdentificationError(f"{path}: field '{where}.physical_limit_source': missing (a declared "
+                                      "physical limit needs its source)")
         cont.append(Continuous(field, c["target"], c["unit"], lo, hi, grid, prior, c.get("reason", ""),
-                               c.get("source", "")))
+                               c.get("source", ""), limit, str(c.get("physical_limit_source", ""))))
     disc = []
     for i, d in enumerate(data.get("discrete", [])):
         where = f"discrete[{i}]"

@@ -59,7 +59,7 @@ from .evidence import (  # noqa: F401 (re-exported)
     load_evidence,
     set_losses,
 )
-from .fit import Context, Grid, apply_choice, passing_tradeoff, refine, search_grid
+from .fit import Context, Grid, apply_choice, passing_tradeoff, prior_choice, refine_from_starts, search_grid
 from .vehicle_file import identified_section  # noqa: F401  (part of this module's interface)
 
 # ----------------------------------------------------------------------------- the identification
@@ -103,6 +103,40 @@ def _verdicts(pred: np.ndarray, ctx: Context) -> dict[str, list[bool]]:
 
 def _s2(loss_min: float, n: int, p: int) -> float:
     return max(loss_min / max(n - p, 1), 1.0)
+
+
+def bound_status(x: Continuous, value: float, fraction: float) -> dict:
+    """Whether an adopted continuous value sits at an end of its range, and whether that end is declared.
+
+    Parameters
+    ----------
+    x : Continuous
+        The candidate (its range and ``physical_limit``).
+    value : float
+        The adopted value, SI.
+    fraction : float
+        ``bound_flag_fraction``: within this fraction of the range's width of an end is "at" it.
+
+    Returns
+    -------
+    dict
+        ``at_bound`` (``"min"``, ``"max"`` or ``""``), ``physical_limit`` (the declared end or ``""``) and
+        ``at_undeclared_bound`` (at an end that is not a declared physical limit).
+
+    Examples
+    --------
+    >>> from robusthunt.identification.evidence import Continuous
+    >>> c = Continuous("creep_factor", "vehicle", "-", 0.5, 1.0, 3, 1.0)
+    >>> bound_status(c, 0.9998, 0.02)["at_undeclared_bound"]
+    True
+    >>> bound_status(Continuous("creep_factor", "vehicle", "-", 0.5, 1.0, 3, 1.0, physical_limit="max",
+    ...              physical_limit_source="s"), 0.9998, 0.02)["at_undeclared_bound"]
+    False
+    """
+    flag = fraction * (x.max - x.min)
+    end = "min" if value - x.min <= flag else "max" if x.max - value <= flag else ""
+    return {"at_bound": end, "physical_limit": x.physical_limit,
+            "at_undeclared_bound": bool(end) and end != x.physical_limit}
 
 
 def profiles(ctx: Context, grid: Grid, idx, chosen: dict, s2: float, n_points: int | None = None) -> dict:
@@ -162,12 +196,11 @@ def profiles(ctx: Context, grid: Grid, idx, chosen: dict, s2: float, n_points: i
             prof.append(min(float(res.fun), loss_at({x.field: v, **dict(zip([y.field for y in others], x0))})))
         prof = np.array(prof)
         ok = vals[prof <= prof.min() + delta]
-        flag = float(c.settings["bound_flag_fraction"]) * (x.max - x.min)
         value = chosen[x.field]
         out["continuous"][x.field] = {
             "grid": vals.tolist(), "profile": prof.tolist(), "value": value, "unit": x.unit,
             "interval": [float(ok.min()), float(ok.max())], "range": [x.min, x.max],
-            "at_bound": bool(value - x.min <= flag or x.max - value <= flag)}
+            **bound_status(x, value, float(c.settings["bound_flag_fraction"]))}
     grid_min = float(grid.loss.sum(axis=-1).min())
     for d in c.discrete:
         rows = {}
@@ -216,7 +249,7 @@ def holdout_screen(model: Setup, n_sets: int, seed: int, n_par: int, solver: str
 
 
 #: fields of the candidates file that describe a value, never change a result (not keyed)
-_DESCRIPTIVE = ("reason", "source")
+_DESCRIPTIVE = ("reason", "source", "physical_limit_source")
 #: ``[settings]`` of the candidates file naming the base model's files: keyed by the base model's values
 _BASE_FILES = ("base_vehicle", "base_rule", "base_settings")
 
@@ -289,10 +322,11 @@ def identify(candidates_path: str | Path | None = None, evidence_path: str | Pat
     everything = np.ones(n, bool)
     grid = search_grid(ctx, progress)
     idx, grid_loss = grid.best(everything)
-    chosen, loss, nfev, converged = refine(ctx, grid, idx, everything)
+    chosen, loss, nfev, converged, starts = refine_from_starts(ctx, grid, everything)
+    idx = tuple(min(starts, key=lambda r: r["loss"])["start"])   # the winning start's discrete values
     model = apply_choice(ctx.base, chosen, cands)
     pred = full_indices(model, ctx.targets.designs, ctx.solver)
-    prior_choice = {**{x.field: x.prior for x in cands.continuous}, **{d.field: d.prior for d in cands.discrete}}
+    priors = prior_choice(cands)
     prior_pred = full_indices(ctx.base, ctx.targets.designs, ctx.solver)
     # leave one set out: the whole choice is made again on five sets
     cv_pred = np.empty_like(pred)
@@ -300,8 +334,7 @@ def identify(candidates_path: str | Path | None = None, evidence_path: str | Pat
     for k in range(n):
         train = everything.copy()
         train[k] = False
-        fidx, _ = grid.best(train)
-        fchoice, floss, _, _ = refine(ctx, grid, fidx, train)
+        fchoice, floss, _, _, _ = refine_from_starts(ctx, grid, train)
         cv_pred[k] = full_indices(apply_choice(ctx.base, fchoice, cands), ctx.targets.designs[k:k + 1], ctx.solver)[0]
         folds.append({"left_out": ctx.targets.sets[k], "choice": fchoice, "train_loss": floss})
         if progress:
@@ -330,8 +363,8 @@ def identify(candidates_path: str | Path | None = None, evidence_path: str | Pat
         "key": config_key(cands, evidence), "version": __version__,
         "sets": list(ctx.targets.sets), "index_names": list(INDEX_NAMES),
         "n_fit_facts": ctx.targets.n_facts, "n_fitted_values": p, "s2": s2,
-        "chosen": chosen, "prior": prior_choice, "grid_loss": grid_loss, "loss": loss, "refine_evaluations": nfev,
-        "refine_converged": converged,
+        "chosen": chosen, "prior": priors, "grid_loss": grid_loss, "loss": loss, "refine_evaluations": nfev,
+        "refine_converged": converged, "refine_starts": starts,
         "acceptance": per_index_verdicts(mae_in, mae_cv, _mae(prior_pred, ctx.targets)),
         "n_combinations": int(np.prod(grid.loss.shape[:1] + grid.loss.shape[2:4])), "n_grid_points": len(grid.points),
         "predicted": pred.tolist(), "prior_predicted": prior_pred.tolist(), "cv_predicted": cv_pred.tolist(),

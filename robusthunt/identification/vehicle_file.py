@@ -41,6 +41,13 @@ def relative_name(path) -> str:
         return str(path)
 
 
+def _bound_toml(at) -> str:
+    """``at_bound`` as TOML: the end (``"min"``, ``"max"``, ``""``); an old result's bool as ``"yes"``/``""``."""
+    if isinstance(at, bool):
+        at = "yes" if at else ""
+    return f'"{at}"'
+
+
 def identified_section(result: Mapping, candidates: Candidates | None = None,
                        result_file: str = "data/generated/identified/identification.json") -> str:
     """The ``[identified]`` section of a model's ``identified.toml`` for a result (generated, not typed).
@@ -83,7 +90,9 @@ def identified_section(result: Mapping, candidates: Candidates | None = None,
         f = units.factor(x.unit)
         lines.append(f"{x.field} = {{ value = {toml_value(result['chosen'][x.field] / f)}, unit = \"{x.unit}\", "
                      f"prior = {toml_value(x.prior / f)}, range = [{toml_value(x.min / f)}, {toml_value(x.max / f)}], "
-                     f"at_bound = {str(p['at_bound']).lower()}, source = \"{origin}\" }}")
+                     f"at_bound = {_bound_toml(p['at_bound'])}, physical_limit = \"{x.physical_limit}\", "
+                     f"at_undeclared_bound = {str(bool(p.get('at_undeclared_bound', p['at_bound']))).lower()}, "
+                     f"source = \"{origin}\" }}")
     for d in c.discrete:
         if d.target != "vehicle":
             continue

@@ -80,18 +80,19 @@ FIELDS: dict[str, tuple[str, str, str]] = {
     "x_joint_inboard": ("assumed", "dimensionless", "sign"),
     "n_primary": ("assumed", "dimensionless", "count"),
     "n_secondary": ("assumed", "dimensionless", "count"),
-    "creep_factor": ("assumed", "dimensionless", "fraction"),
+    "creep_factor": ("assumed", "dimensionless", "positive"),
     "carbody_inertias_exchanged": ("assumed", "dimensionless", "flag"),
     "carbody_roll_inertia": ("assumed", "inertia", "positive"),
+    "carbody_yaw_inertia": ("assumed", "inertia", "positive"),
 }
 #: fields a vehicle file may leave out (then None: the model uses the printed values)
-OPTIONAL = frozenset({"carbody_roll_inertia"})
+OPTIONAL = frozenset({"carbody_roll_inertia", "carbody_yaw_inertia"})
 #: fields that the identification (robusthunt.identification.identify) may set: they may sit in
 #: ``[assumed]`` (a handbook value) or in ``[identified]`` of the generated ``identified.toml``
 #: (a value identified from the paper's own evidence), never in both.
 IDENTIFIABLE = frozenset({"b_yd", "n_ld", "x_joint_inboard", "n_primary", "creep_factor",
                           "carbody_inertias_exchanged", "h_c", "h_f", "h_s", "h_ld", "n_yd",
-                          "carbody_roll_inertia"})
+                          "carbody_roll_inertia", "carbody_yaw_inertia"})
 SECTIONS = ("paper", "assumed", "identified", "notes")
 #: the sections of the hand-edited vehicle file, and of its generated companion
 HAND_SECTIONS = ("paper", "assumed", "notes")
@@ -179,11 +180,15 @@ class Vehicle:
     n_secondary : int
         Air springs (and secondary vertical dampers) per bogie.
     creep_factor : float
-        Factor on the printed creep coefficients, in (0, 1].
+        Factor on the printed creep coefficients, > 0 (the contact patch of worn, conformal profiles
+        or a higher load gives more than the printed Kalker values, contamination less).
     carbody_inertias_exchanged : int
         ``1`` if the printed carbody roll and yaw inertias are taken as exchanged, else ``0``.
     carbody_roll_inertia : float | None, default None
         Carbody roll inertia overriding the printed one, kg m²; ``None`` to use the printed value.
+    carbody_yaw_inertia : float | None, default None
+        Carbody yaw inertia overriding the printed one, kg m²; ``None`` to use the printed value
+        (left out of the key when ``None``: the vehicles without it keep their keys).
     source : str, optional
         The vehicle file the values were read from (not compared).
     sha256 : str, optional
@@ -229,6 +234,7 @@ class Vehicle:
     creep_factor: float
     carbody_inertias_exchanged: int
     carbody_roll_inertia: float | None = None
+    carbody_yaw_inertia: float | None = dataclasses.field(default=None, metadata={"key_omit_default": True})
     source: str = dataclasses.field(default="", compare=False)
     sha256: str = dataclasses.field(default="", compare=False)
 
@@ -280,7 +286,13 @@ class Vehicle:
 
     @property
     def I_c_yaw(self) -> float:
-        """Carbody yaw inertia used by the model [kg m²]: printed I_cz, or I_cx if exchanged."""
+        """Carbody yaw inertia used by the model [kg m²].
+
+        ``carbody_yaw_inertia`` where the file gives one (identified in its physical range), else
+        the printed I_cz, or I_cx if the inertias are exchanged.
+        """
+        if self.carbody_yaw_inertia is not None:
+            return self.carbody_yaw_inertia
         return self.I_cx if self.carbody_inertias_exchanged else self.I_cz
 
     def replace(self, **changes) -> Vehicle:

@@ -99,8 +99,19 @@ def identified_frame(rows: Sequence[Mapping]) -> pd.DataFrame:
         out.append({"name": r["name"], "value": plain(r["value"]), "unit": r.get("unit", ""),
                     "prior": plain(r["prior"]) if "prior" in r else "",
                     "range or candidates": ", ".join(plain(c) for c in cands) if cands is not None else "",
-                    "at a bound": {True: "yes", False: "no"}.get(r.get("at_bound"), ""), "source": r.get("source", "")})
+                    "at a bound": _at_bound(r.get("at_bound"), r.get("physical_limit", "")),
+                    "source": r.get("source", "")})
     return pd.DataFrame(out)
+
+
+def _at_bound(at, limit: str) -> str:
+    """'no', or the end the value sits at ('yes' for an old bool), with '(physical limit)' where declared."""
+    if at is None:
+        return ""
+    if at in (False, ""):
+        return "no"
+    end = "yes" if at is True else str(at)
+    return f"{end} (physical limit)" if limit and limit == at else end
 
 
 def thresholds_frame(ours, paper) -> pd.DataFrame:

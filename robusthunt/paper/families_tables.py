@@ -18,6 +18,7 @@ import pandas as pd
 
 from .. import paths
 from . import latex
+from .tables import fmt_sci
 
 #: the families report of the default model
 REPORT = paths.generated(paths.DEFAULT_MODEL) / "families_report.json"
@@ -128,3 +129,61 @@ def table_tex(report: Mapping) -> str:
                 "the indices use: shares of the picks that are carbody hunting and bogie hunting, as an "
                 "independent classification of each mode's eigenvector tells them, and the designs whose pick "
                 "equals that classification's.", label="tab:families", size=r"\footnotesize")
+
+
+#: how each value of the default rule is derived (robusthunt.forensics.rule_derivation), in words
+DERIVATION_TEXT = {
+    "f_min_hz": "no lower end (the wheelset step leaves out the carbody's own modes)",
+    "f_max_hz": "physics: the free wheelset's Klingel frequency at the fastest, most conical condition",
+    "max_frame_relative": "antimode of frame_relative over the modes in the band",
+    "min_wheelset_share": "antimode of log10 e_w over the band's modes that are not frame modes",
+    "max_frame_share": "none (the frames' relative motion is the frame test)",
+}
+
+
+def derivation_frame(derived: Mapping) -> pd.DataFrame:
+    """The rule derivation's record (:func:`robusthunt.forensics.rule_derivation.load_derived`) as a table.
+
+    Parameters
+    ----------
+    derived : Mapping
+        The generated derivation.
+
+    Returns
+    -------
+    DataFrame
+        One row per rule value: the rule file's value, the derived one, how, and for the two
+        population steps the modes counted, the two density peaks and the valley ratio.
+    """
+    rows = []
+    for field, how in DERIVATION_TEXT.items():
+        r = derived["record"].get(field, {})
+        rows.append({"value": field, "rule file": derived["rule_file"][field], "derived": derived["rule"][field],
+                     "from": how, "modes": r.get("n_modes", ""), "left peak": r.get("left_peak", ""),
+                     "right peak": r.get("right_peak", ""), "valley ratio": r.get("valley_ratio", "")})
+    return pd.DataFrame(rows)
+
+
+def derivation_macros(derived: Mapping) -> dict[str, str]:
+    """LaTeX macros of the rule derivation (Section 2.1).
+
+    Parameters
+    ----------
+    derived : Mapping
+        The generated derivation.
+
+    Returns
+    -------
+    dict[str, str]
+        ``rdDesigns``, ``rdConditions``, ``rdModes``, ``rdFrameModes``, ``rdShareModes``, the two steps'
+        density peaks and valley ratios (``rdFrameLow``, ``rdFrameHigh``, ``rdFrameValley``, ``rdShareLow``,
+        ``rdShareHigh``, ``rdShareValley``) and ``rdBandTop`` (the unrounded band top, Hz).
+    """
+    f, w = derived["record"]["max_frame_relative"], derived["record"]["min_wheelset_share"]
+    return {"rdDesigns": latex.fmt(int(derived["n_designs"])), "rdConditions": latex.fmt(int(derived["n_conditions"])),
+            "rdModes": latex.fmt(int(derived["n_modes"])), "rdFrameModes": latex.fmt(int(f["n_modes"])),
+            "rdShareModes": latex.fmt(int(w["n_modes"])), "rdFrameLow": latex.fmt(f["left_peak"], 3),
+            "rdFrameHigh": latex.fmt(f["right_peak"], 2), "rdFrameValley": f"{f['valley_ratio']:.1g}",
+            "rdShareLow": fmt_sci(w["left_peak"]),
+            "rdShareHigh": latex.fmt(w["right_peak"], 2), "rdShareValley": latex.fmt(w["valley_ratio"], 2),
+            "rdBandTop": latex.fmt(derived["rule"]["f_max_hz"], 2)}

@@ -236,7 +236,7 @@ def model_macros(prefix: str, result: Mapping, evidence: pd.DataFrame) -> dict[s
         "BYd": latex.fmt(chosen["b_yd"], 3),
         "BYdPrior": latex.fmt(prior["b_yd"], 2),
         "Creep": latex.fmt(chosen["creep_factor"], 3),
-        "Inertias": "exchanged" if chosen["carbody_inertias_exchanged"] else "as printed",
+        "Restarts": latex.fmt(len(result.get("refine_starts", [None]))),
         # the first identification's cache predates the convergence record
         "Converged": {True: "converged", False: "did not converge", None: "not recorded"}[
             result.get("refine_converged")],
@@ -254,6 +254,18 @@ def model_macros(prefix: str, result: Mapping, evidence: pd.DataFrame) -> dict[s
         **{latex.macro_key("PriorMae", n): latex.fmt(result["prior_mae"][n], 3) for n in INDEX_NAMES},
         **{latex.macro_key("CvRatio", n): latex.fmt(result["cv_ratio"][n], 2) for n in INDEX_NAMES},
     }
+    cont = result.get("profiles", {}).get("continuous", {})
+    undeclared = [f for f, r in cont.items() if r.get("at_undeclared_bound", False) is True]
+    declared = [f for f, r in cont.items() if r.get("at_bound") and not r.get("at_undeclared_bound", True)]
+    out["UndeclaredBounds"] = ", ".join(f.replace("_", r"\_") for f in undeclared) if undeclared else "none"
+    out["DeclaredBounds"] = ", ".join(f.replace("_", r"\_") for f in declared) if declared else "none"
+    out["BoundsVerdict"] = ("no adopted value lies at an undeclared end of its range" if not undeclared else
+                            "adopted at an undeclared end of its range: " + out["UndeclaredBounds"])
+    if "carbody_inertias_exchanged" in chosen:
+        out["Inertias"] = "exchanged" if chosen["carbody_inertias_exchanged"] else "as printed"
+    if "carbody_yaw_inertia" in chosen:
+        out["YawInertia"] = latex.fmt(chosen["carbody_yaw_inertia"] / 1e6, 2)
+        out["YawInertiaPrior"] = latex.fmt(prior["carbody_yaw_inertia"] / 1e6, 2)
     if "carbody_roll_inertia" in chosen:
         out["RollInertia"] = latex.fmt(chosen["carbody_roll_inertia"] / 1e5, 2)
         out["RollInertiaPrior"] = latex.fmt(prior["carbody_roll_inertia"] / 1e5, 2)

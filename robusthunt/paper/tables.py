@@ -324,7 +324,11 @@ def carbody_inertias_text(setup: Setup) -> str:
         roll = rf"{fmt_sci(vehicle.I_c_roll)} ({where}, field carbody\_roll\_inertia)"
     else:
         roll = rf"{fmt_sci(vehicle.I_c_roll)} ({'the printed $I_{cz}$: exchanged' if exchanged else 'as printed'})"
-    yaw = rf"{fmt_sci(vehicle.I_c_yaw)} ({'the printed $I_{cx}$: exchanged' if exchanged else 'as printed'})"
+    if vehicle.carbody_yaw_inertia is not None:
+        where = "identified" if "carbody_yaw_inertia" in identified else "assumed"
+        yaw = rf"{fmt_sci(vehicle.I_c_yaw)} ({where}, field carbody\_yaw\_inertia)"
+    else:
+        yaw = rf"{fmt_sci(vehicle.I_c_yaw)} ({'the printed $I_{cx}$: exchanged' if exchanged else 'as printed'})"
     return (rf"Printed: $I_{{cx}}$ = {fmt_sci(vehicle.I_cx)} (roll), $I_{{cy}}$ = {fmt_sci(vehicle.I_cz)} "
             rf"(yaw)\,kg\,m$^2$. Used: roll {roll}, yaw {yaw}\,kg\,m$^2$")
 

@@ -18,6 +18,7 @@ The picks use the numba kernel (:func:`robusthunt.model.batch_kernels.hunting_pi
 from __future__ import annotations
 
 import dataclasses
+import math
 import tomllib
 from pathlib import Path
 
@@ -208,7 +209,11 @@ def moved_rules(rule: HuntingRule, move: float) -> dict[str, HuntingRule]:
         if rule.max_frame_share < 1:
             out[f"max_frame_share 1-{k:g}(1-c)"] = dataclasses.replace(
                 rule, max_frame_share=1 - k * (1 - rule.max_frame_share))
-        out[f"f_min_hz x{k:g}"] = dataclasses.replace(rule, f_min_hz=rule.f_min_hz * k)
+        if math.isfinite(rule.max_frame_relative):
+            out[f"max_frame_relative x{k:g}"] = dataclasses.replace(
+                rule, max_frame_relative=rule.max_frame_relative * k)
+        if rule.f_min_hz > 0:       # a band without a lower end has nothing to move
+            out[f"f_min_hz x{k:g}"] = dataclasses.replace(rule, f_min_hz=rule.f_min_hz * k)
         out[f"f_max_hz x{k:g}"] = dataclasses.replace(rule, f_max_hz=rule.f_max_hz * k)
     return out
 
