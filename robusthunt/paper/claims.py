@@ -1,0 +1,649 @@
+"""The claims registry: every statement about agreement in the abstract and the Conclusions, generated
+from the verdicts it rests on.
+
+A *claim* is a macro of ``generated/numbers-claims.json`` (fragment ``claims`` of
+:func:`robusthunt.paper.latex.update_numbers`) whose text is a whole clause: its numbers *and*
+its qualifier words ("predictive" / "not shown predictive", "passes" / "fails", "reproduced",
+"within the fit's own tolerance", "more closely" / "less closely" ...) are chosen here from the
+verdicts, so that a result that flips changes the words of the manuscript with it.  Nothing
+in a claim assumes today's values: each is a function of :class:`ClaimInputs`, which
+:func:`load_inputs` reads from the generated results when the paper is rendered:
+
+* the default model's identification (``data/generated/<model>/identification.json``): its
+  Table 3 values against the published ones, at the fit's own tolerance (the ``tolerance`` of
+  each ``table3`` fact of ``data/evidence.toml``, in units of ``loss_scale``) and at the
+  report's wider one (``[table3]`` of ``data/verdict_criteria.toml``), its in-sample and
+  unfitted MAE, the per-index prediction report
+  (:func:`robusthunt.identification.acceptance.prediction_report`), the typical sets' verdicts
+  and their misses (:func:`robusthunt.identification.acceptance.misses`);
+* the first identification (``data/generated/identified/identification.json``) and its rule's
+  population report (``population_report.json``: frame picks);
+* the families report of the default model (``families_report.json``,
+  :func:`robusthunt.forensics.families.family_check`): the population check of the rule by the
+  independent classification;
+* the notebooks' verdict counts of the matching rules, statements and single-index counts
+  (fragments ``numbers-03.json`` and ``numbers-04.json``, written by
+  :func:`robusthunt.analysis.verdicts.verdict_counts` and :func:`~robusthunt.analysis.verdicts.count_rows`).
+
+:data:`REGISTRY` names each claim, the verdict it comes from and the macros it supersedes
+(which the abstract and the Conclusions may then not use bare; ``tests/test_claims.py``).
+:func:`check_text` is the checker: it reports every number, spelled-out count and qualifier
+word typed by hand in the abstract and the Conclusions of ``paper/main.tex``.
+
+Notebook 04 writes the fragment after its own (:func:`write`); ``python -m
+robusthunt.paper.claims paper/generated`` rewrites it from the fragments already there.
+"""
+from __future__ import annotations
+
+import dataclasses
+import json
+import re
+import sys
+from collections.abc import Callable, Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .. import names, paths
+from ..analysis import verdicts
+from ..identification import acceptance
+from ..names import INDEX_NAMES
+from . import latex, prose
+
+SECTION = "claims"
+"""The fragment's name: ``generated/numbers-claims.json``."""
+
+
+@dataclasses.dataclass(frozen=True)
+class ClaimInputs:
+    """What the claims are computed from (:func:`load_inputs` reads it from the generated results).
+
+    Parameters
+    ----------
+    ident : Mapping
+        The default model's identification result (``sets``, ``published``, ``predicted``,
+        ``cv_predicted``, ``prior_predicted``, ``mae``, ``prior_mae``, ``cv_mae``, ``verdicts``).
+    fit_tol : array_like, shape (n_sets, n_indices)
+        The fit's own tolerance of each published Table 3 value, dimensionless (the ``tolerance`` of
+        the ``table3`` facts of ``data/evidence.toml``).
+    report_tol : Mapping[str, float]
+        The report's tolerance per index (``[table3]`` of ``data/verdict_criteria.toml``).
+    misses : Sequence[float]
+        How far beyond its bound each miss of Table 1 or of a set's own condition lies, dimensionless.
+    prediction_criteria : Mapping
+        ``min_sets_beating_unfitted`` (``[prediction_report]``) and ``cv_ratio_max`` (``[acceptance]``).
+    earlier : Mapping
+        The first identification's result (same keys as ``ident``, ``chosen``).
+    earlier_population : Mapping
+        Its rule's population report: ``frame_picks``, ``n_evaluations``.
+    families : Mapping
+        The families report of the default model: ``checks`` (``default``, ``share_only``:
+        :func:`robusthunt.forensics.families.family_check`).
+    rule_share : float
+        The default rule's ``min_wheelset_share``.
+    rule_counts : Mapping[str, Mapping[str, int]]
+        ``search`` (Section 3's matching rules) and ``sets`` (Section 4's statements): verdict → count.
+    counts : Sequence[Mapping]
+        The three single-index counts: ``word`` (First, ...), ``ratio`` (LaTeX text) and ``verdict``.
+    """
+
+    ident: Mapping
+    fit_tol: Any
+    report_tol: Mapping[str, float]
+    misses: Sequence[float]
+    prediction_criteria: Mapping
+    earlier: Mapping
+    earlier_population: Mapping
+    families: Mapping
+    rule_share: float
+    rule_counts: Mapping[str, Mapping[str, int]]
+    counts: Sequence[Mapping]
+
+
+@dataclasses.dataclass(frozen=True)
+class Claim:
+    """One claim: a macro whose text is a clause generated from a verdict.
+
+    Parameters
+    ----------
+    macro : str
+        Its macro name (letters only).
+    verdict : str
+        The verdict or figure it comes from, in words (for the reader of the registry and the tests).
+    render : Callable[[ClaimInputs], str]
+        Its LaTeX text.
+    supersedes : tuple of str
+        The macros of other fragments it replaces in the abstract and the Conclusions.
+    """
+
+    macro: str
+    verdict: str
+    render: Callable[[ClaimInputs], str]
+    supersedes: tuple[str, ...] = ()
+
+
+# ------------------------------------------------------------------------- language helpers
+def series(items: Sequence[str]) -> str:
+    """``a``, ``a and b``, ``a, b and c``.
+
+    Parameters
+    ----------
+    items : sequence of str
+        The items.
+
+    Returns
+    -------
+    str
+        The items joined as a list in prose (empty for none).
+    """
+    items = list(items)
+    return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1] if items else ""
+
+
+def _n(x: int) -> str:
+    return latex.fmt(int(x))
+
+
+def _tex_sets(sets: Sequence[str]) -> str:
+    return series([f"$s_{s[1:]}$" for s in sets])
+
+
+def verdict_summary(counts: Mapping[str, int], join: str = " and ") -> str:
+    """``k reproduced, m partly and n not`` from verdict counts.
+
+    Parameters
+    ----------
+    counts : Mapping[str, int]
+        Verdict → count (:func:`robusthunt.analysis.verdicts.verdict_counts`).
+    join : str, default " and "
+        Between the last two.
+
+    Returns
+    -------
+    str
+        The three counts with their verdict words (:data:`robusthunt.analysis.verdicts.REPRODUCED`, ...).
+    """
+    return (f"{_n(counts[verdicts.REPRODUCED])} {verdicts.REPRODUCED}, {_n(counts[verdicts.PARTLY])} "
+            f"{verdicts.PARTLY}{join}{_n(counts[verdicts.NOT])} not")
+
+
+# ------------------------------------------------------------------------- Table 3
+def table3_deviations(inputs: ClaimInputs) -> list[dict]:
+    """Each published Table 3 value against the default model's, with both tolerances.
+
+    Parameters
+    ----------
+    inputs : ClaimInputs
+        The claims' inputs.
+
+    Returns
+    -------
+    list of dict
+        ``set``, ``index``, ``deviation`` (|ours - published|), ``fit_tol``, ``within_fit``
+        and ``verdict`` (at the report's tolerance), one per published value.
+    """
+    r = inputs.ident
+    pub, pred, tol = (np.asarray(x, float) for x in (r["published"], r["predicted"], inputs.fit_tol))
+    rows = []
+    for i, s in enumerate(r["sets"]):
+        for j, name in enumerate(INDEX_NAMES):
+            if not np.isfinite(pub[i, j]):
+                continue
+            d = abs(pred[i, j] - pub[i, j])
+            rows.append({"set": str(s), "index": name, "deviation": float(d), "fit_tol": float(tol[i, j]),
+                         "within_fit": bool(d <= tol[i, j] + 1e-12),
+                         "verdict": verdicts.value_verdict(pred[i, j], pub[i, j], inputs.report_tol[name])})
+    return rows
+
+
+def _fit_tol_text(rows: Sequence[dict]) -> str:
+    tols = sorted({r["fit_tol"] for r in rows})
+    return series([rf"$\pm${latex.fmt(t, 3)}" for t in tols])
+
+
+def table3_fit(inputs: ClaimInputs) -> str:
+    """How many published Table 3 values lie within the fit's own tolerance, and the largest deviation."""
+    rows = table3_deviations(inputs)
+    k, n = sum(r["within_fit"] for r in rows), len(rows)
+    worst = max(rows, key=lambda r: r["deviation"])
+    where = f"{latex.fmt(worst['deviation'], 3)} in {names.INDEX_TEX[worst['index']]} of {_tex_sets([worst['set']])}"
+    head = (f"all {_n(n)} published index values of the typical sets lie" if k == n else
+            f"{_n(k)} of the {_n(n)} published index values of the typical sets lie")
+    return f"{head} within the fit's own tolerance of {_fit_tol_text(rows)} (the largest deviation: {where})"
+
+
+def table3_report(inputs: ClaimInputs) -> str:
+    """The same values at the report's wider tolerance: reproduced, partly, not."""
+    rows = table3_deviations(inputs)
+    vc = verdicts.verdict_counts(r["verdict"] for r in rows)
+    tol = inputs.report_tol
+    by = {}
+    for name in INDEX_NAMES:
+        by.setdefault(tol[name], []).append(names.INDEX_TEX[name])
+    wide = "; ".join(rf"$\pm${latex.fmt(t, 2)} in {series(idx)}" for t, idx in by.items())
+    return f"at the report's wider tolerance ({wide}) {verdict_summary(vc)}"
+
+
+# ------------------------------------------------------------------------- identification
+def _report(result: Mapping, inputs: ClaimInputs) -> dict:
+    c = inputs.prediction_criteria
+    return acceptance.prediction_report(result, {"min_sets_beating_unfitted": c["min_sets_beating_unfitted"]},
+                                        c["cv_ratio_max"])
+
+
+def predictive_words(report: Mapping[str, Mapping], subject: str = "the fit") -> str:
+    """The prediction verdicts as a clause: shown predictive for which indices, not shown for which.
+
+    Parameters
+    ----------
+    report : Mapping
+        :func:`robusthunt.identification.acceptance.prediction_report`.
+    subject : str, default "the fit"
+        The clause's subject.
+
+    Returns
+    -------
+    str
+        ``the fit is shown predictive for every index`` / ``... for X and not shown predictive
+        for Y`` / ``the fit is not shown predictive for any index``.
+    """
+    yes = [names.INDEX_TEX[n] for n, r in report.items() if r["verdict"] == "predictive"]
+    no = [names.INDEX_TEX[n] for n, r in report.items() if r["verdict"] != "predictive"]
+    if not no:
+        return f"{subject} is shown predictive for every index"
+    if not yes:
+        return f"{subject} is not shown predictive for any index"
+    return f"{subject} is shown predictive for {series(yes)} and not shown predictive for {series(no)}"
+
+
+def predictive(inputs: ClaimInputs) -> str:
+    """The default model's prediction verdict per index (leave one set out)."""
+    return predictive_words(_report(inputs.ident, inputs))
+
+
+def predictive_criterion(inputs: ClaimInputs) -> str:
+    """The criterion of the prediction verdict, with its bounds."""
+    c = inputs.prediction_criteria
+    n_sets = len(inputs.ident["sets"])
+    return (f"an index is predictive when its left-out error is within {latex.fmt(c['cv_ratio_max'], 1)} times the "
+            f"in-sample error, no worse than the unfitted model's, below the naive predictor's, and better than the "
+            f"unfitted model's in at least {_n(c['min_sets_beating_unfitted'])} of the {_n(n_sets)} sets")
+
+
+def mae_change(inputs: ClaimInputs) -> str:
+    """Table 3's MAE, unfitted → identified, with the verb chosen from the comparison."""
+    r = inputs.ident
+    lower = [n for n in INDEX_NAMES if r["mae"][n] < r["prior_mae"][n]]
+    before = series([latex.fmt(r["prior_mae"][n], 3) for n in INDEX_NAMES])
+    after = series([latex.fmt(r["mae"][n], 3) for n in INDEX_NAMES])
+    what = r"the mean absolute error of Table~\ref{tab:sets}"
+    if len(lower) == len(INDEX_NAMES):
+        return f"cuts {what} for each index, from {before} (unfitted) to {after}"
+    rest = [names.INDEX_TEX[n] for n in INDEX_NAMES if n not in lower]
+    low = f"lower for {series([names.INDEX_TEX[n] for n in lower])}, " if lower else ""
+    return f"changes {what} from {before} (unfitted) to {after} ({low}not lower for {series(rest)})"
+
+
+def sets_verdicts(inputs: ClaimInputs) -> str:
+    """The typical sets against Table 1 and their own condition, and how far the misses lie."""
+    r = inputs.ident
+    sets = [str(s) for s in r["sets"]]
+    n = len(sets)
+    passes, meets = r["verdicts"]["passes_table1"], r["verdicts"]["meets_condition"]
+
+    def part(ok: Sequence[bool], verb: str) -> str:
+        bad = [s for s, good in zip(sets, ok) if not good]
+        if not bad:
+            return f"all {_n(n)} {verb}"
+        return f"{_n(n - len(bad))} of the {_n(n)} {verb} (failing: {_tex_sets(bad)})"
+
+    text = (part(passes, "typical sets pass the paper's thresholds") + " and "
+            + part(meets, "lie in the range of their own single-index condition"))
+    if inputs.misses:
+        text += (f"; each of the {_n(len(inputs.misses))} misses lies at most "
+                 f"{latex.fmt(max(inputs.misses), 4)} beyond its bound")
+    return text
+
+
+def share_origin(inputs: ClaimInputs) -> str:
+    """Whether the rule's wheelset threshold is the first identification's fitted value."""
+    fitted = inputs.earlier["chosen"].get("min_wheelset_share")
+    if fitted is not None and abs(float(fitted) - float(inputs.rule_share)) <= 1e-12:
+        return "it equals the first identification's fitted value"
+    other = "" if fitted is None else f" ({latex.fmt(float(fitted), 2)})"
+    return f"it is not the first identification's fitted value{other}"
+
+
+def population(inputs: ClaimInputs) -> str:
+    """The rule's population check by the independent classification: passes or fails, and how many picks."""
+    chk = inputs.families["checks"]
+    d, s = chk["default"], chk["share_only"]
+    n = _n(d["n_evaluations"])
+    found = ("no non-hunting pick of this rule" if d["non_hunting"] == 0
+             else f"{_n(d['non_hunting'])} non-hunting picks of this rule")
+    verdict = "passes" if d["passes"] else "fails"
+    return (f"{found} in {n} evaluations (the rule {verdict} the population check, which allows "
+            f"{_n(d['max_non_hunting_picks'])}; {_n(s['non_hunting'])} for a rule on the wheelset share alone)")
+
+
+def population_short(inputs: ClaimInputs) -> str:
+    """:func:`population` for the Conclusions: the count and the verdict."""
+    d = inputs.families["checks"]["default"]
+    found = "no non-hunting pick" if d["non_hunting"] == 0 else f"{_n(d['non_hunting'])} non-hunting picks"
+    return (f"{found} in {_n(d['n_evaluations'])} evaluations, so that the rule "
+            f"{'passes' if d['passes'] else 'fails'} the population check")
+
+
+def _closer(inputs: ClaimInputs) -> str:
+    a, b = inputs.earlier["mae"], inputs.ident["mae"]
+    closer = [n for n in INDEX_NAMES if a[n] < b[n]]
+    if len(closer) == len(INDEX_NAMES):
+        return "more closely"
+    if not closer:
+        return "less closely"
+    return f"more closely in {series([names.INDEX_TEX[n] for n in closer])} only"
+
+
+def _frame_picks(inputs: ClaimInputs) -> str:
+    p = inputs.earlier_population
+    if p["frame_picks"] == 0:
+        return f"its rule picks no frame mode in {_n(p['n_evaluations'])} evaluations"
+    return (f"its rule reports bogie-frame modes as hunting in {_n(p['frame_picks'])} of "
+            f"{_n(p['n_evaluations'])} evaluations")
+
+
+def earlier(inputs: ClaimInputs) -> str:
+    """The first identification: how closely it fits Table 3, its rule's frame picks, its prediction verdict."""
+    return (rf"fitted Table~\ref{{tab:sets}} {_closer(inputs)}, but {_frame_picks(inputs)} and "
+            f"{predictive_words(_report(inputs.earlier, inputs), 'its fit')}")
+
+
+# ------------------------------------------------------------------------- the search's verdicts
+def rules_report(inputs: ClaimInputs) -> str:
+    """The matching rules and statements: reproduced, partly, not (search-based + set-based)."""
+    a, b = inputs.rule_counts["search"], inputs.rule_counts["sets"]
+    return (f"{_n(a[verdicts.REPRODUCED])} + {_n(b[verdicts.REPRODUCED])} are {verdicts.REPRODUCED}, "
+            f"{_n(a[verdicts.PARTLY])} + {_n(b[verdicts.PARTLY])} {verdicts.PARTLY} and "
+            f"{_n(a[verdicts.NOT])} + {_n(b[verdicts.NOT])} not (search-based + set-based)")
+
+
+def rules_hold(inputs: ClaimInputs) -> str:
+    """The matching rules and statements that hold in our data, of how many."""
+    a, b = inputs.rule_counts["search"], inputs.rule_counts["sets"]
+    return (rf"{_n(a[verdicts.REPRODUCED])} of {_n(sum(a.values()))} matching rules of Section~\ref{{sec:rules}} "
+            rf"and {_n(b[verdicts.REPRODUCED])} of {_n(sum(b.values()))} statements of "
+            r"Section~\ref{sec:stability} and of the paper's conclusions are " + verdicts.REPRODUCED)
+
+
+def counts_verdict(inputs: ClaimInputs) -> str:
+    """The three single-index counts: the ratios to the paper's and their verdicts."""
+    vc = verdicts.verdict_counts(c["verdict"] for c in inputs.counts)
+    ratios = series([c["ratio"] for c in inputs.counts])
+    return f"per design drawn, {ratios} times the paper's counts ({verdict_summary(vc)})"
+
+
+def counts_far(inputs: ClaimInputs) -> str:
+    """The three counts in the Conclusions: far from, like, or partly like the paper's."""
+    vc = verdicts.verdict_counts(c["verdict"] for c in inputs.counts)
+    n = len(inputs.counts)
+    if vc[verdicts.NOT] == n:
+        return f"remain far from the paper's (none of the {_n(n)} {verdicts.REPRODUCED})"
+    if vc[verdicts.REPRODUCED] == n:
+        return f"are {verdicts.REPRODUCED} (all {_n(n)})"
+    return f"are in part like the paper's ({verdict_summary(vc)})"
+
+
+def verdict_not(inputs: ClaimInputs) -> str:
+    """The word of the negative verdict, as the report prints it."""
+    return verdicts.NOT
+
+
+#: every claim of the abstract and the Conclusions
+REGISTRY: dict[str, Claim] = {c.macro: c for c in (
+    Claim("claimTableThreeFit", "Table 3 of the default model's identification against the published values, "
+          "at the fit's own tolerance (data/evidence.toml)", table3_fit,
+          ("physWithinFitTol", "physNFitValues", "physFitTol")),
+    Claim("claimTableThreeReport", "the same values at the report's tolerance (analysis.verdicts.value_verdict, "
+          "[table3] of data/verdict_criteria.toml)", table3_report,
+          ("nValuesReproduced", "nValuesPartly", "nValuesNot")),
+    Claim("claimPredictive", "acceptance.prediction_report of the default model (per index)", predictive,
+          ("physCvVerdict", "physNotPredictive", "physNNotPredictive")),
+    Claim("claimPredictiveCriterion", "the bounds of acceptance.prediction_report ([acceptance], [prediction_report] "
+          "of data/evidence.toml)", predictive_criterion, ("identCvRatioMax",)),
+    Claim("claimMaeChange", "in-sample against unfitted Table 3 MAE of the default model", mae_change,
+          tuple(latex.macro_key(p, n) for p in ("physMae", "physPriorMae") for n in INDEX_NAMES)),
+    Claim("claimSets", "the typical sets' verdicts (Table 1, own condition) and misses of the default model",
+          sets_verdicts, ("physSetsPassing", "physSetsFailing", "physSetsCondition", "physSetsConditionFailing",
+                          "physMissesN", "physMissMax")),
+    Claim("claimShareOrigin", "the default rule's wheelset share against the first identification's fitted one",
+          share_origin, ("identShare",)),
+    Claim("claimPopulation", "forensics.families.family_check of the default rule (families report)", population,
+          ("famNonHuntingDefault", "famNonHuntingShareOnly")),
+    Claim("claimPopulationShort", "the same check, for the Conclusions", population_short, ()),
+    Claim("claimEarlier", "the first identification: Table 3 MAE against the default model's, its rule's frame "
+          "picks (population report), acceptance.prediction_report", earlier,
+          ("identNotPredictive", "identNNotPredictive", "physFramePicksIdentified", "physEvaluationsIdentified")),
+    Claim("claimRules", "verdict counts of the matching rules (notebook 03) and statements (notebook 04)",
+          rules_report, tuple(f"nRules{g}{v}" for g in ("Search", "Sets") for v in ("Reproduced", "Partly", "Not"))),
+    Claim("claimRulesHold", "the same counts, for the Conclusions", rules_hold, ("nRulesSearch", "nRulesSets")),
+    Claim("claimCounts", "analysis.verdicts.count_rows of the three single-index counts (notebook 03)", counts_verdict,
+          tuple(f"count{p}{w}" for p in ("Ratio", "Verdict") for w in ("First", "Second", "Third"))),
+    Claim("claimCountsFar", "the same verdicts, for the Conclusions", counts_far, ()),
+    Claim("claimVerdictNot", "the report's negative verdict word (analysis.verdicts.NOT)", verdict_not, ()),
+)}
+
+
+def macros(inputs: ClaimInputs) -> dict[str, str]:
+    """Every claim's text.
+
+    Parameters
+    ----------
+    inputs : ClaimInputs
+        The claims' inputs.
+
+    Returns
+    -------
+    dict
+        Macro name → LaTeX text.
+    """
+    return {name: claim.render(inputs) for name, claim in REGISTRY.items()}
+
+
+# ------------------------------------------------------------------------- inputs from the files
+def _int(text: str) -> int:
+    """A count as :func:`robusthunt.paper.latex.fmt` wrote it (``1\\,234``) → 1234."""
+    return int(text.replace(r"\,", "").strip())
+
+
+def fragment_inputs(fragments: Mapping[str, Mapping[str, str]]) -> tuple[dict, list[dict]]:
+    """The verdict counts of the rules and the count verdicts, from notebooks 03's and 04's fragments.
+
+    Parameters
+    ----------
+    fragments : Mapping
+        :func:`robusthunt.paper.latex.read_fragments` of the generated folder.
+
+    Returns
+    -------
+    (dict, list of dict)
+        ``rule_counts`` and ``counts`` of :class:`ClaimInputs`.
+    """
+    vals = {k: v for frag in fragments.values() for k, v in frag.items()}
+    words = {verdicts.REPRODUCED: "Reproduced", verdicts.PARTLY: "Partly", verdicts.NOT: "Not"}
+    rule_counts = {g: {v: _int(vals[f"nRules{m}{w}"]) for v, w in words.items()}
+                   for g, m in (("search", "Search"), ("sets", "Sets"))}
+    counts = [{"word": w, "ratio": vals[f"countRatio{w}"], "verdict": vals[f"countVerdict{w}"]}
+              for w in ("First", "Second", "Third")]
+    return rule_counts, counts
+
+
+def load_inputs(generated: str | Path, model: str | None = None) -> ClaimInputs:
+    """:class:`ClaimInputs` from the generated results, as they are now.
+
+    Parameters
+    ----------
+    generated : str | Path
+        The ``generated`` folder of the output (its ``numbers-03.json`` and ``numbers-04.json``).
+    model : str | None, default None
+        The model whose identification and families report are read; ``None`` for the default.
+
+    Returns
+    -------
+    ClaimInputs
+        The inputs.
+    """
+    from ..analysis.thresholds import load_conditions, load_thresholds
+    from ..identification import evidence, identify
+    from ..model.setup import load
+    from .identification import misses
+
+    model = model or paths.DEFAULT_MODEL
+    setup = load(model)
+    ident = json.loads(identify.IDENTIFICATIONS[model][1].read_text(encoding="utf-8"))
+    facts = evidence.load_evidence()
+    rule_counts, counts = fragment_inputs(latex.read_fragments(generated))
+    miss = misses(ident, facts, load_thresholds(), load_conditions(), setup.settings.n_par)
+    return ClaimInputs(
+        ident=ident, fit_tol=identify.fit_targets(facts).tol, report_tol=verdicts.table3_tolerance(),
+        misses=[float(x) for x in miss["beyond"]],
+        prediction_criteria={**evidence.prediction_criteria(), "cv_ratio_max": evidence.acceptance()["cv_ratio_max"]},
+        earlier=json.loads(paths.IDENTIFICATION.read_text(encoding="utf-8")),
+        earlier_population=json.loads((paths.generated("identified") / "population_report.json").read_text("utf-8")),
+        families=json.loads((paths.generated(model) / "families_report.json").read_text(encoding="utf-8")),
+        rule_share=float(setup.rule.min_wheelset_share), rule_counts=rule_counts, counts=counts)
+
+
+def write(generated: str | Path, model: str | None = None) -> Path:
+    """Write the claims fragment ``numbers-claims.json`` and rebuild ``numbers.tex``.
+
+    Parameters
+    ----------
+    generated : str | Path
+        The ``generated`` folder (with the fragments of notebooks 03 and 04).
+    model : str | None, default None
+        As :func:`load_inputs`.
+
+    Returns
+    -------
+    Path
+        The path of ``numbers.tex``.
+    """
+    return latex.update_numbers(generated, SECTION, macros(load_inputs(generated, model)))
+
+
+# ------------------------------------------------------------------------- the checker
+#: qualifier words that state agreement; in the abstract and the Conclusions only a claim may write them
+QUALIFIERS = ("predictive", "predict", "predicts", "reproduced", "reproduce", "reproduces", "agree", "agrees",
+              "agreement", "fixed", "no frame", "every", "all", "none", "passes", "pass", "fails", "fail", "hold",
+              "holds", "closely", "within")
+#: counts spelled out (a count is a macro's, as a digit is)
+NUMBER_WORDS = ("zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven",
+                "twelve", "twice", "both", "half", "single")
+#: compound names in which a number word is no count (the paper's terms)
+NAMED = (r"single-index", r"one set at a time")
+
+
+def sections(tex: str) -> dict[str, tuple[int, str]]:
+    """The abstract and the Conclusions of a manuscript, with the line each starts on.
+
+    Parameters
+    ----------
+    tex : str
+        The LaTeX source (``paper/main.tex``).
+
+    Returns
+    -------
+    dict
+        ``abstract`` (the ``abstract`` environment) and ``conclusions`` (from ``\\section{Conclusions}``
+        up to the next ``\\section``, ``\\appendix`` or ``\\bibliography``) → (first line, text).
+    """
+    a = re.search(r"\\begin\{abstract\}(.*?)\\end\{abstract\}", tex, re.S)
+    c = re.search(r"\\section\{Conclusions\}(.*?)(?=\\section|\\appendix|\\bibliographystyle|\\end\{document\})",
+                  tex, re.S)
+    if a is None or c is None:
+        raise ValueError("no abstract environment or no \\section{Conclusions} in the manuscript")
+    return {name: (tex.count("\n", 0, m.start(1)) + 1, m.group(1)) for name, m in (("abstract", a), ("conclusions", c))}
+
+
+@dataclasses.dataclass(frozen=True)
+class Finding:
+    """A word or number of the abstract or the Conclusions that no claim produced.
+
+    Parameters
+    ----------
+    part : str
+        ``abstract`` or ``conclusions``.
+    line : int
+        Its line in the manuscript.
+    what : str
+        ``number``, ``number word``, ``qualifier`` or ``superseded macro``.
+    text : str
+        The word, number or macro.
+    """
+
+    part: str
+    line: int
+    what: str
+    text: str
+
+
+def check_text(tex: str, registry: Mapping[str, Claim] | None = None) -> list[Finding]:
+    """Every number, spelled-out count, qualifier word and superseded macro typed in the abstract and
+    the Conclusions.
+
+    Parameters
+    ----------
+    tex : str
+        The manuscript's LaTeX source.
+    registry : Mapping, optional
+        The claims (default :data:`REGISTRY`).
+
+    Returns
+    -------
+    list of Finding
+        Empty when every agreement word and number there is a claim's.
+    """
+    registry = REGISTRY if registry is None else registry
+    superseded = {m for c in registry.values() for m in c.supersedes}
+    found = []
+    for part, (first, body) in sections(tex).items():
+        # a document wrapper so that prose.strip_non_prose keeps the body; \ref, \cite ... are blanked
+        scanned = prose.strip_non_prose(r"\begin{document}" + body + r"\end{document}")
+        for t in prose.typed_numbers(r"\begin{document}" + body + r"\end{document}"):
+            found.append(Finding(part, first + t.line - 1, "number", t.number))
+        for m in re.finditer(r"\\([A-Za-z]+)", scanned):
+            if m.group(1) in superseded:
+                found.append(Finding(part, first + scanned.count("\n", 0, m.start()), "superseded macro", m.group(1)))
+        words = re.sub(r"\\[A-Za-z]+", lambda m: " " * len(m.group(0)), scanned)
+        for pat in NAMED:
+            words = re.sub(pat, lambda m: " " * len(m.group(0)), words, flags=re.I)
+        for what, vocab in (("qualifier", QUALIFIERS), ("number word", NUMBER_WORDS)):
+            for w in vocab:
+                word = re.escape(w).replace(r"\ ", r"\s+")
+                for m in re.finditer(rf"(?<![A-Za-z-]){word}(?![A-Za-z-])", words, re.I):
+                    found.append(Finding(part, first + words.count("\n", 0, m.start()), what, m.group(0)))
+    return sorted(found, key=lambda f: (f.line, f.text))
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """``python -m robusthunt.paper.claims [generated]``: rewrite the claims fragment from the files there.
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The generated folder (default ``paper/generated``).
+
+    Returns
+    -------
+    int
+        0.
+    """
+    argv = list(sys.argv[1:] if argv is None else argv)
+    folder = Path(argv[0]) if argv else paths.ROOT / "paper" / "generated"
+    print(write(folder))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
