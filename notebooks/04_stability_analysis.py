@@ -30,6 +30,7 @@ from robusthunt.paper import cache, latex, macros, outputs, plots, plots_stabili
 from robusthunt.paper import display as show
 from robusthunt.paper import params as parameters
 from robusthunt.paper import rules as rulebook
+from robusthunt.paper.claims import write as write_claims
 
 plots.use_style()
 _before = set(globals())
@@ -182,6 +183,7 @@ numbers = macros.stability_macros(ours=ours, mae=mae, frame=frame, critical=crit
                                   map_speeds_kmh=grid.map_speeds_kmh, map_conicities=grid.map_conicities,
                                   model_rules={setup.name: rules, **{n: b.rules for n, b in beside.items()}})
 latex.update_numbers(out.generated, "04", numbers)
+write_claims(out.generated)   # the abstract's and Conclusions' claims, from the verdicts written so far
 out.check(outputs.files("04_stability_analysis"))
 show.macros_line(numbers, out.generated, "04")
 

@@ -222,7 +222,7 @@ def table3_report(inputs: ClaimInputs) -> str:
     for name in INDEX_NAMES:
         by.setdefault(tol[name], []).append(names.INDEX_TEX[name])
     wide = "; ".join(rf"$\pm${latex.fmt(t, 2)} in {series(idx)}" for t, idx in by.items())
-    return f"at the report's wider tolerance ({wide}) {verdict_summary(vc)}"
+    return f"at the report's wider tolerance ({wide}), {verdict_summary(vc)}"
 
 
 # ------------------------------------------------------------------------- identification
@@ -298,8 +298,11 @@ def sets_verdicts(inputs: ClaimInputs) -> str:
             return f"all {_n(n)} {verb}"
         return f"{_n(n - len(bad))} of the {_n(n)} {verb} (failing: {_tex_sets(bad)})"
 
+    both = sum(bool(a) and bool(b) for a, b in zip(passes, meets))
     text = (part(passes, "typical sets pass the paper's thresholds") + " and "
-            + part(meets, "lie in the range of their own single-index condition"))
+            + part(meets, "lie in the range of their own single-index condition")
+            + rf" ({_n(both)} if a set must pass Table~\ref{{tab:indices}} as well, as the paper's conditions are "
+              "applied to passing designs)")
     if inputs.misses:
         text += (f"; each of the {_n(len(inputs.misses))} misses lies at most "
                  f"{latex.fmt(max(inputs.misses), 4)} beyond its bound")
@@ -387,11 +390,12 @@ def counts_far(inputs: ClaimInputs) -> str:
     """The three counts in the Conclusions: far from, like, or partly like the paper's."""
     vc = verdicts.verdict_counts(c["verdict"] for c in inputs.counts)
     n = len(inputs.counts)
+    ratios = "ratios " + series([c["ratio"] for c in inputs.counts])
     if vc[verdicts.NOT] == n:
-        return f"remain far from the paper's (none of the {_n(n)} {verdicts.REPRODUCED})"
+        return f"remain far from the paper's ({ratios}; none of the {_n(n)} {verdicts.REPRODUCED})"
     if vc[verdicts.REPRODUCED] == n:
-        return f"are {verdicts.REPRODUCED} (all {_n(n)})"
-    return f"are in part like the paper's ({verdict_summary(vc)})"
+        return f"are {verdicts.REPRODUCED} ({ratios}; all {_n(n)})"
+    return f"are in part like the paper's ({ratios}; {verdict_summary(vc)})"
 
 
 def verdict_not(inputs: ClaimInputs) -> str:
@@ -415,7 +419,7 @@ REGISTRY: dict[str, Claim] = {c.macro: c for c in (
           tuple(latex.macro_key(p, n) for p in ("physMae", "physPriorMae") for n in INDEX_NAMES)),
     Claim("claimSets", "the typical sets' verdicts (Table 1, own condition) and misses of the default model",
           sets_verdicts, ("physSetsPassing", "physSetsFailing", "physSetsCondition", "physSetsConditionFailing",
-                          "physMissesN", "physMissMax")),
+                          "physMissesN", "physMissMax", "fxSetsOwn")),
     Claim("claimShareOrigin", "the default rule's wheelset share against the first identification's fitted one",
           share_origin, ("identShare",)),
     Claim("claimPopulation", "forensics.families.family_check of the default rule (families report)", population,
@@ -470,6 +474,10 @@ def fragment_inputs(fragments: Mapping[str, Mapping[str, str]]) -> tuple[dict, l
         ``rule_counts`` and ``counts`` of :class:`ClaimInputs`.
     """
     vals = {k: v for frag in fragments.values() for k, v in frag.items()}
+    need = [f"nRules{m}{w}" for m in ("Search", "Sets") for w in ("Reproduced", "Partly", "Not")] + [
+        f"count{p}{w}" for p in ("Ratio", "Verdict") for w in ("First", "Second", "Third")]
+    if missing := [k for k in need if k not in vals]:
+        raise ValueError(f"claims: the fragments lack {', '.join(missing)} (run notebooks 03 and 04 first)")
     words = {verdicts.REPRODUCED: "Reproduced", verdicts.PARTLY: "Partly", verdicts.NOT: "Not"}
     rule_counts = {g: {v: _int(vals[f"nRules{m}{w}"]) for v, w in words.items()}
                    for g, m in (("search", "Search"), ("sets", "Sets"))}

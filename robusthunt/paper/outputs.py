@@ -75,7 +75,7 @@ REGISTRY: dict[str, NotebookOutputs] = {o.notebook: o for o in (
     NotebookOutputs("04_stability_analysis",
                     ("fig11_root_loci_speed", "fig12_root_loci_conicity", "fig13_zeta_contours"),
                     ("table3", "repro_table3", "repro_sensitivity", "critical_speeds", "repro_rules_sets", "scorecard"),
-                    "04"),
+                    "04", ("claims",)),
     NotebookOutputs("05_beyond_the_paper",
                     ("fig_beyond_sobol", "fig_beyond_std_par_check", "fig_beyond_evaluations_to_k",
                      "fig_beyond_hypervolume", "fig_beyond_pareto", "fig_beyond_interval_shares"),
