@@ -30,7 +30,7 @@ from robusthunt.paper import cache, latex, macros, outputs, plots, plots_stabili
 from robusthunt.paper import display as show
 from robusthunt.paper import params as parameters
 from robusthunt.paper import rules as rulebook
-from robusthunt.paper.claims import write as write_claims
+from robusthunt.paper.claims_files import write as write_claims
 
 plots.use_style()
 _before = set(globals())

@@ -7,7 +7,8 @@ its qualifier words ("predictive" / "not shown predictive", "passes" / "fails", 
 "within the fit's own tolerance", "more closely" / "less closely" ...) are chosen here from the
 verdicts, so that a result that flips changes the words of the manuscript with it.  Nothing
 in a claim assumes today's values: each is a function of :class:`ClaimInputs`, which
-:func:`load_inputs` reads from the generated results when the paper is rendered:
+:func:`robusthunt.paper.claims_files.load_inputs` reads from the generated results when the paper
+is rendered:
 
 * the default model's identification (``data/generated/<model>/identification.json``): its
   Table 3 values against the published ones, at the fit's own tolerance (the ``tolerance`` of
@@ -27,29 +28,26 @@ in a claim assumes today's values: each is a function of :class:`ClaimInputs`, w
 
 :data:`REGISTRY` names each claim, the verdict it comes from and the macros it supersedes
 (which the abstract and the Conclusions may then not use bare; ``tests/test_claims.py``).
-:func:`check_text` is the checker: it reports every number, spelled-out count and qualifier
-word typed by hand in the abstract and the Conclusions of ``paper/main.tex``.
+:func:`robusthunt.paper.claims_check.check_text` is the checker: it reports every number,
+spelled-out count and qualifier word typed by hand in the abstract and the Conclusions of
+``paper/main.tex``.
 
-Notebook 04 writes the fragment after its own (:func:`write`); ``python -m
-robusthunt.paper.claims paper/generated`` rewrites it from the fragments already there.
+Notebook 04 writes the fragment after its own (:func:`robusthunt.paper.claims_files.write`);
+``python -m robusthunt.paper.claims_files paper/generated`` rewrites it from the files already there.
 """
 from __future__ import annotations
 
 import dataclasses
-import json
-import re
-import sys
 from collections.abc import Callable, Mapping, Sequence
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from .. import names, paths
+from .. import names
 from ..analysis import verdicts
 from ..identification import acceptance
 from ..names import INDEX_NAMES
-from . import latex, prose
+from . import latex
 
 SECTION = "claims"
 """The fragment's name: ``generated/numbers-claims.json``."""
@@ -57,7 +55,8 @@ SECTION = "claims"
 
 @dataclasses.dataclass(frozen=True)
 class ClaimInputs:
-    """What the claims are computed from (:func:`load_inputs` reads it from the generated results).
+    """What the claims are computed from (:func:`robusthunt.paper.claims_files.load_inputs` reads it
+    from the generated results).
 
     Parameters
     ----------
@@ -292,17 +291,17 @@ def sets_verdicts(inputs: ClaimInputs) -> str:
     n = len(sets)
     passes, meets = r["verdicts"]["passes_table1"], r["verdicts"]["meets_condition"]
 
-    def part(ok: Sequence[bool], verb: str) -> str:
+    def part(ok: Sequence[bool], verb: str, note: str = "") -> str:
         bad = [s for s, good in zip(sets, ok) if not good]
-        if not bad:
-            return f"all {_n(n)} {verb}"
-        return f"{_n(n - len(bad))} of the {_n(n)} {verb} (failing: {_tex_sets(bad)})"
+        notes = [f"failing: {_tex_sets(bad)}"] * bool(bad) + [note] * bool(note)
+        head = f"all {_n(n)} {verb}" if not bad else f"{_n(n - len(bad))} of the {_n(n)} {verb}"
+        return head + (f" ({'; '.join(notes)})" if notes else "")
 
     both = sum(bool(a) and bool(b) for a, b in zip(passes, meets))
     text = (part(passes, "typical sets pass the paper's thresholds") + " and "
-            + part(meets, "lie in the range of their own single-index condition")
-            + rf" ({_n(both)} if a set must pass Table~\ref{{tab:indices}} as well, as the paper's conditions are "
-              "applied to passing designs)")
+            + part(meets, "lie in the range of their own single-index condition",
+                   rf"{_n(both)} if a set must pass Table~\ref{{tab:indices}} as well, as the paper's conditions are "
+                   "applied to passing designs"))
     if inputs.misses:
         text += (f"; each of the {_n(len(inputs.misses))} misses lies at most "
                  f"{latex.fmt(max(inputs.misses), 4)} beyond its bound")
@@ -452,206 +451,3 @@ def macros(inputs: ClaimInputs) -> dict[str, str]:
         Macro name → LaTeX text.
     """
     return {name: claim.render(inputs) for name, claim in REGISTRY.items()}
-
-
-# ------------------------------------------------------------------------- inputs from the files
-def _int(text: str) -> int:
-    """A count as :func:`robusthunt.paper.latex.fmt` wrote it (``1\\,234``) → 1234."""
-    return int(text.replace(r"\,", "").strip())
-
-
-def fragment_inputs(fragments: Mapping[str, Mapping[str, str]]) -> tuple[dict, list[dict]]:
-    """The verdict counts of the rules and the count verdicts, from notebooks 03's and 04's fragments.
-
-    Parameters
-    ----------
-    fragments : Mapping
-        :func:`robusthunt.paper.latex.read_fragments` of the generated folder.
-
-    Returns
-    -------
-    (dict, list of dict)
-        ``rule_counts`` and ``counts`` of :class:`ClaimInputs`.
-    """
-    vals = {k: v for frag in fragments.values() for k, v in frag.items()}
-    need = [f"nRules{m}{w}" for m in ("Search", "Sets") for w in ("Reproduced", "Partly", "Not")] + [
-        f"count{p}{w}" for p in ("Ratio", "Verdict") for w in ("First", "Second", "Third")]
-    if missing := [k for k in need if k not in vals]:
-        raise ValueError(f"claims: the fragments lack {', '.join(missing)} (run notebooks 03 and 04 first)")
-    words = {verdicts.REPRODUCED: "Reproduced", verdicts.PARTLY: "Partly", verdicts.NOT: "Not"}
-    rule_counts = {g: {v: _int(vals[f"nRules{m}{w}"]) for v, w in words.items()}
-                   for g, m in (("search", "Search"), ("sets", "Sets"))}
-    counts = [{"word": w, "ratio": vals[f"countRatio{w}"], "verdict": vals[f"countVerdict{w}"]}
-              for w in ("First", "Second", "Third")]
-    return rule_counts, counts
-
-
-def load_inputs(generated: str | Path, model: str | None = None) -> ClaimInputs:
-    """:class:`ClaimInputs` from the generated results, as they are now.
-
-    Parameters
-    ----------
-    generated : str | Path
-        The ``generated`` folder of the output (its ``numbers-03.json`` and ``numbers-04.json``).
-    model : str | None, default None
-        The model whose identification and families report are read; ``None`` for the default.
-
-    Returns
-    -------
-    ClaimInputs
-        The inputs.
-    """
-    from ..analysis.thresholds import load_conditions, load_thresholds
-    from ..identification import evidence, identify
-    from ..model.setup import load
-    from .identification import misses
-
-    model = model or paths.DEFAULT_MODEL
-    setup = load(model)
-    ident = json.loads(identify.IDENTIFICATIONS[model][1].read_text(encoding="utf-8"))
-    facts = evidence.load_evidence()
-    rule_counts, counts = fragment_inputs(latex.read_fragments(generated))
-    miss = misses(ident, facts, load_thresholds(), load_conditions(), setup.settings.n_par)
-    return ClaimInputs(
-        ident=ident, fit_tol=identify.fit_targets(facts).tol, report_tol=verdicts.table3_tolerance(),
-        misses=[float(x) for x in miss["beyond"]],
-        prediction_criteria={**evidence.prediction_criteria(), "cv_ratio_max": evidence.acceptance()["cv_ratio_max"]},
-        earlier=json.loads(paths.IDENTIFICATION.read_text(encoding="utf-8")),
-        earlier_population=json.loads((paths.generated("identified") / "population_report.json").read_text("utf-8")),
-        families=json.loads((paths.generated(model) / "families_report.json").read_text(encoding="utf-8")),
-        rule_share=float(setup.rule.min_wheelset_share), rule_counts=rule_counts, counts=counts)
-
-
-def write(generated: str | Path, model: str | None = None) -> Path:
-    """Write the claims fragment ``numbers-claims.json`` and rebuild ``numbers.tex``.
-
-    Parameters
-    ----------
-    generated : str | Path
-        The ``generated`` folder (with the fragments of notebooks 03 and 04).
-    model : str | None, default None
-        As :func:`load_inputs`.
-
-    Returns
-    -------
-    Path
-        The path of ``numbers.tex``.
-    """
-    return latex.update_numbers(generated, SECTION, macros(load_inputs(generated, model)))
-
-
-# ------------------------------------------------------------------------- the checker
-#: qualifier words that state agreement; in the abstract and the Conclusions only a claim may write them
-QUALIFIERS = ("predictive", "predict", "predicts", "reproduced", "reproduce", "reproduces", "agree", "agrees",
-              "agreement", "fixed", "no frame", "every", "all", "none", "passes", "pass", "fails", "fail", "hold",
-              "holds", "closely", "within")
-#: counts spelled out (a count is a macro's, as a digit is)
-NUMBER_WORDS = ("zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven",
-                "twelve", "twice", "both", "half", "single")
-#: compound names in which a number word is no count (the paper's terms)
-NAMED = (r"single-index", r"one set at a time")
-
-
-def sections(tex: str) -> dict[str, tuple[int, str]]:
-    """The abstract and the Conclusions of a manuscript, with the line each starts on.
-
-    Parameters
-    ----------
-    tex : str
-        The LaTeX source (``paper/main.tex``).
-
-    Returns
-    -------
-    dict
-        ``abstract`` (the ``abstract`` environment) and ``conclusions`` (from ``\\section{Conclusions}``
-        up to the next ``\\section``, ``\\appendix`` or ``\\bibliography``) → (first line, text).
-    """
-    a = re.search(r"\\begin\{abstract\}(.*?)\\end\{abstract\}", tex, re.S)
-    c = re.search(r"\\section\{Conclusions\}(.*?)(?=\\section|\\appendix|\\bibliographystyle|\\end\{document\})",
-                  tex, re.S)
-    if a is None or c is None:
-        raise ValueError("no abstract environment or no \\section{Conclusions} in the manuscript")
-    return {name: (tex.count("\n", 0, m.start(1)) + 1, m.group(1)) for name, m in (("abstract", a), ("conclusions", c))}
-
-
-@dataclasses.dataclass(frozen=True)
-class Finding:
-    """A word or number of the abstract or the Conclusions that no claim produced.
-
-    Parameters
-    ----------
-    part : str
-        ``abstract`` or ``conclusions``.
-    line : int
-        Its line in the manuscript.
-    what : str
-        ``number``, ``number word``, ``qualifier`` or ``superseded macro``.
-    text : str
-        The word, number or macro.
-    """
-
-    part: str
-    line: int
-    what: str
-    text: str
-
-
-def check_text(tex: str, registry: Mapping[str, Claim] | None = None) -> list[Finding]:
-    """Every number, spelled-out count, qualifier word and superseded macro typed in the abstract and
-    the Conclusions.
-
-    Parameters
-    ----------
-    tex : str
-        The manuscript's LaTeX source.
-    registry : Mapping, optional
-        The claims (default :data:`REGISTRY`).
-
-    Returns
-    -------
-    list of Finding
-        Empty when every agreement word and number there is a claim's.
-    """
-    registry = REGISTRY if registry is None else registry
-    superseded = {m for c in registry.values() for m in c.supersedes}
-    found = []
-    for part, (first, body) in sections(tex).items():
-        # a document wrapper so that prose.strip_non_prose keeps the body; \ref, \cite ... are blanked
-        scanned = prose.strip_non_prose(r"\begin{document}" + body + r"\end{document}")
-        for t in prose.typed_numbers(r"\begin{document}" + body + r"\end{document}"):
-            found.append(Finding(part, first + t.line - 1, "number", t.number))
-        for m in re.finditer(r"\\([A-Za-z]+)", scanned):
-            if m.group(1) in superseded:
-                found.append(Finding(part, first + scanned.count("\n", 0, m.start()), "superseded macro", m.group(1)))
-        words = re.sub(r"\\[A-Za-z]+", lambda m: " " * len(m.group(0)), scanned)
-        for pat in NAMED:
-            words = re.sub(pat, lambda m: " " * len(m.group(0)), words, flags=re.I)
-        for what, vocab in (("qualifier", QUALIFIERS), ("number word", NUMBER_WORDS)):
-            for w in vocab:
-                word = re.escape(w).replace(r"\ ", r"\s+")
-                for m in re.finditer(rf"(?<![A-Za-z-]){word}(?![A-Za-z-])", words, re.I):
-                    found.append(Finding(part, first + words.count("\n", 0, m.start()), what, m.group(0)))
-    return sorted(found, key=lambda f: (f.line, f.text))
-
-
-def main(argv: Sequence[str] | None = None) -> int:
-    """``python -m robusthunt.paper.claims [generated]``: rewrite the claims fragment from the files there.
-
-    Parameters
-    ----------
-    argv : sequence of str, optional
-        The generated folder (default ``paper/generated``).
-
-    Returns
-    -------
-    int
-        0.
-    """
-    argv = list(sys.argv[1:] if argv is None else argv)
-    folder = Path(argv[0]) if argv else paths.ROOT / "paper" / "generated"
-    print(write(folder))
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

@@ -1,0 +1,128 @@
+"""The claims' inputs, read from the generated results, and their fragment written
+(:mod:`robusthunt.paper.claims`).
+
+:func:`load_inputs` reads what the claims rest on as it is when the paper is rendered; :func:`write`
+stores the claims as the fragment ``numbers-claims.json`` and rebuilds ``numbers.tex`` (notebook 04
+calls it after its own fragment)::
+
+    python -m robusthunt.paper.claims_files [paper/generated]   # rewrite it from the files there
+"""
+from __future__ import annotations
+
+import json
+import sys
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+
+from .. import paths
+from ..analysis import verdicts
+from . import latex
+from .claims import SECTION, ClaimInputs, macros
+
+
+def _int(text: str) -> int:
+    """A count as :func:`robusthunt.paper.latex.fmt` wrote it (``1\\,234``) → 1234."""
+    return int(text.replace(r"\,", "").strip())
+
+
+def fragment_inputs(fragments: Mapping[str, Mapping[str, str]]) -> tuple[dict, list[dict]]:
+    """The verdict counts of the rules and the count verdicts, from notebooks 03's and 04's fragments.
+
+    Parameters
+    ----------
+    fragments : Mapping
+        :func:`robusthunt.paper.latex.read_fragments` of the generated folder.
+
+    Returns
+    -------
+    (dict, list of dict)
+        ``rule_counts`` and ``counts`` of :class:`ClaimInputs`.
+    """
+    vals = {k: v for frag in fragments.values() for k, v in frag.items()}
+    need = [f"nRules{m}{w}" for m in ("Search", "Sets") for w in ("Reproduced", "Partly", "Not")] + [
+        f"count{p}{w}" for p in ("Ratio", "Verdict") for w in ("First", "Second", "Third")]
+    if missing := [k for k in need if k not in vals]:
+        raise ValueError(f"claims: the fragments lack {', '.join(missing)} (run notebooks 03 and 04 first)")
+    words = {verdicts.REPRODUCED: "Reproduced", verdicts.PARTLY: "Partly", verdicts.NOT: "Not"}
+    rule_counts = {g: {v: _int(vals[f"nRules{m}{w}"]) for v, w in words.items()}
+                   for g, m in (("search", "Search"), ("sets", "Sets"))}
+    counts = [{"word": w, "ratio": vals[f"countRatio{w}"], "verdict": vals[f"countVerdict{w}"]}
+              for w in ("First", "Second", "Third")]
+    return rule_counts, counts
+
+
+def load_inputs(generated: str | Path, model: str | None = None) -> ClaimInputs:
+    """:class:`ClaimInputs` from the generated results, as they are now.
+
+    Parameters
+    ----------
+    generated : str | Path
+        The ``generated`` folder of the output (its ``numbers-03.json`` and ``numbers-04.json``).
+    model : str | None, default None
+        The model whose identification and families report are read; ``None`` for the default.
+
+    Returns
+    -------
+    ClaimInputs
+        The inputs.
+    """
+    from ..analysis.thresholds import load_conditions, load_thresholds
+    from ..identification import evidence, identify
+    from ..model.setup import load
+    from .identification import misses
+
+    model = model or paths.DEFAULT_MODEL
+    setup = load(model)
+    ident = json.loads(identify.IDENTIFICATIONS[model][1].read_text(encoding="utf-8"))
+    facts = evidence.load_evidence()
+    rule_counts, counts = fragment_inputs(latex.read_fragments(generated))
+    miss = misses(ident, facts, load_thresholds(), load_conditions(), setup.settings.n_par)
+    return ClaimInputs(
+        ident=ident, fit_tol=identify.fit_targets(facts).tol, report_tol=verdicts.table3_tolerance(),
+        misses=[float(x) for x in miss["beyond"]],
+        prediction_criteria={**evidence.prediction_criteria(), "cv_ratio_max": evidence.acceptance()["cv_ratio_max"]},
+        earlier=json.loads(paths.IDENTIFICATION.read_text(encoding="utf-8")),
+        earlier_population=json.loads((paths.generated("identified") / "population_report.json").read_text("utf-8")),
+        families=json.loads((paths.generated(model) / "families_report.json").read_text(encoding="utf-8")),
+        rule_share=float(setup.rule.min_wheelset_share), rule_counts=rule_counts, counts=counts)
+
+
+def write(generated: str | Path, model: str | None = None) -> Path:
+    """Write the claims fragment ``numbers-claims.json`` and rebuild ``numbers.tex``.
+
+    Parameters
+    ----------
+    generated : str | Path
+        The ``generated`` folder (with the fragments of notebooks 03 and 04).
+    model : str | None, default None
+        As :func:`load_inputs`.
+
+    Returns
+    -------
+    Path
+        The path of ``numbers.tex``.
+    """
+    return latex.update_numbers(generated, SECTION, macros(load_inputs(generated, model)))
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """``python -m robusthunt.paper.claims [generated]``: rewrite the claims fragment from the files there.
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The generated folder (default ``paper/generated``).
+
+    Returns
+    -------
+    int
+        0.
+    """
+    argv = list(sys.argv[1:] if argv is None else argv)
+    folder = Path(argv[0]) if argv else paths.PAPER / "generated"
+    print(write(folder))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
