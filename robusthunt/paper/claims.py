@@ -33,7 +33,7 @@ spelled-out count and qualifier word typed by hand in the abstract and the Concl
 ``paper/main.tex``.
 
 Notebook 04 writes the fragment after its own (:func:`robusthunt.paper.claims_files.write`);
-``python -m robusthunt.paper.claims_files paper/generated`` rewrites it from the files already there.
+``python -m robusthunt.cli.claims --write paper/generated`` rewrites it from the files already there.
 """
 from __future__ import annotations
 
@@ -201,7 +201,7 @@ def _fit_tol_text(rows: Sequence[dict]) -> str:
     return series([rf"$\pm${latex.fmt(t, 3)}" for t in tols])
 
 
-def table3_fit(inputs: ClaimInputs) -> str:
+def _table3_fit(inputs: ClaimInputs) -> str:
     """How many published Table 3 values lie within the fit's own tolerance, and the largest deviation."""
     rows = table3_deviations(inputs)
     k, n = sum(r["within_fit"] for r in rows), len(rows)
@@ -212,7 +212,7 @@ def table3_fit(inputs: ClaimInputs) -> str:
     return f"{head} within the fit's own tolerance of {_fit_tol_text(rows)} (the largest deviation: {where})"
 
 
-def table3_report(inputs: ClaimInputs) -> str:
+def _table3_report(inputs: ClaimInputs) -> str:
     """The same values at the report's wider tolerance: reproduced, partly, not."""
     rows = table3_deviations(inputs)
     vc = verdicts.verdict_counts(r["verdict"] for r in rows)
@@ -256,12 +256,12 @@ def predictive_words(report: Mapping[str, Mapping], subject: str = "the fit") ->
     return f"{subject} is shown predictive for {series(yes)} and not shown predictive for {series(no)}"
 
 
-def predictive(inputs: ClaimInputs) -> str:
+def _predictive(inputs: ClaimInputs) -> str:
     """The default model's prediction verdict per index (leave one set out)."""
     return predictive_words(_report(inputs.ident, inputs))
 
 
-def predictive_criterion(inputs: ClaimInputs) -> str:
+def _predictive_criterion(inputs: ClaimInputs) -> str:
     """The criterion of the prediction verdict, with its bounds."""
     c = inputs.prediction_criteria
     n_sets = len(inputs.ident["sets"])
@@ -270,7 +270,7 @@ def predictive_criterion(inputs: ClaimInputs) -> str:
             f"unfitted model's in at least {_n(c['min_sets_beating_unfitted'])} of the {_n(n_sets)} sets")
 
 
-def mae_change(inputs: ClaimInputs) -> str:
+def _mae_change(inputs: ClaimInputs) -> str:
     """Table 3's MAE, unfitted → identified, with the verb chosen from the comparison."""
     r = inputs.ident
     lower = [n for n in INDEX_NAMES if r["mae"][n] < r["prior_mae"][n]]
@@ -284,7 +284,7 @@ def mae_change(inputs: ClaimInputs) -> str:
     return f"changes {what} from {before} (unfitted) to {after} ({low}not lower for {series(rest)})"
 
 
-def sets_verdicts(inputs: ClaimInputs) -> str:
+def _sets_verdicts(inputs: ClaimInputs) -> str:
     """The typical sets against Table 1 and their own condition, and how far the misses lie."""
     r = inputs.ident
     sets = [str(s) for s in r["sets"]]
@@ -308,7 +308,7 @@ def sets_verdicts(inputs: ClaimInputs) -> str:
     return text
 
 
-def share_origin(inputs: ClaimInputs) -> str:
+def _share_origin(inputs: ClaimInputs) -> str:
     """Whether the rule's wheelset threshold is the first identification's fitted value."""
     fitted = inputs.earlier["chosen"].get("min_wheelset_share")
     if fitted is not None and abs(float(fitted) - float(inputs.rule_share)) <= 1e-12:
@@ -317,7 +317,7 @@ def share_origin(inputs: ClaimInputs) -> str:
     return f"it is not the first identification's fitted value{other}"
 
 
-def population(inputs: ClaimInputs) -> str:
+def _population(inputs: ClaimInputs) -> str:
     """The rule's population check by the independent classification: passes or fails, and how many picks."""
     chk = inputs.families["checks"]
     d, s = chk["default"], chk["share_only"]
@@ -329,7 +329,7 @@ def population(inputs: ClaimInputs) -> str:
             f"{_n(d['max_non_hunting_picks'])}; {_n(s['non_hunting'])} for a rule on the wheelset share alone)")
 
 
-def population_short(inputs: ClaimInputs) -> str:
+def _population_short(inputs: ClaimInputs) -> str:
     """:func:`population` for the Conclusions: the count and the verdict."""
     d = inputs.families["checks"]["default"]
     found = "no non-hunting pick" if d["non_hunting"] == 0 else f"{_n(d['non_hunting'])} non-hunting picks"
@@ -355,14 +355,14 @@ def _frame_picks(inputs: ClaimInputs) -> str:
             f"{_n(p['n_evaluations'])} evaluations")
 
 
-def earlier(inputs: ClaimInputs) -> str:
+def _earlier(inputs: ClaimInputs) -> str:
     """The first identification: how closely it fits Table 3, its rule's frame picks, its prediction verdict."""
     return (rf"fitted Table~\ref{{tab:sets}} {_closer(inputs)}, but {_frame_picks(inputs)} and "
             f"{predictive_words(_report(inputs.earlier, inputs), 'its fit')}")
 
 
 # ------------------------------------------------------------------------- the search's verdicts
-def rules_report(inputs: ClaimInputs) -> str:
+def _rules_report(inputs: ClaimInputs) -> str:
     """The matching rules and statements: reproduced, partly, not (search-based + set-based)."""
     a, b = inputs.rule_counts["search"], inputs.rule_counts["sets"]
     return (f"{_n(a[verdicts.REPRODUCED])} + {_n(b[verdicts.REPRODUCED])} are {verdicts.REPRODUCED}, "
@@ -370,7 +370,7 @@ def rules_report(inputs: ClaimInputs) -> str:
             f"{_n(a[verdicts.NOT])} + {_n(b[verdicts.NOT])} not (search-based + set-based)")
 
 
-def rules_hold(inputs: ClaimInputs) -> str:
+def _rules_hold(inputs: ClaimInputs) -> str:
     """The matching rules and statements that hold in our data, of how many."""
     a, b = inputs.rule_counts["search"], inputs.rule_counts["sets"]
     return (rf"{_n(a[verdicts.REPRODUCED])} of {_n(sum(a.values()))} matching rules of Section~\ref{{sec:rules}} "
@@ -378,14 +378,14 @@ def rules_hold(inputs: ClaimInputs) -> str:
             r"Section~\ref{sec:stability} and of the paper's conclusions are " + verdicts.REPRODUCED)
 
 
-def counts_verdict(inputs: ClaimInputs) -> str:
+def _counts_verdict(inputs: ClaimInputs) -> str:
     """The three single-index counts: the ratios to the paper's and their verdicts."""
     vc = verdicts.verdict_counts(c["verdict"] for c in inputs.counts)
     ratios = series([c["ratio"] for c in inputs.counts])
     return f"per design drawn, {ratios} times the paper's counts ({verdict_summary(vc)})"
 
 
-def counts_far(inputs: ClaimInputs) -> str:
+def _counts_far(inputs: ClaimInputs) -> str:
     """The three counts in the Conclusions: far from, like, or partly like the paper's."""
     vc = verdicts.verdict_counts(c["verdict"] for c in inputs.counts)
     n = len(inputs.counts)
@@ -397,7 +397,7 @@ def counts_far(inputs: ClaimInputs) -> str:
     return f"are in part like the paper's ({ratios}; {verdict_summary(vc)})"
 
 
-def verdict_not(inputs: ClaimInputs) -> str:
+def _verdict_not(inputs: ClaimInputs) -> str:
     """The word of the negative verdict, as the report prints it."""
     return verdicts.NOT
 
@@ -405,35 +405,35 @@ def verdict_not(inputs: ClaimInputs) -> str:
 #: every claim of the abstract and the Conclusions
 REGISTRY: dict[str, Claim] = {c.macro: c for c in (
     Claim("claimTableThreeFit", "Table 3 of the default model's identification against the published values, "
-          "at the fit's own tolerance (data/evidence.toml)", table3_fit,
+          "at the fit's own tolerance (data/evidence.toml)", _table3_fit,
           ("physWithinFitTol", "physNFitValues", "physFitTol")),
     Claim("claimTableThreeReport", "the same values at the report's tolerance (analysis.verdicts.value_verdict, "
-          "[table3] of data/verdict_criteria.toml)", table3_report,
+          "[table3] of data/verdict_criteria.toml)", _table3_report,
           ("nValuesReproduced", "nValuesPartly", "nValuesNot")),
-    Claim("claimPredictive", "acceptance.prediction_report of the default model (per index)", predictive,
+    Claim("claimPredictive", "acceptance.prediction_report of the default model (per index)", _predictive,
           ("physCvVerdict", "physNotPredictive", "physNNotPredictive")),
     Claim("claimPredictiveCriterion", "the bounds of acceptance.prediction_report ([acceptance], [prediction_report] "
-          "of data/evidence.toml)", predictive_criterion, ("identCvRatioMax",)),
-    Claim("claimMaeChange", "in-sample against unfitted Table 3 MAE of the default model", mae_change,
+          "of data/evidence.toml)", _predictive_criterion, ("identCvRatioMax",)),
+    Claim("claimMaeChange", "in-sample against unfitted Table 3 MAE of the default model", _mae_change,
           tuple(latex.macro_key(p, n) for p in ("physMae", "physPriorMae") for n in INDEX_NAMES)),
     Claim("claimSets", "the typical sets' verdicts (Table 1, own condition) and misses of the default model",
-          sets_verdicts, ("physSetsPassing", "physSetsFailing", "physSetsCondition", "physSetsConditionFailing",
+          _sets_verdicts, ("physSetsPassing", "physSetsFailing", "physSetsCondition", "physSetsConditionFailing",
                           "physMissesN", "physMissMax", "fxSetsOwn")),
     Claim("claimShareOrigin", "the default rule's wheelset share against the first identification's fitted one",
-          share_origin, ("identShare",)),
-    Claim("claimPopulation", "forensics.families.family_check of the default rule (families report)", population,
+          _share_origin, ("identShare",)),
+    Claim("claimPopulation", "forensics.families.family_check of the default rule (families report)", _population,
           ("famNonHuntingDefault", "famNonHuntingShareOnly")),
-    Claim("claimPopulationShort", "the same check, for the Conclusions", population_short, ()),
+    Claim("claimPopulationShort", "the same check, for the Conclusions", _population_short, ()),
     Claim("claimEarlier", "the first identification: Table 3 MAE against the default model's, its rule's frame "
-          "picks (population report), acceptance.prediction_report", earlier,
+          "picks (population report), acceptance.prediction_report", _earlier,
           ("identNotPredictive", "identNNotPredictive", "physFramePicksIdentified", "physEvaluationsIdentified")),
     Claim("claimRules", "verdict counts of the matching rules (notebook 03) and statements (notebook 04)",
-          rules_report, tuple(f"nRules{g}{v}" for g in ("Search", "Sets") for v in ("Reproduced", "Partly", "Not"))),
-    Claim("claimRulesHold", "the same counts, for the Conclusions", rules_hold, ("nRulesSearch", "nRulesSets")),
-    Claim("claimCounts", "analysis.verdicts.count_rows of the three single-index counts (notebook 03)", counts_verdict,
+          _rules_report, tuple(f"nRules{g}{v}" for g in ("Search", "Sets") for v in ("Reproduced", "Partly", "Not"))),
+    Claim("claimRulesHold", "the same counts, for the Conclusions", _rules_hold, ("nRulesSearch", "nRulesSets")),
+    Claim("claimCounts", "analysis.verdicts.count_rows of the three single-index counts (notebook 03)", _counts_verdict,
           tuple(f"count{p}{w}" for p in ("Ratio", "Verdict") for w in ("First", "Second", "Third"))),
-    Claim("claimCountsFar", "the same verdicts, for the Conclusions", counts_far, ()),
-    Claim("claimVerdictNot", "the report's negative verdict word (analysis.verdicts.NOT)", verdict_not, ()),
+    Claim("claimCountsFar", "the same verdicts, for the Conclusions", _counts_far, ()),
+    Claim("claimVerdictNot", "the report's negative verdict word (analysis.verdicts.NOT)", _verdict_not, ()),
 )}
 
 

@@ -7,17 +7,14 @@ generated from the verdicts.  :func:`check_text` reports what is typed instead: 
 qualifier word (:data:`QUALIFIERS`) or a macro that a claim supersedes (``Claim.supersedes``: a
 bare verdict count such as ``\\physWithinFitTol``, whose sentence would be typed around it)::
 
-    python -m robusthunt.paper.claims_check            # paper/main.tex; exit 1 naming each finding
+    python -m robusthunt.cli.claims                 # paper/main.tex; exit 1 naming each finding
 """
 from __future__ import annotations
 
 import dataclasses
 import re
-import sys
-from collections.abc import Mapping, Sequence
-from pathlib import Path
+from collections.abc import Mapping
 
-from .. import paths
 from . import prose
 from .claims import REGISTRY, Claim
 
@@ -112,28 +109,3 @@ def check_text(tex: str, registry: Mapping[str, Claim] | None = None) -> list[Fi
                 for m in re.finditer(rf"(?<![A-Za-z-]){word}(?![A-Za-z-])", words, re.I):
                     found.append(Finding(part, first + words.count("\n", 0, m.start()), what, m.group(0)))
     return sorted(found, key=lambda f: (f.line, f.text))
-
-
-def main(argv: Sequence[str] | None = None) -> int:
-    """``python -m robusthunt.paper.claims_check [main.tex]``: print each finding.
-
-    Parameters
-    ----------
-    argv : sequence of str, optional
-        The manuscript (default ``paper/main.tex``).
-
-    Returns
-    -------
-    int
-        0 when nothing is typed by hand, else 1.
-    """
-    argv = list(sys.argv[1:] if argv is None else argv)
-    path = Path(argv[0]) if argv else paths.PAPER / "main.tex"
-    found = check_text(path.read_text(encoding="utf-8"))
-    for f in found:
-        print(f"{path}:{f.line}: {f.what} {f.text!r} ({f.part}): write it with a claim of robusthunt.paper.claims")
-    return 1 if found else 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

@@ -5,13 +5,12 @@
 stores the claims as the fragment ``numbers-claims.json`` and rebuilds ``numbers.tex`` (notebook 04
 calls it after its own fragment)::
 
-    python -m robusthunt.paper.claims_files [paper/generated]   # rewrite it from the files there
+    python -m robusthunt.cli.claims --write paper/generated   # rewrite it from the files there
 """
 from __future__ import annotations
 
 import json
-import sys
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from pathlib import Path
 
 from .. import paths
@@ -103,26 +102,3 @@ def write(generated: str | Path, model: str | None = None) -> Path:
         The path of ``numbers.tex``.
     """
     return latex.update_numbers(generated, SECTION, macros(load_inputs(generated, model)))
-
-
-def main(argv: Sequence[str] | None = None) -> int:
-    """``python -m robusthunt.paper.claims [generated]``: rewrite the claims fragment from the files there.
-
-    Parameters
-    ----------
-    argv : sequence of str, optional
-        The generated folder (default ``paper/generated``).
-
-    Returns
-    -------
-    int
-        0.
-    """
-    argv = list(sys.argv[1:] if argv is None else argv)
-    folder = Path(argv[0]) if argv else paths.PAPER / "generated"
-    print(write(folder))
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())
