@@ -15,8 +15,12 @@ from pathlib import Path
 
 from .. import paths
 from ..analysis import verdicts
+from ..analysis.thresholds import load_conditions, load_thresholds
+from ..identification import evidence, identify
+from ..model.setup import DEFAULT, load
 from . import latex
 from .claims import SECTION, ClaimInputs, macros
+from .identification import misses
 
 
 def _int(text: str) -> int:
@@ -50,27 +54,21 @@ def fragment_inputs(fragments: Mapping[str, Mapping[str, str]]) -> tuple[dict, l
     return rule_counts, counts
 
 
-def load_inputs(generated: str | Path, model: str | None = None) -> ClaimInputs:
+def load_inputs(generated: str | Path, model: str = DEFAULT) -> ClaimInputs:
     """:class:`ClaimInputs` from the generated results, as they are now.
 
     Parameters
     ----------
     generated : str | Path
         The ``generated`` folder of the output (its ``numbers-03.json`` and ``numbers-04.json``).
-    model : str | None, default None
-        The model whose identification and families report are read; ``None`` for the default.
+    model : str, default :data:`robusthunt.model.setup.DEFAULT`
+        The model whose identification and families report are read (one with an identification).
 
     Returns
     -------
     ClaimInputs
         The inputs.
     """
-    from ..analysis.thresholds import load_conditions, load_thresholds
-    from ..identification import evidence, identify
-    from ..model.setup import load
-    from .identification import misses
-
-    model = model or paths.DEFAULT_MODEL
     setup = load(model)
     ident = json.loads(identify.IDENTIFICATIONS[model][1].read_text(encoding="utf-8"))
     facts = evidence.load_evidence()
@@ -86,14 +84,14 @@ def load_inputs(generated: str | Path, model: str | None = None) -> ClaimInputs:
         rule_share=float(setup.rule.min_wheelset_share), rule_counts=rule_counts, counts=counts)
 
 
-def write(generated: str | Path, model: str | None = None) -> Path:
+def write(generated: str | Path, model: str = DEFAULT) -> Path:
     """Write the claims fragment ``numbers-claims.json`` and rebuild ``numbers.tex``.
 
     Parameters
     ----------
     generated : str | Path
         The ``generated`` folder (with the fragments of notebooks 03 and 04).
-    model : str | None, default None
+    model : str, default :data:`robusthunt.model.setup.DEFAULT`
         As :func:`load_inputs`.
 
     Returns
