@@ -33,6 +33,8 @@ SENTENCES = {
     "claimMaeChange": ("in-sample against unfitted MAE", "cuts"),
     "claimSets": ("the typical sets' Table 1 and condition verdicts", "pass the paper's thresholds"),
     "claimShareOrigin": ("the rule's wheelset share against the first fit's", "equals"),
+    "claimFamilies": ("the family of the picks per index (families report)", "follows carbody hunting"),
+    "claimMixing": ("the same, for the Conclusions", "mix carbody and bogie hunting"),
     "claimPopulation": ("the families check of the default rule", "fails the population check"),
     "claimPopulationShort": ("the same, for the Conclusions", "fails the population check"),
     "claimEarlier": ("the first identification's fit, frame picks and prediction", "more closely"),
@@ -68,7 +70,10 @@ def _inputs(**over) -> claims.ClaimInputs:
         families={"checks": {"default": {"n_evaluations": 90, "non_hunting": 3, "max_non_hunting_picks": 0,
                                          "passes": False},
                              "share_only": {"n_evaluations": 90, "non_hunting": 40, "max_non_hunting_picks": 0,
-                                            "passes": False}}},
+                                            "passes": False}},
+                  "switching": {"default": {"carbody_bogie": 5, "n_designs": 20}}},
+        low_picks={"carbody_hunting": 1.0, "bogie_hunting": 0.0}, norm_picks={"carbody_hunting": 0.75,
+                                                                             "bogie_hunting": 0.25},
         rule_share=0.02,
         rule_counts={"search": {verdicts.REPRODUCED: 5, verdicts.PARTLY: 2, verdicts.NOT: 1},
                      "sets": {verdicts.REPRODUCED: 4, verdicts.PARTLY: 1, verdicts.NOT: 0}},
@@ -140,10 +145,22 @@ def test_population_check_passes_or_fails():
     assert fails.startswith("3 non-hunting picks of this rule in 90 evaluations") and "the rule fails" in fails
     ok = {"checks": {"default": {"n_evaluations": 90, "non_hunting": 0, "max_non_hunting_picks": 0, "passes": True},
                      "share_only": {"n_evaluations": 90, "non_hunting": 40, "max_non_hunting_picks": 0,
-                                    "passes": False}}}
+                                    "passes": False}}, "switching": _inputs().families["switching"]}
     passes = _text("claimPopulation", families=ok)
     assert passes.startswith("no non-hunting pick of this rule") and "the rule passes" in passes
     assert _text("claimPopulationShort", families=ok).endswith("the rule passes the population check")
+
+
+def test_families_say_which_index_follows_which_family_and_which_mix():
+    text = _text("claimFamilies")
+    assert text.startswith(r"$\zeta_{low}$ follows carbody hunting (100\,\% of the picks), $\zeta_{norm}$ mixes "
+                           r"carbody (75\,\% of the picks) and bogie hunting (25\,\%), and 5 designs (25\,\%) switch")
+    assert _text("claimMixing") == r"$\zeta_{norm}$ and $\mathrm{std}(\zeta_{\lambda})$ mix carbody and bogie hunting"
+    none = {**_inputs().families, "switching": {"default": {"carbody_bogie": 0, "n_designs": 20}}}
+    bogie = {"carbody_hunting": 0.0, "bogie_hunting": 1.0}
+    assert _text("claimMixing", families=none, norm_picks=bogie) == "no index mixes carbody and bogie hunting"
+    assert r"$\zeta_{norm}$ follows bogie hunting" in _text("claimFamilies", families=none, norm_picks=bogie)
+    assert _text("claimMixing", families=none) == r"$\zeta_{norm}$ mixes carbody and bogie hunting"
 
 
 def test_sets_name_the_failing_and_say_all_when_none_fails():

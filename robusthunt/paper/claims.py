@@ -78,7 +78,10 @@ class ClaimInputs:
         Its rule's population report: ``frame_picks``, ``n_evaluations``.
     families : Mapping
         The families report of the default model: ``checks`` (``default``, ``share_only``:
-        :func:`robusthunt.forensics.families.family_check`).
+        :func:`robusthunt.forensics.families.family_check`), ``switching``, ``n_designs``.
+    low_picks, norm_picks : Mapping[str, float]
+        The shares of the default rule's picks in each family at Table 1's conditions of ζ_low and
+        ζ_norm (:func:`robusthunt.paper.families_tables.condition`).
     rule_share : float
         The default rule's ``min_wheelset_share``.
     rule_counts : Mapping[str, Mapping[str, int]]
@@ -95,6 +98,8 @@ class ClaimInputs:
     earlier: Mapping
     earlier_population: Mapping
     families: Mapping
+    low_picks: Mapping[str, float]
+    norm_picks: Mapping[str, float]
     rule_share: float
     rule_counts: Mapping[str, Mapping[str, int]]
     counts: Sequence[Mapping]
@@ -317,6 +322,37 @@ def _share_origin(inputs: ClaimInputs) -> str:
     return f"it is not the first identification's fitted value{other}"
 
 
+def _pct(x: float) -> str:
+    return latex.fmt(100.0 * float(x), 0) + r"\,\%"
+
+
+def _family(shares: Mapping[str, float]) -> str:
+    c, b = shares.get("carbody_hunting", 0.0), shares.get("bogie_hunting", 0.0)
+    if c == 1.0 or b == 1.0:
+        return f"follows {'carbody' if c == 1.0 else 'bogie'} hunting ({_pct(1.0)} of the picks)"
+    return f"mixes carbody ({_pct(c)} of the picks) and bogie hunting ({_pct(b)})"
+
+
+def _families(inputs: ClaimInputs) -> str:
+    """Which mode family each index follows (the independent classification of the default rule's picks)."""
+    sw = inputs.families["switching"]["default"]
+    return (f"{names.INDEX_TEX['zeta_low']} {_family(inputs.low_picks)}, {names.INDEX_TEX['zeta_norm']} "
+            f"{_family(inputs.norm_picks)}, and {_n(sw['carbody_bogie'])} designs "
+            f"({_pct(sw['carbody_bogie'] / sw['n_designs'])}) switch family across the conicities of "
+            f"{names.INDEX_TEX['std_lambda']}")
+
+
+def _mixing(inputs: ClaimInputs) -> str:
+    """The indices that mix carbody and bogie hunting, for the Conclusions."""
+    mixed = [names.INDEX_TEX[n] for n, p in (("zeta_low", inputs.low_picks), ("zeta_norm", inputs.norm_picks))
+             if 0.0 < p.get("carbody_hunting", 0.0) < 1.0 and p.get("bogie_hunting", 0.0) > 0.0]
+    if inputs.families["switching"]["default"]["carbody_bogie"] > 0:
+        mixed.append(names.INDEX_TEX["std_lambda"])
+    if not mixed:
+        return "no index mixes carbody and bogie hunting"
+    return f"{series(mixed)} {'mixes' if len(mixed) == 1 else 'mix'} carbody and bogie hunting"
+
+
 def _population(inputs: ClaimInputs) -> str:
     """The rule's population check by the independent classification: passes or fails, and how many picks."""
     chk = inputs.families["checks"]
@@ -421,6 +457,10 @@ REGISTRY: dict[str, Claim] = {c.macro: c for c in (
                           "physMissesN", "physMissMax", "fxSetsOwn")),
     Claim("claimShareOrigin", "the default rule's wheelset share against the first identification's fitted one",
           _share_origin, ("identShare",)),
+    Claim("claimFamilies", "the families report: the family of the default rule's picks at Table 1's conditions "
+          "and the designs that switch", _families,
+          ("famLowCarbodyPct", "famNormCarbodyPct", "famNormBogiePct", "famSwitching", "famSwitchingPct")),
+    Claim("claimMixing", "the same report: the indices that mix carbody and bogie hunting", _mixing, ()),
     Claim("claimPopulation", "forensics.families.family_check of the default rule (families report)", _population,
           ("famNonHuntingDefault", "famNonHuntingShareOnly")),
     Claim("claimPopulationShort", "the same check, for the Conclusions", _population_short, ()),

@@ -20,6 +20,7 @@ from ..identification import evidence, identify
 from ..model.setup import DEFAULT, load
 from . import latex
 from .claims import SECTION, ClaimInputs, macros
+from .families_tables import condition
 from .identification import misses
 
 
@@ -73,14 +74,17 @@ def load_inputs(generated: str | Path, model: str = DEFAULT) -> ClaimInputs:
     ident = json.loads(identify.IDENTIFICATIONS[model][1].read_text(encoding="utf-8"))
     facts = evidence.load_evidence()
     rule_counts, counts = fragment_inputs(latex.read_fragments(generated))
-    miss = misses(ident, facts, load_thresholds(), load_conditions(), setup.settings.n_par)
+    th = load_thresholds()
+    families = json.loads((paths.generated(model) / "families_report.json").read_text(encoding="utf-8"))
+    picks = {n: condition(families, th[n].speed_kmh, th[n].conicity)["default"] for n in ("zeta_low", "zeta_norm")}
+    miss = misses(ident, facts, th, load_conditions(), setup.settings.n_par)
     return ClaimInputs(
         ident=ident, fit_tol=identify.fit_targets(facts).tol, report_tol=verdicts.table3_tolerance(),
         misses=[float(x) for x in miss["beyond"]],
         prediction_criteria={**evidence.prediction_criteria(), "cv_ratio_max": evidence.acceptance()["cv_ratio_max"]},
         earlier=json.loads(paths.IDENTIFICATION.read_text(encoding="utf-8")),
         earlier_population=json.loads((paths.generated("identified") / "population_report.json").read_text("utf-8")),
-        families=json.loads((paths.generated(model) / "families_report.json").read_text(encoding="utf-8")),
+        families=families, low_picks=picks["zeta_low"], norm_picks=picks["zeta_norm"],
         rule_share=float(setup.rule.min_wheelset_share), rule_counts=rule_counts, counts=counts)
 
 

@@ -39,7 +39,21 @@ def load(path: str | Path | None = None) -> dict:
     return json.loads(Path(path if path is not None else REPORT).read_text(encoding="utf-8"))
 
 
-def _condition(report: Mapping, speed_kmh: float, conicity: float) -> Mapping:
+def condition(report: Mapping, speed_kmh: float, conicity: float) -> Mapping:
+    """One condition of the families report: the shares of each family among the picks there.
+
+    Parameters
+    ----------
+    report : Mapping
+        The families report.
+    speed_kmh, conicity : float
+        The condition (km/h, -), e.g. Table 1's of ζ_low.
+
+    Returns
+    -------
+    Mapping
+        Its entry of ``report["conditions"]`` (``default``: family → share of the default rule's picks).
+    """
     return next(c for c in report["conditions"]
                 if abs(c["speed_kmh"] - speed_kmh) < 1e-9 and abs(c["conicity"] - conicity) < 1e-9)
 
@@ -83,7 +97,7 @@ def macros(report: Mapping, low: tuple[float, float], norm: tuple[float, float])
     dict
         Macro name → LaTeX text.
     """
-    lo, no = _condition(report, *low), _condition(report, *norm)
+    lo, no = condition(report, *low), condition(report, *norm)
     chk, sw = report["checks"], report["switching"]["default"]
     share = report["ranges"]["min_wheelset_share"]
 
