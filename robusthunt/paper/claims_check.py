@@ -15,6 +15,7 @@ import dataclasses
 import re
 from collections.abc import Mapping
 
+from ..errors import RobusthuntError
 from . import prose
 from .claims import REGISTRY, Claim
 
@@ -47,7 +48,7 @@ def sections(tex: str) -> dict[str, tuple[int, str]]:
     c = re.search(r"\\section\{Conclusions\}(.*?)(?=\\section|\\appendix|\\bibliographystyle|\\end\{document\})",
                   tex, re.S)
     if a is None or c is None:
-        raise ValueError("no abstract environment or no \\section{Conclusions} in the manuscript")
+        raise RobusthuntError("no abstract environment or no \\section{Conclusions} in the manuscript")
     return {name: (tex.count("\n", 0, m.start(1)) + 1, m.group(1)) for name, m in (("abstract", a), ("conclusions", c))}
 
 

@@ -16,6 +16,7 @@ from pathlib import Path
 from .. import paths
 from ..analysis import verdicts
 from ..analysis.thresholds import load_conditions, load_thresholds
+from ..errors import RobusthuntError
 from ..identification import evidence, identify
 from ..model.setup import DEFAULT, load
 from . import latex
@@ -46,7 +47,7 @@ def fragment_inputs(fragments: Mapping[str, Mapping[str, str]]) -> tuple[dict, l
     need = [f"nRules{m}{w}" for m in ("Search", "Sets") for w in ("Reproduced", "Partly", "Not")] + [
         f"count{p}{w}" for p in ("Ratio", "Verdict") for w in ("First", "Second", "Third")]
     if missing := [k for k in need if k not in vals]:
-        raise ValueError(f"claims: the fragments lack {', '.join(missing)} (run notebooks 03 and 04 first)")
+        raise RobusthuntError(f"claims: the fragments lack {', '.join(missing)} (run notebooks 03 and 04 first)")
     words = {verdicts.REPRODUCED: "Reproduced", verdicts.PARTLY: "Partly", verdicts.NOT: "Not"}
     rule_counts = {g: {v: _int(vals[f"nRules{m}{w}"]) for v, w in words.items()}
                    for g, m in (("search", "Search"), ("sets", "Sets"))}
