@@ -313,13 +313,23 @@ def _sets_verdicts(inputs: ClaimInputs) -> str:
     return text
 
 
-def _share_origin(inputs: ClaimInputs) -> str:
-    """Whether the rule's wheelset threshold is the first identification's fitted value."""
+def _share_fitted(inputs: ClaimInputs) -> bool:
     fitted = inputs.earlier["chosen"].get("min_wheelset_share")
-    if fitted is not None and abs(float(fitted) - float(inputs.rule_share)) <= 1e-12:
-        return "it equals the first identification's fitted value"
+    return fitted is not None and abs(float(fitted) - float(inputs.rule_share)) <= 1e-12
+
+
+def _share_origin(inputs: ClaimInputs) -> str:
+    """Whether the rule's wheelset threshold is the first identification's fitted value (then a reading)."""
+    if _share_fitted(inputs):
+        return "is a reading, not derived: it equals the first identification's fitted value"
+    fitted = inputs.earlier["chosen"].get("min_wheelset_share")
     other = "" if fitted is None else f" ({latex.fmt(float(fitted), 2)})"
-    return f"it is not the first identification's fitted value{other}"
+    return f"({latex.fmt(float(inputs.rule_share), 2)}) is not the first identification's fitted value{other}"
+
+
+def _share_origin_short(inputs: ClaimInputs) -> str:
+    """:func:`_share_origin` for the Conclusions."""
+    return "is a reading, not derived" if _share_fitted(inputs) else "is not the first identification's fitted value"
 
 
 def _pct(x: float) -> str:
@@ -457,6 +467,7 @@ REGISTRY: dict[str, Claim] = {c.macro: c for c in (
                           "physMissesN", "physMissMax", "fxSetsOwn")),
     Claim("claimShareOrigin", "the default rule's wheelset share against the first identification's fitted one",
           _share_origin, ("identShare",)),
+    Claim("claimShareOriginShort", "the same, for the Conclusions", _share_origin_short, ()),
     Claim("claimFamilies", "the families report: the family of the default rule's picks at Table 1's conditions "
           "and the designs that switch", _families,
           ("famLowCarbodyPct", "famNormCarbodyPct", "famNormBogiePct", "famSwitching", "famSwitchingPct")),
