@@ -32,8 +32,8 @@ SENTENCES = {
     "claimPredictiveCriterion": ("the prediction report's bounds", "within 1.5 times"),
     "claimMaeChange": ("in-sample against unfitted MAE", "cuts"),
     "claimSets": ("the typical sets' Table 1 and condition verdicts", "pass the paper's thresholds"),
-    "claimShareOrigin": ("the rule's wheelset share against the first fit's", "equals"),
-    "claimShareOriginShort": ("the same, for the Conclusions", "is a reading, not derived"),
+    "claimShareOrigin": ("the rule against its derivation and the first fit's share", "are not derived"),
+    "claimShareOriginShort": ("the same, for the Conclusions", "include a reading, not derived"),
     "claimFamilies": ("the family of the picks per index (families report)", "follows carbody hunting"),
     "claimMixing": ("the same, for the Conclusions", "mix carbody and bogie hunting"),
     "claimPopulation": ("the families check of the default rule", "fails the population check"),
@@ -182,9 +182,14 @@ def test_mae_change_cuts_only_when_every_index_is_lower():
 
 
 def test_share_origin_and_the_earlier_fit_follow_their_inputs():
-    assert _text("claimShareOrigin") == "is a reading, not derived: it equals the first identification's fitted value"
-    assert _text("claimShareOrigin", rule_share=0.05) == "(0.05) is not the first identification's fitted value (0.02)"
-    assert _text("claimShareOriginShort", rule_share=0.05) == "is not the first identification's fitted value"
+    assert _text("claimShareOrigin") == ("are not derived: its wheelset threshold is a reading equal to the first "
+                                         "identification's fitted value")
+    assert _text("claimShareOrigin", rule_share=0.05).startswith("are not derived from the current model")
+    assert _text("claimShareOriginShort", rule_share=0.05) == "are not derived from the current model"
+    derived = _text("claimShareOrigin", rule_share=0.00331, rule_derived=True)
+    assert derived.startswith("are derived before the fit, none chosen")
+    assert derived.endswith("its wheelset threshold (0.00331) is not the first identification's fitted value (0.02)")
+    assert _text("claimShareOriginShort", rule_derived=True) == "are derived before the fit"
     text = _text("claimEarlier")    # earlier in-sample MAE 0.05 < 0.1: more closely; 7 frame picks
     assert "more closely" in text and "hunting in 7 of 100 evaluations" in text
     assert "its fit is shown predictive for every index" in text

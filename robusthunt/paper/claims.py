@@ -84,6 +84,9 @@ class ClaimInputs:
         ζ_norm (:func:`robusthunt.paper.families_tables.condition`).
     rule_share : float
         The default rule's ``min_wheelset_share``.
+    rule_derived : bool, default False
+        The default rule file holds the generated derivation of the model before its fit, and that
+        derivation's key is the current one (:func:`robusthunt.paper.claims_files.rule_is_derived`).
     rule_counts : Mapping[str, Mapping[str, int]]
         ``search`` (Section 3's matching rules) and ``sets`` (Section 4's statements): verdict → count.
     counts : Sequence[Mapping]
@@ -103,6 +106,7 @@ class ClaimInputs:
     rule_share: float
     rule_counts: Mapping[str, Mapping[str, int]]
     counts: Sequence[Mapping]
+    rule_derived: bool = False
 
 
 @dataclasses.dataclass(frozen=True)
@@ -319,17 +323,28 @@ def _share_fitted(inputs: ClaimInputs) -> bool:
 
 
 def _share_origin(inputs: ClaimInputs) -> str:
-    """Whether the rule's wheelset threshold is the first identification's fitted value (then a reading)."""
-    if _share_fitted(inputs):
-        return "is a reading, not derived: it equals the first identification's fitted value"
+    """Where the rule's values come from: derived before the fit (the generated derivation holds), or not;
+    and whether its wheelset threshold is the first identification's fitted value."""
     fitted = inputs.earlier["chosen"].get("min_wheelset_share")
     other = "" if fitted is None else f" ({latex.fmt(float(fitted), 2)})"
-    return f"({latex.fmt(float(inputs.rule_share), 2)}) is not the first identification's fitted value{other}"
+    if inputs.rule_derived:
+        head = ("are derived before the fit, none chosen: the band's top from Klingel's kinematic frequency, the "
+                "two thresholds as the gaps of the modes' own distributions in the model before its fit")
+        tail = ("; its wheelset threshold equals the first identification's fitted value" if _share_fitted(inputs)
+                else f"; its wheelset threshold ({inputs.rule_share:.3g}) is not the first identification's "
+                     f"fitted value{other}")
+        return head + tail
+    if _share_fitted(inputs):
+        return "are not derived: its wheelset threshold is a reading equal to the first identification's fitted value"
+    return (f"are not derived from the current model before its fit (its wheelset threshold {inputs.rule_share:.3g} "
+            f"is not the first identification's fitted value{other})")
 
 
 def _share_origin_short(inputs: ClaimInputs) -> str:
     """:func:`_share_origin` for the Conclusions."""
-    return "is a reading, not derived" if _share_fitted(inputs) else "is not the first identification's fitted value"
+    if inputs.rule_derived:
+        return "are derived before the fit"
+    return "include a reading, not derived" if _share_fitted(inputs) else "are not derived from the current model"
 
 
 def _pct(x: float) -> str:
@@ -465,7 +480,8 @@ REGISTRY: dict[str, Claim] = {c.macro: c for c in (
     Claim("claimSets", "the typical sets' verdicts (Table 1, own condition) and misses of the default model",
           _sets_verdicts, ("physSetsPassing", "physSetsFailing", "physSetsCondition", "physSetsConditionFailing",
                           "physMissesN", "physMissMax", "fxSetsOwn")),
-    Claim("claimShareOrigin", "the default rule's wheelset share against the first identification's fitted one",
+    Claim("claimShareOrigin", "the default rule against its generated derivation and the first identification's "
+                              "fitted wheelset share",
           _share_origin, ("identShare",)),
     Claim("claimShareOriginShort", "the same, for the Conclusions", _share_origin_short, ()),
     Claim("claimFamilies", "the families report: the family of the default rule's picks at Table 1's conditions "

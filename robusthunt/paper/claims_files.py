@@ -86,7 +86,37 @@ def load_inputs(generated: str | Path, model: str = DEFAULT) -> ClaimInputs:
         earlier=json.loads(paths.IDENTIFICATION.read_text(encoding="utf-8")),
         earlier_population=json.loads((paths.generated("identified") / "population_report.json").read_text("utf-8")),
         families=families, low_picks=picks["zeta_low"], norm_picks=picks["zeta_norm"],
-        rule_share=float(setup.rule.min_wheelset_share), rule_counts=rule_counts, counts=counts)
+        rule_share=float(setup.rule.min_wheelset_share), rule_counts=rule_counts, counts=counts,
+        rule_derived=rule_is_derived(setup) if model == paths.DEFAULT_MODEL else False)
+
+
+def rule_is_derived(setup) -> bool:
+    """Whether the model's rule is the generated derivation (rounded) and that derivation is current.
+
+    Parameters
+    ----------
+    setup : robusthunt.models.Setup
+        The default model.
+
+    Returns
+    -------
+    bool
+        ``True`` when ``data/generated/<model>/rule_derivation.json`` exists, its key is the key of the
+        derivation's inputs now (:func:`robusthunt.forensics.rule_derivation.derivation_key`) and
+        its rounded rule is the model's rule.
+    """
+    import math
+
+    from ..forensics import rule_derivation as rd
+    from ..model.modes import HuntingRule
+    try:
+        derived = rd.load_derived()
+    except rd.RuleDerivationError:
+        return False
+    spec = rd.load_spec()
+    prior, designs, conds = rd.inputs(spec)
+    values = {k: (math.inf if v is None else v) for k, v in derived["rule_file"].items()}
+    return derived["key"] == rd.derivation_key(prior, designs, conds, spec) and HuntingRule(**values) == setup.rule
 
 
 def write(generated: str | Path, model: str = DEFAULT) -> Path:
