@@ -29,7 +29,9 @@
 #    evidence; the three counts, the matching rules of Sections 3.1–3.5 and the statements
 #    of Sections 4–5 are **hold-out** evidence, which never chooses a value;
 # 3. every combination of the discrete candidates is searched on the grid of the continuous
-#    ones, the best is refined with bounded `scipy.optimize` (`robusthunt.identification.identify`);
+#    ones; as the loss jumps where the picked mode switches family, the refinement is
+#    derivative-free (bounded Powell), restarted from the best grid point of each of the
+#    `refine_restarts` best discrete combinations (`robusthunt.identification.identify`);
 # 4. leave-one-set-out cross-validation repeats the whole choice on five sets and predicts
 #    the sixth; a value is adopted only if, for every index, the left-out error is within
 #    `cv_ratio_max` (`data/evidence.toml`) times the in-sample error **and** no worse than
@@ -85,6 +87,8 @@ display.Table(evidence.groupby(["role", "kind"]).size().rename("facts").reset_in
 
 # %% [markdown]
 # ## The hunting-mode rule, checked on a population before any fit
+# (The default model's rule is derived before the fit, notebook 01; its independent check by the
+# mode families is there too.  The check below counts frame shares only.)
 # Each model's rule over random designs of the Table 2 box at every condition the
 # indices use (`data/population.toml`, `data/population_designs.csv`): frame modes
 # (frame kinetic-energy share at least `frame_mode_share`) reported as hunting, and the

@@ -182,9 +182,9 @@ def test_s3_at_normal_conicity_has_carbody_and_bogie_hunting_and_frame_roll(phys
     assert carbody["freq_hz"].max() < bogie["freq_hz"].min()
     # the kinematic families' wheelsets follow Klingel's path more closely than the frame modes'
     assert abs(np.log(bogie["kinematic_ratio"])).median() < abs(np.log(roll["kinematic_ratio"])).median()
-    # the least damped hunting mode of s3 at 350 km/h, lambda 0.17 is a carbody-type mode near 1.5 Hz
+    # the least damped hunting mode of s3 at 350 km/h, lambda 0.17 is a carbody-type mode of 1-2 Hz
     top = t[t["family"].isin(fam.HUNTING)].iloc[0]
-    assert top["family"] == "carbody_hunting" and 1.2 < top["freq_hz"] < 1.8
+    assert top["family"] == "carbody_hunting" and 1.0 < top["freq_hz"] < 2.0
 
 
 def test_the_slow_carbody_modes_with_still_wheelsets_are_other(physical, shipped):

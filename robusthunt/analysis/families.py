@@ -7,14 +7,21 @@ per step:
 1. **frame** — does a bogie frame move relative to its wheelsets (on its primary
    suspension)?  ``frame_relative`` (the kinetic energy of the frames' motion relative to a
    rigid bogie, over the mode's kinetic energy) at or above its threshold;
-2. **wheelsets** — do the wheelsets take part?  wheelset kinetic-energy share ``e_w`` below
-   its threshold: *other* (carbody modes on the secondary suspension with the wheelsets
-   nearly still);
-3. **kinematic** — is it Klingel's kinematic motion?  ``klingel_ratio`` ω / ω_k at or
+2. **kinematic** — is it Klingel's kinematic motion?  ``klingel_ratio`` ω / ω_k at or
    above its threshold: *other* (wheelsets yawing on the primary suspension at many times
    the kinematic frequency);
+3. **wheelsets** — do the wheelsets take part?  wheelset kinetic-energy share ``e_w`` below
+   its threshold: *other* (carbody modes on the secondary suspension with the wheelsets
+   nearly still);
 4. **carbody** — who carries the hunting?  carbody kinetic-energy share ``e_c`` at or above
    its threshold: *carbody hunting*, else *bogie hunting*.
+
+(The kinematic step comes before the wheelset step so that the wheelset share's gap is sought
+among the kinematic modes only: among all the modes that are not frame modes, the wheelsets'
+own fast modes on the primary suspension add a third bump to the wheelset share, and Otsu's
+split can then fall between carbody and bogie modes instead of at the still wheelsets' gap, as
+it did for the physical model identified on 2026-12-23.  Both steps sort into *other*, so the
+order changes no family, only the samples the two thresholds are derived from.)
 
 The kinematic ratio κ and the creep share of the damping ζ_creep are reported per family
 (:mod:`robusthunt.forensics.families_report`) but are not steps: κ does not separate the
@@ -49,7 +56,7 @@ FAMILIES = ("carbody_hunting", "bogie_hunting", "frame", "other")
 #: the families a hunting mode belongs to
 HUNTING = ("carbody_hunting", "bogie_hunting")
 #: the steps of the tree (module docstring), in order
-STEPS = ("frame", "wheelsets", "kinematic", "carbody")
+STEPS = ("frame", "kinematic", "wheelsets", "carbody")
 
 
 class FamiliesError(RobusthuntError):
