@@ -174,7 +174,11 @@ def build(setup: models.Setup | None = None, designs: np.ndarray | None = None,
     checks = {name: ff.family_check(p, families, rspec.max_non_hunting_picks) for name, p in picks.items()}
     smoothing = {}
     for factor in (0.5, 2.0):
-        th_f, _ = fam.derive_thresholds(table, spec, bandwidth_factor=factor)
+        try:
+            th_f, _ = fam.derive_thresholds(table, spec, bandwidth_factor=factor)
+        except fam.FamiliesError as exc:    # at another smoothing a step may find no clear gap: a result
+            smoothing[f"{factor:g}"] = {"error": str(exc)}
+            continue
         moved = ff.classification_picks(table, fam.classify(table, th_f, spec))
         smoothing[f"{factor:g}"] = {"thresholds": dataclasses.asdict(th_f),
                                     "classification_picks_changed": int(np.sum(moved != picks["classification"]))}
@@ -231,6 +235,9 @@ def markdown(derived: dict, report: dict) -> str:
               "never chosen):", "", "| bandwidth x | " + " | ".join(fam.STEPS) + " | classification picks changed |",
               "|---|" + "---|" * (len(fam.STEPS) + 1)]
     for factor, sm in report["smoothing"].items():
+        if "error" in sm:
+            lines.append(f"| {factor} | " + " | ".join("–" for _ in fam.STEPS) + f" | no derivation: {sm['error']} |")
+            continue
         lines.append(f"| {factor} | " + " | ".join(f"{sm['thresholds'][k]:.4g}" for k in fam.STEPS)
                      + f" | {sm['classification_picks_changed']} of {n * report['n_conditions']:,} |")
     lines += ["", "## Families (medians over all modes of the family)", "",
