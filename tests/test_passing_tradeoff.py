@@ -2,6 +2,7 @@
 import numpy as np
 import pytest
 
+from robusthunt.identification import evidence
 from robusthunt.identification.fit import Grid, passing_tradeoff
 from robusthunt.paper.identification_checks import passing_tradeoff_macros
 
@@ -106,7 +107,8 @@ def test_full_sample_refinement_minimises_the_same_loss(tmp_path):
     res = json.loads((paths.generated("physical") / "identification.json").read_text(encoding="utf-8"))
     out = checks.full_sample_refinement(res, cands_path)
     assert out["key"] == res["key"] and out["n_par"] == 20 and 1 <= out["evaluations"] <= 8
-    assert out["start"]["values"] == {k: res["chosen"][k] for k in ("b_yd", "creep_factor", "carbody_roll_inertia")}
+    fields = [c.field for c in evidence.load_candidates(cands_path).continuous]
+    assert out["start"]["values"] == {f: res["chosen"][f] for f in fields}
     # the start's loss and passes, recomputed here from robust_indices (the reference path) with
     # every (20) perturbation
     from robusthunt.analysis import indices
