@@ -277,6 +277,39 @@ def model_macros(prefix: str, result: Mapping, evidence: pd.DataFrame) -> dict[s
     return {prefix + k: v for k, v in out.items()}
 
 
+def acceptance_text(result: Mapping, accepted: Mapping) -> str:
+    """Which acceptance criteria (``[acceptance]`` of ``data/evidence.toml``) an identification misses, in words.
+
+    Parameters
+    ----------
+    result : Mapping
+        The identification result (``mae``, ``verdicts``, ``acceptance``).
+    accepted : Mapping
+        The ``[acceptance]`` table: ``table3_mae_max``, ``min_sets_passing_table1``.
+
+    Returns
+    -------
+    str
+        LaTeX: "all are met" or "missed: ..." with the numbers.
+    """
+    missed = []
+    for n in INDEX_NAMES:
+        if result["mae"][n] > accepted["table3_mae_max"][n]:
+            missed.append(f"the Table~3 MAE of {names.INDEX_TEX[n]} ({latex.fmt(result['mae'][n], 4)} "
+                          f"$>$ {latex.fmt(accepted['table3_mae_max'][n], 3)})")
+    passing = sum(result["verdicts"]["passes_table1"])
+    if passing < accepted["min_sets_passing_table1"]:
+        missed.append(f"the sets passing Table~1 ({passing} $<$ {accepted['min_sets_passing_table1']})")
+    for n in INDEX_NAMES:
+        v = result["acceptance"][n]
+        if not v["predictive"]:
+            missed.append(f"{names.INDEX_TEX[n]} predicted no better than unfitted (left out "
+                          f"{latex.fmt(v['left_out'], 4)}, unfitted {latex.fmt(v['unfitted'], 4)})"
+                          if not v.get("beats_unfitted", True) else
+                          f"{names.INDEX_TEX[n]} left out {latex.fmt(v['ratio'], 2)} times in sample")
+    return "all are met" if not missed else "missed: " + "; ".join(missed)
+
+
 def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidates_settings: Mapping,
            evidence: pd.DataFrame, accepted: Mapping, hold: pd.DataFrame, phys_misses: pd.DataFrame,
            phys_screen: Mapping, phys_full: Mapping) -> dict[str, str]:
@@ -338,6 +371,8 @@ def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidate
         **{k: latex.path_tex(p) for k, p in (("physRuleFile", paths.PHYSICAL / "hunting_rule.toml"),
            ("physCandidatesFile", paths.PHYSICAL / "model_candidates.toml"), ("evidenceFile", paths.EVIDENCE))},
         **{latex.macro_key("identAccMae", n): latex.fmt(accepted["table3_mae_max"][n], 3) for n in INDEX_NAMES},
+        "physAcceptanceMet": acceptance_text(phys, accepted),
+        "identAccSets": latex.fmt(int(accepted["min_sets_passing_table1"])),
         **{latex.macro_key("identHoldPrior", k): latex.fmt(v, 0) for k, v in
            zip(("passed", "one", "two", "three"), hold["handbook"])},
         **{latex.macro_key("identHold", k): latex.fmt(v, 0) for k, v in
