@@ -111,7 +111,8 @@ def evaluate_chunk(setup: SearchSetup, start: int, stop: int, numba_threads: int
         return filter_designs(designs, setup, design_ids=np.arange(start, stop))
 
 
-def filter_designs(designs: np.ndarray, setup: SearchSetup, design_ids: Iterable[int] | None = None) -> pd.DataFrame:
+def filter_designs(designs: np.ndarray, setup: SearchSetup, design_ids: Iterable[int] | None = None, *,
+                   evaluator: Evaluator | None = None) -> pd.DataFrame:
     """Sequential filtering (Fig. 2) of given (n, 6) designs (paper units) → results table.
 
     Parameters
@@ -122,6 +123,10 @@ def filter_designs(designs: np.ndarray, setup: SearchSetup, design_ids: Iterable
         The search's configuration (thresholds, order, model).
     design_ids : Iterable[int] | None, default None
         Ids of the designs; ``None`` for ``0 .. n-1``.
+    evaluator : Evaluator | None, default None
+        Computes the indices instead of the evaluator of ``setup.model`` (e.g. a reading of a
+        convention, :mod:`robusthunt.forensics.readings`); ``setup`` still gives the thresholds
+        and the order.
 
     Returns
     -------
@@ -130,7 +135,7 @@ def filter_designs(designs: np.ndarray, setup: SearchSetup, design_ids: Iterable
     """
     d = np.asarray(designs, float)
     n = len(d)
-    ev = _evaluator(setup)
+    ev = evaluator if evaluator is not None else _evaluator(setup)
     values = np.full((n, len(INDEX_NAMES)), np.nan)  # NaN: not computed (never passes)
     n_used = np.zeros(n, dtype=np.int64)
     reached_par = np.zeros(n, dtype=bool)
