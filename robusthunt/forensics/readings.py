@@ -124,6 +124,13 @@ def _table(path, where: str, value) -> tuple:
     return tuple(sorted(value.items()))
 
 
+def _required(path, data: Mapping, table: str, field: str):
+    sub = data.get(table)
+    if not isinstance(sub, Mapping) or field not in sub:
+        raise DataFileError(path, f"{table}.{field}", "missing")
+    return sub[field]
+
+
 def load_readings(path: str | Path | None = None, setup: Setup | None = None) -> ReadingsSpec:
     """Read and check ``data/readings.toml``.
 
@@ -148,12 +155,8 @@ def load_readings(path: str | Path | None = None, setup: Setup | None = None) ->
         data = tomllib.loads(path.read_text(encoding="utf-8"))
     except (OSError, tomllib.TOMLDecodeError) as exc:
         raise DataFileError(path, None, f"cannot read: {exc}") from None
-    try:
-        n = data["sample"]["n_designs"]
-        w = data["tracking"]["eigenvalue_weight"]
-    except (KeyError, TypeError) as exc:
-        raise DataFileError(path, f"{'sample' if 'sample' not in data else 'tracking'}.{exc.args[0]}",
-                            "missing") from None
+    n, w = (_required(path, data, table, field) for table, field in (("sample", "n_designs"),
+                                                                       ("tracking", "eigenvalue_weight")))
     if isinstance(n, bool) or not isinstance(n, int) or n < 1:
         raise DataFileError(path, "sample.n_designs", f"must be a positive integer, got {n!r}")
     if isinstance(w, bool) or not isinstance(w, (int, float)) or not math.isfinite(w) or w < 0:
