@@ -33,7 +33,16 @@ from IPython.display import Markdown, display
 from robusthunt.analysis.designspace import load_design_space
 from robusthunt.model import car, modes, statespace, units, vehicle
 from robusthunt.paper import display as show
-from robusthunt.paper import families_tables, latex, outputs, plots, plots_model, plots_stability, tables
+from robusthunt.paper import (
+    families_tables,
+    latex,
+    outputs,
+    plots,
+    plots_model,
+    plots_stability,
+    readings_tables,
+    tables,
+)
 from robusthunt.paper import params as parameters
 
 plots.use_style()
@@ -144,12 +153,31 @@ latex.write_tex(out.tables, "families", families_tables.table_tex(fam))
 show.Table(families_tables.conditions_frame(fam), f"The family of the pick per condition ({fam['model']} model, "
            f"{fam['n_designs']:,} designs; shares -).")
 
+# %% [markdown]
+# ## The conventions the paper leaves open, read several ways
+# The readings report of the default model (`robusthunt.forensics.readings_report`, written by
+# `python -m robusthunt.cli.readings`, shipped in `data/generated/`): each row changes one convention
+# the paper does not fix (`data/readings.toml`, each reading with its reason): std(ζ_λ) over the
+# tracked branch of ζ_norm's mode instead of the envelope of the rule's picks, the wheelset threshold
+# over its plausible range, no frame criterion, 6 conicities instead of 26, normal instead of uniform
+# factors for std(ζ_par).  Columns: the mean absolute difference from the published Table 3 per index,
+# the typical sets passing Table 1, and on one common sample of the paper-size search's designs the
+# designs passing Table 1 and the First / Second / Third condition counts.  The table reports; it
+# chooses no reading.
+
+# %%
+readings = readings_tables.load()
+latex.write_tex(out.tables, "readings", readings_tables.table_tex(readings))
+show.Table(readings_tables.frame(readings), f"Each reading of an open convention ({readings['model']} model, "
+           f"{readings['n_designs']:,} designs of the paper-size search; MAE -).")
+
 # %% tags=["remove-input"]
 hunt = table[table["hunting"]].iloc[0] if table["hunting"].any() else None
 th = setup.thresholds
 numbers = {
     **families_tables.macros(fam, (th["zeta_low"].speed_kmh, th["zeta_low"].conicity),
                              (th["zeta_norm"].speed_kmh, th["zeta_norm"].conicity)),
+    **readings_tables.macros(readings),
     "nCoordinates": latex.fmt(len(dofs)),
     "nBodyCoordinates": latex.fmt(mdl.ndof),
     "nDamperNodes": latex.fmt(len(mdl.node_names)),

@@ -246,6 +246,8 @@ class ReadingEvaluator(Evaluator):
     std_lambda_method: str = "envelope"
     perturbation: str = "uniform"
     eigenvalue_weight: float = 1.0
+    #: std(ζ_par) results shared between evaluators (:meth:`std_par`); ``None`` for no sharing
+    par_cache: dict | None = dataclasses.field(default=None, repr=False, compare=False)
     #: the smallest MAC along each design's branch of the last tracked :meth:`std_lambda` call
     mac_min: np.ndarray | None = dataclasses.field(default=None, init=False, repr=False)
 
@@ -253,6 +255,43 @@ class ReadingEvaluator(Evaluator):
         super().__post_init__()
         if self.perturbation == "normal":
             self._factors = normal_factors(self.settings)
+
+    def std_par(self, designs, reject_above: float = math.inf) -> tuple[np.ndarray, np.ndarray]:
+        """std(ζ_par) and the perturbed designs evaluated (:meth:`Evaluator.std_par`), shared between readings.
+
+        The value of a design depends only on the design, the rule, the perturbation factors, the
+        condition, the solver and ``reject_above``, never on the batch it is computed in; with a
+        ``par_cache``, readings that agree in all of these (e.g. the envelope and the tracked branch)
+        compute each design once.
+
+        Parameters
+        ----------
+        designs : array_like, shape (n, 6)
+            Designs in the paper's units.
+        reject_above : float, default math.inf
+            Early-stop bound on the std.
+
+        Returns
+        -------
+        std : np.ndarray
+            std(ζ_par), shape (n,) (a lower bound where stopped early).
+        n_used : np.ndarray
+            Perturbed designs evaluated, shape (n,).
+        """
+        if self.par_cache is None:
+            return super().std_par(designs, reject_above)
+        d = np.atleast_2d(np.asarray(designs, float))
+        st = self.settings
+        key = (self.rule, st.n_par, st.relative_range, st.seed, st.ddof_par, self.perturbation,
+               self.thresholds["std_par"], self.solver, float(reject_above))
+        store = self.par_cache.setdefault(key, {})
+        rows = [r.tobytes() for r in d]
+        todo = [i for i, r in enumerate(rows) if r not in store]
+        if todo:
+            v, n = super().std_par(d[todo], reject_above)
+            store.update({rows[i]: (float(a), int(b)) for i, a, b in zip(todo, v, n)})
+        got = [store[r] for r in rows]
+        return np.array([g[0] for g in got], float), np.array([g[1] for g in got], np.int64)
 
     def std_lambda(self, designs) -> np.ndarray:
         """std(ζ_λ) of each design: the envelope's (the model's) or the tracked branch's.
@@ -277,7 +316,7 @@ class ReadingEvaluator(Evaluator):
 
 
 def reading_evaluator(setup: Setup, reading: Reading, eigenvalue_weight: float,
-                      solver: str = eigen.DEFAULT_SOLVER) -> ReadingEvaluator:
+                      solver: str = eigen.DEFAULT_SOLVER, par_cache: dict | None = None) -> ReadingEvaluator:
     """The evaluator of one reading of the model ``setup``.
 
     Parameters
@@ -290,6 +329,8 @@ def reading_evaluator(setup: Setup, reading: Reading, eigenvalue_weight: float,
         The tracked branch's ``w``.
     solver : str, default eigen.DEFAULT_SOLVER
         The kernels' eigenvalue solver.
+    par_cache : dict | None, default None
+        std(ζ_par) results shared with other readings' evaluators (:meth:`ReadingEvaluator.std_par`).
 
     Returns
     -------
@@ -297,7 +338,7 @@ def reading_evaluator(setup: Setup, reading: Reading, eigenvalue_weight: float,
         The evaluator.
     """
     return ReadingEvaluator(reading.apply(setup), solver, reading.std_lambda, reading.perturbation,
-                            float(eigenvalue_weight))
+                            float(eigenvalue_weight), par_cache)
 
 
 def sample_designs(n: int) -> np.ndarray:
@@ -338,7 +379,8 @@ def readings_table(setup: Setup, spec: ReadingsSpec, designs: np.ndarray, publis
     """The readings table (module docstring): one row per reading.
 
     Readings that give the same evaluator (the same rule, settings and methods, e.g. a wheelset
-    threshold equal to the model's) are computed once.
+    threshold equal to the model's) are computed once, and a design's std(ζ_par) once for all
+    readings that compute it alike (:meth:`ReadingEvaluator.std_par`).
 
     Parameters
     ----------
@@ -370,12 +412,14 @@ def readings_table(setup: Setup, spec: ReadingsSpec, designs: np.ndarray, publis
     published = published if published is not None else table3.load_published()
     designs = np.asarray(designs, float)
     done: dict[tuple, dict] = {}
+    par_cache: dict = {}
     rows, sets = [], {}
     first = None
     for k, r in enumerate(spec.readings):
         ev_key = (r.apply(setup), r.std_lambda, r.perturbation)
         if ev_key not in done:
-            done[ev_key] = _evaluate(reading_evaluator(setup, r, spec.eigenvalue_weight, solver), designs, published)
+            ev = reading_evaluator(setup, r, spec.eigenvalue_weight, solver, par_cache)
+            done[ev_key] = _evaluate(ev, designs, published)
         res = done[ev_key]
         first = res if first is None else first
         row = {"reading": r.name, "label": r.label, **{f"mae_{i}": float(res["mae"][i]) for i in INDEX_NAMES},

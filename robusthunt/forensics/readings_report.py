@@ -17,6 +17,7 @@ Progress goes to stderr, the table to stdout.
 """
 from __future__ import annotations
 
+import dataclasses
 import json
 import time
 from pathlib import Path
@@ -96,7 +97,8 @@ def build(setup: Setup | None = None, spec: rd.ReadingsSpec | None = None, desig
     table, sets = rd.readings_table(setup, spec, designs, published, solver, progress)
     rows = [{"reading": name, **row} for name, row in table.to_dict(orient="index").items()]
     report = {"key": report_key(setup, spec, designs, published, solver), "model": setup.name,
-              "rule": setup.rule, "settings": setup.settings, "n_designs": int(len(designs)), "solver": solver,
+              "rule": dataclasses.asdict(setup.rule), "settings": dataclasses.asdict(setup.settings),
+              "n_designs": int(len(designs)), "solver": solver,
               "eigenvalue_weight": spec.eigenvalue_weight,
               "readings": [{"name": r.name, "label": r.label, "reason": r.reason, "rule": dict(r.rule),
                             "settings": dict(r.settings), "std_lambda": r.std_lambda,

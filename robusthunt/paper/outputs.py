@@ -64,7 +64,7 @@ REGISTRY: dict[str, NotebookOutputs] = {o.notebook: o for o in (
     NotebookOutputs("00_identification", ("ident_profiles",),
                     ("ident_candidates", "ident_chosen", "ident_table3", "ident_prediction"), "00"),
     NotebookOutputs("01_vehicle_model", ("fig01_model", "fig_modes_nominal"),
-                    ("appendix_vehicle", "assumptions_model", "modes_nominal", "families"), "01"),
+                    ("appendix_vehicle", "assumptions_model", "modes_nominal", "families", "readings"), "01"),
     NotebookOutputs("02_design_process", ("fig02_stages",), ("table1", "table2", "stages"), "02"),
     NotebookOutputs("03_matching_rules",
                     ("fig03_design_results", "fig04_kpx_csx_kncsx", "fig05_kpx_kpy_csy", "fig06_index_boxplots",
