@@ -218,7 +218,6 @@ def test_the_table_from_a_small_fake_report():
 
 # ------------------------------------------------------------------ end to end and the shipped report
 
-@pytest.mark.slow
 def test_the_default_reading_is_the_models_search_and_table3(setup, spec):
     """The default row equals the plain search's counts and the plain Table 3 comparison."""
     from robusthunt.analysis import table3
