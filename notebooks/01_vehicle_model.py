@@ -159,7 +159,7 @@ show.Table(families_tables.conditions_frame(fam), f"The family of the pick per c
 # `python -m robusthunt.cli.readings`, shipped in `data/generated/`): each row changes one convention
 # the paper does not fix (`data/readings.toml`, each reading with its reason): std(ζ_λ) over the
 # tracked branch of ζ_norm's mode instead of the envelope of the rule's picks, the wheelset threshold
-# over its plausible range, no frame criterion, 6 conicities instead of 26, normal instead of uniform
+# over its plausible range, no frame criterion, a coarser conicity grid, normal instead of uniform
 # factors for std(ζ_par).  Columns: the mean absolute difference from the published Table 3 per index,
 # the typical sets passing Table 1, and on one common sample of the paper-size search's designs the
 # designs passing Table 1 and the First / Second / Third condition counts.  The table reports; it
