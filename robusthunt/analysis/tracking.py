@@ -24,7 +24,7 @@ well mean the spread of *one* mode.  The tracked branch is that reading:
    0 for M-orthogonal shapes, whatever the eigenvectors' scaling and phase; the eigenvalue
    term breaks ties between similar shapes.  The energy shares of two modes of the same shape
    are equal, so MAC also carries the energy-share similarity.
-3. **Value.**  ζ = Re s / |s| of the branch at every grid conicity (the start counts when it is
+3. **Value.**  ζ = ``Re s / |s|`` of the branch at every grid conicity (the start counts when it is
    a grid point); std(ζ_λ) is their std with the model's ddof.  A design with no hunting mode at
    the start, or a step with no oscillatory mode left, gets NaN (never passes).
 

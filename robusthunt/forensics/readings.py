@@ -241,12 +241,13 @@ class ReadingEvaluator(Evaluator):
         One of :data:`PERTURBATION`.
     eigenvalue_weight : float, default 1.0
         The tracked branch's ``w``.
+    par_cache : dict | None, default None
+        std(ζ_par) results shared between evaluators (:meth:`std_par`); ``None`` for no sharing.
     """
 
     std_lambda_method: str = "envelope"
     perturbation: str = "uniform"
     eigenvalue_weight: float = 1.0
-    #: std(ζ_par) results shared between evaluators (:meth:`std_par`); ``None`` for no sharing
     par_cache: dict | None = dataclasses.field(default=None, repr=False, compare=False)
     #: the smallest MAC along each design's branch of the last tracked :meth:`std_lambda` call
     mac_min: np.ndarray | None = dataclasses.field(default=None, init=False, repr=False)
@@ -257,7 +258,9 @@ class ReadingEvaluator(Evaluator):
             self._factors = normal_factors(self.settings)
 
     def std_par(self, designs, reject_above: float = math.inf) -> tuple[np.ndarray, np.ndarray]:
-        """std(ζ_par) and the perturbed designs evaluated (:meth:`Evaluator.std_par`), shared between readings.
+        """std(ζ_par) and the perturbed designs evaluated, shared between readings.
+
+        As :meth:`robusthunt.analysis.indices.Evaluator.std_par`.
 
         The value of a design depends only on the design, the rule, the perturbation factors, the
         condition, the solver and ``reject_above``, never on the batch it is computed in; with a
