@@ -148,6 +148,16 @@ def test_a_bad_readings_file_names_the_file_and_field_in_one_line(tmp_path, setu
     assert "\n" not in msg and str(p) in msg and f"field '{field}'" in msg
 
 
+def test_the_command_reports_a_bad_readings_file_in_one_line(tmp_path, capsys):
+    from robusthunt.cli import readings as cli
+    text = rd.SPEC.read_text(encoding="utf-8").replace('perturbation = "normal"', 'perturbation = "gaussian"')
+    p = _write(tmp_path, text)
+    assert cli.main(["--readings", str(p), "--designs", "2", "--out", str(tmp_path / "r.json")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and str(p) in err[0] and "field 'reading[8].perturbation'" in err[0]
+    assert not (tmp_path / "r.json").exists()
+
+
 def test_a_missing_table_names_its_field(tmp_path, setup):
     text = rd.SPEC.read_text(encoding="utf-8").replace("[tracking]", "[trackin]")
     with pytest.raises(DataFileError, match=r"field 'tracking\.eigenvalue_weight': missing"):

@@ -1,4 +1,4 @@
-"""``python -m robusthunt.cli.readings [--designs N] [--out FILE]``: the readings report of the
+"""``python -m robusthunt.cli.readings [--designs N] [--out FILE] [--readings FILE]``: the readings report of the
 conventions the paper leaves open (:mod:`robusthunt.forensics.readings_report`), regenerated from
 the default model's current files and ``data/readings.toml``.
 
@@ -20,11 +20,14 @@ def _arguments(parser: argparse.ArgumentParser) -> None:
                         help="a trial on the first N designs of the sample (not written)")
     parser.add_argument("--out", type=Path, default=None,
                         help=f"the report file (default {readings_report.REPORT})")
+    parser.add_argument("--readings", type=Path, default=None,
+                        help="the readings file (default data/readings.toml)")
 
 
 def _body(args: argparse.Namespace) -> int:
     report = readings_report.run(args.designs, args.out,
-                                 progress=lambda line: print(line, file=sys.stderr, flush=True))
+                                 progress=lambda line: print(line, file=sys.stderr, flush=True),
+                                 readings=args.readings)
     print(readings_report.table_text(report))
     return 0
 

@@ -129,7 +129,8 @@ def write(report: dict, path: Path | None = None) -> Path:
     return path
 
 
-def run(n_designs: int | None = None, out: Path | None = None, progress=None) -> dict:
+def run(n_designs: int | None = None, out: Path | None = None, progress=None,
+        readings: Path | None = None) -> dict:
     """Build the report and write it (the command line's work); ``n_designs`` for a trial, not written.
 
     Parameters
@@ -141,6 +142,8 @@ def run(n_designs: int | None = None, out: Path | None = None, progress=None) ->
         The report file; ``None`` for :data:`REPORT`.
     progress : callable, optional
         Called with one line per step (e.g. printing to stderr).
+    readings : Path | None, default None
+        The readings file; ``None`` for ``data/readings.toml``.
 
     Returns
     -------
@@ -148,7 +151,7 @@ def run(n_designs: int | None = None, out: Path | None = None, progress=None) ->
         The report.
     """
     progress = progress or (lambda line: None)
-    spec = rd.load_readings()
+    spec = rd.load_readings(readings)
     designs = None if n_designs is None else rd.sample_designs(n_designs)
     progress(f"readings report: {len(spec.readings)} readings on "
              f"{spec.n_designs if designs is None else len(designs)} designs")
