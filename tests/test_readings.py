@@ -148,6 +148,16 @@ def test_a_bad_readings_file_names_the_file_and_field_in_one_line(tmp_path, setu
     assert "\n" not in msg and str(p) in msg and f"field '{field}'" in msg
 
 
+def test_the_command_reports_a_bad_readings_file_in_one_line(tmp_path, capsys):
+    from robusthunt.cli import readings as cli
+    text = rd.SPEC.read_text(encoding="utf-8").replace('perturbation = "normal"', 'perturbation = "gaussian"')
+    p = _write(tmp_path, text)
+    assert cli.main(["--readings", str(p), "--designs", "2", "--out", str(tmp_path / "r.json")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and str(p) in err[0] and "field 'reading[9].perturbation'" in err[0]
+    assert not (tmp_path / "r.json").exists()
+
+
 def test_a_missing_table_names_its_field(tmp_path, setup):
     text = rd.SPEC.read_text(encoding="utf-8").replace("[tracking]", "[trackin]")
     with pytest.raises(DataFileError, match=r"field 'tracking\.eigenvalue_weight': missing"):
@@ -178,8 +188,9 @@ def test_the_readings_keep_one_convention_each(spec, setup):
     assert names[0] == rt.DEFAULT and rt.TRACKED in names
     d = spec.readings[0].apply(setup)
     assert d == setup                                        # the default reading changes nothing
-    shares = sorted(dict(r.rule)["min_wheelset_share"] for r in spec.readings if "min_wheelset_share" in dict(r.rule))
-    assert shares == [0.0, 0.02, 0.05, 0.10]
+    # the readings of the wheelset threshold alone (the retired rule of 2026-12-20 moves several values at once)
+    alone = [dict(r.rule) for r in spec.readings if set(dict(r.rule)) == {"min_wheelset_share"}]
+    assert sorted(r["min_wheelset_share"] for r in alone) == [0.0, 0.02, 0.05, 0.10]
 
 
 def test_normal_factors_have_the_uniforms_mean_and_variance(setup):

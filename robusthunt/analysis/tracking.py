@@ -24,7 +24,7 @@ well mean the spread of *one* mode.  The tracked branch is that reading:
    0 for M-orthogonal shapes, whatever the eigenvectors' scaling and phase; the eigenvalue
    term breaks ties between similar shapes.  The energy shares of two modes of the same shape
    are equal, so MAC also carries the energy-share similarity.
-3. **Value.**  ζ = Re s / |s| of the branch at every grid conicity (the start counts when it is
+3. **Value.**  ζ = ``Re s / |s|`` of the branch at every grid conicity (the start counts when it is
    a grid point); std(ζ_λ) is their std with the model's ddof.  A design with no hunting mode at
    the start, or a step with no oscillatory mode left, gets NaN (never passes).
 
@@ -117,7 +117,7 @@ def continue_branch(s0: np.ndarray, phi0: np.ndarray, steps, mass: np.ndarray,
 
 
 def rule_start(s: np.ndarray, phi: np.ndarray, mass: np.ndarray, groups: np.ndarray,
-               rule: modes.HuntingRule) -> np.ndarray:
+               rule: modes.HuntingRule, rel: np.ndarray | None = None) -> np.ndarray:
     """Index of the rule's hunting mode of each design (-1 if none) among all its eigenpairs.
 
     Parameters
@@ -132,6 +132,9 @@ def rule_start(s: np.ndarray, phi: np.ndarray, mass: np.ndarray, groups: np.ndar
         Group index of each body coordinate (:func:`robusthunt.model.modes.group_index`).
     rule : robusthunt.model.modes.HuntingRule
         The hunting-mode rule.
+    rel : np.ndarray | None, default None
+        The rigid-bogie map (:func:`robusthunt.model.modes.rigid_bogie_map`), shape (ndof, ndof);
+        needed when the rule tests ``max_frame_relative``.
 
     Returns
     -------
@@ -142,7 +145,8 @@ def rule_start(s: np.ndarray, phi: np.ndarray, mass: np.ndarray, groups: np.ndar
     out = np.full(len(s), -1, dtype=np.int64)
     for j in range(len(s)):
         osc = np.flatnonzero(np.imag(s[j]) > modes.OSCILLATORY_TOL * np.abs(s[j]))
-        pick = modes.select_hunting(s[j, osc], modes.energy_shares(phi[j][:, osc], mass, groups), rule)
+        frel = None if rel is None else modes.frame_relative(phi[j][:, osc], mass, rel)
+        pick = modes.select_hunting(s[j, osc], modes.energy_shares(phi[j][:, osc], mass, groups), rule, frel)
         if pick >= 0:
             out[j] = osc[pick]
     return out
@@ -193,7 +197,7 @@ def tracked_zeta(parts: statespace.SystemParts, rule: modes.HuntingRule, designs
         return w, V[:, :ndof, :]
 
     s_start, phi_start = solve(start_conicity)
-    pick = rule_start(s_start, phi_start, mass, groups, rule)
+    pick = rule_start(s_start, phi_start, mass, groups, rule, modes.rigid_bogie_map(parts.model))
     has = pick >= 0
     rows = np.arange(n)
     s0 = np.where(has, s_start[rows, np.maximum(pick, 0)], np.nan + 0j)
