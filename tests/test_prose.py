@@ -17,6 +17,7 @@ from robusthunt.paper import prose
 #: numbers of the manuscript's prose that are neither computed nor counts, with the reason
 MANUSCRIPT_ALLOWED = (
     prose.Allowed(r"Sections~?\s*3\.3--3\.5", "the paper's section numbers (a cross-reference)"),
+    prose.Allowed(r"``[^`']*''", "a quotation of the paper's own words, numbers included"),
 )
 SOURCES = ("main.tex", "forensics_section.tex")
 
