@@ -133,10 +133,10 @@ def appendix_table_tex(paper_rows: Sequence[Mapping], assumed_rows: Sequence[Map
         prior = r.get("prior", "")
         rows.append([tex_escape(r["name"]), f"{r['value']:g}", tex_escape(r["unit"]),
                      (f"handbook value {prior:g}" if isinstance(prior, (int, float)) else f"handbook value {prior}")
-                     + (" (at the bound of its range)" if r.get("at_bound") else "")
+                     + _bound_note(r.get("at_bound"), r.get("physical_limit", ""))
                      + r"; \emph{Source:} " + breakable(r.get("source", "")), r"\textbf{identified}"])
     return latex_table(["Field", "Value", "Unit", "Definition / reason", "Origin"], rows,
-                       r"l r l p{0.46\linewidth} l", caption="Vehicle model parameters: Appendix Table 1 of the "
+                       r"l r l p{0.44\linewidth} l", caption="Vehicle model parameters: Appendix Table 1 of the "
                        "paper as printed, then every value taken from handbooks (assumed) and every value identified "
                        "from the paper's evidence (the model's identified.toml, Section~\\ref{sec:identification}).",
                        label="tab:vehicle", long=True, size=r"\footnotesize",
@@ -348,6 +348,17 @@ def fmt_sci(x: float) -> str:
     """
     mant, exp = f"{x:.2e}".split("e")
     return rf"${mant}\times10^{{{int(exp)}}}$"
+
+
+def _bound_note(at, limit: str) -> str:
+    """' (at the lower/upper end of its range[, a declared physical limit])', or '' (an old bool: 'the bound')."""
+    if not at:
+        return ""
+    if at is True or at == "yes":
+        return " (at the bound of its range)"
+    end = {"min": "lower", "max": "upper"}.get(str(at), str(at))
+    declared = ", a declared physical limit" if limit and limit == at else ", not a declared physical limit"
+    return f" (at the {end} end of its range{declared})"
 
 
 def hunting_rule_text(rule) -> str:
