@@ -215,8 +215,7 @@ def test_side_command_lines_share_the_error_path():
     commands = sorted(p.stem for p in (PACKAGE / "cli").glob("*.py") if 'if __name__ == "__main__"' in
                       p.read_text(encoding="utf-8"))
     assert commands == ["claims", "computed", "eigen_check", "outputs", "population", "readings", "readme", "rendered",
-                        "rerun",
-                        "shipped"]
+                        "rerun", "rule_derivation", "shipped"]
     for module in commands:
         text = (PACKAGE / "cli" / f"{module}.py").read_text(encoding="utf-8")
         assert "side_main(" in text and "ArgumentParser(" not in text and "except " not in text, module

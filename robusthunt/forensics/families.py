@@ -54,10 +54,10 @@ class ReportSpec:
         Points of each plausible-range sweep.
     f_min_range : tuple[float, float]
         Plausible range of ``f_min_hz``, Hz.
-    frame_relative_range : tuple[float, float]
-        Plausible range of ``max_frame_relative``.
     max_non_hunting_picks : int
         Most picks outside the hunting families that :func:`family_check` lets pass.
+    frame_relative_range : tuple[float, float]
+        Plausible range of ``max_frame_relative``.
     """
 
     population: Path

@@ -12,11 +12,11 @@ is chosen (``data/rule_derivation.toml`` gives the inputs and the reasons):
   modes in the band that are not frame modes;
 * ``max_frame_share = 1`` (no frame-share criterion: the relative motion is the frame test).
 
-The population is the model *before* its fit (:func:`robusthunt.identification.fit.prior_model`
+The population is the model *before* its fit (:func:`robusthunt.identification.prior.prior_model`
 of the candidates file named in the data file) over the designs of ``data/population.toml`` at
 every unperturbed index condition (:func:`robusthunt.forensics.families.index_conditions`), so
-that no fitted value enters the rule.  :func:`main` writes the values with their record to
-``data/generated/physical/rule_derivation.json``; the rule file holds them rounded
+that no fitted value enters the rule.  ``python -m robusthunt.cli.rule_derivation`` writes the values
+with their record to ``data/generated/physical/rule_derivation.json``; the rule file holds them rounded
 (:func:`rounded`), and ``tests/test_rule_derivation.py`` re-derives them.
 """
 from __future__ import annotations
@@ -24,7 +24,6 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
-import sys
 import time
 import tomllib
 from pathlib import Path
@@ -220,7 +219,7 @@ def inputs(spec: DerivationSpec | None = None):
         ``(model, designs [paper units], conds)``.
     """
     from ..identification.evidence import load_candidates
-    from ..identification.fit import prior_model
+    from ..identification.prior import prior_model
     from ..search.population import load_population
     from .families import index_conditions
     spec = spec or load_spec()
@@ -303,28 +302,22 @@ def load_derived(path: str | Path | None = None) -> dict:
     return data
 
 
-def main(argv: list[str] | None = None) -> int:
-    """Derive, write the generated file and print the values for the rule file.
+def write(out: dict, path: str | Path | None = None) -> Path:
+    """Write :func:`build`'s result as the generated derivation file.
 
     Parameters
     ----------
-    argv : list[str] | None, default None
-        Unused (no options).
+    out : dict
+        :func:`build`'s result.
+    path : str | Path | None, default None
+        ``None`` for :data:`DERIVED`.
 
     Returns
     -------
-    int
-        0.
+    Path
+        The file written.
     """
-    del argv
-    print("deriving the hunting rule from the prior model's population ...", file=sys.stderr)
-    out = build()
-    write_text_atomic(DERIVED, json.dumps({"generated_by": "robusthunt.forensics.rule_derivation (do not edit)",
-                                           **out}, indent=1, sort_keys=True) + "\n")
-    print(json.dumps(out["rule_file"], indent=1))
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())
-
+    path = Path(path) if path is not None else DERIVED
+    write_text_atomic(path, json.dumps({"generated_by": "robusthunt.cli.rule_derivation (do not edit)", **out},
+                                       indent=1, sort_keys=True) + "\n")
+    return path

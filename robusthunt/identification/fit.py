@@ -71,38 +71,6 @@ def apply_choice(base: Setup, choice: Mapping[str, Any], candidates: Candidates)
                         settings=dataclasses.replace(base.settings, **sett))
 
 
-def prior_choice(candidates: Candidates) -> dict[str, Any]:
-    """Every candidate at its prior (the handbook or typical reading), field → SI value.
-
-    Parameters
-    ----------
-    candidates : Candidates
-        The candidates.
-
-    Returns
-    -------
-    dict[str, Any]
-        The continuous and discrete candidates' priors.
-    """
-    return {**{x.field: x.prior for x in candidates.continuous}, **{d.field: d.prior for d in candidates.discrete}}
-
-
-def prior_model(candidates: Candidates) -> Setup:
-    """The model before its fit: the candidates' base model with every candidate at its prior.
-
-    Parameters
-    ----------
-    candidates : Candidates
-        The candidates (their base files and priors).
-
-    Returns
-    -------
-    Setup
-        The base model with :func:`prior_choice` applied (named ``"identified"`` by :func:`apply_choice`).
-    """
-    return apply_choice(from_files("base", *candidates.base_files()), prior_choice(candidates), candidates)
-
-
 # ----------------------------------------------------------------------------- predictions and loss
 
 def predict(designs: np.ndarray, rules: Sequence[modes.HuntingRule], settings: Sequence[IndexSettings],
@@ -243,36 +211,6 @@ class Grid:
         total = self.loss[..., sets].sum(axis=-1)
         i = np.unravel_index(int(np.argmin(total)), total.shape)
         return tuple(int(x) for x in i), float(total[i])
-
-    def starts(self, sets: np.ndarray, n: int) -> list[tuple[int, int, int, int]]:
-        """The ``n`` grid indices of least total loss over ``sets``, each with other discrete values.
-
-        The restarts of the refinement (:func:`refine_from_starts`): the best grid point of each of
-        the ``n`` best discrete combinations (structure, rule, settings), best first, so that a
-        start is not a neighbour of another on the same continuous grid.
-
-        Parameters
-        ----------
-        sets : np.ndarray
-            Boolean mask (or indices) of the sets counted.
-        n : int
-            Number of starts (fewer when the grid has fewer combinations).
-
-        Returns
-        -------
-        list of tuple of int
-            ``(struct, point, rule, settings)`` indices.
-        """
-        total = self.loss[..., sets].sum(axis=-1)
-        out, seen = [], set()
-        for flat in np.argsort(total, axis=None, kind="stable"):
-            s, g, r, k = (int(x) for x in np.unravel_index(int(flat), total.shape))
-            if (s, r, k) not in seen:
-                seen.add((s, r, k))
-                out.append((s, g, r, k))
-                if len(out) == n:
-                    break
-        return out
 
     def best_with(self, d: Discrete, value) -> tuple[tuple[int, int, int, int], float]:
         """The least total loss (all sets) with the discrete candidate ``d`` fixed at ``value``.
@@ -512,41 +450,6 @@ def refine(ctx: Context, grid: Grid, idx, sets: np.ndarray) -> tuple[dict, float
     x, fx = (res.x, float(res.fun)) if res.fun < f0 else (x0, f0)
     return ({**grid.structs[s], **dict(zip(fields, (float(v) for v in x))), **grid.rules[r], **grid.settings[k]},
             fx, count[0], bool(res.success))
-
-
-def refine_from_starts(ctx: Context, grid: Grid, sets: np.ndarray) -> tuple[dict, float, int, bool, list[dict]]:
-    """:func:`refine` from each of ``refine_restarts`` starts (:meth:`Grid.starts`); the least loss wins.
-
-    The loss is not smooth in the continuous values where the picked mode switches family, so
-    one local search may stop in a side valley; the restarts begin in the best grid points of
-    different discrete combinations.
-
-    Parameters
-    ----------
-    ctx : Context
-        The search's context (``settings.refine_restarts``, default 1).
-    grid : Grid
-        The grid of losses.
-    sets : np.ndarray
-        Mask of the sets whose loss is minimised.
-
-    Returns
-    -------
-    choice, loss, evaluations, converged
-        As :func:`refine`, of the best start (evaluations summed over the starts).
-    starts : list[dict]
-        Per start: its grid index, grid loss, refined loss and whether it converged.
-    """
-    n = int(ctx.candidates.settings.get("refine_restarts", 1))
-    best, runs, total = None, [], 0
-    for idx in grid.starts(sets, n):
-        choice, loss, nfev, ok = refine(ctx, grid, idx, sets)
-        total += nfev
-        runs.append({"start": list(idx), "grid_loss": float(grid.loss[idx][sets].sum()), "loss": loss,
-                     "converged": ok})
-        if best is None or loss < best[1]:
-            best = (choice, loss, ok, idx)
-    return best[0], best[1], total, best[2], runs
 
 
 def passing_tradeoff(grid: Grid, idx) -> dict:

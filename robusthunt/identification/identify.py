@@ -59,7 +59,9 @@ from .evidence import (  # noqa: F401 (re-exported)
     load_evidence,
     set_losses,
 )
-from .fit import Context, Grid, apply_choice, passing_tradeoff, prior_choice, refine_from_starts, search_grid
+from .fit import Context, Grid, apply_choice, passing_tradeoff, search_grid
+from .prior import prior_choice
+from .restarts import refine_from_starts
 from .vehicle_file import identified_section  # noqa: F401  (part of this module's interface)
 
 # ----------------------------------------------------------------------------- the identification

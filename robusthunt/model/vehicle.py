@@ -85,8 +85,7 @@ FIELDS: dict[str, tuple[str, str, str]] = {
     "carbody_roll_inertia": ("assumed", "inertia", "positive"),
     "carbody_yaw_inertia": ("assumed", "inertia", "positive"),
 }
-#: fields a vehicle file may leave out (then None: the model uses the printed values)
-OPTIONAL = frozenset({"carbody_roll_inertia", "carbody_yaw_inertia"})
+OPTIONAL = frozenset({"carbody_roll_inertia", "carbody_yaw_inertia"})  # may be left out (None: printed values)
 #: fields that the identification (robusthunt.identification.identify) may set: they may sit in
 #: ``[assumed]`` (a handbook value) or in ``[identified]`` of the generated ``identified.toml``
 #: (a value identified from the paper's own evidence), never in both.
@@ -180,15 +179,13 @@ class Vehicle:
     n_secondary : int
         Air springs (and secondary vertical dampers) per bogie.
     creep_factor : float
-        Factor on the printed creep coefficients, > 0 (the contact patch of worn, conformal profiles
-        or a higher load gives more than the printed Kalker values, contamination less).
+        Factor on the printed creep coefficients, > 0 (may exceed 1: a larger contact patch).
     carbody_inertias_exchanged : int
         ``1`` if the printed carbody roll and yaw inertias are taken as exchanged, else ``0``.
     carbody_roll_inertia : float | None, default None
         Carbody roll inertia overriding the printed one, kg m²; ``None`` to use the printed value.
     carbody_yaw_inertia : float | None, default None
-        Carbody yaw inertia overriding the printed one, kg m²; ``None`` to use the printed value
-        (left out of the key when ``None``: the vehicles without it keep their keys).
+        Carbody yaw inertia overriding the printed one, kg m²; ``None``: printed (and out of the key).
     source : str, optional
         The vehicle file the values were read from (not compared).
     sha256 : str, optional
@@ -286,11 +283,7 @@ class Vehicle:
 
     @property
     def I_c_yaw(self) -> float:
-        """Carbody yaw inertia used by the model [kg m²].
-
-        ``carbody_yaw_inertia`` where the file gives one (identified in its physical range), else
-        the printed I_cz, or I_cx if the inertias are exchanged.
-        """
+        """Carbody yaw inertia used [kg m²]: ``carbody_yaw_inertia``, else printed I_cz (I_cx if exchanged)."""
         if self.carbody_yaw_inertia is not None:
             return self.carbody_yaw_inertia
         return self.I_cx if self.carbody_inertias_exchanged else self.I_cz

@@ -48,6 +48,8 @@ from ..analysis import verdicts
 from ..identification import acceptance
 from ..names import INDEX_NAMES
 from . import latex
+from .claims_rule import share_origin as _share_origin
+from .claims_rule import share_origin_short as _share_origin_short
 
 SECTION = "claims"
 """The fragment's name: ``generated/numbers-claims.json``."""
@@ -84,13 +86,13 @@ class ClaimInputs:
         ζ_norm (:func:`robusthunt.paper.families_tables.condition`).
     rule_share : float
         The default rule's ``min_wheelset_share``.
-    rule_derived : bool, default False
-        The default rule file holds the generated derivation of the model before its fit, and that
-        derivation's key is the current one (:func:`robusthunt.paper.claims_files.rule_is_derived`).
     rule_counts : Mapping[str, Mapping[str, int]]
         ``search`` (Section 3's matching rules) and ``sets`` (Section 4's statements): verdict → count.
     counts : Sequence[Mapping]
         The three single-index counts: ``word`` (First, ...), ``ratio`` (LaTeX text) and ``verdict``.
+    rule_derived : bool, default False
+        The default rule file holds the generated derivation of the model before its fit, and that
+        derivation's key is the current one (:func:`robusthunt.paper.claims_files.rule_is_derived`).
     """
 
     ident: Mapping
@@ -315,36 +317,6 @@ def _sets_verdicts(inputs: ClaimInputs) -> str:
         text += (f"; each of the {_n(len(inputs.misses))} misses lies at most "
                  f"{latex.fmt(max(inputs.misses), 4)} beyond its bound")
     return text
-
-
-def _share_fitted(inputs: ClaimInputs) -> bool:
-    fitted = inputs.earlier["chosen"].get("min_wheelset_share")
-    return fitted is not None and abs(float(fitted) - float(inputs.rule_share)) <= 1e-12
-
-
-def _share_origin(inputs: ClaimInputs) -> str:
-    """Where the rule's values come from: derived before the fit (the generated derivation holds), or not;
-    and whether its wheelset threshold is the first identification's fitted value."""
-    fitted = inputs.earlier["chosen"].get("min_wheelset_share")
-    other = "" if fitted is None else f" ({latex.fmt(float(fitted), 2)})"
-    if inputs.rule_derived:
-        head = ("are derived before the fit, none chosen: the band's top from Klingel's kinematic frequency, the "
-                "two thresholds as the gaps of the modes' own distributions in the model before its fit")
-        tail = ("; its wheelset threshold equals the first identification's fitted value" if _share_fitted(inputs)
-                else f"; its wheelset threshold ({inputs.rule_share:.3g}) is not the first identification's "
-                     f"fitted value{other}")
-        return head + tail
-    if _share_fitted(inputs):
-        return "are not derived: its wheelset threshold is a reading equal to the first identification's fitted value"
-    return (f"are not derived from the current model before its fit (its wheelset threshold {inputs.rule_share:.3g} "
-            f"is not the first identification's fitted value{other})")
-
-
-def _share_origin_short(inputs: ClaimInputs) -> str:
-    """:func:`_share_origin` for the Conclusions."""
-    if inputs.rule_derived:
-        return "are derived before the fit"
-    return "include a reading, not derived" if _share_fitted(inputs) else "are not derived from the current model"
 
 
 def _pct(x: float) -> str:

@@ -19,7 +19,9 @@ from collections.abc import Mapping, Sequence
 
 import pandas as pd
 
+from .. import names
 from ..identification import acceptance
+from ..names import INDEX_NAMES
 from . import latex
 
 
@@ -240,3 +242,110 @@ def prediction_tex(result: Mapping) -> str:
                 "out within the cross-validation bound of in sample, no worse than unfitted, below naive, and "
                 "enough sets).", label="tab:ident-prediction", size=r"\footnotesize")
 
+
+def acceptance_text(result: Mapping, accepted: Mapping) -> str:
+    """Which acceptance criteria (``[acceptance]`` of ``data/evidence.toml``) an identification misses, in words.
+
+    Parameters
+    ----------
+    result : Mapping
+        The identification result (``mae``, ``verdicts``, ``acceptance``).
+    accepted : Mapping
+        The ``[acceptance]`` table: ``table3_mae_max``, ``min_sets_passing_table1``.
+
+    Returns
+    -------
+    str
+        LaTeX: "all are met" or "missed: ..." with the numbers.
+    """
+    missed = []
+    for n in INDEX_NAMES:
+        if result["mae"][n] > accepted["table3_mae_max"][n]:
+            missed.append(f"the Table~3 MAE of {names.INDEX_TEX[n]} ({latex.fmt(result['mae'][n], 4)} "
+                          f"$>$ {latex.fmt(accepted['table3_mae_max'][n], 3)})")
+    passing = sum(result["verdicts"]["passes_table1"])
+    if passing < accepted["min_sets_passing_table1"]:
+        missed.append(f"the sets passing Table~1 ({passing} $<$ {accepted['min_sets_passing_table1']})")
+    for n in INDEX_NAMES:
+        v = result["acceptance"][n]
+        if not v["predictive"]:
+            missed.append(f"{names.INDEX_TEX[n]} predicted no better than unfitted (left out "
+                          f"{latex.fmt(v['left_out'], 4)}, unfitted {latex.fmt(v['unfitted'], 4)})"
+                          if not v.get("beats_unfitted", True) else
+                          f"{names.INDEX_TEX[n]} left out {latex.fmt(v['ratio'], 2)} times in sample")
+    return "all are met" if not missed else "missed: " + "; ".join(missed)
+
+
+def held(result: Mapping) -> pd.DataFrame:
+    """The held values' one-at-a-time profiles (fit loss), one column per value.
+
+    Parameters
+    ----------
+    result : Mapping
+        An identification result.
+
+    Returns
+    -------
+    pd.DataFrame
+        Index: the values tried; one column per held value.
+    """
+    return pd.DataFrame({k: pd.Series(v["loss"], index=[f"{x:.3f}" for x in v["values"]])
+                         for k, v in result["held"].items()})
+
+
+def held_verdicts(result: Mapping) -> pd.DataFrame:
+    """Per held value: kept, best over its range, the loss gained by fitting it, and the verdict.
+
+    Parameters
+    ----------
+    result : Mapping
+        An identification result.
+
+    Returns
+    -------
+    pd.DataFrame
+        Columns kept, best, gain, threshold, spread, justified.
+    """
+    v = acceptance.held_verdicts(result["held"], result["profiles"]["delta"])
+    frame = pd.DataFrame(v).T
+    frame["threshold"] = result["profiles"]["delta"]
+    return frame[["kept", "best", "gain", "threshold", "spread", "justified"]]
+
+
+def folds(result: Mapping) -> pd.DataFrame:
+    """The choice of each leave-one-set-out fold.
+
+    Parameters
+    ----------
+    result : Mapping
+        An identification result.
+
+    Returns
+    -------
+    pd.DataFrame
+        One row per fold: the set left out and the choice.
+    """
+    return pd.DataFrame([{"left out": f["left_out"], **{k: f["choice"][k] for k in result["chosen"]}}
+                         for f in result["folds"]])
+
+
+def population(reports: Mapping[str, Mapping]) -> pd.DataFrame:
+    """The population check of each model's hunting rule (:mod:`robusthunt.search.population`), side by side.
+
+    Parameters
+    ----------
+    reports : Mapping[str, Mapping]
+        Model name → population report.
+
+    Returns
+    -------
+    pd.DataFrame
+        One column per model.
+    """
+    return pd.DataFrame({m: {"evaluations": r["n_evaluations"], "frame modes reported as hunting": r["frame_picks"],
+                             "largest frame share of a reported mode": round(r["max_frame_share"], 3),
+                             f"picks changed by the worst {100 * r['criteria']['move']:g} % move [%]":
+                                 round(100 * r["max_changed"], 3),
+                             "designs with a changed pick, worst move [%]":
+                                 round(100 * max(r["changed_designs"].values()), 2),
+                             "passes": r["passes"]} for m, r in reports.items()})
