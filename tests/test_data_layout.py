@@ -33,7 +33,12 @@ def _old(path: str) -> str:
     return r.stdout
 
 
-@pytest.mark.parametrize("name", sorted(OLD_FILES))
+#: models whose values changed on purpose after the move (then checked against the move, 2026-12-20):
+#: the physical model's rule was derived and its values refitted on 2026-12-23
+CHANGED_SINCE = {"physical"}
+
+
+@pytest.mark.parametrize("name", sorted(set(OLD_FILES) - CHANGED_SINCE))
 def test_every_model_loads_as_before_the_move(tmp_path, name):
     """Vehicle (every field), rule and settings equal those read from the files before the move."""
     assert set(OLD_FILES) == set(paths.MODELS)

@@ -116,7 +116,7 @@ def test_range_changes_count_nothing_at_the_rules_own_value(setup, small):
     assert wide["changed_anywhere"] >= max(x for x in wide["changed"] if x is not None) > 0
 
 
-def test_shipped_thresholds_are_current_and_rederive_on_a_small_population(setup, small):
+def test_shipped_thresholds_are_current_and_rederive_on_a_small_population(setup):
     derived = json.loads(fam.DERIVED.read_text(encoding="utf-8"))
     spec, rspec = fam.load_spec(), ff.load_report_spec()
     designs = load_population(rspec.population).designs[:rspec.n_designs]
@@ -124,10 +124,10 @@ def test_shipped_thresholds_are_current_and_rederive_on_a_small_population(setup
     assert derived["key"] == fr.report_key(setup, designs, conds, spec, rspec)
     assert json.loads(fr.REPORT.read_text(encoding="utf-8"))["key"] == derived["key"]
     assert derived["inputs"]["n_designs"] >= 2000
-    # re-derived from 60 designs at three conditions, the tree sorts the modes as the shipped thresholds do
-    _, table, families = small
+    # re-derived from 200 designs at every index condition, the tree sorts the modes as the shipped thresholds do
+    table = ff.population_modes(designs[:200], conds, setup=setup)
     th, _ = fam.derive_thresholds(table, spec)
-    assert np.mean(fam.classify(table, th, spec) == families) > 0.99
+    assert np.mean(fam.classify(table, th, spec) == fam.classify(table, fam.load_thresholds(), spec)) > 0.99
 
 
 def test_bad_report_inputs_name_the_field(tmp_path):

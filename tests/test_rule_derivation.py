@@ -47,9 +47,10 @@ def test_derive_refuses_a_sample_without_a_gap():
 
 
 def test_band_top_is_klingels_frequency_by_hand():
-    v = rh.load("physical").vehicle
+    m = rh.load("physical")
+    v = m.vehicle
     by_hand = (350 / 3.6) * np.sqrt(0.30 / (v.r_0 * v.l0)) / (2 * np.pi)
-    assert rd.band_top_hz(v, [(200.0, 0.05), (350.0, 0.30), (350.0, 0.17)]) == pytest.approx(by_hand, rel=1e-12)
+    assert rd.band_top_hz([(200.0, 0.05), (350.0, 0.30), (350.0, 0.17)], setup=m) == pytest.approx(by_hand, rel=1e-12)
 
 
 def test_the_rule_file_holds_the_generated_derivation_of_the_current_inputs():

@@ -192,7 +192,8 @@ def test_appendix_table_1_is_a_row_with_what_the_model_changes():
     changed = v.I_c_roll != v.I_cx or v.I_c_yaw != v.I_cz or v.creep_factor != 1
     assert row["verdict"] == (scorecard.INPUT_CHANGED if changed else scorecard.INPUT)
     assert row["artefact"] == "tables/appendix_vehicle.tex, tables/assumptions_model.tex"
-    as_printed = setup.replace(vehicle=v.replace(carbody_roll_inertia=None, carbody_inertias_exchanged=0,
+    as_printed = setup.replace(vehicle=v.replace(carbody_roll_inertia=None, carbody_yaw_inertia=None,
+                                                 carbody_inertias_exchanged=0,
                                                  creep_factor=1.0))
     row = scorecard.build(frame, ours, None, setup=as_printed).set_index("item").loc[scorecard.APPENDIX_TABLE[0]]
     assert row["verdict"] == scorecard.INPUT and row["ours"] == "every value used as printed"

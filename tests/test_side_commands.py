@@ -3,7 +3,8 @@ import importlib
 
 import pytest
 
-SIDE = ("shipped", "computed", "rendered", "outputs", "readme", "population", "eigen_check", "rerun", "readings", "rule_derivation")
+SIDE = ("shipped", "computed", "rendered", "outputs", "readme", "population", "eigen_check", "rerun", "readings",
+        "rule_derivation")
 
 
 @pytest.mark.parametrize("name", SIDE)

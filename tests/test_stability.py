@@ -54,7 +54,7 @@ def test_stiff_wheelset_stable_at_every_speed():
 
 # --- the hunting-mode rule -------------------------------------------------------------
 
-def test_rule_picks_a_wheelset_bogie_mode_not_the_slow_carbody_mode(vehicle, rule, table3_designs):
+def test_rule_picks_a_wheelset_bogie_mode_not_a_less_damped_non_hunting_one(vehicle, rule, table3_designs):
     parts = statespace.system_parts(vehicle)
     A = statespace.state_matrix_for(parts, units.design_to_si(table3_designs[0]), 350 / 3.6, 0.17)
     m = modes.modes(A, parts.model, rule)
@@ -62,13 +62,15 @@ def test_rule_picks_a_wheelset_bogie_mode_not_the_slow_carbody_mode(vehicle, rul
     assert h > 0, "the least damped mode is not the hunting mode"
     before = np.arange(h)
     fails = ((m.freq_hz[before] < rule.f_min_hz) | (m.freq_hz[before] > rule.f_max_hz)
-             | (m.shares[before, 0] < rule.min_wheelset_share) | (m.shares[before, 1] > rule.max_frame_share))
+             | (m.shares[before, 0] < rule.min_wheelset_share) | (m.shares[before, 1] > rule.max_frame_share)
+             | (m.frame_relative[before] > rule.max_frame_relative))
     assert fails.all()                                             # every less damped mode fails the rule
-    slow_carbody = (m.freq_hz[before] < 1.0) & (m.shares[before, 2] > 0.9) & (m.shares[before, 0] < 0.01)
-    assert slow_carbody.any()                                      # among them a slow carbody mode
+    # among them the wheelsets' own modes far above the band and the frames' modes on their primary suspension
+    assert (m.freq_hz[before] > rule.f_max_hz).any() and (m.frame_relative[before] > rule.max_frame_relative).any()
     assert rule.f_min_hz <= m.freq_hz[h] <= rule.f_max_hz
     assert m.shares[h, 0] + m.shares[h, 1] > 0.5                   # wheelsets + frames move
     assert m.shares[h, 1] <= rule.max_frame_share                  # and it is not a frame mode
+    assert m.frame_relative[h] <= rule.max_frame_relative
     # lightly damped frame modes above the band are not hunting
     frame_modes = (m.freq_hz > 14) & (m.shares[:, 1] > 0.5)
     assert frame_modes.any() and not frame_modes[h]

@@ -38,7 +38,7 @@ from ..errors import RobusthuntError
 from ..key import artefact_key
 from ..model import eigen, units
 from ..model.modes import HuntingRule
-from ..model.vehicle import Vehicle
+from ..model.setup import resolve
 from ..store import jsonable, write_text_atomic
 
 SPEC = paths.DATA / "rule_derivation.toml"
@@ -112,15 +112,15 @@ def load_spec(path: str | Path | None = None) -> DerivationSpec:
     return spec
 
 
-def band_top_hz(vehicle: Vehicle, conds) -> float:
+def band_top_hz(conds, *, setup=None) -> float:
     """The free wheelset's kinematic frequency at the condition where it is largest, Hz.
 
     Parameters
     ----------
-    vehicle : Vehicle
-        The vehicle (r0, l0), SI.
     conds : iterable of (float, float)
         (speed [km/h], conicity) of the index conditions.
+    setup : robusthunt.models.Setup | None, default None
+        The model (its vehicle's r0 and l0); ``None`` for the default model.
 
     Returns
     -------
@@ -130,9 +130,10 @@ def band_top_hz(vehicle: Vehicle, conds) -> float:
     Examples
     --------
     >>> import robusthunt as rh
-    >>> round(band_top_hz(rh.load("physical").vehicle, [(350.0, 0.30), (200.0, 0.05)]), 2)
+    >>> round(band_top_hz([(350.0, 0.30), (200.0, 0.05)], setup=rh.load("physical")), 2)
     14.46
     """
+    vehicle = resolve(setup).vehicle
     return max(klingel_frequency(float(units.kmh_to_ms(kmh)), lam, vehicle.r_0, vehicle.l0)
                for kmh, lam in conds) / (2 * math.pi)
 
@@ -271,7 +272,7 @@ def build(spec: DerivationSpec | None = None) -> dict:
     model, designs, conds = inputs(spec)
     t0 = time.perf_counter()
     table = population_modes(designs, conds, setup=model)
-    rule, record = derive(table, band_top_hz(model.vehicle, conds), spec)
+    rule, record = derive(table, band_top_hz(conds, setup=model), spec)
     return jsonable({"key": derivation_key(model, designs, conds, spec), "rule": dataclasses.asdict(rule),
                      "rule_file": dataclasses.asdict(rounded(rule, spec.significant)), "record": record,
                      "n_designs": int(len(designs)), "n_conditions": len(conds), "n_modes": int(len(table)),
