@@ -18,6 +18,8 @@ PACKAGE = ROOT / "robusthunt"
 
 #: names used from outside the checked files by design, each with its reason
 ALLOWED = {
+    "inertia_ranges": "computes the candidates file's carbody inertia ranges (the file holds the numbers; "
+                      "tests/test_physical_ranges.py checks them; a user recomputing them for another body)",
     "main": "the entry point of each `python -m robusthunt.<module>` command line",
     "GSA_COLUMNS": "the documented column schema of robusthunt.beyond.gsa's result table (tests check it)",
     "HISTORY_COLUMNS": "the documented column schema of robusthunt.beyond.moo's histories (tests check it)",

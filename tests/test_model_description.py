@@ -22,8 +22,8 @@ def test_table_a2_states_the_default_models_rule_and_files():
     rule = tomllib.loads((FOLDER / "hunting_rule.toml").read_text(encoding="utf-8"))["rule"]
     tex = plain(tables.model_assumptions_tex(rh.load()))
     row = next(line for line in tex.splitlines() if line.startswith("hunting-mode rule"))
-    assert f"{rule['min_wheelset_share']:.2f}" in row and f"{rule['max_frame_share']:.2f}" in row
-    assert "bogie-frame share" in row                                       # the frame clause
+    assert f"{rule['min_wheelset_share']:.3g}" in row and f"{rule['max_frame_relative']:.3g}" in row
+    assert "relative to rigid bogies" in row                                # the frame clause
     assert f"robusthunt/data/models/{paths.DEFAULT_MODEL}/hunting_rule.toml" in row
     assert not re.search(r"(?<![\w/])data/(?:physical/)?hunting_rule\.toml", tex)   # no old path
     for name in ("vehicle.toml", "index_settings.toml"):
@@ -45,7 +45,8 @@ def test_table_a2_states_the_inertias_as_the_model_uses_them():
 
 def test_a_printed_reading_says_so():
     setup = rh.load()
-    as_printed = setup.vehicle.replace(carbody_roll_inertia=None, carbody_inertias_exchanged=0)
+    as_printed = setup.vehicle.replace(carbody_roll_inertia=None, carbody_yaw_inertia=None,
+                                       carbody_inertias_exchanged=0)
     text = tables.carbody_inertias_text(setup.replace(vehicle=as_printed))
     assert text.count("(as printed)") == 2 and "identified" not in text
     exchanged = tables.carbody_inertias_text(setup.replace(vehicle=as_printed.replace(carbody_inertias_exchanged=1)))

@@ -378,10 +378,12 @@ def hunting_rule_text(rule) -> str:
     frame = (rf" and whose bogie-frame share is $\leq$ {fmt(rule.max_frame_share, 2)}"
              if rule.max_frame_share < 1 else "")
     if math.isfinite(rule.max_frame_relative):
-        frame += (rf" and whose frames' energy relative to rigid bogies is $\leq$ {fmt(rule.max_frame_relative, 2)}"
+        frame += (rf" and whose frames' energy relative to rigid bogies is $\leq$ {rule.max_frame_relative:.3g}"
                   " of the mode's")
-    return (rf"Among oscillatory modes with {fmt(rule.f_min_hz, 1)}\,Hz $\leq f \leq$ {fmt(rule.f_max_hz, 1)}\,Hz "
-            rf"whose wheelset kinetic-energy share is $\geq$ {fmt(rule.min_wheelset_share, 2)}{frame}, "
+    band = (rf"below {fmt(rule.f_max_hz, 1)}\,Hz" if rule.f_min_hz == 0 else
+            rf"with {fmt(rule.f_min_hz, 1)}\,Hz $\leq f \leq$ {fmt(rule.f_max_hz, 1)}\,Hz")
+    return (rf"Among oscillatory modes {band} "
+            rf"whose wheelset kinetic-energy share is $\geq$ {rule.min_wheelset_share:.3g}{frame}, "
             r"the hunting mode is the least damped one (largest $\zeta$); none: $\zeta$ undefined")
 
 
