@@ -245,9 +245,9 @@ def test_identified_values_inside_their_ranges(result):
         lo, hi = p["interval"]
         assert x.min <= lo <= p["value"] <= hi <= x.max
         near = min(p["value"] - x.min, x.max - p["value"]) <= frac * (x.max - x.min)
-        assert p["at_bound"] == near
+        assert bool(p["at_bound"]) == near                   # a bool (older results) or the end ("min", "max", "")
         if x.target == "vehicle":
-            assert ident[x.field]["at_bound"] == near          # the flag reaches the vehicle file
+            assert bool(ident[x.field]["at_bound"]) == near    # the flag reaches the vehicle file
     for d in c.discrete:
         assert result["chosen"][d.field] in d.values
 
