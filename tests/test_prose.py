@@ -18,7 +18,8 @@ from robusthunt.paper import prose
 MANUSCRIPT_ALLOWED = (
     prose.Allowed(r"Sections~?\s*3\.3--3\.5", "the paper's section numbers (a cross-reference)"),
     prose.Allowed(r"``[^`']*''", "a quotation of the paper's own words, numbers included"),
-    prose.Allowed(r"\\ifnum\\[A-Za-z]+>0", "a TeX test whether a generated count is above zero (a clause shown only then)"),
+    prose.Allowed(r"\\ifnum\\[A-Za-z]+>0", "a TeX test whether a generated count is above zero (a clause shown "
+                  "only then)"),
 )
 SOURCES = ("main.tex", "forensics_section.tex")
 
