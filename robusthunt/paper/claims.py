@@ -190,7 +190,7 @@ def table3_deviations(inputs: ClaimInputs) -> list[dict]:
     Returns
     -------
     list of dict
-        ``set``, ``index``, ``deviation`` (|ours - published|), ``fit_tol``, ``within_fit``
+        ``set``, ``index``, ``deviation`` (``abs(ours - published)``), ``fit_tol``, ``within_fit``
         and ``verdict`` (at the report's tolerance), one per published value.
     """
     r = inputs.ident
