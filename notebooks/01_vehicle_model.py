@@ -183,8 +183,8 @@ show.Table(families_tables.conditions_frame(fam), f"The family of the pick per c
 # %%
 readings = readings_tables.load()
 latex.write_tex(out.tables, "readings", readings_tables.table_tex(readings))
-show.Table(readings_tables.frame(readings), f"Each reading of an open convention ({readings['model']} model, "
-           f"{readings['n_designs']:,} designs of the paper-size search; MAE -).")
+show.Table(readings_tables.narrow_frame(readings), f"Each reading of an open convention ({readings['model']} model, "
+           f"{readings['n_designs']:,} designs of the paper-size search; MAE of each index -).")
 
 # %% tags=["remove-input"]
 hunt = table[table["hunting"]].iloc[0] if table["hunting"].any() else None

@@ -238,7 +238,7 @@ def test_pages_fit_their_column_at_1400_px(server, browser, tmp_path_factory):
         if fit["n_out"] or fit["page"][0] > fit["page"][1] or fit["wide_tables"]:
             problems[path] = fit
         page.close()
-    assert not problems, problems
+    assert not problems, {p: f["wide_tables"] for p, f in problems.items()} or problems
 
 
 def test_unbounded_sides_are_open():

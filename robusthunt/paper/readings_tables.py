@@ -66,6 +66,24 @@ def frame(report: Mapping) -> pd.DataFrame:
     return pd.DataFrame([{c: r[c] for c in ["reading", *cols]} for r in report["rows"]]).set_index("reading")
 
 
+def narrow_frame(report: Mapping) -> pd.DataFrame:
+    """:func:`frame` narrow enough for the docs site's column: no label (``data/readings.toml`` has it), short names.
+
+    Parameters
+    ----------
+    report : Mapping
+        The readings report.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Index: reading; the MAE of each index (named by the index), ``sets``, ``passed``, the three
+        counts and ``changed`` (verdicts changed).
+    """
+    short = {**{f"mae_{i}": i for i in INDEX_NAMES}, "sets_passing": "sets", "verdicts_changed": "changed"}
+    return frame(report).drop(columns=["label"]).rename(columns=short)
+
+
 def label_tex(label: str) -> str:
     """A reading's label as LaTeX: escaped, the index names as the manuscript's macros.
 
