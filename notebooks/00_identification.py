@@ -48,8 +48,8 @@ from robusthunt import paths
 from robusthunt.analysis import models
 from robusthunt.analysis.indices import load_index_settings
 from robusthunt.analysis.thresholds import load_conditions, load_thresholds
-from robusthunt.identification import checks, identify
-from robusthunt.paper import display, latex, outputs, plots, plots_identify
+from robusthunt.identification import checks, held_refit, identify
+from robusthunt.paper import display, held_text, latex, outputs, plots, plots_identify
 from robusthunt.paper import identification as tables
 from robusthunt.paper import identification_checks as check_tables
 from robusthunt.paper import params as parameters
@@ -198,6 +198,17 @@ display.Table(check_tables.full_sample(phys_full), "The chosen values refined on
 # %%
 display.Table(tables.held_verdicts(phys), "The held heights (m) and their profile gains.", index=True)
 
+# %% [markdown]
+# A height whose profile does not justify holding it is refitted here together with the
+# continuous values, from the identified ones, with the fit's own loss and optimiser
+# (`held_refit.cached_held_refit`, a check cached beside the result; it never chooses).  Where
+# it lands at an end of its range that no source declares a physical limit, it stays held.
+
+# %%
+phys_held = held_refit.cached_held_refit("physical")
+display.Table(held_text.refit_table(phys, phys_held), "The unjustified heights refitted with the continuous values.",
+              index=True)
+
 # %%
 display.Table(tables.folds(phys), "The values identified with each set left out.")
 
@@ -227,7 +238,7 @@ display.Table(tables.three_models(result, phys, acc["table3_mae_max"]),
 
 # %%
 numbers = tables.macros(result, phys, pop, cands.settings, evidence, acc, hold, phys_misses, phys_screen,
-                        phys_full)
+                        phys_full, phys_held)
 latex.update_numbers(out.generated, "00", numbers)
 out.check(outputs.files("00_identification"))
 display.macros_line(numbers, out.generated, "00")

@@ -9,6 +9,7 @@ reads these; none spells an index or a parameter symbol itself.
 * Design parameters (Section 2.2, Table 2), in the order of every design array:
   :data:`PARAMETER_NAMES`, their units (the paper's: kN/mm, kN s/m)
   :data:`PARAMETER_UNITS`, LaTeX symbols :data:`PARAMETER_TEX`.
+* The identification's values in the manuscript's words: :data:`IDENTIFIED_TEX`.
 * The five intervals of Table 2: :data:`LEVELS`.
 """
 from __future__ import annotations
@@ -34,6 +35,12 @@ PARAMETER_TEX: dict[str, str] = {"kpx": r"$k_{px}$", "kpy": r"$k_{py}$", "csx": 
                                  "kncsx": r"$k_{ncsx}$", "kncsy": r"$k_{ncsy}$"}
 #: a unit as LaTeX text (thin space in kN s/m)
 UNIT_TEX: dict[str, str] = {"kN/mm": "kN/mm", "kN s/m": r"kN\,s/m"}
+
+#: the identification's continuous and held values in the manuscript's words (math mode included)
+IDENTIFIED_TEX: dict[str, str] = {"b_yd": r"$b_{yd}$", "creep_factor": "the factor on the Kalker coefficients",
+                                  "carbody_roll_inertia": "the carbody roll inertia",
+                                  "carbody_yaw_inertia": "the carbody yaw inertia",
+                                  "h_c": r"$h_c$", "h_s": r"$h_s$", "h_ld": r"$h_{ld}$", "h_f": r"$h_f$"}
 
 #: the five intervals of each parameter's range (Table 2), numbered 1-5
 LEVELS: tuple[str, ...] = ("Min", "Small", "Medium", "Large", "Max")

@@ -265,9 +265,6 @@ def _default_indices(published):
     return indices.robust_indices(d, models.load())
 
 
-@pytest.mark.xfail(strict=True, reason="acceptance criterion NOT MET by the identification of 2026-12-23: zeta_norm's "
-                                       "Table 3 MAE is 0.0183 against table3_mae_max 0.015 (data/evidence.toml, "
-                                       "not moved). Strict: meeting it means removing this mark.")
 def test_default_model_meets_table3_acceptance(published, default_result):
     """Issues #7, #13: Table 3 MAE of the default model within the accepted bounds (data/evidence.toml)."""
     assert models.DEFAULT == "physical"
@@ -281,9 +278,6 @@ def test_default_model_meets_table3_acceptance(published, default_result):
         assert mae[name] <= acc["table3_mae_max"][name], (name, mae[name])
 
 
-@pytest.mark.xfail(strict=True, reason="NOT MET by the identification of 2026-12-23: std(zeta_lambda)'s left-out MAE "
-                                       "0.01586 is above the unfitted model's 0.01564. Strict: passing means "
-                                       "removing this mark.")
 def test_default_model_is_predictive_for_every_index(default_result):
     """Issue #13, point 3: left out within cv_ratio_max of in sample and no worse than unfitted."""
     verdicts = acceptance_module.per_index_verdicts(default_result["mae"], default_result["cv_mae"],
@@ -291,6 +285,10 @@ def test_default_model_is_predictive_for_every_index(default_result):
     assert all(v["predictive"] for v in verdicts.values()), verdicts
 
 
+@pytest.mark.xfail(strict=True, reason="NOT MET by the identification of 2026-12-24: s1 misses its own First "
+                   "Condition (zeta_low -0.2367 against -0.25) by 0.0133, more than zeta_low's MAE 0.0116; the "
+                   "manuscript's misses table and physMissesWithinMae report it. Strict: passing means removing "
+                   "this mark.")
 def test_default_model_misses_lie_within_its_own_error(published, default_result):
     """Every Table 1 / own-condition miss of s1-s6 is smaller than the model's Table 3 MAE of that index."""
     ours = _default_indices(published)

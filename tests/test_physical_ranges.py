@@ -64,9 +64,6 @@ def test_a_physical_limit_needs_a_source(tmp_path):
     assert math.isfinite(rh.load("physical").vehicle.I_c_yaw)
 
 
-@pytest.mark.xfail(strict=True, reason="the identification of 2026-12-23 puts the carbody roll inertia at the lower "
-                   "end of its computed range (a homogeneous body), which the candidates file did not declare a "
-                   "physical limit before the fit; reported in the manuscript, not moved")
 def test_no_adopted_value_of_the_default_model_sits_at_an_undeclared_bound():
     """Every continuous value of the stored identification: not within bound_flag_fraction of an end of its
     range, unless that end is declared a physical limit in the candidates file (recomputed here)."""

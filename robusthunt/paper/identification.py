@@ -23,7 +23,7 @@ import pandas as pd
 from .. import names, paths
 from ..identification import acceptance, identify
 from ..names import INDEX_NAMES
-from . import identification_checks, latex
+from . import held_text, identification_checks, latex
 from .identification_checks import acceptance_text, failing_sets, folds, held, held_verdicts, population  # noqa: F401 (part of this module)
 
 #: the hold-out screening rows: passed Table 1, then the three single-index conditions
@@ -218,9 +218,11 @@ def model_macros(prefix: str, result: Mapping, evidence: pd.DataFrame) -> dict[s
     sets = result["sets"]
     pub = np.array(result["published"])
     tol = np.array(identify.fit_targets(evidence).tol)
-    # predictive: left out within cv_ratio_max of in sample AND no worse than the unfitted model
-    verdicts = acceptance.per_index_verdicts(result["mae"], result["cv_mae"], result["prior_mae"])
-    cv_not = [n for n in INDEX_NAMES if not verdicts[n]["predictive"]]
+    # predictive: the four checks of the per-set report (acceptance.prediction_report: left out within
+    # cv_ratio_max of in sample, no worse than the unfitted model, below the naive predictor, and
+    # beating the unfitted model in enough sets), the same verdict as the abstract's claims
+    report = acceptance.prediction_report(result)
+    cv_not = [n for n in INDEX_NAMES if report[n]["verdict"] != "predictive"]
     chosen, prior = result["chosen"], result["prior"]
     out = {
         "Key": result["key"],
@@ -231,8 +233,9 @@ def model_macros(prefix: str, result: Mapping, evidence: pd.DataFrame) -> dict[s
         "FittedValues": latex.fmt(result["n_fitted_values"]),
         "NotPredictive": ", ".join(names.INDEX_TEX[n] for n in cv_not) if cv_not else "none",
         "NNotPredictive": latex.fmt(len(cv_not)),
-        "CvVerdict": ("the fit predicts every index, and every identified value is adopted" if not cv_not else
-                      "the fit does not predict " + ", ".join(names.INDEX_TEX[n] for n in cv_not)),
+        "CvVerdict": ("the fit is shown predictive for every index, and every identified value is adopted"
+                      if not cv_not else
+                      "the fit is not shown predictive for " + ", ".join(names.INDEX_TEX[n] for n in cv_not)),
         "BYd": latex.fmt(chosen["b_yd"], 3),
         "BYdPrior": latex.fmt(prior["b_yd"], 2),
         "Creep": latex.fmt(chosen["creep_factor"], 3),
@@ -257,8 +260,11 @@ def model_macros(prefix: str, result: Mapping, evidence: pd.DataFrame) -> dict[s
     cont = result.get("profiles", {}).get("continuous", {})
     undeclared = [f for f, r in cont.items() if r.get("at_undeclared_bound", False) is True]
     declared = [f for f, r in cont.items() if r.get("at_bound") and not r.get("at_undeclared_bound", True)]
-    out["UndeclaredBounds"] = ", ".join(f.replace("_", r"\_") for f in undeclared) if undeclared else "none"
-    out["DeclaredBounds"] = ", ".join(f.replace("_", r"\_") for f in declared) if declared else "none"
+    def word(f: str) -> str:
+        return names.IDENTIFIED_TEX.get(f, f.replace("_", r"\_"))
+
+    out["UndeclaredBounds"] = ", ".join(word(f) for f in undeclared) if undeclared else "none"
+    out["DeclaredBounds"] = ", ".join(word(f) for f in declared) if declared else "none"
     out["BoundsVerdict"] = ("no adopted value lies at an undeclared end of its range" if not undeclared else
                             "adopted at an undeclared end of its range: " + out["UndeclaredBounds"])
     if "carbody_inertias_exchanged" in chosen:
@@ -279,7 +285,7 @@ def model_macros(prefix: str, result: Mapping, evidence: pd.DataFrame) -> dict[s
 
 def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidates_settings: Mapping,
            evidence: pd.DataFrame, accepted: Mapping, hold: pd.DataFrame, phys_misses: pd.DataFrame,
-           phys_screen: Mapping, phys_full: Mapping) -> dict[str, str]:
+           phys_screen: Mapping, phys_full: Mapping, phys_held: Mapping) -> dict[str, str]:
     """The numbers of Section 2.1 that the manuscript quotes, as LaTeX macro text.
 
     Parameters
@@ -304,6 +310,8 @@ def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidate
         :func:`robusthunt.identification.checks.screen_against_full` of ``phys``.
     phys_full : Mapping
         :func:`robusthunt.identification.checks.full_sample_refinement` of ``phys``.
+    phys_held : Mapping
+        :func:`robusthunt.identification.held_refit.held_refit` of ``phys``.
 
     Returns
     -------
@@ -313,10 +321,12 @@ def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidate
         (``physMisses…``: how many, how many within its Table 3 MAE, the largest distance
         beyond a bound [-]), the acceptance bounds, the hold-out screening, files (``…File``), what passing more
         sets costs on the physical model's candidate grid and its checks against the full std(ζ_par)
-        sample (:func:`robusthunt.paper.identification_checks.macros`).
+        sample (:func:`robusthunt.paper.identification_checks.macros`), the held heights and the values at
+        an end of their range (:func:`robusthunt.paper.held_text.macros`).
     """
     return {
         **identification_checks.macros(phys, phys_screen, phys_full),
+        **held_text.macros(phys, phys_held),
         "physMissesN": latex.fmt(len(phys_misses)),
         "physMissesWithinMae": latex.fmt(int(phys_misses["within_mae"].sum())),
         "physMissMax": latex.fmt(float(phys_misses["beyond"].max()) if len(phys_misses) else 0.0, 4),

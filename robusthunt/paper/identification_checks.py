@@ -59,7 +59,7 @@ def macros(phys: Mapping, phys_screen: Mapping, phys_full: Mapping) -> dict[str,
     -------
     dict of str to str
         :func:`passing_tradeoff_macros`, the screened and full passes (``physScreen…``,
-        ``physFull…``; ``physScreenOnly``: the sets that pass only with the screen) and the
+        ``physFull…``; ``physScreenChanged``: the sets that pass with one sample and not the other) and the
         full-sample refinement (``physFullRefine…``, ``physFullStartLoss``).
     """
     return {
@@ -72,8 +72,8 @@ def macros(phys: Mapping, phys_screen: Mapping, phys_full: Mapping) -> dict[str,
         "physFullRefineLoss": latex.fmt(phys_full["refined"]["loss"], 2),
         "physFullStartLoss": latex.fmt(phys_full["start"]["loss"], 2),
         "physFullRefineEvaluations": latex.fmt(phys_full["evaluations"]),
-        "physScreenOnly": failing_sets(phys["sets"], [not (a and not b) for a, b in
-                                                   zip(phys_screen["passes_screen"], phys_screen["passes_full"])]),
+        "physScreenChanged": failing_sets(phys["sets"], [a == b for a, b in
+                                                      zip(phys_screen["passes_screen"], phys_screen["passes_full"])]),
     }
 
 
