@@ -144,12 +144,36 @@ def cached_full_sample_refinement(name: str = "physical", force: bool = False) -
     dict
         :func:`full_sample_refinement`.
     """
+    return cached_check(name, "full_sample", full_sample_refinement, force)
+
+
+def cached_check(name: str, suffix: str, check, force: bool = False) -> dict:
+    """A check of a model's stored identification, cached beside it as ``<result>_<suffix>.json``.
+
+    The cache holds the identification's key; a different key (the identification was run
+    again) or ``force`` recomputes it.
+
+    Parameters
+    ----------
+    name : str
+        A model of :data:`IDENTIFICATIONS`.
+    suffix : str
+        The cache file's suffix (``full_sample``, ``held_refit``).
+    check : callable
+        ``check(result, candidates_path) -> dict``, JSON-able.
+    force : bool, default False
+        Recompute even if the cache is current.
+
+    Returns
+    -------
+    dict
+        The check's result.
+    """
     if name not in IDENTIFICATIONS:
         raise IdentificationError(f"model {name!r}: not identified (identified models: {', '.join(IDENTIFICATIONS)})")
     candidates, result_path, _ = IDENTIFICATIONS[name]
     result = load_result(result_path)
     if result is None:
         raise IdentificationError(f"{result_path}: missing; run `robusthunt --model {name} identify`")
-    path = Path(result_path).with_name(Path(result_path).stem + "_full_sample.json")
-    return cached_json(path, result["key"], lambda: full_sample_refinement(result, candidates), force,
-                       IdentificationError, "check")
+    path = Path(result_path).with_name(Path(result_path).stem + f"_{suffix}.json")
+    return cached_json(path, result["key"], lambda: check(result, candidates), force, IdentificationError, "check")

@@ -21,11 +21,12 @@ from typing import Any
 import numpy as np
 
 from ..model import units
-from ..store import cached_json, jsonable
+from ..store import jsonable
 from .acceptance import held_verdicts
-from .evidence import Continuous, IdentificationError, load_candidates, load_evidence
+from .checks import cached_check
+from .evidence import Continuous, load_candidates, load_evidence
 from .fit import Context, apply_choice, minimize_continuous
-from .identify import IDENTIFICATIONS, bound_status, load_result
+from .identify import bound_status
 
 
 def as_continuous(held: dict, kept: float) -> Continuous:
@@ -119,12 +120,4 @@ def cached_held_refit(name: str = "physical", force: bool = False) -> dict:
     dict
         :func:`held_refit`.
     """
-    if name not in IDENTIFICATIONS:
-        raise IdentificationError(f"model {name!r}: not identified (identified models: {', '.join(IDENTIFICATIONS)})")
-    candidates, result_path, _ = IDENTIFICATIONS[name]
-    result = load_result(result_path)
-    if result is None:
-        raise IdentificationError(f"{result_path}: missing; run `robusthunt --model {name} identify`")
-    path = Path(result_path).with_name(Path(result_path).stem + "_held_refit.json")
-    return cached_json(path, result["key"], lambda: held_refit(result, candidates), force,
-                       IdentificationError, "check")
+    return cached_check(name, "held_refit", held_refit, force)
