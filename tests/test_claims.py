@@ -172,6 +172,7 @@ def test_sets_name_the_failing_and_say_all_when_none_fails():
     ident = {**_result([0.12] * 4), "verdicts": {"passes_table1": [True] * 3, "meets_condition": [True] * 3}}
     text = _text("claimSets", ident=ident, misses=[])
     assert text.startswith("all 3 typical sets pass") and "misses" not in text and "failing" not in text
+    assert "; its one miss lies 0.0133 beyond its bound" in _text("claimSets", misses=[0.0133])
 
 
 def test_mae_change_cuts_only_when_every_index_is_lower():

@@ -313,7 +313,9 @@ def _sets_verdicts(inputs: ClaimInputs) -> str:
             + part(meets, "lie in the range of their own single-index condition",
                    rf"{_n(both)} if a set must pass Table~\ref{{tab:indices}} as well, as the paper's conditions are "
                    "applied to passing designs"))
-    if inputs.misses:
+    if len(inputs.misses) == 1:
+        text += f"; its one miss lies {latex.fmt(inputs.misses[0], 4)} beyond its bound"
+    elif inputs.misses:
         text += (f"; each of the {_n(len(inputs.misses))} misses lies at most "
                  f"{latex.fmt(max(inputs.misses), 4)} beyond its bound")
     return text

@@ -283,6 +283,37 @@ def model_macros(prefix: str, result: Mapping, evidence: pd.DataFrame) -> dict[s
     return {prefix + k: v for k, v in out.items()}
 
 
+def misses_sentence(misses: pd.DataFrame) -> str:
+    """The clause on the typical sets' misses of a bound (empty when there are none).
+
+    Parameters
+    ----------
+    misses : pandas.DataFrame
+        :func:`misses`: one row per miss, with ``beyond`` (how far beyond the bound, -) and
+        ``within_mae`` (closer than the model's Table 3 MAE of that index).
+
+    Returns
+    -------
+    str
+        LaTeX text starting with ``"; "``, or ``""``.
+
+    Examples
+    --------
+    >>> misses_sentence(pd.DataFrame({"beyond": [0.0133], "within_mae": [False]}))
+    "; its one miss lies 0.0133 beyond its bound, more than the model's error for that index"
+    """
+    n = len(misses)
+    if n == 0:
+        return ""
+    if n == 1:
+        within = bool(misses["within_mae"].iloc[0])
+        return (f"; its one miss lies {latex.fmt(float(misses['beyond'].iloc[0]), 4)} beyond its bound, "
+                f"{'less' if within else 'more'} than the model's error for that index")
+    return (f"; each of the {latex.fmt(n)} misses lies at most {latex.fmt(float(misses['beyond'].max()), 4)} "
+            f"beyond its bound, less than the model's error for that index in "
+            f"{latex.fmt(int(misses['within_mae'].sum()))} of {latex.fmt(n)} cases")
+
+
 def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidates_settings: Mapping,
            evidence: pd.DataFrame, accepted: Mapping, hold: pd.DataFrame, phys_misses: pd.DataFrame,
            phys_screen: Mapping, phys_full: Mapping, phys_held: Mapping) -> dict[str, str]:
@@ -330,6 +361,7 @@ def macros(result: Mapping, phys: Mapping, pop: Mapping[str, Mapping], candidate
         "physMissesN": latex.fmt(len(phys_misses)),
         "physMissesWithinMae": latex.fmt(int(phys_misses["within_mae"].sum())),
         "physMissMax": latex.fmt(float(phys_misses["beyond"].max()) if len(phys_misses) else 0.0, 4),
+        "physMissesSentence": misses_sentence(phys_misses),
         **model_macros("ident", result, evidence),
         **model_macros("phys", phys, evidence),
         "identScreenNPar": latex.fmt(candidates_settings["screen_n_par"]),
