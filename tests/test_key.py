@@ -187,7 +187,7 @@ def test_the_solver_enters_every_key_computed_with_it(monkeypatch, default, tmp_
         shutil.copytree(models_dir / name, tmp_path / name)
     other = tmp_path / "physical" / cands_path.name
     text = other.read_text(encoding="utf-8")
-    other.write_text(replaced(text, 'solver = "lapack"', 'solver = "hqr"'), encoding="utf-8")
+    other.write_text(replaced(text, 'solver = "hqr"', 'solver = "lapack"'), encoding="utf-8")
     ev = identify.load_evidence()
     assert (identify.config_key(identify.load_candidates(other), ev)
             != identify.config_key(identify.load_candidates(cands_path), ev))
@@ -197,10 +197,10 @@ def test_a_candidates_file_without_a_valid_solver_is_refused(tmp_path):
     cands_path, _, _ = identify.IDENTIFICATIONS["physical"]
     text = cands_path.read_text(encoding="utf-8")
     bad = tmp_path / "model_candidates.toml"
-    bad.write_text(replaced(text, 'solver = "lapack"', 'solver = "eispack"'), encoding="utf-8")
+    bad.write_text(replaced(text, 'solver = "hqr"', 'solver = "eispack"'), encoding="utf-8")
     with pytest.raises(identify.IdentificationError, match=r"model_candidates.toml: field 'settings.solver'"):
         identify.load_candidates(bad)
-    bad.write_text(replaced(text, 'solver = "lapack"\n', ''), encoding="utf-8")
+    bad.write_text(replaced(text, 'solver = "hqr"\n', ''), encoding="utf-8")
     with pytest.raises(identify.IdentificationError, match="solver"):
         identify.load_candidates(bad)
 

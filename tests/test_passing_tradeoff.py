@@ -91,7 +91,7 @@ def _small_physical(tmp_path):
                      f'base_vehicle = "{paths.HANDBOOK}/vehicle.toml"')
     cands = replaced(cands, 'base_rule = "hunting_rule.toml"', f'base_rule = "{paths.PHYSICAL}/hunting_rule.toml"')
     cands = replaced(cands, "screen_n_par = 100", "screen_n_par = 10")
-    cands = replaced(cands, "refine_maxfev = 200", "refine_maxfev = 6")
+    cands = replaced(cands, "refine_maxfev = 300", "refine_maxfev = 6")
     path = tmp_path / "model_candidates.toml"
     path.write_text(cands, encoding="utf-8")
     return path

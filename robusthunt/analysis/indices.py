@@ -274,7 +274,7 @@ def robust_indices(designs, setup: Setup | None = None, index: list[str] | None 
     >>> s1 = [88.4, 5.92, 4009, 43.6, 6.67, 15.4]
     >>> rh.robust_indices(s1, setup, index=["s1"]).round(3)
         zeta_low  zeta_norm  std_par  std_lambda
-    s1    -0.254     -0.226     0.04       0.086
+    s1    -0.237     -0.232     0.04       0.094
     """
     d, _ = as_designs(designs)
     ev = evaluator(setup, solver, settings=settings)

@@ -103,7 +103,7 @@ def hunting_zeta(designs, speed_kmh: float, conicity: float, *, setup: Setup | N
     >>> s1 = [88.4, 5.92, 4009, 43.6, 6.67, 15.4]
     >>> z, f = rh.hunting_zeta(s1, 350, 0.17, return_frequency=True)
     >>> round(z, 3), round(f, 2)
-    (-0.226, 4.88)
+    (-0.232, 4.85)
     >>> round(rh.hunting_zeta(s1, 350, 0.17, setup=rh.load("handbook")), 3)
     -0.3
     """
@@ -252,7 +252,7 @@ def critical_speed(designs, conicity: float, *, setup: Setup | None = None, mode
     >>> import robusthunt as rh
     >>> s1 = [88.4, 5.92, 4009, 43.6, 6.67, 15.4]
     >>> round(rh.critical_speed(s1, 0.30), 1)
-    444.8
+    447.5
     """
     if mode not in ("hunting", "any"):
         raise ValueError(f"mode must be 'hunting' or 'any', got {mode!r}")
@@ -352,7 +352,7 @@ def root_locus_speed(design, conicity: float, speeds_kmh, *, setup: Setup | None
     >>> loc = stability.root_locus_speed(s1, 0.17, [200, 300, 400])
     >>> hunt = loc[loc["hunting"]]
     >>> [(v, round(f, 2), round(z, 3)) for v, f, z in zip(hunt["speed_kmh"], hunt["freq_hz"], hunt["zeta"])]
-    [(200.0, 2.69, -0.431), (300.0, 4.22, -0.301), (400.0, 5.41, -0.156)]
+    [(200.0, 2.68, -0.438), (300.0, 4.19, -0.307), (400.0, 5.38, -0.161)]
     """
     return _locus(design, [(float(v), float(conicity)) for v in speeds_kmh], setup)
 
@@ -383,7 +383,7 @@ def root_locus_conicity(design, speed_kmh: float, conicities, *, setup: Setup | 
     >>> loc = stability.root_locus_conicity(s1, 350, [0.05, 0.17, 0.30])
     >>> hunt = loc[loc["hunting"]]
     >>> [(c, round(f, 2), round(z, 3)) for c, f, z in zip(hunt["conicity"], hunt["freq_hz"], hunt["zeta"])]
-    [(0.05, 1.32, -0.317), (0.17, 4.88, -0.226), (0.3, 6.71, -0.128)]
+    [(0.05, 1.37, -0.358), (0.17, 4.85, -0.232), (0.3, 6.66, -0.131)]
     """
     return _locus(design, [(float(speed_kmh), float(c)) for c in conicities], setup)
 

@@ -278,7 +278,7 @@ def run(n_sets: int = PAPER_N_SETS, seed: int = PAPER_SEED, out: str | Path | No
     >>> setup = setup.replace(settings=setup.settings.replace(n_par=50))
     >>> res = doe.run(n_sets=200, seed=1, setup=setup, progress=False)
     >>> int(res["passed"].sum()), res["failed_at"].value_counts().to_dict()
-    (50, {'zeta_norm': 134, '': 50, 'std_par': 7, 'std_lambda': 5, 'zeta_low': 4})
+    (50, {'zeta_norm': 136, '': 50, 'std_par': 12, 'std_lambda': 2})
     """
     if scheduler is not None and dask_local:
         raise DoeError("scheduler and dask_local: give one or the other")
