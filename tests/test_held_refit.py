@@ -23,6 +23,8 @@ def result() -> dict:
 def test_a_held_entry_becomes_a_continuous_candidate_in_si():
     c = held_refit.as_continuous({"field": "h_c", "unit": "m", "min": 1.6, "max": 1.9}, 1.75)
     assert (c.field, c.min, c.max, c.prior, c.grid, c.physical_limit) == ("h_c", 1.6, 1.9, 1.75, 1, "")
+    mm = held_refit.as_continuous({"field": "h_c", "unit": "mm", "min": 1600, "max": 1900}, 1.75)
+    assert (mm.min, mm.max) == pytest.approx((1.6, 1.9), rel=1e-12)     # 1 mm = 1e-3 m
 
 
 def test_nothing_is_refitted_when_every_profile_justifies_its_hold(result):
